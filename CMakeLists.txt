@@ -1,0 +1,85 @@
+cmake_minimum_required(VERSION 3.22)
+project(kinematic_joints VERSION 0.1.0 LANGUAGES C CXX)
+
+option(KJ_BUILD_TESTS "Build the test suite" ON)
+option(KJ_BUILD_EXAMPLES "Build the demo" ON)
+option(KJ_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_C_STANDARD 99)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+include(GNUInstallDirs)
+include(cmake/Dependencies.cmake)
+
+set(KJ_WARNINGS -Wall -Wextra -Wpedantic -Werror)
+if(KJ_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# The solver core: C++, no knowledge of the C ABI.
+add_library(kj_core OBJECT
+  src/mechanism.cpp
+  src/solver_workspace.cpp
+  src/evaluation.cpp
+  src/solver.cpp
+  src/validation.cpp
+  src/rank.cpp
+  src/joints/joint_type.cpp
+  src/joints/revolute.cpp
+  src/joints/prismatic.cpp
+  src/joints/spherical.cpp
+  src/joints/universal.cpp
+  src/linear/cholmod_system.cpp
+  src/linear/dense_system.cpp)
+target_include_directories(kj_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(kj_core PUBLIC Eigen3::Eigen kj::suitesparse)
+target_compile_options(kj_core PRIVATE ${KJ_WARNINGS})
+set_target_properties(kj_core PROPERTIES POSITION_INDEPENDENT_CODE ON
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+
+set(KJ_CAPI_SOURCES capi/guard.cpp capi/registry.cpp capi/api_library.cpp capi/api_build.cpp capi/api_state.cpp)
+
+# The shared library engines load: only kj_* is exported.
+add_library(kinematic_joints SHARED ${KJ_CAPI_SOURCES} $<TARGET_OBJECTS:kj_core>)
+add_library(kinematic_joints::kinematic_joints ALIAS kinematic_joints)
+target_include_directories(kinematic_joints PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(kinematic_joints PRIVATE src)
+target_link_libraries(kinematic_joints PRIVATE $<BUILD_INTERFACE:Eigen3::Eigen> kj::suitesparse)
+target_compile_definitions(kinematic_joints PRIVATE KJ_BUILDING_LIBRARY)
+target_compile_options(kinematic_joints PRIVATE ${KJ_WARNINGS})
+target_link_options(kinematic_joints PRIVATE
+  "-Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/capi/kinematic_joints.map" -Wl,--no-undefined)
+set_target_properties(kinematic_joints PROPERTIES
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+  LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/capi/kinematic_joints.map)
+
+# The static variant (links CHOLMOD dynamically: Debian's CHOLMOD archives are not PIC).
+add_library(kinematic_joints_static STATIC ${KJ_CAPI_SOURCES} $<TARGET_OBJECTS:kj_core>)
+add_library(kinematic_joints::kinematic_joints_static ALIAS kinematic_joints_static)
+target_include_directories(kinematic_joints_static PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(kinematic_joints_static PRIVATE src)
+target_link_libraries(kinematic_joints_static PRIVATE $<BUILD_INTERFACE:Eigen3::Eigen>)
+target_link_libraries(kinematic_joints_static PUBLIC kj::suitesparse stdc++ m)
+target_compile_options(kinematic_joints_static PRIVATE ${KJ_WARNINGS})
+set_target_properties(kinematic_joints_static PROPERTIES OUTPUT_NAME kinematic_joints
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+
+if(KJ_BUILD_EXAMPLES OR KJ_BUILD_TESTS)
+  add_subdirectory(examples)
+endif()
+if(KJ_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+include(cmake/Install.cmake)

@@ -1,0 +1,188 @@
+// Building a mechanism: bodies, joints, drives, limits and settings.
+#include "convert.hpp"
+
+using namespace kj;
+using namespace kj::api;
+
+namespace {
+
+JointSpec joint_spec_from(const kj_joint_def& def) {
+    if (def.type < KJ_JOINT_REVOLUTE || def.type > KJ_JOINT_UNIVERSAL) {
+        throw ApiError(KJ_ERROR_INVALID_ARGUMENT, "type = " + std::to_string(def.type) + " is not a KJ_JOINT_* type");
+    }
+    JointSpec spec;
+    spec.name = name_of(def.name);
+    spec.type = static_cast<JointType>(def.type);
+    spec.body_a = def.body_a;
+    spec.body_b = def.body_b;
+    spec.anchor_a = to_core(def.anchor_a);
+    spec.anchor_b = to_core(def.anchor_b);
+    spec.axis_a = to_core(def.axis_a);
+    spec.axis_b = to_core(def.axis_b);
+    const double unit = value_unit(spec.type);
+    spec.use_limits = def.use_limits != 0;
+    spec.lower_limit = def.lower_limit / unit;
+    spec.upper_limit = def.upper_limit / unit;
+    spec.value_at_assembly = def.value_at_assembly / unit;
+    return spec;
+}
+
+}  // namespace
+
+extern "C" {
+
+KJ_API kj_status kj_body_def_init(kj_body_def* def, uint32_t struct_size) {
+    return guarded(__func__, [&] {
+        require_struct_size(def, struct_size, "def");
+        std::memset(def, 0, sizeof *def);
+        def->struct_size = sizeof *def;
+        def->internal_cookie = kBodyDefCookie;
+        def->pose.rotation.w = 1.0;
+    });
+}
+
+KJ_API kj_status kj_mechanism_add_body(kj_mechanism_id mechanism, const kj_body_def* def, int32_t* out_body) {
+    return guarded(__func__, [&] {
+        require_initialised(def, kBodyDefCookie, "def");
+        Entry& e = lookup(mechanism);
+        const int body = e.mechanism.add_body(name_of(def->name), to_core(def->pose), def->fixed != 0);
+        if (out_body) *out_body = body;
+    });
+}
+
+KJ_API kj_status kj_mechanism_find_body(kj_mechanism_id mechanism, const char* name, int32_t* out_body) {
+    return guarded(__func__, [&] {
+        require_pointer(name, "name");
+        require_pointer(out_body, "out_body");
+        const int body = lookup(mechanism).mechanism.find_body(name);
+        if (body < 0) throw ApiError(KJ_ERROR_NOT_FOUND, std::string("no body is named '") + name + "'");
+        *out_body = body;
+    });
+}
+
+KJ_API kj_status kj_joint_def_init(kj_joint_def* def, uint32_t struct_size) {
+    return guarded(__func__, [&] {
+        require_struct_size(def, struct_size, "def");
+        std::memset(def, 0, sizeof *def);
+        def->struct_size = sizeof *def;
+        def->internal_cookie = kJointDefCookie;
+        def->type = KJ_JOINT_REVOLUTE;
+        def->body_a = KJ_WORLD;
+        def->body_b = KJ_WORLD;
+        def->axis_a.z = 1.0;
+    });
+}
+
+KJ_API kj_status kj_mechanism_add_joint(kj_mechanism_id mechanism, const kj_joint_def* def, int32_t* out_joint) {
+    return guarded(__func__, [&] {
+        require_initialised(def, kJointDefCookie, "def");
+        const JointSpec spec = joint_spec_from(*def);
+        const int joint = lookup(mechanism).mechanism.add_joint(spec);
+        if (out_joint) *out_joint = joint;
+    });
+}
+
+KJ_API kj_status kj_mechanism_find_joint(kj_mechanism_id mechanism, const char* name, int32_t* out_joint) {
+    return guarded(__func__, [&] {
+        require_pointer(name, "name");
+        require_pointer(out_joint, "out_joint");
+        const int joint = lookup(mechanism).mechanism.find_joint(name);
+        if (joint < 0) throw ApiError(KJ_ERROR_NOT_FOUND, std::string("no joint is named '") + name + "'");
+        *out_joint = joint;
+    });
+}
+
+KJ_API kj_status kj_joint_set_drive(kj_mechanism_id mechanism, int32_t joint, double value) {
+    return guarded(__func__, [&] {
+        Mechanism& m = lookup(mechanism).mechanism;
+        require_joint_index(m, joint);
+        m.set_drive(joint, value / value_unit(m.joints()[joint].spec.type));
+    });
+}
+
+KJ_API kj_status kj_joint_clear_drive(kj_mechanism_id mechanism, int32_t joint) {
+    return guarded(__func__, [&] { lookup(mechanism).mechanism.clear_drive(joint); });
+}
+
+KJ_API kj_status kj_mechanism_set_drive_values(kj_mechanism_id mechanism, const int32_t* joints, const double* values, int32_t count) {
+    return guarded(__func__, [&] {
+        Mechanism& m = lookup(mechanism).mechanism;
+        if (count < 0) throw ApiError(KJ_ERROR_INVALID_ARGUMENT, "count is negative");
+        if (count == 0) return;
+        require_pointer(joints, "joints");
+        require_pointer(values, "values");
+        // Check every entry before changing any.
+        for (int32_t k = 0; k < count; ++k) {
+            require_joint_index(m, joints[k]);
+            if (!std::isfinite(values[k])) throw ApiError(KJ_ERROR_INVALID_ARGUMENT, "values[" + std::to_string(k) + "] is not finite");
+            if (!joint_type_ops(m.joints()[joints[k]].spec.type).drivable) {
+                throw ApiError(KJ_ERROR_INVALID_STATE, "joints[" + std::to_string(k) + "] is not a revolute or prismatic joint");
+            }
+        }
+        for (int32_t k = 0; k < count; ++k) m.set_drive(joints[k], values[k] / value_unit(m.joints()[joints[k]].spec.type));
+    });
+}
+
+KJ_API kj_status kj_joint_set_limits(kj_mechanism_id mechanism, int32_t joint, int32_t use_limits, double lower, double upper) {
+    return guarded(__func__, [&] {
+        Mechanism& m = lookup(mechanism).mechanism;
+        require_joint_index(m, joint);
+        const double unit = value_unit(m.joints()[joint].spec.type);
+        m.set_limits(joint, use_limits != 0, lower / unit, upper / unit);
+    });
+}
+
+KJ_API kj_status kj_solver_settings_init(kj_solver_settings* settings, uint32_t struct_size) {
+    return guarded(__func__, [&] {
+        require_struct_size(settings, struct_size, "settings");
+        const SolverSettings d;
+        std::memset(settings, 0, sizeof *settings);
+        settings->struct_size = sizeof *settings;
+        settings->internal_cookie = kSettingsCookie;
+        settings->max_iterations = d.max_iterations;
+        settings->max_substeps = d.max_substeps;
+        settings->damping = d.damping;
+        settings->tolerance_mm = d.tolerance_mm;
+        settings->length_scale_mm = d.length_scale_mm;
+        settings->max_drive_step_deg = d.max_drive_step_rad * kDegPerRad;
+        settings->max_drive_step_mm = d.max_drive_step_mm;
+        settings->use_dense_backend = d.use_dense_backend ? 1 : 0;
+    });
+}
+
+KJ_API kj_status kj_mechanism_set_solver_settings(kj_mechanism_id mechanism, const kj_solver_settings* settings) {
+    return guarded(__func__, [&] {
+        require_initialised(settings, kSettingsCookie, "settings");
+        Mechanism& m = lookup(mechanism).mechanism;
+        SolverSettings s;
+        s.max_iterations = settings->max_iterations;
+        s.max_substeps = settings->max_substeps;
+        s.damping = settings->damping;
+        s.tolerance_mm = settings->tolerance_mm;
+        s.length_scale_mm = settings->length_scale_mm;
+        s.max_drive_step_rad = settings->max_drive_step_deg / kDegPerRad;
+        s.max_drive_step_mm = settings->max_drive_step_mm;
+        s.use_dense_backend = settings->use_dense_backend != 0;
+        m.set_settings(s);
+    });
+}
+
+KJ_API kj_status kj_mechanism_get_solver_settings(kj_mechanism_id mechanism, kj_solver_settings* out_settings) {
+    return guarded(__func__, [&] {
+        require_pointer(out_settings, "out_settings");
+        const SolverSettings& s = lookup(mechanism).mechanism.settings();
+        kj_solver_settings out;
+        kj_solver_settings_init(&out, sizeof out);
+        out.max_iterations = s.max_iterations;
+        out.max_substeps = s.max_substeps;
+        out.damping = s.damping;
+        out.tolerance_mm = s.tolerance_mm;
+        out.length_scale_mm = s.length_scale_mm;
+        out.max_drive_step_deg = s.max_drive_step_rad * kDegPerRad;
+        out.max_drive_step_mm = s.max_drive_step_mm;
+        out.use_dense_backend = s.use_dense_backend ? 1 : 0;
+        *out_settings = out;
+    });
+}
+
+}  // extern "C"

@@ -1,0 +1,57 @@
+// Versions, statuses and mechanism lifetime.
+#include "convert.hpp"
+
+using namespace kj;
+using namespace kj::api;
+
+extern "C" {
+
+KJ_API int32_t kj_version_number(void) { return KJ_VERSION_NUMBER; }
+
+KJ_API const char* kj_version_string(void) {
+#define KJ_STRINGIFY_(x) #x
+#define KJ_STRINGIFY(x) KJ_STRINGIFY_(x)
+    return KJ_STRINGIFY(KJ_VERSION_MAJOR) "." KJ_STRINGIFY(KJ_VERSION_MINOR) "." KJ_STRINGIFY(KJ_VERSION_PATCH);
+}
+
+KJ_API kj_status kj_check_abi(int32_t header_abi_version) {
+    return guarded(__func__, [&] {
+        if (header_abi_version != KJ_ABI_VERSION) {
+            throw ApiError(KJ_ERROR_ABI_MISMATCH, "the caller was built for ABI " + std::to_string(header_abi_version) +
+                                                      ", this library has ABI " + std::to_string(KJ_ABI_VERSION));
+        }
+    });
+}
+
+KJ_API const char* kj_status_string(kj_status status) {
+    switch (status) {
+        case KJ_OK: return "ok";
+        case KJ_ERROR_INVALID_ARGUMENT: return "invalid argument";
+        case KJ_ERROR_NULL_POINTER: return "null pointer";
+        case KJ_ERROR_INVALID_HANDLE: return "invalid mechanism handle";
+        case KJ_ERROR_OUT_OF_RANGE: return "index out of range";
+        case KJ_ERROR_NOT_FOUND: return "not found";
+        case KJ_ERROR_DUPLICATE_NAME: return "duplicate name";
+        case KJ_ERROR_CAPACITY: return "buffer too small";
+        case KJ_ERROR_STRUCT_SIZE: return "struct not initialised or of the wrong size";
+        case KJ_ERROR_INVALID_STATE: return "not applicable in this state";
+        case KJ_ERROR_NUMERIC: return "numerical failure";
+        case KJ_ERROR_OUT_OF_MEMORY: return "out of memory";
+        case KJ_ERROR_ABI_MISMATCH: return "ABI version mismatch";
+        case KJ_ERROR_INTERNAL: return "internal error";
+        default: return "unknown status";
+    }
+}
+
+KJ_API kj_status kj_mechanism_create(kj_mechanism_id* out_mechanism) {
+    return guarded(__func__, [&] {
+        require_pointer(out_mechanism, "out_mechanism");
+        *out_mechanism = register_entry(std::make_unique<Entry>());
+    });
+}
+
+KJ_API kj_status kj_mechanism_destroy(kj_mechanism_id mechanism) {
+    return guarded(__func__, [&] { unregister_entry(mechanism).reset(); });
+}
+
+}  // extern "C"

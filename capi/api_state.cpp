@@ -1,0 +1,212 @@
+// Solving, reading the state back, and validation.
+#include "convert.hpp"
+
+#include "../src/solver.hpp"
+
+#include <algorithm>
+
+using namespace kj;
+using namespace kj::api;
+
+namespace {
+
+kj_solve_report to_abi(const SolveReport& r) {
+    kj_solve_report out{};
+    out.struct_size = sizeof out;
+    out.converged = r.converged ? 1 : 0;
+    out.termination = static_cast<int32_t>(r.termination);
+    out.iterations = r.iterations;
+    out.factorizations = r.factorizations;
+    out.substeps = r.substeps;
+    out.active_limit_count = r.active_limit_count;
+    out.clamped_drive_count = r.clamped_drive_count;
+    out.worst_joint = r.worst_joint;
+    out.residual_mm = r.residual_mm;
+    out.structural_residual_mm = r.structural_residual_mm;
+    out.drive_residual_mm = r.drive_residual_mm;
+    out.solve_time_ms = r.solve_time_ms;
+    out.singularity_measure = r.singularity_measure;
+    return out;
+}
+
+// Coordinates in ABI units: revolute/universal/spherical angles in degrees, prismatic in mm.
+int coordinates_in_abi_units(const Mechanism& m, int joint, double out[3]) {
+    const int count = m.joint_coordinates(joint, out);
+    const double unit = m.joints()[joint].spec.type == JointType::Prismatic ? 1.0 : kDegPerRad;
+    for (int k = 0; k < count; ++k) out[k] *= unit;
+    return count;
+}
+
+double value_in_abi_units(const Mechanism& m, int joint) {
+    return m.joint_value(joint) * (m.joints()[joint].spec.type == JointType::Prismatic ? 1.0 : kDegPerRad);
+}
+
+}  // namespace
+
+extern "C" {
+
+KJ_API kj_status kj_mechanism_solve(kj_mechanism_id mechanism, kj_solve_report* out_report) {
+    return guarded(__func__, [&] {
+        Mechanism& m = lookup(mechanism).mechanism;
+        const SolveReport& report = kj::solve(m);
+        if (out_report) *out_report = to_abi(report);
+    });
+}
+
+KJ_API kj_status kj_mechanism_get_solve_report(kj_mechanism_id mechanism, kj_solve_report* out_report) {
+    return guarded(__func__, [&] {
+        require_pointer(out_report, "out_report");
+        *out_report = to_abi(lookup(mechanism).mechanism.report());
+    });
+}
+
+KJ_API kj_status kj_mechanism_body_count(kj_mechanism_id mechanism, int32_t* out_count) {
+    return guarded(__func__, [&] {
+        require_pointer(out_count, "out_count");
+        *out_count = static_cast<int32_t>(lookup(mechanism).mechanism.bodies().size());
+    });
+}
+
+KJ_API kj_status kj_mechanism_joint_count(kj_mechanism_id mechanism, int32_t* out_count) {
+    return guarded(__func__, [&] {
+        require_pointer(out_count, "out_count");
+        *out_count = static_cast<int32_t>(lookup(mechanism).mechanism.joints().size());
+    });
+}
+
+KJ_API kj_status kj_body_get_pose(kj_mechanism_id mechanism, int32_t body, kj_pose* out_pose) {
+    return guarded(__func__, [&] {
+        require_pointer(out_pose, "out_pose");
+        const Mechanism& m = lookup(mechanism).mechanism;
+        require_body_index(m, body);
+        *out_pose = to_abi(m.bodies()[body].pose);
+    });
+}
+
+KJ_API kj_status kj_body_set_pose(kj_mechanism_id mechanism, int32_t body, const kj_pose* pose) {
+    return guarded(__func__, [&] {
+        require_pointer(pose, "pose");
+        lookup(mechanism).mechanism.set_body_pose(body, to_core(*pose));
+    });
+}
+
+KJ_API kj_status kj_mechanism_get_body_poses(kj_mechanism_id mechanism, kj_pose* poses, int32_t capacity, int32_t* out_count) {
+    return guarded(__func__, [&] {
+        const Mechanism& m = lookup(mechanism).mechanism;
+        const size_t count = m.bodies().size();
+        if (out_count) *out_count = static_cast<int32_t>(count);
+        if (poses == nullptr) {
+            require_pointer(out_count, "out_count (poses is NULL, so only the count can be returned)");
+            return;
+        }
+        require_capacity(capacity, count, "poses");
+        for (size_t b = 0; b < count; ++b) poses[b] = to_abi(m.bodies()[b].pose);
+    });
+}
+
+KJ_API kj_status kj_joint_get_value(kj_mechanism_id mechanism, int32_t joint, double* out_value) {
+    return guarded(__func__, [&] {
+        require_pointer(out_value, "out_value");
+        const Mechanism& m = lookup(mechanism).mechanism;
+        require_joint_index(m, joint);
+        *out_value = value_in_abi_units(m, joint);
+    });
+}
+
+KJ_API kj_status kj_joint_get_coordinates(kj_mechanism_id mechanism, int32_t joint, double* out_values, int32_t capacity, int32_t* out_count) {
+    return guarded(__func__, [&] {
+        const Mechanism& m = lookup(mechanism).mechanism;
+        require_joint_index(m, joint);
+        double c[3];
+        const int count = coordinates_in_abi_units(m, joint, c);
+        if (out_count) *out_count = count;
+        if (out_values == nullptr) {
+            require_pointer(out_count, "out_count (out_values is NULL, so only the count can be returned)");
+            return;
+        }
+        require_capacity(capacity, static_cast<size_t>(count), "out_values");
+        std::copy(c, c + count, out_values);
+    });
+}
+
+KJ_API kj_status kj_mechanism_get_joint_values(kj_mechanism_id mechanism, double* values, int32_t capacity, int32_t* out_count) {
+    return guarded(__func__, [&] {
+        const Mechanism& m = lookup(mechanism).mechanism;
+        const size_t count = m.joints().size();
+        if (out_count) *out_count = static_cast<int32_t>(count);
+        if (values == nullptr) {
+            require_pointer(out_count, "out_count (values is NULL, so only the count can be returned)");
+            return;
+        }
+        require_capacity(capacity, count, "values");
+        for (size_t j = 0; j < count; ++j) values[j] = value_in_abi_units(m, static_cast<int>(j));
+    });
+}
+
+KJ_API kj_status kj_joint_get_state(kj_mechanism_id mechanism, int32_t joint, kj_joint_state* out_state) {
+    return guarded(__func__, [&] {
+        require_pointer(out_state, "out_state");
+        const Mechanism& m = lookup(mechanism).mechanism;
+        require_joint_index(m, joint);
+        const Joint& j = m.joints()[joint];
+        const double unit = value_unit(j.spec.type);
+        kj_joint_state s{};
+        s.struct_size = sizeof s;
+        s.type = static_cast<int32_t>(j.spec.type);
+        s.driven = j.state.driven ? 1 : 0;
+        s.drive_clamped = j.state.drive_clamped ? 1 : 0;
+        s.limit_active = j.state.limit_active ? 1 : 0;
+        s.value = value_in_abi_units(m, joint);
+        s.drive_request = j.state.drive_request * unit;
+        s.drive_target = j.state.drive_target * unit;
+        s.coordinate_count = coordinates_in_abi_units(m, joint, s.coordinates);
+        *out_state = s;
+    });
+}
+
+KJ_API kj_status kj_mechanism_validate(kj_mechanism_id mechanism, kj_validation_report* out_report) {
+    return guarded(__func__, [&] {
+        Entry& e = lookup(mechanism);
+        ValidationReport r = validate(e.mechanism);
+        kj_validation_report out{};
+        out.struct_size = sizeof out;
+        out.body_count = r.body_count;
+        out.moving_body_count = r.moving_body_count;
+        out.joint_count = r.joint_count;
+        out.drive_count = r.drive_count;
+        out.loop_count = r.loop_count;
+        out.grubler_dof = r.grubler_dof;
+        out.mobility = r.mobility;
+        out.redundant_constraints = r.redundant_constraints;
+        out.undriven_dof = r.undriven_dof;
+        out.message_count = static_cast<int32_t>(r.messages.size());
+        out.error_count = r.error_count;
+        out.warning_count = r.warning_count;
+        e.messages = std::move(r.messages);
+        if (out_report) *out_report = out;
+    });
+}
+
+KJ_API kj_status kj_mechanism_get_message(kj_mechanism_id mechanism, int32_t index, kj_message* out_message) {
+    return guarded(__func__, [&] {
+        require_pointer(out_message, "out_message");
+        const Entry& e = lookup(mechanism);
+        if (index < 0 || static_cast<size_t>(index) >= e.messages.size()) {
+            throw ApiError(KJ_ERROR_OUT_OF_RANGE, "index = " + std::to_string(index) + " but the last validation left " +
+                                                      std::to_string(e.messages.size()) + " messages");
+        }
+        const ValidationMessage& msg = e.messages[index];
+        kj_message out{};
+        out.struct_size = sizeof out;
+        out.code = static_cast<int32_t>(msg.code);
+        out.severity = static_cast<int32_t>(msg.severity);
+        out.body = msg.body;
+        out.joint = msg.joint;
+        const size_t n = std::min(msg.text.size(), sizeof out.text - 1);
+        std::memcpy(out.text, msg.text.data(), n);
+        out.text[n] = '\0';
+        *out_message = out;
+    });
+}
+
+}  // extern "C"

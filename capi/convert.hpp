@@ -1,0 +1,72 @@
+// Between the ABI's structs and units (mm, degrees) and the core's (mm, radians).
+#pragma once
+
+#include "guard.hpp"
+#include "registry.hpp"
+#include "../src/joints/joint_type.hpp"
+
+#include <cmath>
+#include <cstring>
+
+namespace kj::api {
+
+constexpr uint32_t kBodyDefCookie = 0x4b4a4244u;      // "KJBD"
+constexpr uint32_t kJointDefCookie = 0x4b4a4a44u;     // "KJJD"
+constexpr uint32_t kSettingsCookie = 0x4b4a5353u;     // "KJSS"
+
+constexpr double kDegPerRad = 180.0 / M_PI;
+
+inline Vec3 to_core(const kj_vec3& v) { return Vec3(v.x, v.y, v.z); }
+inline kj_vec3 to_abi(const Vec3& v) { return kj_vec3{v.x(), v.y(), v.z()}; }
+inline Pose to_core(const kj_pose& p) {
+    return Pose{to_core(p.position), Quat(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z)};
+}
+inline kj_pose to_abi(const Pose& p) {
+    return kj_pose{to_abi(p.position), kj_quat{p.rotation.x(), p.rotation.y(), p.rotation.z(), p.rotation.w()}};
+}
+
+// Degrees per internal unit of a joint's scalar value: revolute values are angles, prismatic lengths.
+inline double value_unit(JointType type) { return type == JointType::Revolute ? kDegPerRad : 1.0; }
+
+template <class Def>
+void require_initialised(const Def* def, uint32_t cookie, const char* name) {
+    require_pointer(def, name);
+    if (def->struct_size != sizeof(Def) || def->internal_cookie != cookie) {
+        throw ApiError(KJ_ERROR_STRUCT_SIZE, std::string(name) + " was not prepared by its _init function (struct_size " +
+                                                 std::to_string(def->struct_size) + ", expected " + std::to_string(sizeof(Def)) + ")");
+    }
+}
+
+template <class Def>
+void require_struct_size(Def* def, uint32_t struct_size, const char* name) {
+    require_pointer(def, name);
+    if (struct_size != sizeof(Def)) {
+        throw ApiError(KJ_ERROR_STRUCT_SIZE, std::string(name) + ": struct_size " + std::to_string(struct_size) + " is not sizeof = " +
+                                                 std::to_string(sizeof(Def)) + " (header and library disagree)");
+    }
+}
+
+inline void require_joint_index(const Mechanism& m, int32_t joint) {
+    if (joint < 0 || joint >= static_cast<int32_t>(m.joints().size())) {
+        throw ApiError(KJ_ERROR_OUT_OF_RANGE, "joint = " + std::to_string(joint) + " is not a joint of this mechanism (" +
+                                                  std::to_string(m.joints().size()) + " joints)");
+    }
+}
+
+inline void require_body_index(const Mechanism& m, int32_t body) {
+    if (body < 0 || body >= static_cast<int32_t>(m.bodies().size())) {
+        throw ApiError(KJ_ERROR_OUT_OF_RANGE, "body = " + std::to_string(body) + " is not a body of this mechanism (" +
+                                                  std::to_string(m.bodies().size()) + " bodies)");
+    }
+}
+
+inline void require_capacity(int32_t capacity, size_t needed, const char* name) {
+    if (capacity < 0 || static_cast<size_t>(capacity) < needed) {
+        throw ApiError(KJ_ERROR_CAPACITY, std::string(name) + ": capacity " + std::to_string(capacity) + " is too small, " +
+                                              std::to_string(needed) + " needed");
+    }
+}
+
+inline std::string name_of(const char* text) { return text == nullptr ? std::string() : std::string(text); }
+
+}  // namespace kj::api

@@ -1,0 +1,23 @@
+# Install rules, the CMake package (find_package(kinematic_joints)) and the pkg-config file.
+include(CMakePackageConfigHelpers)
+
+install(TARGETS kinematic_joints kinematic_joints_static EXPORT kinematic_joints-targets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/kinematic_joints DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT kinematic_joints-targets NAMESPACE kinematic_joints::
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/kinematic_joints)
+
+configure_package_config_file(cmake/kinematic_jointsConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/kinematic_jointsConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/kinematic_joints)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/kinematic_jointsConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/kinematic_jointsConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/kinematic_jointsConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/kinematic_joints)
+
+configure_file(cmake/kinematic_joints.pc.in ${CMAKE_CURRENT_BINARY_DIR}/kinematic_joints.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/kinematic_joints.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/kinematic_joints)

@@ -1,0 +1,10 @@
+add_library(kj_reference_mechanisms STATIC reference_mechanisms.c)
+target_include_directories(kj_reference_mechanisms PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(kj_reference_mechanisms PUBLIC kinematic_joints m)
+target_compile_options(kj_reference_mechanisms PRIVATE ${KJ_WARNINGS})
+
+if(KJ_BUILD_EXAMPLES)
+  add_executable(kj_demo demo.c)
+  target_link_libraries(kj_demo PRIVATE kj_reference_mechanisms)
+  target_compile_options(kj_demo PRIVATE ${KJ_WARNINGS})
+endif()

@@ -1,0 +1,273 @@
+/*
+ * kinematic-joints: exact kinematic solver for closed chains, flat C99 ABI.
+ * SPDX-License-Identifier: Apache-2.0
+ *
+ * Conventions
+ * - Units: millimetres and degrees at this boundary; quaternions are (x, y, z, w), unit length.
+ * - Frames: right-handed; anchors and axes of a joint are given in each body's local frame.
+ *   A revolute value is the right-hand rotation of body B relative to body A about the joint axis;
+ *   a prismatic value is the displacement of B's anchor from A's along the axis. The pose in which a
+ *   joint is added is its value `value_at_assembly` (0 by default).
+ * - Every call returns a kj_status (KJ_OK = 0). A failed call changes nothing and leaves a message
+ *   for kj_last_error_message(). Not converging is a result (see kj_solve_report), not an error.
+ * - Threading: distinct mechanisms may be used from different threads at once; one mechanism from
+ *   one thread at a time.
+ * - Input structs begin with struct_size and must be filled by their kj_<type>_init() first.
+ */
+#ifndef KINEMATIC_JOINTS_KJ_H
+#define KINEMATIC_JOINTS_KJ_H
+
+#include <stdint.h>
+
+#if defined(_WIN32)
+#  if defined(KJ_BUILDING_LIBRARY)
+#    define KJ_API __declspec(dllexport)
+#  else
+#    define KJ_API __declspec(dllimport)
+#  endif
+#elif defined(__GNUC__)
+#  define KJ_API __attribute__((visibility("default")))
+#else
+#  define KJ_API
+#endif
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* ---- Versions ------------------------------------------------------------------------------ */
+#define KJ_VERSION_MAJOR 0
+#define KJ_VERSION_MINOR 1
+#define KJ_VERSION_PATCH 0
+#define KJ_VERSION_NUMBER (KJ_VERSION_MAJOR * 10000 + KJ_VERSION_MINOR * 100 + KJ_VERSION_PATCH)
+/* Bumped whenever a struct layout or a call's meaning changes. */
+#define KJ_ABI_VERSION 1
+
+/* ---- Statuses ------------------------------------------------------------------------------ */
+typedef int32_t kj_status;
+#define KJ_OK 0
+#define KJ_ERROR_INVALID_ARGUMENT 1 /* a value is out of its domain: NaN, zero axis, bad type... */
+#define KJ_ERROR_NULL_POINTER 2     /* a required pointer is NULL */
+#define KJ_ERROR_INVALID_HANDLE 3   /* the mechanism id is null, stale or destroyed */
+#define KJ_ERROR_OUT_OF_RANGE 4     /* a body or joint index that this mechanism does not have */
+#define KJ_ERROR_NOT_FOUND 5        /* no body or joint by that name */
+#define KJ_ERROR_DUPLICATE_NAME 6   /* a body or joint by that name exists already */
+#define KJ_ERROR_CAPACITY 7         /* the caller's array or buffer is too small */
+#define KJ_ERROR_STRUCT_SIZE 8      /* struct_size does not match, or the struct was not _init'ed */
+#define KJ_ERROR_INVALID_STATE 9    /* the call does not apply (e.g. a drive on a spherical joint) */
+#define KJ_ERROR_NUMERIC 10         /* the linear algebra backend failed */
+#define KJ_ERROR_OUT_OF_MEMORY 11
+#define KJ_ERROR_ABI_MISMATCH 12
+#define KJ_ERROR_INTERNAL 13
+
+/* ---- Basic types --------------------------------------------------------------------------- */
+typedef uint64_t kj_mechanism_id; /* slot and generation; 0 is the null id */
+#define KJ_NULL_MECHANISM ((kj_mechanism_id)0)
+#define KJ_WORLD (-1) /* the body index of the world frame */
+
+typedef struct kj_vec3 {
+    double x, y, z;
+} kj_vec3;
+
+typedef struct kj_quat {
+    double x, y, z, w;
+} kj_quat;
+
+typedef struct kj_pose {
+    kj_vec3 position; /* mm */
+    kj_quat rotation; /* unit quaternion, body frame to world */
+} kj_pose;
+
+/* ---- Bodies -------------------------------------------------------------------------------- */
+typedef struct kj_body_def {
+    uint32_t struct_size;
+    uint32_t internal_cookie; /* set by kj_body_def_init */
+    const char* name;         /* UTF-8, copied; NULL or "" for none. Unique when given. */
+    kj_pose pose;             /* the assembled pose; default identity at the origin */
+    int32_t fixed;            /* 1: a static frame the solver never moves (the mechanism's base) */
+    int32_t _reserved;
+} kj_body_def;
+
+/* ---- Joints -------------------------------------------------------------------------------- */
+#define KJ_JOINT_REVOLUTE 0  /* 1 rotational DOF about axis_a */
+#define KJ_JOINT_PRISMATIC 1 /* 1 translational DOF along axis_a */
+#define KJ_JOINT_SPHERICAL 2 /* 3 rotational DOF about the anchor */
+#define KJ_JOINT_UNIVERSAL 3 /* 2 rotational DOF: axis_a on A, axis_b on B, perpendicular */
+
+typedef struct kj_joint_def {
+    uint32_t struct_size;
+    uint32_t internal_cookie; /* set by kj_joint_def_init */
+    const char* name;         /* UTF-8, copied; NULL or "" for none. Unique when given. */
+    int32_t type;             /* KJ_JOINT_* */
+    int32_t body_a;           /* body index or KJ_WORLD */
+    int32_t body_b;           /* body index or KJ_WORLD; not body_a */
+    int32_t use_limits;       /* 1: lower_limit .. upper_limit apply (revolute, prismatic) */
+    kj_vec3 anchor_a;         /* mm, in A's local frame */
+    kj_vec3 anchor_b;         /* mm, in B's local frame */
+    kj_vec3 axis_a;           /* in A's local frame; any length but zero (unused by spherical) */
+    kj_vec3 axis_b;           /* in B's local frame. Universal: the secondary axis (required).
+                                 Revolute/prismatic: zero (default) takes it from the assembled pose. */
+    double lower_limit;       /* deg (revolute) or mm (prismatic) */
+    double upper_limit;       /* deg or mm */
+    double value_at_assembly; /* deg or mm: the joint value the assembled pose stands for; default 0 */
+} kj_joint_def;
+
+/* ---- Solver settings and the solve report -------------------------------------------------- */
+typedef struct kj_solver_settings {
+    uint32_t struct_size;
+    uint32_t internal_cookie;
+    int32_t max_iterations;    /* per phase of a sub-step; default 50 */
+    int32_t max_substeps;      /* default 1000 */
+    double damping;            /* smallest Levenberg-Marquardt damping; default 1e-10 */
+    double tolerance_mm;       /* largest constraint error accepted, mm; default 1e-10 */
+    double length_scale_mm;    /* converts angular rows to mm; 0 (default) = the mechanism's size */
+    double max_drive_step_deg; /* largest revolute drive change per sub-step; default 5 */
+    double max_drive_step_mm;  /* largest prismatic drive change per sub-step; 0 (default) = 5 % of the length scale */
+    int32_t use_dense_backend; /* 1: dense Cholesky instead of CHOLMOD; default 0 */
+    int32_t _reserved;
+} kj_solver_settings;
+
+#define KJ_TERMINATION_CONVERGED 0   /* every joint and drive met within tolerance */
+#define KJ_TERMINATION_UNREACHABLE 1 /* drives cannot all be met: closest achievable pose, chain intact */
+#define KJ_TERMINATION_SINGULAR 2    /* at a toggle position: the closest pose is held */
+#define KJ_TERMINATION_FAILED 3      /* the chain could not be closed: held at the last valid pose */
+#define KJ_TERMINATION_NO_SOLVE 4    /* no solve has run yet */
+
+typedef struct kj_solve_report {
+    uint32_t struct_size;       /* written by the library */
+    int32_t converged;          /* 1 when termination is KJ_TERMINATION_CONVERGED */
+    int32_t termination;        /* KJ_TERMINATION_* */
+    int32_t iterations;         /* Gauss-Newton iterations over all sub-steps and phases */
+    int32_t factorizations;     /* numeric factorizations (the rest reused one) */
+    int32_t substeps;           /* drive sub-steps taken (large drive changes are split) */
+    int32_t active_limit_count; /* passive joints held at a limit (kj_joint_get_state says which) */
+    int32_t clamped_drive_count;/* drive targets clamped into their limits */
+    int32_t worst_joint;        /* the joint with the largest error, or -1 */
+    int32_t _reserved;
+    double residual_mm;            /* largest error of any row, mm (angles scaled by the length scale) */
+    double structural_residual_mm; /* largest joint-constraint error, mm */
+    double drive_residual_mm;      /* largest drive error, mm (revolute: rad x length scale) */
+    double solve_time_ms;
+    double singularity_measure;    /* ~1 well conditioned, tends to 0 near a toggle position */
+} kj_solve_report;
+
+/* ---- Joint state --------------------------------------------------------------------------- */
+typedef struct kj_joint_state {
+    uint32_t struct_size;  /* written by the library */
+    int32_t type;          /* KJ_JOINT_* */
+    int32_t driven;        /* 1: active joint, its drive target is a boundary condition */
+    int32_t drive_clamped; /* 1: the drive request lay beyond the limits and was clamped */
+    int32_t limit_active;  /* 1: a passive joint held at one of its limits */
+    int32_t coordinate_count; /* 1 revolute/prismatic, 2 universal, 3 spherical */
+    double value;          /* deg or mm: the primary coordinate (see kj_joint_get_value) */
+    double drive_request;  /* deg or mm, as set */
+    double drive_target;   /* deg or mm, after clamping */
+    double coordinates[3]; /* deg or mm: see kj_joint_get_coordinates */
+} kj_joint_state;
+
+/* ---- Validation ---------------------------------------------------------------------------- */
+#define KJ_SEVERITY_INFO 0
+#define KJ_SEVERITY_WARNING 1
+#define KJ_SEVERITY_ERROR 2
+
+#define KJ_MESSAGE_IDLE_SPIN 1                   /* a body spins freely about the line through its anchors */
+#define KJ_MESSAGE_UNIVERSAL_NOT_PERPENDICULAR 2
+#define KJ_MESSAGE_UNCONNECTED_BODY 3            /* no joint reaches the body */
+#define KJ_MESSAGE_MULTIPLE_STATIC_BASES 4
+#define KJ_MESSAGE_JOINT_TO_ITSELF 5
+#define KJ_MESSAGE_DEGENERATE_GEOMETRY 6
+#define KJ_MESSAGE_UNDRIVEN_FREEDOM 7
+#define KJ_MESSAGE_CONFLICTING_DRIVES 8
+#define KJ_MESSAGE_REDUNDANT_CONSTRAINTS 9
+#define KJ_MESSAGE_NOT_ASSEMBLED 10              /* the current pose does not satisfy the joints */
+#define KJ_MESSAGE_FLOATING_GROUP 11             /* bodies not connected to the world or a fixed body */
+
+#define KJ_MESSAGE_TEXT_CAPACITY 256
+
+typedef struct kj_validation_report {
+    uint32_t struct_size; /* written by the library */
+    int32_t body_count;
+    int32_t moving_body_count;
+    int32_t joint_count;
+    int32_t drive_count;
+    int32_t loop_count;            /* independent loops */
+    int32_t grubler_dof;           /* Grubler-Kutzbach estimate: 6 x moving bodies - constraint rows */
+    int32_t mobility;              /* true mobility from the rank of the constraint Jacobian */
+    int32_t redundant_constraints; /* constraint rows - that rank */
+    int32_t undriven_dof;          /* freedom left once the drives are counted */
+    int32_t message_count;         /* read them with kj_mechanism_get_message */
+    int32_t error_count;
+    int32_t warning_count;
+    int32_t _reserved;
+} kj_validation_report;
+
+typedef struct kj_message {
+    uint32_t struct_size; /* written by the library */
+    int32_t code;         /* KJ_MESSAGE_* */
+    int32_t severity;     /* KJ_SEVERITY_* */
+    int32_t body;         /* the body concerned, or -1 */
+    int32_t joint;        /* the joint concerned, or -1 */
+    int32_t _reserved;
+    char text[KJ_MESSAGE_TEXT_CAPACITY]; /* UTF-8, NUL-terminated sentence */
+} kj_message;
+
+/* ---- Library ------------------------------------------------------------------------------- */
+KJ_API int32_t kj_version_number(void);        /* KJ_VERSION_NUMBER of the library */
+KJ_API const char* kj_version_string(void);    /* "major.minor.patch", static */
+KJ_API kj_status kj_check_abi(int32_t header_abi_version); /* pass KJ_ABI_VERSION */
+KJ_API const char* kj_status_string(kj_status status);     /* static text */
+KJ_API const char* kj_last_error_message(void); /* this thread's last failure; "" if none; valid until the next failing call */
+
+/* ---- Mechanisms ---------------------------------------------------------------------------- */
+KJ_API kj_status kj_mechanism_create(kj_mechanism_id* out_mechanism);
+KJ_API kj_status kj_mechanism_destroy(kj_mechanism_id mechanism);
+
+KJ_API kj_status kj_body_def_init(kj_body_def* def, uint32_t struct_size);
+KJ_API kj_status kj_mechanism_add_body(kj_mechanism_id mechanism, const kj_body_def* def, int32_t* out_body);
+KJ_API kj_status kj_mechanism_find_body(kj_mechanism_id mechanism, const char* name, int32_t* out_body);
+
+KJ_API kj_status kj_joint_def_init(kj_joint_def* def, uint32_t struct_size);
+KJ_API kj_status kj_mechanism_add_joint(kj_mechanism_id mechanism, const kj_joint_def* def, int32_t* out_joint);
+KJ_API kj_status kj_mechanism_find_joint(kj_mechanism_id mechanism, const char* name, int32_t* out_joint);
+
+/* Drives: deg or mm. Setting one makes the joint active; clearing makes it passive again. */
+KJ_API kj_status kj_joint_set_drive(kj_mechanism_id mechanism, int32_t joint, double value);
+KJ_API kj_status kj_joint_clear_drive(kj_mechanism_id mechanism, int32_t joint);
+KJ_API kj_status kj_mechanism_set_drive_values(kj_mechanism_id mechanism, const int32_t* joints, const double* values, int32_t count);
+KJ_API kj_status kj_joint_set_limits(kj_mechanism_id mechanism, int32_t joint, int32_t use_limits, double lower, double upper);
+
+KJ_API kj_status kj_solver_settings_init(kj_solver_settings* settings, uint32_t struct_size);
+KJ_API kj_status kj_mechanism_set_solver_settings(kj_mechanism_id mechanism, const kj_solver_settings* settings);
+KJ_API kj_status kj_mechanism_get_solver_settings(kj_mechanism_id mechanism, kj_solver_settings* out_settings);
+
+/* Solve: out_report may be NULL. */
+KJ_API kj_status kj_mechanism_solve(kj_mechanism_id mechanism, kj_solve_report* out_report);
+KJ_API kj_status kj_mechanism_get_solve_report(kj_mechanism_id mechanism, kj_solve_report* out_report);
+
+/* ---- Reading and writing state ------------------------------------------------------------- */
+KJ_API kj_status kj_mechanism_body_count(kj_mechanism_id mechanism, int32_t* out_count);
+KJ_API kj_status kj_mechanism_joint_count(kj_mechanism_id mechanism, int32_t* out_count);
+KJ_API kj_status kj_body_get_pose(kj_mechanism_id mechanism, int32_t body, kj_pose* out_pose);
+/* A moving body: a new warm start. The fixed frame: the whole mechanism is carried with it. */
+KJ_API kj_status kj_body_set_pose(kj_mechanism_id mechanism, int32_t body, const kj_pose* pose);
+/* Bulk: poses may be NULL to ask only for the count; otherwise capacity >= body count. */
+KJ_API kj_status kj_mechanism_get_body_poses(kj_mechanism_id mechanism, kj_pose* poses, int32_t capacity, int32_t* out_count);
+/* Primary value: revolute deg (continuous across turns), prismatic mm, universal its first angle (deg),
+   spherical its total rotation since assembly (deg). */
+KJ_API kj_status kj_joint_get_value(kj_mechanism_id mechanism, int32_t joint, double* out_value);
+/* All free coordinates: revolute/prismatic 1; universal 2 (about axis A, then about axis B);
+   spherical 3 (rotation vector since assembly, A's frame, deg). */
+KJ_API kj_status kj_joint_get_coordinates(kj_mechanism_id mechanism, int32_t joint, double* out_values, int32_t capacity, int32_t* out_count);
+KJ_API kj_status kj_mechanism_get_joint_values(kj_mechanism_id mechanism, double* values, int32_t capacity, int32_t* out_count);
+KJ_API kj_status kj_joint_get_state(kj_mechanism_id mechanism, int32_t joint, kj_joint_state* out_state);
+
+/* ---- Validation ---------------------------------------------------------------------------- */
+KJ_API kj_status kj_mechanism_validate(kj_mechanism_id mechanism, kj_validation_report* out_report);
+/* Messages of the last validation, index 0 .. message_count - 1. */
+KJ_API kj_status kj_mechanism_get_message(kj_mechanism_id mechanism, int32_t index, kj_message* out_message);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* KINEMATIC_JOINTS_KJ_H */

@@ -1,0 +1,22 @@
+// Evaluating every joint's rows at the current pose, and forming the normal equations from them.
+#pragma once
+
+#include "solver_workspace.hpp"
+
+namespace kj {
+
+struct ResidualNorms {
+    double cost = 0.0;        // weighted sum of squares
+    double structural = 0.0;  // largest structural or limit row, mm
+    double drive = 0.0;       // largest drive row, mm
+    int worst_joint = -1;
+};
+
+// Fills ws.rows for every joint; drive rows weigh `drive_weight` against 1 for structure and limits.
+ResidualNorms evaluate_rows(const Mechanism& m, SolverWorkspace& ws, double drive_weight);
+
+// J^T W J into ws.diagonal / ws.off_diagonal, and J^T W r into ws.gradient.
+void assemble_normal_equations(const Mechanism& m, SolverWorkspace& ws);
+void assemble_gradient(const Mechanism& m, SolverWorkspace& ws);
+
+}  // namespace kj

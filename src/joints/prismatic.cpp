@@ -1,0 +1,48 @@
+// Prismatic: axis alignment, no twist, B's anchor on A's line; value = slide along the axis.
+#include "rows.hpp"
+
+namespace kj {
+namespace {
+
+void freeze(const JointSpec& spec, const Frame& a, const Frame& b, JointGeometry& g) {
+    rows::freeze_axes(spec, a, b, g);
+    rows::freeze_axis_pair(a, b, g);
+    const rows::Anchor anchor_a = rows::anchor(a, g.anchor_a);
+    const rows::Anchor anchor_b = rows::anchor(b, g.anchor_b);
+    g.offset_at_assembly = (anchor_b.world - anchor_a.world).dot(a.rotation * g.axis_a);
+}
+
+void structure(const JointGeometry& g, const Frame& a, const Frame& b, double length_scale, RowBlock& out) {
+    const Vec3 n = a.rotation * g.axis_a;
+    const Vec3 u1 = a.rotation * g.perp_a1;
+    const Vec3 u2 = a.rotation * g.perp_a2;
+    const Vec3 w1 = b.rotation * g.perp_b1;
+    const Vec3 w2 = b.rotation * g.perp_b2;
+    rows::direction_dot(n, w1, length_scale, out);
+    rows::direction_dot(n, w2, length_scale, out);
+    rows::direction_dot(u1, w2, length_scale, out);  // twist about the axis
+    const rows::Anchor anchor_a = rows::anchor(a, g.anchor_a);
+    const rows::Anchor anchor_b = rows::anchor(b, g.anchor_b);
+    rows::point_on_line(u1, anchor_a, anchor_b, length_scale, out);
+    rows::point_on_line(u2, anchor_a, anchor_b, length_scale, out);
+}
+
+void value_row(const JointGeometry& g, const Frame& a, const Frame& b, double length_scale, JointValueRow& out) {
+    const Vec3 n = a.rotation * g.axis_a;
+    out.value = rows::separation_along(n, rows::anchor(a, g.anchor_a), rows::anchor(b, g.anchor_b), length_scale,
+                                       out.jac_a, out.jac_b) -
+                g.offset_at_assembly;
+    out.row_scale = 1.0;
+}
+
+int coordinates(const JointGeometry& g, const Frame& a, const Frame& b, double out[3]) {
+    const Vec3 d = rows::anchor(b, g.anchor_b).world - rows::anchor(a, g.anchor_a).world;
+    out[0] = d.dot(a.rotation * g.axis_a) - g.offset_at_assembly;
+    return 1;
+}
+
+}  // namespace
+
+extern const JointTypeOps kPrismaticOps{"prismatic", 5, 1, true, freeze, structure, value_row, coordinates};
+
+}  // namespace kj

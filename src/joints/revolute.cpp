@@ -1,0 +1,37 @@
+// Revolute: point coincidence and two axis-alignment rows; value = rotation of B about the axis.
+#include "rows.hpp"
+
+namespace kj {
+namespace {
+
+void freeze(const JointSpec& spec, const Frame& a, const Frame& b, JointGeometry& g) {
+    rows::freeze_axes(spec, a, b, g);
+    rows::freeze_axis_pair(a, b, g);
+}
+
+void structure(const JointGeometry& g, const Frame& a, const Frame& b, double length_scale, RowBlock& out) {
+    rows::point_coincidence(rows::anchor(a, g.anchor_a), rows::anchor(b, g.anchor_b), length_scale, out);
+    const Vec3 n = a.rotation * g.axis_a;
+    rows::direction_dot(n, b.rotation * g.perp_b1, length_scale, out);
+    rows::direction_dot(n, b.rotation * g.perp_b2, length_scale, out);
+}
+
+void value_row(const JointGeometry& g, const Frame& a, const Frame& b, double length_scale, JointValueRow& out) {
+    const Vec3 n = a.rotation * g.axis_a;
+    out.value = rows::angle_about(n, a.rotation * g.perp_a1, b.rotation * g.perp_b1);
+    out.row_scale = length_scale;
+    // Exact while the axes are aligned, which the structural rows keep.
+    out.jac_a << 0.0, 0.0, 0.0, -n.transpose();
+    out.jac_b << 0.0, 0.0, 0.0, n.transpose();
+}
+
+int coordinates(const JointGeometry& g, const Frame& a, const Frame& b, double out[3]) {
+    out[0] = rows::angle_about(a.rotation * g.axis_a, a.rotation * g.perp_a1, b.rotation * g.perp_b1);
+    return 1;
+}
+
+}  // namespace
+
+extern const JointTypeOps kRevoluteOps{"revolute", 5, 1, true, freeze, structure, value_row, coordinates};
+
+}  // namespace kj

@@ -1,0 +1,219 @@
+#include "mechanism.hpp"
+
+#include "error.hpp"
+#include "joints/joint_type.hpp"
+#include "solver_workspace.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace kj {
+
+namespace {
+
+[[noreturn]] void fail(ErrorCode code, const std::string& message) { throw Error(code, message); }
+
+void require_finite(const Vec3& v, const std::string& what) {
+    if (!all_finite(v)) fail(ErrorCode::InvalidArgument, what + " has a non-finite component");
+}
+
+void require_direction(const Vec3& v, const std::string& what) {
+    require_finite(v, what);
+    if (v.norm() < 1e-12) fail(ErrorCode::InvalidArgument, what + " is a zero vector; it must give a direction");
+}
+
+Quat checked_rotation(const Quat& q, const std::string& what) {
+    if (!q.coeffs().allFinite()) fail(ErrorCode::InvalidArgument, what + " has a non-finite component");
+    const double norm = q.norm();
+    if (norm < 1e-12) fail(ErrorCode::InvalidArgument, what + " is a zero quaternion");
+    return Quat(q.coeffs() / norm);
+}
+
+}  // namespace
+
+Mechanism::Mechanism() = default;
+Mechanism::~Mechanism() = default;
+
+int Mechanism::add_body(const std::string& name, const Pose& pose, bool fixed) {
+    require_finite(pose.position, "body pose position");
+    const Quat rotation = checked_rotation(pose.rotation, "body pose rotation");
+    if (!name.empty() && find_body(name) != -2) fail(ErrorCode::DuplicateName, "a body named '" + name + "' already exists");
+    bodies_.push_back(Body{name, Pose{pose.position, rotation}, fixed});
+    ++topology_version_;
+    return static_cast<int>(bodies_.size()) - 1;
+}
+
+void Mechanism::check_body_reference(int body, const char* what) const {
+    if (body != kGround && (body < 0 || body >= static_cast<int>(bodies_.size()))) {
+        fail(ErrorCode::OutOfRange, std::string(what) + " = " + std::to_string(body) + " is not a body of this mechanism (" +
+                                        std::to_string(bodies_.size()) + " bodies; -1 is the world)");
+    }
+}
+
+int Mechanism::add_joint(const JointSpec& spec) {
+    const int type = static_cast<int>(spec.type);
+    if (type < 0 || type > static_cast<int>(JointType::Universal)) {
+        fail(ErrorCode::InvalidArgument, "joint type " + std::to_string(type) + " is not a known joint type");
+    }
+    check_body_reference(spec.body_a, "body_a");
+    check_body_reference(spec.body_b, "body_b");
+    if (spec.body_a == spec.body_b) fail(ErrorCode::InvalidArgument, "a joint must connect two different bodies (body_a == body_b)");
+    require_finite(spec.anchor_a, "anchor_a");
+    require_finite(spec.anchor_b, "anchor_b");
+    const JointTypeOps& ops = joint_type_ops(spec.type);
+    if (spec.type != JointType::Spherical) require_direction(spec.axis_a, "axis_a");
+    if (spec.type == JointType::Universal) {
+        require_direction(spec.axis_b, "axis_b (the universal joint's secondary axis)");
+    } else {
+        require_finite(spec.axis_b, "axis_b");
+    }
+    if (!std::isfinite(spec.value_at_assembly)) fail(ErrorCode::InvalidArgument, "value_at_assembly is not finite");
+    if (spec.use_limits) {
+        if (!ops.drivable) fail(ErrorCode::InvalidArgument, std::string("limits apply to revolute and prismatic joints, not ") + ops.name);
+        if (!std::isfinite(spec.lower_limit) || !std::isfinite(spec.upper_limit)) fail(ErrorCode::InvalidArgument, "joint limits must be finite");
+        if (spec.lower_limit > spec.upper_limit) fail(ErrorCode::InvalidArgument, "lower_limit is above upper_limit");
+    }
+    if (!spec.name.empty() && find_joint(spec.name) != -1) fail(ErrorCode::DuplicateName, "a joint named '" + spec.name + "' already exists");
+
+    Joint joint;
+    joint.spec = spec;
+    ops.freeze(spec, frame(spec.body_a), frame(spec.body_b), joint.geometry);
+    joint.state.value = spec.value_at_assembly;
+    joints_.push_back(joint);
+    ++topology_version_;
+    ++rows_version_;
+    return static_cast<int>(joints_.size()) - 1;
+}
+
+int Mechanism::find_body(const std::string& name) const {
+    for (size_t i = 0; i < bodies_.size(); ++i) {
+        if (bodies_[i].name == name) return static_cast<int>(i);
+    }
+    return -2;
+}
+
+int Mechanism::find_joint(const std::string& name) const {
+    for (size_t i = 0; i < joints_.size(); ++i) {
+        if (joints_[i].spec.name == name) return static_cast<int>(i);
+    }
+    return -1;
+}
+
+void Mechanism::require_joint(int joint) const {
+    if (joint < 0 || joint >= static_cast<int>(joints_.size())) {
+        fail(ErrorCode::OutOfRange, "joint = " + std::to_string(joint) + " is not a joint of this mechanism (" +
+                                        std::to_string(joints_.size()) + " joints)");
+    }
+}
+
+void Mechanism::set_drive(int joint, double value) {
+    require_joint(joint);
+    if (!std::isfinite(value)) fail(ErrorCode::InvalidArgument, "drive value is not finite");
+    Joint& j = joints_[joint];
+    if (!joint_type_ops(j.spec.type).drivable) {
+        fail(ErrorCode::InvalidState, std::string("joint '") + j.spec.name + "' is " + joint_type_ops(j.spec.type).name +
+                                          "; only revolute and prismatic joints take a drive");
+    }
+    if (!j.state.driven) ++rows_version_;
+    j.state.driven = true;
+    j.state.limit_active = false;
+    j.state.drive_request = value;
+}
+
+void Mechanism::clear_drive(int joint) {
+    require_joint(joint);
+    Joint& j = joints_[joint];
+    if (j.state.driven) ++rows_version_;
+    j.state.driven = false;
+    j.state.drive_clamped = false;
+}
+
+void Mechanism::set_limits(int joint, bool enabled, double lower, double upper) {
+    require_joint(joint);
+    Joint& j = joints_[joint];
+    if (enabled) {
+        if (!joint_type_ops(j.spec.type).drivable) fail(ErrorCode::InvalidState, "limits apply to revolute and prismatic joints only");
+        if (!std::isfinite(lower) || !std::isfinite(upper)) fail(ErrorCode::InvalidArgument, "joint limits must be finite");
+        if (lower > upper) fail(ErrorCode::InvalidArgument, "lower limit is above upper limit");
+    }
+    j.spec.use_limits = enabled;
+    j.spec.lower_limit = lower;
+    j.spec.upper_limit = upper;
+    j.state.limit_active = false;
+    ++rows_version_;
+}
+
+void Mechanism::set_body_pose(int body, const Pose& pose) {
+    if (body < 0 || body >= static_cast<int>(bodies_.size())) {
+        fail(ErrorCode::OutOfRange, "body = " + std::to_string(body) + " is not a body of this mechanism");
+    }
+    require_finite(pose.position, "pose position");
+    const Pose target{pose.position, checked_rotation(pose.rotation, "pose rotation")};
+    Body& b = bodies_[body];
+    if (b.fixed) {
+        // Moving the fixed frame carries every moving body with it, so the warm start stays assembled.
+        const Quat delta_rotation = target.rotation * b.pose.rotation.conjugate();
+        for (Body& other : bodies_) {
+            if (other.fixed) continue;
+            other.pose.position = target.position + delta_rotation * (other.pose.position - b.pose.position);
+            other.pose.rotation = (delta_rotation * other.pose.rotation).normalized();
+        }
+    }
+    b.pose = target;
+}
+
+void Mechanism::set_settings(const SolverSettings& s) {
+    if (s.max_iterations < 1 || s.max_iterations > 100000) fail(ErrorCode::InvalidArgument, "max_iterations must be in 1 .. 100000");
+    if (!std::isfinite(s.damping) || s.damping < 0.0 || s.damping > 1e6) fail(ErrorCode::InvalidArgument, "damping must be finite, in 0 .. 1e6");
+    if (!std::isfinite(s.tolerance_mm) || s.tolerance_mm <= 0.0) fail(ErrorCode::InvalidArgument, "tolerance_mm must be finite and positive");
+    if (!std::isfinite(s.length_scale_mm) || s.length_scale_mm < 0.0) fail(ErrorCode::InvalidArgument, "length_scale_mm must be finite and >= 0 (0 = automatic)");
+    if (!std::isfinite(s.max_drive_step_rad) || s.max_drive_step_rad <= 0.0) fail(ErrorCode::InvalidArgument, "max_drive_step_deg must be finite and positive");
+    if (!std::isfinite(s.max_drive_step_mm) || s.max_drive_step_mm < 0.0) fail(ErrorCode::InvalidArgument, "max_drive_step_mm must be finite and >= 0 (0 = automatic)");
+    if (s.max_substeps < 1) fail(ErrorCode::InvalidArgument, "max_substeps must be at least 1");
+    const bool backend_changed = s.use_dense_backend != settings_.use_dense_backend;
+    settings_ = s;
+    if (backend_changed) ++topology_version_;
+    ++rows_version_;
+}
+
+int Mechanism::joint_coordinates(int joint, double out[3]) const {
+    require_joint(joint);
+    const Joint& j = joints_[joint];
+    const int count = joint_type_ops(j.spec.type).coordinates(j.geometry, frame(j.spec.body_a), frame(j.spec.body_b), out);
+    if (joint_type_ops(j.spec.type).drivable) out[0] = joint_value(joint);
+    return count;
+}
+
+double Mechanism::joint_value(int joint) const {
+    require_joint(joint);
+    const Joint& j = joints_[joint];
+    double c[3] = {0.0, 0.0, 0.0};
+    const int count = joint_type_ops(j.spec.type).coordinates(j.geometry, frame(j.spec.body_a), frame(j.spec.body_b), c);
+    switch (j.spec.type) {
+        case JointType::Revolute: return j.state.value + wrap_angle(c[0] + j.spec.value_at_assembly - j.state.value);
+        case JointType::Prismatic: return c[0] + j.spec.value_at_assembly;
+        case JointType::Spherical: return Vec3(c[0], c[1], c[2]).norm();
+        case JointType::Universal: break;
+    }
+    return count > 0 ? c[0] : 0.0;
+}
+
+double Mechanism::length_scale() const {
+    if (settings_.length_scale_mm > 0.0) return settings_.length_scale_mm;
+    Eigen::AlignedBox3d box;
+    for (const Joint& j : joints_) {
+        box.extend(frame(j.spec.body_a).position + frame(j.spec.body_a).rotation * j.geometry.anchor_a);
+        box.extend(frame(j.spec.body_b).position + frame(j.spec.body_b).rotation * j.geometry.anchor_b);
+    }
+    const double half_diagonal = box.isEmpty() ? 0.0 : 0.5 * box.diagonal().norm();
+    return std::max(1.0, half_diagonal);
+}
+
+SolverWorkspace& Mechanism::workspace() {
+    if (!workspace_ || workspace_->topology_version() != topology_version_) {
+        workspace_ = std::make_unique<SolverWorkspace>(*this);
+    }
+    return *workspace_;
+}
+
+}  // namespace kj

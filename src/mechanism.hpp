@@ -1,0 +1,74 @@
+// The mechanism: bodies, joints, drives, limits and settings. Solving lives in solver.hpp.
+#pragma once
+
+#include "joint_model.hpp"
+#include "settings.hpp"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace kj {
+
+struct Body {
+    std::string name;
+    Pose pose;
+    bool fixed = false;
+};
+
+class SolverWorkspace;
+
+class Mechanism {
+public:
+    Mechanism();
+    ~Mechanism();
+    Mechanism(const Mechanism&) = delete;
+    Mechanism& operator=(const Mechanism&) = delete;
+
+    int add_body(const std::string& name, const Pose& pose, bool fixed);
+    // The assembled pose (the current body poses) becomes joint value `value_at_assembly`.
+    int add_joint(const JointSpec& spec);
+    int find_body(const std::string& name) const;   // -2 if absent (-1 is the world)
+    int find_joint(const std::string& name) const;  // -1 if absent
+
+    void set_drive(int joint, double value);
+    void clear_drive(int joint);
+    void set_limits(int joint, bool enabled, double lower, double upper);
+    void set_body_pose(int body, const Pose& pose);
+    void set_settings(const SolverSettings& settings);
+
+    const std::vector<Body>& bodies() const { return bodies_; }
+    const std::vector<Joint>& joints() const { return joints_; }
+    std::vector<Body>& mutable_bodies() { return bodies_; }
+    std::vector<Joint>& mutable_joints() { return joints_; }
+    const SolverSettings& settings() const { return settings_; }
+    const SolveReport& report() const { return report_; }
+    SolveReport& mutable_report() { return report_; }
+
+    Frame frame(int body) const { return body == kGround ? Frame{} : frame_of(bodies_[body].pose); }
+    // Free coordinates of a joint at the current pose (rad or mm); returns how many.
+    int joint_coordinates(int joint, double out[3]) const;
+    // The primary value: revolute/prismatic value, universal first angle, spherical rotation angle.
+    double joint_value(int joint) const;
+    double length_scale() const;
+    // Bumped whenever bodies or joints are added: the solver re-analyses the pattern.
+    unsigned topology_version() const { return topology_version_; }
+    // Bumped whenever the set of rows changes (drives set or cleared, limits changed).
+    unsigned rows_version() const { return rows_version_; }
+
+    SolverWorkspace& workspace();
+
+private:
+    void require_joint(int joint) const;
+    void check_body_reference(int body, const char* what) const;
+
+    std::vector<Body> bodies_;
+    std::vector<Joint> joints_;
+    SolverSettings settings_;
+    SolveReport report_;
+    unsigned topology_version_ = 0;
+    unsigned rows_version_ = 0;
+    std::unique_ptr<SolverWorkspace> workspace_;
+};
+
+}  // namespace kj

@@ -1,0 +1,41 @@
+// Solver settings and the report of one solve (after Ceres' Options and Summary).
+#pragma once
+
+namespace kj {
+
+struct SolverSettings {
+    int max_iterations = 50;          // per phase of one sub-step
+    double damping = 1e-10;           // smallest Levenberg-Marquardt damping, in scaled units
+    double tolerance_mm = 1e-10;      // largest row error, every row measured in mm
+    double length_scale_mm = 0.0;     // converts angles to mm; 0 = the mechanism's size
+    double max_drive_step_rad = 0.0872664626;  // largest revolute drive change per sub-step (5 deg)
+    double max_drive_step_mm = 0.0;   // largest prismatic drive change per sub-step; 0 = 5 % of the length scale
+    int max_substeps = 1000;
+    bool use_dense_backend = false;   // dense Cholesky instead of CHOLMOD (small mechanisms, cross-checks)
+};
+
+enum class Termination : int {
+    Converged = 0,
+    Unreachable = 1,  // drives cannot all be met: closest achievable pose, chain intact
+    Singular = 2,     // at a toggle position: closest pose held, the passive Jacobian lost rank
+    Failed = 3,       // the chain could not be closed: held at the last valid pose
+    NoSolve = 4,      // no solve has run yet
+};
+
+struct SolveReport {
+    bool converged = false;
+    Termination termination = Termination::NoSolve;
+    int iterations = 0;
+    int factorizations = 0;
+    int substeps = 0;
+    int active_limit_count = 0;
+    int clamped_drive_count = 0;
+    int worst_joint = -1;
+    double residual_mm = 0.0;
+    double structural_residual_mm = 0.0;
+    double drive_residual_mm = 0.0;
+    double solve_time_ms = 0.0;
+    double singularity_measure = 1.0;  // ~1 well conditioned, -> 0 at a toggle position
+};
+
+}  // namespace kj

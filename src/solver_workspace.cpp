@@ -1,0 +1,58 @@
+#include "solver_workspace.hpp"
+
+#include <map>
+
+namespace kj {
+
+SolverWorkspace::SolverWorkspace(Mechanism& m) : topology_version_(m.topology_version()) {
+    const int body_count = static_cast<int>(m.bodies().size());
+    const int joint_count = static_cast<int>(m.joints().size());
+    length_scale = m.length_scale();
+    moving_index.assign(body_count, -1);
+    for (int b = 0; b < body_count; ++b) {
+        if (m.bodies()[b].fixed) continue;
+        moving_index[b] = static_cast<int>(moving_bodies.size());
+        moving_bodies.push_back(b);
+    }
+    auto block_of = [&](int body) { return body == kGround ? -1 : moving_index[body]; };
+
+    joint_block_a.assign(joint_count, -1);
+    joint_block_b.assign(joint_count, -1);
+    joint_off_block.assign(joint_count, -1);
+    joint_off_transposed.assign(joint_count, 0);
+    pattern.block_count = static_cast<int>(moving_bodies.size());
+    std::map<std::pair<int, int>, int> pair_slot;
+    for (int j = 0; j < joint_count; ++j) {
+        const int a = block_of(m.joints()[j].spec.body_a);
+        const int b = block_of(m.joints()[j].spec.body_b);
+        joint_block_a[j] = a;
+        joint_block_b[j] = b;
+        if (a < 0 || b < 0 || a == b) continue;
+        const std::pair<int, int> key{std::min(a, b), std::max(a, b)};
+        auto [it, inserted] = pair_slot.emplace(key, static_cast<int>(pattern.off_diagonal.size()));
+        if (inserted) pattern.off_diagonal.push_back(key);
+        joint_off_block[j] = it->second;
+        joint_off_transposed[j] = a > b;
+    }
+    if (pattern.block_count > 0) {
+        system = m.settings().use_dense_backend ? make_dense_system(pattern) : make_cholmod_system(pattern);
+    }
+
+    frames.resize(body_count);
+    rows.resize(joint_count);
+    step_target.assign(joint_count, 0.0);
+    diagonal.assign(pattern.block_count, Mat6::Zero());
+    off_diagonal.assign(pattern.off_diagonal.size(), Mat6::Zero());
+    gradient = Eigen::VectorXd::Zero(6 * pattern.block_count);
+    increment = Eigen::VectorXd::Zero(6 * pattern.block_count);
+    saved_poses.resize(body_count);
+    substep_start_poses.resize(body_count);
+    solve_start_poses.resize(body_count);
+    saved_values.resize(joint_count);
+    substep_start_values.resize(joint_count);
+    solve_start_values.resize(joint_count);
+    held_limits.assign(joint_count, 0);
+    lambda = m.settings().damping;
+}
+
+}  // namespace kj

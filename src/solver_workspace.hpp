@@ -1,0 +1,60 @@
+// Everything one topology needs to solve without allocating: the block pattern, the factorization,
+// row buffers and saved poses. Rebuilt only when bodies or joints are added.
+#pragma once
+
+#include "joints/joint_type.hpp"
+#include "linear/block_system.hpp"
+#include "mechanism.hpp"
+
+#include <memory>
+#include <vector>
+
+namespace kj {
+
+enum class ExtraRow : int { None, Drive, Limit };
+
+struct JointRows {
+    RowBlock block;
+    Eigen::Matrix<double, kMaxJointRows, 1> weight = Eigen::Matrix<double, kMaxJointRows, 1>::Zero();
+    int structural = 0;
+    ExtraRow extra = ExtraRow::None;
+    double value = 0.0;  // continuous primary value at the evaluated pose (drivable joints)
+};
+
+class SolverWorkspace {
+public:
+    explicit SolverWorkspace(Mechanism& mechanism);
+
+    unsigned topology_version() const { return topology_version_; }
+
+    // Per topology.
+    double length_scale = 1.0;
+    std::vector<int> moving_index;    // per body: its block, or -1 for a fixed body
+    std::vector<int> moving_bodies;   // per block: the body
+    std::vector<int> joint_block_a, joint_block_b, joint_off_block;  // -1 where absent
+    std::vector<char> joint_off_transposed;  // the off-diagonal block is stored (B, A)
+    BlockPattern pattern;
+    std::unique_ptr<BlockSystem> system;
+
+    // Per step, preallocated.
+    std::vector<Frame> frames;        // per body
+    std::vector<JointRows> rows;      // per joint
+    std::vector<double> step_target;  // per joint: the drive target of the current sub-step
+    std::vector<Mat6> diagonal, off_diagonal;
+    Eigen::VectorXd gradient, increment;
+    std::vector<Pose> saved_poses, substep_start_poses, solve_start_poses;
+    std::vector<double> saved_values, substep_start_values, solve_start_values;
+    std::vector<char> held_limits;    // per joint: limits held before a release attempt
+
+    // Factorization reuse across iterations and steps; depends only on the mechanism's own history.
+    bool factor_valid = false;
+    double factor_drive_weight = -1.0;
+    unsigned factor_rows_version = ~0u;
+    double lambda = 0.0;
+    double last_tracking_rcond = 1.0;
+
+private:
+    unsigned topology_version_;
+};
+
+}  // namespace kj

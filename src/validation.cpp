@@ -1,0 +1,216 @@
+#include "validation.hpp"
+
+#include "evaluation.hpp"
+
+#include <numeric>
+#include <set>
+
+namespace kj {
+
+namespace {
+
+class Validator {
+public:
+    explicit Validator(Mechanism& m) : m_(m), ws_(m.workspace()) {}
+
+    ValidationReport run() {
+        count();
+        check_geometry();
+        check_connectivity();
+        check_rank();
+        check_idle_spin();
+        for (const auto& msg : report_.messages) {
+            if (msg.severity == Severity::Error) ++report_.error_count;
+            if (msg.severity == Severity::Warning) ++report_.warning_count;
+        }
+        return report_;
+    }
+
+private:
+    void say(MessageCode code, Severity severity, int body, int joint, std::string text) {
+        report_.messages.push_back(ValidationMessage{code, severity, body, joint, std::move(text)});
+    }
+
+    std::string body_name(int b) const {
+        if (b == kGround) return "the world";
+        const std::string& name = m_.bodies()[b].name;
+        return name.empty() ? "body " + std::to_string(b) : "'" + name + "'";
+    }
+
+    std::string joint_name(int j) const {
+        const std::string& name = m_.joints()[j].spec.name;
+        return name.empty() ? "joint " + std::to_string(j) : "'" + name + "'";
+    }
+
+    void count() {
+        report_.body_count = static_cast<int>(m_.bodies().size());
+        report_.moving_body_count = static_cast<int>(ws_.moving_bodies.size());
+        report_.joint_count = static_cast<int>(m_.joints().size());
+        int rows = 0;
+        for (const Joint& j : m_.joints()) {
+            rows += joint_type_ops(j.spec.type).structural_rows;
+            report_.drive_count += j.state.driven ? 1 : 0;
+        }
+        report_.structural_rows = rows;
+        report_.grubler_dof = 6 * report_.moving_body_count - rows;
+    }
+
+    void check_geometry() {
+        for (int j = 0; j < report_.joint_count; ++j) {
+            const Joint& joint = m_.joints()[j];
+            if (joint.spec.body_a == joint.spec.body_b) {
+                say(MessageCode::JointToItself, Severity::Error, joint.spec.body_a, j, "joint " + joint_name(j) + " connects a body to itself");
+            }
+            const JointGeometry& g = joint.geometry;
+            if (!all_finite(g.anchor_a) || !all_finite(g.anchor_b) || !all_finite(g.axis_a) || !all_finite(g.axis_b)) {
+                say(MessageCode::DegenerateGeometry, Severity::Error, -1, j, "joint " + joint_name(j) + " has a non-finite or zero axis or anchor");
+            }
+            if (joint.spec.type == JointType::Universal) {
+                const Vec3 n = m_.frame(joint.spec.body_a).rotation * g.axis_a;
+                const Vec3 s = m_.frame(joint.spec.body_b).rotation * g.axis_b;
+                if (std::abs(n.dot(s)) > 1e-6) {
+                    say(MessageCode::UniversalNotPerpendicular, Severity::Warning, -1, j,
+                        "universal joint " + joint_name(j) + ": its axes are not perpendicular at the current pose (cos = " +
+                            std::to_string(n.dot(s)) + "); the solver will force them perpendicular");
+                }
+            }
+        }
+    }
+
+    // Bodies as graph nodes; the world and every fixed body are the ground node 0.
+    void check_connectivity() {
+        const int nodes = report_.moving_body_count + 1;
+        std::vector<int> parent(nodes);
+        std::iota(parent.begin(), parent.end(), 0);
+        auto find = [&](int x) {
+            while (parent[x] != x) x = parent[x] = parent[parent[x]];
+            return x;
+        };
+        auto node_of = [&](int body) { return body == kGround || ws_.moving_index[body] < 0 ? 0 : ws_.moving_index[body] + 1; };
+        std::vector<int> degree(nodes, 0);
+        std::set<int> static_bases;
+        for (const Joint& joint : m_.joints()) {
+            const int a = node_of(joint.spec.body_a), b = node_of(joint.spec.body_b);
+            ++degree[a];
+            ++degree[b];
+            parent[find(a)] = find(b);
+            for (int body : {joint.spec.body_a, joint.spec.body_b}) {
+                if (body == kGround || m_.bodies()[body].fixed) static_bases.insert(body);
+            }
+        }
+        int components = 0;
+        for (int x = 0; x < nodes; ++x) components += find(x) == x ? 1 : 0;
+        report_.loop_count = report_.joint_count - nodes + components;
+        if (static_bases.size() > 1) {
+            std::string names;
+            for (int b : static_bases) names += (names.empty() ? "" : ", ") + body_name(b);
+            say(MessageCode::MultipleStaticBases, Severity::Warning, -1, -1,
+                "the mechanism is anchored to " + std::to_string(static_bases.size()) + " independent static bases (" + names +
+                    "); moving one does not move the others");
+        }
+        for (int k = 0; k < report_.moving_body_count; ++k) {
+            const int body = ws_.moving_bodies[k];
+            if (degree[k + 1] == 0) {
+                say(MessageCode::UnconnectedBody, Severity::Warning, body, -1, "no joint reaches body " + body_name(body) + "; the solver leaves it where it is");
+            } else if (find(k + 1) != find(0)) {
+                say(MessageCode::FloatingGroup, Severity::Warning, body, -1,
+                    "body " + body_name(body) + " is not connected to the world or a fixed body; its group floats freely");
+            }
+        }
+    }
+
+    void check_rank() {
+        const ResidualNorms norms = evaluate_rows(m_, ws_, 1.0);
+        std::vector<Eigen::Triplet<double>> structure, with_drives;
+        int structural_rows = 0, all_rows = 0;
+        for (int j = 0; j < report_.joint_count; ++j) {
+            const JointRows& rows = ws_.rows[j];
+            for (int k = 0; k < rows.block.count; ++k) {
+                const bool is_structural = k < rows.structural;
+                if (!is_structural && rows.extra != ExtraRow::Drive) continue;
+                for (int side = 0; side < 2; ++side) {
+                    const int block = side == 0 ? ws_.joint_block_a[j] : ws_.joint_block_b[j];
+                    if (block < 0) continue;
+                    const auto& jac = side == 0 ? rows.block.jac_a : rows.block.jac_b;
+                    for (int c = 0; c < 6; ++c) {
+                        if (jac(k, c) == 0.0) continue;
+                        if (is_structural) structure.emplace_back(structural_rows, 6 * block + c, jac(k, c));
+                        with_drives.emplace_back(all_rows, 6 * block + c, jac(k, c));
+                    }
+                }
+                if (is_structural) ++structural_rows;
+                ++all_rows;
+            }
+        }
+        const int cols = 6 * report_.moving_body_count;
+        const int rank = numerical_rank(structural_rows, cols, structure);
+        report_.mobility = cols - rank;
+        report_.redundant_constraints = structural_rows - rank;
+        report_.undriven_dof = cols - numerical_rank(all_rows, cols, with_drives);
+        if (report_.redundant_constraints > 0) {
+            say(MessageCode::RedundantConstraints, Severity::Info, -1, -1,
+                std::to_string(report_.redundant_constraints) + " constraint rows are redundant at the current pose (Grubler-Kutzbach " +
+                    std::to_string(report_.grubler_dof) + ", true mobility " + std::to_string(report_.mobility) + ")");
+        }
+        if (report_.undriven_dof > 0) {
+            say(MessageCode::UndrivenFreedom, Severity::Warning, -1, -1,
+                std::to_string(report_.undriven_dof) + " degrees of freedom are left undriven; the solver keeps them where they are");
+        }
+        const int effective_drives = report_.mobility - report_.undriven_dof;
+        if (report_.drive_count > effective_drives) {
+            say(MessageCode::ConflictingDrives, Severity::Warning, -1, -1,
+                std::to_string(report_.drive_count) + " drives act on " + std::to_string(effective_drives) +
+                    " degrees of freedom; conflicting targets end in the closest achievable pose");
+        }
+        if (norms.structural > m_.settings().tolerance_mm && norms.worst_joint >= 0) {
+            say(MessageCode::NotAssembled, Severity::Warning, -1, norms.worst_joint,
+                "the current pose does not satisfy the joints (largest error " + std::to_string(norms.structural) + " mm at joint " +
+                    joint_name(norms.worst_joint) + "); a solve will close them");
+        }
+    }
+
+    // A rotation of one body about the line through two of its anchors that no row resists.
+    void check_idle_spin() {
+        std::vector<std::vector<int>> joints_of(m_.bodies().size());
+        for (int j = 0; j < report_.joint_count; ++j) {
+            for (int body : {m_.joints()[j].spec.body_a, m_.joints()[j].spec.body_b}) {
+                if (body != kGround) joints_of[body].push_back(j);
+            }
+        }
+        for (int block = 0; block < report_.moving_body_count; ++block) {
+            const int body = ws_.moving_bodies[block];
+            const Frame f = m_.frame(body);
+            std::vector<Vec3> anchors;
+            for (int j : joints_of[body]) {
+                const Joint& joint = m_.joints()[j];
+                anchors.push_back(f.position + f.rotation * (joint.spec.body_a == body ? joint.geometry.anchor_a : joint.geometry.anchor_b));
+            }
+            if (anchors.size() < 2) continue;
+            Vec3 axis = Vec3::Zero();
+            for (size_t k = 1; k < anchors.size() && axis.norm() < 1e-9; ++k) axis = anchors[k] - anchors[0];
+            if (axis.norm() < 1e-9) continue;
+            Eigen::Matrix<double, 6, 1> spin;
+            spin << (-axis.normalized().cross(anchors[0] - f.position)) , axis.normalized() * ws_.length_scale;
+            double largest = 0.0;
+            for (int j : joints_of[body]) {
+                const JointRows& rows = ws_.rows[j];
+                const auto& jac = m_.joints()[j].spec.body_a == body ? rows.block.jac_a : rows.block.jac_b;
+                largest = std::max(largest, (jac.topRows(rows.structural) * spin).cwiseAbs().maxCoeff());
+            }
+            if (largest < 1e-9 * ws_.length_scale) {
+                say(MessageCode::IdleSpin, Severity::Warning, body, -1,
+                    "body " + body_name(body) + " spins freely about the line through its joint anchors (an idle DOF, e.g. a rod between two spherical joints)");
+            }
+        }
+    }
+
+    Mechanism& m_;
+    SolverWorkspace& ws_;
+    ValidationReport report_;
+};
+
+}  // namespace
+
+ValidationReport validate(Mechanism& mechanism) { return Validator(mechanism).run(); }
+
+}  // namespace kj

@@ -1,0 +1,58 @@
+// Structural analysis of a mechanism, callable before any solve.
+#pragma once
+
+#include "mechanism.hpp"
+
+#include <Eigen/SparseCore>
+
+#include <string>
+#include <vector>
+
+namespace kj {
+
+enum class MessageCode : int {
+    IdleSpin = 1,                 // a body spins freely about the line through its anchors
+    UniversalNotPerpendicular = 2,
+    UnconnectedBody = 3,          // no joint reaches the body
+    MultipleStaticBases = 4,
+    JointToItself = 5,
+    DegenerateGeometry = 6,       // zero or non-finite axis or anchor
+    UndrivenFreedom = 7,
+    ConflictingDrives = 8,
+    RedundantConstraints = 9,
+    NotAssembled = 10,            // the current pose does not satisfy the joints
+    FloatingGroup = 11,           // bodies joined to each other but not to the world or a fixed body
+};
+
+enum class Severity : int { Info = 0, Warning = 1, Error = 2 };
+
+struct ValidationMessage {
+    MessageCode code;
+    Severity severity;
+    int body = -1;   // -1: none
+    int joint = -1;  // -1: none
+    std::string text;
+};
+
+struct ValidationReport {
+    int body_count = 0;
+    int moving_body_count = 0;
+    int joint_count = 0;
+    int drive_count = 0;
+    int loop_count = 0;
+    int grubler_dof = 0;
+    int mobility = 0;               // 6 x moving bodies - rank of the structural Jacobian
+    int redundant_constraints = 0;  // structural rows - that rank
+    int undriven_dof = 0;           // freedom the drives leave: 6 x moving - rank of structure and drives
+    int structural_rows = 0;
+    int error_count = 0;
+    int warning_count = 0;
+    std::vector<ValidationMessage> messages;
+};
+
+ValidationReport validate(Mechanism& mechanism);
+
+// Numerical rank of a sparse matrix given by triplets (dense QR when small, SuiteSparseQR when large).
+int numerical_rank(int rows, int cols, const std::vector<Eigen::Triplet<double>>& entries);
+
+}  // namespace kj
