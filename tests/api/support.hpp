@@ -1,0 +1,86 @@
+// Helpers for the GoogleTest suites that drive the library through its C ABI.
+#pragma once
+
+#include "kinematic_joints/kj.h"
+#include "reference_mechanisms.h"
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace kjtest {
+
+using Vec3 = Eigen::Vector3d;
+using Quat = Eigen::Quaterniond;
+
+constexpr double kDeg = M_PI / 180.0;
+
+#define KJ_ASSERT_OK(call) ASSERT_EQ((call), KJ_OK) << #call << ": " << kj_last_error_message()
+
+// Owns a mechanism for the length of a test.
+class MechanismHandle {
+public:
+    MechanismHandle() { EXPECT_EQ(kj_mechanism_create(&id_), KJ_OK); }
+    ~MechanismHandle() { kj_mechanism_destroy(id_); }
+    MechanismHandle(const MechanismHandle&) = delete;
+    MechanismHandle& operator=(const MechanismHandle&) = delete;
+    operator kj_mechanism_id() const { return id_; }
+
+private:
+    kj_mechanism_id id_ = 0;
+};
+
+inline Vec3 to_eigen(const kj_vec3& v) { return Vec3(v.x, v.y, v.z); }
+
+struct BodyPose {
+    Vec3 position;
+    Quat rotation;
+    Vec3 world(const Vec3& local) const { return position + rotation * local; }
+};
+
+inline BodyPose pose_of(kj_mechanism_id m, int32_t body) {
+    kj_pose p{};
+    EXPECT_EQ(kj_body_get_pose(m, body, &p), KJ_OK) << kj_last_error_message();
+    return BodyPose{to_eigen(p.position), Quat(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z)};
+}
+
+inline double joint_value(kj_mechanism_id m, int32_t joint) {
+    double v = NAN;
+    EXPECT_EQ(kj_joint_get_value(m, joint, &v), KJ_OK) << kj_last_error_message();
+    return v;
+}
+
+inline kj_solve_report solve(kj_mechanism_id m) {
+    kj_solve_report r{};
+    EXPECT_EQ(kj_mechanism_solve(m, &r), KJ_OK) << kj_last_error_message();
+    return r;
+}
+
+inline kj_validation_report validate(kj_mechanism_id m) {
+    kj_validation_report r{};
+    EXPECT_EQ(kj_mechanism_validate(m, &r), KJ_OK) << kj_last_error_message();
+    return r;
+}
+
+// Whether the last validation said `code`, optionally about `body`.
+inline bool has_message(kj_mechanism_id m, int32_t code, int32_t body = -2) {
+    kj_validation_report r{};
+    kj_mechanism_validate(m, &r);
+    for (int32_t i = 0; i < r.message_count; ++i) {
+        kj_message msg{};
+        kj_mechanism_get_message(m, i, &msg);
+        if (msg.code == code && (body == -2 || msg.body == body)) return true;
+    }
+    return false;
+}
+
+// Rotation angle about z of a body whose rotation stays about z, in degrees.
+inline double planar_angle_deg(const BodyPose& p) {
+    const Vec3 x = p.rotation * Vec3::UnitX();
+    return std::atan2(x.y(), x.x()) / kDeg;
+}
+
+inline double wrap_deg(double a) { return std::remainder(a, 360.0); }
+
+}  // namespace kjtest
