@@ -1,0 +1,113 @@
+// Validation warnings for the structural faults a user can build.
+#include "support.hpp"
+
+using namespace kjtest;
+
+namespace {
+
+int32_t add_body(kj_mechanism_id m, const char* name, Vec3 origin, int fixed = 0) {
+    kj_body_def def;
+    kj_body_def_init(&def, sizeof def);
+    def.name = name;
+    def.pose.position = {origin.x(), origin.y(), origin.z()};
+    def.fixed = fixed;
+    int32_t body = -1;
+    EXPECT_EQ(kj_mechanism_add_body(m, &def, &body), KJ_OK) << kj_last_error_message();
+    return body;
+}
+
+int32_t add_joint(kj_mechanism_id m, int32_t type, int32_t a, int32_t b, Vec3 anchor_a, Vec3 anchor_b, Vec3 axis_a = Vec3::UnitZ(),
+                  Vec3 axis_b = Vec3::Zero()) {
+    kj_joint_def def;
+    kj_joint_def_init(&def, sizeof def);
+    def.type = type;
+    def.body_a = a;
+    def.body_b = b;
+    def.anchor_a = {anchor_a.x(), anchor_a.y(), anchor_a.z()};
+    def.anchor_b = {anchor_b.x(), anchor_b.y(), anchor_b.z()};
+    def.axis_a = {axis_a.x(), axis_a.y(), axis_a.z()};
+    def.axis_b = {axis_b.x(), axis_b.y(), axis_b.z()};
+    int32_t joint = -1;
+    EXPECT_EQ(kj_mechanism_add_joint(m, &def, &joint), KJ_OK) << kj_last_error_message();
+    return joint;
+}
+
+// Revolute crank, a rod between two spherical joints, a prismatic slider: the rod's spin is idle.
+TEST(Validation, RodBetweenTwoSphericalJointsIsFlaggedAsIdleSpin) {
+    MechanismHandle m;
+    const int32_t crank = add_body(m, "crank", Vec3::Zero());
+    const Vec3 tip(50, 0, 0), pin(50, 150, 40);
+    const int32_t rod = add_body(m, "rod", tip);
+    const int32_t slider = add_body(m, "slider", pin);
+    const int32_t motor = add_joint(m, KJ_JOINT_REVOLUTE, KJ_WORLD, crank, Vec3::Zero(), Vec3::Zero(), Vec3::UnitZ());
+    add_joint(m, KJ_JOINT_SPHERICAL, crank, rod, tip, Vec3::Zero());
+    add_joint(m, KJ_JOINT_SPHERICAL, rod, slider, pin - tip, Vec3::Zero());
+    add_joint(m, KJ_JOINT_PRISMATIC, KJ_WORLD, slider, pin, Vec3::Zero(), Vec3::UnitY());
+    KJ_ASSERT_OK(kj_joint_set_drive(m, motor, 0.0));
+    const kj_validation_report r = validate(m);
+    EXPECT_EQ(r.mobility, 2);  // the crank's turn and the rod's idle spin
+    EXPECT_EQ(r.undriven_dof, 1);
+    EXPECT_TRUE(has_message(m, KJ_MESSAGE_IDLE_SPIN, rod));
+    EXPECT_FALSE(has_message(m, KJ_MESSAGE_IDLE_SPIN, crank));
+    // The idle spin does not stop the solver: the slider follows the crank.
+    KJ_ASSERT_OK(kj_joint_set_drive(m, motor, 20.0));
+    const kj_solve_report s = solve(m);
+    EXPECT_TRUE(s.converged);
+    const Vec3 tip_now = Eigen::AngleAxisd(20 * kDeg, Vec3::UnitZ()) * tip;
+    EXPECT_NEAR((pose_of(m, slider).position - tip_now).norm(), (pin - tip).norm(), 1e-6);
+}
+
+TEST(Validation, UniversalWithSkewedAxesIsFlagged) {
+    MechanismHandle m;
+    const int32_t link = add_body(m, "link", Vec3::Zero());
+    add_joint(m, KJ_JOINT_UNIVERSAL, KJ_WORLD, link, Vec3::Zero(), Vec3::Zero(), Vec3::UnitX(), Vec3(1, 1, 0));
+    EXPECT_TRUE(has_message(m, KJ_MESSAGE_UNIVERSAL_NOT_PERPENDICULAR));
+    MechanismHandle good;
+    const int32_t link2 = add_body(good, "link", Vec3::Zero());
+    add_joint(good, KJ_JOINT_UNIVERSAL, KJ_WORLD, link2, Vec3::Zero(), Vec3::Zero(), Vec3::UnitX(), Vec3::UnitY());
+    EXPECT_FALSE(has_message(good, KJ_MESSAGE_UNIVERSAL_NOT_PERPENDICULAR));
+}
+
+TEST(Validation, BodyNoJointReachesIsFlagged) {
+    MechanismHandle m;
+    kjref_fourbar fb{};
+    KJ_ASSERT_OK(kjref_build_fourbar(m, 1, &fb));
+    EXPECT_FALSE(has_message(m, KJ_MESSAGE_UNCONNECTED_BODY));
+    const int32_t loose = add_body(m, "loose", Vec3(0, 0, 100));
+    EXPECT_TRUE(has_message(m, KJ_MESSAGE_UNCONNECTED_BODY, loose));
+    EXPECT_TRUE(solve(m).converged);  // the rest still solves
+}
+
+TEST(Validation, TwoIndependentStaticBasesAreFlagged) {
+    MechanismHandle m;
+    const int32_t base = add_body(m, "base", Vec3::Zero(), 1);
+    const int32_t other = add_body(m, "other_base", Vec3(500, 0, 0), 1);
+    const int32_t link = add_body(m, "link", Vec3(250, 0, 0));
+    add_joint(m, KJ_JOINT_REVOLUTE, base, link, Vec3::Zero(), Vec3(-250, 0, 0));
+    EXPECT_FALSE(has_message(m, KJ_MESSAGE_MULTIPLE_STATIC_BASES));
+    add_joint(m, KJ_JOINT_SPHERICAL, other, link, Vec3::Zero(), Vec3(250, 0, 0));
+    EXPECT_TRUE(has_message(m, KJ_MESSAGE_MULTIPLE_STATIC_BASES));
+}
+
+TEST(Validation, GroupDetachedFromGroundIsFlagged) {
+    MechanismHandle m;
+    const int32_t a = add_body(m, "a", Vec3::Zero());
+    const int32_t b = add_body(m, "b", Vec3(100, 0, 0));
+    add_joint(m, KJ_JOINT_REVOLUTE, a, b, Vec3(50, 0, 0), Vec3(-50, 0, 0));
+    EXPECT_TRUE(has_message(m, KJ_MESSAGE_FLOATING_GROUP, a));
+}
+
+TEST(Validation, PoseOffTheJointsIsFlaggedAndSolved) {
+    MechanismHandle m;
+    kjref_fourbar fb{};
+    KJ_ASSERT_OK(kjref_build_fourbar(m, 1, &fb));
+    kj_pose moved{};
+    moved.position = {5, 3, 0};
+    moved.rotation.w = 1;
+    KJ_ASSERT_OK(kj_body_set_pose(m, fb.coupler, &moved));
+    EXPECT_TRUE(has_message(m, KJ_MESSAGE_NOT_ASSEMBLED));
+    EXPECT_TRUE(solve(m).converged);
+    EXPECT_FALSE(has_message(m, KJ_MESSAGE_NOT_ASSEMBLED));
+}
+
+}  // namespace
