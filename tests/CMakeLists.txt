@@ -10,3 +10,9 @@ add_executable(kj_api_tests
 target_link_libraries(kj_api_tests PRIVATE kj_reference_mechanisms Eigen3::Eigen GTest::gtest_main)
 target_compile_options(kj_api_tests PRIVATE ${KJ_WARNINGS})
 gtest_discover_tests(kj_api_tests DISCOVERY_TIMEOUT 60)
+
+# Plain C99 over the ABI; strict flags also prove kj.h is clean C99.
+add_executable(kj_abi_test c/test_abi.c)
+target_link_libraries(kj_abi_test PRIVATE kj_reference_mechanisms m)
+target_compile_options(kj_abi_test PRIVATE -Wall -Wextra -pedantic -Werror)
+add_test(NAME c_abi COMMAND kj_abi_test)
