@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Installs the Debian packages of dependencies.txt that are missing (as root, Debian 12).
+set -euo pipefail
+here=$(cd "$(dirname "$0")/.." && pwd)
+mapfile -t packages < <(grep -vE '^\s*(#|$)' "$here/dependencies.txt")
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "installing: ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi

@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Builds everything and runs the whole test suite twice: a release build, then ASan + UBSan.
+set -euo pipefail
+here=$(cd "$(dirname "$0")/.." && pwd)
+"$here/scripts/install-deps.sh"
+jobs=$(nproc)
+
+echo "== release build and tests"
+cmake -S "$here" -B "$here/build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DKJ_BUILD_TESTS=ON >/dev/null
+cmake --build "$here/build" -j "$jobs"
+ctest --test-dir "$here/build" --output-on-failure -j "$jobs"
+
+echo "== the shared library exports only kj_*"
+extra=$(nm -D --defined-only "$here/build/libkinematic_joints.so" | awk '{print $NF}' | grep -vE '^(kj_|KJ_0$)' || true)
+if [ -n "$extra" ]; then echo "unexpected exports: $extra"; exit 1; fi
+echo "ok"
+
+echo "== sanitizer build (ASan + UBSan) and tests"
+cmake -S "$here" -B "$here/build-asan" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DKJ_SANITIZE=ON -DKJ_BUILD_TESTS=ON >/dev/null
+cmake --build "$here/build-asan" -j "$jobs"
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ctest --test-dir "$here/build-asan" --output-on-failure -j "$jobs"

@@ -1,0 +1,140 @@
+// Every joint type's Jacobian blocks against central finite differences of its own residual.
+#include "joints/joint_type.hpp"
+#include "linear/block_system.hpp"
+#include "math.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace kj {
+namespace {
+
+constexpr double kLength = 300.0;
+
+Frame perturbed(const Frame& f, const Eigen::Matrix<double, 6, 1>& x) {
+    Frame out = f;
+    out.position += x.head<3>();
+    out.rotation = quat_exp(x.tail<3>() / kLength).toRotationMatrix() * f.rotation;
+    return out;
+}
+
+Frame random_frame(std::mt19937& rng) {
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    Frame f;
+    f.position = 200.0 * Vec3(u(rng), u(rng), u(rng));
+    f.rotation = Quat(u(rng), u(rng), u(rng), u(rng)).normalized().toRotationMatrix();
+    return f;
+}
+
+class JointJacobian : public ::testing::TestWithParam<JointType> {};
+
+TEST_P(JointJacobian, StructuralRowsMatchFiniteDifferences) {
+    std::mt19937 rng(7);
+    const JointTypeOps& ops = joint_type_ops(GetParam());
+    for (int trial = 0; trial < 20; ++trial) {
+        JointSpec spec;
+        spec.type = GetParam();
+        spec.anchor_a = Vec3(30, -20, 10);
+        spec.anchor_b = Vec3(-5, 40, 25);
+        spec.axis_a = Vec3(0.3, 0.5, 0.8);
+        spec.axis_b = Vec3(1, -0.6, 0).normalized();
+        JointGeometry g;
+        const Frame a0 = random_frame(rng), b0 = random_frame(rng);
+        ops.freeze(spec, a0, b0, g);
+        const Frame a = random_frame(rng), b = random_frame(rng);  // away from the assembled pose
+        RowBlock block;
+        ops.structure(g, a, b, kLength, block);
+        ASSERT_EQ(block.count, ops.structural_rows);
+        const double h = 1e-5;
+        for (int side = 0; side < 2; ++side) {
+            for (int c = 0; c < 6; ++c) {
+                Eigen::Matrix<double, 6, 1> dx = Eigen::Matrix<double, 6, 1>::Zero();
+                dx(c) = h;
+                RowBlock plus, minus;
+                ops.structure(g, side == 0 ? perturbed(a, dx) : a, side == 1 ? perturbed(b, dx) : b, kLength, plus);
+                ops.structure(g, side == 0 ? perturbed(a, -dx) : a, side == 1 ? perturbed(b, -dx) : b, kLength, minus);
+                for (int k = 0; k < block.count; ++k) {
+                    const double numeric = (plus.residual(k) - minus.residual(k)) / (2 * h);
+                    const double analytic = side == 0 ? block.jac_a(k, c) : block.jac_b(k, c);
+                    EXPECT_NEAR(analytic, numeric, 1e-6 * std::max(1.0, std::abs(numeric))) << ops.name << " row " << k << " col " << c;
+                }
+            }
+        }
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(AllTypes, JointJacobian,
+                         ::testing::Values(JointType::Revolute, JointType::Prismatic, JointType::Spherical, JointType::Universal));
+
+// The value row's Jacobian is exact while the axes are aligned: check it at an aligned pose.
+TEST(JointValue, RevoluteAndPrismaticValueRowsMatchFiniteDifferencesWhenAligned) {
+    for (JointType type : {JointType::Revolute, JointType::Prismatic}) {
+        const JointTypeOps& ops = joint_type_ops(type);
+        JointSpec spec;
+        spec.type = type;
+        spec.axis_a = Vec3(0, 0.6, 0.8);
+        spec.anchor_a = Vec3(10, 0, 0);
+        JointGeometry g;
+        const Frame a0, b0;
+        ops.freeze(spec, a0, b0, g);
+        Frame b = b0;
+        b.rotation = Eigen::AngleAxisd(0.7, spec.axis_a.normalized()).toRotationMatrix();
+        b.position = Eigen::AngleAxisd(0.7, spec.axis_a.normalized()) * (-spec.anchor_a) + spec.anchor_a + 25.0 * spec.axis_a.normalized();
+        JointValueRow row;
+        ops.value_row(g, a0, b, kLength, row);
+        const double h = 1e-6;
+        for (int c = 0; c < 6; ++c) {
+            Eigen::Matrix<double, 6, 1> dx = Eigen::Matrix<double, 6, 1>::Zero();
+            dx(c) = h;
+            JointValueRow plus, minus;
+            ops.value_row(g, a0, perturbed(b, dx), kLength, plus);
+            ops.value_row(g, a0, perturbed(b, -dx), kLength, minus);
+            const double numeric = row.row_scale * (plus.value - minus.value) / (2 * h);
+            EXPECT_NEAR(row.jac_b(c), numeric, 1e-6) << ops.name << " col " << c;
+        }
+    }
+}
+
+TEST(BlockSystem, CholmodAndDenseAgreeOnARandomChain) {
+    BlockPattern pattern;
+    pattern.block_count = 5;
+    for (int i = 0; i + 1 < 5; ++i) pattern.off_diagonal.emplace_back(i, i + 1);
+    pattern.off_diagonal.emplace_back(0, 4);  // a loop
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    // A = J^T J from a random J with the pattern's blocks, plus a ridge: positive definite.
+    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(60, 30);
+    int row = 0;
+    for (const auto& [i, j] : pattern.off_diagonal) {
+        for (int r = 0; r < 12 && row < 60; ++r, ++row) {
+            for (int c = 0; c < 6; ++c) {
+                J(row, 6 * i + c) = u(rng);
+                J(row, 6 * j + c) = u(rng);
+            }
+        }
+    }
+    const Eigen::MatrixXd A = J.transpose() * J;
+    std::vector<Mat6> diagonal(5), off;
+    for (int b = 0; b < 5; ++b) diagonal[b] = A.block<6, 6>(6 * b, 6 * b);
+    for (const auto& [i, j] : pattern.off_diagonal) off.push_back(A.block<6, 6>(6 * i, 6 * j));
+    auto sparse = make_cholmod_system(pattern);
+    auto dense = make_dense_system(pattern);
+    ASSERT_TRUE(sparse->factorize(diagonal, off, 1e-3));
+    ASSERT_TRUE(dense->factorize(diagonal, off, 1e-3));
+    Eigen::VectorXd rhs = Eigen::VectorXd::Random(30), xs(30), xd(30);
+    sparse->solve(rhs, xs);
+    dense->solve(rhs, xd);
+    EXPECT_LT((xs - xd).norm(), 1e-9 * xd.norm());
+    const Eigen::MatrixXd ridge = A + 1e-3 * Eigen::MatrixXd::Identity(30, 30);
+    EXPECT_LT((ridge * xs - rhs).norm(), 1e-9 * rhs.norm());
+}
+
+TEST(Rotation, ExponentialAndLogarithmAreInverse) {
+    const Vec3 v(0.3, -1.2, 2.0);
+    EXPECT_LT((quat_log(quat_exp(v)) - v).norm(), 1e-12);
+    EXPECT_LT((quat_log(quat_exp(Vec3(1e-14, 0, 0))) - Vec3(1e-14, 0, 0)).norm(), 1e-20);
+}
+
+}  // namespace
+}  // namespace kj
