@@ -5,7 +5,9 @@
 #include "error.hpp"
 
 #include <Eigen/Dense>
+#if KJ_WITH_SPQR
 #include <SuiteSparseQR_C.h>
+#endif
 
 #include <algorithm>
 
@@ -25,6 +27,7 @@ int dense_rank(int rows, int cols, const std::vector<Eigen::Triplet<double>>& en
     return largest == 0.0 ? 0 : static_cast<int>(qr.rank());
 }
 
+#if KJ_WITH_SPQR
 int sparse_rank(int rows, int cols, const std::vector<Eigen::Triplet<double>>& entries) {
     cholmod_common common;
     cholmod_l_start(&common);
@@ -59,6 +62,10 @@ int sparse_rank(int rows, int cols, const std::vector<Eigen::Triplet<double>>& e
     if (rank < 0) throw Error(ErrorCode::NumericFailure, "SuiteSparseQR failed to factor the constraint Jacobian");
     return static_cast<int>(rank);
 }
+#else
+// Built without SuiteSparseQR (GPL): large mechanisms take the dense path too, only slower.
+int sparse_rank(int rows, int cols, const std::vector<Eigen::Triplet<double>>& entries) { return dense_rank(rows, cols, entries); }
+#endif
 
 }  // namespace
 

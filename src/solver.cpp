@@ -34,7 +34,7 @@ struct PhaseResult {
 class SubstepSolver {
 public:
     SubstepSolver(Mechanism& m, SolverWorkspace& ws, SolveReport& report)
-        : m_(m), ws_(ws), report_(report), tolerance_(m.settings().tolerance_mm) {}
+        : m_(m), ws_(ws), report_(report), tolerance_(ws.tolerance_mm) {}
 
     PhaseResult run_phase(double drive_weight) {
         PhaseResult result;
@@ -237,7 +237,7 @@ private:
         return false;
     }
 
-    double limit_slack() const { return m_.settings().tolerance_mm / ws_.length_scale; }
+    double limit_slack() const { return ws_.tolerance_mm / ws_.length_scale; }
 
     void bump_rows() { ws_.factor_valid = false; }
 
@@ -286,7 +286,7 @@ const SolveReport& solve(Mechanism& m) {
     bool chain_closed = true;
     if (ws.moving_bodies.empty()) {
         norms = evaluate_rows(m, ws, kTrackingDriveWeight);
-        chain_closed = norms.structural <= m.settings().tolerance_mm;
+        chain_closed = norms.structural <= ws.tolerance_mm;
     } else {
         const int substeps = substep_count(m, ws);
         std::vector<double>& start_values = ws.solve_start_values;
@@ -313,7 +313,7 @@ const SolveReport& solve(Mechanism& m) {
                     if (m.joints()[j].state.driven) ws.step_target[j] = m.joints()[j].state.drive_target;
                 }
                 norms = step.run().norms;
-                chain_closed = norms.structural <= m.settings().tolerance_mm;
+                chain_closed = norms.structural <= ws.tolerance_mm;
                 break;
             }
         }
@@ -324,7 +324,7 @@ const SolveReport& solve(Mechanism& m) {
         norms = evaluate_rows(m, ws, kTrackingDriveWeight);
     }
 
-    const double tolerance = m.settings().tolerance_mm;
+    const double tolerance = ws.tolerance_mm;
     report.structural_residual_mm = norms.structural;
     report.drive_residual_mm = norms.drive;
     report.residual_mm = std::max(norms.structural, norms.drive);

@@ -29,6 +29,8 @@ public:
 
     // Per topology.
     double length_scale = 1.0;
+    // The settings' tolerance, but never below what doubles resolve on a mechanism this size.
+    double tolerance_mm = 0.0;
     std::vector<int> moving_index;    // per body: its block, or -1 for a fixed body
     std::vector<int> moving_bodies;   // per block: the body
     std::vector<int> joint_block_a, joint_block_b, joint_off_block;  // -1 where absent
