@@ -50,7 +50,8 @@ public:
                 refactor = false;
             }
             assemble_gradient(m_, ws_);
-            ws_.system->solve(-ws_.gradient, ws_.increment);
+            ws_.system->solve(ws_.gradient, ws_.increment);
+            ws_.increment = -ws_.increment;  // in place: no temporary on the per-step path
             if (!ws_.increment.allFinite()) {
                 ws_.factor_valid = false;
                 break;
