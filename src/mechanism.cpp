@@ -170,8 +170,10 @@ void Mechanism::set_settings(const SolverSettings& s) {
     if (!std::isfinite(s.max_drive_step_rad) || s.max_drive_step_rad <= 0.0) fail(ErrorCode::InvalidArgument, "max_drive_step_deg must be finite and positive");
     if (!std::isfinite(s.max_drive_step_mm) || s.max_drive_step_mm < 0.0) fail(ErrorCode::InvalidArgument, "max_drive_step_mm must be finite and >= 0 (0 = automatic)");
     if (s.max_substeps < 1) fail(ErrorCode::InvalidArgument, "max_substeps must be at least 1");
+    // The workspace caches the backend and the length scale: rebuild it only when they change.
+    const bool workspace_changed = s.use_dense_backend != settings_.use_dense_backend || s.length_scale_mm != settings_.length_scale_mm;
     settings_ = s;
-    ++topology_version_;  // the workspace caches the backend, length scale and tolerance
+    if (workspace_changed) ++topology_version_;
     ++rows_version_;
 }
 

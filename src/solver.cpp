@@ -34,7 +34,7 @@ struct PhaseResult {
 class SubstepSolver {
 public:
     SubstepSolver(Mechanism& m, SolverWorkspace& ws, SolveReport& report)
-        : m_(m), ws_(ws), report_(report), tolerance_(ws.tolerance_mm) {}
+        : m_(m), ws_(ws), report_(report), tolerance_(ws.tolerance(m.settings())) {}
 
     PhaseResult run_phase(double drive_weight) {
         PhaseResult result;
@@ -106,6 +106,7 @@ private:
 
     bool factorize(double drive_weight) {
         assemble_normal_equations(m_, ws_);
+        ws_.lambda = std::max(ws_.lambda, m_.settings().damping);  // settings may have raised the floor
         while (!ws_.system->factorize(ws_.diagonal, ws_.off_diagonal, ws_.lambda)) {
             ws_.lambda = std::max(ws_.lambda * 10.0, 1e-12);
             if (ws_.lambda > kMaxLambda) {
@@ -238,7 +239,7 @@ private:
         return false;
     }
 
-    double limit_slack() const { return ws_.tolerance_mm / ws_.length_scale; }
+    double limit_slack() const { return ws_.tolerance(m_.settings()) / ws_.length_scale; }
 
     void bump_rows() { ws_.factor_valid = false; }
 
@@ -287,7 +288,7 @@ const SolveReport& solve(Mechanism& m) {
     bool chain_closed = true;
     if (ws.moving_bodies.empty()) {
         norms = evaluate_rows(m, ws, kTrackingDriveWeight);
-        chain_closed = norms.structural <= ws.tolerance_mm;
+        chain_closed = norms.structural <= ws.tolerance(m.settings());
     } else {
         const int substeps = substep_count(m, ws);
         std::vector<double>& start_values = ws.solve_start_values;
@@ -314,7 +315,7 @@ const SolveReport& solve(Mechanism& m) {
                     if (m.joints()[j].state.driven) ws.step_target[j] = m.joints()[j].state.drive_target;
                 }
                 norms = step.run().norms;
-                chain_closed = norms.structural <= ws.tolerance_mm;
+                chain_closed = norms.structural <= ws.tolerance(m.settings());
                 break;
             }
         }
@@ -325,7 +326,7 @@ const SolveReport& solve(Mechanism& m) {
         norms = evaluate_rows(m, ws, kTrackingDriveWeight);
     }
 
-    const double tolerance = ws.tolerance_mm;
+    const double tolerance = ws.tolerance(m.settings());
     report.structural_residual_mm = norms.structural;
     report.drive_residual_mm = norms.drive;
     report.residual_mm = std::max(norms.structural, norms.drive);

@@ -10,7 +10,7 @@ SolverWorkspace::SolverWorkspace(Mechanism& m) : topology_version_(m.topology_ve
     const int body_count = static_cast<int>(m.bodies().size());
     const int joint_count = static_cast<int>(m.joints().size());
     length_scale = m.length_scale();
-    tolerance_mm = std::max(m.settings().tolerance_mm, 64.0 * std::numeric_limits<double>::epsilon() * length_scale);
+    resolution_mm = 64.0 * std::numeric_limits<double>::epsilon() * length_scale;
     moving_index.assign(body_count, -1);
     for (int b = 0; b < body_count; ++b) {
         if (m.bodies()[b].fixed) continue;
