@@ -30,6 +30,7 @@ add_library(kj_core OBJECT
   src/solver_workspace.cpp
   src/evaluation.cpp
   src/solver.cpp
+  src/phase_solver.cpp
   src/validation.cpp
   src/rank.cpp
   src/joints/joint_type.cpp

@@ -13,9 +13,39 @@ double continuous_value(const Joint& joint, double raw) {
     return joint.state.value + wrap_angle(value - joint.state.value);
 }
 
+// Target point (3 rows) and orientation (3 rows, rotation vector times L) against the world.
+void evaluate_target_rows(const Mechanism& m, SolverWorkspace& ws, double weight, ResidualNorms& norms) {
+    const auto& targets = m.targets();
+    if (ws.target_rows.size() != targets.size()) ws.target_rows.resize(targets.size());  // once per target change
+    const double L = ws.length_scale;
+    for (size_t t = 0; t < targets.size(); ++t) {
+        const Target& target = targets[t];
+        TargetRows& out = ws.target_rows[t];
+        const Frame& f = ws.frames[target.body];
+        out.block = ws.moving_index[target.body];
+        out.count = target.has_orientation ? 6 : 3;
+        out.jacobian.setZero();
+        out.residual.setZero();
+        const Vec3 lever = f.rotation * target.local_point;
+        out.residual.head<3>() = f.position + lever - target.world_point;
+        out.jacobian.block<3, 3>(0, 0) = Mat3::Identity();
+        out.jacobian.block<3, 3>(0, 3) = -skew(lever) / L;
+        if (target.has_orientation) {
+            const Quat q(f.rotation);
+            out.residual.tail<3>() = L * quat_log(q * target.world_rotation.conjugate());
+            out.jacobian.block<3, 3>(3, 3) = Mat3::Identity();  // exact at the goal, where it matters
+        }
+        out.weight = weight;
+        norms.target = std::max(norms.target, out.residual.head<3>().norm());
+        if (target.has_orientation) norms.target = std::max(norms.target, out.residual.tail<3>().cwiseAbs().maxCoeff());
+        norms.cost += weight * out.residual.squaredNorm();
+    }
+}
+
 }  // namespace
 
-ResidualNorms evaluate_rows(const Mechanism& m, SolverWorkspace& ws, double drive_weight) {
+ResidualNorms evaluate_rows(const Mechanism& m, SolverWorkspace& ws, const RowWeights& weights) {
+    const double drive_weight = weights.drive;
     const auto& bodies = m.bodies();
     for (size_t b = 0; b < bodies.size(); ++b) ws.frames[b] = frame_of(bodies[b].pose);
     const Frame ground;
@@ -46,12 +76,13 @@ ResidualNorms evaluate_rows(const Mechanism& m, SolverWorkspace& ws, double driv
             ops.value_row(joint.geometry, fa, fb, L, value_row);
             out.value = continuous_value(joint, value_row.value);
             double target = 0.0;
-            if (joint.state.driven) {
-                out.extra = ExtraRow::Drive;
-                target = ws.step_target[j];
-            } else if (joint.state.limit_active) {
+            // A limit wins over a drive: in inverse mode active joints are outputs held within their limits.
+            if (joint.state.limit_active) {
                 out.extra = ExtraRow::Limit;
                 target = joint.state.limit_bound;
+            } else if (joint.state.driven) {
+                out.extra = ExtraRow::Drive;
+                target = ws.step_target[j];
             }
             if (out.extra != ExtraRow::None) {
                 const int k = block.count++;
@@ -79,12 +110,18 @@ ResidualNorms evaluate_rows(const Mechanism& m, SolverWorkspace& ws, double driv
             norms.worst_joint = static_cast<int>(j);
         }
     }
+    ws.targets_evaluated = weights.include_targets && !m.targets().empty();
+    if (ws.targets_evaluated) evaluate_target_rows(m, ws, weights.target, norms);
     return norms;
 }
 
 void assemble_normal_equations(const Mechanism& m, SolverWorkspace& ws) {
     for (Mat6& d : ws.diagonal) d.setZero();
     for (Mat6& o : ws.off_diagonal) o.setZero();
+    for (size_t t = 0; t < ws.active_target_count(m); ++t) {
+        const TargetRows& rows = ws.target_rows[t];
+        ws.diagonal[rows.block].noalias() += rows.weight * (rows.jacobian.transpose() * rows.jacobian);
+    }
     const size_t joint_count = m.joints().size();
     for (size_t j = 0; j < joint_count; ++j) {
         const JointRows& rows = ws.rows[j];
@@ -108,6 +145,10 @@ void assemble_normal_equations(const Mechanism& m, SolverWorkspace& ws) {
 
 void assemble_gradient(const Mechanism& m, SolverWorkspace& ws) {
     ws.gradient.setZero();
+    for (size_t t = 0; t < ws.active_target_count(m); ++t) {
+        const TargetRows& rows = ws.target_rows[t];
+        ws.gradient.segment<6>(6 * rows.block).noalias() += rows.weight * (rows.jacobian.transpose() * rows.residual);
+    }
     const size_t joint_count = m.joints().size();
     for (size_t j = 0; j < joint_count; ++j) {
         const JointRows& rows = ws.rows[j];

@@ -9,11 +9,12 @@ struct ResidualNorms {
     double cost = 0.0;        // weighted sum of squares
     double structural = 0.0;  // largest structural or limit row, mm
     double drive = 0.0;       // largest drive row, mm
+    double target = 0.0;      // largest distance of a target point (or orientation row), mm
     int worst_joint = -1;
 };
 
-// Fills ws.rows for every joint; drive rows weigh `drive_weight` against 1 for structure and limits.
-ResidualNorms evaluate_rows(const Mechanism& m, SolverWorkspace& ws, double drive_weight);
+// Fills ws.rows for every joint (and ws.target_rows for every target when included).
+ResidualNorms evaluate_rows(const Mechanism& m, SolverWorkspace& ws, const RowWeights& weights);
 
 // J^T W J into ws.diagonal / ws.off_diagonal, and J^T W r into ws.gradient.
 void assemble_normal_equations(const Mechanism& m, SolverWorkspace& ws);

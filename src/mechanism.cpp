@@ -210,11 +210,56 @@ double Mechanism::length_scale() const {
     return std::max(1.0, half_diagonal);
 }
 
-SolverWorkspace& Mechanism::workspace() {
-    if (!workspace_ || workspace_->topology_version() != topology_version_) {
-        workspace_ = std::make_unique<SolverWorkspace>(*this);
+namespace {
+
+SolverWorkspace& current(std::unique_ptr<SolverWorkspace>& slot, Mechanism& m) {
+    if (!slot || slot->topology_version() != m.topology_version()) slot = std::make_unique<SolverWorkspace>(m);
+    return *slot;
+}
+
+}  // namespace
+
+SolverWorkspace& Mechanism::workspace() { return current(workspace_, *this); }
+SolverWorkspace& Mechanism::inverse_workspace() { return current(inverse_workspace_, *this); }
+
+void Mechanism::check_target(const Target& t) const {
+    if (t.body < 0 || t.body >= static_cast<int>(bodies_.size())) {
+        fail(ErrorCode::OutOfRange, "link = " + std::to_string(t.body) + " is not a body of this mechanism (" +
+                                        std::to_string(bodies_.size()) + " bodies)");
     }
-    return *workspace_;
+    if (bodies_[t.body].fixed) fail(ErrorCode::InvalidArgument, "link '" + bodies_[t.body].name + "' is fixed; a target needs a moving body");
+    require_finite(t.local_point, "local_point");
+    require_finite(t.world_point, "world_target");
+    if (t.has_orientation) checked_rotation(t.world_rotation, "target rotation");
+}
+
+void Mechanism::set_target(const Target& target) {
+    check_target(target);
+    Target t = target;
+    if (t.has_orientation) t.world_rotation.normalize();
+    for (Target& existing : targets_) {
+        if (existing.body == t.body) {
+            existing = t;
+            ++rows_version_;
+            return;
+        }
+    }
+    targets_.push_back(t);
+    ++rows_version_;
+}
+
+void Mechanism::clear_target(int body) {
+    if (body < 0 || body >= static_cast<int>(bodies_.size())) {
+        fail(ErrorCode::OutOfRange, "link = " + std::to_string(body) + " is not a body of this mechanism");
+    }
+    const auto before = targets_.size();
+    targets_.erase(std::remove_if(targets_.begin(), targets_.end(), [&](const Target& t) { return t.body == body; }), targets_.end());
+    if (targets_.size() != before) ++rows_version_;
+}
+
+void Mechanism::set_targets(std::vector<Target> targets) {
+    targets_ = std::move(targets);
+    ++rows_version_;
 }
 
 }  // namespace kj

@@ -16,6 +16,16 @@ struct Body {
     bool fixed = false;
 };
 
+// A Cartesian goal for inverse mode: `local_point` of `body` at `world_point`, optionally with the
+// body frame at `world_rotation` too.
+struct Target {
+    int body = 0;
+    Vec3 local_point = Vec3::Zero();
+    Vec3 world_point = Vec3::Zero();
+    bool has_orientation = false;
+    Quat world_rotation = Quat::Identity();
+};
+
 class SolverWorkspace;
 
 class Mechanism {
@@ -36,6 +46,12 @@ public:
     void set_limits(int joint, bool enabled, double lower, double upper);
     void set_body_pose(int body, const Pose& pose);
     void set_settings(const SolverSettings& settings);
+    // One target per body: setting a body's target again replaces it.
+    void set_target(const Target& target);
+    void clear_target(int body);
+    void set_targets(std::vector<Target> targets);  // replaces the whole list (inverse queries)
+    const std::vector<Target>& targets() const { return targets_; }
+    void check_target(const Target& target) const;
 
     const std::vector<Body>& bodies() const { return bodies_; }
     const std::vector<Joint>& joints() const { return joints_; }
@@ -57,6 +73,9 @@ public:
     unsigned rows_version() const { return rows_version_; }
 
     SolverWorkspace& workspace();
+    // Inverse solves run in a workspace of their own, so a pure inverse query leaves the forward
+    // solver's factorization, and so every later forward solve, exactly as it was.
+    SolverWorkspace& inverse_workspace();
 
 private:
     void require_joint(int joint) const;
@@ -64,11 +83,13 @@ private:
 
     std::vector<Body> bodies_;
     std::vector<Joint> joints_;
+    std::vector<Target> targets_;
     SolverSettings settings_;
     SolveReport report_;
     unsigned topology_version_ = 0;
     unsigned rows_version_ = 0;
     std::unique_ptr<SolverWorkspace> workspace_;
+    std::unique_ptr<SolverWorkspace> inverse_workspace_;
 };
 
 }  // namespace kj

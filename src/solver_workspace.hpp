@@ -5,6 +5,7 @@
 #include "joints/joint_type.hpp"
 #include "linear/block_system.hpp"
 #include "mechanism.hpp"
+#include "row_weights.hpp"
 
 #include <algorithm>
 #include <memory>
@@ -20,6 +21,14 @@ struct JointRows {
     int structural = 0;
     ExtraRow extra = ExtraRow::None;
     double value = 0.0;  // continuous primary value at the evaluated pose (drivable joints)
+};
+
+struct TargetRows {
+    int block = -1;
+    int count = 3;
+    double weight = 0.0;
+    Eigen::Matrix<double, 6, 1> residual = Eigen::Matrix<double, 6, 1>::Zero();
+    Eigen::Matrix<double, 6, 6> jacobian = Eigen::Matrix<double, 6, 6>::Zero();  // on the body's [dp, L dtheta]
 };
 
 class SolverWorkspace {
@@ -43,6 +52,9 @@ public:
     // Per step, preallocated.
     std::vector<Frame> frames;        // per body
     std::vector<JointRows> rows;      // per joint
+    std::vector<TargetRows> target_rows;  // per target, while targets are evaluated
+    bool targets_evaluated = false;       // the last evaluation included target rows
+    size_t active_target_count(const Mechanism& m) const { return targets_evaluated ? m.targets().size() : 0; }
     std::vector<double> step_target;  // per joint: the drive target of the current sub-step
     std::vector<Mat6> diagonal, off_diagonal;
     Eigen::VectorXd gradient, increment;
@@ -52,7 +64,7 @@ public:
 
     // Factorization reuse across iterations and steps; depends only on the mechanism's own history.
     bool factor_valid = false;
-    double factor_drive_weight = -1.0;
+    RowWeights factor_weights{-1.0, -1.0, false, false, false};
     unsigned factor_rows_version = ~0u;
     double lambda = 0.0;
     double last_tracking_rcond = 1.0;

@@ -120,7 +120,7 @@ private:
     }
 
     void check_rank() {
-        const ResidualNorms norms = evaluate_rows(m_, ws_, 1.0);
+        const ResidualNorms norms = evaluate_rows(m_, ws_, RowWeights{});
         std::vector<Eigen::Triplet<double>> structure, with_drives;
         int structural_rows = 0, all_rows = 0;
         for (int j = 0; j < report_.joint_count; ++j) {

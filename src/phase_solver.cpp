@@ -1,0 +1,157 @@
+#include "phase_solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace kj {
+
+namespace {
+
+constexpr double kMaxRotationPerIteration = 0.35;     // rad: keeps each iterate in its basin
+constexpr double kMaxTranslationPerIteration = 0.35;  // times the length scale
+constexpr double kRefactorContraction = 0.25;         // refactor when the residual shrinks slower than 4x
+constexpr double kMaxLambda = 1e8;
+
+}  // namespace
+
+PhaseSolver::PhaseSolver(Mechanism& m, SolverWorkspace& ws, SolveReport& report)
+    : m_(m), ws_(ws), report_(report), tolerance_(ws.tolerance(m.settings())) {}
+
+PhaseResult PhaseSolver::run(const RowWeights& weights) {
+    ResidualNorms norms = evaluate_rows(m_, ws_, weights);
+    const int max_iterations = m_.settings().max_iterations;
+    bool refactor = !ws_.factor_valid || !(ws_.factor_weights == weights) || ws_.factor_rows_version != m_.rows_version();
+    for (int iteration = 0; iteration < max_iterations; ++iteration) {
+        if (met(norms, weights)) break;
+        bool fresh = false;
+        if (refactor) {
+            if (!factorize(weights)) break;
+            fresh = true;
+            refactor = false;
+        }
+        assemble_gradient(m_, ws_);
+        ws_.system->solve(ws_.gradient, ws_.increment);
+        ws_.increment = -ws_.increment;  // in place: no temporary on the per-step path
+        if (!ws_.increment.allFinite()) {
+            ws_.factor_valid = false;
+            break;
+        }
+        save(ws_.saved_poses, ws_.saved_values);
+        apply_increment();
+        ++report_.iterations;
+        const ResidualNorms trial = evaluate_rows(m_, ws_, weights);
+        if (std::isfinite(trial.cost) && trial.cost < norms.cost) {
+            commit_values();
+            const double contraction = std::sqrt(trial.cost / norms.cost);
+            const double improvement = norms.cost - trial.cost;
+            norms = trial;
+            if (contraction > kRefactorContraction) refactor = true;
+            if (fresh && ws_.lambda > m_.settings().damping) ws_.lambda = std::max(m_.settings().damping, ws_.lambda * 0.1);
+            // A fresh factorization that barely helps: this is the minimum of the phase.
+            if (fresh && improvement <= 1e-12 * norms.cost + 1e-30) break;
+        } else {
+            restore(ws_.saved_poses, ws_.saved_values);
+            if (fresh) {
+                ws_.lambda = std::max(ws_.lambda * 10.0, 1e-12);
+                if (ws_.lambda > kMaxLambda) break;
+            }
+            refactor = true;
+            norms = evaluate_rows(m_, ws_, weights);
+        }
+    }
+    PhaseResult result;
+    result.norms = norms;
+    result.structure_met = norms.structural <= tolerance_;
+    result.drives_met = norms.drive <= tolerance_;
+    result.targets_met = norms.target <= tolerance_;
+    return result;
+}
+
+void PhaseSolver::save(std::vector<Pose>& poses, std::vector<double>& values) const {
+    for (size_t b = 0; b < poses.size(); ++b) poses[b] = m_.bodies()[b].pose;
+    for (size_t j = 0; j < values.size(); ++j) values[j] = m_.joints()[j].state.value;
+}
+
+void PhaseSolver::restore(const std::vector<Pose>& poses, const std::vector<double>& values) {
+    auto& bodies = m_.mutable_bodies();
+    for (size_t b = 0; b < poses.size(); ++b) bodies[b].pose = poses[b];
+    auto& joints = m_.mutable_joints();
+    for (size_t j = 0; j < values.size(); ++j) joints[j].state.value = values[j];
+}
+
+bool PhaseSolver::met(const ResidualNorms& norms, const RowWeights& weights) const {
+    return norms.structural <= tolerance_ && (!weights.drives_required || norms.drive <= tolerance_) &&
+           (!weights.targets_required || norms.target <= tolerance_);
+}
+
+bool PhaseSolver::factorize(const RowWeights& weights) {
+    assemble_normal_equations(m_, ws_);
+    ws_.lambda = std::max(ws_.lambda, m_.settings().damping);  // settings may have raised the floor
+    while (!ws_.system->factorize(ws_.diagonal, ws_.off_diagonal, ws_.lambda)) {
+        ws_.lambda = std::max(ws_.lambda * 10.0, 1e-12);
+        if (ws_.lambda > kMaxLambda) {
+            ws_.factor_valid = false;
+            return false;
+        }
+    }
+    ++report_.factorizations;
+    ws_.factor_valid = true;
+    ws_.factor_weights = weights;
+    ws_.factor_rows_version = m_.rows_version();
+    if (weights == kTrackingWeights) ws_.last_tracking_rcond = ws_.system->reciprocal_condition();
+    return true;
+}
+
+void PhaseSolver::apply_increment() {
+    const double L = ws_.length_scale;
+    double largest_rotation = 0.0, largest_translation = 0.0;
+    const int blocks = static_cast<int>(ws_.moving_bodies.size());
+    for (int k = 0; k < blocks; ++k) {
+        largest_translation = std::max(largest_translation, ws_.increment.segment<3>(6 * k).norm());
+        largest_rotation = std::max(largest_rotation, ws_.increment.segment<3>(6 * k + 3).norm() / L);
+    }
+    double scale = 1.0;
+    if (largest_rotation > kMaxRotationPerIteration) scale = kMaxRotationPerIteration / largest_rotation;
+    if (largest_translation * scale > kMaxTranslationPerIteration * L) scale = kMaxTranslationPerIteration * L / largest_translation;
+    auto& bodies = m_.mutable_bodies();
+    for (int k = 0; k < blocks; ++k) {
+        Pose& pose = bodies[ws_.moving_bodies[k]].pose;
+        pose.position += scale * ws_.increment.segment<3>(6 * k);
+        pose.rotation = (quat_exp((scale / L) * ws_.increment.segment<3>(6 * k + 3)) * pose.rotation).normalized();
+    }
+}
+
+// Joint values follow the accepted pose, so revolutes stay continuous across turns.
+void PhaseSolver::commit_values() {
+    auto& joints = m_.mutable_joints();
+    for (size_t j = 0; j < joints.size(); ++j) {
+        if (joint_type_ops(joints[j].spec.type).drivable) joints[j].state.value = ws_.rows[j].value;
+    }
+}
+
+bool within_limits(const Joint& joint, double value, double slack) {
+    return !joint.spec.use_limits || (value >= joint.spec.lower_limit - slack && value <= joint.spec.upper_limit + slack);
+}
+
+bool activate_violated_limits(Mechanism& m, double slack, bool include_driven) {
+    bool changed = false;
+    for (Joint& joint : m.mutable_joints()) {
+        if (!joint.spec.use_limits || joint.state.limit_active || (joint.state.driven && !include_driven)) continue;
+        if (within_limits(joint, joint.state.value, slack)) continue;
+        joint.state.limit_active = true;
+        joint.state.limit_bound = joint.state.value > joint.spec.upper_limit ? joint.spec.upper_limit : joint.spec.lower_limit;
+        changed = true;
+    }
+    return changed;
+}
+
+bool any_limit_active(const Mechanism& m) {
+    return std::any_of(m.joints().begin(), m.joints().end(), [](const Joint& j) { return j.state.limit_active; });
+}
+
+void set_limits_active(Mechanism& m, const std::vector<char>* active) {
+    auto& joints = m.mutable_joints();
+    for (size_t j = 0; j < joints.size(); ++j) joints[j].state.limit_active = active != nullptr && (*active)[j] != 0;
+}
+
+}  // namespace kj
