@@ -31,6 +31,7 @@ add_library(kj_core OBJECT
   src/evaluation.cpp
   src/solver.cpp
   src/phase_solver.cpp
+  src/inverse.cpp
   src/validation.cpp
   src/rank.cpp
   src/joints/joint_type.cpp
@@ -46,7 +47,8 @@ target_compile_options(kj_core PRIVATE ${KJ_WARNINGS})
 set_target_properties(kj_core PROPERTIES POSITION_INDEPENDENT_CODE ON
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
-set(KJ_CAPI_SOURCES capi/guard.cpp capi/registry.cpp capi/api_library.cpp capi/api_build.cpp capi/api_state.cpp)
+set(KJ_CAPI_SOURCES capi/guard.cpp capi/registry.cpp capi/api_library.cpp capi/api_build.cpp capi/api_state.cpp
+  capi/api_inverse.cpp)
 
 # The shared library engines load: only kj_* is exported.
 add_library(kinematic_joints SHARED ${KJ_CAPI_SOURCES} $<TARGET_OBJECTS:kj_core>)

@@ -26,6 +26,9 @@ kj_solve_report to_abi(const SolveReport& r) {
     out.drive_residual_mm = r.drive_residual_mm;
     out.solve_time_ms = r.solve_time_ms;
     out.singularity_measure = r.singularity_measure;
+    out.reachable = r.reachable ? 1 : 0;
+    out.target_count = r.target_count;
+    out.target_distance_mm = r.target_distance_mm;
     return out;
 }
 

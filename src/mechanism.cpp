@@ -240,12 +240,12 @@ void Mechanism::set_target(const Target& target) {
     for (Target& existing : targets_) {
         if (existing.body == t.body) {
             existing = t;
-            ++rows_version_;
+            ++targets_version_;
             return;
         }
     }
     targets_.push_back(t);
-    ++rows_version_;
+    ++targets_version_;
 }
 
 void Mechanism::clear_target(int body) {
@@ -254,12 +254,12 @@ void Mechanism::clear_target(int body) {
     }
     const auto before = targets_.size();
     targets_.erase(std::remove_if(targets_.begin(), targets_.end(), [&](const Target& t) { return t.body == body; }), targets_.end());
-    if (targets_.size() != before) ++rows_version_;
+    if (targets_.size() != before) ++targets_version_;
 }
 
-void Mechanism::set_targets(std::vector<Target> targets) {
-    targets_ = std::move(targets);
-    ++rows_version_;
+void Mechanism::swap_targets(std::vector<Target>& targets) {
+    targets_.swap(targets);
+    ++targets_version_;
 }
 
 }  // namespace kj

@@ -49,7 +49,7 @@ public:
     // One target per body: setting a body's target again replaces it.
     void set_target(const Target& target);
     void clear_target(int body);
-    void set_targets(std::vector<Target> targets);  // replaces the whole list (inverse queries)
+    void swap_targets(std::vector<Target>& targets);  // exchanges the whole list (inverse queries)
     const std::vector<Target>& targets() const { return targets_; }
     void check_target(const Target& target) const;
 
@@ -71,6 +71,8 @@ public:
     unsigned topology_version() const { return topology_version_; }
     // Bumped whenever the set of rows changes (drives set or cleared, limits changed).
     unsigned rows_version() const { return rows_version_; }
+    // Bumped whenever the targets change (they only enter inverse solves).
+    unsigned targets_version() const { return targets_version_; }
 
     SolverWorkspace& workspace();
     // Inverse solves run in a workspace of their own, so a pure inverse query leaves the forward
@@ -88,6 +90,7 @@ private:
     SolveReport report_;
     unsigned topology_version_ = 0;
     unsigned rows_version_ = 0;
+    unsigned targets_version_ = 0;
     std::unique_ptr<SolverWorkspace> workspace_;
     std::unique_ptr<SolverWorkspace> inverse_workspace_;
 };

@@ -20,7 +20,8 @@ PhaseSolver::PhaseSolver(Mechanism& m, SolverWorkspace& ws, SolveReport& report)
 PhaseResult PhaseSolver::run(const RowWeights& weights) {
     ResidualNorms norms = evaluate_rows(m_, ws_, weights);
     const int max_iterations = m_.settings().max_iterations;
-    bool refactor = !ws_.factor_valid || !(ws_.factor_weights == weights) || ws_.factor_rows_version != m_.rows_version();
+    bool refactor = !ws_.factor_valid || !(ws_.factor_weights == weights) || ws_.factor_rows_version != m_.rows_version() ||
+                    (weights.include_targets && ws_.factor_targets_version != m_.targets_version());
     for (int iteration = 0; iteration < max_iterations; ++iteration) {
         if (met(norms, weights)) break;
         bool fresh = false;
@@ -39,6 +40,10 @@ PhaseResult PhaseSolver::run(const RowWeights& weights) {
         save(ws_.saved_poses, ws_.saved_values);
         apply_increment();
         ++report_.iterations;
+        if (weights.restore_structure) {
+            restore_structure();
+            refactor = true;
+        }
         const ResidualNorms trial = evaluate_rows(m_, ws_, weights);
         if (std::isfinite(trial.cost) && trial.cost < norms.cost) {
             commit_values();
@@ -47,10 +52,21 @@ PhaseResult PhaseSolver::run(const RowWeights& weights) {
             norms = trial;
             if (contraction > kRefactorContraction) refactor = true;
             if (fresh && ws_.lambda > m_.settings().damping) ws_.lambda = std::max(m_.settings().damping, ws_.lambda * 0.1);
+            if (weights.limits_within_phase && activate_violated_limits(m_, tolerance_ / ws_.length_scale, true)) {
+                norms = evaluate_rows(m_, ws_, weights);  // new rows: the next step pulls the joint back to its limit
+                refactor = true;
+                ws_.factor_valid = false;
+                continue;
+            }
             // A fresh factorization that barely helps: this is the minimum of the phase.
-            if (fresh && improvement <= 1e-12 * norms.cost + 1e-30) break;
+            if (fresh && improvement <= weights.stall_ratio * (norms.cost + improvement)) break;
         } else {
             restore(ws_.saved_poses, ws_.saved_values);
+            // Rejected by roundoff alone: the minimum of the phase, not a reason to damp harder.
+            if (fresh && std::isfinite(trial.cost) && trial.cost - norms.cost <= weights.stall_ratio * norms.cost) {
+                norms = evaluate_rows(m_, ws_, weights);
+                break;
+            }
             if (fresh) {
                 ws_.lambda = std::max(ws_.lambda * 10.0, 1e-12);
                 if (ws_.lambda > kMaxLambda) break;
@@ -98,6 +114,7 @@ bool PhaseSolver::factorize(const RowWeights& weights) {
     ws_.factor_valid = true;
     ws_.factor_weights = weights;
     ws_.factor_rows_version = m_.rows_version();
+    ws_.factor_targets_version = m_.targets_version();
     if (weights == kTrackingWeights) ws_.last_tracking_rcond = ws_.system->reciprocal_condition();
     return true;
 }
@@ -118,6 +135,28 @@ void PhaseSolver::apply_increment() {
         Pose& pose = bodies[ws_.moving_bodies[k]].pose;
         pose.position += scale * ws_.increment.segment<3>(6 * k);
         pose.rotation = (quat_exp((scale / L) * ws_.increment.segment<3>(6 * k + 3)) * pose.rotation).normalized();
+    }
+}
+
+// Gauss-Newton on the joint rows alone: one fresh factorization of them, then chord steps. The phase's
+// own factorization is gone afterwards, so the caller refactors.
+void PhaseSolver::restore_structure() {
+    constexpr RowWeights kStructureOnly{.drive = 0.0, .drives_required = false};
+    constexpr int kRestorationSteps = 10;
+    ws_.factor_valid = false;
+    for (int k = 0; k < kRestorationSteps; ++k) {
+        const ResidualNorms norms = evaluate_rows(m_, ws_, kStructureOnly);
+        if (norms.structural <= tolerance_) break;
+        {
+            assemble_normal_equations(m_, ws_);
+            if (!ws_.system->factorize(ws_.diagonal, ws_.off_diagonal, std::max(m_.settings().damping, 1e-12))) break;
+            ++report_.factorizations;
+        }
+        assemble_gradient(m_, ws_);
+        ws_.system->solve(ws_.gradient, ws_.increment);
+        ws_.increment = -ws_.increment;
+        if (!ws_.increment.allFinite()) break;
+        apply_increment();
     }
 }
 

@@ -29,6 +29,7 @@ private:
     bool met(const ResidualNorms& norms, const RowWeights& weights) const;
     bool factorize(const RowWeights& weights);
     void apply_increment();
+    void restore_structure();
     void commit_values();
 
     Mechanism& m_;
@@ -47,6 +48,6 @@ void set_limits_active(Mechanism& m, const std::vector<char>* active);
 
 // The tracking phase's weights: drives as stiff as the chain. Its factorization gives the
 // singularity measure.
-constexpr RowWeights kTrackingWeights{1.0, 0.0, true, false, false};
+constexpr RowWeights kTrackingWeights{.drive = 1.0};
 
 }  // namespace kj

@@ -10,6 +10,13 @@ struct RowWeights {
     bool drives_required = true;   // forward: drives are goals; inverse: they only hold what targets leave free
     bool targets_required = false;
     bool include_targets = false;  // evaluate target rows at all (inverse mode)
+    // Compliant phases: after each step, pull the pose back onto the joints before judging it, so the
+    // curvature of the joints' manifold does not make every step look worse than it is.
+    bool restore_structure = false;
+    // Hold every limited joint (active ones too) at its limit as soon as a step carries it past.
+    bool limits_within_phase = false;
+    // A fresh factorization whose step changes the cost by less than this (relative) ends the phase.
+    double stall_ratio = 1e-6;
     bool operator==(const RowWeights&) const = default;
 };
 

@@ -36,6 +36,10 @@ struct SolveReport {
     double drive_residual_mm = 0.0;
     double solve_time_ms = 0.0;
     double singularity_measure = 1.0;  // ~1 well conditioned, -> 0 at a toggle position
+    // Inverse mode (targets): every target met with no active joint at a limit; without targets, = converged.
+    bool reachable = false;
+    int target_count = 0;
+    double target_distance_mm = 0.0;  // largest remaining target error
 };
 
 }  // namespace kj

@@ -3,6 +3,7 @@
 // passive limits are an active set, and unreachable drives give way to the chain, never the reverse.
 #include "solver.hpp"
 
+#include "inverse.hpp"
 #include "phase_solver.hpp"
 
 #include <algorithm>
@@ -15,8 +16,8 @@ namespace {
 
 // Phases of one sub-step: drives as stiff as the chain (fast, well conditioned); drives compliant
 // (closest achievable pose when they conflict); chain alone (projection back onto the constraints).
-constexpr RowWeights kCompliantWeights{1e-6, 0.0, true, false, false};
-constexpr RowWeights kProjectionWeights{0.0, 0.0, false, false, false};
+constexpr RowWeights kCompliantWeights{.drive = 1e-6, .restore_structure = true, .stall_ratio = 1e-13};
+constexpr RowWeights kProjectionWeights{.drive = 0.0, .drives_required = false};
 constexpr double kSingularRcond = 1e-14;
 
 class StepSolver {
@@ -114,7 +115,7 @@ int substep_count(const Mechanism& m, const SolverWorkspace& ws) {
 
 }  // namespace
 
-const SolveReport& solve(Mechanism& m) {
+const SolveReport& solve_forward(Mechanism& m) {
     const auto start = std::chrono::steady_clock::now();
     SolverWorkspace& ws = m.workspace();
     SolveReport report;
@@ -180,6 +181,31 @@ const SolveReport& solve(Mechanism& m) {
     report.solve_time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     m.mutable_report() = report;
     return m.mutable_report();
+}
+
+const SolveReport& solve(Mechanism& m) {
+    if (m.targets().empty() || active_joints(m).empty()) {
+        solve_forward(m);
+        SolveReport& report = m.mutable_report();
+        report.reachable = report.converged;
+        report.target_count = 0;
+        report.target_distance_mm = 0.0;
+        return report;
+    }
+    // Tracking: the targets move the drives first, then a forward solve confirms the pose.
+    const auto start = std::chrono::steady_clock::now();
+    SolveReport inverse_report;
+    const InverseOutcome outcome = solve_inverse_in_place(m, inverse_report);
+    adopt_active_values_as_drives(m);
+    solve_forward(m);
+    SolveReport& report = m.mutable_report();
+    report.iterations += inverse_report.iterations;
+    report.factorizations += inverse_report.factorizations;
+    report.reachable = outcome.reachable && report.converged;
+    report.target_count = static_cast<int>(m.targets().size());
+    report.target_distance_mm = outcome.target_distance_mm;
+    report.solve_time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return report;
 }
 
 }  // namespace kj

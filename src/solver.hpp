@@ -7,6 +7,9 @@ namespace kj {
 
 // Runs the solve and stores its report in the mechanism. Deterministic: depends only on the
 // mechanism's state and call history.
+// With targets set (tracking), the targets first move the drives (inverse mode).
 const SolveReport& solve(Mechanism& mechanism);
+// The forward solve alone: drives in, poses out.
+const SolveReport& solve_forward(Mechanism& mechanism);
 
 }  // namespace kj

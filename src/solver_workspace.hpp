@@ -61,11 +61,13 @@ public:
     std::vector<Pose> saved_poses, substep_start_poses, solve_start_poses;
     std::vector<double> saved_values, substep_start_values, solve_start_values;
     std::vector<char> held_limits;    // per joint: limits held before a release attempt
+    std::vector<JointState> start_states;  // per joint: states at the start of an inverse solve
 
     // Factorization reuse across iterations and steps; depends only on the mechanism's own history.
     bool factor_valid = false;
-    RowWeights factor_weights{-1.0, -1.0, false, false, false};
+    RowWeights factor_weights{.drive = -1.0, .target = -1.0};  // matches no phase
     unsigned factor_rows_version = ~0u;
+    unsigned factor_targets_version = ~0u;
     double lambda = 0.0;
     double last_tracking_rcond = 1.0;
 

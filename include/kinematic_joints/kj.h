@@ -149,6 +149,9 @@ typedef struct kj_solve_report {
     double drive_residual_mm;      /* largest drive error, mm (revolute: rad x length scale) */
     double solve_time_ms;
     double singularity_measure;    /* ~1 well conditioned, tends to 0 near a toggle position */
+    int32_t reachable;             /* with targets: all met and no active joint at a limit; else = converged */
+    int32_t target_count;          /* targets tracked in this solve */
+    double target_distance_mm;     /* largest remaining target error, mm */
 } kj_solve_report;
 
 /* ---- Joint state --------------------------------------------------------------------------- */
@@ -265,6 +268,27 @@ KJ_API kj_status kj_joint_get_state(kj_mechanism_id mechanism, int32_t joint, kj
 KJ_API kj_status kj_mechanism_validate(kj_mechanism_id mechanism, kj_validation_report* out_report);
 /* Messages of the last validation, index 0 .. message_count - 1. */
 KJ_API kj_status kj_mechanism_get_message(kj_mechanism_id mechanism, int32_t index, kj_message* out_message);
+
+/* ---- Inverse mode -------------------------------------------------------------------------- */
+/* Active joints are the driven ones; inverse mode finds their values. */
+KJ_API kj_status kj_mechanism_active_joint_count(kj_mechanism_id mechanism, int32_t* out_count);
+KJ_API kj_status kj_mechanism_get_active_joints(kj_mechanism_id mechanism, int32_t* joints, int32_t capacity, int32_t* out_count);
+/* Pure calculation: the active joints' values (deg or mm, in kj_mechanism_get_active_joints order)
+   that bring local_point (mm, link's frame) of link to world_target (mm). The mechanism's poses, drives
+   and report are left exactly as they were. out_reachable may be NULL. */
+KJ_API kj_status kj_mechanism_solve_inverse(kj_mechanism_id mechanism, int32_t link, kj_vec3 local_point, kj_vec3 world_target,
+                                            double* out_values, int32_t capacity, int32_t* out_reachable);
+/* The same solve, then its values written into the drives and the mechanism moved there. */
+KJ_API kj_status kj_mechanism_drive_to_position(kj_mechanism_id mechanism, int32_t link, kj_vec3 local_point, kj_vec3 world_target,
+                                                int32_t* out_reachable);
+/* Tracking: while a target is set on a link, every kj_mechanism_solve first moves the drives so the
+   link follows it; the solve report carries reachable and target_distance_mm. One target per link;
+   setting it again replaces it. Several links may have targets (least squares where they conflict). */
+KJ_API kj_status kj_mechanism_set_target(kj_mechanism_id mechanism, int32_t link, kj_vec3 local_point, kj_vec3 world_target);
+/* Position and orientation: local_point to world_pose.position and the link's frame to world_pose.rotation,
+   for mechanisms with orientational freedom (a hexapod, not a Delta). */
+KJ_API kj_status kj_mechanism_set_target_pose(kj_mechanism_id mechanism, int32_t link, kj_vec3 local_point, const kj_pose* world_pose);
+KJ_API kj_status kj_mechanism_clear_target(kj_mechanism_id mechanism, int32_t link); /* no target there: nothing to do */
 
 #ifdef __cplusplus
 }

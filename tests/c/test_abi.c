@@ -25,7 +25,8 @@ STATIC_ASSERT(sizeof(void*) != 8 || offsetof(kj_joint_def, lower_limit) == 128, 
 STATIC_ASSERT(sizeof(kj_solver_settings) == 64, settings_size);
 STATIC_ASSERT(offsetof(kj_solver_settings, damping) == 16, settings_damping);
 STATIC_ASSERT(offsetof(kj_solver_settings, use_dense_backend) == 56, settings_dense);
-STATIC_ASSERT(sizeof(kj_solve_report) == 80, report_size);
+STATIC_ASSERT(sizeof(kj_solve_report) == 96, report_size);
+STATIC_ASSERT(offsetof(kj_solve_report, target_distance_mm) == 88, report_target_distance);
 STATIC_ASSERT(offsetof(kj_solve_report, residual_mm) == 40, report_residual);
 STATIC_ASSERT(sizeof(kj_joint_state) == 72, joint_state_size);
 STATIC_ASSERT(offsetof(kj_joint_state, value) == 24, joint_state_value);

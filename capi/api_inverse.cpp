@@ -1,0 +1,103 @@
+// Inverse mode: Cartesian targets in, active-joint values out.
+#include "convert.hpp"
+
+#include "../src/inverse.hpp"
+#include "../src/solver.hpp"
+
+using namespace kj;
+using namespace kj::api;
+
+namespace {
+
+Target target_from(int32_t link, const kj_vec3& local_point, const kj_vec3& world_target) {
+    Target t;
+    t.body = link;
+    t.local_point = to_core(local_point);
+    t.world_point = to_core(world_target);
+    return t;
+}
+
+// Active joint values in ABI units.
+double abi_value(const Mechanism& m, int joint, double value) { return value * value_unit(m.joints()[joint].spec.type); }
+
+}  // namespace
+
+extern "C" {
+
+KJ_API kj_status kj_mechanism_active_joint_count(kj_mechanism_id mechanism, int32_t* out_count) {
+    return guarded(__func__, [&] {
+        require_pointer(out_count, "out_count");
+        *out_count = static_cast<int32_t>(active_joints(lookup(mechanism).mechanism).size());
+    });
+}
+
+KJ_API kj_status kj_mechanism_get_active_joints(kj_mechanism_id mechanism, int32_t* joints, int32_t capacity, int32_t* out_count) {
+    return guarded(__func__, [&] {
+        const std::vector<int> active = active_joints(lookup(mechanism).mechanism);
+        if (out_count) *out_count = static_cast<int32_t>(active.size());
+        if (joints == nullptr) {
+            require_pointer(out_count, "out_count (joints is NULL, so only the count can be returned)");
+            return;
+        }
+        require_capacity(capacity, active.size(), "joints");
+        std::copy(active.begin(), active.end(), joints);
+    });
+}
+
+KJ_API kj_status kj_mechanism_solve_inverse(kj_mechanism_id mechanism, int32_t link, kj_vec3 local_point, kj_vec3 world_target,
+                                            double* out_values, int32_t capacity, int32_t* out_reachable) {
+    return guarded(__func__, [&] {
+        require_pointer(out_values, "out_values");
+        Mechanism& m = lookup(mechanism).mechanism;
+        const Target target = target_from(link, local_point, world_target);
+        m.check_target(target);
+        const std::vector<int> active = active_joints(m);
+        if (active.empty()) throw ApiError(KJ_ERROR_INVALID_STATE, "the mechanism has no active (driven) joint; set a drive first");
+        require_capacity(capacity, active.size(), "out_values");
+        std::vector<double> values;
+        const InverseOutcome outcome = query_inverse(m, target, values);
+        for (size_t k = 0; k < active.size(); ++k) out_values[k] = abi_value(m, active[k], values[k]);
+        if (out_reachable) *out_reachable = outcome.reachable ? 1 : 0;
+    });
+}
+
+KJ_API kj_status kj_mechanism_drive_to_position(kj_mechanism_id mechanism, int32_t link, kj_vec3 local_point, kj_vec3 world_target,
+                                                int32_t* out_reachable) {
+    return guarded(__func__, [&] {
+        Mechanism& m = lookup(mechanism).mechanism;
+        const Target target = target_from(link, local_point, world_target);
+        m.check_target(target);
+        if (active_joints(m).empty()) throw ApiError(KJ_ERROR_INVALID_STATE, "the mechanism has no active (driven) joint; set a drive first");
+        // The one target stands in for any tracked ones during this call.
+        std::vector<Target> targets{target};
+        m.swap_targets(targets);
+        try {
+            const SolveReport& report = solve(m);
+            if (out_reachable) *out_reachable = report.reachable ? 1 : 0;
+        } catch (...) {
+            m.swap_targets(targets);
+            throw;
+        }
+        m.swap_targets(targets);
+    });
+}
+
+KJ_API kj_status kj_mechanism_set_target(kj_mechanism_id mechanism, int32_t link, kj_vec3 local_point, kj_vec3 world_target) {
+    return guarded(__func__, [&] { lookup(mechanism).mechanism.set_target(target_from(link, local_point, world_target)); });
+}
+
+KJ_API kj_status kj_mechanism_set_target_pose(kj_mechanism_id mechanism, int32_t link, kj_vec3 local_point, const kj_pose* world_pose) {
+    return guarded(__func__, [&] {
+        require_pointer(world_pose, "world_pose");
+        Target t = target_from(link, local_point, world_pose->position);
+        t.has_orientation = true;
+        t.world_rotation = to_core(*world_pose).rotation;
+        lookup(mechanism).mechanism.set_target(t);
+    });
+}
+
+KJ_API kj_status kj_mechanism_clear_target(kj_mechanism_id mechanism, int32_t link) {
+    return guarded(__func__, [&] { lookup(mechanism).mechanism.clear_target(link); });
+}
+
+}  // extern "C"
