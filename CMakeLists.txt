@@ -78,8 +78,12 @@ target_compile_options(kinematic_joints_static PRIVATE ${KJ_WARNINGS})
 set_target_properties(kinematic_joints_static PROPERTIES OUTPUT_NAME kinematic_joints
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
-if(KJ_BUILD_EXAMPLES OR KJ_BUILD_TESTS)
+option(KJ_BUILD_BENCH "Build the benchmark program kj_bench" ON)
+if(KJ_BUILD_EXAMPLES OR KJ_BUILD_TESTS OR KJ_BUILD_BENCH)
   add_subdirectory(examples)
+endif()
+if(KJ_BUILD_BENCH)
+  add_subdirectory(bench)
 endif()
 if(KJ_BUILD_TESTS)
   enable_testing()

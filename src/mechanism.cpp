@@ -239,8 +239,10 @@ void Mechanism::set_target(const Target& target) {
     if (t.has_orientation) t.world_rotation.normalize();
     for (Target& existing : targets_) {
         if (existing.body == t.body) {
+            // A moved goal keeps the rows (like a new drive target); other changes make new ones.
+            const bool same_rows = existing.has_orientation == t.has_orientation && existing.local_point == t.local_point;
             existing = t;
-            ++targets_version_;
+            if (!same_rows) ++targets_version_;
             return;
         }
     }

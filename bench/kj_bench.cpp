@@ -1,0 +1,113 @@
+// kj_bench: per-step cost of the reference cases. A readable table by default, or with --json one
+// JSON object per line. --quick runs short trajectories (CI). More cases arrive with issue 4.
+#include "kinematic_joints/kj.h"
+#include "reference_mechanisms.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace {
+
+struct CaseResult {
+    std::string name;
+    double median_us = 0, p99_us = 0, iterations_mean = 0, max_residual_mm = 0;
+    int steps = 0;
+};
+
+#define BENCH_CHECK(call)                                                              \
+    do {                                                                               \
+        if ((call) != KJ_OK) {                                                         \
+            std::fprintf(stderr, "%s failed: %s\n", #call, kj_last_error_message()); \
+            std::exit(1);                                                              \
+        }                                                                              \
+    } while (0)
+
+// Times `step(k)` (which sets the inputs and solves) over `steps` steps after `warmup` untimed ones.
+CaseResult run_case(const std::string& name, kj_mechanism_id m, int warmup, int steps, const std::function<void(int)>& step) {
+    std::vector<double> times;
+    CaseResult r;
+    r.name = name;
+    r.steps = steps;
+    long iterations = 0;
+    for (int k = 0; k < warmup + steps; ++k) {
+        const auto start = std::chrono::steady_clock::now();
+        step(k);
+        const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+        if (k < warmup) continue;
+        kj_solve_report report;
+        BENCH_CHECK(kj_mechanism_get_solve_report(m, &report));
+        times.push_back(us);
+        iterations += report.iterations;
+        r.max_residual_mm = std::max(r.max_residual_mm, report.residual_mm);
+    }
+    std::sort(times.begin(), times.end());
+    r.median_us = times[times.size() / 2];
+    r.p99_us = times[std::min(times.size() - 1, static_cast<size_t>(0.99 * times.size()))];
+    r.iterations_mean = static_cast<double>(iterations) / steps;
+    return r;
+}
+
+CaseResult delta19_forward(int warmup, int steps) {
+    kj_mechanism_id m;
+    kjref_delta19 d;
+    BENCH_CHECK(kj_mechanism_create(&m));
+    BENCH_CHECK(kjref_build_delta19(m, &d));
+    CaseResult r = run_case("delta19_forward", m, warmup, steps, [&](int k) {
+        double q[3], tcp;
+        kjref_delta19_forward_step(k, 0.0, q, &tcp);
+        for (int i = 0; i < 3; ++i) kj_joint_set_drive(m, d.motor[i], q[i]);
+        kj_joint_set_drive(m, d.tcp_rot, tcp);
+        kj_mechanism_solve(m, nullptr);
+    });
+    kj_mechanism_destroy(m);
+    return r;
+}
+
+// The platform's origin tracks the inverse trajectory of reference-mechanisms.md (a tracked target).
+CaseResult delta19_inverse(int warmup, int steps) {
+    kj_mechanism_id m;
+    kjref_delta19 d;
+    BENCH_CHECK(kj_mechanism_create(&m));
+    BENCH_CHECK(kjref_build_delta19(m, &d));
+    const kj_vec3 origin{0, 0, 0};
+    CaseResult r = run_case("delta19_inverse", m, warmup, steps, [&](int k) {
+        const kj_vec3 target{150 * std::cos(2 * M_PI * k / 200), 150 * std::sin(2 * M_PI * k / 200),
+                             d.platform_z + 100 * std::sin(2 * M_PI * k / 100)};
+        kj_mechanism_set_target(m, d.platform, origin, target);
+        kj_mechanism_solve(m, nullptr);
+    });
+    kj_mechanism_destroy(m);
+    return r;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    bool json = false, quick = false;
+    for (int i = 1; i < argc; ++i) {
+        if (std::strcmp(argv[i], "--json") == 0) json = true;
+        else if (std::strcmp(argv[i], "--quick") == 0) quick = true;
+        else {
+            std::fprintf(stderr, "usage: kj_bench [--json] [--quick]\n");
+            return 2;
+        }
+    }
+    const int warmup = quick ? 20 : 200, steps = quick ? 200 : 2000;
+    const std::vector<CaseResult> results = {delta19_forward(warmup, steps), delta19_inverse(warmup, steps)};
+    if (!json) std::printf("%-18s %10s %10s %10s %16s %8s\n", "case", "median_us", "p99_us", "iters", "max_residual_mm", "threads");
+    for (const CaseResult& r : results) {
+        if (json) {
+            std::printf("{\"case\":\"%s\",\"median_us\":%.3f,\"p99_us\":%.3f,\"iterations_mean\":%.3f,\"max_residual_mm\":%.3e,\"threads\":1}\n",
+                        r.name.c_str(), r.median_us, r.p99_us, r.iterations_mean, r.max_residual_mm);
+        } else {
+            std::printf("%-18s %10.2f %10.2f %10.2f %16.3e %8d\n", r.name.c_str(), r.median_us, r.p99_us, r.iterations_mean, r.max_residual_mm, 1);
+        }
+    }
+    return 0;
+}
