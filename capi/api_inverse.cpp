@@ -67,7 +67,7 @@ KJ_API kj_status kj_mechanism_drive_to_position(kj_mechanism_id mechanism, int32
         Mechanism& m = lookup(mechanism).mechanism;
         const Target target = target_from(link, local_point, world_target);
         m.check_target(target);
-        if (active_joints(m).empty()) throw ApiError(KJ_ERROR_INVALID_STATE, "the mechanism has no active (driven) joint; set a drive first");
+        if (!has_active_joint(m)) throw ApiError(KJ_ERROR_INVALID_STATE, "the mechanism has no active (driven) joint; set a drive first");
         // The one target stands in for any tracked ones during this call.
         std::vector<Target> targets{target};
         m.swap_targets(targets);

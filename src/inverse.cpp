@@ -8,6 +8,7 @@
 #include "phase_solver.hpp"
 #include "solver_workspace.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace kj {
@@ -116,7 +117,7 @@ private:
 };
 
 void require_inverse_inputs(const Mechanism& m) {
-    if (active_joints(m).empty()) {
+    if (!has_active_joint(m)) {
         throw Error(ErrorCode::InvalidState, "the mechanism has no active (driven) joint for inverse mode to move; set a drive first");
     }
     if (m.targets().empty()) throw Error(ErrorCode::InvalidState, "no target is set");
@@ -132,6 +133,10 @@ std::vector<int> active_joints(const Mechanism& m) {
     return out;
 }
 
+bool has_active_joint(const Mechanism& m) {
+    return std::any_of(m.joints().begin(), m.joints().end(), [](const Joint& j) { return j.state.driven; });
+}
+
 InverseOutcome solve_inverse_in_place(Mechanism& m, SolveReport& report) {
     require_inverse_inputs(m);
     return InverseSolver(m, report).run();
@@ -139,7 +144,7 @@ InverseOutcome solve_inverse_in_place(Mechanism& m, SolveReport& report) {
 
 InverseOutcome query_inverse(Mechanism& m, const Target& target, std::vector<double>& values) {
     m.check_target(target);
-    if (active_joints(m).empty()) {
+    if (!has_active_joint(m)) {
         throw Error(ErrorCode::InvalidState, "the mechanism has no active (driven) joint for inverse mode to move; set a drive first");
     }
     // Everything an inverse solve touches, saved and put back: poses, joint states, report, targets.

@@ -25,5 +25,6 @@ InverseOutcome query_inverse(Mechanism& m, const Target& target, std::vector<dou
 void adopt_active_values_as_drives(Mechanism& m);
 
 std::vector<int> active_joints(const Mechanism& m);
+bool has_active_joint(const Mechanism& m);  // without allocating: for the per-step path
 
 }  // namespace kj

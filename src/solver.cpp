@@ -184,7 +184,7 @@ const SolveReport& solve_forward(Mechanism& m) {
 }
 
 const SolveReport& solve(Mechanism& m) {
-    if (m.targets().empty() || active_joints(m).empty()) {
+    if (m.targets().empty() || !has_active_joint(m)) {
         solve_forward(m);
         SolveReport& report = m.mutable_report();
         report.reachable = report.converged;
