@@ -53,37 +53,33 @@ CaseResult run_case(const std::string& name, kj_mechanism_id m, int warmup, int 
     return r;
 }
 
-CaseResult delta19_forward(int warmup, int steps) {
+// A fresh delta19 for one case; `step(m, d, k)` sets step k's inputs and solves.
+CaseResult delta19_case(const std::string& name, int warmup, int steps,
+                        const std::function<void(kj_mechanism_id, const kjref_delta19&, int)>& step) {
     kj_mechanism_id m;
     kjref_delta19 d;
     BENCH_CHECK(kj_mechanism_create(&m));
     BENCH_CHECK(kjref_build_delta19(m, &d));
-    CaseResult r = run_case("delta19_forward", m, warmup, steps, [&](int k) {
-        double q[3], tcp;
-        kjref_delta19_forward_step(k, 0.0, q, &tcp);
-        for (int i = 0; i < 3; ++i) kj_joint_set_drive(m, d.motor[i], q[i]);
-        kj_joint_set_drive(m, d.tcp_rot, tcp);
-        kj_mechanism_solve(m, nullptr);
-    });
+    CaseResult r = run_case(name, m, warmup, steps, [&](int k) { step(m, d, k); });
     kj_mechanism_destroy(m);
     return r;
 }
 
+void forward_step(kj_mechanism_id m, const kjref_delta19& d, int k) {
+    double q[3], tcp;
+    kjref_delta19_forward_step(k, 0.0, q, &tcp);
+    for (int i = 0; i < 3; ++i) kj_joint_set_drive(m, d.motor[i], q[i]);
+    kj_joint_set_drive(m, d.tcp_rot, tcp);
+    kj_mechanism_solve(m, nullptr);
+}
+
 // The platform's origin tracks the inverse trajectory of reference-mechanisms.md (a tracked target).
-CaseResult delta19_inverse(int warmup, int steps) {
-    kj_mechanism_id m;
-    kjref_delta19 d;
-    BENCH_CHECK(kj_mechanism_create(&m));
-    BENCH_CHECK(kjref_build_delta19(m, &d));
+void inverse_step(kj_mechanism_id m, const kjref_delta19& d, int k) {
     const kj_vec3 origin{0, 0, 0};
-    CaseResult r = run_case("delta19_inverse", m, warmup, steps, [&](int k) {
-        const kj_vec3 target{150 * std::cos(2 * M_PI * k / 200), 150 * std::sin(2 * M_PI * k / 200),
-                             d.platform_z + 100 * std::sin(2 * M_PI * k / 100)};
-        kj_mechanism_set_target(m, d.platform, origin, target);
-        kj_mechanism_solve(m, nullptr);
-    });
-    kj_mechanism_destroy(m);
-    return r;
+    const kj_vec3 target{150 * std::cos(2 * M_PI * k / 200), 150 * std::sin(2 * M_PI * k / 200),
+                         d.platform_z + 100 * std::sin(2 * M_PI * k / 100)};
+    kj_mechanism_set_target(m, d.platform, origin, target);
+    kj_mechanism_solve(m, nullptr);
 }
 
 }  // namespace
@@ -99,7 +95,8 @@ int main(int argc, char** argv) {
         }
     }
     const int warmup = quick ? 20 : 200, steps = quick ? 200 : 2000;
-    const std::vector<CaseResult> results = {delta19_forward(warmup, steps), delta19_inverse(warmup, steps)};
+    const std::vector<CaseResult> results = {delta19_case("delta19_forward", warmup, steps, forward_step),
+                                             delta19_case("delta19_inverse", warmup, steps, inverse_step)};
     if (!json) std::printf("%-18s %10s %10s %10s %16s %8s\n", "case", "median_us", "p99_us", "iters", "max_residual_mm", "threads");
     for (const CaseResult& r : results) {
         if (json) {
