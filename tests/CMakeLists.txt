@@ -23,3 +23,10 @@ add_executable(kj_core_tests core/test_joint_jacobians.cpp)
 target_link_libraries(kj_core_tests PRIVATE kj_core GTest::gtest_main)
 target_compile_options(kj_core_tests PRIVATE ${KJ_WARNINGS})
 gtest_discover_tests(kj_core_tests DISCOVERY_TIMEOUT 60)
+
+# An engine's view: dlopen the shared library, linking nothing of ours.
+add_executable(kj_dlopen_test c/test_dlopen.c)
+target_include_directories(kj_dlopen_test PRIVATE ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(kj_dlopen_test PRIVATE ${CMAKE_DL_LIBS} m)
+target_compile_options(kj_dlopen_test PRIVATE -Wall -Wextra -pedantic -Werror)
+add_test(NAME dlopen_harness COMMAND kj_dlopen_test $<TARGET_FILE:kinematic_joints> ${PROJECT_SOURCE_DIR}/include/kinematic_joints/kj.h)
