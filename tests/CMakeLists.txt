@@ -30,3 +30,20 @@ target_include_directories(kj_dlopen_test PRIVATE ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(kj_dlopen_test PRIVATE ${CMAKE_DL_LIBS} m)
 target_compile_options(kj_dlopen_test PRIVATE -Wall -Wextra -pedantic -Werror)
 add_test(NAME dlopen_harness COMMAND kj_dlopen_test $<TARGET_FILE:kinematic_joints> ${PROJECT_SOURCE_DIR}/include/kinematic_joints/kj.h)
+
+# The C side of every ABI struct, for the bindings' layout tests.
+add_executable(kj_print_layout c/print_layout.c)
+target_include_directories(kj_print_layout PRIVATE ${PROJECT_SOURCE_DIR}/include)
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/abi_layout.txt
+  COMMAND kj_print_layout > ${CMAKE_CURRENT_BINARY_DIR}/abi_layout.txt DEPENDS kj_print_layout)
+add_custom_target(kj_abi_layout ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/abi_layout.txt)
+
+# Bindings, against the real shared library. Not in sanitizer builds: the interpreters are not instrumented.
+if(NOT KJ_SANITIZE)
+  find_program(KJ_DEBIAN_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+  if(KJ_DEBIAN_PYTHON)
+    add_test(NAME python_binding COMMAND ${KJ_DEBIAN_PYTHON} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/bindings/python/tests)
+    set_tests_properties(python_binding PROPERTIES ENVIRONMENT
+      "KINEMATIC_JOINTS_LIBRARY=$<TARGET_FILE:kinematic_joints>;KJ_LAYOUT_FILE=${CMAKE_CURRENT_BINARY_DIR}/abi_layout.txt;MPLBACKEND=Agg")
+  endif()
+endif()

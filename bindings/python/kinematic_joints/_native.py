@@ -1,0 +1,172 @@
+"""ctypes mirror of include/kinematic_joints/kj.h: structs, constants and function prototypes."""
+import ctypes
+import ctypes.util
+import os
+from ctypes import POINTER, Structure, c_char, c_char_p, c_double, c_int32, c_uint32, c_uint64, c_void_p
+
+ABI_VERSION = 1
+VERSION_NUMBER = 100  # 0.1.0
+
+OK = 0
+WORLD = -1
+MESSAGE_TEXT_CAPACITY = 256
+
+JOINT_REVOLUTE, JOINT_PRISMATIC, JOINT_SPHERICAL, JOINT_UNIVERSAL = 0, 1, 2, 3
+TERMINATIONS = {0: "converged", 1: "unreachable", 2: "singular", 3: "failed", 4: "no solve"}
+SEVERITIES = {0: "info", 1: "warning", 2: "error"}
+
+
+class Vec3(Structure):
+    _fields_ = [("x", c_double), ("y", c_double), ("z", c_double)]
+
+
+class Quat(Structure):
+    _fields_ = [("x", c_double), ("y", c_double), ("z", c_double), ("w", c_double)]
+
+
+class Pose(Structure):
+    _fields_ = [("position", Vec3), ("rotation", Quat)]
+
+
+class BodyDef(Structure):
+    _fields_ = [("struct_size", c_uint32), ("internal_cookie", c_uint32), ("name", c_char_p), ("pose", Pose),
+                ("fixed", c_int32), ("_reserved", c_int32)]
+
+
+class JointDef(Structure):
+    _fields_ = [("struct_size", c_uint32), ("internal_cookie", c_uint32), ("name", c_char_p), ("type", c_int32),
+                ("body_a", c_int32), ("body_b", c_int32), ("use_limits", c_int32), ("anchor_a", Vec3), ("anchor_b", Vec3),
+                ("axis_a", Vec3), ("axis_b", Vec3), ("lower_limit", c_double), ("upper_limit", c_double),
+                ("value_at_assembly", c_double)]
+
+
+class SolverSettings(Structure):
+    _fields_ = [("struct_size", c_uint32), ("internal_cookie", c_uint32), ("max_iterations", c_int32),
+                ("max_substeps", c_int32), ("damping", c_double), ("tolerance_mm", c_double), ("length_scale_mm", c_double),
+                ("max_drive_step_deg", c_double), ("max_drive_step_mm", c_double), ("use_dense_backend", c_int32),
+                ("_reserved", c_int32)]
+
+
+class SolveReport(Structure):
+    _fields_ = [("struct_size", c_uint32), ("converged", c_int32), ("termination", c_int32), ("iterations", c_int32),
+                ("factorizations", c_int32), ("substeps", c_int32), ("active_limit_count", c_int32),
+                ("clamped_drive_count", c_int32), ("worst_joint", c_int32), ("_reserved", c_int32), ("residual_mm", c_double),
+                ("structural_residual_mm", c_double), ("drive_residual_mm", c_double), ("solve_time_ms", c_double),
+                ("singularity_measure", c_double), ("reachable", c_int32), ("target_count", c_int32),
+                ("target_distance_mm", c_double)]
+
+
+class JointState(Structure):
+    _fields_ = [("struct_size", c_uint32), ("type", c_int32), ("driven", c_int32), ("drive_clamped", c_int32),
+                ("limit_active", c_int32), ("coordinate_count", c_int32), ("value", c_double), ("drive_request", c_double),
+                ("drive_target", c_double), ("coordinates", c_double * 3)]
+
+
+class ValidationReport(Structure):
+    _fields_ = [("struct_size", c_uint32), ("body_count", c_int32), ("moving_body_count", c_int32), ("joint_count", c_int32),
+                ("drive_count", c_int32), ("loop_count", c_int32), ("grubler_dof", c_int32), ("mobility", c_int32),
+                ("redundant_constraints", c_int32), ("undriven_dof", c_int32), ("message_count", c_int32),
+                ("error_count", c_int32), ("warning_count", c_int32), ("_reserved", c_int32)]
+
+
+class Message(Structure):
+    _fields_ = [("struct_size", c_uint32), ("code", c_int32), ("severity", c_int32), ("body", c_int32), ("joint", c_int32),
+                ("_reserved", c_int32), ("text", c_char * MESSAGE_TEXT_CAPACITY)]
+
+
+STRUCTS = {"kj_vec3": Vec3, "kj_quat": Quat, "kj_pose": Pose, "kj_body_def": BodyDef, "kj_joint_def": JointDef,
+           "kj_solver_settings": SolverSettings, "kj_solve_report": SolveReport, "kj_joint_state": JointState,
+           "kj_validation_report": ValidationReport, "kj_message": Message}
+
+_id = c_uint64
+_i32p = POINTER(c_int32)
+_PROTOTYPES = {
+    "kj_version_number": (c_int32, []),
+    "kj_version_string": (c_char_p, []),
+    "kj_check_abi": (c_int32, [c_int32]),
+    "kj_status_string": (c_char_p, [c_int32]),
+    "kj_last_error_message": (c_char_p, []),
+    "kj_mechanism_create": (c_int32, [POINTER(_id)]),
+    "kj_mechanism_destroy": (c_int32, [_id]),
+    "kj_body_def_init": (c_int32, [POINTER(BodyDef), c_uint32]),
+    "kj_mechanism_add_body": (c_int32, [_id, POINTER(BodyDef), _i32p]),
+    "kj_mechanism_find_body": (c_int32, [_id, c_char_p, _i32p]),
+    "kj_joint_def_init": (c_int32, [POINTER(JointDef), c_uint32]),
+    "kj_mechanism_add_joint": (c_int32, [_id, POINTER(JointDef), _i32p]),
+    "kj_mechanism_find_joint": (c_int32, [_id, c_char_p, _i32p]),
+    "kj_joint_set_drive": (c_int32, [_id, c_int32, c_double]),
+    "kj_joint_clear_drive": (c_int32, [_id, c_int32]),
+    "kj_mechanism_set_drive_values": (c_int32, [_id, _i32p, POINTER(c_double), c_int32]),
+    "kj_joint_set_limits": (c_int32, [_id, c_int32, c_int32, c_double, c_double]),
+    "kj_solver_settings_init": (c_int32, [POINTER(SolverSettings), c_uint32]),
+    "kj_mechanism_set_solver_settings": (c_int32, [_id, POINTER(SolverSettings)]),
+    "kj_mechanism_get_solver_settings": (c_int32, [_id, POINTER(SolverSettings)]),
+    "kj_mechanism_solve": (c_int32, [_id, POINTER(SolveReport)]),
+    "kj_mechanism_get_solve_report": (c_int32, [_id, POINTER(SolveReport)]),
+    "kj_mechanism_body_count": (c_int32, [_id, _i32p]),
+    "kj_mechanism_joint_count": (c_int32, [_id, _i32p]),
+    "kj_body_get_pose": (c_int32, [_id, c_int32, POINTER(Pose)]),
+    "kj_body_set_pose": (c_int32, [_id, c_int32, POINTER(Pose)]),
+    "kj_mechanism_get_body_poses": (c_int32, [_id, c_void_p, c_int32, _i32p]),
+    "kj_joint_get_value": (c_int32, [_id, c_int32, POINTER(c_double)]),
+    "kj_joint_get_coordinates": (c_int32, [_id, c_int32, POINTER(c_double), c_int32, _i32p]),
+    "kj_mechanism_get_joint_values": (c_int32, [_id, c_void_p, c_int32, _i32p]),
+    "kj_joint_get_state": (c_int32, [_id, c_int32, POINTER(JointState)]),
+    "kj_mechanism_validate": (c_int32, [_id, POINTER(ValidationReport)]),
+    "kj_mechanism_get_message": (c_int32, [_id, c_int32, POINTER(Message)]),
+    "kj_mechanism_active_joint_count": (c_int32, [_id, _i32p]),
+    "kj_mechanism_get_active_joints": (c_int32, [_id, _i32p, c_int32, _i32p]),
+    "kj_mechanism_solve_inverse": (c_int32, [_id, c_int32, Vec3, Vec3, POINTER(c_double), c_int32, _i32p]),
+    "kj_mechanism_drive_to_position": (c_int32, [_id, c_int32, Vec3, Vec3, _i32p]),
+    "kj_mechanism_set_target": (c_int32, [_id, c_int32, Vec3, Vec3]),
+    "kj_mechanism_set_target_pose": (c_int32, [_id, c_int32, Vec3, POINTER(Pose)]),
+    "kj_mechanism_clear_target": (c_int32, [_id, c_int32]),
+}
+
+
+class KjError(RuntimeError):
+    """A failed kinematic-joints call: `status` is the kj_status, the text is the library's message."""
+
+    def __init__(self, status, message):
+        super().__init__(message)
+        self.status = status
+
+
+def _candidates():
+    env = os.environ.get("KINEMATIC_JOINTS_LIBRARY")
+    if env:
+        yield env
+    here = os.path.dirname(os.path.abspath(__file__))
+    for name in ("libkinematic_joints.so", "libkinematic_joints.so.0", "libkinematic_joints.dylib", "kinematic_joints.dll"):
+        path = os.path.join(here, name)
+        if os.path.exists(path):
+            yield path
+    found = ctypes.util.find_library("kinematic_joints")
+    yield found or "libkinematic_joints.so.0"
+
+
+def _load():
+    errors = []
+    for candidate in _candidates():
+        try:
+            lib = ctypes.CDLL(candidate)
+        except OSError as error:
+            errors.append(f"{candidate}: {error}")
+            continue
+        for name, (restype, argtypes) in _PROTOTYPES.items():
+            function = getattr(lib, name)
+            function.restype = restype
+            function.argtypes = argtypes
+        if lib.kj_check_abi(ABI_VERSION) != OK:
+            raise ImportError(f"{candidate}: {lib.kj_last_error_message().decode()}")
+        return lib
+    raise ImportError("kinematic-joints library not found; set KINEMATIC_JOINTS_LIBRARY. Tried: " + "; ".join(errors))
+
+
+lib = _load()
+
+
+def check(status):
+    """Raise KjError with the library's message for a failed status."""
+    if status != OK:
+        raise KjError(status, lib.kj_last_error_message().decode("utf-8", "replace"))

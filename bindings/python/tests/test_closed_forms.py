@@ -1,0 +1,107 @@
+"""The binding drives the real library: closed forms on fourbar and delta19, inverse mode, plotting."""
+import math
+
+import pytest
+
+import kinematic_joints as kj
+from kinematic_joints import reference
+
+
+def freudenstein_deg(crank_deg, sign, a=60.0, b=180.0, c=120.0, d=200.0):
+    t2 = math.radians(crank_deg)
+    k1, k2, k3 = d / a, d / c, (a * a - b * b + c * c + d * d) / (2 * a * c)
+    A = math.cos(t2) - k1 - k2 * math.cos(t2) + k3
+    B = -2 * math.sin(t2)
+    C = k1 - (k2 + 1) * math.cos(t2) + k3
+    return math.degrees(2 * math.atan2(-B + sign * math.sqrt(B * B - 4 * A * C), 2 * A))
+
+
+def wrap(deg):
+    return math.remainder(deg, 360.0)
+
+
+@pytest.mark.parametrize("open_branch", [True, False])
+def test_fourbar_rocker_follows_freudenstein(open_branch):
+    built = reference.fourbar(open_branch)
+    m, j = built.mechanism, built.joints
+    sign = min((1.0, -1.0), key=lambda s: abs(wrap(freudenstein_deg(60.0, s) - built.rocker_angle_deg)))
+    worst = 0.0
+    for crank in range(60, 421, 3):
+        m.set_drive(j["ground_crank"], crank)
+        assert m.solve().converged
+        worst = max(worst, abs(wrap(m.joint_value(j["rocker_ground"]) - freudenstein_deg(crank, sign))))
+    assert worst < 1e-6
+    assert m.joint_value(j["ground_crank"]) == pytest.approx(420.0, abs=1e-9)  # continuous across the turn
+
+
+def delta_forward(q_deg):
+    """Closed-form forward kinematics: the lower intersection of three spheres."""
+    p = reference.DELTA
+    alpha = math.radians(p["arm_angle_deg"])
+    centres = []
+    for i in range(3):
+        phi = 2 * math.pi * i / 3
+        u = (math.cos(phi), math.sin(phi), 0.0)
+        angle = alpha + math.radians(q_deg[i])
+        r = p["base_radius"] + p["arm"] * math.cos(angle) - p["platform_radius"]
+        centres.append((r * u[0], r * u[1], -p["arm"] * math.sin(angle)))
+    s0, s1, s2 = centres
+    sub = lambda a, b: [x - y for x, y in zip(a, b)]
+    dot = lambda a, b: sum(x * y for x, y in zip(a, b))
+    d = math.sqrt(dot(sub(s1, s0), sub(s1, s0)))
+    ex = [c / d for c in sub(s1, s0)]
+    i_ = dot(ex, sub(s2, s0))
+    ey = sub(sub(s2, s0), [i_ * c for c in ex])
+    ny = math.sqrt(dot(ey, ey))
+    ey = [c / ny for c in ey]
+    ez = [ex[1] * ey[2] - ex[2] * ey[1], ex[2] * ey[0] - ex[0] * ey[2], ex[0] * ey[1] - ex[1] * ey[0]]
+    j_ = dot(ey, sub(s2, s0))
+    x = d / 2
+    y = (i_ * i_ + j_ * j_) / (2 * j_) - i_ / j_ * x
+    z = math.sqrt(p["rod"] ** 2 - x * x - y * y)
+    candidates = [[s0[k] + x * ex[k] + y * ey[k] + sign * z * ez[k] for k in range(3)] for sign in (1, -1)]
+    return min(candidates, key=lambda c: c[2])
+
+
+def test_delta19_forward_trajectory_matches_closed_form():
+    built = reference.delta19()
+    m, j, b = built.mechanism, built.joints, built.bodies
+    report = m.validate()
+    assert (report.joint_count, report.mobility, report.grubler_dof, report.undriven_dof) == (19, 4, 4, 0)
+    for k in range(0, 200, 5):
+        motors, tcp = reference.delta19_forward_step(k)
+        m.set_drive_values([j["motor_0"], j["motor_1"], j["motor_2"], j["tcp_rot"]], motors + [tcp])
+        assert m.solve().converged
+        pose = m.body_pose(b["platform"])
+        assert math.dist(pose.position, delta_forward(motors)) < 1e-6
+        assert abs(pose.rotation[3]) == pytest.approx(1.0, abs=1e-12)  # orientation kept
+
+
+def test_delta19_inverse_round_trip():
+    built = reference.delta19()
+    m, j, b = built.mechanism, built.joints, built.bodies
+    motors, _ = reference.delta19_forward_step(30)
+    m.set_drive_values([j["motor_0"], j["motor_1"], j["motor_2"]], motors)
+    assert m.solve().converged
+    target = m.body_pose(b["platform"]).position
+    m.set_drive(j["motor_0"], 0.0)
+    m.solve()
+    before = m.body_poses()
+    values, reachable = m.solve_inverse(b["platform"], (0, 0, 0), target)
+    assert reachable
+    assert values[:3] == pytest.approx(motors, abs=1e-6)
+    assert (m.body_poses() == before).all()  # a pure query
+    assert m.drive_to_position(b["platform"], (0, 0, 0), target)
+    assert math.dist(m.body_pose(b["platform"]).position, target) < 1e-6
+    assert not m.drive_to_position(b["platform"], (0, 0, 0), (0, 0, -3000))  # out of reach
+
+
+def test_plot_writes_a_png(tmp_path):
+    from kinematic_joints.__main__ import main
+
+    output = tmp_path / "fourbar.png"
+    assert main(["plot", "fourbar", "--output", str(output), "--steps", "36"]) == 0
+    assert output.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    path, _, _ = __import__("kinematic_joints.plot", fromlist=["sweep"]).sweep("fourbar", 36)
+    # The coupler curve of a crank-rocker is closed: a full crank turn comes back to its start.
+    assert math.dist(path[0], path[-1]) < 1e-6
