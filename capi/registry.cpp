@@ -70,7 +70,7 @@ std::unique_ptr<Entry> unregister_entry(uint64_t id) {
     std::unique_ptr<Entry> entry = std::move(slot.entry);
     ++slot.generation;
     if (slot.generation == 0) slot.generation = 1;
-    r.free_slots.push_back(static_cast<uint32_t>(&slot - &r.slots[0]));
+    r.free_slots.push_back(static_cast<uint32_t>(id & 0xffffffffu) - 1u);  // deque slots are not contiguous: use the id
     return entry;
 }
 

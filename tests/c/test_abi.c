@@ -251,8 +251,32 @@ static void test_drive_on_spherical_is_refused(void) {
     CHECK(kj_mechanism_destroy(m) == KJ_OK);
 }
 
+/* Ids stay valid and stale ones stay refused across many slots and reuse (thousands, past one
+ * storage block of the registry). */
+static void test_many_mechanisms_and_slot_reuse(void) {
+    enum { COUNT = 3000 };
+    static kj_mechanism_id ids[COUNT], again[COUNT];
+    int i, ok = 1, stale_refused = 1, distinct = 1;
+    int32_t count;
+    for (i = 0; i < COUNT; ++i) ok &= kj_mechanism_create(&ids[i]) == KJ_OK;
+    for (i = 0; i < COUNT; i += 2) ok &= kj_mechanism_destroy(ids[i]) == KJ_OK;
+    for (i = 0; i < COUNT; ++i) ok &= kj_mechanism_create(&again[i]) == KJ_OK;
+    for (i = 0; i < COUNT; i += 2) stale_refused &= kj_mechanism_body_count(ids[i], &count) == KJ_ERROR_INVALID_HANDLE;
+    for (i = 1; i < COUNT; i += 2) ok &= kj_mechanism_body_count(ids[i], &count) == KJ_OK && count == 0;
+    for (i = 0; i < COUNT; ++i) {
+        distinct &= again[i] != ids[i];
+        ok &= kj_mechanism_body_count(again[i], &count) == KJ_OK;
+    }
+    CHECK(ok);
+    CHECK(stale_refused);
+    CHECK(distinct);
+    for (i = 1; i < COUNT; i += 2) kj_mechanism_destroy(ids[i]);
+    for (i = 0; i < COUNT; ++i) kj_mechanism_destroy(again[i]);
+}
+
 int main(void) {
     test_versions();
+    test_many_mechanisms_and_slot_reuse();
     test_reference_mechanisms_build_and_solve();
     test_bad_input();
     test_drive_on_spherical_is_refused();
