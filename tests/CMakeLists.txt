@@ -47,3 +47,23 @@ if(NOT KJ_SANITIZE)
       "KINEMATIC_JOINTS_LIBRARY=$<TARGET_FILE:kinematic_joints>;KJ_LAYOUT_FILE=${CMAKE_CURRENT_BINARY_DIR}/abi_layout.txt;MPLBACKEND=Agg")
   endif()
 endif()
+
+# C#: the binding and its Mono tests, compiled with mcs (C# 7) and run against the real library.
+if(NOT KJ_SANITIZE)
+  find_program(KJ_MCS mcs)
+  find_program(KJ_MONO mono)
+  if(KJ_MCS AND KJ_MONO)
+    file(GLOB_RECURSE KJ_CSHARP_SOURCES ${PROJECT_SOURCE_DIR}/bindings/csharp/KinematicJoints/*.cs)
+    set(KJ_CSHARP_DIR ${CMAKE_CURRENT_BINARY_DIR}/csharp)
+    add_custom_command(OUTPUT ${KJ_CSHARP_DIR}/KinematicJoints.dll ${KJ_CSHARP_DIR}/KinematicJointsTests.exe
+      COMMAND ${CMAKE_COMMAND} -E make_directory ${KJ_CSHARP_DIR}
+      COMMAND ${KJ_MCS} -langversion:7 -warnaserror -nologo -target:library -out:${KJ_CSHARP_DIR}/KinematicJoints.dll ${KJ_CSHARP_SOURCES}
+      COMMAND ${KJ_MCS} -langversion:7 -warnaserror -nologo -r:${KJ_CSHARP_DIR}/KinematicJoints.dll
+              -out:${KJ_CSHARP_DIR}/KinematicJointsTests.exe ${PROJECT_SOURCE_DIR}/bindings/csharp/Tests/Program.cs
+      DEPENDS ${KJ_CSHARP_SOURCES} ${PROJECT_SOURCE_DIR}/bindings/csharp/Tests/Program.cs)
+    add_custom_target(kj_csharp ALL DEPENDS ${KJ_CSHARP_DIR}/KinematicJointsTests.exe)
+    add_test(NAME csharp_binding COMMAND ${KJ_MONO} ${KJ_CSHARP_DIR}/KinematicJointsTests.exe ${CMAKE_CURRENT_BINARY_DIR}/abi_layout.txt)
+    set_tests_properties(csharp_binding PROPERTIES ENVIRONMENT
+      "LD_LIBRARY_PATH=$<TARGET_FILE_DIR:kinematic_joints>;MONO_PATH=${KJ_CSHARP_DIR}")
+  endif()
+endif()

@@ -1,0 +1,312 @@
+// The C# face of a mechanism: owns its library id, raises KjException with the library's message.
+using System;
+using System.Runtime.InteropServices;
+
+namespace KinematicJoints
+{
+    public class KjException : Exception
+    {
+        public readonly int Status;
+        public KjException(int status, string message) : base(message) { Status = status; }
+
+        public static void Check(int status)
+        {
+            if (status != KinematicJoints.Status.Ok) throw new KjException(status, Native.LastError());
+        }
+    }
+
+    public struct BodyId
+    {
+        public readonly int Index;
+        public BodyId(int index) { Index = index; }
+        public static readonly BodyId World = new BodyId(Native.World);
+        public override string ToString() { return "body " + Index; }
+    }
+
+    public struct JointId
+    {
+        public readonly int Index;
+        public JointId(int index) { Index = index; }
+        public override string ToString() { return "joint " + Index; }
+    }
+
+    public struct ValidationMessage
+    {
+        public int Code, Severity;
+        public int Body, Joint;
+        public string Text;
+    }
+
+    public sealed class Mechanism : IDisposable
+    {
+        private ulong id;
+
+        static Mechanism()
+        {
+            KjException.Check(Native.kj_check_abi(Native.AbiVersion));
+        }
+
+        public Mechanism()
+        {
+            KjException.Check(Native.kj_mechanism_create(out id));
+        }
+
+        // Released from the finalizer too: the registry tolerates any thread, and an unreachable
+        // mechanism is used by none.
+        ~Mechanism() { Release(); }
+
+        public void Dispose()
+        {
+            Release();
+            GC.SuppressFinalize(this);
+        }
+
+        private void Release()
+        {
+            if (id != 0) Native.kj_mechanism_destroy(id);
+            id = 0;
+        }
+
+        public ulong Id
+        {
+            get
+            {
+                if (id == 0) throw new ObjectDisposedException("Mechanism");
+                return id;
+            }
+        }
+
+        // ---- building
+        public BodyId AddBody(string name, Pose pose, bool isFixed)
+        {
+            BodyDef def = new BodyDef();
+            KjException.Check(Native.kj_body_def_init(ref def, (uint)Marshal.SizeOf(typeof(BodyDef))));
+            def.Pose = pose;
+            def.Fixed = isFixed ? 1 : 0;
+            IntPtr utf8 = AllocUtf8(name);
+            try
+            {
+                def.Name = utf8;
+                int body;
+                KjException.Check(Native.kj_mechanism_add_body(Id, ref def, out body));
+                return new BodyId(body);
+            }
+            finally { Marshal.FreeHGlobal(utf8); }
+        }
+
+        public BodyId AddBody(string name, Vec3 position, bool isFixed = false)
+        {
+            return AddBody(name, new Pose(position, Quat.Identity), isFixed);
+        }
+
+        // Fill the def from JointDefaults() and pass it here; Name goes separately so the caller never handles pointers.
+        public JointId AddJoint(string name, JointDef def)
+        {
+            def.StructSize = (uint)Marshal.SizeOf(typeof(JointDef));
+            def.InternalCookie = JointDefaults().InternalCookie;
+            IntPtr utf8 = AllocUtf8(name);
+            try
+            {
+                def.Name = utf8;
+                int joint;
+                KjException.Check(Native.kj_mechanism_add_joint(Id, ref def, out joint));
+                return new JointId(joint);
+            }
+            finally { Marshal.FreeHGlobal(utf8); }
+        }
+
+        public static JointDef JointDefaults()
+        {
+            JointDef def = new JointDef();
+            KjException.Check(Native.kj_joint_def_init(ref def, (uint)Marshal.SizeOf(typeof(JointDef))));
+            return def;
+        }
+
+        public JointId AddJoint(string name, int type, BodyId a, BodyId b, Vec3 anchorA, Vec3 anchorB, Vec3 axisA,
+                                Vec3 axisB = new Vec3(), double valueAtAssembly = 0)
+        {
+            JointDef def = JointDefaults();
+            def.Type = type;
+            def.BodyA = a.Index;
+            def.BodyB = b.Index;
+            def.AnchorA = anchorA;
+            def.AnchorB = anchorB;
+            def.AxisA = axisA;
+            def.AxisB = axisB;
+            def.ValueAtAssembly = valueAtAssembly;
+            return AddJoint(name, def);
+        }
+
+        public BodyId FindBody(string name)
+        {
+            int body;
+            KjException.Check(Native.kj_mechanism_find_body(Id, Native.Utf8Z(name), out body));
+            return new BodyId(body);
+        }
+
+        public JointId FindJoint(string name)
+        {
+            int joint;
+            KjException.Check(Native.kj_mechanism_find_joint(Id, Native.Utf8Z(name), out joint));
+            return new JointId(joint);
+        }
+
+        // ---- drives, limits, settings (degrees or mm)
+        public void SetDrive(JointId joint, double value) { KjException.Check(Native.kj_joint_set_drive(Id, joint.Index, value)); }
+        public void ClearDrive(JointId joint) { KjException.Check(Native.kj_joint_clear_drive(Id, joint.Index)); }
+
+        public void SetDriveValues(int[] joints, double[] values)
+        {
+            if (joints == null || values == null) throw new ArgumentNullException(joints == null ? "joints" : "values");
+            if (joints.Length != values.Length) throw new ArgumentException("joints and values differ in length");
+            KjException.Check(Native.kj_mechanism_set_drive_values(Id, joints, values, joints.Length));
+        }
+
+        public void SetLimits(JointId joint, bool useLimits, double lower, double upper)
+        {
+            KjException.Check(Native.kj_joint_set_limits(Id, joint.Index, useLimits ? 1 : 0, lower, upper));
+        }
+
+        public SolverSettings Settings
+        {
+            get
+            {
+                SolverSettings s;
+                KjException.Check(Native.kj_mechanism_get_solver_settings(Id, out s));
+                return s;
+            }
+            set { KjException.Check(Native.kj_mechanism_set_solver_settings(Id, ref value)); }
+        }
+
+        // ---- solving and state
+        public SolveReport Solve()
+        {
+            SolveReport report;
+            KjException.Check(Native.kj_mechanism_solve(Id, out report));
+            return report;
+        }
+
+        public SolveReport LastReport
+        {
+            get
+            {
+                SolveReport report;
+                KjException.Check(Native.kj_mechanism_get_solve_report(Id, out report));
+                return report;
+            }
+        }
+
+        public int BodyCount { get { int n; KjException.Check(Native.kj_mechanism_body_count(Id, out n)); return n; } }
+        public int JointCount { get { int n; KjException.Check(Native.kj_mechanism_joint_count(Id, out n)); return n; } }
+
+        public Pose GetPose(BodyId body)
+        {
+            Pose pose;
+            KjException.Check(Native.kj_body_get_pose(Id, body.Index, out pose));
+            return pose;
+        }
+
+        public void SetPose(BodyId body, Pose pose) { KjException.Check(Native.kj_body_set_pose(Id, body.Index, ref pose)); }
+
+        // Every pose into the caller's array in one call (the blittable array is pinned, not copied per element).
+        public int GetBodyPoses(Pose[] poses)
+        {
+            if (poses == null) throw new ArgumentNullException("poses");
+            int count;
+            KjException.Check(Native.kj_mechanism_get_body_poses(Id, poses, poses.Length, out count));
+            return count;
+        }
+
+        public double GetValue(JointId joint)
+        {
+            double value;
+            KjException.Check(Native.kj_joint_get_value(Id, joint.Index, out value));
+            return value;
+        }
+
+        public int GetJointValues(double[] values)
+        {
+            if (values == null) throw new ArgumentNullException("values");
+            int count;
+            KjException.Check(Native.kj_mechanism_get_joint_values(Id, values, values.Length, out count));
+            return count;
+        }
+
+        public JointState GetState(JointId joint)
+        {
+            JointState state;
+            KjException.Check(Native.kj_joint_get_state(Id, joint.Index, out state));
+            return state;
+        }
+
+        // ---- validation
+        public ValidationReport Validate(out ValidationMessage[] messages)
+        {
+            ValidationReport report;
+            KjException.Check(Native.kj_mechanism_validate(Id, out report));
+            messages = new ValidationMessage[report.MessageCount];
+            IntPtr buffer = Marshal.AllocHGlobal(Marshal.SizeOf(typeof(NativeMessage)));
+            try
+            {
+                for (int i = 0; i < report.MessageCount; ++i)
+                {
+                    KjException.Check(Native.kj_mechanism_get_message(Id, i, buffer));
+                    NativeMessage m = (NativeMessage)Marshal.PtrToStructure(buffer, typeof(NativeMessage));
+                    messages[i] = new ValidationMessage
+                    {
+                        Code = m.Code, Severity = m.Severity, Body = m.Body, Joint = m.Joint,
+                        Text = Native.Utf8(IntPtr.Add(buffer, (int)Marshal.OffsetOf(typeof(NativeMessage), "Text0")))
+                    };
+                }
+            }
+            finally { Marshal.FreeHGlobal(buffer); }
+            return report;
+        }
+
+        // ---- inverse mode
+        public int[] ActiveJoints()
+        {
+            int count;
+            KjException.Check(Native.kj_mechanism_active_joint_count(Id, out count));
+            int[] joints = new int[count];
+            KjException.Check(Native.kj_mechanism_get_active_joints(Id, joints, count, out count));
+            return joints;
+        }
+
+        public bool SolveInverse(BodyId link, Vec3 localPoint, Vec3 worldTarget, double[] values)
+        {
+            if (values == null) throw new ArgumentNullException("values");
+            int reachable;
+            KjException.Check(Native.kj_mechanism_solve_inverse(Id, link.Index, localPoint, worldTarget, values, values.Length, out reachable));
+            return reachable != 0;
+        }
+
+        public bool DriveToPosition(BodyId link, Vec3 localPoint, Vec3 worldTarget)
+        {
+            int reachable;
+            KjException.Check(Native.kj_mechanism_drive_to_position(Id, link.Index, localPoint, worldTarget, out reachable));
+            return reachable != 0;
+        }
+
+        public void SetTarget(BodyId link, Vec3 localPoint, Vec3 worldTarget)
+        {
+            KjException.Check(Native.kj_mechanism_set_target(Id, link.Index, localPoint, worldTarget));
+        }
+
+        public void SetTargetPose(BodyId link, Vec3 localPoint, Pose worldPose)
+        {
+            KjException.Check(Native.kj_mechanism_set_target_pose(Id, link.Index, localPoint, ref worldPose));
+        }
+
+        public void ClearTarget(BodyId link) { KjException.Check(Native.kj_mechanism_clear_target(Id, link.Index)); }
+
+        private static IntPtr AllocUtf8(string text)
+        {
+            if (string.IsNullOrEmpty(text)) return IntPtr.Zero;
+            byte[] bytes = Native.Utf8Z(text);
+            IntPtr p = Marshal.AllocHGlobal(bytes.Length);
+            Marshal.Copy(bytes, 0, p, bytes.Length);
+            return p;
+        }
+    }
+}

@@ -1,0 +1,239 @@
+// P/Invoke declarations matching include/kinematic_joints/kj.h exactly: cdecl, blittable structs with
+// explicit layout, int for the C booleans. The layout test checks every offset against the C compiler.
+using System;
+using System.Runtime.InteropServices;
+
+namespace KinematicJoints
+{
+    [StructLayout(LayoutKind.Explicit, Size = 24)]
+    public struct Vec3
+    {
+        [FieldOffset(0)] public double X;
+        [FieldOffset(8)] public double Y;
+        [FieldOffset(16)] public double Z;
+        public Vec3(double x, double y, double z) { X = x; Y = y; Z = z; }
+        public override string ToString() { return "(" + X + ", " + Y + ", " + Z + ")"; }
+    }
+
+    [StructLayout(LayoutKind.Explicit, Size = 32)]
+    public struct Quat
+    {
+        [FieldOffset(0)] public double X;
+        [FieldOffset(8)] public double Y;
+        [FieldOffset(16)] public double Z;
+        [FieldOffset(24)] public double W;
+        public Quat(double x, double y, double z, double w) { X = x; Y = y; Z = z; W = w; }
+        public static Quat Identity { get { return new Quat(0, 0, 0, 1); } }
+    }
+
+    [StructLayout(LayoutKind.Explicit, Size = 56)]
+    public struct Pose
+    {
+        [FieldOffset(0)] public Vec3 Position;   // mm
+        [FieldOffset(24)] public Quat Rotation;  // unit quaternion, body to world
+        public Pose(Vec3 position, Quat rotation) { Position = position; Rotation = rotation; }
+    }
+
+    [StructLayout(LayoutKind.Explicit, Size = 80)]
+    public struct BodyDef
+    {
+        [FieldOffset(0)] public uint StructSize;
+        [FieldOffset(4)] public uint InternalCookie;
+        [FieldOffset(8)] public IntPtr Name;  // UTF-8, owned by the caller for the call
+        [FieldOffset(16)] public Pose Pose;
+        [FieldOffset(72)] public int Fixed;
+        [FieldOffset(76)] public int Reserved;
+    }
+
+    [StructLayout(LayoutKind.Explicit, Size = 152)]
+    public struct JointDef
+    {
+        [FieldOffset(0)] public uint StructSize;
+        [FieldOffset(4)] public uint InternalCookie;
+        [FieldOffset(8)] public IntPtr Name;
+        [FieldOffset(16)] public int Type;
+        [FieldOffset(20)] public int BodyA;
+        [FieldOffset(24)] public int BodyB;
+        [FieldOffset(28)] public int UseLimits;
+        [FieldOffset(32)] public Vec3 AnchorA;
+        [FieldOffset(56)] public Vec3 AnchorB;
+        [FieldOffset(80)] public Vec3 AxisA;
+        [FieldOffset(104)] public Vec3 AxisB;
+        [FieldOffset(128)] public double LowerLimit;
+        [FieldOffset(136)] public double UpperLimit;
+        [FieldOffset(144)] public double ValueAtAssembly;
+    }
+
+    [StructLayout(LayoutKind.Explicit, Size = 64)]
+    public struct SolverSettings
+    {
+        [FieldOffset(0)] public uint StructSize;
+        [FieldOffset(4)] public uint InternalCookie;
+        [FieldOffset(8)] public int MaxIterations;
+        [FieldOffset(12)] public int MaxSubsteps;
+        [FieldOffset(16)] public double Damping;
+        [FieldOffset(24)] public double ToleranceMm;
+        [FieldOffset(32)] public double LengthScaleMm;
+        [FieldOffset(40)] public double MaxDriveStepDeg;
+        [FieldOffset(48)] public double MaxDriveStepMm;
+        [FieldOffset(56)] public int UseDenseBackend;
+        [FieldOffset(60)] public int Reserved;
+    }
+
+    [StructLayout(LayoutKind.Explicit, Size = 96)]
+    public struct SolveReport
+    {
+        [FieldOffset(0)] public uint StructSize;
+        [FieldOffset(4)] public int Converged;
+        [FieldOffset(8)] public int Termination;
+        [FieldOffset(12)] public int Iterations;
+        [FieldOffset(16)] public int Factorizations;
+        [FieldOffset(20)] public int Substeps;
+        [FieldOffset(24)] public int ActiveLimitCount;
+        [FieldOffset(28)] public int ClampedDriveCount;
+        [FieldOffset(32)] public int WorstJoint;
+        [FieldOffset(36)] public int Reserved;
+        [FieldOffset(40)] public double ResidualMm;
+        [FieldOffset(48)] public double StructuralResidualMm;
+        [FieldOffset(56)] public double DriveResidualMm;
+        [FieldOffset(64)] public double SolveTimeMs;
+        [FieldOffset(72)] public double SingularityMeasure;
+        [FieldOffset(80)] public int Reachable;
+        [FieldOffset(84)] public int TargetCount;
+        [FieldOffset(88)] public double TargetDistanceMm;
+        public bool IsConverged { get { return Converged != 0; } }
+        public bool IsReachable { get { return Reachable != 0; } }
+    }
+
+    [StructLayout(LayoutKind.Explicit, Size = 72)]
+    public struct JointState
+    {
+        [FieldOffset(0)] public uint StructSize;
+        [FieldOffset(4)] public int Type;
+        [FieldOffset(8)] public int Driven;
+        [FieldOffset(12)] public int DriveClamped;
+        [FieldOffset(16)] public int LimitActive;
+        [FieldOffset(20)] public int CoordinateCount;
+        [FieldOffset(24)] public double Value;
+        [FieldOffset(32)] public double DriveRequest;
+        [FieldOffset(40)] public double DriveTarget;
+        [FieldOffset(48)] public double Coordinate0;
+        [FieldOffset(56)] public double Coordinate1;
+        [FieldOffset(64)] public double Coordinate2;
+    }
+
+    [StructLayout(LayoutKind.Explicit, Size = 56)]
+    public struct ValidationReport
+    {
+        [FieldOffset(0)] public uint StructSize;
+        [FieldOffset(4)] public int BodyCount;
+        [FieldOffset(8)] public int MovingBodyCount;
+        [FieldOffset(12)] public int JointCount;
+        [FieldOffset(16)] public int DriveCount;
+        [FieldOffset(20)] public int LoopCount;
+        [FieldOffset(24)] public int GrublerDof;
+        [FieldOffset(28)] public int Mobility;
+        [FieldOffset(32)] public int RedundantConstraints;
+        [FieldOffset(36)] public int UndrivenDof;
+        [FieldOffset(40)] public int MessageCount;
+        [FieldOffset(44)] public int ErrorCount;
+        [FieldOffset(48)] public int WarningCount;
+        [FieldOffset(52)] public int Reserved;
+    }
+
+    // The text is read from a fixed 256-byte buffer after the call (see Native.MessageText).
+    [StructLayout(LayoutKind.Explicit, Size = 280)]
+    public struct NativeMessage
+    {
+        [FieldOffset(0)] public uint StructSize;
+        [FieldOffset(4)] public int Code;
+        [FieldOffset(8)] public int Severity;
+        [FieldOffset(12)] public int Body;
+        [FieldOffset(16)] public int Joint;
+        [FieldOffset(20)] public int Reserved;
+        [FieldOffset(24)] public byte Text0;  // first of KJ_MESSAGE_TEXT_CAPACITY bytes
+    }
+
+    public static class JointType
+    {
+        public const int Revolute = 0, Prismatic = 1, Spherical = 2, Universal = 3;
+    }
+
+    public static class Status
+    {
+        public const int Ok = 0, InvalidArgument = 1, NullPointer = 2, InvalidHandle = 3, OutOfRange = 4, NotFound = 5,
+            DuplicateName = 6, Capacity = 7, StructSize = 8, InvalidState = 9, Numeric = 10, OutOfMemory = 11, AbiMismatch = 12,
+            Internal = 13;
+    }
+
+    public static class Native
+    {
+        public const string Library = "kinematic_joints";
+        public const int AbiVersion = 1;
+        public const int VersionNumber = 100;
+        public const int World = -1;
+        public const int MessageTextCapacity = 256;
+
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_version_number();
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern IntPtr kj_version_string();
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_check_abi(int headerAbiVersion);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern IntPtr kj_status_string(int status);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern IntPtr kj_last_error_message();
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_create(out ulong mechanism);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_destroy(ulong mechanism);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_body_def_init(ref BodyDef def, uint size);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_add_body(ulong m, ref BodyDef def, out int body);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_find_body(ulong m, byte[] utf8Name, out int body);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_joint_def_init(ref JointDef def, uint size);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_add_joint(ulong m, ref JointDef def, out int joint);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_find_joint(ulong m, byte[] utf8Name, out int joint);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_joint_set_drive(ulong m, int joint, double value);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_joint_clear_drive(ulong m, int joint);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_set_drive_values(ulong m, int[] joints, double[] values, int count);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_joint_set_limits(ulong m, int joint, int useLimits, double lower, double upper);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_solver_settings_init(ref SolverSettings settings, uint size);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_set_solver_settings(ulong m, ref SolverSettings settings);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_get_solver_settings(ulong m, out SolverSettings settings);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_solve(ulong m, out SolveReport report);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_get_solve_report(ulong m, out SolveReport report);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_body_count(ulong m, out int count);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_joint_count(ulong m, out int count);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_body_get_pose(ulong m, int body, out Pose pose);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_body_set_pose(ulong m, int body, ref Pose pose);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_get_body_poses(ulong m, [Out] Pose[] poses, int capacity, out int count);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_joint_get_value(ulong m, int joint, out double value);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_joint_get_coordinates(ulong m, int joint, [Out] double[] values, int capacity, out int count);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_get_joint_values(ulong m, [Out] double[] values, int capacity, out int count);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_joint_get_state(ulong m, int joint, out JointState state);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_validate(ulong m, out ValidationReport report);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_get_message(ulong m, int index, IntPtr message);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_active_joint_count(ulong m, out int count);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_get_active_joints(ulong m, [Out] int[] joints, int capacity, out int count);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_solve_inverse(ulong m, int link, Vec3 localPoint, Vec3 worldTarget, [Out] double[] values, int capacity, out int reachable);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_drive_to_position(ulong m, int link, Vec3 localPoint, Vec3 worldTarget, out int reachable);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_set_target(ulong m, int link, Vec3 localPoint, Vec3 worldTarget);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_set_target_pose(ulong m, int link, Vec3 localPoint, ref Pose worldPose);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_clear_target(ulong m, int link);
+
+        // UTF-8 text from a NUL-terminated library string (static or thread-local, never freed here).
+        public static string Utf8(IntPtr text)
+        {
+            if (text == IntPtr.Zero) return "";
+            int length = 0;
+            while (Marshal.ReadByte(text, length) != 0) ++length;
+            byte[] bytes = new byte[length];
+            Marshal.Copy(text, bytes, 0, length);
+            return System.Text.Encoding.UTF8.GetString(bytes);
+        }
+
+        public static byte[] Utf8Z(string text)
+        {
+            byte[] bytes = System.Text.Encoding.UTF8.GetBytes(text ?? "");
+            byte[] z = new byte[bytes.Length + 1];
+            Array.Copy(bytes, z, bytes.Length);
+            return z;
+        }
+
+        public static string LastError() { return Utf8(kj_last_error_message()); }
+    }
+}

@@ -1,0 +1,367 @@
+// Mono tests of the C# binding against the real shared library. Prints "N passed, N failed".
+// Usage: mono KinematicJointsTests.exe ABI_LAYOUT_FILE
+using System;
+using System.Collections.Generic;
+using System.IO;
+using System.Runtime.InteropServices;
+using KinematicJoints;
+using KinematicJoints.Unity;
+
+static class Program
+{
+    static int passed, failed;
+
+    static void Check(bool condition, string what)
+    {
+        if (condition) { ++passed; return; }
+        ++failed;
+        Console.Error.WriteLine("FAILED: " + what);
+    }
+
+    static double Wrap(double deg) { return Math.IEEERemainder(deg, 360.0); }
+
+    static int Main(string[] args)
+    {
+        Run("struct layouts agree with the C compiler", () => LayoutAgrees(args.Length > 0 ? args[0] : null));
+        Run("fourbar follows Freudenstein", FourbarFollowsFreudenstein);
+        Run("delta19 follows its closed-form forward kinematics", Delta19FollowsClosedForm);
+        Run("delta19 inverse round trip", Delta19InverseRoundTrip);
+        Run("bad calls raise with the library's message", BadCallsRaise);
+        Run("disposal and finalizers release mechanisms", DisposalIsSafe);
+        Run("Unity frames convert consistently", UnityFramesAreConsistent);
+        Run("a fourbar built from Unity component data follows Freudenstein", UnityBuiltFourbar);
+        Console.WriteLine(passed + " passed, " + failed + " failed");
+        return failed == 0 ? 0 : 1;
+    }
+
+    static void Run(string name, Action test)
+    {
+        try { test(); }
+        catch (Exception e) { ++failed; Console.Error.WriteLine("FAILED: " + name + ": " + e); }
+    }
+
+    // ---- layout: every size and offset from tests/c/print_layout.c
+    static readonly Dictionary<string, Type> Structs = new Dictionary<string, Type>
+    {
+        { "kj_vec3", typeof(Vec3) }, { "kj_quat", typeof(Quat) }, { "kj_pose", typeof(Pose) }, { "kj_body_def", typeof(BodyDef) },
+        { "kj_joint_def", typeof(JointDef) }, { "kj_solver_settings", typeof(SolverSettings) }, { "kj_solve_report", typeof(SolveReport) },
+        { "kj_joint_state", typeof(JointState) }, { "kj_validation_report", typeof(ValidationReport) }, { "kj_message", typeof(NativeMessage) },
+    };
+
+    static string PascalCase(string field)
+    {
+        if (field == "text") return "Text0";
+        if (field == "coordinates") return "Coordinate0";
+        string[] parts = field.Split('_');
+        string result = "";
+        foreach (string p in parts) result += p.Length == 0 ? "" : char.ToUpperInvariant(p[0]) + p.Substring(1);
+        return result.Replace("Mm", "Mm");
+    }
+
+    static void LayoutAgrees(string file)
+    {
+        Check(file != null && File.Exists(file), "layout file given: " + file);
+        if (file == null || !File.Exists(file)) return;
+        int checkedCount = 0;
+        foreach (string line in File.ReadAllLines(file))
+        {
+            string[] words = line.Split(' ');
+            string[] key = words[0].Split('.');
+            Type type = Structs[key[0]];
+            int expected = int.Parse(words[2]);
+            int actual = words[1] == "size" ? Marshal.SizeOf(type) : (int)Marshal.OffsetOf(type, PascalCase(key[1]));
+            Check(actual == expected, words[0] + ": C# " + actual + ", C " + expected);
+            ++checkedCount;
+        }
+        Check(checkedCount >= 80, "layout lines checked: " + checkedCount);
+    }
+
+    // ---- fourbar through the binding
+    static double Freudenstein(double crankDeg, double sign)
+    {
+        double a = 60, b = 180, c = 120, d = 200, t2 = crankDeg * Math.PI / 180;
+        double k1 = d / a, k2 = d / c, k3 = (a * a - b * b + c * c + d * d) / (2 * a * c);
+        double A = Math.Cos(t2) - k1 - k2 * Math.Cos(t2) + k3, B = -2 * Math.Sin(t2), C = k1 - (k2 + 1) * Math.Cos(t2) + k3;
+        return 2 * Math.Atan2(-B + sign * Math.Sqrt(B * B - 4 * A * C), 2 * A) * 180 / Math.PI;
+    }
+
+    // The coupler-rocker pin on the upper branch: |B - A| = 180, |B - O4| = 120, crank at 60 deg.
+    static Vec3 UpperPin(out Vec3 crankTip)
+    {
+        double ax = 60 * Math.Cos(Math.PI / 3), ay = 60 * Math.Sin(Math.PI / 3);
+        double ex = 200 - ax, ey = -ay, dist = Math.Sqrt(ex * ex + ey * ey);
+        double along = (180 * 180 - 120 * 120 + dist * dist) / (2 * dist), across = Math.Sqrt(180 * 180 - along * along);
+        crankTip = new Vec3(ax, ay, 0);
+        return new Vec3(ax + (ex * along - ey * across) / dist, ay + (ey * along + ex * across) / dist, 0);
+    }
+
+    static Vec3 Sub(Vec3 a, Vec3 b) { return new Vec3(a.X - b.X, a.Y - b.Y, a.Z - b.Z); }
+
+    static void FourbarFollowsFreudenstein()
+    {
+        Vec3 A;
+        Vec3 B = UpperPin(out A);
+        Vec3 O4 = new Vec3(200, 0, 0), z = new Vec3(0, 0, 1), zero = new Vec3();
+        double rocker0 = Math.Atan2(B.Y, B.X - 200) * 180 / Math.PI;
+        using (Mechanism m = new Mechanism())
+        {
+            BodyId crank = m.AddBody("crank", zero), coupler = m.AddBody("coupler", A), rocker = m.AddBody("rocker", O4);
+            JointId motor = m.AddJoint("motor", JointType.Revolute, BodyId.World, crank, zero, zero, z, default(Vec3), 60);
+            m.AddJoint("crank_coupler", JointType.Revolute, crank, coupler, A, zero, z);
+            m.AddJoint("coupler_rocker", JointType.Revolute, coupler, rocker, Sub(B, A), Sub(B, O4), z);
+            JointId rockerJoint = m.AddJoint("rocker_ground", JointType.Revolute, BodyId.World, rocker, O4, zero, z, default(Vec3), rocker0);
+            double sign = Math.Abs(Wrap(Freudenstein(60, 1) - rocker0)) < Math.Abs(Wrap(Freudenstein(60, -1) - rocker0)) ? 1 : -1;
+            double worst = 0;
+            for (int step = 0; step <= 360; step += 5)
+            {
+                m.SetDrive(motor, 60 + step);
+                Check(m.Solve().IsConverged, "fourbar converged at crank " + (60 + step));
+                worst = Math.Max(worst, Math.Abs(Wrap(m.GetValue(rockerJoint) - Freudenstein(60 + step, sign))));
+            }
+            Check(worst < 1e-6, "fourbar rocker within 1e-6 deg of Freudenstein (worst " + worst + ")");
+            ValidationMessage[] messages;
+            ValidationReport v = m.Validate(out messages);
+            Check(v.GrublerDof == -2 && v.Mobility == 1 && v.LoopCount == 1, "fourbar Grubler -2, mobility 1");
+            Check(messages.Length > 0 && messages[0].Text.Length > 0, "validation message text read");
+            Check(m.FindJoint("coupler_rocker").Index == 2, "find joint by name");
+        }
+    }
+
+    // ---- delta19 through the binding
+    const double Rb = 200, La = 350, Lr = 800, h = 40, rp = 60, Alpha = 30 * Math.PI / 180;
+
+    static Vec3 Add(Vec3 a, Vec3 b) { return new Vec3(a.X + b.X, a.Y + b.Y, a.Z + b.Z); }
+    static Vec3 Scale(Vec3 a, double s) { return new Vec3(a.X * s, a.Y * s, a.Z * s); }
+    static Vec3 Cross(Vec3 a, Vec3 b) { return new Vec3(a.Y * b.Z - a.Z * b.Y, a.Z * b.X - a.X * b.Z, a.X * b.Y - a.Y * b.X); }
+    static double Dot(Vec3 a, Vec3 b) { return a.X * b.X + a.Y * b.Y + a.Z * b.Z; }
+    static Vec3 Unit(Vec3 a) { return Scale(a, 1 / Math.Sqrt(Dot(a, a))); }
+
+    class Delta { public Mechanism M; public BodyId Platform; public JointId[] Motors = new JointId[3]; public JointId Tcp; public double Zp; }
+
+    static Delta BuildDelta()
+    {
+        Delta d = new Delta();
+        Mechanism m = d.M = new Mechanism();
+        double radial = Rb + La * Math.Cos(Alpha) - rp;
+        d.Zp = -La * Math.Sin(Alpha) - Math.Sqrt(Lr * Lr - radial * radial);
+        Vec3 C = new Vec3(0, 0, d.Zp), zero = new Vec3();
+        BodyId baseBody = m.AddBody("base", zero, true);
+        d.Platform = m.AddBody("platform", C);
+        BodyId outer = m.AddBody("tele_outer", zero), inner = m.AddBody("tele_inner", C), tcp = m.AddBody("tcp", C);
+        for (int i = 0; i < 3; ++i)
+        {
+            double phi = 2 * Math.PI * i / 3;
+            Vec3 u = new Vec3(Math.Cos(phi), Math.Sin(phi), 0), t = new Vec3(-Math.Sin(phi), Math.Cos(phi), 0);
+            Vec3 M = Scale(u, Rb), E = Add(M, Add(Scale(u, La * Math.Cos(Alpha)), new Vec3(0, 0, -La * Math.Sin(Alpha)))), P = Add(C, Scale(u, rp));
+            BodyId arm = m.AddBody("arm_" + i, M);
+            d.Motors[i] = m.AddJoint("motor_" + i, JointType.Revolute, baseBody, arm, M, zero, t);
+            m.SetLimits(d.Motors[i], true, -45, 75);
+            for (int s = 0; s < 2; ++s)
+            {
+                double side = s == 0 ? 1 : -1;
+                Vec3 top = Add(E, Scale(t, side * h)), bottom = Add(P, Scale(t, side * h));
+                BodyId rod = m.AddBody("rod_" + i + "_" + s, top);
+                m.AddJoint(null, JointType.Universal, arm, rod, Sub(top, M), zero, t, Unit(Cross(t, Sub(P, E))));
+                m.AddJoint(null, JointType.Spherical, rod, d.Platform, Sub(bottom, top), Sub(bottom, C), new Vec3(0, 0, 1));
+            }
+            m.SetDrive(d.Motors[i], 0);
+        }
+        m.AddJoint("tele_top", JointType.Universal, baseBody, outer, zero, zero, new Vec3(1, 0, 0), new Vec3(0, 1, 0));
+        m.AddJoint("tele_slide", JointType.Prismatic, outer, inner, zero, zero, new Vec3(0, 0, -1));
+        m.AddJoint("tele_bottom", JointType.Spherical, inner, d.Platform, zero, zero, new Vec3(0, 0, 1));
+        d.Tcp = m.AddJoint("tcp_rot", JointType.Revolute, d.Platform, tcp, zero, zero, new Vec3(0, 0, 1));
+        m.SetDrive(d.Tcp, 0);
+        return d;
+    }
+
+    // Three-sphere intersection: the platform centre for motor angles q (deg).
+    static Vec3 DeltaForward(double[] q)
+    {
+        Vec3[] s = new Vec3[3];
+        for (int i = 0; i < 3; ++i)
+        {
+            double phi = 2 * Math.PI * i / 3, angle = Alpha + q[i] * Math.PI / 180;
+            double r = Rb + La * Math.Cos(angle) - rp;
+            s[i] = new Vec3(r * Math.Cos(phi), r * Math.Sin(phi), -La * Math.Sin(angle));
+        }
+        Vec3 ex = Unit(Sub(s[1], s[0]));
+        double dd = Math.Sqrt(Dot(Sub(s[1], s[0]), Sub(s[1], s[0]))), ii = Dot(ex, Sub(s[2], s[0]));
+        Vec3 ey = Unit(Sub(Sub(s[2], s[0]), Scale(ex, ii))), ez = Cross(ex, ey);
+        double jj = Dot(ey, Sub(s[2], s[0])), x = dd / 2, y = (ii * ii + jj * jj) / (2 * jj) - ii / jj * x, z = Math.Sqrt(Lr * Lr - x * x - y * y);
+        Vec3 a = Add(s[0], Add(Scale(ex, x), Add(Scale(ey, y), Scale(ez, z)))), b = Add(s[0], Add(Scale(ex, x), Add(Scale(ey, y), Scale(ez, -z))));
+        return a.Z < b.Z ? a : b;
+    }
+
+    static void Delta19FollowsClosedForm()
+    {
+        Delta d = BuildDelta();
+        using (d.M)
+        {
+            ValidationMessage[] messages;
+            ValidationReport v = d.M.Validate(out messages);
+            Check(v.JointCount == 19 && v.Mobility == 4 && v.UndrivenDof == 0, "delta19 validation: 19 joints, mobility 4");
+            Pose[] poses = new Pose[d.M.BodyCount];
+            double worst = 0;
+            for (int k = 0; k < 200; k += 4)
+            {
+                double[] q = new double[3];
+                for (int i = 0; i < 3; ++i) q[i] = 20 * Math.Sin(2 * Math.PI * k / 200 + 2 * Math.PI * i / 3);
+                d.M.SetDriveValues(new[] { d.Motors[0].Index, d.Motors[1].Index, d.Motors[2].Index, d.Tcp.Index },
+                                   new[] { q[0], q[1], q[2], 90 * Math.Sin(2 * Math.PI * k / 400) });
+                Check(d.M.Solve().IsConverged, "delta19 converged at step " + k);
+                Check(d.M.GetBodyPoses(poses) == poses.Length, "bulk pose read");
+                Vec3 p = poses[d.Platform.Index].Position;
+                worst = Math.Max(worst, Math.Sqrt(Dot(Sub(p, DeltaForward(q)), Sub(p, DeltaForward(q)))));
+                Check(Math.Abs(poses[d.Platform.Index].Rotation.W) > 1 - 1e-12, "platform orientation kept");
+            }
+            Check(worst < 1e-6, "delta19 platform within 1e-6 mm of the closed form (worst " + worst + ")");
+        }
+    }
+
+    static void Delta19InverseRoundTrip()
+    {
+        Delta d = BuildDelta();
+        using (d.M)
+        {
+            double[] q = { 12, -7, 3 };
+            for (int i = 0; i < 3; ++i) d.M.SetDrive(d.Motors[i], q[i]);
+            d.M.Solve();
+            Vec3 reached = d.M.GetPose(d.Platform).Position;
+            d.M.SetDrive(d.Motors[0], 0);
+            d.M.Solve();
+            double[] values = new double[d.M.ActiveJoints().Length];
+            Check(d.M.SolveInverse(d.Platform, new Vec3(), reached, values), "reachable");
+            for (int i = 0; i < 3; ++i) Check(Math.Abs(values[i] - q[i]) < 1e-6, "inverse motor " + i + ": " + values[i]);
+            Check(!d.M.DriveToPosition(d.Platform, new Vec3(), new Vec3(0, 0, -3000)), "far target unreachable");
+        }
+    }
+
+    static void BadCallsRaise()
+    {
+        using (Mechanism m = new Mechanism())
+        {
+            BodyId b = m.AddBody("link", new Vec3());
+            try
+            {
+                m.AddJoint("self", JointType.Revolute, b, b, new Vec3(), new Vec3(), new Vec3(0, 0, 1));
+                Check(false, "a joint to itself raises");
+            }
+            catch (KjException e)
+            {
+                Check(e.Status == Status.InvalidArgument, "status InvalidArgument");
+                Check(e.Message.Contains("two different bodies") && e.Message.StartsWith("kj_mechanism_add_joint"), "library message: " + e.Message);
+            }
+            try
+            {
+                m.SetDrive(new JointId(7), 1);
+                Check(false, "unknown joint raises");
+            }
+            catch (KjException e) { Check(e.Status == Status.OutOfRange && e.Message.Contains("not a joint"), e.Message); }
+            try
+            {
+                m.GetBodyPoses(new Pose[0]);
+                Check(false, "too small an array raises");
+            }
+            catch (KjException e) { Check(e.Status == Status.Capacity, e.Message); }
+            Check(m.JointCount == 0 && m.BodyCount == 1, "failed calls changed nothing");
+        }
+    }
+
+    static void DisposalIsSafe()
+    {
+        Mechanism m = new Mechanism();
+        m.Dispose();
+        m.Dispose();
+        try { m.Solve(); Check(false, "disposed mechanism refuses calls"); }
+        catch (ObjectDisposedException) { Check(true, "disposed"); }
+        for (int i = 0; i < 200; ++i) new Mechanism().AddBody("b", new Vec3());  // left to the finalizer
+        GC.Collect();
+        GC.WaitForPendingFinalizers();
+        using (Mechanism fresh = new Mechanism()) Check(fresh.BodyCount == 0, "library usable after finalizers ran");
+    }
+
+    // ---- Unity conversions
+    static double[] Rotate(double x, double y, double z, double w, double[] v)
+    {
+        // v' = v + 2w (q x v) + 2 q x (q x v)
+        double[] q = { x, y, z };
+        double[] c1 = { q[1] * v[2] - q[2] * v[1], q[2] * v[0] - q[0] * v[2], q[0] * v[1] - q[1] * v[0] };
+        double[] c2 = { q[1] * c1[2] - q[2] * c1[1], q[2] * c1[0] - q[0] * c1[2], q[0] * c1[1] - q[1] * c1[0] };
+        return new[] { v[0] + 2 * w * c1[0] + 2 * c2[0], v[1] + 2 * w * c1[1] + 2 * c2[1], v[2] + 2 * w * c1[2] + 2 * c2[2] };
+    }
+
+    static void UnityFramesAreConsistent()
+    {
+        UnityVector p = new UnityVector(0.25, 1.5, -0.75);
+        UnityVector back = UnityFrames.Position(UnityFrames.Position(p));
+        Check(Math.Abs(back.x - p.x) + Math.Abs(back.y - p.y) + Math.Abs(back.z - p.z) < 1e-15, "position round trip");
+        Vec3 lib = UnityFrames.Position(p);
+        Check(lib.X == 250 && lib.Y == -750 && lib.Z == 1500, "Unity y up becomes z up, metres become mm");
+        // Rotating then converting equals converting then rotating.
+        double s = Math.Sin(0.35), c = Math.Cos(0.35);
+        UnityRotation uq = new UnityRotation(0.3 * s, 0.5 * s, Math.Sqrt(1 - 0.34) * s, c);
+        double[] v = { 0.2, -0.4, 0.9 };
+        double[] rotatedUnity = Rotate(uq.x, uq.y, uq.z, uq.w, v);
+        Vec3 expected = UnityFrames.Direction(new UnityVector(rotatedUnity[0], rotatedUnity[1], rotatedUnity[2]));
+        Quat lq = UnityFrames.Rotation(uq);
+        Vec3 lv = UnityFrames.Direction(new UnityVector(v[0], v[1], v[2]));
+        double[] rotatedLib = Rotate(lq.X, lq.Y, lq.Z, lq.W, new[] { lv.X, lv.Y, lv.Z });
+        Check(Math.Abs(rotatedLib[0] - expected.X) + Math.Abs(rotatedLib[1] - expected.Y) + Math.Abs(rotatedLib[2] - expected.Z) < 1e-12,
+              "rotations commute with the frame change");
+        Check(UnityFrames.JointValue(JointType.Revolute, 30) == -30 && UnityFrames.JointValue(JointType.Prismatic, 0.5) == 500,
+              "angles change sign, metres become mm");
+        double lower, upper;
+        UnityFrames.Limits(JointType.Revolute, -10, 40, out lower, out upper);
+        Check(lower == -40 && upper == 10, "revolute limits stay ordered");
+    }
+
+    // The fourbar laid out in Unity's x-y plane (axes along Unity z), built from component data.
+    static void UnityBuiltFourbar()
+    {
+        Vec3 A;
+        Vec3 B = UpperPin(out A);
+        Func<Vec3, UnityVector> m = v => new UnityVector(v.X / 1000, v.Y / 1000, v.Z / 1000);  // mm in the x-y plane, as Unity metres
+        UnityVector axis = new UnityVector(0, 0, 1);
+        Vec3 O4 = new Vec3(200, 0, 0);
+        double rocker0 = Math.Atan2(B.Y, B.X - 200) * 180 / Math.PI;
+        var bodies = new List<BodyData>
+        {
+            new BodyData { Name = "frame", IsFixed = true }, new BodyData { Name = "crank" },
+            new BodyData { Name = "coupler", Position = m(A) }, new BodyData { Name = "rocker", Position = m(O4) },
+        };
+        var joints = new List<JointData>
+        {
+            new JointData { Name = "motor", BodyA = "frame", BodyB = "crank", AxisA = axis, Driven = true, DriveValue = 0 },
+            new JointData { Name = "crank_coupler", BodyA = "crank", BodyB = "coupler", AnchorA = m(A), AxisA = axis },
+            new JointData { Name = "coupler_rocker", BodyA = "coupler", BodyB = "rocker", AnchorA = m(Sub(B, A)), AnchorB = m(Sub(B, O4)), AxisA = axis },
+            new JointData { Name = "rocker_ground", BodyA = "frame", BodyB = "rocker", AnchorA = m(O4), AxisA = axis },
+        };
+        using (BuiltMechanism built = MechanismBuilder.Build(bodies, joints))
+        {
+            double sign = Math.Abs(Wrap(Freudenstein(60, 1) - rocker0)) < Math.Abs(Wrap(Freudenstein(60, -1) - rocker0)) ? 1 : -1;
+            double worst = 0;
+            var list = new List<BuiltMechanism> { built };
+            var reports = new SolveReport[1];
+            UnityVector[] positions = new UnityVector[4];
+            UnityRotation[] rotations = new UnityRotation[4];
+            for (int step = 0; step <= 360; step += 10)
+            {
+                built.SetDrive("motor", step);  // Unity's angle: from the assembled 60 deg
+                SceneSolver.SolveAll(list, reports);
+                Check(reports[0].IsConverged, "Unity fourbar converged at " + step);
+                // In Unity's numbers the crank turns x towards y: the rocker follows Freudenstein there.
+                double rocker = rocker0 + built.JointValue("rocker_ground");
+                worst = Math.Max(worst, Math.Abs(Wrap(rocker - Freudenstein(60 + step, sign))));
+                built.ReadPoses(positions, rotations);
+                Check(Math.Abs(positions[2].z) < 1e-12, "coupler stays in Unity's x-y plane");
+            }
+            Check(worst < 1e-6, "Unity-built fourbar within 1e-6 deg (worst " + worst + ")");
+        }
+        try
+        {
+            MechanismBuilder.Build(bodies, new List<JointData> { new JointData { Name = "bad", BodyB = "missing" } });
+            Check(false, "unknown body in component data raises");
+        }
+        catch (ArgumentException e) { Check(e.Message.Contains("missing"), e.Message); }
+    }
+}
