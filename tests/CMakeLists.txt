@@ -67,3 +67,11 @@ if(NOT KJ_SANITIZE)
       "LD_LIBRARY_PATH=$<TARGET_FILE_DIR:kinematic_joints>;MONO_PATH=${KJ_CSHARP_DIR}")
   endif()
 endif()
+
+# The Unity components type-check against the slice of UnityEngine they use (Unity is not installed here).
+if(KJ_MCS)
+  file(GLOB KJ_UNITY_SOURCES ${PROJECT_SOURCE_DIR}/bindings/unity/Runtime/*.cs)
+  add_test(NAME unity_components_compile COMMAND ${KJ_MCS} -langversion:7 -warnaserror -nologo -target:library
+           -out:${CMAKE_CURRENT_BINARY_DIR}/unity_components_check.dll "${PROJECT_SOURCE_DIR}/bindings/unity/Tests~/UnityEngineStub.cs"
+           ${KJ_UNITY_SOURCES} ${KJ_CSHARP_SOURCES})
+endif()

@@ -1,0 +1,43 @@
+// A joint between two links (Transforms), named and laid out as in realvirtual's Kinematic Joints.
+// Anchors and axes are in each link's local frame, in Unity's units (metres, degrees).
+using UnityEngine;
+
+namespace KinematicJoints.Unity
+{
+    public enum KinematicJointType { Revolute = 0, Prismatic = 1, Spherical = 2, Universal = 3 }
+
+    public class KinematicJoint : MonoBehaviour
+    {
+        public KinematicJointType type = KinematicJointType.Revolute;
+        [Tooltip("Empty: the world")] public Transform bodyA;
+        public Transform bodyB;
+        public Vector3 anchorA, anchorB;
+        public Vector3 axisA = Vector3.forward;
+        [Tooltip("Universal: the secondary axis on body B. Revolute/prismatic: leave zero")] public Vector3 axisB;
+        public bool useLimits;
+        public float lowerLimit, upperLimit;
+        [Tooltip("Driven By: an active joint whose value is set from Drive Value")] public bool drivenBy;
+        public float driveValue;
+        [Tooltip("Read back after every solve")] public float currentValue;
+
+        // The plain data the builder reads (see MechanismBuilder, covered by the Mono tests).
+        public JointData ToData(string bodyAName, string bodyBName)
+        {
+            return new JointData
+            {
+                Name = name, Type = (int)type, BodyA = bodyAName, BodyB = bodyBName,
+                AnchorA = Frames.From(anchorA), AnchorB = Frames.From(anchorB), AxisA = Frames.From(axisA), AxisB = Frames.From(axisB),
+                UseLimits = useLimits, LowerLimit = lowerLimit, UpperLimit = upperLimit, Driven = drivenBy, DriveValue = driveValue,
+            };
+        }
+    }
+
+    // UnityEngine types to and from the plain structs the builder takes.
+    internal static class Frames
+    {
+        public static UnityVector From(Vector3 v) { return new UnityVector(v.x, v.y, v.z); }
+        public static UnityRotation From(Quaternion q) { return new UnityRotation(q.x, q.y, q.z, q.w); }
+        public static Vector3 To(UnityVector v) { return new Vector3((float)v.x, (float)v.y, (float)v.z); }
+        public static Quaternion To(UnityRotation q) { return new Quaternion((float)q.x, (float)q.y, (float)q.z, (float)q.w); }
+    }
+}

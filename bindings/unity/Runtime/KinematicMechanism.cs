@@ -1,0 +1,143 @@
+// A closed-chain mechanism: its KinematicJoints (in children) and the links they join. Its own Transform
+// is the fixed base. Every mechanism of a scene is solved in one call per FixedUpdate (KinematicScene).
+using System.Collections.Generic;
+using UnityEngine;
+
+namespace KinematicJoints.Unity
+{
+    [DisallowMultipleComponent]
+    public class KinematicMechanism : MonoBehaviour
+    {
+        [Header("Solver")]
+        public int solverIterations = 50;
+        public double damping = 1e-10;
+        [Tooltip("Largest constraint error accepted, mm")] public double tolerance = 1e-10;
+
+        [Header("Status")]
+        public bool converged;
+        [Tooltip("Largest constraint error, mm")] public float residualError;
+        [Tooltip("Milliseconds")] public float solveTime;
+
+        private BuiltMechanism built;
+        private KinematicJoint[] joints = new KinematicJoint[0];
+        private readonly List<Transform> links = new List<Transform>();
+        private readonly List<KinematicTarget> targets = new List<KinematicTarget>();
+        private UnityVector[] positions = new UnityVector[0];
+        private UnityRotation[] rotations = new UnityRotation[0];
+
+        internal BuiltMechanism Built { get { return built; } }
+
+        void OnEnable()
+        {
+            Rebuild();
+            KinematicScene.Register(this);
+        }
+
+        void OnDisable()
+        {
+            KinematicScene.Unregister(this);
+            if (built != null) built.Dispose();
+            built = null;
+        }
+
+        // Reads the joints under this GameObject and builds the native mechanism from them.
+        public void Rebuild()
+        {
+            if (built != null) built.Dispose();
+            joints = GetComponentsInChildren<KinematicJoint>();
+            links.Clear();
+            links.Add(transform);
+            var bodies = new List<BodyData> { Body(transform, true) };
+            var data = new List<JointData>();
+            foreach (KinematicJoint j in joints)
+            {
+                foreach (Transform link in new[] { j.bodyA, j.bodyB })
+                {
+                    if (link != null && !links.Contains(link))
+                    {
+                        links.Add(link);
+                        bodies.Add(Body(link, false));
+                    }
+                }
+                data.Add(j.ToData(j.bodyA == null ? null : NameOf(j.bodyA), NameOf(j.bodyB)));
+            }
+            built = MechanismBuilder.Build(bodies, data);
+            SolverSettings s = built.Mechanism.Settings;
+            s.MaxIterations = solverIterations;
+            s.Damping = damping;
+            s.ToleranceMm = tolerance;
+            built.Mechanism.Settings = s;
+            positions = new UnityVector[links.Count];
+            rotations = new UnityRotation[links.Count];
+        }
+
+        // "Validate": the library's report, in the console.
+        public void Validate()
+        {
+            if (built == null) Rebuild();
+            ValidationMessage[] messages;
+            ValidationReport r = built.Mechanism.Validate(out messages);
+            Debug.Log(name + ": " + r.JointCount + " joints, " + r.LoopCount + " loops, Grubler " + r.GrublerDof + ", mobility " +
+                      r.Mobility + ", undriven " + r.UndrivenDof);
+            foreach (ValidationMessage m in messages) Debug.LogWarning(name + ": " + m.Text);
+        }
+
+        // "Solve Now": one solve outside FixedUpdate.
+        public void SolveNow()
+        {
+            PushInputs();
+            Apply(built.Mechanism.Solve());
+        }
+
+        internal void AddTarget(KinematicTarget t) { if (!targets.Contains(t)) targets.Add(t); }
+        internal void RemoveTarget(KinematicTarget t)
+        {
+            targets.Remove(t);
+            if (built != null && t.targetLink != null) built.Mechanism.ClearTarget(built.Bodies[NameOf(t.targetLink)]);
+        }
+
+        internal void PushInputs()
+        {
+            if (built == null) return;
+            foreach (KinematicJoint j in joints) if (j.drivenBy) built.SetDrive(j.name, j.driveValue);
+            foreach (KinematicTarget t in targets)
+            {
+                BodyId link = built.Bodies[NameOf(t.targetLink)];
+                if (t.trackingActive)
+                {
+                    built.Mechanism.SetTarget(link, UnityFrames.Position(Frames.From(t.localPoint)), UnityFrames.Position(Frames.From(t.transform.position)));
+                }
+                else
+                {
+                    built.Mechanism.ClearTarget(link);
+                }
+            }
+        }
+
+        internal void Apply(SolveReport report)
+        {
+            converged = report.IsConverged;
+            residualError = (float)report.ResidualMm;
+            solveTime = (float)report.SolveTimeMs;
+            built.ReadPoses(positions, rotations);
+            for (int i = 1; i < links.Count; ++i)  // the base (index 0) is not moved by the solver
+            {
+                links[i].SetPositionAndRotation(Frames.To(positions[i]), Frames.To(rotations[i]));
+            }
+            foreach (KinematicJoint j in joints) j.currentValue = (float)built.JointValue(j.name);
+            foreach (KinematicTarget t in targets)
+            {
+                t.reachable = report.IsReachable;
+                t.remainingDistance = (float)(report.TargetDistanceMm / UnityFrames.MillimetresPerMetre);
+            }
+        }
+
+        private static BodyData Body(Transform t, bool isFixed)
+        {
+            return new BodyData { Name = NameOf(t), Position = Frames.From(t.position), Rotation = Frames.From(t.rotation), IsFixed = isFixed };
+        }
+
+        // Transforms may share names: the instance id keeps body names unique.
+        private static string NameOf(Transform t) { return t.name + "#" + t.GetInstanceID(); }
+    }
+}

@@ -1,0 +1,18 @@
+// realvirtual's KinematicTarget: this GameObject's position is where `localPoint` of `targetLink` should be.
+using UnityEngine;
+
+namespace KinematicJoints.Unity
+{
+    public class KinematicTarget : MonoBehaviour
+    {
+        public KinematicMechanism mechanism;
+        public Transform targetLink;
+        [Tooltip("On the target link, in its local frame (metres)")] public Vector3 localPoint;
+        public bool trackingActive = true;
+        [Tooltip("Read back: the target was met with no drive at a limit")] public bool reachable;
+        [Tooltip("Read back: remaining distance, metres")] public float remainingDistance;
+
+        void OnEnable() { if (mechanism != null) mechanism.AddTarget(this); }
+        void OnDisable() { if (mechanism != null) mechanism.RemoveTarget(this); }
+    }
+}
