@@ -3,6 +3,9 @@
 #include "kinematic_joints/kj.h"
 #include "reference_mechanisms.h"
 
+#define CHECK_CONTEXT() kj_last_error_message()
+#include "check.h"
+
 #include <math.h>
 #include <stddef.h>
 #include <stdio.h>
@@ -33,19 +36,6 @@ STATIC_ASSERT(offsetof(kj_joint_state, value) == 24, joint_state_value);
 STATIC_ASSERT(sizeof(kj_validation_report) == 56, validation_size);
 STATIC_ASSERT(sizeof(kj_message) == 280, message_size);
 STATIC_ASSERT(offsetof(kj_message, text) == 24, message_text);
-
-static int passed = 0, failed = 0;
-
-#define CHECK(cond)                                                                          \
-    do {                                                                                     \
-        if (cond) {                                                                          \
-            ++passed;                                                                        \
-        } else {                                                                             \
-            ++failed;                                                                        \
-            fprintf(stderr, "%s:%d: check failed: %s (last error: %s)\n", __FILE__, __LINE__, #cond, \
-                    kj_last_error_message());                                                \
-        }                                                                                    \
-    } while (0)
 
 /* A failed call returns `status`, leaves a message naming the call, and changes nothing. */
 #define CHECK_FAILS(call, status)                                                                 \

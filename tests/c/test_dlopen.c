@@ -4,6 +4,8 @@
 #define _POSIX_C_SOURCE 200809L
 #include "kinematic_joints/kj.h"
 
+#include "check.h"
+
 #include <dlfcn.h>
 #include <math.h>
 #include <stdio.h>
@@ -12,17 +14,6 @@
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
 #endif
-
-static int passed = 0, failed = 0;
-#define CHECK(cond)                                                                   \
-    do {                                                                              \
-        if (cond) {                                                                   \
-            ++passed;                                                                 \
-        } else {                                                                      \
-            ++failed;                                                                 \
-            fprintf(stderr, "%s:%d: check failed: %s\n", __FILE__, __LINE__, #cond); \
-        }                                                                             \
-    } while (0)
 
 static void* library;
 
