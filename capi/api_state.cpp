@@ -10,28 +10,6 @@ using namespace kj::api;
 
 namespace {
 
-kj_solve_report to_abi(const SolveReport& r) {
-    kj_solve_report out{};
-    out.struct_size = sizeof out;
-    out.converged = r.converged ? 1 : 0;
-    out.termination = static_cast<int32_t>(r.termination);
-    out.iterations = r.iterations;
-    out.factorizations = r.factorizations;
-    out.substeps = r.substeps;
-    out.active_limit_count = r.active_limit_count;
-    out.clamped_drive_count = r.clamped_drive_count;
-    out.worst_joint = r.worst_joint;
-    out.residual_mm = r.residual_mm;
-    out.structural_residual_mm = r.structural_residual_mm;
-    out.drive_residual_mm = r.drive_residual_mm;
-    out.solve_time_ms = r.solve_time_ms;
-    out.singularity_measure = r.singularity_measure;
-    out.reachable = r.reachable ? 1 : 0;
-    out.target_count = r.target_count;
-    out.target_distance_mm = r.target_distance_mm;
-    return out;
-}
-
 // Coordinates in ABI units: revolute/universal/spherical angles in degrees, prismatic in mm.
 int coordinates_in_abi_units(const Mechanism& m, int joint, double out[3]) {
     const int count = m.joint_coordinates(joint, out);
@@ -52,14 +30,14 @@ KJ_API kj_status kj_mechanism_solve(kj_mechanism_id mechanism, kj_solve_report* 
     return guarded(__func__, [&] {
         Mechanism& m = lookup(mechanism).mechanism;
         const SolveReport& report = kj::solve(m);
-        if (out_report) *out_report = to_abi(report);
+        if (out_report) *out_report = to_abi_report(report);
     });
 }
 
 KJ_API kj_status kj_mechanism_get_solve_report(kj_mechanism_id mechanism, kj_solve_report* out_report) {
     return guarded(__func__, [&] {
         require_pointer(out_report, "out_report");
-        *out_report = to_abi(lookup(mechanism).mechanism.report());
+        *out_report = to_abi_report(lookup(mechanism).mechanism.report());
     });
 }
 

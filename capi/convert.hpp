@@ -69,4 +69,26 @@ inline void require_capacity(int32_t capacity, size_t needed, const char* name) 
 
 inline std::string name_of(const char* text) { return text == nullptr ? std::string() : std::string(text); }
 
+inline kj_solve_report to_abi_report(const SolveReport& r) {
+    kj_solve_report out{};
+    out.struct_size = sizeof out;
+    out.converged = r.converged ? 1 : 0;
+    out.termination = static_cast<int32_t>(r.termination);
+    out.iterations = r.iterations;
+    out.factorizations = r.factorizations;
+    out.substeps = r.substeps;
+    out.active_limit_count = r.active_limit_count;
+    out.clamped_drive_count = r.clamped_drive_count;
+    out.worst_joint = r.worst_joint;
+    out.residual_mm = r.residual_mm;
+    out.structural_residual_mm = r.structural_residual_mm;
+    out.drive_residual_mm = r.drive_residual_mm;
+    out.solve_time_ms = r.solve_time_ms;
+    out.singularity_measure = r.singularity_measure;
+    out.reachable = r.reachable ? 1 : 0;
+    out.target_count = r.target_count;
+    out.target_distance_mm = r.target_distance_mm;
+    return out;
+}
+
 }  // namespace kj::api

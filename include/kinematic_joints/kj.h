@@ -290,6 +290,17 @@ KJ_API kj_status kj_mechanism_set_target(kj_mechanism_id mechanism, int32_t link
 KJ_API kj_status kj_mechanism_set_target_pose(kj_mechanism_id mechanism, int32_t link, kj_vec3 local_point, const kj_pose* world_pose);
 KJ_API kj_status kj_mechanism_clear_target(kj_mechanism_id mechanism, int32_t link); /* no target there: nothing to do */
 
+/* ---- Batch --------------------------------------------------------------------------------- */
+/* Solves every mechanism once, across a persistent worker pool: threads = 0 uses the hardware's
+   concurrency, 1 solves in the calling thread. Results are bit-identical to kj_mechanism_solve on each
+   mechanism alone, for any thread count and order. out (count reports) may be NULL. Each id at most
+   once. Engines with their own job system may instead call kj_mechanism_solve on distinct mechanisms
+   from their own threads. On failure the first failing mechanism's status and message are returned;
+   the others were still solved. */
+KJ_API kj_status kj_solve_batch(const kj_mechanism_id* mechanisms, int32_t count, int32_t threads, kj_solve_report* out);
+/* Joins the pool's threads (an engine plugin about to be unloaded); the next batch starts them again. */
+KJ_API kj_status kj_shutdown(void);
+
 #ifdef __cplusplus
 }
 #endif

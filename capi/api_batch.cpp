@@ -1,0 +1,79 @@
+// Batch solving across a persistent worker pool. Each mechanism is solved whole by one thread, with
+// the same code as kj_mechanism_solve, so results are bit-identical for any thread count and order.
+#include "convert.hpp"
+#include "worker_pool.hpp"
+
+#include "../src/solver.hpp"
+
+#include <algorithm>
+#include <exception>
+#include <thread>
+
+using namespace kj;
+using namespace kj::api;
+
+namespace {
+
+struct BatchJob {
+    Mechanism** mechanisms;
+    kj_solve_report* out;
+    std::exception_ptr* errors;
+};
+
+// Reused across calls: the batch path allocates only when a larger batch than ever before arrives.
+struct BatchBuffers {
+    std::vector<Mechanism*> mechanisms;
+    std::vector<std::exception_ptr> errors;
+    std::vector<kj_mechanism_id> sorted_ids;
+};
+
+BatchBuffers& buffers() {
+    static BatchBuffers b;
+    return b;
+}
+
+void solve_one(void* context, int32_t i) {
+    BatchJob& job = *static_cast<BatchJob*>(context);
+    try {
+        const SolveReport& report = kj::solve(*job.mechanisms[i]);
+        if (job.out) job.out[i] = to_abi_report(report);
+    } catch (...) {
+        job.errors[i] = std::current_exception();
+    }
+}
+
+}  // namespace
+
+extern "C" {
+
+KJ_API kj_status kj_solve_batch(const kj_mechanism_id* mechanisms, int32_t count, int32_t threads, kj_solve_report* out) {
+    static std::mutex batch_mutex;  // the shared buffers serve one batch at a time
+    std::lock_guard<std::mutex> lock(batch_mutex);
+    return guarded(__func__, [&] {
+        if (count < 0) throw ApiError(KJ_ERROR_INVALID_ARGUMENT, "count is negative");
+        if (threads < 0) throw ApiError(KJ_ERROR_INVALID_ARGUMENT, "threads is negative (0 = the hardware's concurrency)");
+        if (count == 0) return;
+        require_pointer(mechanisms, "mechanisms");
+        BatchBuffers& b = buffers();
+        b.sorted_ids.assign(mechanisms, mechanisms + count);
+        std::sort(b.sorted_ids.begin(), b.sorted_ids.end());
+        if (std::adjacent_find(b.sorted_ids.begin(), b.sorted_ids.end()) != b.sorted_ids.end()) {
+            throw ApiError(KJ_ERROR_INVALID_ARGUMENT, "a mechanism appears twice in the batch; one mechanism is one thread's at a time");
+        }
+        b.mechanisms.resize(count);
+        for (int32_t i = 0; i < count; ++i) b.mechanisms[i] = &lookup(mechanisms[i]).mechanism;  // every id checked first
+        b.errors.assign(count, nullptr);
+        const int32_t hardware = static_cast<int32_t>(std::max(1u, std::thread::hardware_concurrency()));
+        BatchJob job{b.mechanisms.data(), out, b.errors.data()};
+        WorkerPool::instance().run(count, threads == 0 ? hardware : threads, solve_one, &job);
+        for (int32_t i = 0; i < count; ++i) {
+            if (b.errors[i]) std::rethrow_exception(b.errors[i]);  // the first failure, in batch order
+        }
+    });
+}
+
+KJ_API kj_status kj_shutdown(void) {
+    return guarded(__func__, [&] { WorkerPool::instance().shutdown(); });
+}
+
+}  // extern "C"
