@@ -76,3 +76,10 @@ if(KJ_MCS)
            -out:${CMAKE_CURRENT_BINARY_DIR}/unity_components_check.dll "${PROJECT_SOURCE_DIR}/bindings/unity/Tests~/UnityEngineStub.cs"
            ${KJ_UNITY_SOURCES} ${KJ_CSHARP_SOURCES})
 endif()
+
+# Zero allocations per step (malloc interposed process-wide; not with ASan, which owns malloc).
+if(NOT KJ_SANITIZE)
+  add_executable(kj_no_allocation_test c/test_no_allocation.cpp)
+  target_link_libraries(kj_no_allocation_test PRIVATE kj_reference_mechanisms)
+  add_test(NAME no_allocation_per_step COMMAND kj_no_allocation_test)
+endif()

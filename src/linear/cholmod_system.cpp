@@ -50,15 +50,32 @@ public:
             }
         }
         const int ok = cholmod_factorize(matrix_, factor_, &common_);
-        return ok && common_.status == CHOLMOD_OK && factor_->minor == factor_->n;
+        // LDL' stays simplicial and unit-diagonal, which solve() relies on.
+        return ok && common_.status == CHOLMOD_OK && factor_->minor == factor_->n && !factor_->is_ll && !factor_->is_super;
     }
 
+    // The triangular solves on the simplicial LDL' factor itself: cholmod_solve2 allocates an E
+    // workspace on every call, even for simplicial factors. The factor's order is natural by
+    // construction, so only our own permutation applies.
     void solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x) override {
-        double* b = static_cast<double*>(rhs_->x);
+        double* b = work_.data();
         for (int k = 0; k < n_; ++k) b[k] = rhs[permutation_[k]];
-        cholmod_solve2(CHOLMOD_A, factor_, rhs_, nullptr, &solution_, nullptr, &work_y_, &work_e_, &common_);
-        const double* s = static_cast<const double*>(solution_->x);
-        for (int k = 0; k < n_; ++k) x[permutation_[k]] = s[k];
+        const int* column_start = static_cast<const int*>(factor_->p);
+        const int* column_count = static_cast<const int*>(factor_->nz);
+        const int* row = static_cast<const int*>(factor_->i);
+        const double* value = static_cast<const double*>(factor_->x);
+        for (int j = 0; j < n_; ++j) {  // L y = b (unit diagonal)
+            const int start = column_start[j], end = start + column_count[j];
+            for (int p = start + 1; p < end; ++p) b[row[p]] -= value[p] * b[j];
+        }
+        for (int j = 0; j < n_; ++j) b[j] /= value[column_start[j]];  // D z = y
+        for (int j = n_ - 1; j >= 0; --j) {  // L^T x = z
+            const int start = column_start[j], end = start + column_count[j];
+            double sum = b[j];
+            for (int p = start + 1; p < end; ++p) sum -= value[p] * b[row[p]];
+            b[j] = sum;
+        }
+        for (int k = 0; k < n_; ++k) x[permutation_[k]] = b[k];
     }
 
     double reciprocal_condition() const override {
@@ -125,8 +142,8 @@ private:
         common_.postorder = false;
         factor_ = cholmod_analyze(matrix_, &common_);
         check(factor_ != nullptr, "cholmod_analyze");
-        rhs_ = cholmod_allocate_dense(n_, 1, n_, CHOLMOD_REAL, &common_);
-        check(rhs_ != nullptr, "cholmod_allocate_dense");
+        check(factor_->ordering == CHOLMOD_NATURAL && !factor_->is_super, "cholmod_analyze (natural simplicial order)");
+        work_.assign(n_, 0.0);
     }
 
     std::vector<int> fill_reducing_order(const std::vector<std::pair<int, int>>& entries) {
@@ -161,10 +178,6 @@ private:
     void release() {
         if (matrix_) cholmod_free_sparse(&matrix_, &common_);
         if (factor_) cholmod_free_factor(&factor_, &common_);
-        if (rhs_) cholmod_free_dense(&rhs_, &common_);
-        if (solution_) cholmod_free_dense(&solution_, &common_);
-        if (work_y_) cholmod_free_dense(&work_y_, &common_);
-        if (work_e_) cholmod_free_dense(&work_e_, &common_);
         cholmod_finish(&common_);
     }
 
@@ -173,10 +186,7 @@ private:
     cholmod_common common_{};
     cholmod_sparse* matrix_ = nullptr;
     cholmod_factor* factor_ = nullptr;
-    cholmod_dense* rhs_ = nullptr;
-    cholmod_dense* solution_ = nullptr;
-    cholmod_dense* work_y_ = nullptr;
-    cholmod_dense* work_e_ = nullptr;
+    std::vector<double> work_;  // the right-hand side, solved in place
     std::vector<int> permutation_;  // permuted index k holds original unknown permutation_[k]
     std::vector<int> diagonal_slots_;
     std::vector<int> off_diagonal_slots_;
