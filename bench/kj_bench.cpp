@@ -16,7 +16,7 @@ namespace {
 
 struct CaseResult {
     std::string name;
-    double median_us = 0, p99_us = 0, iterations_mean = 0, max_residual_mm = 0;
+    double median_us = 0, p99_us = 0, iterations_mean = 0, factorizations_mean = 0, max_residual_mm = 0;
     int steps = 0;
 };
 
@@ -34,7 +34,7 @@ CaseResult run_case(const std::string& name, kj_mechanism_id m, int warmup, int 
     CaseResult r;
     r.name = name;
     r.steps = steps;
-    long iterations = 0;
+    long iterations = 0, factorizations = 0;
     for (int k = 0; k < warmup + steps; ++k) {
         const auto start = std::chrono::steady_clock::now();
         step(k);
@@ -44,12 +44,14 @@ CaseResult run_case(const std::string& name, kj_mechanism_id m, int warmup, int 
         BENCH_CHECK(kj_mechanism_get_solve_report(m, &report));
         times.push_back(us);
         iterations += report.iterations;
+        factorizations += report.factorizations;
         r.max_residual_mm = std::max(r.max_residual_mm, report.residual_mm);
     }
     std::sort(times.begin(), times.end());
     r.median_us = times[times.size() / 2];
     r.p99_us = times[std::min(times.size() - 1, static_cast<size_t>(0.99 * times.size()))];
     r.iterations_mean = static_cast<double>(iterations) / steps;
+    r.factorizations_mean = static_cast<double>(factorizations) / steps;
     return r;
 }
 
@@ -97,13 +99,15 @@ int main(int argc, char** argv) {
     const int warmup = quick ? 20 : 200, steps = quick ? 200 : 2000;
     const std::vector<CaseResult> results = {delta19_case("delta19_forward", warmup, steps, forward_step),
                                              delta19_case("delta19_inverse", warmup, steps, inverse_step)};
-    if (!json) std::printf("%-18s %10s %10s %10s %16s %8s\n", "case", "median_us", "p99_us", "iters", "max_residual_mm", "threads");
+    if (!json) std::printf("%-18s %10s %10s %8s %8s %16s %8s\n", "case", "median_us", "p99_us", "iters", "factors", "max_residual_mm", "threads");
     for (const CaseResult& r : results) {
         if (json) {
-            std::printf("{\"case\":\"%s\",\"median_us\":%.3f,\"p99_us\":%.3f,\"iterations_mean\":%.3f,\"max_residual_mm\":%.3e,\"threads\":1}\n",
-                        r.name.c_str(), r.median_us, r.p99_us, r.iterations_mean, r.max_residual_mm);
+            std::printf("{\"case\":\"%s\",\"median_us\":%.3f,\"p99_us\":%.3f,\"iterations_mean\":%.3f,\"factorizations_mean\":%.3f,"
+                        "\"max_residual_mm\":%.3e,\"threads\":1}\n",
+                        r.name.c_str(), r.median_us, r.p99_us, r.iterations_mean, r.factorizations_mean, r.max_residual_mm);
         } else {
-            std::printf("%-18s %10.2f %10.2f %10.2f %16.3e %8d\n", r.name.c_str(), r.median_us, r.p99_us, r.iterations_mean, r.max_residual_mm, 1);
+            std::printf("%-18s %10.2f %10.2f %8.2f %8.2f %16.3e %8d\n", r.name.c_str(), r.median_us, r.p99_us, r.iterations_mean,
+                        r.factorizations_mean, r.max_residual_mm, 1);
         }
     }
     return 0;

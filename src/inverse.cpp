@@ -17,7 +17,7 @@ namespace {
 
 // Targets as stiff as the chain, active joints held softly where they are.
 constexpr RowWeights kTargetWeights{.drive = 1e-6, .target = 1.0, .drives_required = false, .targets_required = true,
-                                     .include_targets = true, .limits_within_phase = true};
+                                     .include_targets = true, .limits_within_phase = true, .stall_without_refactor = true};
 // Targets compliant: the closest pose the chain and limits allow.
 constexpr RowWeights kCompliantTargetWeights{.drive = 1e-12, .target = 1e-6, .drives_required = false, .targets_required = true,
                                               .include_targets = true, .restore_structure = true, .limits_within_phase = true,

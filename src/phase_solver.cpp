@@ -9,7 +9,7 @@ namespace {
 
 constexpr double kMaxRotationPerIteration = 0.35;     // rad: keeps each iterate in its basin
 constexpr double kMaxTranslationPerIteration = 0.35;  // times the length scale
-constexpr double kRefactorContraction = 0.25;         // refactor when the residual shrinks slower than 4x
+constexpr double kRefactorContraction = 0.03;  // refactor unless an iteration shrinks the residual 30x (measured best on delta19)
 constexpr double kMaxLambda = 1e8;
 
 }  // namespace
@@ -59,7 +59,7 @@ PhaseResult PhaseSolver::run(const RowWeights& weights) {
                 continue;
             }
             // A fresh factorization that barely helps: this is the minimum of the phase.
-            if (fresh && improvement <= weights.stall_ratio * (norms.cost + improvement)) break;
+            if ((fresh || weights.stall_without_refactor) && improvement <= weights.stall_ratio * (norms.cost + improvement)) break;
         } else {
             restore(ws_.saved_poses, ws_.saved_values);
             // Rejected by roundoff alone: the minimum of the phase, not a reason to damp harder.

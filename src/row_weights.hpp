@@ -17,6 +17,9 @@ struct RowWeights {
     bool limits_within_phase = false;
     // A fresh factorization whose step changes the cost by less than this (relative) ends the phase.
     double stall_ratio = 1e-6;
+    // Proximal rounds: a reused factorization's step that barely helps also ends the phase (the next
+    // round re-anchors anyway), instead of paying for a fresh factorization to confirm the minimum.
+    bool stall_without_refactor = false;
     bool operator==(const RowWeights&) const = default;
 };
 
