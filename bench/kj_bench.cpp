@@ -18,6 +18,7 @@ struct CaseResult {
     std::string name;
     double median_us = 0, p99_us = 0, iterations_mean = 0, factorizations_mean = 0, max_residual_mm = 0;
     int steps = 0;
+    int threads = 1;
 };
 
 #define BENCH_CHECK(call)                                                              \
@@ -84,6 +85,50 @@ void inverse_step(kj_mechanism_id m, const kjref_delta19& d, int k) {
     kj_mechanism_solve(m, nullptr);
 }
 
+// 100 delta19 copies, copy j's trajectory phase-shifted by 2 pi j / 100, solved by one kj_solve_batch
+// per step. Reports are per batch: iterations and factorizations summed over the copies.
+CaseResult batch100(int warmup, int steps, int threads) {
+    constexpr int kCopies = 100;
+    std::vector<kj_mechanism_id> ids(kCopies);
+    std::vector<kjref_delta19> d(kCopies);
+    std::vector<kj_solve_report> reports(kCopies);
+    for (int j = 0; j < kCopies; ++j) {
+        BENCH_CHECK(kj_mechanism_create(&ids[j]));
+        BENCH_CHECK(kjref_build_delta19(ids[j], &d[j]));
+    }
+    std::vector<double> times;
+    CaseResult r;
+    r.name = "batch100_delta19";
+    r.steps = steps;
+    long iterations = 0, factorizations = 0;
+    for (int k = 0; k < warmup + steps; ++k) {
+        for (int j = 0; j < kCopies; ++j) {
+            double q[3], tcp;
+            kjref_delta19_forward_step(k, 2 * M_PI * j / kCopies, q, &tcp);
+            for (int i = 0; i < 3; ++i) kj_joint_set_drive(ids[j], d[j].motor[i], q[i]);
+            kj_joint_set_drive(ids[j], d[j].tcp_rot, tcp);
+        }
+        const auto start = std::chrono::steady_clock::now();
+        BENCH_CHECK(kj_solve_batch(ids.data(), kCopies, threads, reports.data()));
+        const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+        if (k < warmup) continue;
+        times.push_back(us);
+        for (const kj_solve_report& rep : reports) {
+            iterations += rep.iterations;
+            factorizations += rep.factorizations;
+            r.max_residual_mm = std::max(r.max_residual_mm, rep.residual_mm);
+        }
+    }
+    std::sort(times.begin(), times.end());
+    r.median_us = times[times.size() / 2];
+    r.p99_us = times[std::min(times.size() - 1, static_cast<size_t>(0.99 * times.size()))];
+    r.iterations_mean = static_cast<double>(iterations) / steps;
+    r.factorizations_mean = static_cast<double>(factorizations) / steps;
+    r.threads = threads;
+    for (kj_mechanism_id id : ids) kj_mechanism_destroy(id);
+    return r;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -98,16 +143,17 @@ int main(int argc, char** argv) {
     }
     const int warmup = quick ? 20 : 200, steps = quick ? 200 : 2000;
     const std::vector<CaseResult> results = {delta19_case("delta19_forward", warmup, steps, forward_step),
-                                             delta19_case("delta19_inverse", warmup, steps, inverse_step)};
+                                             delta19_case("delta19_inverse", warmup, steps, inverse_step),
+                                             batch100(warmup / 4, steps / 4, 1), batch100(warmup / 4, steps / 4, 2)};
     if (!json) std::printf("%-18s %10s %10s %8s %8s %16s %8s\n", "case", "median_us", "p99_us", "iters", "factors", "max_residual_mm", "threads");
     for (const CaseResult& r : results) {
         if (json) {
             std::printf("{\"case\":\"%s\",\"median_us\":%.3f,\"p99_us\":%.3f,\"iterations_mean\":%.3f,\"factorizations_mean\":%.3f,"
-                        "\"max_residual_mm\":%.3e,\"threads\":1}\n",
-                        r.name.c_str(), r.median_us, r.p99_us, r.iterations_mean, r.factorizations_mean, r.max_residual_mm);
+                        "\"max_residual_mm\":%.3e,\"threads\":%d}\n",
+                        r.name.c_str(), r.median_us, r.p99_us, r.iterations_mean, r.factorizations_mean, r.max_residual_mm, r.threads);
         } else {
             std::printf("%-18s %10.2f %10.2f %8.2f %8.2f %16.3e %8d\n", r.name.c_str(), r.median_us, r.p99_us, r.iterations_mean,
-                        r.factorizations_mean, r.max_residual_mm, 1);
+                        r.factorizations_mean, r.max_residual_mm, r.threads);
         }
     }
     return 0;
