@@ -1,5 +1,6 @@
 // The C# face of a mechanism: owns its library id, raises KjException with the library's message.
 using System;
+using System.Collections.Generic;
 using System.Runtime.InteropServices;
 
 namespace KinematicJoints
@@ -299,6 +300,22 @@ namespace KinematicJoints
         }
 
         public void ClearTarget(BodyId link) { KjException.Check(Native.kj_mechanism_clear_target(Id, link.Index)); }
+
+        // One kj_solve_batch over the library's worker pool (threads = 0: all cores); bit-identical to
+        // solving each alone. `ids` is the caller's scratch array (reused per frame: no garbage).
+        public static void SolveBatch(IList<Mechanism> mechanisms, ulong[] ids, int threads, SolveReport[] reports)
+        {
+            if (mechanisms == null || ids == null) throw new ArgumentNullException(mechanisms == null ? "mechanisms" : "ids");
+            if (ids.Length < mechanisms.Count || (reports != null && reports.Length < mechanisms.Count))
+            {
+                throw new ArgumentException("ids and reports need room for every mechanism");
+            }
+            for (int i = 0; i < mechanisms.Count; ++i) ids[i] = mechanisms[i].Id;
+            KjException.Check(Native.kj_solve_batch(ids, mechanisms.Count, threads, reports));
+        }
+
+        // Joins the library's worker threads (before an engine unloads the plugin).
+        public static void Shutdown() { KjException.Check(Native.kj_shutdown()); }
 
         private static IntPtr AllocUtf8(string text)
         {

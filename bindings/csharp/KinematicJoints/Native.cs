@@ -214,6 +214,8 @@ namespace KinematicJoints
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_set_target(ulong m, int link, Vec3 localPoint, Vec3 worldTarget);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_set_target_pose(ulong m, int link, Vec3 localPoint, ref Pose worldPose);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_clear_target(ulong m, int link);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_solve_batch(ulong[] mechanisms, int count, int threads, [Out] SolveReport[] reports);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_shutdown();
 
         // UTF-8 text from a NUL-terminated library string (static or thread-local, never freed here).
         public static string Utf8(IntPtr text)

@@ -30,6 +30,7 @@ static class Program
         Run("disposal and finalizers release mechanisms", DisposalIsSafe);
         Run("Unity frames convert consistently", UnityFramesAreConsistent);
         Run("a fourbar built from Unity component data follows Freudenstein", UnityBuiltFourbar);
+        Run("a batch is bit-identical to solving each alone", BatchMatchesSolvingAlone);
         Console.WriteLine(passed + " passed, " + failed + " failed");
         return failed == 0 ? 0 : 1;
     }
@@ -278,6 +279,45 @@ static class Program
         GC.Collect();
         GC.WaitForPendingFinalizers();
         using (Mechanism fresh = new Mechanism()) Check(fresh.BodyCount == 0, "library usable after finalizers ran");
+    }
+
+    static void BatchMatchesSolvingAlone()
+    {
+        var alone = new List<Delta>();
+        var batched = new List<Delta>();
+        for (int j = 0; j < 5; ++j) { alone.Add(BuildDelta()); batched.Add(BuildDelta()); }
+        var list = new List<Mechanism>();
+        foreach (Delta d in batched) list.Add(d.M);
+        ulong[] ids = new ulong[list.Count];
+        SolveReport[] reports = new SolveReport[list.Count];
+        Pose[] a = new Pose[alone[0].M.BodyCount], b = new Pose[a.Length];
+        bool identical = true;
+        for (int k = 0; k < 40; k += 2)
+        {
+            for (int j = 0; j < 5; ++j)
+            {
+                foreach (Delta d in new[] { alone[j], batched[j] })
+                {
+                    for (int i = 0; i < 3; ++i) d.M.SetDrive(d.Motors[i], 15 * Math.Sin(2 * Math.PI * k / 200 + 2 * Math.PI * i / 3 + j));
+                }
+                alone[j].M.Solve();
+            }
+            Mechanism.SolveBatch(list, ids, 2, reports);
+            for (int j = 0; j < 5; ++j)
+            {
+                Check(reports[j].IsConverged, "batched delta converged");
+                alone[j].M.GetBodyPoses(a);
+                batched[j].M.GetBodyPoses(b);
+                for (int p = 0; p < a.Length; ++p)
+                {
+                    identical &= a[p].Position.X == b[p].Position.X && a[p].Position.Y == b[p].Position.Y && a[p].Position.Z == b[p].Position.Z &&
+                                 a[p].Rotation.X == b[p].Rotation.X && a[p].Rotation.W == b[p].Rotation.W;
+                }
+            }
+        }
+        Check(identical, "batch poses bit-identical to solving alone");
+        foreach (Delta d in alone) d.M.Dispose();
+        foreach (Delta d in batched) d.M.Dispose();
     }
 
     // ---- Unity conversions

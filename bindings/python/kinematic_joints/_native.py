@@ -121,6 +121,8 @@ _PROTOTYPES = {
     "kj_mechanism_set_target": (c_int32, [_id, c_int32, Vec3, Vec3]),
     "kj_mechanism_set_target_pose": (c_int32, [_id, c_int32, Vec3, POINTER(Pose)]),
     "kj_mechanism_clear_target": (c_int32, [_id, c_int32]),
+    "kj_solve_batch": (c_int32, [POINTER(_id), c_int32, c_int32, POINTER(SolveReport)]),
+    "kj_shutdown": (c_int32, []),
 }
 
 

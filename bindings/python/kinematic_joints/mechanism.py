@@ -297,3 +297,13 @@ class Mechanism:
 
     def clear_target(self, link: int):
         check(lib.kj_mechanism_clear_target(self._id, link))
+
+
+def solve_batch(mechanisms: Sequence[Mechanism], threads: int = 0) -> List[SolveReport]:
+    """Solves every mechanism once across the library's worker pool (threads=0: all cores);
+    bit-identical to solving each alone."""
+    count = len(mechanisms)
+    ids = (ctypes.c_uint64 * max(1, count))(*[m.id for m in mechanisms])
+    reports = (n.SolveReport * max(1, count))()
+    check(lib.kj_solve_batch(ids, count, int(threads), reports))
+    return [SolveReport.from_native(reports[i]) for i in range(count)]

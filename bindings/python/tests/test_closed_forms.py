@@ -105,3 +105,21 @@ def test_plot_writes_a_png(tmp_path):
     path, _, _ = __import__("kinematic_joints.plot", fromlist=["sweep"]).sweep("fourbar", 36)
     # The coupler curve of a crank-rocker is closed: a full crank turn comes back to its start.
     assert math.dist(path[0], path[-1]) < 1e-6
+
+
+def test_batch_matches_solving_each_alone():
+    alone = [reference.delta19() for _ in range(6)]
+    batched = [reference.delta19() for _ in range(6)]
+    for k in range(0, 60, 3):
+        for j, (a, b) in enumerate(zip(alone, batched)):
+            motors, tcp = reference.delta19_forward_step(k, phase=j)
+            for built in (a, b):
+                built.mechanism.set_drive_values([built.joints[f"motor_{i}"] for i in range(3)] + [built.joints["tcp_rot"]], motors + [tcp])
+        for a in alone:
+            a.mechanism.solve()
+        reports = kj.solve_batch([b.mechanism for b in batched], threads=2)
+        assert all(r.converged for r in reports)
+        for a, b in zip(alone, batched):
+            assert (a.mechanism.body_poses() == b.mechanism.body_poses()).all()
+    with pytest.raises(kj.KjError, match="twice"):
+        kj.solve_batch([batched[0].mechanism, batched[0].mechanism])

@@ -119,17 +119,21 @@ namespace KinematicJoints.Unity
         }
     }
 
-    // Every mechanism of a scene, solved once per FixedUpdate. Until kj_solve_batch exists (issue 4)
-    // this is a loop in the caller's thread; the components already go through it.
+    // Every mechanism of a scene, solved once per FixedUpdate in one kj_solve_batch.
     public static class SceneSolver
     {
-        public static void SolveAll(IList<BuiltMechanism> mechanisms, SolveReport[] reports)
+        private static readonly List<Mechanism> mechanisms = new List<Mechanism>();
+        private static ulong[] ids = new ulong[0];
+        private static SolveReport[] scratch = new SolveReport[0];
+
+        public static void SolveAll(IList<BuiltMechanism> built, SolveReport[] reports, int threads = 0)
         {
-            for (int i = 0; i < mechanisms.Count; ++i)
-            {
-                SolveReport r = mechanisms[i].Mechanism.Solve();
-                if (reports != null && i < reports.Length) reports[i] = r;
-            }
+            mechanisms.Clear();
+            for (int i = 0; i < built.Count; ++i) mechanisms.Add(built[i].Mechanism);
+            if (ids.Length < built.Count) ids = new ulong[built.Count];
+            if (scratch.Length < built.Count) scratch = new SolveReport[built.Count];
+            Mechanism.SolveBatch(mechanisms, ids, threads, scratch);
+            if (reports != null) Array.Copy(scratch, reports, Math.Min(reports.Length, built.Count));
         }
     }
 }
