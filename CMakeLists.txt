@@ -4,6 +4,7 @@ project(kinematic_joints VERSION 0.1.0 LANGUAGES C CXX)
 option(KJ_BUILD_TESTS "Build the test suite" ON)
 option(KJ_BUILD_EXAMPLES "Build the demo" ON)
 option(KJ_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(KJ_SANITIZE_THREAD "Build with ThreadSanitizer" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -22,6 +23,10 @@ set(KJ_WARNINGS -Wall -Wextra -Wpedantic -Werror)
 if(KJ_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(KJ_SANITIZE_THREAD)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 # The solver core: C++, no knowledge of the C ABI.

@@ -20,3 +20,9 @@ cmake -S "$here" -B "$here/build-asan" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInf
 cmake --build "$here/build-asan" -j "$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir "$here/build-asan" --output-on-failure -j "$jobs"
+
+echo "== ThreadSanitizer: engine threads on distinct mechanisms beside a batch"
+cmake -S "$here" -B "$here/build-tsan" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DKJ_SANITIZE_THREAD=ON \
+  -DKJ_BUILD_BENCH=OFF -DKJ_BUILD_EXAMPLES=OFF >/dev/null
+cmake --build "$here/build-tsan" -j "$jobs" --target kj_threads_test
+TSAN_OPTIONS=halt_on_error=1 "$here/build-tsan/tests/kj_threads_test"

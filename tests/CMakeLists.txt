@@ -83,3 +83,9 @@ if(NOT KJ_SANITIZE)
   target_link_libraries(kj_no_allocation_test PRIVATE kj_reference_mechanisms)
   add_test(NAME no_allocation_per_step COMMAND kj_no_allocation_test)
 endif()
+
+# Engine threads on distinct mechanisms beside a batch: results equal single-threaded ones (and, in the
+# ThreadSanitizer build of scripts/test.sh, no data race).
+add_executable(kj_threads_test c/test_threads.cpp)
+target_link_libraries(kj_threads_test PRIVATE kj_reference_mechanisms Threads::Threads)
+add_test(NAME threads_contract COMMAND kj_threads_test)
