@@ -1,5 +1,6 @@
 // kj_bench: per-step cost of the reference cases. A readable table by default, or with --json one
-// JSON object per line. --quick runs short trajectories (CI). More cases arrive with issue 4.
+// JSON object per line. --quick runs short trajectories (CI); --large adds scissor_1000. The peers
+// (MuJoCo, Simbody) arrive with issue 4.
 #include "kinematic_joints/kj.h"
 #include "reference_mechanisms.h"
 
@@ -85,6 +86,48 @@ void inverse_step(kj_mechanism_id m, const kjref_delta19& d, int k) {
     kj_mechanism_solve(m, nullptr);
 }
 
+// A reference mechanism driven along a smooth trajectory: `build` makes it, `drive(m, k)` sets step k.
+CaseResult mechanism_case(const std::string& name, int warmup, int steps, const std::function<int32_t(kj_mechanism_id)>& build,
+                          const std::function<void(kj_mechanism_id, int32_t, int)>& drive) {
+    kj_mechanism_id m;
+    BENCH_CHECK(kj_mechanism_create(&m));
+    const int32_t joint = build(m);
+    CaseResult r = run_case(name, m, warmup, steps, [&](int k) {
+        drive(m, joint, k);
+        kj_mechanism_solve(m, nullptr);
+    });
+    kj_mechanism_destroy(m);
+    return r;
+}
+
+CaseResult fourbar_case(int warmup, int steps) {
+    return mechanism_case("fourbar", warmup, steps, [](kj_mechanism_id m) {
+        kjref_fourbar f;
+        BENCH_CHECK(kjref_build_fourbar(m, 1, &f));
+        return f.ground_crank;
+    }, [](kj_mechanism_id m, int32_t crank, int k) { kj_joint_set_drive(m, crank, 60.0 + 1.8 * k); });  // one turn per 200 steps
+}
+
+CaseResult gripper_case(int warmup, int steps) {
+    return mechanism_case("gripper", warmup, steps, [](kj_mechanism_id m) {
+        kjref_gripper g;
+        BENCH_CHECK(kjref_build_gripper(m, &g));
+        return g.plunger_slide;
+    }, [](kj_mechanism_id m, int32_t plunger, int k) { kj_joint_set_drive(m, plunger, 25.0 + 15.0 * std::sin(2 * M_PI * k / 200)); });
+}
+
+// scissor_N: the bottom span swings the bar angle between 25 and 35 deg, one cycle per 200 steps.
+CaseResult scissor_case(int stages, int warmup, int steps) {
+    return mechanism_case("scissor_" + std::to_string(stages), warmup, steps, [stages](kj_mechanism_id m) {
+        kjref_scissor sc;
+        BENCH_CHECK(kjref_build_scissor(m, stages, &sc));
+        return sc.span_drive;
+    }, [](kj_mechanism_id m, int32_t span, int k) {
+        const double angle = (30.0 + 5.0 * std::sin(2 * M_PI * k / 200)) * M_PI / 180.0;
+        kj_joint_set_drive(m, span, KJREF_SCISSOR_BAR * std::cos(angle));
+    });
+}
+
 // 100 delta19 copies, copy j's trajectory phase-shifted by 2 pi j / 100, solved by one kj_solve_batch
 // per step. Reports are per batch: iterations and factorizations summed over the copies.
 CaseResult batch100(int warmup, int steps, int threads) {
@@ -132,19 +175,25 @@ CaseResult batch100(int warmup, int steps, int threads) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    bool json = false, quick = false;
+    bool json = false, quick = false, large = false;
     for (int i = 1; i < argc; ++i) {
         if (std::strcmp(argv[i], "--json") == 0) json = true;
         else if (std::strcmp(argv[i], "--quick") == 0) quick = true;
+        else if (std::strcmp(argv[i], "--large") == 0) large = true;
         else {
-            std::fprintf(stderr, "usage: kj_bench [--json] [--quick]\n");
+            std::fprintf(stderr, "usage: kj_bench [--json] [--quick] [--large]\n");
             return 2;
         }
     }
     const int warmup = quick ? 20 : 200, steps = quick ? 200 : 2000;
-    const std::vector<CaseResult> results = {delta19_case("delta19_forward", warmup, steps, forward_step),
+    std::vector<CaseResult> results = {delta19_case("delta19_forward", warmup, steps, forward_step),
                                              delta19_case("delta19_inverse", warmup, steps, inverse_step),
+                                             fourbar_case(warmup, steps), gripper_case(warmup, steps),
+                                             scissor_case(1, warmup, steps), scissor_case(10, warmup, steps),
+                                             scissor_case(100, warmup / 4, steps / 4),
                                              batch100(warmup / 4, steps / 4, 1), batch100(warmup / 4, steps / 4, 2)};
+    // scissor_1000 does not converge yet (seconds per step): only on request, see docs/performance.md.
+    if (large) results.push_back(scissor_case(1000, 2, quick ? 3 : 10));
     if (!json) std::printf("%-18s %10s %10s %8s %8s %16s %8s\n", "case", "median_us", "p99_us", "iters", "factors", "max_residual_mm", "threads");
     for (const CaseResult& r : results) {
         if (json) {
