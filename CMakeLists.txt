@@ -85,6 +85,9 @@ set_target_properties(kinematic_joints_static PROPERTIES OUTPUT_NAME kinematic_j
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
 option(KJ_BUILD_BENCH "Build the benchmark program kj_bench" ON)
+if(KJ_BUILD_TESTS)
+  enable_testing()
+endif()
 if(KJ_BUILD_EXAMPLES OR KJ_BUILD_TESTS OR KJ_BUILD_BENCH)
   add_subdirectory(examples)
 endif()
