@@ -35,6 +35,7 @@ add_library(kj_core OBJECT
   src/solver_workspace.cpp
   src/evaluation.cpp
   src/solver.cpp
+  src/motion_predictor.cpp
   src/phase_solver.cpp
   src/inverse.cpp
   src/validation.cpp

@@ -113,6 +113,33 @@ int substep_count(const Mechanism& m, const SolverWorkspace& ws) {
     return static_cast<int>(std::min<double>(count, s.max_substeps));
 }
 
+// A single-step solve started from the motion predictor's pose. Only a clean success is kept: the
+// drives met with the chain closed and no passive limit crossed. Anything else restores the last
+// closed pose, so the regular path (and its fallbacks) starts from where it always would.
+bool solve_predicted(Mechanism& m, SolverWorkspace& ws, SolveReport& report, ResidualNorms& norms) {
+    for (size_t j = 0; j < m.joints().size(); ++j) {
+        if (m.joints()[j].state.driven) ws.step_target[j] = m.joints()[j].state.drive_target;
+    }
+    PhaseSolver phase(m, ws, report);
+    phase.save(ws.substep_start_poses, ws.substep_start_values);
+    if (!ws.predictor.predict(m)) return false;
+    // The predicted pose is close enough for Newton to converge fast from a fresh factorization;
+    // the previous step's factorization contracts only about 30x per step from there (measured).
+    ws.factor_valid = false;
+    const PhaseResult result = phase.run(kTrackingWeights);
+    const double slack = ws.tolerance(m.settings()) / ws.length_scale;
+    bool clean = result.structure_met && result.drives_met;
+    for (const Joint& joint : m.joints()) clean = clean && (joint.state.driven || within_limits(joint, joint.state.value, slack));
+    if (!clean) {
+        phase.restore(ws.substep_start_poses, ws.substep_start_values);
+        ws.predictor.forget();
+        return false;
+    }
+    ++report.substeps;
+    norms = result.norms;
+    return true;
+}
+
 }  // namespace
 
 const SolveReport& solve_forward(Mechanism& m) {
@@ -131,7 +158,11 @@ const SolveReport& solve_forward(Mechanism& m) {
         std::vector<double>& start_values = ws.solve_start_values;
         for (size_t j = 0; j < m.joints().size(); ++j) start_values[j] = m.joints()[j].state.value;
         StepSolver step(m, ws, report);
-        for (int s = 1; s <= substeps; ++s) {
+        bool final_rows_evaluated = false;
+        if (substeps == 1 && solve_predicted(m, ws, report, norms)) {
+            final_rows_evaluated = true;
+        }
+        for (int s = 1; s <= substeps && !final_rows_evaluated; ++s) {
             const double t = static_cast<double>(s) / substeps;
             for (size_t j = 0; j < m.joints().size(); ++j) {
                 const Joint& joint = m.joints()[j];
@@ -142,6 +173,7 @@ const SolveReport& solve_forward(Mechanism& m) {
             ++report.substeps;
             const PhaseResult result = step.run();
             norms = result.norms;
+            final_rows_evaluated = s == substeps;
             if (!result.structure_met) {
                 chain_closed = false;
                 break;
@@ -153,14 +185,17 @@ const SolveReport& solve_forward(Mechanism& m) {
                 }
                 norms = step.run().norms;
                 chain_closed = norms.structural <= ws.tolerance(m.settings());
+                final_rows_evaluated = true;
                 break;
             }
         }
         // The report measures the final targets, not a sub-step's.
-        for (size_t j = 0; j < m.joints().size(); ++j) {
-            if (m.joints()[j].state.driven) ws.step_target[j] = m.joints()[j].state.drive_target;
+        if (!final_rows_evaluated) {
+            for (size_t j = 0; j < m.joints().size(); ++j) {
+                if (m.joints()[j].state.driven) ws.step_target[j] = m.joints()[j].state.drive_target;
+            }
+            norms = evaluate_rows(m, ws, kTrackingWeights);
         }
-        norms = evaluate_rows(m, ws, kTrackingWeights);
     }
 
     const double tolerance = ws.tolerance(m.settings());
@@ -178,6 +213,7 @@ const SolveReport& solve_forward(Mechanism& m) {
     } else {
         report.termination = ws.last_tracking_rcond < kSingularRcond ? Termination::Singular : Termination::Unreachable;
     }
+    ws.predictor.record(m, report.converged);
     report.solve_time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     m.mutable_report() = report;
     return m.mutable_report();

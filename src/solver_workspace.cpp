@@ -56,6 +56,7 @@ SolverWorkspace::SolverWorkspace(Mechanism& m) : topology_version_(m.topology_ve
     solve_start_values.resize(joint_count);
     held_limits.assign(joint_count, 0);
     start_states.resize(joint_count);
+    predictor.resize(body_count, joint_count);
     lambda = m.settings().damping;
 }
 

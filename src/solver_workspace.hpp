@@ -5,6 +5,7 @@
 #include "joints/joint_type.hpp"
 #include "linear/block_system.hpp"
 #include "mechanism.hpp"
+#include "motion_predictor.hpp"
 #include "row_weights.hpp"
 
 #include <algorithm>
@@ -70,6 +71,7 @@ public:
     unsigned factor_targets_version = ~0u;
     double lambda = 0.0;
     double last_tracking_rcond = 1.0;
+    MotionPredictor predictor;  // forward solves only
 
 private:
     unsigned topology_version_;
