@@ -1,7 +1,9 @@
 // kj_bench: per-step cost of the reference cases. A readable table by default, or with --json one
-// JSON object per line. --quick runs short trajectories (CI); --large adds scissor_1000. The peers
-// (MuJoCo, Simbody) arrive with issue 4.
+// JSON object per line. --quick runs short trajectories (CI); --large adds scissor_1000; --crossover
+// repeats the mechanism cases on the dense backend. The peers
+// (MuJoCo, Simbody; bench/peers/) run on the same delta19 trajectory when they were built in.
 #include "kinematic_joints/kj.h"
+#include "peers/peer_result.hpp"
 #include "reference_mechanisms.h"
 
 #include <algorithm>
@@ -20,7 +22,31 @@ struct CaseResult {
     double median_us = 0, p99_us = 0, iterations_mean = 0, factorizations_mean = 0, max_residual_mm = 0;
     int steps = 0;
     int threads = 1;
+    bool peer = false;
+    double motor_error_deg = 0;  // peers: largest driven-joint error (ours meets the drives exactly)
 };
+
+CaseResult from_peer(const kjbench::PeerResult& p) {
+    CaseResult r;
+    r.name = p.name;
+    r.median_us = p.median_us;
+    r.p99_us = p.p99_us;
+    r.max_residual_mm = p.max_residual_mm;
+    r.steps = p.steps;
+    r.peer = true;
+    r.motor_error_deg = p.max_motor_error_deg;
+    return r;
+}
+
+// Peers beside delta19_forward: how much slower, and how much larger their loop-closure residual is.
+void print_peer_ratios(const std::vector<CaseResult>& results) {
+    const CaseResult& ours = results.front();
+    for (const CaseResult& r : results) {
+        if (!r.peer) continue;
+        std::printf("%-26s %7.1fx the time of delta19_forward, residual %.1e x ours, motor error %.2e deg\n", r.name.c_str(),
+                    r.median_us / ours.median_us, r.max_residual_mm / std::max(ours.max_residual_mm, 1e-300), r.motor_error_deg);
+    }
+}
 
 #define BENCH_CHECK(call)                                                              \
     do {                                                                               \
@@ -29,6 +55,19 @@ struct CaseResult {
             std::exit(1);                                                              \
         }                                                                              \
     } while (0)
+
+// --crossover: every mechanism case again on the dense Eigen backend, to find where CHOLMOD wins.
+bool g_dense_backend = false;
+
+void apply_backend(kj_mechanism_id m) {
+    if (!g_dense_backend) return;
+    kj_solver_settings s;
+    BENCH_CHECK(kj_mechanism_get_solver_settings(m, &s));
+    s.use_dense_backend = 1;
+    BENCH_CHECK(kj_mechanism_set_solver_settings(m, &s));
+}
+
+std::string backend_suffix() { return g_dense_backend ? "_dense" : ""; }
 
 // Times `step(k)` (which sets the inputs and solves) over `steps` steps after `warmup` untimed ones.
 CaseResult run_case(const std::string& name, kj_mechanism_id m, int warmup, int steps, const std::function<void(int)>& step) {
@@ -64,7 +103,8 @@ CaseResult delta19_case(const std::string& name, int warmup, int steps,
     kjref_delta19 d;
     BENCH_CHECK(kj_mechanism_create(&m));
     BENCH_CHECK(kjref_build_delta19(m, &d));
-    CaseResult r = run_case(name, m, warmup, steps, [&](int k) { step(m, d, k); });
+    apply_backend(m);
+    CaseResult r = run_case(name + backend_suffix(), m, warmup, steps, [&](int k) { step(m, d, k); });
     kj_mechanism_destroy(m);
     return r;
 }
@@ -92,7 +132,8 @@ CaseResult mechanism_case(const std::string& name, int warmup, int steps, const 
     kj_mechanism_id m;
     BENCH_CHECK(kj_mechanism_create(&m));
     const int32_t joint = build(m);
-    CaseResult r = run_case(name, m, warmup, steps, [&](int k) {
+    apply_backend(m);
+    CaseResult r = run_case(name + backend_suffix(), m, warmup, steps, [&](int k) {
         drive(m, joint, k);
         kj_mechanism_solve(m, nullptr);
     });
@@ -175,13 +216,14 @@ CaseResult batch100(int warmup, int steps, int threads) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    bool json = false, quick = false, large = false;
+    bool json = false, quick = false, large = false, crossover = false;
     for (int i = 1; i < argc; ++i) {
         if (std::strcmp(argv[i], "--json") == 0) json = true;
         else if (std::strcmp(argv[i], "--quick") == 0) quick = true;
         else if (std::strcmp(argv[i], "--large") == 0) large = true;
+        else if (std::strcmp(argv[i], "--crossover") == 0) crossover = true;
         else {
-            std::fprintf(stderr, "usage: kj_bench [--json] [--quick] [--large]\n");
+            std::fprintf(stderr, "usage: kj_bench [--json] [--quick] [--large] [--crossover]\n");
             return 2;
         }
     }
@@ -194,16 +236,41 @@ int main(int argc, char** argv) {
                                              batch100(warmup / 4, steps / 4, 1), batch100(warmup / 4, steps / 4, 2)};
     // scissor_1000 does not converge yet (seconds per step): only on request, see docs/performance.md.
     if (large) results.push_back(scissor_case(1000, 2, quick ? 3 : 10));
+    if (crossover) {
+        g_dense_backend = true;
+        results.push_back(delta19_case("delta19_forward", warmup, steps, forward_step));
+        results.push_back(fourbar_case(warmup, steps));
+        results.push_back(gripper_case(warmup, steps));
+        results.push_back(scissor_case(1, warmup, steps));
+        results.push_back(scissor_case(10, warmup, steps));
+        results.push_back(scissor_case(30, warmup / 4, steps / 4));
+        results.push_back(scissor_case(100, 2, quick ? 3 : 20));
+        g_dense_backend = false;
+        results.push_back(scissor_case(30, warmup / 4, steps / 4));
+    }
+#ifdef KJ_BENCH_MUJOCO
+    results.push_back(from_peer(kjbench::mujoco_delta19(warmup, steps)));
+#endif
+#ifdef KJ_BENCH_SIMBODY
+    results.push_back(from_peer(kjbench::simbody_delta19_project(warmup, steps)));
+    results.push_back(from_peer(kjbench::simbody_delta19_assembler(warmup / 4, steps / 4)));
+#endif
     if (!json) std::printf("%-18s %10s %10s %8s %8s %16s %8s\n", "case", "median_us", "p99_us", "iters", "factors", "max_residual_mm", "threads");
     for (const CaseResult& r : results) {
         if (json) {
             std::printf("{\"case\":\"%s\",\"median_us\":%.3f,\"p99_us\":%.3f,\"iterations_mean\":%.3f,\"factorizations_mean\":%.3f,"
-                        "\"max_residual_mm\":%.3e,\"threads\":%d}\n",
+                        "\"max_residual_mm\":%.3e,\"threads\":%d",
                         r.name.c_str(), r.median_us, r.p99_us, r.iterations_mean, r.factorizations_mean, r.max_residual_mm, r.threads);
+            if (r.peer) {
+                const CaseResult& ours = results.front();
+                std::printf(",\"motor_error_deg\":%.3e,\"time_ratio_to_ours\":%.2f", r.motor_error_deg, r.median_us / ours.median_us);
+            }
+            std::printf("}\n");
         } else {
             std::printf("%-18s %10.2f %10.2f %8.2f %8.2f %16.3e %8d\n", r.name.c_str(), r.median_us, r.p99_us, r.iterations_mean,
                         r.factorizations_mean, r.max_residual_mm, r.threads);
         }
     }
+    if (!json) print_peer_ratios(results);
     return 0;
 }
