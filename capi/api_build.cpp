@@ -46,6 +46,7 @@ KJ_API kj_status kj_mechanism_add_body(kj_mechanism_id mechanism, const kj_body_
         require_initialised(def, kBodyDefCookie, "def");
         Entry& e = lookup(mechanism);
         const int body = e.mechanism.add_body(name_of(def->name), to_core(def->pose), def->fixed != 0);
+        e.definition.assembled_poses.push_back(def->pose);
         if (out_body) *out_body = body;
     });
 }
@@ -77,7 +78,9 @@ KJ_API kj_status kj_mechanism_add_joint(kj_mechanism_id mechanism, const kj_join
     return guarded(__func__, [&] {
         require_initialised(def, kJointDefCookie, "def");
         const JointSpec spec = joint_spec_from(*def);
-        const int joint = lookup(mechanism).mechanism.add_joint(spec);
+        Entry& e = lookup(mechanism);
+        const int joint = e.mechanism.add_joint(spec);
+        e.definition.joints.push_back(ApiJointValues{def->lower_limit, def->upper_limit, def->value_at_assembly, 0.0});
         if (out_joint) *out_joint = joint;
     });
 }
@@ -94,9 +97,11 @@ KJ_API kj_status kj_mechanism_find_joint(kj_mechanism_id mechanism, const char* 
 
 KJ_API kj_status kj_joint_set_drive(kj_mechanism_id mechanism, int32_t joint, double value) {
     return guarded(__func__, [&] {
-        Mechanism& m = lookup(mechanism).mechanism;
+        Entry& e = lookup(mechanism);
+        Mechanism& m = e.mechanism;
         require_joint_index(m, joint);
         m.set_drive(joint, value / value_unit(m.joints()[joint].spec.type));
+        e.definition.joints[joint].drive_request = value;
     });
 }
 
@@ -106,7 +111,8 @@ KJ_API kj_status kj_joint_clear_drive(kj_mechanism_id mechanism, int32_t joint) 
 
 KJ_API kj_status kj_mechanism_set_drive_values(kj_mechanism_id mechanism, const int32_t* joints, const double* values, int32_t count) {
     return guarded(__func__, [&] {
-        Mechanism& m = lookup(mechanism).mechanism;
+        Entry& e = lookup(mechanism);
+        Mechanism& m = e.mechanism;
         if (count < 0) throw ApiError(KJ_ERROR_INVALID_ARGUMENT, "count is negative");
         if (count == 0) return;
         require_pointer(joints, "joints");
@@ -119,16 +125,22 @@ KJ_API kj_status kj_mechanism_set_drive_values(kj_mechanism_id mechanism, const 
                 throw ApiError(KJ_ERROR_INVALID_STATE, "joints[" + std::to_string(k) + "] is not a revolute or prismatic joint");
             }
         }
-        for (int32_t k = 0; k < count; ++k) m.set_drive(joints[k], values[k] / value_unit(m.joints()[joints[k]].spec.type));
+        for (int32_t k = 0; k < count; ++k) {
+            m.set_drive(joints[k], values[k] / value_unit(m.joints()[joints[k]].spec.type));
+            e.definition.joints[joints[k]].drive_request = values[k];
+        }
     });
 }
 
 KJ_API kj_status kj_joint_set_limits(kj_mechanism_id mechanism, int32_t joint, int32_t use_limits, double lower, double upper) {
     return guarded(__func__, [&] {
-        Mechanism& m = lookup(mechanism).mechanism;
+        Entry& e = lookup(mechanism);
+        Mechanism& m = e.mechanism;
         require_joint_index(m, joint);
         const double unit = value_unit(m.joints()[joint].spec.type);
         m.set_limits(joint, use_limits != 0, lower / unit, upper / unit);
+        e.definition.joints[joint].lower_limit = lower;
+        e.definition.joints[joint].upper_limit = upper;
     });
 }
 
@@ -153,7 +165,8 @@ KJ_API kj_status kj_solver_settings_init(kj_solver_settings* settings, uint32_t 
 KJ_API kj_status kj_mechanism_set_solver_settings(kj_mechanism_id mechanism, const kj_solver_settings* settings) {
     return guarded(__func__, [&] {
         require_initialised(settings, kSettingsCookie, "settings");
-        Mechanism& m = lookup(mechanism).mechanism;
+        Entry& e = lookup(mechanism);
+        Mechanism& m = e.mechanism;
         SolverSettings s;
         s.max_iterations = settings->max_iterations;
         s.max_substeps = settings->max_substeps;
@@ -164,6 +177,7 @@ KJ_API kj_status kj_mechanism_set_solver_settings(kj_mechanism_id mechanism, con
         s.max_drive_step_mm = settings->max_drive_step_mm;
         s.use_dense_backend = settings->use_dense_backend != 0;
         m.set_settings(s);
+        e.definition.max_drive_step_deg = settings->max_drive_step_deg;
     });
 }
 
@@ -178,7 +192,8 @@ KJ_API kj_status kj_mechanism_get_solver_settings(kj_mechanism_id mechanism, kj_
         out.damping = s.damping;
         out.tolerance_mm = s.tolerance_mm;
         out.length_scale_mm = s.length_scale_mm;
-        out.max_drive_step_deg = s.max_drive_step_rad * kDegPerRad;
+        const double given = lookup(mechanism).definition.max_drive_step_deg;
+        out.max_drive_step_deg = given >= 0 ? abi_value(given, s.max_drive_step_rad, kDegPerRad) : s.max_drive_step_rad * kDegPerRad;
         out.max_drive_step_mm = s.max_drive_step_mm;
         out.use_dense_backend = s.use_dense_backend ? 1 : 0;
         *out_settings = out;

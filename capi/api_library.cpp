@@ -39,6 +39,7 @@ KJ_API const char* kj_status_string(kj_status status) {
         case KJ_ERROR_OUT_OF_MEMORY: return "out of memory";
         case KJ_ERROR_ABI_MISMATCH: return "ABI version mismatch";
         case KJ_ERROR_INTERNAL: return "internal error";
+        case KJ_ERROR_PARSE: return "malformed mechanism file";
         default: return "unknown status";
     }
 }

@@ -3,6 +3,7 @@
 
 #include "../src/mechanism.hpp"
 #include "../src/validation.hpp"
+#include "definition.hpp"
 
 #include <cstdint>
 #include <memory>
@@ -13,6 +14,7 @@ namespace kj::api {
 struct Entry {
     Mechanism mechanism;
     std::vector<ValidationMessage> messages;  // from the last validation
+    Definition definition;                    // the values as given, for saving
 };
 
 uint64_t register_entry(std::unique_ptr<Entry> entry);

@@ -8,7 +8,8 @@ add_executable(kj_api_tests
   api/test_limits.cpp
   api/test_validation.cpp
   api/test_inverse.cpp
-  api/test_batch.cpp)
+  api/test_batch.cpp
+  api/test_json.cpp)
 target_link_libraries(kj_api_tests PRIVATE kj_reference_mechanisms Eigen3::Eigen GTest::gtest_main)
 target_compile_options(kj_api_tests PRIVATE ${KJ_WARNINGS})
 gtest_discover_tests(kj_api_tests DISCOVERY_TIMEOUT 60)

@@ -17,6 +17,7 @@
 #ifndef KINEMATIC_JOINTS_KJ_H
 #define KINEMATIC_JOINTS_KJ_H
 
+#include <stddef.h>
 #include <stdint.h>
 
 #if defined(_WIN32)
@@ -59,6 +60,7 @@ typedef int32_t kj_status;
 #define KJ_ERROR_OUT_OF_MEMORY 11
 #define KJ_ERROR_ABI_MISMATCH 12
 #define KJ_ERROR_INTERNAL 13
+#define KJ_ERROR_PARSE 14           /* a mechanism file is malformed or describes no valid mechanism */
 
 /* ---- Basic types --------------------------------------------------------------------------- */
 typedef uint64_t kj_mechanism_id; /* slot and generation; 0 is the null id */
@@ -289,6 +291,19 @@ KJ_API kj_status kj_mechanism_set_target(kj_mechanism_id mechanism, int32_t link
    for mechanisms with orientational freedom (a hexapod, not a Delta). */
 KJ_API kj_status kj_mechanism_set_target_pose(kj_mechanism_id mechanism, int32_t link, kj_vec3 local_point, const kj_pose* world_pose);
 KJ_API kj_status kj_mechanism_clear_target(kj_mechanism_id mechanism, int32_t link); /* no target there: nothing to do */
+
+/* ---- Files: the JSON format of docs/file-format.md ------------------------------------------ */
+/* Reads a mechanism from JSON text (length bytes; need not be NUL-terminated) into a new mechanism.
+   On failure nothing is created, *out_mechanism is left alone, and a sentence with the position
+   (line:column, or the JSON pointer of the offending value) goes to error_buffer (capacity bytes,
+   always NUL-terminated, truncated if needed; it may be NULL) and to kj_last_error_message. */
+KJ_API kj_status kj_mechanism_load_json(const char* text, size_t length, kj_mechanism_id* out_mechanism, char* error_buffer,
+                                        size_t capacity);
+/* Writes the mechanism as NUL-terminated JSON text. *out_needed (required) receives the bytes needed,
+   the NUL included; with a smaller capacity (buffer may then be NULL) the call returns
+   KJ_ERROR_CAPACITY and writes nothing. Loading the text gives a mechanism that solves bit-identically
+   to this one built afresh: the assembled poses, joints, limits, drives and settings as given. */
+KJ_API kj_status kj_mechanism_save_json(kj_mechanism_id mechanism, char* buffer, size_t capacity, size_t* out_needed);
 
 /* ---- Batch --------------------------------------------------------------------------------- */
 /* Solves every mechanism once, across a persistent worker pool: threads = 0 uses the hardware's

@@ -1,0 +1,312 @@
+#include "json_format.hpp"
+
+#include "convert.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <initializer_list>
+#include <string>
+
+namespace kj::api {
+
+namespace {
+
+using nlohmann::json;
+
+constexpr int kFormatVersion = 1;
+constexpr const char* kFormatName = "kinematic-joints";
+
+const char* type_name(int32_t type) {
+    switch (type) {
+        case KJ_JOINT_REVOLUTE: return "revolute";
+        case KJ_JOINT_PRISMATIC: return "prismatic";
+        case KJ_JOINT_SPHERICAL: return "spherical";
+        default: return "universal";
+    }
+}
+
+[[noreturn]] void fail(const std::string& where, const std::string& sentence) {
+    throw ApiError(KJ_ERROR_PARSE, "at " + (where.empty() ? std::string("/") : where) + ": " + sentence);
+}
+
+// A kj_* call made while loading: its failure becomes a file error at the value that caused it.
+void call(kj_status status, const std::string& where) {
+    if (status != KJ_OK) fail(where, kj_last_error_message());
+}
+
+json vec(const kj_vec3& v) { return json::array({v.x, v.y, v.z}); }
+
+// The reader's view of one JSON object: typed fields, every key accounted for, errors with a pointer.
+class Reader {
+public:
+    Reader(const json& value, std::string where, double mm, double deg)
+        : value_(value), where_(std::move(where)), mm_(mm), deg_(deg) {
+        if (!value_.is_object()) fail(where_, "expected an object");
+    }
+
+    void allow_only(std::initializer_list<const char*> keys) const {
+        for (auto it = value_.begin(); it != value_.end(); ++it) {
+            bool known = false;
+            for (const char* k : keys) known = known || it.key() == k;
+            if (!known) fail(where_, "unknown key '" + it.key() + "'");
+        }
+    }
+    bool has(const char* key) const { return value_.contains(key) && !value_.at(key).is_null(); }
+    std::string at(const char* key) const { return where_ + "/" + key; }
+    const json& raw(const char* key) const { return value_.at(key); }
+
+    double number(const char* key, double fallback, double unit = 1.0) const {
+        if (!has(key)) return fallback;
+        const json& v = value_.at(key);
+        if (!v.is_number()) fail(at(key), "expected a number");
+        const double x = v.get<double>();
+        if (!std::isfinite(x)) fail(at(key), "the number is not finite");
+        return unit == 1.0 ? x : x * unit;
+    }
+    int32_t integer(const char* key, int32_t fallback) const {
+        if (!has(key)) return fallback;
+        if (!value_.at(key).is_number_integer()) fail(at(key), "expected an integer");
+        return value_.at(key).get<int32_t>();
+    }
+    bool boolean(const char* key, bool fallback) const {
+        if (!has(key)) return fallback;
+        if (!value_.at(key).is_boolean()) fail(at(key), "expected true or false");
+        return value_.at(key).get<bool>();
+    }
+    std::string text(const char* key, const std::string& fallback) const {
+        if (!has(key)) return fallback;
+        if (!value_.at(key).is_string()) fail(at(key), "expected a string");
+        return value_.at(key).get<std::string>();
+    }
+    void numbers(const char* key, double* out, size_t count, double unit) const {
+        if (!has(key)) return;
+        const json& v = value_.at(key);
+        if (!v.is_array() || v.size() != count) fail(at(key), "expected an array of " + std::to_string(count) + " numbers");
+        for (size_t i = 0; i < count; ++i) {
+            if (!v[i].is_number()) fail(at(key) + "/" + std::to_string(i), "expected a number");
+            out[i] = v[i].get<double>() * unit;
+        }
+    }
+    double mm() const { return mm_; }
+    double deg() const { return deg_; }
+
+private:
+    const json& value_;
+    std::string where_;
+    double mm_, deg_;  // file units to ABI units
+};
+
+int32_t joint_type_from(const std::string& name, const std::string& where) {
+    if (name == "revolute") return KJ_JOINT_REVOLUTE;
+    if (name == "prismatic") return KJ_JOINT_PRISMATIC;
+    if (name == "spherical") return KJ_JOINT_SPHERICAL;
+    if (name == "universal") return KJ_JOINT_UNIVERSAL;
+    fail(where, "unknown joint type '" + name + "' (revolute, prismatic, spherical or universal)");
+}
+
+// A body reference: a name, an index, or null / "world" for the world frame.
+int32_t body_from(const Reader& r, const char* key, kj_mechanism_id m, int32_t body_count) {
+    if (!r.has(key)) return KJ_WORLD;
+    const json& v = r.raw(key);
+    if (v.is_number_integer()) {
+        const int32_t index = v.get<int32_t>();
+        if (index < -1 || index >= body_count) fail(r.at(key), "no body has index " + std::to_string(index));
+        return index;
+    }
+    if (!v.is_string()) fail(r.at(key), "expected a body name, a body index or null for the world");
+    const std::string name = v.get<std::string>();
+    int32_t body = KJ_WORLD;
+    if (kj_mechanism_find_body(m, name.c_str(), &body) == KJ_OK) return body;
+    if (name == "world") return KJ_WORLD;
+    fail(r.at(key), "no body is named '" + name + "'");
+}
+
+void read_units(const json& root, double& mm, double& deg) {
+    mm = 1.0;
+    deg = 1.0;
+    if (!root.contains("units")) return;
+    const Reader units(root.at("units"), "/units", 1.0, 1.0);
+    units.allow_only({"length", "angle"});
+    const std::string length = units.text("length", "mm"), angle = units.text("angle", "deg");
+    if (length == "m") mm = 1000.0;
+    else if (length != "mm") fail(units.at("length"), "length unit '" + length + "' is neither \"mm\" nor \"m\"");
+    if (angle == "rad") deg = kDegPerRad;
+    else if (angle != "deg") fail(units.at("angle"), "angle unit '" + angle + "' is neither \"deg\" nor \"rad\"");
+}
+
+void read_settings(const json& root, kj_mechanism_id m, double mm, double deg) {
+    if (!root.contains("solver")) return;
+    const Reader r(root.at("solver"), "/solver", mm, deg);
+    r.allow_only({"max_iterations", "max_substeps", "damping", "tolerance_mm", "length_scale_mm", "max_drive_step_deg",
+                  "max_drive_step_mm", "use_dense_backend"});
+    kj_solver_settings s;
+    kj_solver_settings_init(&s, sizeof s);
+    s.max_iterations = r.integer("max_iterations", s.max_iterations);
+    s.max_substeps = r.integer("max_substeps", s.max_substeps);
+    s.damping = r.number("damping", s.damping);
+    // Named for the ABI's units: these are mm and degrees whatever the file's units say.
+    s.tolerance_mm = r.number("tolerance_mm", s.tolerance_mm);
+    s.length_scale_mm = r.number("length_scale_mm", s.length_scale_mm);
+    s.max_drive_step_deg = r.number("max_drive_step_deg", s.max_drive_step_deg);
+    s.max_drive_step_mm = r.number("max_drive_step_mm", s.max_drive_step_mm);
+    s.use_dense_backend = r.boolean("use_dense_backend", false) ? 1 : 0;
+    call(kj_mechanism_set_solver_settings(m, &s), "/solver");
+}
+
+void read_bodies(const json& root, kj_mechanism_id m, double mm) {
+    if (!root.contains("bodies")) return;
+    const json& bodies = root.at("bodies");
+    if (!bodies.is_array()) fail("/bodies", "expected an array of bodies");
+    for (size_t b = 0; b < bodies.size(); ++b) {
+        const std::string where = "/bodies/" + std::to_string(b);
+        const Reader r(bodies[b], where, mm, 1.0);
+        r.allow_only({"name", "fixed", "position", "rotation"});
+        kj_body_def def;
+        kj_body_def_init(&def, sizeof def);
+        const std::string name = r.text("name", "");
+        def.name = name.c_str();
+        def.fixed = r.boolean("fixed", false) ? 1 : 0;
+        r.numbers("position", &def.pose.position.x, 3, mm);
+        r.numbers("rotation", &def.pose.rotation.x, 4, 1.0);  // x, y, z, w as in kj_quat
+        call(kj_mechanism_add_body(m, &def, nullptr), where);
+    }
+}
+
+void read_joints(const json& root, kj_mechanism_id m, double mm, double deg) {
+    if (!root.contains("joints")) return;
+    const json& joints = root.at("joints");
+    if (!joints.is_array()) fail("/joints", "expected an array of joints");
+    int32_t body_count = 0;
+    kj_mechanism_body_count(m, &body_count);
+    for (size_t j = 0; j < joints.size(); ++j) {
+        const std::string where = "/joints/" + std::to_string(j);
+        const Reader r(joints[j], where, mm, deg);
+        r.allow_only({"name", "type", "body_a", "body_b", "anchor_a", "anchor_b", "axis_a", "axis_b", "limits", "value_at_assembly",
+                      "drive"});
+        if (!r.has("type")) fail(where, "a joint needs a \"type\"");
+        kj_joint_def def;
+        kj_joint_def_init(&def, sizeof def);
+        const std::string name = r.text("name", "");
+        def.name = name.c_str();
+        def.type = joint_type_from(r.text("type", ""), r.at("type"));
+        def.body_a = body_from(r, "body_a", m, body_count);
+        def.body_b = body_from(r, "body_b", m, body_count);
+        r.numbers("anchor_a", &def.anchor_a.x, 3, mm);
+        r.numbers("anchor_b", &def.anchor_b.x, 3, mm);
+        r.numbers("axis_a", &def.axis_a.x, 3, 1.0);
+        r.numbers("axis_b", &def.axis_b.x, 3, 1.0);
+        const double value_unit = def.type == KJ_JOINT_REVOLUTE ? deg : mm;  // file unit to the ABI's
+        if (r.has("limits")) {
+            double limits[2] = {0, 0};
+            r.numbers("limits", limits, 2, value_unit);
+            def.use_limits = 1;
+            def.lower_limit = limits[0];
+            def.upper_limit = limits[1];
+        }
+        def.value_at_assembly = r.number("value_at_assembly", 0.0, value_unit);
+        int32_t joint = -1;
+        call(kj_mechanism_add_joint(m, &def, &joint), where);
+        if (r.has("drive")) call(kj_joint_set_drive(m, joint, r.number("drive", 0.0, value_unit)), r.at("drive"));
+    }
+}
+
+std::string line_and_column(std::string_view text, size_t byte) {
+    size_t line = 1, column = 1;
+    for (size_t i = 0; i + 1 < byte && i < text.size(); ++i) {
+        if (text[i] == '\n') {
+            ++line;
+            column = 1;
+        } else {
+            ++column;
+        }
+    }
+    return "line " + std::to_string(line) + ", column " + std::to_string(column);
+}
+
+}  // namespace
+
+void load_json(std::string_view text, kj_mechanism_id m) {
+    json root;
+    try {
+        root = json::parse(text.begin(), text.end());
+    } catch (const json::parse_error& e) {
+        // nlohmann's message names the byte; the sentence after its prefix says what was wrong.
+        std::string what = e.what();
+        const size_t colon = what.find(": ", what.find("parse error"));
+        what = colon == std::string::npos ? what : what.substr(colon + 2);
+        throw ApiError(KJ_ERROR_PARSE, "malformed JSON at " + line_and_column(text, e.byte) + ": " + what);
+    }
+    const Reader file(root, "", 1.0, 1.0);
+    file.allow_only({"format", "version", "units", "bodies", "joints", "solver", "comment"});
+    if (file.text("format", kFormatName) != kFormatName) fail("/format", "this is not a kinematic-joints file");
+    const int32_t version = file.integer("version", kFormatVersion);
+    if (version != kFormatVersion) fail("/version", "format version " + std::to_string(version) + " is not supported (1 is)");
+    double mm = 1.0, deg = 1.0;
+    read_units(root, mm, deg);
+    read_settings(root, m, mm, deg);
+    read_bodies(root, m, mm);
+    read_joints(root, m, mm, deg);
+}
+
+std::string save_json(const Entry& e) {
+    const Mechanism& m = e.mechanism;
+    json root;
+    root["format"] = kFormatName;
+    root["version"] = kFormatVersion;
+    root["units"] = {{"length", "mm"}, {"angle", "deg"}};
+    kj_solver_settings s;
+    kj_solver_settings_init(&s, sizeof s);
+    const SolverSettings& core = m.settings();
+    const double step_deg =
+        e.definition.max_drive_step_deg >= 0 ? abi_value(e.definition.max_drive_step_deg, core.max_drive_step_rad, kDegPerRad)
+                                             : core.max_drive_step_rad * kDegPerRad;
+    root["solver"] = {{"max_iterations", core.max_iterations}, {"max_substeps", core.max_substeps}, {"damping", core.damping},
+                      {"tolerance_mm", core.tolerance_mm}, {"length_scale_mm", core.length_scale_mm},
+                      {"max_drive_step_deg", step_deg}, {"max_drive_step_mm", core.max_drive_step_mm},
+                      {"use_dense_backend", core.use_dense_backend}};
+    json bodies = json::array();
+    for (size_t b = 0; b < m.bodies().size(); ++b) {
+        const Body& body = m.bodies()[b];
+        const kj_pose& pose = e.definition.assembled_poses[b];
+        json out;
+        if (!body.name.empty()) out["name"] = body.name;
+        if (body.fixed) out["fixed"] = true;
+        out["position"] = vec(pose.position);
+        out["rotation"] = json::array({pose.rotation.x, pose.rotation.y, pose.rotation.z, pose.rotation.w});
+        bodies.push_back(out);
+    }
+    root["bodies"] = bodies;
+    auto body_ref = [&](int body) -> json {
+        if (body == kGround) return nullptr;
+        const std::string& name = m.bodies()[body].name;
+        return name.empty() ? json(body) : json(name);
+    };
+    json joints = json::array();
+    for (size_t j = 0; j < m.joints().size(); ++j) {
+        const Joint& joint = m.joints()[j];
+        const JointSpec& spec = joint.spec;
+        const ApiJointValues& given = e.definition.joints[j];
+        const double unit = value_unit(spec.type);
+        json out;
+        if (!spec.name.empty()) out["name"] = spec.name;
+        out["type"] = type_name(static_cast<int32_t>(spec.type));
+        out["body_a"] = body_ref(spec.body_a);
+        out["body_b"] = body_ref(spec.body_b);
+        out["anchor_a"] = vec(to_abi(spec.anchor_a));
+        out["anchor_b"] = vec(to_abi(spec.anchor_b));
+        if (spec.type != JointType::Spherical) out["axis_a"] = vec(to_abi(spec.axis_a));
+        if (!spec.axis_b.isZero(0.0)) out["axis_b"] = vec(to_abi(spec.axis_b));
+        if (spec.use_limits) {
+            out["limits"] = json::array({abi_value(given.lower_limit, spec.lower_limit, unit), abi_value(given.upper_limit, spec.upper_limit, unit)});
+        }
+        const double assembly = abi_value(given.value_at_assembly, spec.value_at_assembly, unit);
+        if (assembly != 0.0) out["value_at_assembly"] = assembly;
+        if (joint.state.driven) out["drive"] = abi_value(given.drive_request, joint.state.drive_request, unit);
+        joints.push_back(out);
+    }
+    root["joints"] = joints;
+    return root.dump(2);
+}
+
+}  // namespace kj::api

@@ -1,0 +1,17 @@
+// The kinematic-joints JSON format (docs/file-format.md): a mechanism's definition, drives and
+// solver settings, read into a fresh mechanism through the same calls a caller would make.
+#pragma once
+
+#include "registry.hpp"
+
+#include <string>
+#include <string_view>
+
+namespace kj::api {
+
+// The whole mechanism as JSON text, in mm and degrees.
+std::string save_json(const Entry& entry);
+// Builds the file into `mechanism`, a fresh one. Throws ApiError(KJ_ERROR_PARSE) naming the position.
+void load_json(std::string_view text, kj_mechanism_id mechanism);
+
+}  // namespace kj::api
