@@ -4,6 +4,7 @@
 
 #include "kinematic_joints/kj.h"
 
+#include <cmath>
 #include <vector>
 
 namespace kj::api {
@@ -19,7 +20,17 @@ struct Definition {
     double max_drive_step_deg = -1;        // as last set; < 0: never set
 };
 
+// The shortest decimal (to 15 places) that converts back to exactly `core`, else the plain product.
+inline double shortest_abi_value(double core, double unit) {
+    double scale = 1.0;
+    for (int places = 0; places <= 15; ++places, scale *= 10.0) {
+        const double candidate = std::round(core * unit * scale) / scale;
+        if (candidate / unit == core) return candidate;
+    }
+    return core * unit;
+}
+
 // The ABI value of a core value: the one the caller gave whenever it converts to exactly the core's.
-inline double abi_value(double given, double core, double unit) { return given / unit == core ? given : core * unit; }
+inline double abi_value(double given, double core, double unit) { return given / unit == core ? given : shortest_abi_value(core, unit); }
 
 }  // namespace kj::api

@@ -13,6 +13,7 @@ namespace kj::api {
 namespace {
 
 using nlohmann::json;
+using ordered = nlohmann::ordered_json;  // the writer keeps the format's own key order
 
 constexpr int kFormatVersion = 1;
 constexpr const char* kFormatName = "kinematic-joints";
@@ -35,7 +36,36 @@ void call(kj_status status, const std::string& where) {
     if (status != KJ_OK) fail(where, kj_last_error_message());
 }
 
-json vec(const kj_vec3& v) { return json::array({v.x, v.y, v.z}); }
+ordered vec(const kj_vec3& v) { return ordered::array({v.x, v.y, v.z}); }
+
+// Objects one key per line, arrays of numbers on one line: a file a person can read and diff.
+void write(const ordered& value, int indent, std::string& out) {
+    const std::string pad(indent + 2, ' ');
+    if (value.is_object() && !value.empty()) {
+        out += "{\n";
+        size_t k = 0;
+        for (auto it = value.begin(); it != value.end(); ++it, ++k) {
+            out += pad + ordered(it.key()).dump() + ": ";
+            write(it.value(), indent + 2, out);
+            out += k + 1 < value.size() ? ",\n" : "\n";
+        }
+        out += std::string(indent, ' ') + "}";
+    } else if (value.is_array() && !value.empty() && value.front().is_structured()) {
+        out += "[\n";
+        for (size_t k = 0; k < value.size(); ++k) {
+            out += pad;
+            write(value[k], indent + 2, out);
+            out += k + 1 < value.size() ? ",\n" : "\n";
+        }
+        out += std::string(indent, ' ') + "]";
+    } else if (value.is_array()) {
+        out += "[";
+        for (size_t k = 0; k < value.size(); ++k) out += (k ? ", " : "") + value[k].dump();
+        out += "]";
+    } else {
+        out += value.dump();
+    }
+}
 
 // The reader's view of one JSON object: typed fields, every key accounted for, errors with a pointer.
 class Reader {
@@ -251,7 +281,7 @@ void load_json(std::string_view text, kj_mechanism_id m) {
 
 std::string save_json(const Entry& e) {
     const Mechanism& m = e.mechanism;
-    json root;
+    ordered root;
     root["format"] = kFormatName;
     root["version"] = kFormatVersion;
     root["units"] = {{"length", "mm"}, {"angle", "deg"}};
@@ -260,35 +290,35 @@ std::string save_json(const Entry& e) {
     const SolverSettings& core = m.settings();
     const double step_deg =
         e.definition.max_drive_step_deg >= 0 ? abi_value(e.definition.max_drive_step_deg, core.max_drive_step_rad, kDegPerRad)
-                                             : core.max_drive_step_rad * kDegPerRad;
+                                             : shortest_abi_value(core.max_drive_step_rad, kDegPerRad);
     root["solver"] = {{"max_iterations", core.max_iterations}, {"max_substeps", core.max_substeps}, {"damping", core.damping},
                       {"tolerance_mm", core.tolerance_mm}, {"length_scale_mm", core.length_scale_mm},
                       {"max_drive_step_deg", step_deg}, {"max_drive_step_mm", core.max_drive_step_mm},
                       {"use_dense_backend", core.use_dense_backend}};
-    json bodies = json::array();
+    ordered bodies = ordered::array();
     for (size_t b = 0; b < m.bodies().size(); ++b) {
         const Body& body = m.bodies()[b];
         const kj_pose& pose = e.definition.assembled_poses[b];
-        json out;
+        ordered out;
         if (!body.name.empty()) out["name"] = body.name;
         if (body.fixed) out["fixed"] = true;
         out["position"] = vec(pose.position);
-        out["rotation"] = json::array({pose.rotation.x, pose.rotation.y, pose.rotation.z, pose.rotation.w});
+        out["rotation"] = ordered::array({pose.rotation.x, pose.rotation.y, pose.rotation.z, pose.rotation.w});
         bodies.push_back(out);
     }
     root["bodies"] = bodies;
-    auto body_ref = [&](int body) -> json {
+    auto body_ref = [&](int body) -> ordered {
         if (body == kGround) return nullptr;
         const std::string& name = m.bodies()[body].name;
-        return name.empty() ? json(body) : json(name);
+        return name.empty() ? ordered(body) : ordered(name);
     };
-    json joints = json::array();
+    ordered joints = ordered::array();
     for (size_t j = 0; j < m.joints().size(); ++j) {
         const Joint& joint = m.joints()[j];
         const JointSpec& spec = joint.spec;
         const ApiJointValues& given = e.definition.joints[j];
         const double unit = value_unit(spec.type);
-        json out;
+        ordered out;
         if (!spec.name.empty()) out["name"] = spec.name;
         out["type"] = type_name(static_cast<int32_t>(spec.type));
         out["body_a"] = body_ref(spec.body_a);
@@ -298,7 +328,7 @@ std::string save_json(const Entry& e) {
         if (spec.type != JointType::Spherical) out["axis_a"] = vec(to_abi(spec.axis_a));
         if (!spec.axis_b.isZero(0.0)) out["axis_b"] = vec(to_abi(spec.axis_b));
         if (spec.use_limits) {
-            out["limits"] = json::array({abi_value(given.lower_limit, spec.lower_limit, unit), abi_value(given.upper_limit, spec.upper_limit, unit)});
+            out["limits"] = ordered::array({abi_value(given.lower_limit, spec.lower_limit, unit), abi_value(given.upper_limit, spec.upper_limit, unit)});
         }
         const double assembly = abi_value(given.value_at_assembly, spec.value_at_assembly, unit);
         if (assembly != 0.0) out["value_at_assembly"] = assembly;
@@ -306,7 +336,9 @@ std::string save_json(const Entry& e) {
         joints.push_back(out);
     }
     root["joints"] = joints;
-    return root.dump(2);
+    std::string text;
+    write(root, 0, text);
+    return text;
 }
 
 }  // namespace kj::api

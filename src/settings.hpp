@@ -1,6 +1,8 @@
 // Solver settings and the report of one solve (after Ceres' Options and Summary).
 #pragma once
 
+#include <cmath>
+
 namespace kj {
 
 struct SolverSettings {
@@ -8,7 +10,7 @@ struct SolverSettings {
     double damping = 1e-10;           // smallest Levenberg-Marquardt damping, in scaled units
     double tolerance_mm = 1e-10;      // largest row error, every row measured in mm
     double length_scale_mm = 0.0;     // converts angles to mm; 0 = the mechanism's size
-    double max_drive_step_rad = 0.0872664626;  // largest revolute drive change per sub-step (5 deg)
+    double max_drive_step_rad = 5.0 * M_PI / 180.0;  // largest revolute drive change per sub-step
     double max_drive_step_mm = 0.0;   // largest prismatic drive change per sub-step; 0 = 5 % of the length scale
     int max_substeps = 1000;
     bool use_dense_backend = false;   // dense Cholesky instead of CHOLMOD (small mechanisms, cross-checks)
