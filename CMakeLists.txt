@@ -87,6 +87,10 @@ set_target_properties(kinematic_joints_static PROPERTIES OUTPUT_NAME kinematic_j
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
 option(KJ_BUILD_BENCH "Build the benchmark program kj_bench" ON)
+option(KJ_BUILD_TOOLS "Build the kj command" ON)
+if(KJ_BUILD_TOOLS)
+  add_subdirectory(tools/kj)
+endif()
 if(KJ_BUILD_TESTS)
   enable_testing()
 endif()

@@ -24,7 +24,38 @@ double value_in_abi_units(const Mechanism& m, int joint) {
 
 }  // namespace
 
+namespace {
+
+void copy_name(const std::string& name, char* buffer, size_t capacity, size_t* out_needed) {
+    if (out_needed) *out_needed = name.size() + 1;
+    if (capacity < name.size() + 1) {
+        throw ApiError(KJ_ERROR_CAPACITY, "the buffer holds " + std::to_string(capacity) + " bytes, the name needs " +
+                                              std::to_string(name.size() + 1));
+    }
+    require_pointer(buffer, "buffer");
+    std::memcpy(buffer, name.c_str(), name.size() + 1);
+}
+
+}  // namespace
+
 extern "C" {
+
+KJ_API kj_status kj_body_get_name(kj_mechanism_id mechanism, int32_t body, char* buffer, size_t capacity, size_t* out_needed) {
+    return guarded(__func__, [&] {
+        const Mechanism& m = lookup(mechanism).mechanism;
+        require_body_index(m, body);
+        copy_name(m.bodies()[body].name, buffer, capacity, out_needed);
+    });
+}
+
+KJ_API kj_status kj_joint_get_name(kj_mechanism_id mechanism, int32_t joint, char* buffer, size_t capacity, size_t* out_needed) {
+    return guarded(__func__, [&] {
+        const Mechanism& m = lookup(mechanism).mechanism;
+        require_joint_index(m, joint);
+        copy_name(m.joints()[joint].spec.name, buffer, capacity, out_needed);
+    });
+}
+
 
 KJ_API kj_status kj_mechanism_solve(kj_mechanism_id mechanism, kj_solve_report* out_report) {
     return guarded(__func__, [&] {

@@ -92,3 +92,9 @@ endif()
 add_executable(kj_threads_test c/test_threads.cpp)
 target_link_libraries(kj_threads_test PRIVATE kj_reference_mechanisms Threads::Threads)
 add_test(NAME threads_contract COMMAND kj_threads_test)
+
+# The kj command on the shipped example files (validate, sweep, convert, exit codes).
+if(KJ_BUILD_TOOLS)
+  add_test(NAME kj_command COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_kj.sh $<TARGET_FILE:kj>
+    ${PROJECT_SOURCE_DIR}/examples/mechanisms ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_fourbar_sweep.py)
+endif()

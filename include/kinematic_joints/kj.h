@@ -264,6 +264,11 @@ KJ_API kj_status kj_joint_get_value(kj_mechanism_id mechanism, int32_t joint, do
    spherical 3 (rotation vector since assembly, A's frame, deg). */
 KJ_API kj_status kj_joint_get_coordinates(kj_mechanism_id mechanism, int32_t joint, double* out_values, int32_t capacity, int32_t* out_count);
 KJ_API kj_status kj_mechanism_get_joint_values(kj_mechanism_id mechanism, double* values, int32_t capacity, int32_t* out_count);
+/* The name given at creation, NUL-terminated, into buffer (capacity bytes). *out_needed (may be NULL)
+   receives the bytes needed, the NUL included; a smaller capacity returns KJ_ERROR_CAPACITY and writes
+   nothing. An unnamed body or joint has the name "". */
+KJ_API kj_status kj_body_get_name(kj_mechanism_id mechanism, int32_t body, char* buffer, size_t capacity, size_t* out_needed);
+KJ_API kj_status kj_joint_get_name(kj_mechanism_id mechanism, int32_t joint, char* buffer, size_t capacity, size_t* out_needed);
 KJ_API kj_status kj_joint_get_state(kj_mechanism_id mechanism, int32_t joint, kj_joint_state* out_state);
 
 /* ---- Validation ---------------------------------------------------------------------------- */

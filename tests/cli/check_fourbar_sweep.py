@@ -1,0 +1,44 @@
+"""Checks a `kj sweep --csv` of examples/mechanisms/fourbar.json against Freudenstein's equation.
+
+The rocker angle from +x (the joint rocker_ground reports absolute angles) must follow the closed form
+on the branch it was assembled on, through the whole crank turn, to 1e-7 deg.
+"""
+import csv
+import math
+import sys
+
+GROUND, CRANK, COUPLER, ROCKER = 200.0, 60.0, 180.0, 120.0
+
+
+def rocker_angles(crank_deg):
+    """Both solutions of Freudenstein's equation for the rocker angle (deg), for a crank angle (deg)."""
+    t2 = math.radians(crank_deg)
+    k1, k2 = GROUND / CRANK, GROUND / ROCKER
+    k3 = (CRANK**2 - COUPLER**2 + ROCKER**2 + GROUND**2) / (2 * CRANK * ROCKER)
+    a = math.cos(t2) - k1 - k2 * math.cos(t2) + k3
+    b = -2 * math.sin(t2)
+    c = k1 - (k2 + 1) * math.cos(t2) + k3
+    root = math.sqrt(b * b - 4 * a * c)
+    return [math.degrees(2 * math.atan2(-b + s * root, 2 * a)) for s in (1, -1)]
+
+
+def angle_gap(x, y):
+    return abs((x - y + 180.0) % 360.0 - 180.0)
+
+
+def main(path):
+    rows = list(csv.DictReader(open(path)))
+    assert len(rows) >= 36, f"expected a full crank turn, got {len(rows)} rows"
+    first = rows[0]
+    branch = min(range(2), key=lambda s: angle_gap(float(first["rocker_ground"]), rocker_angles(float(first["ground_crank"]))[s]))
+    worst = 0.0
+    for row in rows:
+        assert row["converged"] == "1", f"step {row['step']} did not converge"
+        expected = rocker_angles(float(row["ground_crank"]))[branch]
+        worst = max(worst, angle_gap(float(row["rocker_ground"]), expected))
+    print(f"{len(rows)} steps, largest rocker error {worst:.3e} deg")
+    assert worst < 1e-7, f"rocker off Freudenstein by {worst} deg"
+
+
+if __name__ == "__main__":
+    main(sys.argv[1])

@@ -1,0 +1,7 @@
+# kj: the command-line tool, on the C ABI alone, installed with the library.
+find_package(CLI11 REQUIRED CONFIG)
+add_executable(kj main.cpp commands.cpp mechanism_file.cpp)
+target_link_libraries(kj PRIVATE kinematic_joints CLI11::CLI11)
+target_compile_options(kj PRIVATE ${KJ_WARNINGS})
+set_target_properties(kj PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+install(TARGETS kj RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,35 @@
+// Reading a mechanism file into a kj_mechanism_id, and the exit codes the kj command returns.
+#pragma once
+
+#include "kinematic_joints/kj.h"
+
+#include <stdexcept>
+#include <string>
+
+namespace kjcli {
+
+enum ExitCode : int { kOk = 0, kUsage = 2, kBadFile = 3, kNotConverged = 4 };
+
+// A failure with its exit code and a sentence for stderr.
+struct Failure : std::runtime_error {
+    Failure(ExitCode c, const std::string& what) : std::runtime_error(what), code(c) {}
+    ExitCode code;
+};
+
+// Owns a loaded mechanism.
+class LoadedMechanism {
+public:
+    explicit LoadedMechanism(const std::string& path);
+    ~LoadedMechanism() { kj_mechanism_destroy(id_); }
+    LoadedMechanism(const LoadedMechanism&) = delete;
+    LoadedMechanism& operator=(const LoadedMechanism&) = delete;
+    kj_mechanism_id id() const { return id_; }
+
+private:
+    kj_mechanism_id id_ = KJ_NULL_MECHANISM;
+};
+
+// Throws Failure(kUsage) naming the call when a kj_* call fails on the command's input.
+void check(kj_status status, const std::string& what);
+
+}  // namespace kjcli
