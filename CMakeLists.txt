@@ -54,8 +54,9 @@ set_target_properties(kj_core PROPERTIES POSITION_INDEPENDENT_CODE ON
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
 set(KJ_CAPI_SOURCES capi/guard.cpp capi/registry.cpp capi/api_library.cpp capi/api_build.cpp capi/api_state.cpp
-  capi/api_inverse.cpp capi/api_batch.cpp capi/worker_pool.cpp capi/api_files.cpp capi/json_format.cpp)
+  capi/api_inverse.cpp capi/api_batch.cpp capi/worker_pool.cpp capi/api_files.cpp capi/json_format.cpp capi/mjcf_import.cpp)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(tinyxml2 REQUIRED CONFIG)
 
 # The shared library engines load: only kj_* is exported.
 add_library(kinematic_joints SHARED ${KJ_CAPI_SOURCES} $<TARGET_OBJECTS:kj_core>)
@@ -64,7 +65,7 @@ target_include_directories(kinematic_joints PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(kinematic_joints PRIVATE src)
 find_package(Threads REQUIRED)
-target_link_libraries(kinematic_joints PRIVATE $<BUILD_INTERFACE:Eigen3::Eigen> $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> kj::suitesparse Threads::Threads)
+target_link_libraries(kinematic_joints PRIVATE $<BUILD_INTERFACE:Eigen3::Eigen> $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> tinyxml2::tinyxml2 kj::suitesparse Threads::Threads)
 target_compile_definitions(kinematic_joints PRIVATE KJ_BUILDING_LIBRARY)
 target_compile_options(kinematic_joints PRIVATE ${KJ_WARNINGS})
 target_link_options(kinematic_joints PRIVATE
@@ -81,7 +82,7 @@ target_include_directories(kinematic_joints_static PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(kinematic_joints_static PRIVATE src)
 target_link_libraries(kinematic_joints_static PRIVATE $<BUILD_INTERFACE:Eigen3::Eigen> $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
-target_link_libraries(kinematic_joints_static PUBLIC kj::suitesparse Threads::Threads stdc++ m)
+target_link_libraries(kinematic_joints_static PUBLIC kj::suitesparse tinyxml2::tinyxml2 Threads::Threads stdc++ m)
 target_compile_options(kinematic_joints_static PRIVATE ${KJ_WARNINGS})
 set_target_properties(kinematic_joints_static PROPERTIES OUTPUT_NAME kinematic_joints
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)

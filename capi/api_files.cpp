@@ -1,6 +1,7 @@
 // Mechanism files through the C ABI: JSON in, JSON out, never a half-built mechanism.
 #include "convert.hpp"
 #include "json_format.hpp"
+#include "mjcf_import.hpp"
 
 #include <algorithm>
 #include <cstring>
@@ -17,29 +18,45 @@ void copy_message(const char* message, char* buffer, size_t capacity) {
     buffer[n] = '\0';
 }
 
+// A new mechanism from a file's text, or none: `build` fills a fresh mechanism and returns its notes.
+// On failure the message, on success the notes, go to the caller's buffer.
+template <class Build>
+kj_status build_from_text(const char* function, const char* text, size_t length, kj_mechanism_id* out_mechanism, char* buffer,
+                          size_t capacity, Build build) {
+    if (buffer != nullptr && capacity > 0) buffer[0] = '\0';
+    std::string notes;
+    const kj_status status = guarded(function, [&] {
+        require_pointer(text, "text");
+        require_pointer(out_mechanism, "out_mechanism");
+        kj_mechanism_id built = KJ_NULL_MECHANISM;
+        if (kj_mechanism_create(&built) != KJ_OK) throw ApiError(KJ_ERROR_INTERNAL, kj_last_error_message());
+        try {
+            notes = build(std::string_view(text, length), built);
+        } catch (...) {
+            kj_mechanism_destroy(built);  // never a half-built mechanism
+            throw;
+        }
+        *out_mechanism = built;
+    });
+    copy_message(status == KJ_OK ? notes.c_str() : kj_last_error_message(), buffer, capacity);
+    return status;
+}
+
 }  // namespace
 
 extern "C" {
 
 KJ_API kj_status kj_mechanism_load_json(const char* text, size_t length, kj_mechanism_id* out_mechanism, char* error_buffer,
                                         size_t capacity) {
-    if (error_buffer != nullptr && capacity > 0) error_buffer[0] = '\0';
-    kj_mechanism_id built = KJ_NULL_MECHANISM;
-    const kj_status status = guarded(__func__, [&] {
-        require_pointer(text, "text");
-        require_pointer(out_mechanism, "out_mechanism");
-        if (kj_mechanism_create(&built) != KJ_OK) throw ApiError(KJ_ERROR_INTERNAL, kj_last_error_message());
-        try {
-            load_json(std::string_view(text, length), built);
-        } catch (...) {
-            kj_mechanism_destroy(built);  // never a half-built mechanism
-            built = KJ_NULL_MECHANISM;
-            throw;
-        }
-        *out_mechanism = built;
+    return build_from_text(__func__, text, length, out_mechanism, error_buffer, capacity, [](std::string_view t, kj_mechanism_id m) {
+        load_json(t, m);
+        return std::string();
     });
-    if (status != KJ_OK) copy_message(kj_last_error_message(), error_buffer, capacity);
-    return status;
+}
+
+KJ_API kj_status kj_mechanism_import_mjcf(const char* text, size_t length, kj_mechanism_id* out_mechanism, char* message_buffer,
+                                          size_t capacity) {
+    return build_from_text(__func__, text, length, out_mechanism, message_buffer, capacity, import_mjcf);
 }
 
 KJ_API kj_status kj_mechanism_save_json(kj_mechanism_id mechanism, char* buffer, size_t capacity, size_t* out_needed) {

@@ -10,10 +10,12 @@ add_executable(kj_api_tests
   api/test_inverse.cpp
   api/test_batch.cpp
   api/test_json.cpp
-  api/test_example_files.cpp)
+  api/test_example_files.cpp
+  api/test_mjcf.cpp)
 target_link_libraries(kj_api_tests PRIVATE kj_reference_mechanisms Eigen3::Eigen GTest::gtest_main)
 target_compile_options(kj_api_tests PRIVATE ${KJ_WARNINGS})
-target_compile_definitions(kj_api_tests PRIVATE KJ_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/mechanisms")
+target_compile_definitions(kj_api_tests PRIVATE KJ_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/mechanisms"
+  KJ_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
 gtest_discover_tests(kj_api_tests DISCOVERY_TIMEOUT 60)
 
 # Plain C99 over the ABI; strict flags also prove kj.h is clean C99.

@@ -304,6 +304,14 @@ KJ_API kj_status kj_mechanism_clear_target(kj_mechanism_id mechanism, int32_t li
    always NUL-terminated, truncated if needed; it may be NULL) and to kj_last_error_message. */
 KJ_API kj_status kj_mechanism_load_json(const char* text, size_t length, kj_mechanism_id* out_mechanism, char* error_buffer,
                                         size_t capacity);
+/* Imports an MJCF (MuJoCo XML) model: its body tree (hinge, slide, ball and free joints; pos, quat,
+   euler, axisangle, xyaxes, zaxis; <compiler angle eulerseq autolimits>; default classes; joint ref
+   and range) with each <equality><connect> closing a loop as a spherical joint. Bodies without joints
+   are welded: to the world as fixed bodies, else merged into their parent. Metres become mm. What is
+   not supported yet (joint couplings, welds, ball cones) is listed in message_buffer on success, one
+   line each; on failure it holds the error with its line. Meshes, geoms, actuators are ignored. */
+KJ_API kj_status kj_mechanism_import_mjcf(const char* text, size_t length, kj_mechanism_id* out_mechanism, char* message_buffer,
+                                          size_t capacity);
 /* Writes the mechanism as NUL-terminated JSON text. *out_needed (required) receives the bytes needed,
    the NUL included; with a smaller capacity (buffer may then be NULL) the call returns
    KJ_ERROR_CAPACITY and writes nothing. Loading the text gives a mechanism that solves bit-identically

@@ -1,0 +1,169 @@
+// MJCF import on real third-party models (tests/models): the xArm hand's parallelograms, the
+// Robotiq 2F-85's five-bars against the model's own closed-loop numbers, Cassie's idle rods, and
+// bad files.
+#include "support.hpp"
+
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#ifndef KJ_MODELS_DIR
+#error "KJ_MODELS_DIR must name tests/models"
+#endif
+
+namespace kjtest {
+namespace {
+
+std::string read_model(const std::string& relative) {
+    std::ifstream in(std::string(KJ_MODELS_DIR) + "/" + relative);
+    EXPECT_TRUE(in) << relative;
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+kj_mechanism_id import(const std::string& text, std::string* notes = nullptr) {
+    kj_mechanism_id m = KJ_NULL_MECHANISM;
+    char buffer[4096];
+    EXPECT_EQ(kj_mechanism_import_mjcf(text.data(), text.size(), &m, buffer, sizeof buffer), KJ_OK) << buffer;
+    if (notes) *notes = buffer;
+    return m;
+}
+
+int32_t joint(kj_mechanism_id m, const char* name) {
+    int32_t j = -1;
+    EXPECT_EQ(kj_mechanism_find_joint(m, name, &j), KJ_OK) << name;
+    return j;
+}
+
+int32_t body(kj_mechanism_id m, const char* name) {
+    int32_t b = -1;
+    EXPECT_EQ(kj_mechanism_find_body(m, name, &b), KJ_OK) << name;
+    return b;
+}
+
+// Both parallelograms: with the drivers at theta, finger and inner knuckle follow at theta, the
+// finger never turns, and its origin moves on the closed-form circle (README of the model).
+TEST(Mjcf, XarmHandParallelogramsFollowTheDriver) {
+    std::string notes;
+    const kj_mechanism_id m = import(read_model("mujoco_menagerie/ufactory_xarm7_hand/hand.xml"), &notes);
+    EXPECT_NE(notes.find("coupling"), std::string::npos) << "the <equality><joint> coupling must be reported, not dropped";
+    const kj_validation_report v = validate(m);
+    EXPECT_EQ(v.loop_count, 2);
+    EXPECT_EQ(v.mobility, 2);  // one per side while the driver coupling is not imported
+    for (double theta_deg = 0.0; theta_deg <= 0.85 * 180.0 / M_PI; theta_deg += 4.0) {
+        KJ_ASSERT_OK(kj_joint_set_drive(m, joint(m, "left_driver_joint"), theta_deg));
+        KJ_ASSERT_OK(kj_joint_set_drive(m, joint(m, "right_driver_joint"), theta_deg));
+        ASSERT_TRUE(solve(m).converged) << theta_deg;
+        const double theta = theta_deg * kDeg;
+        for (const char* side : {"left", "right"}) {
+            const std::string s(side);
+            EXPECT_NEAR(joint_value(m, joint(m, (s + "_finger_joint").c_str())), theta_deg, 1e-8) << side;
+            EXPECT_NEAR(joint_value(m, joint(m, (s + "_inner_knuckle_joint").c_str())), theta_deg, 1e-8) << side;
+            const BodyPose finger = pose_of(m, body(m, (s + "_finger").c_str()));
+            EXPECT_LT(finger.rotation.angularDistance(Quat::Identity()), 1e-10) << side;
+            const double sign = s == "left" ? 1.0 : -1.0;
+            const Vec3 pivot(0, sign * 35.0, 59.098);
+            const Vec3 offset(0, sign * 35.465, 42.039);
+            const Vec3 expected = pivot + Eigen::AngleAxisd(sign * theta, Vec3::UnitX()) * offset;
+            EXPECT_LT((finger.position - expected).norm(), 1e-8) << side << " at " << theta_deg;
+        }
+    }
+    kj_mechanism_destroy(m);
+}
+
+// Five-bars: mobility 2 per finger (the spring DOF is reported, not hidden). Holding the spring link
+// at 0 and driving both drivers reproduces the model README's closed-loop solutions.
+TEST(Mjcf, Robotiq2f85FiveBarsMatchTheirSolutions) {
+    const kj_mechanism_id m = import(read_model("mujoco_menagerie/robotiq_2f85/2f85.xml"));
+    const kj_validation_report v = validate(m);
+    EXPECT_EQ(v.loop_count, 2);
+    EXPECT_EQ(v.mobility, 4);
+    // "base" has no joint: it is welded into base_mount, the fixed body. Its unnormalised
+    // quat="1 0 0 -1" shows in the driver below it.
+    EXPECT_LT((pose_of(m, body(m, "base_mount")).position - Vec3(0, 0, 7)).norm(), 1e-12);
+    const BodyPose driver = pose_of(m, body(m, "right_driver"));
+    EXPECT_LT((driver.position - Vec3(30.601, 0, 65.704)).norm(), 1e-3);  // the README rounds to 1e-6 m
+    EXPECT_LT(driver.rotation.angularDistance(Quat(Eigen::AngleAxisd(-M_PI / 2, Vec3::UnitZ()))), 1e-12);
+    EXPECT_LT((pose_of(m, body(m, "right_follower")).position - Vec3(68.2, 0, 109.2)).norm(), 1e-3);
+    struct Row {
+        double driver, coupler, follower;  // rad, from the model's README
+    };
+    for (const Row& row : {Row{0.2, -0.219961282, 0.331311498}, Row{0.4, -0.422784264, 0.662081074}}) {
+        for (const char* side : {"left", "right"}) {
+            const std::string s(side);
+            KJ_ASSERT_OK(kj_joint_set_drive(m, joint(m, (s + "_driver_joint").c_str()), row.driver / kDeg));
+            KJ_ASSERT_OK(kj_joint_set_drive(m, joint(m, (s + "_spring_link_joint").c_str()), 0.0));
+        }
+        ASSERT_TRUE(solve(m).converged);
+        for (const char* side : {"left", "right"}) {
+            const std::string s(side);
+            EXPECT_NEAR(joint_value(m, joint(m, (s + "_coupler_joint").c_str())) * kDeg, row.coupler, 1e-8) << side;
+            EXPECT_NEAR(joint_value(m, joint(m, (s + "_follower_joint").c_str())) * kDeg, row.follower, 1e-8) << side;
+        }
+    }
+    kj_mechanism_destroy(m);
+}
+
+// Cassie: four loops; each Achilles rod hangs between two ball joints and its idle spin is flagged.
+TEST(Mjcf, CassieAchillesRodsSpinIdly) {
+    const kj_mechanism_id m = import(read_model("mujoco_menagerie/agility_cassie/cassie.xml"));
+    const kj_validation_report v = validate(m);
+    EXPECT_EQ(v.loop_count, 4);
+    int idle = 0;
+    for (int32_t i = 0; i < v.message_count; ++i) {
+        kj_message msg;
+        KJ_ASSERT_OK(kj_mechanism_get_message(m, i, &msg));
+        if (msg.code == KJ_MESSAGE_IDLE_SPIN) {
+            char name[64];
+            size_t needed = 0;
+            KJ_ASSERT_OK(kj_body_get_name(m, msg.body, name, sizeof name, &needed));
+            EXPECT_NE(std::string(name).find("achilles-rod"), std::string::npos) << name;
+            ++idle;
+        }
+    }
+    EXPECT_EQ(idle, 2);
+    kj_mechanism_destroy(m);
+}
+
+std::string import_error(const std::string& text) {
+    kj_mechanism_id m = 777;
+    char buffer[512];
+    EXPECT_EQ(kj_mechanism_import_mjcf(text.data(), text.size(), &m, buffer, sizeof buffer), KJ_ERROR_PARSE) << text;
+    EXPECT_EQ(m, 777u);
+    return buffer;
+}
+
+TEST(Mjcf, BadFilesNameTheLine) {
+    EXPECT_NE(import_error("<mujoco>\n<worldbody>\n<body>\n</worldbody></mujoco>").find("line"), std::string::npos);
+    EXPECT_NE(import_error("<robot/>").find("<mujoco>"), std::string::npos);
+    EXPECT_NE(import_error("<mujoco><worldbody>\n<body name='a'><joint type='screw'/></body></worldbody></mujoco>").find("line 2"),
+              std::string::npos);
+    EXPECT_NE(import_error("<mujoco><worldbody><body name='a'><joint/></body></worldbody>\n<equality><connect body1='b' anchor='0 0 0'/></equality></mujoco>")
+                  .find("no body is named 'b'"),
+              std::string::npos);
+    EXPECT_NE(import_error("<mujoco><worldbody><body pos='1 2'/></worldbody></mujoco>").find("pos"), std::string::npos);
+    EXPECT_NE(import_error("<mujoco><worldbody><body quat='1 0 0 0' euler='0 0 1'/></worldbody></mujoco>").find("more than one"),
+              std::string::npos);
+    EXPECT_NE(import_error("<mujoco><worldbody><body><joint axis='0 0 0'/></body></worldbody></mujoco>").find("axis"), std::string::npos);
+}
+
+// Degrees are MJCF's default angle unit, and euler follows <compiler eulerseq>.
+TEST(Mjcf, AnglesFollowTheCompiler) {
+    const kj_mechanism_id deg = import("<mujoco><worldbody><body name='a' euler='90 0 0'><joint name='j' range='-30 60' ref='10'/></body></worldbody></mujoco>");
+    const kj_mechanism_id rad = import(
+        "<mujoco><compiler angle='radian' eulerseq='XYZ'/><worldbody><body name='a' euler='1.5707963267948966 0 0'><joint name='j' range='-0.5235987755982988 1.0471975511965976' ref='0.17453292519943295'/></body></worldbody></mujoco>");
+    for (kj_mechanism_id m : {deg, rad}) {
+        const BodyPose a = pose_of(m, body(m, "a"));
+        EXPECT_LT(a.rotation.angularDistance(Quat(Eigen::AngleAxisd(M_PI / 2, Vec3::UnitX()))), 1e-12);
+        EXPECT_NEAR(joint_value(m, joint(m, "j")), 10.0, 1e-9);  // ref: the value of the initial pose
+        KJ_ASSERT_OK(kj_joint_set_drive(m, joint(m, "j"), 100.0));
+        solve(m);
+        EXPECT_NEAR(joint_value(m, joint(m, "j")), 60.0, 1e-9);  // clamped into range
+    }
+    kj_mechanism_destroy(deg);
+    kj_mechanism_destroy(rad);
+}
+
+}  // namespace
+}  // namespace kjtest
