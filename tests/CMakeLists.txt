@@ -100,3 +100,15 @@ if(KJ_BUILD_TOOLS)
   add_test(NAME kj_command COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_kj.sh $<TARGET_FILE:kj>
     ${PROJECT_SOURCE_DIR}/examples/mechanisms ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_fourbar_sweep.py)
 endif()
+
+# MuJoCo as the oracle for the MJCF importer, when libmujoco-dev is installed.
+find_path(KJ_TEST_MUJOCO_INCLUDE mujoco/mujoco.h)
+find_library(KJ_TEST_MUJOCO_LIBRARY mujoco)
+if(KJ_TEST_MUJOCO_INCLUDE AND KJ_TEST_MUJOCO_LIBRARY AND NOT KJ_SANITIZE)
+  add_executable(kj_mjcf_oracle_tests oracle/test_mjcf_against_mujoco.cpp)
+  target_include_directories(kj_mjcf_oracle_tests SYSTEM PRIVATE ${KJ_TEST_MUJOCO_INCLUDE})
+  target_link_libraries(kj_mjcf_oracle_tests PRIVATE kinematic_joints Eigen3::Eigen tinyxml2::tinyxml2 ${KJ_TEST_MUJOCO_LIBRARY} GTest::gtest_main)
+  target_compile_options(kj_mjcf_oracle_tests PRIVATE ${KJ_WARNINGS})
+  target_compile_definitions(kj_mjcf_oracle_tests PRIVATE KJ_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
+  gtest_discover_tests(kj_mjcf_oracle_tests DISCOVERY_TIMEOUT 60)
+endif()
