@@ -2,6 +2,7 @@
 #include "convert.hpp"
 #include "json_format.hpp"
 #include "mjcf_import.hpp"
+#include "urdf_import.hpp"
 
 #include <algorithm>
 #include <cstring>
@@ -57,6 +58,11 @@ KJ_API kj_status kj_mechanism_load_json(const char* text, size_t length, kj_mech
 KJ_API kj_status kj_mechanism_import_mjcf(const char* text, size_t length, kj_mechanism_id* out_mechanism, char* message_buffer,
                                           size_t capacity) {
     return build_from_text(__func__, text, length, out_mechanism, message_buffer, capacity, import_mjcf);
+}
+
+KJ_API kj_status kj_mechanism_import_urdf(const char* text, size_t length, kj_mechanism_id* out_mechanism, char* message_buffer,
+                                          size_t capacity) {
+    return build_from_text(__func__, text, length, out_mechanism, message_buffer, capacity, import_urdf);
 }
 
 KJ_API kj_status kj_mechanism_save_json(kj_mechanism_id mechanism, char* buffer, size_t capacity, size_t* out_needed) {

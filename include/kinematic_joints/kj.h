@@ -312,6 +312,14 @@ KJ_API kj_status kj_mechanism_load_json(const char* text, size_t length, kj_mech
    line each; on failure it holds the error with its line. Meshes, geoms, actuators are ignored. */
 KJ_API kj_status kj_mechanism_import_mjcf(const char* text, size_t length, kj_mechanism_id* out_mechanism, char* message_buffer,
                                           size_t capacity);
+/* Imports a URDF model with Drake's <loop_joint> extension (read explicitly: standard parsers drop it).
+   Links are bodies; revolute, continuous and prismatic joints are joints (limits in deg and mm);
+   fixed joints weld links into one body; a root link other than "world" is the fixed base; floating
+   joints leave their child free. Each loop joint closes its loop as a revolute. The tree is
+   assembled with every limited joint at the middle of its range (its value_at_assembly), since the
+   loops are open at the zero configuration anyway; a solve closes them. Buffers as for MJCF. */
+KJ_API kj_status kj_mechanism_import_urdf(const char* text, size_t length, kj_mechanism_id* out_mechanism, char* message_buffer,
+                                          size_t capacity);
 /* Writes the mechanism as NUL-terminated JSON text. *out_needed (required) receives the bytes needed,
    the NUL included; with a smaller capacity (buffer may then be NULL) the call returns
    KJ_ERROR_CAPACITY and writes nothing. Loading the text gives a mechanism that solves bit-identically

@@ -1,0 +1,237 @@
+#include "urdf_import.hpp"
+
+#include "guard.hpp"
+
+#include <Eigen/Geometry>
+#include <tinyxml2.h>
+
+#include <cmath>
+#include <cstring>
+#include <map>
+#include <sstream>
+#include <vector>
+
+namespace kj::api {
+
+namespace {
+
+using Vec3 = Eigen::Vector3d;
+using Quat = Eigen::Quaterniond;
+using Element = tinyxml2::XMLElement;
+
+constexpr double kMmPerM = 1000.0;
+constexpr double kDegPerRad = 180.0 / M_PI;
+
+struct Frame {  // metres
+    Vec3 position = Vec3::Zero();
+    Quat rotation = Quat::Identity();
+    Vec3 to_world(const Vec3& local) const { return position + rotation * local; }
+    Frame operator*(const Frame& child) const { return Frame{to_world(child.position), (rotation * child.rotation).normalized()}; }
+    Frame inverse() const { return Frame{-(rotation.conjugate() * position), rotation.conjugate()}; }
+};
+
+[[noreturn]] void fail(const Element* e, const std::string& sentence) {
+    const std::string where = e ? "line " + std::to_string(e->GetLineNum()) + ": <" + e->Name() + "> " : "";
+    throw ApiError(KJ_ERROR_PARSE, where + sentence);
+}
+
+Vec3 triple(const Element* e, const char* attribute, const Vec3& fallback) {
+    const char* text = e ? e->Attribute(attribute) : nullptr;
+    if (!text) return fallback;
+    std::istringstream in(text);
+    Vec3 v;
+    std::string extra;
+    if (!(in >> v.x() >> v.y() >> v.z()) || (in >> extra) || !v.allFinite()) fail(e, std::string(attribute) + "=\"" + text + "\" needs 3 numbers");
+    return v;
+}
+
+// URDF's rpy: fixed-axis roll, pitch, yaw, so R = Rz(yaw) Ry(pitch) Rx(roll).
+Quat from_rpy(const Vec3& rpy) {
+    return Quat(Eigen::AngleAxisd(rpy.z(), Vec3::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Vec3::UnitY()) * Eigen::AngleAxisd(rpy.x(), Vec3::UnitX()));
+}
+
+Frame origin_of(const Element* e) {
+    const Element* origin = e->FirstChildElement("origin");
+    return Frame{triple(origin, "xyz", Vec3::Zero()), from_rpy(triple(origin, "rpy", Vec3::Zero()))};
+}
+
+std::string link_of(const Element* e, const char* child) {
+    const Element* c = e->FirstChildElement(child);
+    const char* link = c ? c->Attribute("link") : nullptr;
+    if (!link) fail(e, std::string("needs <") + child + " link=\"...\">");
+    return link;
+}
+
+class UrdfImporter {
+public:
+    explicit UrdfImporter(kj_mechanism_id m) : m_(m) {}
+
+    std::string run(std::string_view text) {
+        tinyxml2::XMLDocument doc;
+        if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) {
+            throw ApiError(KJ_ERROR_PARSE, "malformed XML at line " + std::to_string(doc.ErrorLineNum()) + ": " + doc.ErrorStr());
+        }
+        const Element* robot = doc.RootElement();
+        if (!robot || std::strcmp(robot->Name(), "robot") != 0) fail(robot, "a URDF file has <robot> at its root");
+        for (const Element* l = robot->FirstChildElement("link"); l; l = l->NextSiblingElement("link")) {
+            const char* name = l->Attribute("name");
+            if (!name) fail(l, "a link needs a name");
+            if (!links_.emplace(name, l).second) fail(l, std::string("a second link is named '") + name + "'");
+        }
+        std::map<std::string, const Element*> parent_joint;
+        for (const Element* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+            const std::string child = link_of(j, "child"), parent = link_of(j, "parent");
+            for (const std::string& l : {child, parent}) {
+                if (!links_.count(l)) fail(j, "no link is named '" + l + "'");
+            }
+            if (!parent_joint.emplace(child, j).second) fail(j, "link '" + child + "' has two parent joints: close loops with <loop_joint>");
+            children_[parent].push_back(j);
+        }
+        int roots = 0;
+        for (const auto& [name, link] : links_) {
+            if (parent_joint.count(name)) continue;
+            ++roots;
+            // The world link is the world; any other root is the mechanism's fixed base.
+            const Placed base = name == "world" ? Placed{KJ_WORLD, Frame{}} : Placed{add_body(name.c_str(), Frame{}, true, link), Frame{}};
+            place_subtree(name, base, Frame{});
+        }
+        if (roots == 0 && !links_.empty()) fail(robot, "the joints form a cycle: every link has a parent");
+        for (const Element* j = robot->FirstChildElement("loop_joint"); j; j = j->NextSiblingElement("loop_joint")) add_loop_joint(j);
+        if (robot->FirstChildElement("transmission")) notes_ << "transmissions carry no kinematics: drive their joints directly\n";
+        return notes_.str();
+    }
+
+private:
+    struct Placed {
+        int32_t body;  // kj body or KJ_WORLD
+        Frame frame;   // that body's world frame at assembly
+    };
+    struct LinkPlace {
+        Placed placed;
+        Frame world;  // the link's own frame
+    };
+
+    void call(kj_status status, const Element* e) {
+        if (status != KJ_OK) fail(e, kj_last_error_message());
+    }
+
+    int32_t add_body(const char* name, const Frame& world, bool fixed, const Element* e) {
+        kj_body_def def;
+        kj_body_def_init(&def, sizeof def);
+        def.name = name;
+        def.fixed = fixed ? 1 : 0;
+        def.pose.position = {kMmPerM * world.position.x(), kMmPerM * world.position.y(), kMmPerM * world.position.z()};
+        def.pose.rotation = {world.rotation.x(), world.rotation.y(), world.rotation.z(), world.rotation.w()};
+        int32_t body = -1;
+        call(kj_mechanism_add_body(m_, &def, &body), e);
+        return body;
+    }
+
+    // A revolute or prismatic joint between two placed bodies; point and axis given in each link's frame.
+    kj_joint_def joint_def(int32_t type, const LinkPlace& a, const Vec3& point_a, const Vec3& axis_a, const LinkPlace& b,
+                           const Vec3& point_b, const Vec3& axis_b) const {
+        kj_joint_def def;
+        kj_joint_def_init(&def, sizeof def);
+        def.type = type;
+        def.body_a = a.placed.body;
+        def.body_b = b.placed.body;
+        // Link frame to its body's frame (a welded link sits somewhere inside its body).
+        const Frame in_a = a.placed.frame.inverse() * a.world, in_b = b.placed.frame.inverse() * b.world;
+        const Vec3 pa = kMmPerM * in_a.to_world(point_a), pb = kMmPerM * in_b.to_world(point_b);
+        const Vec3 xa = in_a.rotation * axis_a, xb = in_b.rotation * axis_b;
+        def.anchor_a = {pa.x(), pa.y(), pa.z()};
+        def.anchor_b = {pb.x(), pb.y(), pb.z()};
+        def.axis_a = {xa.x(), xa.y(), xa.z()};
+        def.axis_b = {xb.x(), xb.y(), xb.z()};
+        return def;
+    }
+
+    // Tree joints place each child link at the middle of its joint's range (value_at_assembly says so):
+    // loops are open there anyway, and the middle of the limits picks the branch the model means.
+    void place_subtree(const std::string& link, const Placed& placed, const Frame& world) {
+        places_[link] = LinkPlace{placed, world};
+        for (const Element* j : children_[link]) {
+            const std::string child = link_of(j, "child");
+            const char* type_text = j->Attribute("type");
+            const std::string type = type_text ? type_text : "";
+            const Frame joint_frame = world * origin_of(j);
+            Vec3 axis = triple(j->FirstChildElement("axis"), "xyz", Vec3::UnitX());
+            if (axis.norm() == 0) fail(j, "axis is zero");
+            axis.normalize();
+            if (type == "fixed") {
+                place_subtree(child, placed, joint_frame);  // welded into this body
+                continue;
+            }
+            int32_t kind = KJ_JOINT_REVOLUTE;
+            if (type == "prismatic") kind = KJ_JOINT_PRISMATIC;
+            else if (type == "floating") kind = -1;
+            else if (type != "revolute" && type != "continuous") fail(j, "type=\"" + type + "\" is not supported (revolute, continuous, prismatic, fixed, floating)");
+            double lower = 0, upper = 0, start = 0;
+            const Element* limit = j->FirstChildElement("limit");
+            const bool limited = type != "continuous" && kind >= 0 && limit && limit->Attribute("lower") && limit->Attribute("upper");
+            if (limited) {
+                lower = limit->DoubleAttribute("lower");
+                upper = limit->DoubleAttribute("upper");
+                if (!(lower <= upper)) fail(limit, "lower is above upper");
+                start = 0.5 * (lower + upper);
+            }
+            Frame motion;
+            if (kind == KJ_JOINT_REVOLUTE) motion.rotation = Quat(Eigen::AngleAxisd(start, axis));
+            if (kind == KJ_JOINT_PRISMATIC) motion.position = start * axis;
+            const Frame child_world = joint_frame * motion;
+            const char* child_name = links_.at(child)->Attribute("name");
+            const Placed child_placed{add_body(child_name, child_world, false, j), child_world};
+            places_[child] = LinkPlace{child_placed, child_world};
+            if (kind >= 0) {
+                kj_joint_def def = joint_def(kind, places_[link], origin_of(j).position, origin_of(j).rotation * axis, places_[child], Vec3::Zero(), axis);
+                def.name = j->Attribute("name");
+                const double unit = kind == KJ_JOINT_REVOLUTE ? kDegPerRad : kMmPerM;
+                def.value_at_assembly = start * unit;
+                def.use_limits = limited ? 1 : 0;
+                def.lower_limit = lower * unit;
+                def.upper_limit = upper * unit;
+                call(kj_mechanism_add_joint(m_, &def, nullptr), j);
+            }
+            place_subtree(child, child_placed, child_world);
+        }
+    }
+
+    // Drake's loop joint: a revolute about `axis`, expressed in frame F1 (xyz, rpy on link1) and in
+    // frame F2 (on link2), whose origins coincide.
+    void add_loop_joint(const Element* j) {
+        const char* type = j->Attribute("type");
+        if (!type || (std::strcmp(type, "continuous") != 0 && std::strcmp(type, "revolute") != 0)) fail(j, "a loop joint must be continuous");
+        Vec3 axis = triple(j->FirstChildElement("axis"), "xyz", Vec3::UnitX());
+        if (axis.norm() == 0) fail(j, "axis is zero");
+        axis.normalize();
+        const Element* l1 = j->FirstChildElement("link1");
+        const Element* l2 = j->FirstChildElement("link2");
+        if (!l1 || !l2) fail(j, "needs <link1> and <link2>");
+        const LinkPlace& a = place(l1);
+        const LinkPlace& b = place(l2);
+        const Quat r1 = from_rpy(triple(l1, "rpy", Vec3::Zero())), r2 = from_rpy(triple(l2, "rpy", Vec3::Zero()));
+        kj_joint_def def = joint_def(KJ_JOINT_REVOLUTE, a, triple(l1, "xyz", Vec3::Zero()), r1 * axis, b, triple(l2, "xyz", Vec3::Zero()), r2 * axis);
+        def.name = j->Attribute("name");
+        call(kj_mechanism_add_joint(m_, &def, nullptr), j);
+    }
+
+    const LinkPlace& place(const Element* ref) const {
+        const char* link = ref->Attribute("link");
+        if (!link) fail(ref, "needs link=\"...\"");
+        const auto it = places_.find(link);
+        if (it == places_.end()) fail(ref, std::string("no link is named '") + link + "'");
+        return it->second;
+    }
+
+    kj_mechanism_id m_;
+    std::map<std::string, const Element*> links_;
+    std::map<std::string, std::vector<const Element*>> children_;
+    std::map<std::string, LinkPlace> places_;
+    std::ostringstream notes_;
+};
+
+}  // namespace
+
+std::string import_urdf(std::string_view text, kj_mechanism_id mechanism) { return UrdfImporter(mechanism).run(text); }
+
+}  // namespace kj::api

@@ -1,0 +1,90 @@
+// URDF import with Drake's <loop_joint> (tests/models/drake/legacy_loop_joint): the four-bar
+// closes onto the model README's solutions, the Strandbeest's 42 loops are all read.
+#include "support.hpp"
+
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace kjtest {
+namespace {
+
+std::string model(const char* file) {
+    std::ifstream in(std::string(KJ_MODELS_DIR) + "/drake/legacy_loop_joint/" + file);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+kj_mechanism_id import(const std::string& text) {
+    kj_mechanism_id m = KJ_NULL_MECHANISM;
+    char notes[2048];
+    EXPECT_EQ(kj_mechanism_import_urdf(text.data(), text.size(), &m, notes, sizeof notes), KJ_OK) << notes;
+    return m;
+}
+
+int32_t joint(kj_mechanism_id m, const char* name) {
+    int32_t j = -1;
+    EXPECT_EQ(kj_mechanism_find_joint(m, name, &j), KJ_OK) << name;
+    return j;
+}
+
+double wrapped_gap(double a_rad, double b_rad) { return std::abs(std::remainder(a_rad - b_rad, 2 * M_PI)); }
+
+// Straight at the zero configuration, the loop is open by 10 m along the links and the Jacobian has
+// rank 1 there: the first solve is reported as failed with the chain kept as it was. From 0.3 rad the
+// loop closes; coming back to 0 on that branch gives the README's mirror solution.
+TEST(Urdf, DrakeFourBarClosesOntoItsReferenceSolutions) {
+    const kj_mechanism_id m = import(model("FourBar.urdf"));
+    const kj_validation_report v = validate(m);
+    EXPECT_EQ(v.loop_count, 1);
+    EXPECT_EQ(v.joint_count, 4);
+    const int32_t crank = joint(m, "joint_0"), j1 = joint(m, "joint_1"), j2 = joint(m, "joint_2");
+    KJ_ASSERT_OK(kj_joint_set_drive(m, crank, 0.0));
+    const kj_solve_report singular = solve(m);
+    EXPECT_FALSE(singular.converged);
+    EXPECT_NEAR(joint_value(m, j1), 0.0, 1e-12);  // held where it was, not torn
+    KJ_ASSERT_OK(kj_joint_set_drive(m, crank, 0.3 / kDeg));
+    ASSERT_TRUE(solve(m).converged);
+    EXPECT_LT(wrapped_gap(joint_value(m, j1) * kDeg, -2.578389961), 1e-8);
+    EXPECT_LT(wrapped_gap(joint_value(m, j2) * kDeg, -1.874681438), 1e-8);
+    KJ_ASSERT_OK(kj_joint_set_drive(m, crank, 0.0));
+    ASSERT_TRUE(solve(m).converged);
+    EXPECT_LT(wrapped_gap(joint_value(m, j1) * kDeg, -2.425514528), 1e-8);
+    EXPECT_LT(wrapped_gap(joint_value(m, j2) * kDeg, -1.856727856), 1e-8);
+    kj_mechanism_destroy(m);
+}
+
+// 92 links, 18 of them welded by fixed joints; 73 moving joints plus 42 loop joints; 1 DOF.
+TEST(Urdf, StrandbeestReadsEveryLoop) {
+    const kj_mechanism_id m = import(model("Strandbeest.urdf"));
+    const kj_validation_report v = validate(m);
+    EXPECT_EQ(v.body_count, 92 - 18);
+    EXPECT_EQ(v.joint_count, 73 + 42);
+    EXPECT_EQ(v.loop_count, 42);
+    EXPECT_EQ(v.mobility, 1);
+    int32_t loop = -1;
+    EXPECT_EQ(kj_mechanism_find_joint(m, "pair01_leg1_loop_f_g", &loop), KJ_OK);
+    kj_mechanism_destroy(m);
+}
+
+TEST(Urdf, BadFilesNameTheLine) {
+    const auto error = [](const std::string& text) {
+        kj_mechanism_id m = 55;
+        char buffer[512];
+        EXPECT_EQ(kj_mechanism_import_urdf(text.data(), text.size(), &m, buffer, sizeof buffer), KJ_ERROR_PARSE) << text;
+        EXPECT_EQ(m, 55u);
+        return std::string(buffer);
+    };
+    EXPECT_NE(error("<robot><link name='a'/>\n<joint name='j' type='revolute'><parent link='a'/><child link='b'/></joint></robot>").find("line 2"),
+              std::string::npos);
+    EXPECT_NE(error("<robot><link name='a'/><link name='b'/>\n<joint type='screw'><parent link='a'/><child link='b'/></joint></robot>").find("screw"),
+              std::string::npos);
+    EXPECT_NE(error("<robot><link name='a'/>\n<loop_joint type='continuous'><link1 link='a'/><link2 link='zz'/></loop_joint></robot>").find("'zz'"),
+              std::string::npos);
+    EXPECT_NE(error("<mujoco/>").find("<robot>"), std::string::npos);
+    EXPECT_NE(error("<robot><link name='a'>").find("malformed"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace kjtest
