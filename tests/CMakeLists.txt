@@ -13,6 +13,9 @@ add_executable(kj_api_tests
   api/test_example_files.cpp
   api/test_mjcf.cpp
   api/test_urdf.cpp)
+if(KJ_WITH_SDFORMAT)
+  target_sources(kj_api_tests PRIVATE api/test_sdformat.cpp)
+endif()
 target_link_libraries(kj_api_tests PRIVATE kj_reference_mechanisms Eigen3::Eigen GTest::gtest_main)
 target_compile_options(kj_api_tests PRIVATE ${KJ_WARNINGS})
 target_compile_definitions(kj_api_tests PRIVATE KJ_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/mechanisms"

@@ -320,6 +320,13 @@ KJ_API kj_status kj_mechanism_import_mjcf(const char* text, size_t length, kj_me
    loops are open at the zero configuration anyway; a solve closes them. Buffers as for MJCF. */
 KJ_API kj_status kj_mechanism_import_urdf(const char* text, size_t length, kj_mechanism_id* out_mechanism, char* message_buffer,
                                           size_t capacity);
+/* Imports the first model of an SDFormat file, its frames resolved by libsdformat. Each link is a body
+   (fixed joints weld links into one) and each joint a joint: revolute, continuous, prismatic, ball,
+   universal; a joint to "world" is a joint to the world. Loops are joints too (a link may have two
+   parent joints), closed at the declared poses. Buffers as for MJCF. KJ_ERROR_INVALID_STATE if the
+   library was built without libsdformat. */
+KJ_API kj_status kj_mechanism_import_sdformat(const char* text, size_t length, kj_mechanism_id* out_mechanism, char* message_buffer,
+                                              size_t capacity);
 /* Writes the mechanism as NUL-terminated JSON text. *out_needed (required) receives the bytes needed,
    the NUL included; with a smaller capacity (buffer may then be NULL) the call returns
    KJ_ERROR_CAPACITY and writes nothing. Loading the text gives a mechanism that solves bit-identically

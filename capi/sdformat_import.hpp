@@ -1,0 +1,17 @@
+// SDFormat through libsdformat, which resolves every frame (relative_to, attached_to, the 1.6
+// conventions). Each link is a body and each joint a joint, so a joint graph with loops, such as a
+// link with two parent joints, needs no spanning tree: the declared poses are the assembled pose.
+#pragma once
+
+#include "kinematic_joints/kj.h"
+
+#include <string>
+#include <string_view>
+
+namespace kj::api {
+
+// Builds the first model of the file into `mechanism`, a fresh one; returns the notes.
+// Throws ApiError(KJ_ERROR_PARSE) with libsdformat's message and line.
+std::string import_sdformat(std::string_view text, kj_mechanism_id mechanism);
+
+}  // namespace kj::api

@@ -1,0 +1,117 @@
+// SDFormat import through libsdformat: Drake's four-bar (SDFormat 1.7 frames; its fourth pin is
+// closed here through the C API, as Drake closes it in code) against its upstream closed form, and
+// Cassie's joint graph (SDFormat 1.6; links with two parent joints) closed at its declared poses.
+#include "support.hpp"
+
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace kjtest {
+namespace {
+
+std::string model(const char* relative) {
+    std::ifstream in(std::string(KJ_MODELS_DIR) + "/" + relative);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+kj_mechanism_id import(const std::string& text) {
+    kj_mechanism_id m = KJ_NULL_MECHANISM;
+    char notes[2048];
+    EXPECT_EQ(kj_mechanism_import_sdformat(text.data(), text.size(), &m, notes, sizeof notes), KJ_OK) << notes;
+    return m;
+}
+
+int32_t find(kj_mechanism_id m, const char* name, bool joint) {
+    int32_t i = -1;
+    EXPECT_EQ(joint ? kj_mechanism_find_joint(m, name, &i) : kj_mechanism_find_body(m, name, &i), KJ_OK) << name;
+    return i;
+}
+
+TEST(Sdformat, DrakeFourBarMeetsItsClosedForm) {
+    const kj_mechanism_id m = import(model("drake/four_bar/four_bar.sdf"));
+    const int32_t a = find(m, "A", false), b = find(m, "B", false), c = find(m, "C", false);
+    EXPECT_LT((pose_of(m, a).position - Vec3(0, 0, 0)).norm(), 1e-12);
+    EXPECT_LT((pose_of(m, b).position - Vec3(4000, 100, 0)).norm(), 1e-9);
+    EXPECT_LT((pose_of(m, c).position - Vec3(-2000, 200, 0)).norm(), 1e-9);
+    // The bushing frames Bc (B's far end) and Cb (C's far end) differ by a constant 100 mm along the
+    // pin axis, the model's y: close the pin at Bc's point of C's pin axis.
+    kj_joint_def pin;
+    KJ_ASSERT_OK(kj_joint_def_init(&pin, sizeof pin));
+    pin.name = "joint_BC";
+    pin.body_a = b;
+    pin.body_b = c;
+    pin.anchor_a = {4000, 0, 0};
+    pin.anchor_b = {4000, -100, 0};
+    pin.axis_a = {0, 1, 0};
+    pin.axis_b = {0, 1, 0};
+    KJ_ASSERT_OK(kj_mechanism_add_joint(m, &pin, nullptr));
+    EXPECT_EQ(validate(m).loop_count, 1);
+    // The file's zero configuration is straight and open: pick the upstream branch by driving both
+    // ground joints once, then let C follow. Upstream closed form: qA = atan(sqrt(15)), qB = qC = pi - qA.
+    const double qa = std::atan(std::sqrt(15.0));
+    const int32_t wa = find(m, "joint_WA", true), ab = find(m, "joint_AB", true), wc = find(m, "joint_WC", true);
+    KJ_ASSERT_OK(kj_joint_set_drive(m, wa, qa / kDeg));
+    KJ_ASSERT_OK(kj_joint_set_drive(m, wc, (M_PI - qa) / kDeg));
+    ASSERT_TRUE(solve(m).converged);
+    KJ_ASSERT_OK(kj_joint_clear_drive(m, wc));
+    ASSERT_TRUE(solve(m).converged);
+    EXPECT_NEAR(joint_value(m, ab) * kDeg, M_PI - qa, 1e-10);
+    EXPECT_NEAR(joint_value(m, wc) * kDeg, M_PI - qa, 1e-10);
+    // A Grashof drag-link: the crank turns fully and C follows the circle intersection in the x-z
+    // plane (a positive angle turns +x toward -z), never locking.
+    double previous_qc = M_PI - qa;
+    for (double step = 1; step <= 180; ++step) {
+        const double q = qa + step * 2.0 * kDeg;
+        KJ_ASSERT_OK(kj_joint_set_drive(m, wa, q / kDeg));
+        ASSERT_TRUE(solve(m).converged) << q;
+        const Eigen::Vector2d p(4 * std::cos(q), -4 * std::sin(q)), o(-2, 0);  // A's far end, C's pivot
+        const Eigen::Vector2d d = p - o;
+        const double half = d.norm() / 2, h = std::sqrt(16 - half * half);
+        const Eigen::Vector2d mid = o + d / 2, normal = Eigen::Vector2d(-d.y(), d.x()).normalized();
+        double best = 1e9;
+        for (double side : {1.0, -1.0}) {
+            const Eigen::Vector2d end = mid + side * h * normal;
+            const double qc = std::atan2(-end.y(), end.x() - o.x());
+            best = std::min(best, std::abs(std::remainder(qc - previous_qc, 2 * M_PI)) < 0.5 ? std::abs(std::remainder(qc - joint_value(m, wc) * kDeg, 2 * M_PI)) : best);
+        }
+        EXPECT_LT(best, 1e-9) << "crank at " << q;
+        previous_qc = joint_value(m, wc) * kDeg;
+    }
+    kj_mechanism_destroy(m);
+}
+
+TEST(Sdformat, CassieJointGraphIsClosedAtItsDeclaredPoses) {
+    const kj_mechanism_id m = import(model("example_robot_data/cassie_description/cassie_v2.sdf"));
+    const kj_validation_report v = validate(m);
+    EXPECT_EQ(v.body_count, 23);
+    EXPECT_EQ(v.joint_count, 26);
+    EXPECT_EQ(v.loop_count, 4);
+    for (int32_t i = 0; i < v.message_count; ++i) {
+        kj_message msg;
+        KJ_ASSERT_OK(kj_mechanism_get_message(m, i, &msg));
+        EXPECT_NE(msg.code, KJ_MESSAGE_NOT_ASSEMBLED) << msg.text;
+    }
+    // The README's libsdformat resolution, rounded to 1e-6 m.
+    const BodyPose tarsus = pose_of(m, find(m, "left-tarsus", false));
+    EXPECT_LT((tarsus.position - Vec3(-351.66, 130.5, 402.0)).norm(), 1e-2);
+    EXPECT_LT(tarsus.rotation.angularDistance(Quat(0.553387, 0.553389, 0.440183, -0.440184).normalized()), 1e-5);
+    const BodyPose foot = pose_of(m, find(m, "left-foot", false));
+    EXPECT_LT((foot.position - Vec3(-298.86, 130.5, -4.536)).norm(), 1e-2);
+    kj_mechanism_destroy(m);
+}
+
+TEST(Sdformat, BadFilesGiveLibsdformatsReason) {
+    const std::string bad = "<sdf version='1.7'><model name='m'><link name='a'/><joint name='j' type='revolute'><parent>a</parent><child>zz</child><axis><xyz>0 0 1</xyz></axis></joint></model></sdf>";
+    kj_mechanism_id m = 9;
+    char buffer[1024];
+    EXPECT_EQ(kj_mechanism_import_sdformat(bad.data(), bad.size(), &m, buffer, sizeof buffer), KJ_ERROR_PARSE);
+    EXPECT_EQ(m, 9u);
+    EXPECT_NE(std::string(buffer).find("zz"), std::string::npos) << buffer;
+    EXPECT_EQ(kj_mechanism_import_sdformat("<sdf", 4, &m, buffer, sizeof buffer), KJ_ERROR_PARSE);
+}
+
+}  // namespace
+}  // namespace kjtest
