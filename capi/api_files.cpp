@@ -58,9 +58,10 @@ KJ_API kj_status kj_mechanism_load_json(const char* text, size_t length, kj_mech
     });
 }
 
-KJ_API kj_status kj_mechanism_import_mjcf(const char* text, size_t length, kj_mechanism_id* out_mechanism, char* message_buffer,
-                                          size_t capacity) {
-    return build_from_text(__func__, text, length, out_mechanism, message_buffer, capacity, import_mjcf);
+KJ_API kj_status kj_mechanism_import_mjcf(const char* text, size_t length, const char* keyframe, kj_mechanism_id* out_mechanism,
+                                          char* message_buffer, size_t capacity) {
+    return build_from_text(__func__, text, length, out_mechanism, message_buffer, capacity,
+                           [keyframe](std::string_view t, kj_mechanism_id m) { return import_mjcf(t, keyframe, m); });
 }
 
 KJ_API kj_status kj_mechanism_import_urdf(const char* text, size_t length, kj_mechanism_id* out_mechanism, char* message_buffer,

@@ -102,6 +102,10 @@ KJ_API kj_status kj_body_set_pose(kj_mechanism_id mechanism, int32_t body, const
     });
 }
 
+KJ_API kj_status kj_body_set_fixed(kj_mechanism_id mechanism, int32_t body, int32_t fixed) {
+    return guarded(__func__, [&] { lookup(mechanism).mechanism.set_body_fixed(body, fixed != 0); });
+}
+
 KJ_API kj_status kj_mechanism_get_body_poses(kj_mechanism_id mechanism, kj_pose* poses, int32_t capacity, int32_t* out_count) {
     return guarded(__func__, [&] {
         const Mechanism& m = lookup(mechanism).mechanism;

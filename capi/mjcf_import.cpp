@@ -56,7 +56,7 @@ class MjcfImporter {
 public:
     MjcfImporter(kj_mechanism_id m) : m_(m) {}
 
-    std::string run(std::string_view text) {
+    std::string run(std::string_view text, const char* keyframe) {
         tinyxml2::XMLDocument doc;
         if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) {
             throw ApiError(KJ_ERROR_PARSE, "malformed XML at line " + std::to_string(doc.ErrorLineNum()) + ": " + doc.ErrorStr());
@@ -79,6 +79,8 @@ public:
         for (const Element* q = root->FirstChildElement("equality"); q; q = q->NextSiblingElement("equality")) {
             for (const Element* e = q->FirstChildElement(); e; e = e->NextSiblingElement()) read_equality(e);
         }
+        // Joints freeze their geometry at qpos0; a keyframe then only moves the bodies (loops may open).
+        if (keyframe) place_at_keyframe(root, keyframe);
         return notes_.str();
     }
 
@@ -86,6 +88,19 @@ private:
     struct Placed {  // where an MJCF body lives in the mechanism
         int32_t body;  // kj body, or KJ_WORLD
         Frame frame;   // that kj body's frame at assembly
+    };
+    // What forward kinematics needs to place the bodies at a keyframe, in MuJoCo's qpos order.
+    enum class Motion { Hinge, Slide, Ball, Free };
+    struct TreeJoint {
+        Motion motion;
+        Vec3 pos = Vec3::Zero(), axis = Vec3::UnitZ();  // in the body frame
+        double ref = 0;                                  // rad or m
+        int32_t body = -1;                               // the kj body this joint moves
+    };
+    struct TreeBody {
+        int parent = -1;  // index in tree_, -1 for the world
+        Frame local;
+        std::vector<TreeJoint> joints;
     };
 
     void call(kj_status status, const Element* e) {
@@ -240,9 +255,12 @@ private:
         }
         if (free && !joints.empty()) fail(e, "a free body cannot have other joints");
 
+        const int tree_index = static_cast<int>(tree_.size());
+        tree_.push_back(TreeBody{current_parent_, local, {}});
         Placed placed;
         if (free) {
             placed = Placed{add_body(name, world, false, e), world};  // floating: nothing joins it to its parent
+            tree_[tree_index].joints.push_back(TreeJoint{Motion::Free, Vec3::Zero(), Vec3::UnitZ(), 0.0, placed.body});
         } else if (joints.empty()) {
             // Welded to its parent: the same rigid body. Welded to the world: a fixed body of its own.
             placed = parent.body == KJ_WORLD ? Placed{add_body(name, world, true, e), world} : parent;
@@ -253,16 +271,20 @@ private:
                 const bool last = k + 1 == joints.size();
                 const std::string link_name = last || !name ? std::string(name ? name : "") : std::string(name) + "#" + std::to_string(k);
                 const Placed next{add_body(link_name.empty() ? nullptr : link_name.c_str(), world, false, e), world};
-                add_body_joint(joints[k], joints[k]->Attribute("class") ? joints[k]->Attribute("class") : child_class, previous, next, world);
+                tree_[tree_index].joints.push_back(
+                    add_body_joint(joints[k], joints[k]->Attribute("class") ? joints[k]->Attribute("class") : child_class, previous, next, world));
                 previous = next;
             }
             placed = previous;
         }
         if (name) bodies_[name] = {placed, world};
+        const int outer = current_parent_;
+        current_parent_ = tree_index;
         for (const Element* c = e->FirstChildElement("body"); c; c = c->NextSiblingElement("body")) read_body(c, placed, world, child_class);
+        current_parent_ = outer;
     }
 
-    void add_body_joint(const Element* j, const std::string& cls, const Placed& parent, const Placed& child, const Frame& world) {
+    TreeJoint add_body_joint(const Element* j, const std::string& cls, const Placed& parent, const Placed& child, const Frame& world) {
         const std::string type = joint_attribute(j, cls, "type").empty() ? "hinge" : joint_attribute(j, cls, "type");
         Vec3 pos = Vec3::Zero(), axis = Vec3::UnitZ();
         if (const std::string p = joint_attribute(j, cls, "pos"); !p.empty()) pos = vector(j, "pos", p);
@@ -293,6 +315,60 @@ private:
             def.upper_limit = value(r[1]);
         }
         add_joint(def, j);
+        TreeJoint tree_joint{kind == KJ_JOINT_REVOLUTE ? Motion::Hinge : kind == KJ_JOINT_PRISMATIC ? Motion::Slide : Motion::Ball, pos,
+                             axis.normalized(), 0.0, child.body};
+        if (const std::string r = joint_attribute(j, cls, "ref"); !r.empty() && kind != KJ_JOINT_SPHERICAL) {
+            tree_joint.ref = kind == KJ_JOINT_REVOLUTE ? angle(numbers(j, "ref", r, 1)[0]) : numbers(j, "ref", r, 1)[0];
+        }
+        return tree_joint;
+    }
+
+    // MuJoCo's forward kinematics at the key's qpos (radians and metres, quaternions w first):
+    // each joint turns its body about the joint's anchor, in the body's order.
+    void place_at_keyframe(const Element* root, const char* keyframe) {
+        const Element* key = nullptr;
+        for (const Element* k = root->FirstChildElement("keyframe"); k && !key; k = k->NextSiblingElement("keyframe")) {
+            for (const Element* c = k->FirstChildElement("key"); c && !key; c = c->NextSiblingElement("key")) {
+                if (c->Attribute("name") && std::strcmp(c->Attribute("name"), keyframe) == 0) key = c;
+            }
+        }
+        if (!key) fail(root, std::string("has no <keyframe><key name=\"") + keyframe + "\">");
+        const std::vector<double> qpos = key->Attribute("qpos") ? numbers(key, "qpos", key->Attribute("qpos"), 0) : std::vector<double>{};
+        size_t next = 0;
+        auto take = [&](size_t count, const std::vector<double>& fallback) {
+            std::vector<double> out(fallback);
+            for (size_t i = 0; i < count && next < qpos.size(); ++i) out[i] = qpos[next++];  // a short qpos keeps qpos0 for the rest
+            return out;
+        };
+        std::vector<Frame> world(tree_.size());
+        for (size_t b = 0; b < tree_.size(); ++b) {
+            const TreeBody& body = tree_[b];
+            Frame f = (body.parent < 0 ? Frame{} : world[body.parent]) * body.local;
+            for (const TreeJoint& j : body.joints) {
+                if (j.motion == Motion::Free) {
+                    const auto v = take(7, {f.position.x(), f.position.y(), f.position.z(), f.rotation.w(), f.rotation.x(), f.rotation.y(), f.rotation.z()});
+                    f = Frame{Vec3(v[0], v[1], v[2]), Quat(v[3], v[4], v[5], v[6]).normalized()};
+                } else if (j.motion == Motion::Slide) {
+                    f.position += f.rotation * j.axis * (take(1, {j.ref})[0] - j.ref);
+                } else {
+                    Quat turn;
+                    if (j.motion == Motion::Hinge) {
+                        turn = Quat(Eigen::AngleAxisd(take(1, {j.ref})[0] - j.ref, j.axis));
+                    } else {
+                        const auto v = take(4, {1, 0, 0, 0});
+                        turn = Quat(v[0], v[1], v[2], v[3]).normalized();
+                    }
+                    const Vec3 anchor = f.to_world(j.pos);
+                    f.rotation = (f.rotation * turn).normalized();
+                    f.position = anchor - f.rotation * j.pos;
+                }
+                kj_pose pose{{kMmPerM * f.position.x(), kMmPerM * f.position.y(), kMmPerM * f.position.z()},
+                             {f.rotation.x(), f.rotation.y(), f.rotation.z(), f.rotation.w()}};
+                call(kj_body_set_pose(m_, j.body, &pose), key);
+            }
+            world[b] = f;
+        }
+        if (next < qpos.size()) fail(key, "qpos has " + std::to_string(qpos.size()) + " numbers, more than the model's " + std::to_string(next));
     }
 
     void read_equality(const Element* e) {
@@ -339,10 +415,14 @@ private:
     std::map<std::string, std::pair<Placed, Frame>> bodies_;  // MJCF body name: where it lives, its own frame
     const std::pair<Placed, Frame> world_{Placed{KJ_WORLD, Frame{}}, Frame{}};
     std::ostringstream notes_;
+    std::vector<TreeBody> tree_;
+    int current_parent_ = -1;
 };
 
 }  // namespace
 
-std::string import_mjcf(std::string_view text, kj_mechanism_id mechanism) { return MjcfImporter(mechanism).run(text); }
+std::string import_mjcf(std::string_view text, const char* keyframe, kj_mechanism_id mechanism) {
+    return MjcfImporter(mechanism).run(text, keyframe);
+}
 
 }  // namespace kj::api

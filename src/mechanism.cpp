@@ -160,6 +160,20 @@ void Mechanism::set_body_pose(int body, const Pose& pose) {
         }
     }
     b.pose = target;
+    for (size_t j = 0; j < joints_.size(); ++j) {
+        Joint& joint = joints_[j];
+        if (joint_type_ops(joint.spec.type).drivable) joint.state.value = joint_value(static_cast<int>(j));
+    }
+}
+
+void Mechanism::set_body_fixed(int body, bool fixed) {
+    if (body < 0 || body >= static_cast<int>(bodies_.size())) {
+        fail(ErrorCode::OutOfRange, "body = " + std::to_string(body) + " is not a body of this mechanism");
+    }
+    if (bodies_[body].fixed == fixed) return;
+    bodies_[body].fixed = fixed;
+    ++topology_version_;  // the moving bodies, and so the pattern, change
+    ++rows_version_;
 }
 
 void Mechanism::set_settings(const SolverSettings& s) {

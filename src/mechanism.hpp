@@ -44,7 +44,10 @@ public:
     void set_drive(int joint, double value);
     void clear_drive(int joint);
     void set_limits(int joint, bool enabled, double lower, double upper);
+    // Moves a body; the values of the joints it carries follow the new pose.
     void set_body_pose(int body, const Pose& pose);
+    // Pins a body in place (a floating base held for a projection) or frees it again.
+    void set_body_fixed(int body, bool fixed);
     void set_settings(const SolverSettings& settings);
     // One target per body: setting a body's target again replaces it.
     void set_target(const Target& target);

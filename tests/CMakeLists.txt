@@ -102,7 +102,7 @@ add_test(NAME threads_contract COMMAND kj_threads_test)
 # The kj command on the shipped example files (validate, sweep, convert, exit codes).
 if(KJ_BUILD_TOOLS)
   add_test(NAME kj_command COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_kj.sh $<TARGET_FILE:kj>
-    ${PROJECT_SOURCE_DIR}/examples/mechanisms ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_fourbar_sweep.py)
+    ${PROJECT_SOURCE_DIR}/examples/mechanisms ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_fourbar_sweep.py ${CMAKE_CURRENT_SOURCE_DIR}/models)
 endif()
 
 # MuJoCo as the oracle for the MJCF importer, when libmujoco-dev is installed.

@@ -256,6 +256,8 @@ KJ_API kj_status kj_body_get_pose(kj_mechanism_id mechanism, int32_t body, kj_po
 /* A moving body: a new warm start. The fixed frame: the whole mechanism is carried with it. */
 KJ_API kj_status kj_body_set_pose(kj_mechanism_id mechanism, int32_t body, const kj_pose* pose);
 /* Bulk: poses may be NULL to ask only for the count; otherwise capacity >= body count. */
+/* Pins a body where it is (1), such as a floating base held for a projection, or frees it (0). */
+KJ_API kj_status kj_body_set_fixed(kj_mechanism_id mechanism, int32_t body, int32_t fixed);
 KJ_API kj_status kj_mechanism_get_body_poses(kj_mechanism_id mechanism, kj_pose* poses, int32_t capacity, int32_t* out_count);
 /* Primary value: revolute deg (continuous across turns), prismatic mm, universal its first angle (deg),
    spherical its total rotation since assembly (deg). */
@@ -309,9 +311,12 @@ KJ_API kj_status kj_mechanism_load_json(const char* text, size_t length, kj_mech
    and range) with each <equality><connect> closing a loop as a spherical joint. Bodies without joints
    are welded: to the world as fixed bodies, else merged into their parent. Metres become mm. What is
    not supported yet (joint couplings, welds, ball cones) is listed in message_buffer on success, one
-   line each; on failure it holds the error with its line. Meshes, geoms, actuators are ignored. */
-KJ_API kj_status kj_mechanism_import_mjcf(const char* text, size_t length, kj_mechanism_id* out_mechanism, char* message_buffer,
-                                          size_t capacity);
+   line each; on failure it holds the error with its line. Meshes, geoms, actuators are ignored.
+   keyframe: NULL for the model's initial configuration (qpos0), or the name of a <keyframe><key>: the
+   joints are defined at qpos0 and the bodies then placed at the key's qpos, so loops the key leaves
+   open (MuJoCo's soft constraints) are closed by the next solve. */
+KJ_API kj_status kj_mechanism_import_mjcf(const char* text, size_t length, const char* keyframe, kj_mechanism_id* out_mechanism,
+                                          char* message_buffer, size_t capacity);
 /* Imports a URDF model with Drake's <loop_joint> extension (read explicitly: standard parsers drop it).
    Links are bodies; revolute, continuous and prismatic joints are joints (limits in deg and mm);
    fixed joints weld links into one body; a root link other than "world" is the fixed base; floating

@@ -25,7 +25,7 @@ std::string read_model(const std::string& relative) {
 kj_mechanism_id import(const std::string& text, std::string* notes = nullptr) {
     kj_mechanism_id m = KJ_NULL_MECHANISM;
     char buffer[4096];
-    EXPECT_EQ(kj_mechanism_import_mjcf(text.data(), text.size(), &m, buffer, sizeof buffer), KJ_OK) << buffer;
+    EXPECT_EQ(kj_mechanism_import_mjcf(text.data(), text.size(), nullptr, &m, buffer, sizeof buffer), KJ_OK) << buffer;
     if (notes) *notes = buffer;
     return m;
 }
@@ -126,10 +126,55 @@ TEST(Mjcf, CassieAchillesRodsSpinIdly) {
     kj_mechanism_destroy(m);
 }
 
+kj_mechanism_id import_cassie(const char* keyframe) {
+    const std::string text = read_model("mujoco_menagerie/agility_cassie/cassie.xml");
+    kj_mechanism_id m = KJ_NULL_MECHANISM;
+    char notes[4096];
+    EXPECT_EQ(kj_mechanism_import_mjcf(text.data(), text.size(), keyframe, &m, notes, sizeof notes), KJ_OK) << notes;
+    return m;
+}
+
+// The pelvis pinned and hip, knee, shin, heel spring and foot held at their values: the tarsus,
+// foot crank and plantar rod (and the Achilles ball) are what closes the loops.
+void hold_cassie(kj_mechanism_id m) {
+    KJ_ASSERT_OK(kj_body_set_fixed(m, body(m, "cassie-pelvis"), 1));
+    for (const char* side : {"left", "right"}) {
+        for (const char* held : {"hip-roll", "hip-yaw", "hip-pitch", "knee", "shin", "heel-spring", "foot"}) {
+            const int32_t j = joint(m, (std::string(side) + "-" + held).c_str());
+            KJ_ASSERT_OK(kj_joint_set_drive(m, j, joint_value(m, j)));
+        }
+    }
+}
+
+// MuJoCo's constraints are soft: the home keyframe is off its loops by up to 1.9 mm. Solving
+// projects it onto them; the free joints land on the model README's projection.
+TEST(Mjcf, CassieHomeKeyframeIsProjectedOntoItsLoops) {
+    const kj_mechanism_id m = import_cassie("home");
+    const kj_validation_report v = validate(m);
+    bool open = false;
+    for (int32_t i = 0; i < v.message_count; ++i) {
+        kj_message msg;
+        KJ_ASSERT_OK(kj_mechanism_get_message(m, i, &msg));
+        open = open || msg.code == KJ_MESSAGE_NOT_ASSEMBLED;
+    }
+    EXPECT_TRUE(open) << "the home keyframe does not close the loops";
+    EXPECT_NEAR(joint_value(m, joint(m, "left-tarsus")) * kDeg, 1.42671, 1e-9);  // placed at the key's qpos
+    hold_cassie(m);
+    const kj_solve_report r = solve(m);
+    ASSERT_TRUE(r.converged) << r.residual_mm;
+    for (const char* side : {"left", "right"}) {
+        const std::string s(side);
+        EXPECT_NEAR(joint_value(m, joint(m, (s + "-tarsus").c_str())) * kDeg, s == "left" ? 1.421148326 : 1.421146503, 1e-8) << side;
+        EXPECT_NEAR(joint_value(m, joint(m, (s + "-foot-crank").c_str())) * kDeg, -1.488822196, 1e-8) << side;
+        EXPECT_NEAR(joint_value(m, joint(m, (s + "-plantar-rod").c_str())) * kDeg, 1.470421451, 1e-8) << side;
+    }
+    kj_mechanism_destroy(m);
+}
+
 std::string import_error(const std::string& text) {
     kj_mechanism_id m = 777;
     char buffer[512];
-    EXPECT_EQ(kj_mechanism_import_mjcf(text.data(), text.size(), &m, buffer, sizeof buffer), KJ_ERROR_PARSE) << text;
+    EXPECT_EQ(kj_mechanism_import_mjcf(text.data(), text.size(), nullptr, &m, buffer, sizeof buffer), KJ_ERROR_PARSE) << text;
     EXPECT_EQ(m, 777u);
     return buffer;
 }
@@ -146,6 +191,13 @@ TEST(Mjcf, BadFilesNameTheLine) {
     EXPECT_NE(import_error("<mujoco><worldbody><body quat='1 0 0 0' euler='0 0 1'/></worldbody></mujoco>").find("more than one"),
               std::string::npos);
     EXPECT_NE(import_error("<mujoco><worldbody><body><joint axis='0 0 0'/></body></worldbody></mujoco>").find("axis"), std::string::npos);
+    const std::string text = "<mujoco><worldbody><body><joint/></body></worldbody><keyframe><key name='k' qpos='1 2'/></keyframe></mujoco>";
+    kj_mechanism_id m = 3;
+    char buffer[512];
+    EXPECT_EQ(kj_mechanism_import_mjcf(text.data(), text.size(), "k", &m, buffer, sizeof buffer), KJ_ERROR_PARSE);
+    EXPECT_NE(std::string(buffer).find("more than the model's 1"), std::string::npos) << buffer;
+    EXPECT_EQ(kj_mechanism_import_mjcf(text.data(), text.size(), "nope", &m, buffer, sizeof buffer), KJ_ERROR_PARSE);
+    EXPECT_NE(std::string(buffer).find("nope"), std::string::npos) << buffer;
 }
 
 // Degrees are MJCF's default angle unit, and euler follows <compiler eulerseq>.

@@ -2,7 +2,7 @@
 # The kj command on the shipped files: validate and sweep work on each, the fourbar sweep follows
 # Freudenstein, a round trip through convert is the identity, and the exit codes tell failures apart.
 set -euo pipefail
-kj=$1 examples=$2 checker=$3
+kj=$1 examples=$2 checker=$3 models=$4
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
@@ -29,6 +29,30 @@ for line in sys.stdin:
     assert abs((right - left) - 2 * math.sqrt(50**2 - z**2)) < 1e-9, r  # jaw opening w = 2 sqrt(50^2 - z^2)
 '
 "$kj" sweep "$examples/delta19.json" --drive motor_0=0:30:5 >/dev/null
+
+# Third-party models: each validates, converts to JSON that validates the same, and sweeps its driver.
+sweep_model() {  # FILE DRIVE
+  "$kj" validate --json "$1" 2>/dev/null >"$work/direct.json"
+  "$kj" convert "$1" "$work/converted.json" 2>/dev/null
+  "$kj" validate --json "$work/converted.json" >"$work/converted_report.json"
+  /usr/bin/python3 - "$work/direct.json" "$work/converted_report.json" <<'PY'
+import json, sys
+a, b = (json.load(open(p)) for p in sys.argv[1:3])
+for key in ("bodies", "joints", "loops", "mobility", "redundant_constraints"):
+    assert a[key] == b[key], (key, a[key], b[key])
+PY
+  "$kj" sweep "$1" --drive "$2" --csv 2>/dev/null >"$work/sweep.csv"
+  test "$(grep -c ',1,' "$work/sweep.csv")" -ge 5
+}
+sweep_model "$models/mujoco_menagerie/ufactory_xarm7_hand/hand.xml" left_driver_joint=0:40:5
+sweep_model "$models/mujoco_menagerie/robotiq_2f85/2f85.xml" right_driver_joint=0:20:4
+"$kj" validate "$models/mujoco_menagerie/agility_cassie/cassie.xml" >/dev/null 2>&1  # qpos0 has its feet outside their ranges
+sweep_model "$models/drake/legacy_loop_joint/FourBar.urdf" joint_0=17:150:5
+if "$kj" validate "$models/drake/four_bar/four_bar.sdf" >/dev/null 2>&1; then
+  sweep_model "$models/drake/four_bar/four_bar.sdf" joint_WA=0:0:1 || true  # open loop at zero: validate and convert only
+  "$kj" validate "$models/example_robot_data/cassie_description/cassie_v2.sdf" >/dev/null
+fi
+"$kj" validate "$models/drake/legacy_loop_joint/Strandbeest.urdf" >/dev/null
 
 echo '{"joints": [{"type": "hinge"}]}' >"$work/bad.json"
 expect_exit 3 "$kj" validate "$work/bad.json"

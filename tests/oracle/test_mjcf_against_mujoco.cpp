@@ -65,7 +65,7 @@ TEST_P(AgainstMujoco, BodyPosesAtTheInitialConfiguration) {
     const std::string text = read(std::string(KJ_MODELS_DIR) + "/" + GetParam());
     kj_mechanism_id m = KJ_NULL_MECHANISM;
     char notes[4096];
-    ASSERT_EQ(kj_mechanism_import_mjcf(text.data(), text.size(), &m, notes, sizeof notes), KJ_OK) << notes;
+    ASSERT_EQ(kj_mechanism_import_mjcf(text.data(), text.size(), nullptr, &m, notes, sizeof notes), KJ_OK) << notes;
     mjModel* model = load_mujoco(for_mujoco(text));
     ASSERT_NE(model, nullptr);
     mjData* data = mj_makeData(model);

@@ -95,6 +95,7 @@ std::string report_json(const kj_solve_report& r) {
 
 int validate(const std::string& path, bool json) {
     LoadedMechanism loaded(path);
+    if (!loaded.notes().empty()) std::fprintf(stderr, "%s", loaded.notes().c_str());
     const kj_mechanism_id m = loaded.id();
     kj_validation_report r;
     check(kj_mechanism_validate(m, &r), "validate");

@@ -7,6 +7,10 @@
 
 #include <cstdio>
 
+namespace {
+const char* const kFileHelp = "mechanism file: .json, MJCF (.xml, .mjcf), .urdf or .sdf";
+}  // namespace
+
 int main(int argc, char** argv) {
     CLI::App app{"kj: closed kinematic chains from a shell (kinematic-joints " + std::string(kj_version_string()) + ")"};
     app.require_subcommand(1);
@@ -15,21 +19,21 @@ int main(int argc, char** argv) {
     bool json = false, csv = false;
 
     CLI::App* validate = app.add_subcommand("validate", "Print the validation report: counts, loops, mobility, messages");
-    validate->add_option("FILE", file, "mechanism file (.json)")->required();
+    validate->add_option("FILE", file, kFileHelp)->required();
     validate->add_flag("--json", json, "one JSON object instead of a table");
 
     CLI::App* solve = app.add_subcommand("solve", "Set drives, solve once, print poses, joint values and the report");
-    solve->add_option("FILE", file, "mechanism file (.json)")->required();
+    solve->add_option("FILE", file, kFileHelp)->required();
     solve->add_option("--drive", drives, "NAME=VALUE, degrees or mm; repeatable");
     solve->add_flag("--json", json, "one JSON object instead of tables");
 
     CLI::App* sweep = app.add_subcommand("sweep", "Drive one joint along FROM:TO:STEP, solving every step");
-    sweep->add_option("FILE", file, "mechanism file (.json)")->required();
+    sweep->add_option("FILE", file, kFileHelp)->required();
     sweep->add_option("--drive", drive, "NAME=FROM:TO:STEP, degrees or mm")->required();
     auto* csv_flag = sweep->add_flag("--csv", csv, "comma-separated values, one row per step");
     sweep->add_flag("--json", json, "one JSON object per step")->excludes(csv_flag);
 
-    CLI::App* convert = app.add_subcommand("convert", "Write a mechanism file as kinematic-joints JSON");
+    CLI::App* convert = app.add_subcommand("convert", "Write any supported mechanism file as kinematic-joints JSON");
     convert->add_option("IN", file, "mechanism file")->required();
     convert->add_option("OUT", output, "JSON file to write")->required();
 

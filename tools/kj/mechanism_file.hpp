@@ -16,7 +16,7 @@ struct Failure : std::runtime_error {
     ExitCode code;
 };
 
-// Owns a loaded mechanism.
+// Owns a mechanism read from a file: kinematic-joints JSON, MJCF (.xml, .mjcf), URDF or SDFormat.
 class LoadedMechanism {
 public:
     explicit LoadedMechanism(const std::string& path);
@@ -24,9 +24,12 @@ public:
     LoadedMechanism(const LoadedMechanism&) = delete;
     LoadedMechanism& operator=(const LoadedMechanism&) = delete;
     kj_mechanism_id id() const { return id_; }
+    // What the importer could not represent (one line each), for stderr.
+    const std::string& notes() const { return notes_; }
 
 private:
     kj_mechanism_id id_ = KJ_NULL_MECHANISM;
+    std::string notes_;
 };
 
 // Throws Failure(kUsage) naming the call when a kj_* call fails on the command's input.
