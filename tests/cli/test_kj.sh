@@ -41,6 +41,7 @@ a, b = (json.load(open(p)) for p in sys.argv[1:3])
 for key in ("bodies", "joints", "loops", "mobility", "redundant_constraints"):
     assert a[key] == b[key], (key, a[key], b[key])
 PY
+  cp "$work/converted.json" "$work/model_$(basename "$1").json"
   "$kj" sweep "$1" --drive "$2" --csv 2>/dev/null >"$work/sweep.csv"
   test "$(grep -c ',1,' "$work/sweep.csv")" -ge 5
 }
@@ -53,6 +54,8 @@ if "$kj" validate "$models/drake/four_bar/four_bar.sdf" >/dev/null 2>&1; then
   "$kj" validate "$models/example_robot_data/cassie_description/cassie_v2.sdf" >/dev/null
 fi
 "$kj" validate "$models/drake/legacy_loop_joint/Strandbeest.urdf" >/dev/null
+
+/usr/bin/python3 "$(dirname "$checker")/check_schema.py" "$(dirname "$examples")/../docs/kinematic-joints.schema.json" "$examples"/*.json "$work"/model_*.json
 
 echo '{"joints": [{"type": "hinge"}]}' >"$work/bad.json"
 expect_exit 3 "$kj" validate "$work/bad.json"
