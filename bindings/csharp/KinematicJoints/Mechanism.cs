@@ -52,6 +52,64 @@ namespace KinematicJoints
             KjException.Check(Native.kj_mechanism_create(out id));
         }
 
+        private Mechanism(ulong adopted, string notes)
+        {
+            id = adopted;
+            ImportNotes = notes;
+        }
+
+        // ---- files (docs/file-format.md); KjException carries the position of a bad file
+        /// <summary>What the importer could not represent yet, one line each; "" if nothing.</summary>
+        public string ImportNotes { get; private set; } = "";
+
+        private delegate int Reader(byte[] text, UIntPtr length, out ulong m, byte[] message, UIntPtr capacity);
+
+        private static Mechanism FromText(string text, Reader reader)
+        {
+            byte[] utf8 = System.Text.Encoding.UTF8.GetBytes(text ?? "");
+            byte[] message = new byte[4096];
+            ulong adopted;
+            KjException.Check(reader(utf8, (UIntPtr)utf8.Length, out adopted, message, (UIntPtr)message.Length));
+            return new Mechanism(adopted, Native.FromUtf8Z(message));
+        }
+
+        public static Mechanism FromJson(string text) { return FromText(text, Native.kj_mechanism_load_json); }
+        public static Mechanism FromUrdf(string text) { return FromText(text, Native.kj_mechanism_import_urdf); }
+        public static Mechanism FromSdformat(string text) { return FromText(text, Native.kj_mechanism_import_sdformat); }
+
+        /// <summary>MJCF at qpos0, or placed at the named keyframe.</summary>
+        public static Mechanism FromMjcf(string text, string keyframe = null)
+        {
+            byte[] key = keyframe == null ? null : Native.Utf8Z(keyframe);
+            return FromText(text, (byte[] t, UIntPtr n, out ulong m, byte[] msg, UIntPtr c) => Native.kj_mechanism_import_mjcf(t, n, key, out m, msg, c));
+        }
+
+        public string ToJson()
+        {
+            UIntPtr needed;
+            Native.kj_mechanism_save_json(Id, null, UIntPtr.Zero, out needed);
+            byte[] buffer = new byte[(int)needed];
+            KjException.Check(Native.kj_mechanism_save_json(Id, buffer, (UIntPtr)buffer.Length, out needed));
+            return Native.FromUtf8Z(buffer);
+        }
+
+        public string BodyName(BodyId body) { return Name(body.Index, true); }
+        public string JointName(JointId joint) { return Name(joint.Index, false); }
+
+        private string Name(int index, bool body)
+        {
+            UIntPtr needed;
+            if (body) Native.kj_body_get_name(Id, index, null, UIntPtr.Zero, out needed);
+            else Native.kj_joint_get_name(Id, index, null, UIntPtr.Zero, out needed);
+            byte[] buffer = new byte[Math.Max(1, (int)needed)];
+            KjException.Check(body ? Native.kj_body_get_name(Id, index, buffer, (UIntPtr)buffer.Length, out needed)
+                                   : Native.kj_joint_get_name(Id, index, buffer, (UIntPtr)buffer.Length, out needed));
+            return Native.FromUtf8Z(buffer);
+        }
+
+        /// <summary>Pins a body where it is, such as a floating base held for a projection, or frees it.</summary>
+        public void SetBodyFixed(BodyId body, bool fixedInPlace) { KjException.Check(Native.kj_body_set_fixed(Id, body.Index, fixedInPlace ? 1 : 0)); }
+
         // Released from the finalizer too: the registry tolerates any thread, and an unreachable
         // mechanism is used by none.
         ~Mechanism() { Release(); }

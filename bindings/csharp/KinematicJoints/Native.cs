@@ -216,6 +216,14 @@ namespace KinematicJoints
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_clear_target(ulong m, int link);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_solve_batch(ulong[] mechanisms, int count, int threads, [Out] SolveReport[] reports);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_shutdown();
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_body_get_name(ulong m, int body, byte[] buffer, UIntPtr capacity, out UIntPtr needed);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_joint_get_name(ulong m, int joint, byte[] buffer, UIntPtr capacity, out UIntPtr needed);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_body_set_fixed(ulong m, int body, int fixedInPlace);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_load_json(byte[] text, UIntPtr length, out ulong m, byte[] message, UIntPtr capacity);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_save_json(ulong m, byte[] buffer, UIntPtr capacity, out UIntPtr needed);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_import_mjcf(byte[] text, UIntPtr length, byte[] keyframe, out ulong m, byte[] message, UIntPtr capacity);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_import_urdf(byte[] text, UIntPtr length, out ulong m, byte[] message, UIntPtr capacity);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_import_sdformat(byte[] text, UIntPtr length, out ulong m, byte[] message, UIntPtr capacity);
 
         // UTF-8 text from a NUL-terminated library string (static or thread-local, never freed here).
         public static string Utf8(IntPtr text)
@@ -226,6 +234,13 @@ namespace KinematicJoints
             byte[] bytes = new byte[length];
             Marshal.Copy(text, bytes, 0, length);
             return System.Text.Encoding.UTF8.GetString(bytes);
+        }
+
+        // The text of a NUL-terminated UTF-8 buffer the library filled.
+        public static string FromUtf8Z(byte[] buffer)
+        {
+            int length = Array.IndexOf(buffer, (byte)0);
+            return System.Text.Encoding.UTF8.GetString(buffer, 0, length < 0 ? buffer.Length : length);
         }
 
         public static byte[] Utf8Z(string text)

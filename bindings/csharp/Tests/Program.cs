@@ -31,6 +31,7 @@ static class Program
         Run("Unity frames convert consistently", UnityFramesAreConsistent);
         Run("a fourbar built from Unity component data follows Freudenstein", UnityBuiltFourbar);
         Run("a batch is bit-identical to solving each alone", BatchMatchesSolvingAlone);
+        Run("JSON round trip solves bit-identically; bad files raise with the position", JsonRoundTrip);
         Console.WriteLine(passed + " passed, " + failed + " failed");
         return failed == 0 ? 0 : 1;
     }
@@ -403,5 +404,40 @@ static class Program
             Check(false, "unknown body in component data raises");
         }
         catch (ArgumentException e) { Check(e.Message.Contains("missing"), e.Message); }
+    }
+
+    static void JsonRoundTrip()
+    {
+        const string file = "{\"bodies\": [{\"name\": \"crank\"}, {\"name\": \"rod\", \"position\": [0, 50, 0]}, {\"name\": \"slider\", \"position\": [141.42135623730951, 0, 0]}]," +
+            "\"joints\": [{\"name\": \"crank_pivot\", \"type\": \"revolute\", \"body_b\": \"crank\", \"drive\": 0}," +
+            "{\"type\": \"revolute\", \"body_a\": \"crank\", \"body_b\": \"rod\", \"anchor_a\": [0, 50, 0]}," +
+            "{\"type\": \"revolute\", \"body_a\": \"rod\", \"body_b\": \"slider\", \"anchor_a\": [141.42135623730951, -50, 0]}," +
+            "{\"name\": \"slide\", \"type\": \"prismatic\", \"body_b\": \"slider\", \"anchor_a\": [141.42135623730951, 0, 0], \"axis_a\": [1, 0, 0]}]}";
+        using (Mechanism a = Mechanism.FromJson(file))
+        using (Mechanism b = Mechanism.FromJson(a.ToJson()))
+        {
+            Check(a.ToJson() == b.ToJson(), "saving a loaded file gives the same text");
+            JointId crank = a.FindJoint("crank_pivot"), slide = a.FindJoint("slide");
+            Check(b.JointName(slide) == "slide", "joint names survive the file");
+            for (int k = 1; k <= 30; ++k)
+            {
+                a.SetDrive(crank, 7.0 * k);
+                b.SetDrive(crank, 7.0 * k);
+                Check(a.Solve().IsConverged && b.Solve().IsConverged, "both converge");
+                Check(a.GetValue(slide) == b.GetValue(slide), "bit-identical solves at step " + k);
+                double th = (90.0 + 7.0 * k) * Math.PI / 180.0;
+                double x = 50 * Math.Cos(th) + Math.Sqrt(150 * 150 - 2500 * Math.Sin(th) * Math.Sin(th)) - Math.Sqrt(150 * 150 - 2500);
+                Check(Math.Abs(a.GetValue(slide) - x) < 1e-9, "slider-crank closed form at step " + k);
+            }
+        }
+        try
+        {
+            Mechanism.FromJson("{\"joints\": [{\"type\": \"hinge\"}]}");
+            Check(false, "a bad file raises");
+        }
+        catch (KjException e)
+        {
+            Check(e.Message.Contains("/joints/0/type"), "the exception names the position: " + e.Message);
+        }
     }
 }

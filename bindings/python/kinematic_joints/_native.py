@@ -2,7 +2,7 @@
 import ctypes
 import ctypes.util
 import os
-from ctypes import POINTER, Structure, c_char, c_char_p, c_double, c_int32, c_uint32, c_uint64, c_void_p
+from ctypes import POINTER, Structure, c_char, c_char_p, c_double, c_int32, c_size_t, c_uint32, c_uint64, c_void_p
 
 ABI_VERSION = 1
 VERSION_NUMBER = 100  # 0.1.0
@@ -123,6 +123,14 @@ _PROTOTYPES = {
     "kj_mechanism_clear_target": (c_int32, [_id, c_int32]),
     "kj_solve_batch": (c_int32, [POINTER(_id), c_int32, c_int32, POINTER(SolveReport)]),
     "kj_shutdown": (c_int32, []),
+    "kj_body_get_name": (c_int32, [_id, c_int32, c_char_p, c_size_t, POINTER(c_size_t)]),
+    "kj_joint_get_name": (c_int32, [_id, c_int32, c_char_p, c_size_t, POINTER(c_size_t)]),
+    "kj_body_set_fixed": (c_int32, [_id, c_int32, c_int32]),
+    "kj_mechanism_load_json": (c_int32, [c_char_p, c_size_t, POINTER(_id), c_char_p, c_size_t]),
+    "kj_mechanism_save_json": (c_int32, [_id, c_char_p, c_size_t, POINTER(c_size_t)]),
+    "kj_mechanism_import_mjcf": (c_int32, [c_char_p, c_size_t, c_char_p, POINTER(_id), c_char_p, c_size_t]),
+    "kj_mechanism_import_urdf": (c_int32, [c_char_p, c_size_t, POINTER(_id), c_char_p, c_size_t]),
+    "kj_mechanism_import_sdformat": (c_int32, [c_char_p, c_size_t, POINTER(_id), c_char_p, c_size_t]),
 }
 
 

@@ -1,5 +1,6 @@
 """The Pythonic face of the C API: a Mechanism owns its id; failed calls raise KjError."""
 import ctypes
+import os
 from dataclasses import dataclass, field
 from typing import List, Optional, Sequence, Tuple
 
@@ -84,10 +85,64 @@ class ValidationReport:
 class Mechanism:
     """A closed-chain mechanism. Lengths in mm, angles in degrees, quaternions (x, y, z, w)."""
 
-    def __init__(self):
+    def __init__(self, _adopt: int = 0):
+        if _adopt:
+            self._id = _adopt
+            return
         handle = ctypes.c_uint64(0)
         check(lib.kj_mechanism_create(ctypes.byref(handle)))
         self._id = handle.value
+
+    # ---- files (docs/file-format.md)
+    @classmethod
+    def _from_text(cls, reader, text, *extra) -> "Mechanism":
+        data = text.encode("utf-8") if isinstance(text, str) else bytes(text)
+        handle = ctypes.c_uint64(0)
+        message = ctypes.create_string_buffer(4096)
+        check(reader(data, len(data), *extra, ctypes.byref(handle), message, len(message)))
+        mechanism = cls(_adopt=handle.value)
+        mechanism.import_notes = message.value.decode("utf-8")
+        return mechanism
+
+    @classmethod
+    def from_json(cls, text) -> "Mechanism":
+        """A mechanism from kinematic-joints JSON text (str or bytes)."""
+        return cls._from_text(lib.kj_mechanism_load_json, text)
+
+    @classmethod
+    def from_mjcf(cls, text, keyframe: Optional[str] = None) -> "Mechanism":
+        """A mechanism from MJCF text; `import_notes` lists what could not be represented."""
+        return cls._from_text(lib.kj_mechanism_import_mjcf, text, _encode(keyframe))
+
+    @classmethod
+    def from_urdf(cls, text) -> "Mechanism":
+        return cls._from_text(lib.kj_mechanism_import_urdf, text)
+
+    @classmethod
+    def from_sdformat(cls, text) -> "Mechanism":
+        return cls._from_text(lib.kj_mechanism_import_sdformat, text)
+
+    @classmethod
+    def from_file(cls, path: str, keyframe: Optional[str] = None) -> "Mechanism":
+        """Reads .json, MJCF (.xml, .mjcf), .urdf or .sdf by its extension."""
+        text = open(path, "rb").read()
+        extension = os.path.splitext(path)[1].lower()
+        if extension == ".json":
+            return cls.from_json(text)
+        if extension in (".xml", ".mjcf"):
+            return cls.from_mjcf(text, keyframe)
+        if extension == ".urdf":
+            return cls.from_urdf(text)
+        if extension == ".sdf":
+            return cls.from_sdformat(text)
+        raise ValueError(f"{path}: unknown format (.json, .xml, .mjcf, .urdf, .sdf)")
+
+    def to_json(self) -> str:
+        needed = ctypes.c_size_t(0)
+        lib.kj_mechanism_save_json(self._id, None, 0, ctypes.byref(needed))
+        buffer = ctypes.create_string_buffer(needed.value)
+        check(lib.kj_mechanism_save_json(self._id, buffer, needed, ctypes.byref(needed)))
+        return buffer.value.decode("utf-8")
 
     # Lifetime: explicit close(), a with-block, or the garbage collector.
     def close(self):
@@ -142,6 +197,22 @@ class Mechanism:
         out = ctypes.c_int32(-1)
         check(lib.kj_mechanism_find_body(self._id, _encode(name), ctypes.byref(out)))
         return out.value
+
+    def body_name(self, body: int) -> str:
+        return self._name(lib.kj_body_get_name, body)
+
+    def joint_name(self, joint: int) -> str:
+        return self._name(lib.kj_joint_get_name, joint)
+
+    def _name(self, getter, index: int) -> str:
+        needed = ctypes.c_size_t(0)
+        getter(self._id, index, None, 0, ctypes.byref(needed))
+        buffer = ctypes.create_string_buffer(max(1, needed.value))
+        check(getter(self._id, index, buffer, len(buffer), ctypes.byref(needed)))
+        return buffer.value.decode("utf-8")
+
+    def set_body_fixed(self, body: int, fixed: bool = True):
+        check(lib.kj_body_set_fixed(self._id, body, 1 if fixed else 0))
 
     def find_joint(self, name: str) -> int:
         out = ctypes.c_int32(-1)

@@ -1,0 +1,42 @@
+"""The file calls from Python: a JSON round trip that solves bit-identically, MJCF import with its
+notes, and errors that carry the position."""
+import os
+
+import pytest
+
+import kinematic_joints as kj
+from kinematic_joints.mechanism import Mechanism
+
+HERE = os.path.dirname(__file__)
+EXAMPLES = os.path.join(HERE, "..", "..", "..", "examples", "mechanisms")
+MODELS = os.path.join(HERE, "..", "..", "..", "tests", "models")
+
+
+def test_json_round_trip_solves_bit_identically():
+    original = Mechanism.from_file(os.path.join(EXAMPLES, "fourbar.json"))
+    copy = Mechanism.from_json(original.to_json())
+    assert copy.to_json() == original.to_json()
+    crank = original.find_joint("ground_crank")
+    assert copy.joint_name(crank) == "ground_crank"
+    for angle in range(60, 200, 7):
+        for m in (original, copy):
+            m.set_drive(crank, angle)
+            assert m.solve().converged
+        a, b = original.body_poses(), copy.body_poses()
+        assert [list(map(float, row)) for row in a] == [list(map(float, row)) for row in b]  # bit for bit
+
+
+def test_mjcf_import_reports_what_it_cannot_represent():
+    hand = Mechanism.from_file(os.path.join(MODELS, "mujoco_menagerie", "ufactory_xarm7_hand", "hand.xml"))
+    assert "coupling" in hand.import_notes
+    assert hand.validate().mobility == 2
+    assert hand.body_name(hand.find_body("left_finger")) == "left_finger"
+
+
+def test_bad_files_raise_with_the_position():
+    with pytest.raises(kj.KjError) as error:
+        Mechanism.from_json('{"joints": [{"type": "hinge"}]}')
+    assert "/joints/0/type" in str(error.value)
+    with pytest.raises(kj.KjError) as error:
+        Mechanism.from_mjcf("<mujoco>\n<worldbody><body>\n</mujoco>")
+    assert "line" in str(error.value)
