@@ -62,6 +62,8 @@ find_package(sdformat12 QUIET CONFIG)
 option(KJ_WITH_SDFORMAT "Import SDFormat files through libsdformat" ${sdformat12_FOUND})
 if(KJ_WITH_SDFORMAT)
   list(APPEND KJ_CAPI_SOURCES capi/sdformat_import.cpp)
+  # ignition-math pulls in <regex>, where g++ 12 under ASan reports a false maybe-uninitialized.
+  set_source_files_properties(capi/sdformat_import.cpp PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")
 endif()
 
 # The shared library engines load: only kj_* is exported.
