@@ -1,5 +1,5 @@
 // kj_bench: per-step cost of the reference cases. A readable table by default, or with --json one
-// JSON object per line. --quick runs short trajectories (CI); --large adds scissor_1000; --crossover
+// JSON object per line. --quick runs short trajectories (CI); --large adds scissor_3000; --crossover
 // repeats the mechanism cases on the dense backend. The peers
 // (MuJoCo, Simbody; bench/peers/) run on the same delta19 trajectory when they were built in.
 #include "kinematic_joints/kj.h"
@@ -234,8 +234,8 @@ int main(int argc, char** argv) {
                                              scissor_case(1, warmup, steps), scissor_case(10, warmup, steps),
                                              scissor_case(100, warmup / 4, steps / 4),
                                              batch100(warmup / 4, steps / 4, 1), batch100(warmup / 4, steps / 4, 2)};
-    // scissor_1000 does not converge yet (seconds per step): only on request, see docs/performance.md.
-    if (large) results.push_back(scissor_case(1000, 2, quick ? 3 : 10));
+    results.push_back(scissor_case(1000, quick ? 2 : 10, quick ? 8 : 100));
+    if (large) results.push_back(scissor_case(3000, 2, quick ? 3 : 20));
     if (crossover) {
         g_dense_backend = true;
         results.push_back(delta19_case("delta19_forward", warmup, steps, forward_step));
