@@ -57,14 +57,10 @@ set(KJ_CAPI_SOURCES capi/guard.cpp capi/registry.cpp capi/api_library.cpp capi/a
   capi/api_inverse.cpp capi/api_batch.cpp capi/worker_pool.cpp capi/api_files.cpp capi/json_format.cpp capi/mjcf_import.cpp capi/urdf_import.cpp)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(tinyxml2 REQUIRED CONFIG)
-# SDFormat import through libsdformat (libsdformat-dev); without it the call reports that it is absent.
+# SDFormat import through libsdformat (libsdformat-dev), in a plugin the library loads on first use.
 find_package(sdformat12 QUIET CONFIG)
-option(KJ_WITH_SDFORMAT "Import SDFormat files through libsdformat" ${sdformat12_FOUND})
-if(KJ_WITH_SDFORMAT)
-  list(APPEND KJ_CAPI_SOURCES capi/sdformat_import.cpp)
-  # ignition-math pulls in <regex>, where g++ 12 under ASan reports a false maybe-uninitialized.
-  set_source_files_properties(capi/sdformat_import.cpp PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")
-endif()
+option(KJ_WITH_SDFORMAT "Build the SDFormat import plugin (libsdformat)" ${sdformat12_FOUND})
+list(APPEND KJ_CAPI_SOURCES capi/sdformat_plugin.cpp)
 
 # The shared library engines load: only kj_* is exported.
 add_library(kinematic_joints SHARED ${KJ_CAPI_SOURCES} $<TARGET_OBJECTS:kj_core>)
@@ -75,9 +71,16 @@ target_include_directories(kinematic_joints PRIVATE src)
 find_package(Threads REQUIRED)
 target_link_libraries(kinematic_joints PRIVATE $<BUILD_INTERFACE:Eigen3::Eigen> $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> tinyxml2::tinyxml2 kj::suitesparse Threads::Threads)
 target_compile_definitions(kinematic_joints PRIVATE KJ_BUILDING_LIBRARY)
+target_link_libraries(kinematic_joints PRIVATE ${CMAKE_DL_LIBS})
 if(KJ_WITH_SDFORMAT)
-  target_link_libraries(kinematic_joints PRIVATE sdformat12::sdformat12)
-  target_compile_definitions(kinematic_joints PRIVATE KJ_WITH_SDFORMAT=1)
+  add_library(kinematic_joints_sdformat MODULE capi/sdformat/sdformat_import.cpp)
+  target_link_libraries(kinematic_joints_sdformat PRIVATE kinematic_joints sdformat12::sdformat12)
+  target_compile_options(kinematic_joints_sdformat PRIVATE ${KJ_WARNINGS})
+  # ignition-math pulls in <regex>, where g++ 12 under ASan reports a false maybe-uninitialized.
+  target_compile_options(kinematic_joints_sdformat PRIVATE -Wno-maybe-uninitialized)
+  set_target_properties(kinematic_joints_sdformat PROPERTIES PREFIX "lib" CXX_VISIBILITY_PRESET hidden
+    LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} INSTALL_RPATH "$ORIGIN")
+  install(TARGETS kinematic_joints_sdformat LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 endif()
 target_compile_options(kinematic_joints PRIVATE ${KJ_WARNINGS})
 target_link_options(kinematic_joints PRIVATE
@@ -96,10 +99,7 @@ target_include_directories(kinematic_joints_static PRIVATE src)
 target_link_libraries(kinematic_joints_static PRIVATE $<BUILD_INTERFACE:Eigen3::Eigen> $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 target_link_libraries(kinematic_joints_static PUBLIC kj::suitesparse tinyxml2::tinyxml2 Threads::Threads stdc++ m)
 target_compile_options(kinematic_joints_static PRIVATE ${KJ_WARNINGS})
-if(KJ_WITH_SDFORMAT)
-  target_link_libraries(kinematic_joints_static PUBLIC sdformat12::sdformat12)
-  target_compile_definitions(kinematic_joints_static PRIVATE KJ_WITH_SDFORMAT=1)
-endif()
+target_link_libraries(kinematic_joints_static PUBLIC ${CMAKE_DL_LIBS})
 set_target_properties(kinematic_joints_static PROPERTIES OUTPUT_NAME kinematic_joints
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 

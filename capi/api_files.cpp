@@ -2,10 +2,8 @@
 #include "convert.hpp"
 #include "json_format.hpp"
 #include "mjcf_import.hpp"
-#include "urdf_import.hpp"
-#ifdef KJ_WITH_SDFORMAT
 #include "sdformat_import.hpp"
-#endif
+#include "urdf_import.hpp"
 
 #include <algorithm>
 #include <cstring>
@@ -71,13 +69,7 @@ KJ_API kj_status kj_mechanism_import_urdf(const char* text, size_t length, kj_me
 
 KJ_API kj_status kj_mechanism_import_sdformat(const char* text, size_t length, kj_mechanism_id* out_mechanism, char* message_buffer,
                                               size_t capacity) {
-#ifdef KJ_WITH_SDFORMAT
     return build_from_text(__func__, text, length, out_mechanism, message_buffer, capacity, import_sdformat);
-#else
-    return build_from_text(__func__, text, length, out_mechanism, message_buffer, capacity, [](std::string_view, kj_mechanism_id) -> std::string {
-        throw ApiError(KJ_ERROR_INVALID_STATE, "this build of kinematic-joints has no SDFormat support (libsdformat-dev, KJ_WITH_SDFORMAT)");
-    });
-#endif
 }
 
 KJ_API kj_status kj_mechanism_save_json(kj_mechanism_id mechanism, char* buffer, size_t capacity, size_t* out_needed) {

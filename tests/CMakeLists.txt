@@ -15,6 +15,7 @@ add_executable(kj_api_tests
   api/test_urdf.cpp)
 if(KJ_WITH_SDFORMAT)
   target_sources(kj_api_tests PRIVATE api/test_sdformat.cpp)
+  add_dependencies(kj_api_tests kinematic_joints_sdformat)  # loaded at run time
 endif()
 target_link_libraries(kj_api_tests PRIVATE kj_reference_mechanisms Eigen3::Eigen GTest::gtest_main)
 target_compile_options(kj_api_tests PRIVATE ${KJ_WARNINGS})

@@ -328,8 +328,9 @@ KJ_API kj_status kj_mechanism_import_urdf(const char* text, size_t length, kj_me
 /* Imports the first model of an SDFormat file, its frames resolved by libsdformat. Each link is a body
    (fixed joints weld links into one) and each joint a joint: revolute, continuous, prismatic, ball,
    universal; a joint to "world" is a joint to the world. Loops are joints too (a link may have two
-   parent joints), closed at the declared poses. Buffers as for MJCF. KJ_ERROR_INVALID_STATE if the
-   library was built without libsdformat. */
+   parent joints), closed at the declared poses. Buffers as for MJCF. The work is done by the plugin
+   libkinematic_joints_sdformat.so next to this library, loaded on first use; KJ_ERROR_INVALID_STATE
+   if it is missing (a build without libsdformat). */
 KJ_API kj_status kj_mechanism_import_sdformat(const char* text, size_t length, kj_mechanism_id* out_mechanism, char* message_buffer,
                                               size_t capacity);
 /* Writes the mechanism as NUL-terminated JSON text. *out_needed (required) receives the bytes needed,

@@ -1,6 +1,7 @@
-#include "sdformat_import.hpp"
-
-#include "guard.hpp"
+// The SDFormat plugin (libkinematic_joints_sdformat.so): libsdformat and its dependencies cost
+// engines 25-45 ms at every load of the main library, so they live here, loaded on first use.
+// It builds the mechanism through the public C ABI alone.
+#include "kinematic_joints/kj.h"
 
 #include <sdf/Joint.hh>
 #include <sdf/JointAxis.hh>
@@ -8,13 +9,16 @@
 #include <sdf/Model.hh>
 #include <sdf/Root.hh>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+#include <string_view>
 #include <map>
 #include <numeric>
 #include <sstream>
 #include <vector>
-
-namespace kj::api {
 
 namespace {
 
@@ -35,7 +39,11 @@ std::string describe(const sdf::Errors& errors) {
     return out.str();
 }
 
-[[noreturn]] void fail(const std::string& sentence) { throw ApiError(KJ_ERROR_PARSE, sentence); }
+struct ImportError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+[[noreturn]] void fail(const std::string& sentence) { throw ImportError(sentence); }
 
 void check(const sdf::Errors& errors, const std::string& what) {
     if (!errors.empty()) fail(what + ": " + describe(errors));
@@ -51,8 +59,6 @@ struct Groups {
 
 kj_vec3 mm(const Vector& v) { return {kMmPerM * v.X(), kMmPerM * v.Y(), kMmPerM * v.Z()}; }
 kj_vec3 unit(const Vector& v) { return {v.X(), v.Y(), v.Z()}; }
-
-}  // namespace
 
 std::string import_sdformat(std::string_view text, kj_mechanism_id m) {
     sdf::Root root;
@@ -161,4 +167,27 @@ std::string import_sdformat(std::string_view text, kj_mechanism_id m) {
     return notes.str();
 }
 
-}  // namespace kj::api
+}  // namespace
+
+// The plugin's one entry point: builds `text` into the fresh mechanism `m`. Returns KJ_OK with the
+// notes in `message`, or KJ_ERROR_PARSE with the error; never throws.
+extern "C" __attribute__((visibility("default"))) kj_status kj_sdformat_plugin_import(const char* text, size_t length, kj_mechanism_id m,
+                                                                                     char* message, size_t capacity) {
+    std::string out;
+    kj_status status = KJ_OK;
+    try {
+        out = import_sdformat(std::string_view(text, length), m);
+    } catch (const std::exception& e) {
+        out = e.what();
+        status = KJ_ERROR_PARSE;
+    } catch (...) {
+        out = "libsdformat failed in an unknown way";
+        status = KJ_ERROR_PARSE;
+    }
+    if (message && capacity > 0) {
+        const size_t n = std::min(out.size(), capacity - 1);
+        std::memcpy(message, out.data(), n);
+        message[n] = '\0';
+    }
+    return status;
+}
