@@ -2,6 +2,7 @@
 
 #include "evaluation.hpp"
 
+#include <map>
 #include <numeric>
 #include <set>
 
@@ -108,14 +109,24 @@ private:
                 "the mechanism is anchored to " + std::to_string(static_bases.size()) + " independent static bases (" + names +
                     "); moving one does not move the others");
         }
+        // One message per floating group (a free-floating robot is one group, not one message per link),
+        // naming its first body.
+        std::map<int, std::pair<int, int>> floating;  // group root: (first body, body count)
         for (int k = 0; k < report_.moving_body_count; ++k) {
             const int body = ws_.moving_bodies[k];
             if (degree[k + 1] == 0) {
                 say(MessageCode::UnconnectedBody, Severity::Warning, body, -1, "no joint reaches body " + body_name(body) + "; the solver leaves it where it is");
             } else if (find(k + 1) != find(0)) {
-                say(MessageCode::FloatingGroup, Severity::Warning, body, -1,
-                    "body " + body_name(body) + " is not connected to the world or a fixed body; its group floats freely");
+                auto [it, first] = floating.emplace(find(k + 1), std::make_pair(body, 0));
+                ++it->second.second;
             }
+        }
+        for (const auto& [root, group] : floating) {
+            const auto [body, count] = group;
+            say(MessageCode::FloatingGroup, Severity::Warning, body, -1,
+                count == 1 ? "body " + body_name(body) + " is not connected to the world or a fixed body; it floats freely"
+                           : "a group of " + std::to_string(count) + " bodies, from " + body_name(body) +
+                                 ", is not connected to the world or a fixed body; it floats freely");
         }
     }
 

@@ -110,10 +110,11 @@ TEST(Mjcf, CassieAchillesRodsSpinIdly) {
     const kj_mechanism_id m = import(read_model("mujoco_menagerie/agility_cassie/cassie.xml"));
     const kj_validation_report v = validate(m);
     EXPECT_EQ(v.loop_count, 4);
-    int idle = 0;
+    int idle = 0, floating = 0;
     for (int32_t i = 0; i < v.message_count; ++i) {
         kj_message msg;
         KJ_ASSERT_OK(kj_mechanism_get_message(m, i, &msg));
+        floating += msg.code == KJ_MESSAGE_FLOATING_GROUP ? 1 : 0;  // the free-floating robot is one group
         if (msg.code == KJ_MESSAGE_IDLE_SPIN) {
             char name[64];
             size_t needed = 0;
@@ -123,6 +124,7 @@ TEST(Mjcf, CassieAchillesRodsSpinIdly) {
         }
     }
     EXPECT_EQ(idle, 2);
+    EXPECT_EQ(floating, 1);
     kj_mechanism_destroy(m);
 }
 
