@@ -48,6 +48,11 @@ PY
 sweep_model "$models/mujoco_menagerie/ufactory_xarm7_hand/hand.xml" left_driver_joint=0:40:5
 sweep_model "$models/mujoco_menagerie/robotiq_2f85/2f85.xml" right_driver_joint=0:20:4
 "$kj" validate "$models/mujoco_menagerie/agility_cassie/cassie.xml" >/dev/null 2>&1  # qpos0 has its feet outside their ranges
+# Cassie from its home keyframe (off its loops by up to 1.9 mm): a solve projects it, then the knee sweeps.
+"$kj" solve "$models/mujoco_menagerie/agility_cassie/cassie.xml" --keyframe home >/dev/null 2>&1
+"$kj" sweep "$models/mujoco_menagerie/agility_cassie/cassie.xml" --keyframe home --drive left-knee=-90:-100:-2 --csv 2>/dev/null >"$work/cassie.csv"
+test "$(grep -c ',1,' "$work/cassie.csv")" -eq 6
+expect_exit 2 "$kj" validate "$examples/fourbar.json" --keyframe home
 sweep_model "$models/drake/legacy_loop_joint/FourBar.urdf" joint_0=17:150:5
 if "$kj" validate "$models/drake/four_bar/four_bar.sdf" >/dev/null 2>&1; then
   sweep_model "$models/drake/four_bar/four_bar.sdf" joint_WA=0:0:1 || true  # open loop at zero: validate and convert only

@@ -93,8 +93,8 @@ std::string report_json(const kj_solve_report& r) {
 
 }  // namespace
 
-int validate(const std::string& path, bool json) {
-    LoadedMechanism loaded(path);
+int validate(const std::string& path, const std::string& keyframe, bool json) {
+    LoadedMechanism loaded(path, keyframe);
     if (!loaded.notes().empty()) std::fprintf(stderr, "%s", loaded.notes().c_str());
     const kj_mechanism_id m = loaded.id();
     kj_validation_report r;
@@ -129,8 +129,8 @@ int validate(const std::string& path, bool json) {
     return r.error_count > 0 ? kBadFile : kOk;
 }
 
-int solve(const std::string& path, const std::vector<std::string>& drives, bool json) {
-    LoadedMechanism loaded(path);
+int solve(const std::string& path, const std::string& keyframe, const std::vector<std::string>& drives, bool json) {
+    LoadedMechanism loaded(path, keyframe);
     const kj_mechanism_id m = loaded.id();
     for (const std::string& d : drives) {
         const size_t eq = d.find('=');
@@ -176,8 +176,8 @@ int solve(const std::string& path, const std::vector<std::string>& drives, bool 
     return report.converged ? kOk : kNotConverged;
 }
 
-int sweep(const std::string& path, const std::string& drive, const std::string& format) {
-    LoadedMechanism loaded(path);
+int sweep(const std::string& path, const std::string& keyframe, const std::string& drive, const std::string& format) {
+    LoadedMechanism loaded(path, keyframe);
     const kj_mechanism_id m = loaded.id();
     const size_t eq = drive.find('=');
     const size_t c1 = drive.find(':', eq), c2 = c1 == std::string::npos ? c1 : drive.find(':', c1 + 1);

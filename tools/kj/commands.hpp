@@ -6,11 +6,12 @@
 
 namespace kjcli {
 
-int validate(const std::string& path, bool json);
+// keyframe: for MJCF files, the <key> to start from ("" for the model's initial configuration).
+int validate(const std::string& path, const std::string& keyframe, bool json);
 // drives: NAME=VALUE (deg or mm)
-int solve(const std::string& path, const std::vector<std::string>& drives, bool json);
+int solve(const std::string& path, const std::string& keyframe, const std::vector<std::string>& drives, bool json);
 // drive: NAME=FROM:TO:STEP; format: "table", "csv" or "json"
-int sweep(const std::string& path, const std::string& drive, const std::string& format);
+int sweep(const std::string& path, const std::string& keyframe, const std::string& drive, const std::string& format);
 int convert(const std::string& in, const std::string& out);
 
 }  // namespace kjcli

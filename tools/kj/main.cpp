@@ -14,24 +14,27 @@ const char* const kFileHelp = "mechanism file: .json, MJCF (.xml, .mjcf), .urdf 
 int main(int argc, char** argv) {
     CLI::App app{"kj: closed kinematic chains from a shell (kinematic-joints " + std::string(kj_version_string()) + ")"};
     app.require_subcommand(1);
-    std::string file, output, drive;
+    std::string file, output, drive, keyframe;
     std::vector<std::string> drives;
     bool json = false, csv = false;
 
     CLI::App* validate = app.add_subcommand("validate", "Print the validation report: counts, loops, mobility, messages");
     validate->add_option("FILE", file, kFileHelp)->required();
     validate->add_flag("--json", json, "one JSON object instead of a table");
+    validate->add_option("--keyframe", keyframe, "MJCF: start from this <key>");
 
     CLI::App* solve = app.add_subcommand("solve", "Set drives, solve once, print poses, joint values and the report");
     solve->add_option("FILE", file, kFileHelp)->required();
     solve->add_option("--drive", drives, "NAME=VALUE, degrees or mm; repeatable");
     solve->add_flag("--json", json, "one JSON object instead of tables");
+    solve->add_option("--keyframe", keyframe, "MJCF: start from this <key>");
 
     CLI::App* sweep = app.add_subcommand("sweep", "Drive one joint along FROM:TO:STEP, solving every step");
     sweep->add_option("FILE", file, kFileHelp)->required();
     sweep->add_option("--drive", drive, "NAME=FROM:TO:STEP, degrees or mm")->required();
     auto* csv_flag = sweep->add_flag("--csv", csv, "comma-separated values, one row per step");
     sweep->add_flag("--json", json, "one JSON object per step")->excludes(csv_flag);
+    sweep->add_option("--keyframe", keyframe, "MJCF: start from this <key>");
 
     CLI::App* convert = app.add_subcommand("convert", "Write any supported mechanism file as kinematic-joints JSON");
     convert->add_option("IN", file, "mechanism file")->required();
@@ -44,9 +47,9 @@ int main(int argc, char** argv) {
         return code == 0 ? kjcli::kOk : kjcli::kUsage;
     }
     try {
-        if (*validate) return kjcli::validate(file, json);
-        if (*solve) return kjcli::solve(file, drives, json);
-        if (*sweep) return kjcli::sweep(file, drive, csv ? "csv" : json ? "json" : "table");
+        if (*validate) return kjcli::validate(file, keyframe, json);
+        if (*solve) return kjcli::solve(file, keyframe, drives, json);
+        if (*sweep) return kjcli::sweep(file, keyframe, drive, csv ? "csv" : json ? "json" : "table");
         return kjcli::convert(file, output);
     } catch (const kjcli::Failure& f) {
         std::fprintf(stderr, "kj: %s\n", f.what());

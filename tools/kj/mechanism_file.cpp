@@ -5,24 +5,23 @@
 
 namespace kjcli {
 
-LoadedMechanism::LoadedMechanism(const std::string& path) {
+LoadedMechanism::LoadedMechanism(const std::string& path, const std::string& keyframe) {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw Failure(kBadFile, path + ": cannot be read");
     std::stringstream text;
     text << in.rdbuf();
     const std::string content = text.str();
     const std::string extension = path.substr(path.find_last_of('.') == std::string::npos ? path.size() : path.find_last_of('.'));
-    using Reader = kj_status (*)(const char*, size_t, kj_mechanism_id*, char*, size_t);
-    Reader reader = nullptr;
-    if (extension == ".json") reader = kj_mechanism_load_json;
-    else if (extension == ".xml" || extension == ".mjcf") {
-        reader = [](const char* t, size_t n, kj_mechanism_id* id, char* b, size_t c) { return kj_mechanism_import_mjcf(t, n, nullptr, id, b, c); };
-    }
-    else if (extension == ".urdf") reader = kj_mechanism_import_urdf;
-    else if (extension == ".sdf") reader = kj_mechanism_import_sdformat;
-    else throw Failure(kBadFile, path + ": unknown format (.json, .xml or .mjcf for MJCF, .urdf, .sdf)");
+    const bool mjcf = extension == ".xml" || extension == ".mjcf";
+    if (!keyframe.empty() && !mjcf) throw Failure(kUsage, "--keyframe applies to MJCF files only");
     char message[4096];
-    if (reader(content.data(), content.size(), &id_, message, sizeof message) != KJ_OK) throw Failure(kBadFile, path + ": " + message);
+    kj_status status = KJ_OK;
+    if (extension == ".json") status = kj_mechanism_load_json(content.data(), content.size(), &id_, message, sizeof message);
+    else if (mjcf) status = kj_mechanism_import_mjcf(content.data(), content.size(), keyframe.empty() ? nullptr : keyframe.c_str(), &id_, message, sizeof message);
+    else if (extension == ".urdf") status = kj_mechanism_import_urdf(content.data(), content.size(), &id_, message, sizeof message);
+    else if (extension == ".sdf") status = kj_mechanism_import_sdformat(content.data(), content.size(), &id_, message, sizeof message);
+    else throw Failure(kBadFile, path + ": unknown format (.json, .xml or .mjcf for MJCF, .urdf, .sdf)");
+    if (status != KJ_OK) throw Failure(kBadFile, path + ": " + message);
     notes_ = message;
 }
 

@@ -19,7 +19,8 @@ struct Failure : std::runtime_error {
 // Owns a mechanism read from a file: kinematic-joints JSON, MJCF (.xml, .mjcf), URDF or SDFormat.
 class LoadedMechanism {
 public:
-    explicit LoadedMechanism(const std::string& path);
+    // keyframe: MJCF only, the <key> to place the bodies at ("" for qpos0).
+    explicit LoadedMechanism(const std::string& path, const std::string& keyframe = "");
     ~LoadedMechanism() { kj_mechanism_destroy(id_); }
     LoadedMechanism(const LoadedMechanism&) = delete;
     LoadedMechanism& operator=(const LoadedMechanism&) = delete;
