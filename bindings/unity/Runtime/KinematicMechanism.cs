@@ -24,6 +24,10 @@ namespace KinematicJoints.Unity
         private readonly List<KinematicTarget> targets = new List<KinematicTarget>();
         private UnityVector[] positions = new UnityVector[0];
         private UnityRotation[] rotations = new UnityRotation[0];
+        // Resolved once per build: Object.name allocates a new string on every read, and FixedUpdate
+        // must not produce garbage.
+        private string[] jointKeys = new string[0];
+        private readonly Dictionary<Transform, BodyId> linkIds = new Dictionary<Transform, BodyId>();
 
         internal BuiltMechanism Built { get { return built; } }
 
@@ -62,6 +66,10 @@ namespace KinematicJoints.Unity
                 data.Add(j.ToData(j.bodyA == null ? null : NameOf(j.bodyA), NameOf(j.bodyB)));
             }
             built = MechanismBuilder.Build(bodies, data);
+            jointKeys = new string[joints.Length];
+            for (int i = 0; i < joints.Length; ++i) jointKeys[i] = joints[i].name;
+            linkIds.Clear();
+            foreach (Transform link in links) linkIds[link] = built.Bodies[NameOf(link)];
             SolverSettings s = built.Mechanism.Settings;
             s.MaxIterations = solverIterations;
             s.Damping = damping;
@@ -93,16 +101,19 @@ namespace KinematicJoints.Unity
         internal void RemoveTarget(KinematicTarget t)
         {
             targets.Remove(t);
-            if (built != null && t.targetLink != null) built.Mechanism.ClearTarget(built.Bodies[NameOf(t.targetLink)]);
+            if (built != null && t.targetLink != null) built.Mechanism.ClearTarget(LinkId(t.targetLink));
         }
 
         internal void PushInputs()
         {
             if (built == null) return;
-            foreach (KinematicJoint j in joints) if (j.drivenBy) built.SetDrive(j.name, j.driveValue);
+            for (int i = 0; i < joints.Length; ++i)
+            {
+                if (joints[i].drivenBy) built.SetDrive(jointKeys[i], joints[i].driveValue);
+            }
             foreach (KinematicTarget t in targets)
             {
-                BodyId link = built.Bodies[NameOf(t.targetLink)];
+                BodyId link = LinkId(t.targetLink);
                 if (t.trackingActive)
                 {
                     built.Mechanism.SetTarget(link, UnityFrames.Position(Frames.From(t.localPoint)), UnityFrames.Position(Frames.From(t.transform.position)));
@@ -124,12 +135,23 @@ namespace KinematicJoints.Unity
             {
                 links[i].SetPositionAndRotation(Frames.To(positions[i]), Frames.To(rotations[i]));
             }
-            foreach (KinematicJoint j in joints) j.currentValue = (float)built.JointValue(j.name);
+            for (int i = 0; i < joints.Length; ++i) joints[i].currentValue = (float)built.JointValue(jointKeys[i]);
             foreach (KinematicTarget t in targets)
             {
                 t.reachable = report.IsReachable;
                 t.remainingDistance = (float)(report.TargetDistanceMm / UnityFrames.MillimetresPerMetre);
             }
+        }
+
+        private BodyId LinkId(Transform link)
+        {
+            BodyId id;
+            if (!linkIds.TryGetValue(link, out id))
+            {
+                id = built.Bodies[NameOf(link)];  // a target link no joint names: resolved once
+                linkIds[link] = id;
+            }
+            return id;
         }
 
         private static BodyData Body(Transform t, bool isFixed)
