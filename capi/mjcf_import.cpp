@@ -1,9 +1,6 @@
 #include "mjcf_import.hpp"
 
-#include "guard.hpp"
-
-#include <Eigen/Geometry>
-#include <tinyxml2.h>
+#include "xml_import_support.hpp"
 
 #include <cctype>
 #include <cmath>
@@ -16,25 +13,9 @@ namespace kj::api {
 
 namespace {
 
-using Vec3 = Eigen::Vector3d;
-using Quat = Eigen::Quaterniond;
-using Element = tinyxml2::XMLElement;
+using namespace xml;
 using Attributes = std::map<std::string, std::string>;
 
-constexpr double kMmPerM = 1000.0;
-
-struct Frame {  // a world frame at the model's initial configuration, metres
-    Vec3 position = Vec3::Zero();
-    Quat rotation = Quat::Identity();
-    Vec3 to_world(const Vec3& local) const { return position + rotation * local; }
-    Vec3 to_local(const Vec3& world) const { return rotation.conjugate() * (world - position); }
-    Frame operator*(const Frame& child) const { return Frame{to_world(child.position), (rotation * child.rotation).normalized()}; }
-};
-
-[[noreturn]] void fail(const Element* e, const std::string& sentence) {
-    const std::string where = e ? "line " + std::to_string(e->GetLineNum()) + ": <" + e->Name() + "> " : "";
-    throw ApiError(KJ_ERROR_PARSE, where + sentence);
-}
 
 std::vector<double> numbers(const Element* e, const char* attribute, const std::string& text, size_t count) {
     std::istringstream in(text);
@@ -58,11 +39,7 @@ public:
 
     std::string run(std::string_view text, const char* keyframe) {
         tinyxml2::XMLDocument doc;
-        if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) {
-            throw ApiError(KJ_ERROR_PARSE, "malformed XML at line " + std::to_string(doc.ErrorLineNum()) + ": " + doc.ErrorStr());
-        }
-        const Element* root = doc.RootElement();
-        if (!root || std::strcmp(root->Name(), "mujoco") != 0) fail(root, "an MJCF file has <mujoco> at its root");
+        const Element* root = parse(doc, text, "mujoco", "MJCF");
         for (const Element* e = root->FirstChildElement(); e; e = e->NextSiblingElement()) {
             const std::string name = e->Name();
             if (name == "compiler") read_compiler(e);
@@ -195,12 +172,7 @@ private:
     }
 
     int32_t add_body(const char* name, const Frame& world, bool fixed, const Element* e) {
-        kj_body_def def;
-        kj_body_def_init(&def, sizeof def);
-        def.name = name;
-        def.fixed = fixed ? 1 : 0;
-        def.pose.position = {kMmPerM * world.position.x(), kMmPerM * world.position.y(), kMmPerM * world.position.z()};
-        def.pose.rotation = {world.rotation.x(), world.rotation.y(), world.rotation.z(), world.rotation.w()};
+        const kj_body_def def = body_def(name, world, fixed);
         int32_t body = -1;
         call(kj_mechanism_add_body(m_, &def, &body), e);
         return body;

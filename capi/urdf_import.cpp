@@ -1,9 +1,6 @@
 #include "urdf_import.hpp"
 
-#include "guard.hpp"
-
-#include <Eigen/Geometry>
-#include <tinyxml2.h>
+#include "xml_import_support.hpp"
 
 #include <cmath>
 #include <cstring>
@@ -15,25 +12,9 @@ namespace kj::api {
 
 namespace {
 
-using Vec3 = Eigen::Vector3d;
-using Quat = Eigen::Quaterniond;
-using Element = tinyxml2::XMLElement;
+using namespace xml;
 
-constexpr double kMmPerM = 1000.0;
 constexpr double kDegPerRad = 180.0 / M_PI;
-
-struct Frame {  // metres
-    Vec3 position = Vec3::Zero();
-    Quat rotation = Quat::Identity();
-    Vec3 to_world(const Vec3& local) const { return position + rotation * local; }
-    Frame operator*(const Frame& child) const { return Frame{to_world(child.position), (rotation * child.rotation).normalized()}; }
-    Frame inverse() const { return Frame{-(rotation.conjugate() * position), rotation.conjugate()}; }
-};
-
-[[noreturn]] void fail(const Element* e, const std::string& sentence) {
-    const std::string where = e ? "line " + std::to_string(e->GetLineNum()) + ": <" + e->Name() + "> " : "";
-    throw ApiError(KJ_ERROR_PARSE, where + sentence);
-}
 
 Vec3 triple(const Element* e, const char* attribute, const Vec3& fallback) {
     const char* text = e ? e->Attribute(attribute) : nullptr;
@@ -68,11 +49,7 @@ public:
 
     std::string run(std::string_view text) {
         tinyxml2::XMLDocument doc;
-        if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) {
-            throw ApiError(KJ_ERROR_PARSE, "malformed XML at line " + std::to_string(doc.ErrorLineNum()) + ": " + doc.ErrorStr());
-        }
-        const Element* robot = doc.RootElement();
-        if (!robot || std::strcmp(robot->Name(), "robot") != 0) fail(robot, "a URDF file has <robot> at its root");
+        const Element* robot = parse(doc, text, "robot", "URDF");
         for (const Element* l = robot->FirstChildElement("link"); l; l = l->NextSiblingElement("link")) {
             const char* name = l->Attribute("name");
             if (!name) fail(l, "a link needs a name");
@@ -116,12 +93,7 @@ private:
     }
 
     int32_t add_body(const char* name, const Frame& world, bool fixed, const Element* e) {
-        kj_body_def def;
-        kj_body_def_init(&def, sizeof def);
-        def.name = name;
-        def.fixed = fixed ? 1 : 0;
-        def.pose.position = {kMmPerM * world.position.x(), kMmPerM * world.position.y(), kMmPerM * world.position.z()};
-        def.pose.rotation = {world.rotation.x(), world.rotation.y(), world.rotation.z(), world.rotation.w()};
+        const kj_body_def def = body_def(name, world, fixed);
         int32_t body = -1;
         call(kj_mechanism_add_body(m_, &def, &body), e);
         return body;

@@ -1,26 +1,12 @@
 // MJCF import on real third-party models (tests/models): the xArm hand's parallelograms, the
 // Robotiq 2F-85's five-bars against the model's own closed-loop numbers, Cassie's idle rods, and
 // bad files.
-#include "support.hpp"
+#include "models.hpp"
 
-#include <fstream>
-#include <sstream>
 #include <string>
-
-#ifndef KJ_MODELS_DIR
-#error "KJ_MODELS_DIR must name tests/models"
-#endif
 
 namespace kjtest {
 namespace {
-
-std::string read_model(const std::string& relative) {
-    std::ifstream in(std::string(KJ_MODELS_DIR) + "/" + relative);
-    EXPECT_TRUE(in) << relative;
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
 
 kj_mechanism_id import(const std::string& text, std::string* notes = nullptr) {
     kj_mechanism_id m = KJ_NULL_MECHANISM;
@@ -28,18 +14,6 @@ kj_mechanism_id import(const std::string& text, std::string* notes = nullptr) {
     EXPECT_EQ(kj_mechanism_import_mjcf(text.data(), text.size(), nullptr, &m, buffer, sizeof buffer), KJ_OK) << buffer;
     if (notes) *notes = buffer;
     return m;
-}
-
-int32_t joint(kj_mechanism_id m, const char* name) {
-    int32_t j = -1;
-    EXPECT_EQ(kj_mechanism_find_joint(m, name, &j), KJ_OK) << name;
-    return j;
-}
-
-int32_t body(kj_mechanism_id m, const char* name) {
-    int32_t b = -1;
-    EXPECT_EQ(kj_mechanism_find_body(m, name, &b), KJ_OK) << name;
-    return b;
 }
 
 // Both parallelograms: with the drivers at theta, finger and inner knuckle follow at theta, the
@@ -52,15 +26,15 @@ TEST(Mjcf, XarmHandParallelogramsFollowTheDriver) {
     EXPECT_EQ(v.loop_count, 2);
     EXPECT_EQ(v.mobility, 2);  // one per side while the driver coupling is not imported
     for (double theta_deg = 0.0; theta_deg <= 0.85 * 180.0 / M_PI; theta_deg += 4.0) {
-        KJ_ASSERT_OK(kj_joint_set_drive(m, joint(m, "left_driver_joint"), theta_deg));
-        KJ_ASSERT_OK(kj_joint_set_drive(m, joint(m, "right_driver_joint"), theta_deg));
+        KJ_ASSERT_OK(kj_joint_set_drive(m, joint_named(m, "left_driver_joint"), theta_deg));
+        KJ_ASSERT_OK(kj_joint_set_drive(m, joint_named(m, "right_driver_joint"), theta_deg));
         ASSERT_TRUE(solve(m).converged) << theta_deg;
         const double theta = theta_deg * kDeg;
         for (const char* side : {"left", "right"}) {
             const std::string s(side);
-            EXPECT_NEAR(joint_value(m, joint(m, (s + "_finger_joint").c_str())), theta_deg, 1e-8) << side;
-            EXPECT_NEAR(joint_value(m, joint(m, (s + "_inner_knuckle_joint").c_str())), theta_deg, 1e-8) << side;
-            const BodyPose finger = pose_of(m, body(m, (s + "_finger").c_str()));
+            EXPECT_NEAR(joint_value(m, joint_named(m, (s + "_finger_joint").c_str())), theta_deg, 1e-8) << side;
+            EXPECT_NEAR(joint_value(m, joint_named(m, (s + "_inner_knuckle_joint").c_str())), theta_deg, 1e-8) << side;
+            const BodyPose finger = pose_of(m, body_named(m, (s + "_finger").c_str()));
             EXPECT_LT(finger.rotation.angularDistance(Quat::Identity()), 1e-10) << side;
             const double sign = s == "left" ? 1.0 : -1.0;
             const Vec3 pivot(0, sign * 35.0, 59.098);
@@ -81,25 +55,25 @@ TEST(Mjcf, Robotiq2f85FiveBarsMatchTheirSolutions) {
     EXPECT_EQ(v.mobility, 4);
     // "base" has no joint: it is welded into base_mount, the fixed body. Its unnormalised
     // quat="1 0 0 -1" shows in the driver below it.
-    EXPECT_LT((pose_of(m, body(m, "base_mount")).position - Vec3(0, 0, 7)).norm(), 1e-12);
-    const BodyPose driver = pose_of(m, body(m, "right_driver"));
+    EXPECT_LT((pose_of(m, body_named(m, "base_mount")).position - Vec3(0, 0, 7)).norm(), 1e-12);
+    const BodyPose driver = pose_of(m, body_named(m, "right_driver"));
     EXPECT_LT((driver.position - Vec3(30.601, 0, 65.704)).norm(), 1e-3);  // the README rounds to 1e-6 m
     EXPECT_LT(driver.rotation.angularDistance(Quat(Eigen::AngleAxisd(-M_PI / 2, Vec3::UnitZ()))), 1e-12);
-    EXPECT_LT((pose_of(m, body(m, "right_follower")).position - Vec3(68.2, 0, 109.2)).norm(), 1e-3);
+    EXPECT_LT((pose_of(m, body_named(m, "right_follower")).position - Vec3(68.2, 0, 109.2)).norm(), 1e-3);
     struct Row {
         double driver, coupler, follower;  // rad, from the model's README
     };
     for (const Row& row : {Row{0.2, -0.219961282, 0.331311498}, Row{0.4, -0.422784264, 0.662081074}}) {
         for (const char* side : {"left", "right"}) {
             const std::string s(side);
-            KJ_ASSERT_OK(kj_joint_set_drive(m, joint(m, (s + "_driver_joint").c_str()), row.driver / kDeg));
-            KJ_ASSERT_OK(kj_joint_set_drive(m, joint(m, (s + "_spring_link_joint").c_str()), 0.0));
+            KJ_ASSERT_OK(kj_joint_set_drive(m, joint_named(m, (s + "_driver_joint").c_str()), row.driver / kDeg));
+            KJ_ASSERT_OK(kj_joint_set_drive(m, joint_named(m, (s + "_spring_link_joint").c_str()), 0.0));
         }
         ASSERT_TRUE(solve(m).converged);
         for (const char* side : {"left", "right"}) {
             const std::string s(side);
-            EXPECT_NEAR(joint_value(m, joint(m, (s + "_coupler_joint").c_str())) * kDeg, row.coupler, 1e-8) << side;
-            EXPECT_NEAR(joint_value(m, joint(m, (s + "_follower_joint").c_str())) * kDeg, row.follower, 1e-8) << side;
+            EXPECT_NEAR(joint_value(m, joint_named(m, (s + "_coupler_joint").c_str())) * kDeg, row.coupler, 1e-8) << side;
+            EXPECT_NEAR(joint_value(m, joint_named(m, (s + "_follower_joint").c_str())) * kDeg, row.follower, 1e-8) << side;
         }
     }
     kj_mechanism_destroy(m);
@@ -139,10 +113,10 @@ kj_mechanism_id import_cassie(const char* keyframe) {
 // The pelvis pinned and hip, knee, shin, heel spring and foot held at their values: the tarsus,
 // foot crank and plantar rod (and the Achilles ball) are what closes the loops.
 void hold_cassie(kj_mechanism_id m) {
-    KJ_ASSERT_OK(kj_body_set_fixed(m, body(m, "cassie-pelvis"), 1));
+    KJ_ASSERT_OK(kj_body_set_fixed(m, body_named(m, "cassie-pelvis"), 1));
     for (const char* side : {"left", "right"}) {
         for (const char* held : {"hip-roll", "hip-yaw", "hip-pitch", "knee", "shin", "heel-spring", "foot"}) {
-            const int32_t j = joint(m, (std::string(side) + "-" + held).c_str());
+            const int32_t j = joint_named(m, (std::string(side) + "-" + held).c_str());
             KJ_ASSERT_OK(kj_joint_set_drive(m, j, joint_value(m, j)));
         }
     }
@@ -160,15 +134,15 @@ TEST(Mjcf, CassieHomeKeyframeIsProjectedOntoItsLoops) {
         open = open || msg.code == KJ_MESSAGE_NOT_ASSEMBLED;
     }
     EXPECT_TRUE(open) << "the home keyframe does not close the loops";
-    EXPECT_NEAR(joint_value(m, joint(m, "left-tarsus")) * kDeg, 1.42671, 1e-9);  // placed at the key's qpos
+    EXPECT_NEAR(joint_value(m, joint_named(m, "left-tarsus")) * kDeg, 1.42671, 1e-9);  // placed at the key's qpos
     hold_cassie(m);
     const kj_solve_report r = solve(m);
     ASSERT_TRUE(r.converged) << r.residual_mm;
     for (const char* side : {"left", "right"}) {
         const std::string s(side);
-        EXPECT_NEAR(joint_value(m, joint(m, (s + "-tarsus").c_str())) * kDeg, s == "left" ? 1.421148326 : 1.421146503, 1e-8) << side;
-        EXPECT_NEAR(joint_value(m, joint(m, (s + "-foot-crank").c_str())) * kDeg, -1.488822196, 1e-8) << side;
-        EXPECT_NEAR(joint_value(m, joint(m, (s + "-plantar-rod").c_str())) * kDeg, 1.470421451, 1e-8) << side;
+        EXPECT_NEAR(joint_value(m, joint_named(m, (s + "-tarsus").c_str())) * kDeg, s == "left" ? 1.421148326 : 1.421146503, 1e-8) << side;
+        EXPECT_NEAR(joint_value(m, joint_named(m, (s + "-foot-crank").c_str())) * kDeg, -1.488822196, 1e-8) << side;
+        EXPECT_NEAR(joint_value(m, joint_named(m, (s + "-plantar-rod").c_str())) * kDeg, 1.470421451, 1e-8) << side;
     }
     kj_mechanism_destroy(m);
 }
@@ -208,12 +182,12 @@ TEST(Mjcf, AnglesFollowTheCompiler) {
     const kj_mechanism_id rad = import(
         "<mujoco><compiler angle='radian' eulerseq='XYZ'/><worldbody><body name='a' euler='1.5707963267948966 0 0'><joint name='j' range='-0.5235987755982988 1.0471975511965976' ref='0.17453292519943295'/></body></worldbody></mujoco>");
     for (kj_mechanism_id m : {deg, rad}) {
-        const BodyPose a = pose_of(m, body(m, "a"));
+        const BodyPose a = pose_of(m, body_named(m, "a"));
         EXPECT_LT(a.rotation.angularDistance(Quat(Eigen::AngleAxisd(M_PI / 2, Vec3::UnitX()))), 1e-12);
-        EXPECT_NEAR(joint_value(m, joint(m, "j")), 10.0, 1e-9);  // ref: the value of the initial pose
-        KJ_ASSERT_OK(kj_joint_set_drive(m, joint(m, "j"), 100.0));
+        EXPECT_NEAR(joint_value(m, joint_named(m, "j")), 10.0, 1e-9);  // ref: the value of the initial pose
+        KJ_ASSERT_OK(kj_joint_set_drive(m, joint_named(m, "j"), 100.0));
         solve(m);
-        EXPECT_NEAR(joint_value(m, joint(m, "j")), 60.0, 1e-9);  // clamped into range
+        EXPECT_NEAR(joint_value(m, joint_named(m, "j")), 60.0, 1e-9);  // clamped into range
     }
     kj_mechanism_destroy(deg);
     kj_mechanism_destroy(rad);

@@ -1,21 +1,12 @@
 // SDFormat import through libsdformat: Drake's four-bar (SDFormat 1.7 frames; its fourth pin is
 // closed here through the C API, as Drake closes it in code) against its upstream closed form, and
 // Cassie's joint graph (SDFormat 1.6; links with two parent joints) closed at its declared poses.
-#include "support.hpp"
+#include "models.hpp"
 
-#include <fstream>
-#include <sstream>
 #include <string>
 
 namespace kjtest {
 namespace {
-
-std::string model(const char* relative) {
-    std::ifstream in(std::string(KJ_MODELS_DIR) + "/" + relative);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
 
 kj_mechanism_id import(const std::string& text) {
     kj_mechanism_id m = KJ_NULL_MECHANISM;
@@ -24,15 +15,9 @@ kj_mechanism_id import(const std::string& text) {
     return m;
 }
 
-int32_t find(kj_mechanism_id m, const char* name, bool joint) {
-    int32_t i = -1;
-    EXPECT_EQ(joint ? kj_mechanism_find_joint(m, name, &i) : kj_mechanism_find_body(m, name, &i), KJ_OK) << name;
-    return i;
-}
-
 TEST(Sdformat, DrakeFourBarMeetsItsClosedForm) {
-    const kj_mechanism_id m = import(model("drake/four_bar/four_bar.sdf"));
-    const int32_t a = find(m, "A", false), b = find(m, "B", false), c = find(m, "C", false);
+    const kj_mechanism_id m = import(read_model("drake/four_bar/four_bar.sdf"));
+    const int32_t a = body_named(m, "A"), b = body_named(m, "B"), c = body_named(m, "C");
     EXPECT_LT((pose_of(m, a).position - Vec3(0, 0, 0)).norm(), 1e-12);
     EXPECT_LT((pose_of(m, b).position - Vec3(4000, 100, 0)).norm(), 1e-9);
     EXPECT_LT((pose_of(m, c).position - Vec3(-2000, 200, 0)).norm(), 1e-9);
@@ -52,7 +37,7 @@ TEST(Sdformat, DrakeFourBarMeetsItsClosedForm) {
     // The file's zero configuration is straight and open: pick the upstream branch by driving both
     // ground joints once, then let C follow. Upstream closed form: qA = atan(sqrt(15)), qB = qC = pi - qA.
     const double qa = std::atan(std::sqrt(15.0));
-    const int32_t wa = find(m, "joint_WA", true), ab = find(m, "joint_AB", true), wc = find(m, "joint_WC", true);
+    const int32_t wa = joint_named(m, "joint_WA"), ab = joint_named(m, "joint_AB"), wc = joint_named(m, "joint_WC");
     KJ_ASSERT_OK(kj_joint_set_drive(m, wa, qa / kDeg));
     KJ_ASSERT_OK(kj_joint_set_drive(m, wc, (M_PI - qa) / kDeg));
     ASSERT_TRUE(solve(m).converged);
@@ -84,7 +69,7 @@ TEST(Sdformat, DrakeFourBarMeetsItsClosedForm) {
 }
 
 TEST(Sdformat, CassieJointGraphIsClosedAtItsDeclaredPoses) {
-    const kj_mechanism_id m = import(model("example_robot_data/cassie_description/cassie_v2.sdf"));
+    const kj_mechanism_id m = import(read_model("example_robot_data/cassie_description/cassie_v2.sdf"));
     const kj_validation_report v = validate(m);
     EXPECT_EQ(v.body_count, 23);
     EXPECT_EQ(v.joint_count, 26);
@@ -95,10 +80,10 @@ TEST(Sdformat, CassieJointGraphIsClosedAtItsDeclaredPoses) {
         EXPECT_NE(msg.code, KJ_MESSAGE_NOT_ASSEMBLED) << msg.text;
     }
     // The README's libsdformat resolution, rounded to 1e-6 m.
-    const BodyPose tarsus = pose_of(m, find(m, "left-tarsus", false));
+    const BodyPose tarsus = pose_of(m, body_named(m, "left-tarsus"));
     EXPECT_LT((tarsus.position - Vec3(-351.66, 130.5, 402.0)).norm(), 1e-2);
     EXPECT_LT(tarsus.rotation.angularDistance(Quat(0.553387, 0.553389, 0.440183, -0.440184).normalized()), 1e-5);
-    const BodyPose foot = pose_of(m, find(m, "left-foot", false));
+    const BodyPose foot = pose_of(m, body_named(m, "left-foot"));
     EXPECT_LT((foot.position - Vec3(-298.86, 130.5, -4.536)).norm(), 1e-2);
     kj_mechanism_destroy(m);
 }

@@ -1,32 +1,19 @@
 // URDF import with Drake's <loop_joint> (tests/models/drake/legacy_loop_joint): the four-bar
 // closes onto the model README's solutions, the Strandbeest's 42 loops are all read.
-#include "support.hpp"
+#include "models.hpp"
 
-#include <fstream>
-#include <sstream>
 #include <string>
 
 namespace kjtest {
 namespace {
 
-std::string model(const char* file) {
-    std::ifstream in(std::string(KJ_MODELS_DIR) + "/drake/legacy_loop_joint/" + file);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+std::string model(const char* file) { return read_model(std::string("drake/legacy_loop_joint/") + file); }
 
 kj_mechanism_id import(const std::string& text) {
     kj_mechanism_id m = KJ_NULL_MECHANISM;
     char notes[2048];
     EXPECT_EQ(kj_mechanism_import_urdf(text.data(), text.size(), &m, notes, sizeof notes), KJ_OK) << notes;
     return m;
-}
-
-int32_t joint(kj_mechanism_id m, const char* name) {
-    int32_t j = -1;
-    EXPECT_EQ(kj_mechanism_find_joint(m, name, &j), KJ_OK) << name;
-    return j;
 }
 
 double wrapped_gap(double a_rad, double b_rad) { return std::abs(std::remainder(a_rad - b_rad, 2 * M_PI)); }
@@ -39,7 +26,7 @@ TEST(Urdf, DrakeFourBarClosesOntoItsReferenceSolutions) {
     const kj_validation_report v = validate(m);
     EXPECT_EQ(v.loop_count, 1);
     EXPECT_EQ(v.joint_count, 4);
-    const int32_t crank = joint(m, "joint_0"), j1 = joint(m, "joint_1"), j2 = joint(m, "joint_2");
+    const int32_t crank = joint_named(m, "joint_0"), j1 = joint_named(m, "joint_1"), j2 = joint_named(m, "joint_2");
     KJ_ASSERT_OK(kj_joint_set_drive(m, crank, 0.0));
     const kj_solve_report singular = solve(m);
     EXPECT_FALSE(singular.converged);

@@ -1,0 +1,36 @@
+// The importer suites' helpers: the third-party models of tests/models, and lookups by name.
+#pragma once
+
+#include "support.hpp"
+
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#ifndef KJ_MODELS_DIR
+#error "KJ_MODELS_DIR must name tests/models"
+#endif
+
+namespace kjtest {
+
+inline std::string read_model(const std::string& relative) {
+    std::ifstream in(std::string(KJ_MODELS_DIR) + "/" + relative);
+    EXPECT_TRUE(in) << relative;
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+inline int32_t joint_named(kj_mechanism_id m, const std::string& name) {
+    int32_t j = -1;
+    EXPECT_EQ(kj_mechanism_find_joint(m, name.c_str(), &j), KJ_OK) << name;
+    return j;
+}
+
+inline int32_t body_named(kj_mechanism_id m, const std::string& name) {
+    int32_t b = -1;
+    EXPECT_EQ(kj_mechanism_find_body(m, name.c_str(), &b), KJ_OK) << name;
+    return b;
+}
+
+}  // namespace kjtest
