@@ -1,5 +1,7 @@
 #include "motion_predictor.hpp"
 
+#include "joints/joint_type.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -22,13 +24,27 @@ struct DriveMotion {
 void MotionPredictor::resize(size_t body_count, size_t joint_count) {
     for (Closed& c : history_) {
         c.poses.assign(body_count, Pose{});
-        c.values.assign(joint_count, 0.0);
+        c.inputs.reserve(std::max<size_t>(joint_count, 6));
     }
+    now_.reserve(std::max<size_t>(joint_count, 6));
     count_ = 0;
 }
 
+void MotionPredictor::motion_coordinates(const Mechanism& m, bool requested, std::vector<double>& out) {
+    out.clear();  // keeps the capacity: no allocation once sized
+    if (m.targets().empty()) {
+        for (const Joint& joint : m.joints()) {
+            if (joint.state.driven) out.push_back(requested ? joint.state.drive_target : joint.state.value);
+        }
+    } else {
+        for (const Target& t : m.targets()) {
+            for (int k = 0; k < 3; ++k) out.push_back(t.world_point[k]);
+        }
+    }
+}
+
 bool MotionPredictor::history_matches(const Mechanism& m) const {
-    if (count_ < 2 || m.rows_version() != rows_version_ || !m.targets().empty()) return false;
+    if (count_ < 2 || m.rows_version() != rows_version_ || tracking_ != !m.targets().empty()) return false;
     // Anything that moved the bodies since the last solve (a pose set by the caller) voids the history.
     const std::vector<Pose>& last = back(0).poses;
     for (size_t b = 0; b < last.size(); ++b) {
@@ -43,25 +59,25 @@ bool MotionPredictor::history_matches(const Mechanism& m) const {
 
 bool MotionPredictor::predict(Mechanism& m) const {
     if (!history_matches(m)) return false;
-    // Each closed solve's place along the last drive motion d = v0 - v1: u = <v - v0, d> / |d|^2,
-    // so the last solve sits at 0, the one before at -1, and the target at u_target.
-    const auto& joints = m.joints();
-    const std::vector<double>& v0 = back(0).values;
-    const std::vector<double>& v1 = back(1).values;
+    motion_coordinates(m, true, now_);
+    const std::vector<double>& v0 = back(0).inputs;
+    const std::vector<double>& v1 = back(1).inputs;
+    if (now_.size() != v0.size() || v1.size() != v0.size() || (count_ == 3 && back(2).inputs.size() != v0.size())) return false;
+    // Each closed solve's place along the last motion d = v0 - v1: u = <v - v0, d> / |d|^2, so the
+    // last solve sits at 0, the one before at -1, and this solve's inputs at u.
     DriveMotion now_vs_last, last_vs_before;
     double u_before = 0.0;
-    for (size_t j = 0; j < joints.size(); ++j) {
-        if (!joints[j].state.driven) continue;
-        const double d = v0[j] - v1[j], now = joints[j].state.drive_target - v0[j];
+    for (size_t i = 0; i < v0.size(); ++i) {
+        const double d = v0[i] - v1[i], now = now_[i] - v0[i];
         now_vs_last.dot += now * d;
         now_vs_last.a_sq += now * now;
         now_vs_last.b_sq += d * d;
         if (count_ == 3) {
-            const double before = v1[j] - back(2).values[j];
+            const double before = v1[i] - back(2).inputs[i];
             last_vs_before.dot += before * d;
             last_vs_before.a_sq += before * before;
             last_vs_before.b_sq += d * d;
-            u_before += (back(2).values[j] - v0[j]) * d;
+            u_before += (back(2).inputs[i] - v0[i]) * d;
         }
     }
     if (!now_vs_last.continues()) return false;
@@ -90,17 +106,24 @@ bool MotionPredictor::predict(Mechanism& m) const {
         bodies[b].pose.position = position;
         bodies[b].pose.rotation = (quat_exp(turn) * p0.rotation).normalized();
     }
+    // Inverse mode holds the active joints at their values: they must be the predicted ones.
+    auto& joints = m.mutable_joints();
+    for (size_t j = 0; j < joints.size(); ++j) {
+        if (joint_type_ops(joints[j].spec.type).drivable) joints[j].state.value = m.joint_value(static_cast<int>(j));
+    }
     return true;
 }
 
-void MotionPredictor::record(const Mechanism& m, bool converged) {
-    if (!converged || (count_ > 0 && m.rows_version() != rows_version_)) count_ = 0;
-    if (!converged) return;
+void MotionPredictor::record(const Mechanism& m, bool met) {
+    const bool tracking = !m.targets().empty();
+    if (!met || (count_ > 0 && (m.rows_version() != rows_version_ || tracking != tracking_))) count_ = 0;
+    if (!met) return;
     newest_ = (newest_ + 1) % 3;
     Closed& slot = history_[newest_];
     for (size_t b = 0; b < slot.poses.size(); ++b) slot.poses[b] = m.bodies()[b].pose;
-    for (size_t j = 0; j < slot.values.size(); ++j) slot.values[j] = m.joints()[j].state.value;
+    motion_coordinates(m, false, slot.inputs);
     rows_version_ = m.rows_version();
+    tracking_ = tracking;
     count_ = std::min(count_ + 1, 3);
 }
 

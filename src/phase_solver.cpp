@@ -50,7 +50,9 @@ PhaseResult PhaseSolver::run(const RowWeights& weights) {
             const double contraction = std::sqrt(trial.cost / norms.cost);
             const double improvement = norms.cost - trial.cost;
             norms = trial;
-            if (contraction > kRefactorContraction) refactor = true;
+            // Proximal rounds: after a fresh factorization, let the chord step show whether anything is
+            // left to gain before paying for another (the round's minimum is not zero: the holds).
+            if (contraction > kRefactorContraction && !(fresh && weights.stall_without_refactor)) refactor = true;
             if (fresh && ws_.lambda > m_.settings().damping) ws_.lambda = std::max(m_.settings().damping, ws_.lambda * 0.1);
             if (weights.limits_within_phase && activate_violated_limits(m_, tolerance_ / ws_.length_scale, true)) {
                 norms = evaluate_rows(m_, ws_, weights);  // new rows: the next step pulls the joint back to its limit

@@ -117,6 +117,7 @@ int substep_count(const Mechanism& m, const SolverWorkspace& ws) {
 // drives met with the chain closed and no passive limit crossed. Anything else restores the last
 // closed pose, so the regular path (and its fallbacks) starts from where it always would.
 bool solve_predicted(Mechanism& m, SolverWorkspace& ws, SolveReport& report, ResidualNorms& norms) {
+    if (!m.targets().empty()) return false;  // a tracked solve's forward pass starts where the inverse left it
     for (size_t j = 0; j < m.joints().size(); ++j) {
         if (m.joints()[j].state.driven) ws.step_target[j] = m.joints()[j].state.drive_target;
     }
@@ -138,6 +139,24 @@ bool solve_predicted(Mechanism& m, SolverWorkspace& ws, SolveReport& report, Res
     ++report.substeps;
     norms = result.norms;
     return true;
+}
+
+// The inverse phase of a tracked solve, from the predicted pose when the targets keep moving the same
+// way. Only a reachable result is kept; otherwise the pose and joint states are put back and the
+// inverse runs from the last closed pose as always.
+InverseOutcome solve_tracked_inverse(Mechanism& m, SolveReport& report) {
+    SolverWorkspace& ws = m.workspace();
+    PhaseSolver phase(m, ws, report);
+    phase.save(ws.substep_start_poses, ws.substep_start_values);
+    for (size_t j = 0; j < m.joints().size(); ++j) ws.start_states[j] = m.joints()[j].state;
+    if (ws.predictor.predict(m)) {
+        const InverseOutcome predicted = solve_inverse_in_place(m, report);
+        if (predicted.reachable && predicted.chain_closed) return predicted;
+        phase.restore(ws.substep_start_poses, ws.substep_start_values);
+        for (size_t j = 0; j < m.joints().size(); ++j) m.mutable_joints()[j].state = ws.start_states[j];
+        ws.predictor.forget();
+    }
+    return solve_inverse_in_place(m, report);
 }
 
 }  // namespace
@@ -231,10 +250,11 @@ const SolveReport& solve(Mechanism& m) {
     // Tracking: the targets move the drives first, then a forward solve confirms the pose.
     const auto start = std::chrono::steady_clock::now();
     SolveReport inverse_report;
-    const InverseOutcome outcome = solve_inverse_in_place(m, inverse_report);
+    const InverseOutcome outcome = solve_tracked_inverse(m, inverse_report);
     adopt_active_values_as_drives(m);
     solve_forward(m);
     SolveReport& report = m.mutable_report();
+    if (!(outcome.reachable && report.converged)) m.workspace().predictor.forget();  // only met targets make history
     report.iterations += inverse_report.iterations;
     report.factorizations += inverse_report.factorizations;
     report.reachable = outcome.reachable && report.converged;
