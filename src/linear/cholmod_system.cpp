@@ -1,7 +1,9 @@
 // CHOLMOD behind BlockSystem. Measured on our patterns (shared/linear-algebra.md): simplicial beats
 // supernodal, and building the matrix already permuted, then factoring with the natural ordering,
-// avoids CHOLMOD's two permuted copies and their allocations on every factorization.
+// avoids CHOLMOD's two permuted copies and their allocations on every factorization. CHOLMOD orders,
+// analyses and factors first; later numeric factorizations reuse its factor's fixed pattern.
 #include "block_system.hpp"
+#include "fixed_pattern_ldl.hpp"
 
 #include "../error.hpp"
 
@@ -49,9 +51,17 @@ public:
                 for (int r = 0; r < 6; ++r) values[slot[6 * c + r]] = off_diagonal[k](r, c);
             }
         }
+        // Once CHOLMOD has factored this pattern, its factor's structure is fixed: refactor its values.
+        if (pattern_captured_) return refactor_.factorize(values, static_cast<double*>(factor_->x));
         const int ok = cholmod_factorize(matrix_, factor_, &common_);
         // LDL' stays simplicial and unit-diagonal, which solve() relies on.
-        return ok && common_.status == CHOLMOD_OK && factor_->minor == factor_->n && !factor_->is_ll && !factor_->is_super;
+        const bool factored = ok && common_.status == CHOLMOD_OK && factor_->minor == factor_->n && !factor_->is_ll && !factor_->is_super;
+        if (factored && !pattern_captured_) {
+            pattern_captured_ = refactor_.capture(n_, static_cast<const int*>(factor_->p), static_cast<const int*>(factor_->nz),
+                                                  static_cast<const int*>(factor_->i), static_cast<const int*>(matrix_->p),
+                                                  static_cast<const int*>(matrix_->i));
+        }
+        return factored;
     }
 
     // The triangular solves on the simplicial LDL' factor itself: cholmod_solve2 allocates an E
@@ -190,6 +200,8 @@ private:
     std::vector<int> permutation_;  // permuted index k holds original unknown permutation_[k]
     std::vector<int> diagonal_slots_;
     std::vector<int> off_diagonal_slots_;
+    FixedPatternLdl refactor_;
+    bool pattern_captured_ = false;
 };
 
 }  // namespace
