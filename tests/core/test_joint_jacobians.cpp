@@ -130,6 +130,59 @@ TEST(BlockSystem, CholmodAndDenseAgreeOnARandomChain) {
     EXPECT_LT((ridge * xs - rhs).norm(), 1e-9 * rhs.norm());
 }
 
+// After its first factorization the CHOLMOD system refactors on the captured pattern with its own
+// kernel: new values must solve as the dense backend does, and an indefinite matrix must be refused.
+TEST(BlockSystem, RefactorizationsOnTheCapturedPatternMatchDense) {
+    BlockPattern pattern;
+    pattern.block_count = 7;
+    for (int i = 0; i + 1 < 7; ++i) pattern.off_diagonal.emplace_back(i, i + 1);
+    pattern.off_diagonal.emplace_back(0, 6);
+    pattern.off_diagonal.emplace_back(2, 5);  // two loops: fill outside the band
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    auto blocks_of = [&](const Eigen::MatrixXd& A, std::vector<Mat6>& diagonal, std::vector<Mat6>& off) {
+        diagonal.assign(7, Mat6::Zero());
+        off.clear();
+        for (int b = 0; b < 7; ++b) diagonal[b] = A.block<6, 6>(6 * b, 6 * b);
+        for (const auto& [i, j] : pattern.off_diagonal) off.push_back(A.block<6, 6>(6 * i, 6 * j));
+    };
+    auto random_normal_matrix = [&]() {
+        Eigen::MatrixXd J = Eigen::MatrixXd::Zero(96, 42);
+        int row = 0;
+        for (const auto& [i, j] : pattern.off_diagonal) {
+            for (int r = 0; r < 12; ++r, ++row) {
+                for (int c = 0; c < 6; ++c) {
+                    J(row, 6 * i + c) = u(rng);
+                    J(row, 6 * j + c) = u(rng);
+                }
+            }
+        }
+        return Eigen::MatrixXd(J.transpose() * J);
+    };
+    auto sparse = make_cholmod_system(pattern);
+    auto dense = make_dense_system(pattern);
+    std::vector<Mat6> diagonal, off;
+    for (int round = 0; round < 4; ++round) {  // round 0: CHOLMOD; then the captured pattern
+        const Eigen::MatrixXd A = random_normal_matrix();
+        blocks_of(A, diagonal, off);
+        ASSERT_TRUE(sparse->factorize(diagonal, off, 1e-6)) << round;
+        ASSERT_TRUE(dense->factorize(diagonal, off, 1e-6)) << round;
+        Eigen::VectorXd rhs = Eigen::VectorXd::Random(42), xs(42), xd(42);
+        sparse->solve(rhs, xs);
+        dense->solve(rhs, xd);
+        EXPECT_LT((xs - xd).norm(), 1e-8 * xd.norm()) << round;
+        const Eigen::MatrixXd ridge = A + 1e-6 * Eigen::MatrixXd::Identity(42, 42);
+        EXPECT_LT((ridge * xs - rhs).norm(), 1e-9 * rhs.norm()) << round;
+        EXPECT_GT(sparse->reciprocal_condition(), 0.0);
+    }
+    Eigen::MatrixXd indefinite = random_normal_matrix();
+    indefinite(20, 20) = -50.0;
+    blocks_of(indefinite, diagonal, off);
+    EXPECT_FALSE(sparse->factorize(diagonal, off, 0.0));
+    blocks_of(random_normal_matrix(), diagonal, off);
+    EXPECT_TRUE(sparse->factorize(diagonal, off, 1e-6));  // usable again after a refusal
+}
+
 TEST(Rotation, ExponentialAndLogarithmAreInverse) {
     const Vec3 v(0.3, -1.2, 2.0);
     EXPECT_LT((quat_log(quat_exp(v)) - v).norm(), 1e-12);
