@@ -106,10 +106,13 @@ bool MotionPredictor::predict(Mechanism& m) const {
         bodies[b].pose.position = position;
         bodies[b].pose.rotation = (quat_exp(turn) * p0.rotation).normalized();
     }
-    // Inverse mode holds the active joints at their values: they must be the predicted ones.
-    auto& joints = m.mutable_joints();
-    for (size_t j = 0; j < joints.size(); ++j) {
-        if (joint_type_ops(joints[j].spec.type).drivable) joints[j].state.value = m.joint_value(static_cast<int>(j));
+    // Inverse mode holds the active joints at their values: they must be the predicted ones. (A forward
+    // solve only uses them as the reference for revolute turns, which the last values serve as well.)
+    if (tracking_) {
+        auto& joints = m.mutable_joints();
+        for (size_t j = 0; j < joints.size(); ++j) {
+            if (joint_type_ops(joints[j].spec.type).drivable) joints[j].state.value = m.joint_value(static_cast<int>(j));
+        }
     }
     return true;
 }

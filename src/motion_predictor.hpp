@@ -16,7 +16,7 @@ class MotionPredictor {
 public:
     void resize(size_t body_count, size_t joint_count);
     // Moves the bodies to the predicted pose when the history applies to this solve; false otherwise.
-    // The joints' values follow the predicted pose.
+    // In a tracked solve the joints' values follow the predicted pose.
     bool predict(Mechanism& m) const;
     // After a solve: keep its result if it met its inputs, else forget the history.
     void record(const Mechanism& m, bool met);
