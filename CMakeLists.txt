@@ -40,6 +40,8 @@ add_library(kj_core OBJECT
   src/inverse.cpp
   src/validation.cpp
   src/rank.cpp
+  src/assembly/tree.cpp
+  src/assembly/assembler.cpp
   src/joints/joint_type.cpp
   src/joints/revolute.cpp
   src/joints/prismatic.cpp

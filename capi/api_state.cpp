@@ -1,6 +1,7 @@
 // Solving, reading the state back, and validation.
 #include "convert.hpp"
 
+#include "../src/assembly/assembler.hpp"
 #include "../src/solver.hpp"
 
 #include <algorithm>
@@ -62,6 +63,21 @@ KJ_API kj_status kj_mechanism_solve(kj_mechanism_id mechanism, kj_solve_report* 
         Mechanism& m = lookup(mechanism).mechanism;
         const SolveReport& report = kj::solve(m);
         if (out_report) *out_report = to_abi_report(report);
+    });
+}
+
+KJ_API kj_status kj_mechanism_assemble(kj_mechanism_id mechanism, kj_assembly_report* out_report) {
+    return guarded(__func__, [&] {
+        const AssemblyReport report = kj::assemble(lookup(mechanism).mechanism);
+        if (!out_report) return;
+        *out_report = kj_assembly_report{};
+        out_report->struct_size = sizeof *out_report;
+        out_report->closed = report.closed ? 1 : 0;
+        out_report->group_count = report.group_count;
+        out_report->open_group_count = report.open_group_count;
+        out_report->starts = report.starts;
+        out_report->iterations = report.iterations;
+        out_report->residual_mm = report.residual_mm;
     });
 }
 

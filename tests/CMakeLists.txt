@@ -12,7 +12,9 @@ add_executable(kj_api_tests
   api/test_json.cpp
   api/test_example_files.cpp
   api/test_mjcf.cpp
-  api/test_urdf.cpp)
+  api/test_urdf.cpp
+  api/test_assembly.cpp
+  api/test_strandbeest.cpp)
 if(KJ_WITH_SDFORMAT)
   target_sources(kj_api_tests PRIVATE api/test_sdformat.cpp)
   add_dependencies(kj_api_tests kinematic_joints_sdformat)  # loaded at run time

@@ -156,6 +156,17 @@ typedef struct kj_solve_report {
     double target_distance_mm;     /* largest remaining target error, mm */
 } kj_solve_report;
 
+/* ---- Assembly ------------------------------------------------------------------------------ */
+typedef struct kj_assembly_report {
+    uint32_t struct_size;     /* written by the library */
+    int32_t closed;           /* 1: every loop closed within the limits, and the solve that followed converged */
+    int32_t group_count;      /* independent groups of moving bodies (each leg of a walker, each finger) */
+    int32_t open_group_count; /* groups no start could close: left exactly where they were */
+    int32_t starts;           /* starting points tried, over all groups */
+    int32_t iterations;       /* assembly iterations, over all starts */
+    double residual_mm;       /* largest loop error after assembly, before the finishing solve (open groups included) */
+} kj_assembly_report;
+
 /* ---- Joint state --------------------------------------------------------------------------- */
 typedef struct kj_joint_state {
     uint32_t struct_size;  /* written by the library */
@@ -248,6 +259,16 @@ KJ_API kj_status kj_mechanism_get_solver_settings(kj_mechanism_id mechanism, kj_
 /* Solve: out_report may be NULL. */
 KJ_API kj_status kj_mechanism_solve(kj_mechanism_id mechanism, kj_solve_report* out_report);
 KJ_API kj_status kj_mechanism_get_solve_report(kj_mechanism_id mechanism, kj_solve_report* out_report);
+
+/* Assembly: closes every loop from a pose that may be far from closed (an imported tree whose loop
+   joints are open, a hand-made first guess), on the branch the joint limits allow. Each group of bodies
+   coupled by loops is solved in the joint values of a spanning tree: bounded Levenberg-Marquardt from
+   the current values, then from a fixed sequence of starts spread over the limits (deterministic).
+   Drives are held at their targets: set them first. Groups that close are moved there and a solve
+   finishes the pose (its report: kj_mechanism_get_solve_report); groups that cannot close are left
+   as they were. Not closing is a result (closed = 0), not an error. out_report may be NULL.
+   A one-off call, not for every step: it allocates and may try many starts. */
+KJ_API kj_status kj_mechanism_assemble(kj_mechanism_id mechanism, kj_assembly_report* out_report);
 
 /* ---- Reading and writing state ------------------------------------------------------------- */
 KJ_API kj_status kj_mechanism_body_count(kj_mechanism_id mechanism, int32_t* out_count);

@@ -1,5 +1,6 @@
 // URDF import with Drake's <loop_joint> (tests/models/drake/legacy_loop_joint): the four-bar
-// closes onto the model README's solutions, the Strandbeest's 42 loops are all read.
+// assembles onto the model README's solutions, the Strandbeest's 42 loops are all read
+// (test_strandbeest.cpp walks it).
 #include "models.hpp"
 
 #include <string>
@@ -19,9 +20,9 @@ kj_mechanism_id import(const std::string& text) {
 double wrapped_gap(double a_rad, double b_rad) { return std::abs(std::remainder(a_rad - b_rad, 2 * M_PI)); }
 
 // Straight at the zero configuration, the loop is open by 10 m along the links and the Jacobian has
-// rank 1 there: the first solve is reported as failed with the chain kept as it was. From 0.3 rad the
-// loop closes; coming back to 0 on that branch gives the README's mirror solution.
-TEST(Urdf, DrakeFourBarClosesOntoItsReferenceSolutions) {
+// rank 1 there: a solve is reported as failed with the chain kept as it was. Assembly closes it onto
+// one of the README's two mirror branches, and driving on follows that branch's row at 0.3 rad.
+TEST(Urdf, DrakeFourBarAssemblesOntoItsReferenceSolutions) {
     const kj_mechanism_id m = import(model("FourBar.urdf"));
     const kj_validation_report v = validate(m);
     EXPECT_EQ(v.loop_count, 1);
@@ -31,14 +32,17 @@ TEST(Urdf, DrakeFourBarClosesOntoItsReferenceSolutions) {
     const kj_solve_report singular = solve(m);
     EXPECT_FALSE(singular.converged);
     EXPECT_NEAR(joint_value(m, j1), 0.0, 1e-12);  // held where it was, not torn
+    kj_assembly_report a{};
+    KJ_ASSERT_OK(kj_mechanism_assemble(m, &a));
+    ASSERT_TRUE(a.closed);
+    EXPECT_GT(a.starts, 1);  // the straight start itself cannot close
+    const double sign = joint_value(m, j1) > 0 ? 1.0 : -1.0;
+    EXPECT_LT(wrapped_gap(joint_value(m, j1) * kDeg, sign * 2.425514528), 1e-8);
+    EXPECT_LT(wrapped_gap(joint_value(m, j2) * kDeg, sign * 1.856727856), 1e-8);
     KJ_ASSERT_OK(kj_joint_set_drive(m, crank, 0.3 / kDeg));
     ASSERT_TRUE(solve(m).converged);
-    EXPECT_LT(wrapped_gap(joint_value(m, j1) * kDeg, -2.578389961), 1e-8);
-    EXPECT_LT(wrapped_gap(joint_value(m, j2) * kDeg, -1.874681438), 1e-8);
-    KJ_ASSERT_OK(kj_joint_set_drive(m, crank, 0.0));
-    ASSERT_TRUE(solve(m).converged);
-    EXPECT_LT(wrapped_gap(joint_value(m, j1) * kDeg, -2.425514528), 1e-8);
-    EXPECT_LT(wrapped_gap(joint_value(m, j2) * kDeg, -1.856727856), 1e-8);
+    EXPECT_LT(wrapped_gap(joint_value(m, j1) * kDeg, sign > 0 ? 2.262481326 : -2.578389961), 1e-8);
+    EXPECT_LT(wrapped_gap(joint_value(m, j2) * kDeg, sign * 1.874681438), 1e-8);
     kj_mechanism_destroy(m);
 }
 

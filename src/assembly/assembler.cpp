@@ -1,0 +1,197 @@
+#include "assembler.hpp"
+
+#include "../joints/joint_type.hpp"
+#include "../solver.hpp"
+#include "tree.hpp"
+
+#include <algorithm>
+
+namespace kj {
+
+namespace {
+
+using assembly::Group;
+using assembly::Topology;
+
+// Van der Corput radical inverse: the Halton sequence's coordinate in one prime base.
+double radical_inverse(unsigned index, unsigned base) {
+    double result = 0.0, digit_weight = 1.0 / base;
+    for (; index > 0; index /= base, digit_weight /= base) result += digit_weight * (index % base);
+    return result;
+}
+
+std::vector<unsigned> first_primes(size_t count) {
+    std::vector<unsigned> primes;
+    for (unsigned candidate = 2; primes.size() < count; ++candidate) {
+        if (std::none_of(primes.begin(), primes.end(), [&](unsigned p) { return candidate % p == 0; })) primes.push_back(candidate);
+    }
+    return primes;
+}
+
+class GroupSolver {
+public:
+    GroupSolver(Mechanism& m, const Topology& t, Group& g, double length_scale, const AssemblySettings& settings)
+        : m_(m), t_(t), g_(g), length_scale_(length_scale), settings_(settings) {}
+
+    // Bounded Levenberg-Marquardt from the group's current values; returns the largest row error.
+    double minimise(int& iterations) {
+        const Eigen::Index n = static_cast<Eigen::Index>(g_.coordinates.size());
+        const double tolerance = m_.settings().tolerance_mm;
+        Eigen::VectorXd r, trial;
+        Eigen::MatrixXd jacobian;
+        assembly::evaluate_group(m_, t_, g_, length_scale_, r, &jacobian);
+        double cost = r.squaredNorm();
+        double lambda = 1e-3;
+        std::vector<Pose> before;
+        for (int it = 0; it < settings_.max_iterations && r.size() > 0 && r.lpNorm<Eigen::Infinity>() > tolerance; ++it) {
+            ++iterations;
+            const Eigen::VectorXd gradient = jacobian.transpose() * r;
+            // Coordinates at a bound that the gradient pushes outwards stay there this iteration.
+            std::vector<Eigen::Index> free;
+            for (Eigen::Index c = 0; c < n; ++c) {
+                const assembly::Coordinate& q = g_.coordinates[c];
+                if (q.locked || (q.value <= q.lower && gradient(c) > 0.0) || (q.value >= q.upper && gradient(c) < 0.0)) continue;
+                free.push_back(c);
+            }
+            if (free.empty()) break;
+            Eigen::MatrixXd jf(jacobian.rows(), static_cast<Eigen::Index>(free.size()));
+            for (size_t i = 0; i < free.size(); ++i) jf.col(static_cast<Eigen::Index>(i)) = jacobian.col(free[i]);
+            const Eigen::MatrixXd normal = jf.transpose() * jf;
+            const Eigen::VectorXd gf = jf.transpose() * r;
+            const double largest = normal.diagonal().maxCoeff();
+            if (!(largest > 0.0)) break;
+            bool accepted = false;
+            while (!accepted && lambda < 1e12) {
+                Eigen::MatrixXd damped = normal;
+                damped.diagonal().array() += lambda * (normal.diagonal().array() + 1e-9 * largest);
+                const Eigen::VectorXd step = -damped.ldlt().solve(gf);
+                Eigen::VectorXd delta = Eigen::VectorXd::Zero(n);
+                for (size_t i = 0; i < free.size(); ++i) {
+                    const assembly::Coordinate& q = g_.coordinates[free[i]];
+                    delta(free[i]) = std::clamp(q.value + step(static_cast<Eigen::Index>(i)), q.lower, q.upper) - q.value;
+                }
+                if (!(delta.norm() > 1e-15)) return r.lpNorm<Eigen::Infinity>();  // stalled on the bounds
+                save(before);
+                assembly::move_group(m_, t_, g_, delta);
+                assembly::evaluate_group(m_, t_, g_, length_scale_, trial, nullptr);
+                const double trial_cost = trial.squaredNorm();
+                if (trial_cost < cost) {
+                    accepted = true;
+                    const bool stalled = cost - trial_cost < 1e-12 * cost;
+                    r = trial;
+                    cost = trial_cost;
+                    lambda = std::max(0.25 * lambda, 1e-12);
+                    assembly::evaluate_group(m_, t_, g_, length_scale_, r, &jacobian);
+                    if (stalled && r.lpNorm<Eigen::Infinity>() > tolerance) return r.lpNorm<Eigen::Infinity>();
+                } else {
+                    restore(before);
+                    for (Eigen::Index c = 0; c < n; ++c) g_.coordinates[c].value -= delta(c);
+                    lambda *= 10.0;
+                }
+            }
+            if (!accepted) break;
+        }
+        return r.size() > 0 ? r.lpNorm<Eigen::Infinity>() : 0.0;
+    }
+
+    // Moves the group from where it is to the values of one start (locked coordinates at their drive).
+    void go_to_start(int start, const std::vector<double>& original, const std::vector<unsigned>& primes) {
+        Eigen::VectorXd delta(static_cast<Eigen::Index>(original.size()));
+        for (size_t c = 0; c < original.size(); ++c) {
+            const assembly::Coordinate& q = g_.coordinates[c];
+            double value = std::clamp(original[c], q.lower, q.upper);
+            if (start > 0) value = q.sample_lower + radical_inverse(static_cast<unsigned>(start), primes[c]) * (q.sample_upper - q.sample_lower);
+            if (q.locked) value = q.held_value;
+            delta(static_cast<Eigen::Index>(c)) = value - q.value;
+        }
+        assembly::move_group(m_, t_, g_, delta);
+    }
+
+    void save(std::vector<Pose>& out) const {
+        out.resize(g_.edges.size());
+        for (size_t k = 0; k < g_.edges.size(); ++k) out[k] = m_.bodies()[g_.edges[k].child].pose;
+    }
+    void restore(const std::vector<Pose>& poses) {
+        for (size_t k = 0; k < g_.edges.size(); ++k) m_.mutable_bodies()[g_.edges[k].child].pose = poses[k];
+    }
+
+private:
+    Mechanism& m_;
+    const Topology& t_;
+    Group& g_;
+    double length_scale_;
+    const AssemblySettings& settings_;
+};
+
+}  // namespace
+
+AssemblyReport assemble(Mechanism& m, const AssemblySettings& settings) {
+    AssemblyReport report;
+    std::vector<Pose> initial_poses;
+    for (const Body& b : m.bodies()) initial_poses.push_back(b.pose);
+    std::vector<JointState> initial_states;
+    for (const Joint& j : m.joints()) initial_states.push_back(j.state);
+
+    const double length_scale = m.length_scale();
+    // Closed when within the solve's tolerance, or at roundoff for a mechanism this size: the solve
+    // that follows finishes the pose.
+    const double closed_within = std::max(m.settings().tolerance_mm, 1e-9 * length_scale);
+    Topology t = assembly::build_topology(m);
+    report.group_count = static_cast<int>(t.groups.size());
+    size_t widest = 0;
+    for (const Group& g : t.groups) widest = std::max(widest, g.coordinates.size());
+    const std::vector<unsigned> primes = first_primes(widest);
+
+    auto& joints = m.mutable_joints();
+    for (Group& group : t.groups) {
+        GroupSolver solver(m, t, group, length_scale, settings);
+        std::vector<Pose> original_poses;
+        solver.save(original_poses);
+        std::vector<double> original_values;
+        for (const assembly::Coordinate& q : group.coordinates) original_values.push_back(q.value);
+        double residual = HUGE_VAL;
+        for (int start = 0; start < settings.max_starts && residual > closed_within; ++start) {
+            if (start > 0) {
+                solver.restore(original_poses);
+                for (size_t c = 0; c < original_values.size(); ++c) group.coordinates[c].value = original_values[c];
+            }
+            ++report.starts;
+            solver.go_to_start(start, original_values, primes);
+            residual = solver.minimise(report.iterations);
+        }
+        if (residual > closed_within) {
+            solver.restore(original_poses);
+            ++report.open_group_count;
+            Eigen::VectorXd r;
+            assembly::evaluate_group(m, t, group, length_scale, r, nullptr);
+            residual = r.size() > 0 ? r.lpNorm<Eigen::Infinity>() : 0.0;
+        } else {
+            for (const assembly::TreeEdge& e : group.edges) {
+                if (e.joint < 0 || e.coordinate_count != 1) continue;
+                Joint& joint = joints[e.joint];
+                double value = group.coordinates[e.first_coordinate].value;
+                // A start may have been drawn a turn away: an unlimited revolute keeps the turn it was on.
+                const double before = original_values[e.first_coordinate];
+                if (joint.spec.type == JointType::Revolute && !joint.spec.use_limits) value = before + wrap_angle(value - before);
+                joint.state.value = value;
+            }
+        }
+        report.residual_mm = std::max(report.residual_mm, residual);
+    }
+
+    if (report.open_group_count == report.group_count && report.group_count > 0) {
+        // Nothing closed: leave the mechanism exactly as it was.
+        for (size_t b = 0; b < initial_poses.size(); ++b) m.mutable_bodies()[b].pose = initial_poses[b];
+        for (size_t j = 0; j < initial_states.size(); ++j) joints[j].state = initial_states[j];
+        return report;
+    }
+    for (size_t j = 0; j < joints.size(); ++j) {
+        joints[j].state.limit_active = false;
+        if (joint_type_ops(joints[j].spec.type).drivable) joints[j].state.value = m.joint_value(static_cast<int>(j));
+    }
+    const SolveReport& solved = solve_forward(m);
+    report.closed = report.open_group_count == 0 && solved.converged;
+    return report;
+}
+
+}  // namespace kj

@@ -1,0 +1,360 @@
+#include "tree.hpp"
+
+#include "../joints/joint_type.hpp"
+
+#include <algorithm>
+
+namespace kj::assembly {
+
+double clamped_drive_target(const Joint& joint) {
+    const double request = joint.state.drive_request;
+    return joint.spec.use_limits ? std::clamp(request, joint.spec.lower_limit, joint.spec.upper_limit) : request;
+}
+
+namespace {
+
+// The instantaneous motion one coordinate gives the child side: a rotation about a world axis through
+// a point, or a translation along it; sign -1 when the child is the joint's body A.
+struct Generator {
+    bool rotation = true;
+    Vec3 axis = Vec3::UnitZ();
+    Vec3 point = Vec3::Zero();
+    double sign = 1.0;
+};
+
+// x -> rotation * x + translation
+struct Motion {
+    Quat rotation = Quat::Identity();
+    Vec3 translation = Vec3::Zero();
+};
+
+Motion compose(const Motion& outer, const Motion& inner) {
+    return Motion{outer.rotation * inner.rotation, outer.rotation * inner.translation + outer.translation};
+}
+
+Motion rotation_about(const Vec3& point, const Quat& rotation) { return Motion{rotation, point - rotation * point}; }
+
+void apply(const Motion& motion, Pose& pose) {
+    pose.position = motion.rotation * pose.position + motion.translation;
+    pose.rotation = (motion.rotation * pose.rotation).normalized();
+}
+
+bool is_placed(const Topology& t, int body) { return body == kGround || t.group_of_body[body] < 0; }
+
+int generators(const Mechanism& m, const TreeEdge& e, Generator out[3]) {
+    if (e.joint < 0) return 0;
+    const Joint& joint = m.joints()[e.joint];
+    const JointGeometry& g = joint.geometry;
+    const Frame a = m.frame(joint.spec.body_a);
+    const Frame b = m.frame(joint.spec.body_b);
+    const double sign = e.child_is_b ? 1.0 : -1.0;
+    const Vec3 pivot = e.child_is_b ? Vec3(a.position + a.rotation * g.anchor_a) : Vec3(b.position + b.rotation * g.anchor_b);
+    switch (joint.spec.type) {
+        case JointType::Revolute: out[0] = Generator{true, a.rotation * g.axis_a, pivot, sign}; return 1;
+        case JointType::Prismatic: out[0] = Generator{false, a.rotation * g.axis_a, pivot, sign}; return 1;
+        case JointType::Universal:
+            out[0] = Generator{true, a.rotation * g.axis_a, pivot, sign};
+            out[1] = Generator{true, b.rotation * g.axis_b, pivot, sign};
+            return 2;
+        case JointType::Spherical:
+            for (int k = 0; k < 3; ++k) out[k] = Generator{true, Vec3::Unit(k), pivot, sign};
+            return 3;
+    }
+    return 0;
+}
+
+// The child's rigid motion for coordinate increments `delta` (generators taken before anything moved).
+Motion edge_motion(const Generator* gens, int count, const double* delta, bool spherical) {
+    if (spherical) {
+        const Vec3 rotation_vector = gens[0].sign * Vec3(delta[0], delta[1], delta[2]);
+        return rotation_about(gens[0].point, quat_exp(rotation_vector));
+    }
+    Motion motion;
+    for (int k = 0; k < count; ++k) {
+        const double amount = gens[k].sign * delta[k];
+        const Motion step = gens[k].rotation ? rotation_about(gens[k].point, Quat(Eigen::AngleAxisd(amount, gens[k].axis)))
+                                             : Motion{Quat::Identity(), amount * gens[k].axis};
+        motion = compose(motion, step);
+    }
+    return motion;
+}
+
+// Rotation taking unit vector `from` to unit vector `to` (a half turn when they are opposite).
+Quat aligning(const Vec3& from, const Vec3& to) { return Quat::FromTwoVectors(from, to); }
+
+// Puts the child of a tree joint onto its parent so the joint holds exactly, moving the child only.
+void snap_child(Mechanism& m, const TreeEdge& e) {
+    const Joint& joint = m.joints()[e.joint];
+    const JointGeometry& g = joint.geometry;
+    Pose& child = m.mutable_bodies()[e.child].pose;
+    Frame a = m.frame(joint.spec.body_a);
+    Frame b = m.frame(joint.spec.body_b);
+    const Vec3 na = a.rotation * g.axis_a;
+    const Vec3 nb = b.rotation * g.axis_b;
+    Quat turn = Quat::Identity();
+    switch (joint.spec.type) {
+        case JointType::Revolute: turn = e.child_is_b ? aligning(nb, na) : aligning(na, nb); break;
+        case JointType::Prismatic: {
+            // No rotation is free: the child's frame follows the parent's as it did at assembly.
+            Mat3 frame_a, frame_b;
+            frame_a << g.perp_a1, g.perp_a2, g.axis_a;
+            frame_b << g.perp_b1, g.perp_b2, g.axis_b;
+            const Mat3 target = e.child_is_b ? Mat3(a.rotation * frame_a * frame_b.transpose())
+                                             : Mat3(b.rotation * frame_b * frame_a.transpose());
+            child.rotation = Quat(target).normalized();
+            break;
+        }
+        case JointType::Universal: {
+            const Vec3 moving = e.child_is_b ? nb : na;
+            const Vec3 held = e.child_is_b ? na : nb;
+            Vec3 wanted = moving - moving.dot(held) * held;
+            if (wanted.norm() < 1e-9) {
+                Vec3 u1, u2;
+                perpendicular_basis(held, u1, u2);
+                wanted = u1;
+            }
+            turn = aligning(moving, wanted.normalized());
+            break;
+        }
+        case JointType::Spherical: break;
+    }
+    child.rotation = (turn * child.rotation).normalized();
+    a = m.frame(joint.spec.body_a);
+    b = m.frame(joint.spec.body_b);
+    Vec3 gap = (b.position + b.rotation * g.anchor_b) - (a.position + a.rotation * g.anchor_a);
+    if (joint.spec.type == JointType::Prismatic) {
+        const Vec3 n = a.rotation * g.axis_a;
+        gap -= gap.dot(n) * n;  // the slide along the axis is the joint's value, kept
+    }
+    child.position += e.child_is_b ? Vec3(-gap) : gap;
+}
+
+// Moves the child of a tree joint (only it) by `delta` of that joint's coordinates.
+void move_child(Mechanism& m, const TreeEdge& e, const double* delta) {
+    Generator gens[3];
+    const int count = generators(m, e, gens);
+    const bool spherical = m.joints()[e.joint].spec.type == JointType::Spherical;
+    apply(edge_motion(gens, count, delta, spherical), m.mutable_bodies()[e.child].pose);
+}
+
+Coordinate make_coordinate(const Mechanism& m, const Joint& joint, int joint_index, double length_scale) {
+    Coordinate c;
+    switch (joint.spec.type) {
+        case JointType::Revolute:
+        case JointType::Prismatic: {
+            c.value = m.joint_value(joint_index);
+            const double reach = joint.spec.type == JointType::Revolute ? M_PI : 0.5 * length_scale;
+            c.sample_lower = c.value - reach;
+            c.sample_upper = c.value + reach;
+            if (joint.spec.use_limits) {
+                c.lower = c.sample_lower = joint.spec.lower_limit;
+                c.upper = c.sample_upper = joint.spec.upper_limit;
+            }
+            c.locked = joint.state.driven;
+            if (c.locked) c.held_value = clamped_drive_target(joint);
+            break;
+        }
+        case JointType::Universal:
+            c.sample_lower = -M_PI;
+            c.sample_upper = M_PI;
+            break;
+        case JointType::Spherical:
+            c.sample_lower = -0.5 * M_PI;
+            c.sample_upper = 0.5 * M_PI;
+            break;
+    }
+    return c;
+}
+
+}  // namespace
+
+Topology build_topology(Mechanism& m) {
+    const auto& joints = m.joints();
+    const int body_count = static_cast<int>(m.bodies().size());
+    Topology t;
+    t.edge_of_body.assign(body_count, -1);
+    t.group_of_body.assign(body_count, -1);
+    std::vector<char> placed(body_count, 0);
+    for (int b = 0; b < body_count; ++b) placed[b] = m.bodies()[b].fixed;
+    const auto placed_side = [&](int body) { return body == kGround || placed[body]; };
+    std::vector<char> is_edge(joints.size(), 0);
+
+    // Driven joints from placed bodies place their other body, at the drive target.
+    for (bool changed = true; changed;) {
+        changed = false;
+        for (size_t j = 0; j < joints.size(); ++j) {
+            const Joint& joint = joints[j];
+            if (is_edge[j] || !joint.state.driven) continue;
+            const int a = joint.spec.body_a, b = joint.spec.body_b;
+            if (placed_side(a) == placed_side(b)) continue;
+            const TreeEdge e{static_cast<int>(j), placed_side(a) ? a : b, placed_side(a) ? b : a, placed_side(a), 0, 1};
+            snap_child(m, e);
+            const double target = clamped_drive_target(joint);
+            const double delta = target - m.joint_value(e.joint);
+            move_child(m, e, &delta);
+            m.mutable_joints()[j].state.value = target;
+            placed[e.child] = 1;
+            is_edge[j] = 1;
+            changed = true;
+        }
+    }
+
+    std::vector<std::vector<int>> joints_of(body_count);
+    for (size_t j = 0; j < joints.size(); ++j) {
+        for (int body : {joints[j].spec.body_a, joints[j].spec.body_b}) {
+            if (body != kGround) joints_of[body].push_back(static_cast<int>(j));
+        }
+    }
+    const auto other_side = [&](int j, int body) { return joints[j].spec.body_a == body ? joints[j].spec.body_b : joints[j].spec.body_a; };
+
+    const double length_scale = m.length_scale();
+    for (int first = 0; first < body_count; ++first) {
+        if (placed[first] || t.group_of_body[first] >= 0) continue;
+        const int group_index = static_cast<int>(t.groups.size());
+        // The group: moving bodies reachable from `first` through joints between moving bodies.
+        std::vector<int> stack{first};
+        t.group_of_body[first] = group_index;
+        while (!stack.empty()) {
+            const int body = stack.back();
+            stack.pop_back();
+            for (int j : joints_of[body]) {
+                const int other = other_side(j, body);
+                if (other == kGround || placed[other] || t.group_of_body[other] >= 0) continue;
+                t.group_of_body[other] = group_index;
+                stack.push_back(other);
+            }
+        }
+        Group group;
+        std::vector<char> reached(body_count, 0);
+        const auto add_edge = [&](int joint, int parent, int child) {
+            const bool child_is_b = joint >= 0 && joints[joint].spec.body_b == child;
+            t.edge_of_body[child] = static_cast<int>(group.edges.size());
+            group.edges.push_back(TreeEdge{joint, parent, child, child_is_b, 0, 0});
+            reached[child] = 1;
+            if (joint >= 0) is_edge[joint] = 1;
+        };
+        // Breadth first from the placed bodies, joints in index order, so the tree is deterministic.
+        for (size_t j = 0; j < joints.size(); ++j) {
+            if (is_edge[j]) continue;
+            const int a = joints[j].spec.body_a, b = joints[j].spec.body_b;
+            if (placed_side(a) && !placed_side(b) && t.group_of_body[b] == group_index && !reached[b]) add_edge(static_cast<int>(j), a, b);
+            else if (placed_side(b) && !placed_side(a) && t.group_of_body[a] == group_index && !reached[a]) add_edge(static_cast<int>(j), b, a);
+        }
+        if (group.edges.empty()) add_edge(-1, kGround, first);  // attached to nothing: its first body is held
+        for (size_t next = 0; next < group.edges.size(); ++next) {
+            const int body = group.edges[next].child;
+            for (int j : joints_of[body]) {
+                const int other = other_side(j, body);
+                if (is_edge[j] || other == kGround || placed[other] || reached[other]) continue;
+                add_edge(j, body, other);
+            }
+        }
+        for (TreeEdge& e : group.edges) {
+            if (e.joint < 0) continue;
+            snap_child(m, e);
+            const Joint& joint = joints[e.joint];
+            const JointTypeOps& ops = joint_type_ops(joint.spec.type);
+            e.first_coordinate = static_cast<int>(group.coordinates.size());
+            e.coordinate_count = ops.coordinate_count;
+            for (int k = 0; k < ops.coordinate_count; ++k) group.coordinates.push_back(make_coordinate(m, joint, e.joint, length_scale));
+        }
+        t.groups.push_back(std::move(group));
+    }
+
+    for (size_t j = 0; j < joints.size(); ++j) {
+        if (is_edge[j]) continue;
+        const int a = joints[j].spec.body_a, b = joints[j].spec.body_b;
+        const int group_index = !placed_side(a) ? t.group_of_body[a] : !placed_side(b) ? t.group_of_body[b] : -1;
+        if (group_index < 0) continue;  // between placed bodies: nothing can move it
+        Group& group = t.groups[group_index];
+        group.loop_joints.push_back(static_cast<int>(j));
+        const JointTypeOps& ops = joint_type_ops(joints[j].spec.type);
+        group.rows += ops.structural_rows + (ops.drivable && (joints[j].state.driven || joints[j].spec.use_limits) ? 1 : 0);
+    }
+    return t;
+}
+
+void move_group(Mechanism& m, const Topology& t, Group& group, const Eigen::VectorXd& delta) {
+    const size_t count = group.edges.size();
+    std::vector<Generator> gens(3 * count);
+    for (size_t k = 0; k < count; ++k) generators(m, group.edges[k], &gens[3 * k]);
+    std::vector<Motion> motions(count);
+    for (size_t k = 0; k < count; ++k) {
+        const TreeEdge& e = group.edges[k];
+        Motion own;
+        if (e.joint >= 0) {
+            const bool spherical = m.joints()[e.joint].spec.type == JointType::Spherical;
+            own = edge_motion(&gens[3 * k], e.coordinate_count, delta.data() + e.first_coordinate, spherical);
+        }
+        // The child moves with its parent, then turns about the joint as it stood before the move.
+        motions[k] = is_placed(t, e.parent) ? own : compose(motions[t.edge_of_body[e.parent]], own);
+        apply(motions[k], m.mutable_bodies()[e.child].pose);
+    }
+    for (size_t c = 0; c < group.coordinates.size(); ++c) group.coordinates[c].value += delta(static_cast<Eigen::Index>(c));
+}
+
+void evaluate_group(const Mechanism& m, const Topology& t, const Group& group, double length_scale, Eigen::VectorXd& residual,
+                    Eigen::MatrixXd* jacobian) {
+    const auto& joints = m.joints();
+    residual.setZero(group.rows);
+    std::vector<Generator> gens;
+    if (jacobian) {
+        jacobian->setZero(group.rows, static_cast<Eigen::Index>(group.coordinates.size()));
+        gens.resize(3 * group.edges.size());
+        for (size_t k = 0; k < group.edges.size(); ++k) generators(m, group.edges[k], &gens[3 * k]);
+    }
+    int row = 0;
+    for (int j : group.loop_joints) {
+        const Joint& joint = joints[j];
+        const JointTypeOps& ops = joint_type_ops(joint.spec.type);
+        const Frame fa = m.frame(joint.spec.body_a);
+        const Frame fb = m.frame(joint.spec.body_b);
+        RowBlock block;
+        block.residual.setZero();
+        block.jac_a.setZero();
+        block.jac_b.setZero();
+        ops.structure(joint.geometry, fa, fb, length_scale, block);
+        if (ops.drivable && (joint.state.driven || joint.spec.use_limits)) {
+            JointValueRow value_row;
+            ops.value_row(joint.geometry, fa, fb, length_scale, value_row);
+            const double value = m.joint_value(j);
+            const double goal = joint.state.driven ? clamped_drive_target(joint)
+                                                   : std::clamp(value, joint.spec.lower_limit, joint.spec.upper_limit);
+            const int k = block.count++;
+            block.residual(k) = value_row.row_scale * (value - goal);
+            if (value != goal) {  // a limit row only pulls while the joint is outside its range
+                block.jac_a.row(k) = value_row.jac_a;
+                block.jac_b.row(k) = value_row.jac_b;
+            }
+        }
+        residual.segment(row, block.count) = block.residual.head(block.count);
+        if (jacobian) {
+            for (int side = 0; side < 2; ++side) {
+                const int body = side == 0 ? joint.spec.body_a : joint.spec.body_b;
+                if (is_placed(t, body)) continue;
+                const auto jac = side == 0 ? block.jac_a.topRows(block.count) : block.jac_b.topRows(block.count);
+                const Vec3 position = m.bodies()[body].pose.position;
+                // Every tree coordinate between the body and its group's root moves it.
+                for (int b = body; !is_placed(t, b);) {
+                    const int edge_index = t.edge_of_body[b];
+                    const TreeEdge& e = group.edges[edge_index];
+                    if (e.joint < 0) break;
+                    for (int k = 0; k < e.coordinate_count; ++k) {
+                        const Generator& g = gens[3 * edge_index + k];
+                        Eigen::Matrix<double, 6, 1> twist;
+                        if (g.rotation) {
+                            twist << g.sign * g.axis.cross(position - g.point), g.sign * length_scale * g.axis;
+                        } else {
+                            twist << g.sign * g.axis, Vec3::Zero();
+                        }
+                        jacobian->block(row, e.first_coordinate + k, block.count, 1) += jac * twist;
+                    }
+                    b = e.parent;
+                }
+            }
+        }
+        row += block.count;
+    }
+}
+
+}  // namespace kj::assembly
