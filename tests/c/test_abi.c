@@ -31,6 +31,8 @@ STATIC_ASSERT(offsetof(kj_solver_settings, use_dense_backend) == 56, settings_de
 STATIC_ASSERT(sizeof(kj_solve_report) == 96, report_size);
 STATIC_ASSERT(offsetof(kj_solve_report, target_distance_mm) == 88, report_target_distance);
 STATIC_ASSERT(offsetof(kj_solve_report, residual_mm) == 40, report_residual);
+STATIC_ASSERT(sizeof(kj_assembly_report) == 32, assembly_report_size);
+STATIC_ASSERT(offsetof(kj_assembly_report, residual_mm) == 24, assembly_report_residual);
 STATIC_ASSERT(sizeof(kj_joint_state) == 72, joint_state_size);
 STATIC_ASSERT(offsetof(kj_joint_state, value) == 24, joint_state_value);
 STATIC_ASSERT(sizeof(kj_validation_report) == 56, validation_size);
@@ -83,6 +85,14 @@ static void test_reference_mechanisms_build_and_solve(void) {
         CHECK(report.converged == 1);
         CHECK(report.struct_size == sizeof report);
         CHECK(report.residual_mm < 1e-9);
+        {
+            /* Assembling an assembled mechanism keeps it where it is: one start, closed. */
+            kj_assembly_report assembly;
+            CHECK(kj_mechanism_assemble(m, &assembly) == KJ_OK);
+            CHECK(assembly.struct_size == sizeof assembly);
+            CHECK(assembly.closed == 1);
+            CHECK(assembly.starts == assembly.group_count);
+        }
         CHECK(kj_mechanism_destroy(m) == KJ_OK);
     }
 }

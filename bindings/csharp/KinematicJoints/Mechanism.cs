@@ -245,6 +245,15 @@ namespace KinematicJoints
             return report;
         }
 
+        // Closes the loops from a pose far from closed (an import, a rough first guess) on the branch the
+        // limits allow; set the drives first. A one-off call, not for every frame.
+        public AssemblyReport Assemble()
+        {
+            AssemblyReport report;
+            KjException.Check(Native.kj_mechanism_assemble(Id, out report));
+            return report;
+        }
+
         public SolveReport LastReport
         {
             get

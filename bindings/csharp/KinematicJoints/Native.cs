@@ -105,6 +105,19 @@ namespace KinematicJoints
         public bool IsReachable { get { return Reachable != 0; } }
     }
 
+    [StructLayout(LayoutKind.Explicit, Size = 32)]
+    public struct AssemblyReport
+    {
+        [FieldOffset(0)] public uint StructSize;
+        [FieldOffset(4)] public int Closed;
+        [FieldOffset(8)] public int GroupCount;
+        [FieldOffset(12)] public int OpenGroupCount;
+        [FieldOffset(16)] public int Starts;
+        [FieldOffset(20)] public int Iterations;
+        [FieldOffset(24)] public double ResidualMm;
+        public bool IsClosed { get { return Closed != 0; } }
+    }
+
     [StructLayout(LayoutKind.Explicit, Size = 72)]
     public struct JointState
     {
@@ -196,6 +209,7 @@ namespace KinematicJoints
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_get_solver_settings(ulong m, out SolverSettings settings);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_solve(ulong m, out SolveReport report);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_get_solve_report(ulong m, out SolveReport report);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_assemble(ulong m, out AssemblyReport report);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_body_count(ulong m, out int count);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_joint_count(ulong m, out int count);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_body_get_pose(ulong m, int body, out Pose pose);

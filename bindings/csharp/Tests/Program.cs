@@ -32,6 +32,7 @@ static class Program
         Run("a fourbar built from Unity component data follows Freudenstein", UnityBuiltFourbar);
         Run("a batch is bit-identical to solving each alone", BatchMatchesSolvingAlone);
         Run("JSON round trip solves bit-identically; bad files raise with the position", JsonRoundTrip);
+        Run("assembly closes a slider-crank thrown far off onto its closed form", AssemblyClosesSliderCrank);
         Console.WriteLine(passed + " passed, " + failed + " failed");
         return failed == 0 ? 0 : 1;
     }
@@ -47,6 +48,7 @@ static class Program
     {
         { "kj_vec3", typeof(Vec3) }, { "kj_quat", typeof(Quat) }, { "kj_pose", typeof(Pose) }, { "kj_body_def", typeof(BodyDef) },
         { "kj_joint_def", typeof(JointDef) }, { "kj_solver_settings", typeof(SolverSettings) }, { "kj_solve_report", typeof(SolveReport) },
+        { "kj_assembly_report", typeof(AssemblyReport) },
         { "kj_joint_state", typeof(JointState) }, { "kj_validation_report", typeof(ValidationReport) }, { "kj_message", typeof(NativeMessage) },
     };
 
@@ -404,6 +406,35 @@ static class Program
             Check(false, "unknown body in component data raises");
         }
         catch (ArgumentException e) { Check(e.Message.Contains("missing"), e.Message); }
+    }
+
+    // The slider-crank of JsonRoundTrip, its rod and slider thrown 80 mm off: a solve from there is not
+    // needed; Assemble closes it onto x = r cos(th) + sqrt(l^2 - r^2 sin^2(th)) (measured from assembly).
+    static void AssemblyClosesSliderCrank()
+    {
+        const string file = "{\"bodies\": [{\"name\": \"crank\"}, {\"name\": \"rod\", \"position\": [0, 50, 0]}, {\"name\": \"slider\", \"position\": [141.42135623730951, 0, 0]}]," +
+            "\"joints\": [{\"name\": \"crank_pivot\", \"type\": \"revolute\", \"body_b\": \"crank\", \"drive\": 0}," +
+            "{\"type\": \"revolute\", \"body_a\": \"crank\", \"body_b\": \"rod\", \"anchor_a\": [0, 50, 0]}," +
+            "{\"type\": \"revolute\", \"body_a\": \"rod\", \"body_b\": \"slider\", \"anchor_a\": [141.42135623730951, -50, 0]}," +
+            "{\"name\": \"slide\", \"type\": \"prismatic\", \"body_b\": \"slider\", \"anchor_a\": [141.42135623730951, 0, 0], \"axis_a\": [1, 0, 0]}]}";
+        using (Mechanism m = Mechanism.FromJson(file))
+        {
+            JointId crank = m.FindJoint("crank_pivot"), slide = m.FindJoint("slide");
+            foreach (string name in new[] { "rod", "slider" })
+            {
+                BodyId body = m.FindBody(name);
+                Pose p = m.GetPose(body);
+                p.Position.X += 80.0;
+                p.Position.Z -= 60.0;
+                m.SetPose(body, p);
+            }
+            m.SetDrive(crank, 50.0);
+            AssemblyReport report = m.Assemble();
+            Check(report.IsClosed && report.OpenGroupCount == 0, "assembly closes it");
+            double th = (90.0 + 50.0) * Math.PI / 180.0;
+            double x = 50 * Math.Cos(th) + Math.Sqrt(150 * 150 - 2500 * Math.Sin(th) * Math.Sin(th)) - Math.Sqrt(150 * 150 - 2500);
+            Check(Math.Abs(m.GetValue(slide) - x) < 1e-9, "slider-crank closed form after assembly: " + m.GetValue(slide) + " vs " + x);
+        }
     }
 
     static void JsonRoundTrip()

@@ -56,6 +56,11 @@ class SolveReport(Structure):
                 ("target_distance_mm", c_double)]
 
 
+class AssemblyReport(Structure):
+    _fields_ = [("struct_size", c_uint32), ("closed", c_int32), ("group_count", c_int32), ("open_group_count", c_int32),
+                ("starts", c_int32), ("iterations", c_int32), ("residual_mm", c_double)]
+
+
 class JointState(Structure):
     _fields_ = [("struct_size", c_uint32), ("type", c_int32), ("driven", c_int32), ("drive_clamped", c_int32),
                 ("limit_active", c_int32), ("coordinate_count", c_int32), ("value", c_double), ("drive_request", c_double),
@@ -75,7 +80,7 @@ class Message(Structure):
 
 
 STRUCTS = {"kj_vec3": Vec3, "kj_quat": Quat, "kj_pose": Pose, "kj_body_def": BodyDef, "kj_joint_def": JointDef,
-           "kj_solver_settings": SolverSettings, "kj_solve_report": SolveReport, "kj_joint_state": JointState,
+           "kj_solver_settings": SolverSettings, "kj_solve_report": SolveReport, "kj_assembly_report": AssemblyReport, "kj_joint_state": JointState,
            "kj_validation_report": ValidationReport, "kj_message": Message}
 
 _id = c_uint64
@@ -103,6 +108,7 @@ _PROTOTYPES = {
     "kj_mechanism_get_solver_settings": (c_int32, [_id, POINTER(SolverSettings)]),
     "kj_mechanism_solve": (c_int32, [_id, POINTER(SolveReport)]),
     "kj_mechanism_get_solve_report": (c_int32, [_id, POINTER(SolveReport)]),
+    "kj_mechanism_assemble": (c_int32, [_id, POINTER(AssemblyReport)]),
     "kj_mechanism_body_count": (c_int32, [_id, _i32p]),
     "kj_mechanism_joint_count": (c_int32, [_id, _i32p]),
     "kj_body_get_pose": (c_int32, [_id, c_int32, POINTER(Pose)]),

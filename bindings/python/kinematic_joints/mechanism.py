@@ -58,6 +58,20 @@ class SolveReport:
 
 
 @dataclass
+class AssemblyReport:
+    closed: bool
+    group_count: int
+    open_group_count: int
+    starts: int
+    iterations: int
+    residual_mm: float
+
+    @classmethod
+    def from_native(cls, r: n.AssemblyReport) -> "AssemblyReport":
+        return cls(bool(r.closed), r.group_count, r.open_group_count, r.starts, r.iterations, r.residual_mm)
+
+
+@dataclass
 class ValidationMessage:
     code: int
     severity: str
@@ -260,6 +274,12 @@ class Mechanism:
         r = n.SolveReport()
         check(lib.kj_mechanism_solve(self._id, ctypes.byref(r)))
         return SolveReport.from_native(r)
+
+    def assemble(self) -> AssemblyReport:
+        """Closes the loops from a pose far from closed, on the branch the limits allow (set drives first)."""
+        r = n.AssemblyReport()
+        check(lib.kj_mechanism_assemble(self._id, ctypes.byref(r)))
+        return AssemblyReport.from_native(r)
 
     def last_report(self) -> SolveReport:
         r = n.SolveReport()

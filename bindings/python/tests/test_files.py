@@ -1,5 +1,6 @@
 """The file calls from Python: a JSON round trip that solves bit-identically, MJCF import with its
 notes, and errors that carry the position."""
+import math
 import os
 
 import pytest
@@ -40,3 +41,15 @@ def test_bad_files_raise_with_the_position():
     with pytest.raises(kj.KjError) as error:
         Mechanism.from_mjcf("<mujoco>\n<worldbody><body>\n</mujoco>")
     assert "line" in str(error.value)
+
+
+def test_urdf_four_bar_assembles_from_its_straight_start():
+    """FourBar.urdf is straight and 10 m open at zero: a solve cannot close it, assembly can, onto one
+    of the README's two mirror branches (joint_1 = +-2.425514528 rad at joint_0 = 0)."""
+    four_bar = Mechanism.from_file(os.path.join(MODELS, "drake", "legacy_loop_joint", "FourBar.urdf"))
+    four_bar.set_drive(four_bar.find_joint("joint_0"), 0.0)
+    assert not four_bar.solve().converged
+    report = four_bar.assemble()
+    assert report.closed and report.open_group_count == 0
+    joint_1 = math.radians(four_bar.joint_value(four_bar.find_joint("joint_1")))
+    assert abs(abs(math.remainder(joint_1, 2 * math.pi)) - 2.425514528) < 1e-8
