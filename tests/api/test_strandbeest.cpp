@@ -187,5 +187,25 @@ TEST(StrandbeestFile, ClosesToRoundoffOnlyWithPiInFull) {
     }
 }
 
+// The first solve from the open file fails and escalates its damping to the limit; after assembly
+// the next solves must get the solver they would have had without that failure, and walk.
+TEST(StrandbeestFile, AFailedFirstSolveLeavesNothingBehind) {
+    const kj_mechanism_id m = import(read_model("drake/legacy_loop_joint/Strandbeest.urdf"));
+    set_tolerance(m, kFileTolerance);
+    const int32_t crank = joint_named(m, "joint_crossbar_crank");
+    KJ_ASSERT_OK(kj_joint_set_drive(m, crank, 0.0));
+    ASSERT_FALSE(solve(m).converged);
+    kj_assembly_report a{};
+    KJ_ASSERT_OK(kj_mechanism_assemble(m, &a));
+    ASSERT_TRUE(a.closed);
+    for (int step = 1; step <= 10; ++step) {
+        KJ_ASSERT_OK(kj_joint_set_drive(m, crank, 3.0 * step));
+        const kj_solve_report r = solve(m);
+        ASSERT_TRUE(r.converged) << "crank " << 3.0 * step << " termination " << r.termination;
+        EXPECT_NEAR(joint_value(m, crank), 3.0 * step, 1e-9);
+    }
+    kj_mechanism_destroy(m);
+}
+
 }  // namespace
 }  // namespace kjtest

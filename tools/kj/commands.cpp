@@ -91,6 +91,38 @@ std::string report_json(const kj_solve_report& r) {
     return text;
 }
 
+void apply_tolerance(kj_mechanism_id m, const StartOptions& start) {
+    if (start.tolerance_mm <= 0.0) return;
+    kj_solver_settings settings;
+    check(kj_mechanism_get_solver_settings(m, &settings), "settings");
+    settings.tolerance_mm = start.tolerance_mm;
+    check(kj_mechanism_set_solver_settings(m, &settings), "--tolerance");
+}
+
+void assemble(kj_mechanism_id m) {
+    kj_assembly_report a;
+    check(kj_mechanism_assemble(m, &a), "assemble");
+    std::fprintf(stderr, "kj: assembly %s: %d of %d groups closed, %d starts, loop error %.3e mm\n", a.closed ? "closed the loops" : "incomplete",
+                 a.group_count - a.open_group_count, a.group_count, a.starts, a.residual_mm);
+}
+
+// The first solve. A file whose pose does not close (an imported tree with open loop joints) cannot
+// be solved from where it is: then it is assembled, its branch chosen by the limits, and solved again.
+kj_solve_report first_solve(kj_mechanism_id m, const StartOptions& start) {
+    kj_solve_report report;
+    if (start.assemble) {
+        assemble(m);
+        check(kj_mechanism_solve(m, &report), "solve");
+        return report;
+    }
+    check(kj_mechanism_solve(m, &report), "solve");
+    if (report.converged) return report;
+    std::fprintf(stderr, "kj: the first solve did not close the chain from the file's pose (residual %.3e mm); assembling\n", report.residual_mm);
+    assemble(m);
+    check(kj_mechanism_solve(m, &report), "solve");
+    return report;
+}
+
 }  // namespace
 
 int validate(const std::string& path, const std::string& keyframe, bool json) {
@@ -129,16 +161,17 @@ int validate(const std::string& path, const std::string& keyframe, bool json) {
     return r.error_count > 0 ? kBadFile : kOk;
 }
 
-int solve(const std::string& path, const std::string& keyframe, const std::vector<std::string>& drives, bool json) {
+int solve(const std::string& path, const std::string& keyframe, const std::vector<std::string>& drives, const StartOptions& start,
+          bool json) {
     LoadedMechanism loaded(path, keyframe);
     const kj_mechanism_id m = loaded.id();
+    apply_tolerance(m, start);
     for (const std::string& d : drives) {
         const size_t eq = d.find('=');
         if (eq == std::string::npos) throw Failure(kUsage, "--drive " + d + ": expected NAME=VALUE");
         check(kj_joint_set_drive(m, joint_named(m, d.substr(0, eq)), number(d.substr(eq + 1), "--drive " + d)), "--drive " + d);
     }
-    kj_solve_report report;
-    check(kj_mechanism_solve(m, &report), "solve");
+    const kj_solve_report report = first_solve(m, start);
     const int32_t bodies = count_of(m, false), joints = count_of(m, true);
     if (json) std::printf("{\"report\": %s, \"bodies\": [", report_json(report).c_str());
     else std::printf("%-20s %14s %14s %14s   %s\n", "body", "x mm", "y mm", "z mm", "rotation (x y z w)");
@@ -176,9 +209,11 @@ int solve(const std::string& path, const std::string& keyframe, const std::vecto
     return report.converged ? kOk : kNotConverged;
 }
 
-int sweep(const std::string& path, const std::string& keyframe, const std::string& drive, const std::string& format) {
+int sweep(const std::string& path, const std::string& keyframe, const std::string& drive, const StartOptions& start,
+          const std::string& format) {
     LoadedMechanism loaded(path, keyframe);
     const kj_mechanism_id m = loaded.id();
+    apply_tolerance(m, start);
     const size_t eq = drive.find('=');
     const size_t c1 = drive.find(':', eq), c2 = c1 == std::string::npos ? c1 : drive.find(':', c1 + 1);
     if (eq == std::string::npos || c2 == std::string::npos) throw Failure(kUsage, "--drive " + drive + ": expected NAME=FROM:TO:STEP");
@@ -205,7 +240,8 @@ int sweep(const std::string& path, const std::string& keyframe, const std::strin
         const double value = from + direction * step * static_cast<double>(k);
         check(kj_joint_set_drive(m, joint, value), "drive");
         kj_solve_report r;
-        check(kj_mechanism_solve(m, &r), "solve");
+        if (k == 0) r = first_solve(m, start);
+        else check(kj_mechanism_solve(m, &r), "solve");
         unconverged += r.converged ? 0 : 1;
         int32_t n = 0;
         check(kj_mechanism_get_joint_values(m, values.data(), joints, &n), "joint values");

@@ -17,6 +17,14 @@ int main(int argc, char** argv) {
     std::string file, output, drive, keyframe;
     std::vector<std::string> drives;
     bool json = false, csv = false;
+    kjcli::StartOptions start;
+    const auto start_options = [&](CLI::App* command) {
+        command->add_flag("--assemble", start.assemble,
+                          "assemble before the first solve: close open loops on the branch the limits allow (done anyway when the "
+                          "first solve fails)");
+        command->add_option("--tolerance", start.tolerance_mm, "largest constraint error accepted, mm (default: the file's, else 1e-10)")
+            ->check(CLI::PositiveNumber);
+    };
 
     CLI::App* validate = app.add_subcommand("validate", "Print the validation report: counts, loops, mobility, messages");
     validate->add_option("FILE", file, kFileHelp)->required();
@@ -28,6 +36,7 @@ int main(int argc, char** argv) {
     solve->add_option("--drive", drives, "NAME=VALUE, degrees or mm; repeatable");
     solve->add_flag("--json", json, "one JSON object instead of tables");
     solve->add_option("--keyframe", keyframe, "MJCF: start from this <key>");
+    start_options(solve);
 
     CLI::App* sweep = app.add_subcommand("sweep", "Drive one joint along FROM:TO:STEP, solving every step");
     sweep->add_option("FILE", file, kFileHelp)->required();
@@ -35,6 +44,7 @@ int main(int argc, char** argv) {
     auto* csv_flag = sweep->add_flag("--csv", csv, "comma-separated values, one row per step");
     sweep->add_flag("--json", json, "one JSON object per step")->excludes(csv_flag);
     sweep->add_option("--keyframe", keyframe, "MJCF: start from this <key>");
+    start_options(sweep);
 
     CLI::App* convert = app.add_subcommand("convert", "Write any supported mechanism file as kinematic-joints JSON");
     convert->add_option("IN", file, "mechanism file")->required();
@@ -48,8 +58,8 @@ int main(int argc, char** argv) {
     }
     try {
         if (*validate) return kjcli::validate(file, keyframe, json);
-        if (*solve) return kjcli::solve(file, keyframe, drives, json);
-        if (*sweep) return kjcli::sweep(file, keyframe, drive, csv ? "csv" : json ? "json" : "table");
+        if (*solve) return kjcli::solve(file, keyframe, drives, start, json);
+        if (*sweep) return kjcli::sweep(file, keyframe, drive, start, csv ? "csv" : json ? "json" : "table");
         return kjcli::convert(file, output);
     } catch (const kjcli::Failure& f) {
         std::fprintf(stderr, "kj: %s\n", f.what());
