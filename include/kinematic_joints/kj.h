@@ -120,7 +120,7 @@ typedef struct kj_solver_settings {
     uint32_t internal_cookie;
     int32_t max_iterations;    /* per phase of a sub-step; default 50 */
     int32_t max_substeps;      /* default 1000 */
-    double damping;            /* smallest Levenberg-Marquardt damping; default 1e-10 */
+    double damping;            /* smallest Levenberg-Marquardt damping; default 1e-16 */
     double tolerance_mm;       /* largest constraint error accepted, mm; default 1e-10 */
     double length_scale_mm;    /* converts angular rows to mm; 0 (default) = the mechanism's size */
     double max_drive_step_deg; /* largest revolute drive change per sub-step; default 5 */
@@ -343,7 +343,8 @@ KJ_API kj_status kj_mechanism_import_mjcf(const char* text, size_t length, const
    fixed joints weld links into one body; a root link other than "world" is the fixed base; floating
    joints leave their child free. Each loop joint closes its loop as a revolute. The tree is
    assembled with every limited joint at the middle of its range (its value_at_assembly), since the
-   loops are open at the zero configuration anyway; a solve closes them. Buffers as for MJCF. */
+   loops are open at the zero configuration anyway; kj_mechanism_assemble closes them on the branch
+   the limits allow (set the drives first). Buffers as for MJCF. */
 KJ_API kj_status kj_mechanism_import_urdf(const char* text, size_t length, kj_mechanism_id* out_mechanism, char* message_buffer,
                                           size_t capacity);
 /* Imports the first model of an SDFormat file, its frames resolved by libsdformat. Each link is a body

@@ -59,6 +59,22 @@ if "$kj" validate "$models/drake/four_bar/four_bar.sdf" >/dev/null 2>&1; then
   "$kj" validate "$models/example_robot_data/cassie_description/cassie_v2.sdf" >/dev/null
 fi
 "$kj" validate "$models/drake/legacy_loop_joint/Strandbeest.urdf" >/dev/null
+# The Strandbeest is open at zero: the first solve fails, kj assembles it on the branch inside the
+# limits and walks two crank turns (the file's 12-digit pi allows 1e-8 mm, not 1e-10). Every step
+# converges and each full turn brings every joint back, so it stayed on one branch.
+"$kj" sweep "$models/drake/legacy_loop_joint/Strandbeest.urdf" --drive joint_crossbar_crank=0:720:3 --tolerance 1e-8 --csv \
+  >"$work/strandbeest.csv" 2>"$work/strandbeest.err"
+grep -q "assembly closed the loops: 12 of 12 groups" "$work/strandbeest.err"
+/usr/bin/python3 - "$work/strandbeest.csv" <<'PY'
+import csv, math, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+assert len(rows) == 241 and all(r["converged"] == "1" for r in rows), [r["step"] for r in rows if r["converged"] != "1"]
+names = [k for k in rows[0] if k not in ("step", "drive", "converged", "residual_mm", "iterations")]
+for turn in (120, 240):
+    for n in names:
+        gap = math.remainder(float(rows[turn][n]) - float(rows[0][n]), 360.0)
+        assert abs(gap) < 1e-6, (turn, n, gap)
+PY
 
 /usr/bin/python3 "$(dirname "$checker")/check_schema.py" "$(dirname "$examples")/../docs/kinematic-joints.schema.json" "$examples"/*.json "$work"/model_*.json
 
