@@ -49,6 +49,7 @@ add_library(kj_core OBJECT
   src/joints/universal.cpp
   src/linear/cholmod_system.cpp
   src/linear/fixed_pattern_ldl.cpp
+  src/linear/block_cholesky.cpp
   src/linear/dense_system.cpp)
 target_include_directories(kj_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(kj_core PUBLIC Eigen3::Eigen kj::suitesparse)

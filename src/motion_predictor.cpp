@@ -60,48 +60,63 @@ bool MotionPredictor::history_matches(const Mechanism& m) const {
 bool MotionPredictor::predict(Mechanism& m) const {
     if (!history_matches(m)) return false;
     motion_coordinates(m, true, now_);
+    for (int age = 0; age < count_; ++age) {
+        if (back(age).inputs.size() != now_.size()) return false;
+    }
+    // Each closed solve's place along the last motion d = v0 - v1: t = <v - v0, d> / |d|^2, so the
+    // last solve sits at 0, the one before at -1, and this solve's inputs at u.
     const std::vector<double>& v0 = back(0).inputs;
     const std::vector<double>& v1 = back(1).inputs;
-    if (now_.size() != v0.size() || v1.size() != v0.size() || (count_ == 3 && back(2).inputs.size() != v0.size())) return false;
-    // Each closed solve's place along the last motion d = v0 - v1: u = <v - v0, d> / |d|^2, so the
-    // last solve sits at 0, the one before at -1, and this solve's inputs at u.
-    DriveMotion now_vs_last, last_vs_before;
-    double u_before = 0.0;
+    DriveMotion now_vs_last;
     for (size_t i = 0; i < v0.size(); ++i) {
         const double d = v0[i] - v1[i], now = now_[i] - v0[i];
         now_vs_last.dot += now * d;
         now_vs_last.a_sq += now * now;
         now_vs_last.b_sq += d * d;
-        if (count_ == 3) {
-            const double before = v1[i] - back(2).inputs[i];
-            last_vs_before.dot += before * d;
-            last_vs_before.a_sq += before * before;
-            last_vs_before.b_sq += d * d;
-            u_before += (back(2).inputs[i] - v0[i]) * d;
-        }
     }
     if (!now_vs_last.continues()) return false;
     const double u = now_vs_last.dot / now_vs_last.b_sq;
     if (u > kMaxRatio) return false;
-    // Lagrange weights of the closed poses at u: quadratic through three, else the secant through two.
-    double w0 = 1.0 + u, w1 = -u, w2 = 0.0;
-    if (count_ == 3 && last_vs_before.continues()) {
-        const double ub = u_before / now_vs_last.b_sq;  // about -2
-        w0 = (u + 1.0) * (u - ub) / ((0.0 + 1.0) * (0.0 - ub));
-        w1 = u * (u - ub) / ((-1.0) * (-1.0 - ub));
-        w2 = u * (u + 1.0) / (ub * (ub + 1.0));
+    // Older solves count while each step continues the one after it.
+    std::array<double, kDepth> node{0.0, -1.0};
+    int used = 2;
+    // A tracked solve anchors the joints the targets leave free on their predicted values, so the
+    // higher orders' larger weights would let those drift: it stops at the quadratic.
+    const int depth = std::min(count_, tracking_ ? 3 : kDepth);
+    for (int age = 2; age < depth; ++age) {
+        const std::vector<double>& older = back(age).inputs;
+        const std::vector<double>& newer = back(age - 1).inputs;
+        DriveMotion step;
+        double along = 0.0;
+        for (size_t i = 0; i < v0.size(); ++i) {
+            const double d = v0[i] - v1[i], s = newer[i] - older[i];
+            step.dot += s * d;
+            step.a_sq += s * s;
+            step.b_sq += d * d;
+            along += (older[i] - v0[i]) * d;
+        }
+        if (!step.continues()) break;
+        node[age] = along / now_vs_last.b_sq;  // about -age
+        used = age + 1;
+    }
+    // Lagrange weights of the closed poses at u.
+    std::array<double, kDepth> weight{};
+    for (int k = 0; k < used; ++k) {
+        weight[k] = 1.0;
+        for (int l = 0; l < used; ++l) {
+            if (l != k) weight[k] *= (u - node[l]) / (node[k] - node[l]);
+        }
     }
     auto& bodies = m.mutable_bodies();
     for (size_t b = 0; b < bodies.size(); ++b) {
         if (bodies[b].fixed) continue;
         const Pose& p0 = back(0).poses[b];
-        const Pose& p1 = back(1).poses[b];
-        Vec3 position = w0 * p0.position + w1 * p1.position;
-        Vec3 turn = w1 * quat_log(p1.rotation * p0.rotation.conjugate());  // rotation vectors relative to the last pose
-        if (w2 != 0.0) {
-            const Pose& p2 = back(2).poses[b];
-            position += w2 * p2.position;
-            turn += w2 * quat_log(p2.rotation * p0.rotation.conjugate());
+        Vec3 position = weight[0] * p0.position;
+        Vec3 turn = Vec3::Zero();  // rotation vectors relative to the last pose
+        for (int age = 1; age < used; ++age) {
+            const Pose& p = back(age).poses[b];
+            position += weight[age] * p.position;
+            turn += weight[age] * quat_log(p.rotation * p0.rotation.conjugate());
         }
         bodies[b].pose.position = position;
         bodies[b].pose.rotation = (quat_exp(turn) * p0.rotation).normalized();
@@ -121,13 +136,13 @@ void MotionPredictor::record(const Mechanism& m, bool met) {
     const bool tracking = !m.targets().empty();
     if (!met || (count_ > 0 && (m.rows_version() != rows_version_ || tracking != tracking_))) count_ = 0;
     if (!met) return;
-    newest_ = (newest_ + 1) % 3;
+    newest_ = (newest_ + 1) % kDepth;
     Closed& slot = history_[newest_];
     for (size_t b = 0; b < slot.poses.size(); ++b) slot.poses[b] = m.bodies()[b].pose;
     motion_coordinates(m, false, slot.inputs);
     rows_version_ = m.rows_version();
     tracking_ = tracking;
-    count_ = std::min(count_ + 1, 3);
+    count_ = std::min(count_ + 1, kDepth);
 }
 
 }  // namespace kj

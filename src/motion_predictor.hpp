@@ -1,6 +1,7 @@
 // Predictor for smooth drive trajectories: the last closed poses, extrapolated along the drive
-// motion (quadratically from three, along the secant from two), start the solve much closer to the
-// answer than the last pose alone.
+// motion (up to a quartic through five), start the solve much closer to the answer than the last
+// pose alone. On delta19's trajectory the quadratic left 2.4e-3 mm, which took two Newton iterations;
+// the quartic leaves about 1e-5 mm, and one iteration reaches 1e-11 mm.
 #pragma once
 
 #include "mechanism.hpp"
@@ -30,13 +31,14 @@ private:
     bool history_matches(const Mechanism& m) const;
     // Driven joints' values (forward) or target points (tracking); `requested`: the drive targets asked for.
     static void motion_coordinates(const Mechanism& m, bool requested, std::vector<double>& out);
-    const Closed& back(int age) const { return history_[(newest_ + 3 - age) % 3]; }  // age 0: the last solve
+    static constexpr int kDepth = 5;  // closed solves kept
+    const Closed& back(int age) const { return history_[(newest_ + kDepth - age) % kDepth]; }  // age 0: the last solve
 
-    std::array<Closed, 3> history_;
+    std::array<Closed, kDepth> history_;
     mutable std::vector<double> now_;  // this solve's inputs, sized once per input count
     bool tracking_ = false;            // the kind of solve the history holds
     int newest_ = 0;
-    int count_ = 0;  // valid entries, 0..3
+    int count_ = 0;  // valid entries, 0..kDepth
     unsigned rows_version_ = 0;
 };
 

@@ -38,7 +38,7 @@ SolverWorkspace::SolverWorkspace(Mechanism& m) : topology_version_(m.topology_ve
         joint_off_transposed[j] = a > b;
     }
     if (pattern.block_count > 0) {
-        system = m.settings().use_dense_backend ? make_dense_system(pattern) : make_cholmod_system(pattern);
+        system = m.settings().use_dense_backend ? make_dense_system(pattern) : make_block_cholesky_system(pattern);
     }
 
     frames.resize(body_count);

@@ -28,6 +28,8 @@ public:
     virtual double reciprocal_condition() const = 0;
 };
 
+// Block-sparse Cholesky on the 6x6 blocks in CHOLMOD's AMD order of the block graph: the solver's backend.
+std::unique_ptr<BlockSystem> make_block_cholesky_system(const BlockPattern& pattern);
 // CHOLMOD simplicial LDL', analysed once for the pattern, the matrix built in its fill-reducing order.
 std::unique_ptr<BlockSystem> make_cholmod_system(const BlockPattern& pattern);
 // Eigen dense LLT: for tiny mechanisms and as an independent cross-check.

@@ -130,9 +130,13 @@ TEST(BlockSystem, CholmodAndDenseAgreeOnARandomChain) {
     EXPECT_LT((ridge * xs - rhs).norm(), 1e-9 * rhs.norm());
 }
 
-// After its first factorization the CHOLMOD system refactors on the captured pattern with its own
-// kernel: new values must solve as the dense backend does, and an indefinite matrix must be refused.
-TEST(BlockSystem, RefactorizationsOnTheCapturedPatternMatchDense) {
+// The sparse backends against the dense one over several factorizations of new values (the CHOLMOD
+// system refactors on its captured pattern after the first; the block Cholesky on its symbolic
+// blocks), and an indefinite matrix refused without spoiling the next factorization.
+using SystemFactory = std::unique_ptr<BlockSystem> (*)(const BlockPattern&);
+class SparseBackend : public ::testing::TestWithParam<SystemFactory> {};
+
+TEST_P(SparseBackend, RepeatedFactorizationsMatchDense) {
     BlockPattern pattern;
     pattern.block_count = 7;
     for (int i = 0; i + 1 < 7; ++i) pattern.off_diagonal.emplace_back(i, i + 1);
@@ -159,7 +163,7 @@ TEST(BlockSystem, RefactorizationsOnTheCapturedPatternMatchDense) {
         }
         return Eigen::MatrixXd(J.transpose() * J);
     };
-    auto sparse = make_cholmod_system(pattern);
+    auto sparse = GetParam()(pattern);
     auto dense = make_dense_system(pattern);
     std::vector<Mat6> diagonal, off;
     for (int round = 0; round < 4; ++round) {  // round 0: CHOLMOD; then the captured pattern
@@ -174,6 +178,7 @@ TEST(BlockSystem, RefactorizationsOnTheCapturedPatternMatchDense) {
         const Eigen::MatrixXd ridge = A + 1e-6 * Eigen::MatrixXd::Identity(42, 42);
         EXPECT_LT((ridge * xs - rhs).norm(), 1e-9 * rhs.norm()) << round;
         EXPECT_GT(sparse->reciprocal_condition(), 0.0);
+        EXPECT_LE(sparse->reciprocal_condition(), 1.0);
     }
     Eigen::MatrixXd indefinite = random_normal_matrix();
     indefinite(20, 20) = -50.0;
@@ -182,6 +187,8 @@ TEST(BlockSystem, RefactorizationsOnTheCapturedPatternMatchDense) {
     blocks_of(random_normal_matrix(), diagonal, off);
     EXPECT_TRUE(sparse->factorize(diagonal, off, 1e-6));  // usable again after a refusal
 }
+
+INSTANTIATE_TEST_SUITE_P(CholmodAndBlock, SparseBackend, ::testing::Values(&make_cholmod_system, &make_block_cholesky_system));
 
 TEST(Rotation, ExponentialAndLogarithmAreInverse) {
     const Vec3 v(0.3, -1.2, 2.0);
