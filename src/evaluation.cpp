@@ -115,6 +115,34 @@ ResidualNorms evaluate_rows(const Mechanism& m, SolverWorkspace& ws, const RowWe
     return norms;
 }
 
+namespace {
+
+// One joint's J^T W J on its `Rows` rows (the rest of the block is zero): the products shrink with
+// the row count, and summing fewer zero terms leaves every bit of the result as it was.
+template <int Rows>
+void add_joint_normal_blocks(const JointRows& rows, Mat6* diagonal_a, Mat6* diagonal_b, Mat6* off_diagonal, bool transposed) {
+    // J^T held column-major, so each product runs down contiguous columns (Eigen vectorises along them).
+    const Eigen::Matrix<double, 6, Rows> ta = rows.block.jac_a.topRows<Rows>().transpose();
+    const Eigen::Matrix<double, 6, Rows> tb = rows.block.jac_b.topRows<Rows>().transpose();
+    const auto w = rows.weight.head<Rows>();
+    const Eigen::Matrix<double, Rows, 6> wa = w.asDiagonal() * rows.block.jac_a.topRows<Rows>();
+    const Eigen::Matrix<double, Rows, 6> wb = w.asDiagonal() * rows.block.jac_b.topRows<Rows>();
+    if (diagonal_a) diagonal_a->noalias() += ta * wa;
+    if (diagonal_b) diagonal_b->noalias() += tb * wb;
+    if (off_diagonal) {
+        if (transposed) off_diagonal->noalias() += tb * wa;
+        else off_diagonal->noalias() += ta * wb;
+    }
+}
+
+using AddNormalBlocks = void (*)(const JointRows&, Mat6*, Mat6*, Mat6*, bool);
+constexpr AddNormalBlocks kAddNormalBlocks[kMaxJointRows + 1] = {
+    nullptr, add_joint_normal_blocks<1>, add_joint_normal_blocks<2>, add_joint_normal_blocks<3>,
+    add_joint_normal_blocks<4>, add_joint_normal_blocks<5>, add_joint_normal_blocks<6>};
+static_assert(kMaxJointRows == 6, "one specialisation per row count");
+
+}  // namespace
+
 void assemble_normal_equations(const Mechanism& m, SolverWorkspace& ws) {
     for (Mat6& d : ws.diagonal) d.setZero();
     for (Mat6& o : ws.off_diagonal) o.setZero();
@@ -125,21 +153,10 @@ void assemble_normal_equations(const Mechanism& m, SolverWorkspace& ws) {
     const size_t joint_count = m.joints().size();
     for (size_t j = 0; j < joint_count; ++j) {
         const JointRows& rows = ws.rows[j];
-        const auto& w = rows.weight;
-        const Eigen::Matrix<double, kMaxJointRows, 6> wa = w.asDiagonal() * rows.block.jac_a;
-        const Eigen::Matrix<double, kMaxJointRows, 6> wb = w.asDiagonal() * rows.block.jac_b;
-        const int a = ws.joint_block_a[j];
-        const int b = ws.joint_block_b[j];
-        if (a >= 0) ws.diagonal[a].noalias() += rows.block.jac_a.transpose() * wa;
-        if (b >= 0) ws.diagonal[b].noalias() += rows.block.jac_b.transpose() * wb;
-        const int off = ws.joint_off_block[j];
-        if (off >= 0) {
-            if (ws.joint_off_transposed[j]) {
-                ws.off_diagonal[off].noalias() += rows.block.jac_b.transpose() * wa;
-            } else {
-                ws.off_diagonal[off].noalias() += rows.block.jac_a.transpose() * wb;
-            }
-        }
+        if (rows.block.count == 0) continue;
+        const int a = ws.joint_block_a[j], b = ws.joint_block_b[j], off = ws.joint_off_block[j];
+        kAddNormalBlocks[rows.block.count](rows, a >= 0 ? &ws.diagonal[a] : nullptr, b >= 0 ? &ws.diagonal[b] : nullptr,
+                                           off >= 0 ? &ws.off_diagonal[off] : nullptr, ws.joint_off_transposed[j] != 0);
     }
 }
 

@@ -107,19 +107,22 @@ bool MotionPredictor::predict(Mechanism& m) const {
             if (l != k) weight[k] *= (u - node[l]) / (node[k] - node[l]);
         }
     }
+    // A body's quaternion traces a smooth curve in R^4 (each taken on the last one's side), so its
+    // components extrapolate as accurately as the positions do; normalising puts it back on the sphere.
     auto& bodies = m.mutable_bodies();
     for (size_t b = 0; b < bodies.size(); ++b) {
         if (bodies[b].fixed) continue;
         const Pose& p0 = back(0).poses[b];
         Vec3 position = weight[0] * p0.position;
-        Vec3 turn = Vec3::Zero();  // rotation vectors relative to the last pose
+        Eigen::Vector4d rotation = weight[0] * p0.rotation.coeffs();
         for (int age = 1; age < used; ++age) {
             const Pose& p = back(age).poses[b];
             position += weight[age] * p.position;
-            turn += weight[age] * quat_log(p.rotation * p0.rotation.conjugate());
+            const double side = p.rotation.coeffs().dot(p0.rotation.coeffs()) < 0.0 ? -1.0 : 1.0;
+            rotation += (side * weight[age]) * p.rotation.coeffs();
         }
         bodies[b].pose.position = position;
-        bodies[b].pose.rotation = (quat_exp(turn) * p0.rotation).normalized();
+        bodies[b].pose.rotation = Quat(rotation).normalized();
     }
     // Inverse mode holds the active joints at their values: they must be the predicted ones. (A forward
     // solve only uses them as the reference for revolute turns, which the last values serve as well.)

@@ -64,32 +64,59 @@ std::vector<int> amd_block_order(const BlockPattern& pattern) {
 }
 
 // In place: the lower triangle of symmetric `a` becomes its Cholesky factor L (the upper is zeroed),
-// and `inverse` becomes L^-1. Plain loops on the fixed 6x6 size, which the compiler unrolls; false if
-// a pivot is not positive and finite.
+// and `inverse` becomes L^-1; false if a pivot is not positive and finite. Plain loops on the fixed
+// 6x6 size, unrolled: rolled, their loop control cost as much as the arithmetic (callgrind).
 bool cholesky_with_inverse(Mat6& a, Mat6& inverse) {
+    inverse.setZero();
+#pragma GCC unroll 6
     for (int j = 0; j < 6; ++j) {
         double d = a(j, j);
+#pragma GCC unroll 6
         for (int k = 0; k < j; ++k) d -= a(j, k) * a(j, k);
         if (!(d > 0.0) || !std::isfinite(d)) return false;
         d = std::sqrt(d);
+        const double reciprocal = 1.0 / d;  // one division per column: the rest multiply
         a(j, j) = d;
+        inverse(j, j) = reciprocal;
+#pragma GCC unroll 6
         for (int i = j + 1; i < 6; ++i) {
             double v = a(i, j);
+#pragma GCC unroll 6
             for (int k = 0; k < j; ++k) v -= a(i, k) * a(j, k);
-            a(i, j) = v / d;
+            a(i, j) = v * reciprocal;
+            a(j, i) = 0.0;
         }
-        for (int i = 0; i < j; ++i) a(i, j) = 0.0;
     }
-    inverse.setZero();
+#pragma GCC unroll 6
     for (int j = 0; j < 6; ++j) {
-        inverse(j, j) = 1.0 / a(j, j);
+#pragma GCC unroll 6
         for (int i = j + 1; i < 6; ++i) {
             double v = 0.0;
+#pragma GCC unroll 6
             for (int k = j; k < i; ++k) v -= a(i, k) * inverse(k, j);
-            inverse(i, j) = v / a(i, i);
+            inverse(i, j) = v * inverse(i, i);
         }
     }
     return true;
+}
+
+// a * b^T column by column: each column of the result is a sum of a's columns, 6-vectors in packets.
+inline Mat6 product_transposed(const Mat6& a, const Mat6& b) {
+    Mat6 result;
+    for (int j = 0; j < 6; ++j) {
+        Vec6 column = a.col(0) * b(j, 0);
+        for (int k = 1; k < 6; ++k) column += a.col(k) * b(j, k);
+        result.col(j) = column;
+    }
+    return result;
+}
+
+inline void subtract_product_transposed(Mat6& c, const Mat6& a, const Mat6& b) {
+    for (int j = 0; j < 6; ++j) {
+        Vec6 column = a.col(0) * b(j, 0);
+        for (int k = 1; k < 6; ++k) column += a.col(k) * b(j, k);
+        c.col(j) -= column;
+    }
 }
 
 class BlockCholeskySystem final : public BlockSystem {
@@ -119,13 +146,10 @@ public:
             if (!cholesky_with_inverse(blocks_[k], inverse)) return false;
             smallest = std::min(smallest, blocks_[k].diagonal().minCoeff());
             largest = std::max(largest, blocks_[k].diagonal().maxCoeff());
-            for (int s = column_start_[k]; s < column_start_[k + 1]; ++s) {
-                const Mat6 panel = blocks_[s];
-                blocks_[s].noalias() = panel * inverse.transpose();  // L_ik = S_ik L_kk^-T
-            }
+            for (int s = column_start_[k]; s < column_start_[k + 1]; ++s) blocks_[s] = product_transposed(blocks_[s], inverse);  // L_ik = S_ik L_kk^-T
             for (int u = update_start_[k]; u < update_start_[k + 1]; ++u) {
                 const Update& up = updates_[u];
-                blocks_[up.target].noalias() -= blocks_[up.left] * blocks_[up.right].transpose();
+                subtract_product_transposed(blocks_[up.target], blocks_[up.left], blocks_[up.right]);
             }
         }
         const double ratio = n_ > 0 ? smallest / largest : 1.0;
