@@ -56,7 +56,7 @@ void print_peer_ratios(const std::vector<CaseResult>& results) {
         }                                                                              \
     } while (0)
 
-// --crossover: every mechanism case again on the dense Eigen backend, to find where CHOLMOD wins.
+// --crossover: every mechanism case again on the dense Eigen backend, to find where the sparse one wins.
 bool g_dense_backend = false;
 
 void apply_backend(kj_mechanism_id m) {

@@ -122,7 +122,8 @@ bool MotionPredictor::predict(Mechanism& m) const {
             rotation += (side * weight[age]) * p.rotation.coeffs();
         }
         bodies[b].pose.position = position;
-        bodies[b].pose.rotation = Quat(rotation).normalized();
+        // A body turning so fast that the extrapolation nearly cancels keeps its last orientation.
+        bodies[b].pose.rotation = rotation.squaredNorm() > 0.25 ? Quat(rotation.normalized()) : p0.rotation;
     }
     // Inverse mode holds the active joints at their values: they must be the predicted ones. (A forward
     // solve only uses them as the reference for revolute turns, which the last values serve as well.)
