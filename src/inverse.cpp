@@ -25,6 +25,10 @@ constexpr RowWeights kCompliantTargetWeights{.drive = 1e-12, .target = 1e-6, .dr
 // The chain alone, targets only measured.
 constexpr RowWeights kProjectionWeights{.drive = 0.0, .drives_required = false, .include_targets = true, .limits_within_phase = true};
 constexpr int kProximalRounds = 4;
+// The first round stops after this many iterations and re-anchors its holds: converging onto its
+// biased minimum only to re-anchor there cost delta19 1.3 iterations and 0.4 factorizations per step.
+// The later rounds run to convergence, so a hard target still gets every iteration it needs.
+constexpr int kFirstRoundIterations = 3;
 
 class InverseSolver {
 public:
@@ -59,7 +63,7 @@ private:
         for (int pass = 0; pass < passes; ++pass) {
             for (int round = 0; round < rounds; ++round) {
                 hold_active_joints_where_they_are();
-                result = phase_.run(weights);
+                result = phase_.run(weights, round == 0 && rounds > 1 ? kFirstRoundIterations : 0);
                 // Each round's soft holds bias the pose a little; re-anchoring them removes it.
                 if (result.structure_met && result.targets_met) break;
             }

@@ -17,9 +17,9 @@ constexpr double kMaxLambda = 1e8;
 PhaseSolver::PhaseSolver(Mechanism& m, SolverWorkspace& ws, SolveReport& report)
     : m_(m), ws_(ws), report_(report), tolerance_(ws.tolerance(m.settings())) {}
 
-PhaseResult PhaseSolver::run(const RowWeights& weights) {
+PhaseResult PhaseSolver::run(const RowWeights& weights, int iteration_limit) {
     ResidualNorms norms = evaluate_rows(m_, ws_, weights);
-    const int max_iterations = m_.settings().max_iterations;
+    const int max_iterations = iteration_limit > 0 ? std::min(iteration_limit, m_.settings().max_iterations) : m_.settings().max_iterations;
     bool refactor = !ws_.factor_valid || !(ws_.factor_weights == weights) || ws_.factor_rows_version != m_.rows_version() ||
                     (weights.include_targets && ws_.factor_targets_version != m_.targets_version());
     for (int iteration = 0; iteration < max_iterations; ++iteration) {

@@ -19,7 +19,7 @@ class PhaseSolver {
 public:
     PhaseSolver(Mechanism& m, SolverWorkspace& ws, SolveReport& report);
 
-    PhaseResult run(const RowWeights& weights);
+    PhaseResult run(const RowWeights& weights, int iteration_limit = 0);  // 0: the settings' max_iterations
 
     void save(std::vector<Pose>& poses, std::vector<double>& values) const;
     void restore(const std::vector<Pose>& poses, const std::vector<double>& values);
