@@ -13,7 +13,7 @@ struct SolverSettings {
     double max_drive_step_rad = 5.0 * M_PI / 180.0;  // largest revolute drive change per sub-step
     double max_drive_step_mm = 0.0;   // largest prismatic drive change per sub-step; 0 = 5 % of the length scale
     int max_substeps = 1000;
-    bool use_dense_backend = false;   // dense Cholesky instead of CHOLMOD (small mechanisms, cross-checks)
+    bool use_dense_backend = false;   // dense Cholesky instead of the block-sparse one (cross-checks)
 };
 
 enum class Termination : int {

@@ -125,7 +125,7 @@ typedef struct kj_solver_settings {
     double length_scale_mm;    /* converts angular rows to mm; 0 (default) = the mechanism's size */
     double max_drive_step_deg; /* largest revolute drive change per sub-step; default 5 */
     double max_drive_step_mm;  /* largest prismatic drive change per sub-step; 0 (default) = 5 % of the length scale */
-    int32_t use_dense_backend; /* 1: dense Cholesky instead of CHOLMOD; default 0 */
+    int32_t use_dense_backend; /* 1: dense Cholesky instead of the block-sparse one; default 0 */
     int32_t _reserved;
 } kj_solver_settings;
 
