@@ -33,4 +33,11 @@ inline int32_t body_named(kj_mechanism_id m, const std::string& name) {
     return b;
 }
 
+inline kj_mechanism_id import_urdf(const std::string& text) {
+    kj_mechanism_id m = KJ_NULL_MECHANISM;
+    char notes[2048];
+    EXPECT_EQ(kj_mechanism_import_urdf(text.data(), text.size(), &m, notes, sizeof notes), KJ_OK) << notes;
+    return m;
+}
+
 }  // namespace kjtest

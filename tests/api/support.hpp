@@ -8,6 +8,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <vector>
 
 namespace kjtest {
 
@@ -76,6 +78,19 @@ inline bool has_message(kj_mechanism_id m, int32_t code, int32_t body = -2) {
 }
 
 // Rotation angle about z of a body whose rotation stays about z, in degrees.
+// Every body's pose, in one bulk read.
+inline std::vector<kj_pose> all_poses(kj_mechanism_id m) {
+    int32_t n = 0;
+    kj_mechanism_get_body_poses(m, nullptr, 0, &n);
+    std::vector<kj_pose> poses(n);
+    kj_mechanism_get_body_poses(m, poses.data(), n, &n);
+    return poses;
+}
+
+inline bool same_bits(const std::vector<kj_pose>& a, const std::vector<kj_pose>& b) {
+    return a.size() == b.size() && std::memcmp(a.data(), b.data(), sizeof(kj_pose) * a.size()) == 0;
+}
+
 inline double planar_angle_deg(const BodyPose& p) {
     const Vec3 x = p.rotation * Vec3::UnitX();
     return std::atan2(x.y(), x.x()) / kDeg;

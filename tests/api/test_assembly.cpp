@@ -2,7 +2,6 @@
 // their closed forms; the limits choose the branch; what cannot close is left exactly as it was.
 #include "delta_closed_form.hpp"
 
-#include <cstring>
 #include <vector>
 
 using namespace kjtest;
@@ -34,17 +33,6 @@ kj_assembly_report assemble(kj_mechanism_id m) {
     return r;
 }
 
-std::vector<kj_pose> poses(kj_mechanism_id m) {
-    int32_t count = 0;
-    kj_mechanism_get_body_poses(m, nullptr, 0, &count);
-    std::vector<kj_pose> out(count);
-    kj_mechanism_get_body_poses(m, out.data(), count, &count);
-    return out;
-}
-
-bool bit_identical(const std::vector<kj_pose>& a, const std::vector<kj_pose>& b) {
-    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(kj_pose)) == 0;
-}
 
 // Freudenstein's rocker angle (deg from +x) for crank angle t2; `sign` picks one of the two branches.
 double freudenstein_rocker_deg(double crank_deg, double sign) {
@@ -103,13 +91,13 @@ TEST(Assembly, WhatCannotCloseIsLeftExactlyAsItWas) {
     KJ_ASSERT_OK(kj_joint_set_limits(m, fb.rocker_ground, 1, centre - 5.0, centre + 5.0));
     KJ_ASSERT_OK(kj_joint_set_drive(m, fb.ground_crank, crank));
     scramble_moving(m, fb.frame, 100.0, 30.0);
-    const std::vector<kj_pose> before = poses(m);
+    const std::vector<kj_pose> before = all_poses(m);
     const kj_assembly_report r = assemble(m);
     EXPECT_FALSE(r.closed);
     EXPECT_EQ(r.open_group_count, 1);
     EXPECT_GT(r.starts, 1);
     EXPECT_GT(r.residual_mm, 1.0);
-    EXPECT_TRUE(bit_identical(before, poses(m)));
+    EXPECT_TRUE(same_bits(before, all_poses(m)));
 }
 
 // delta19 (universal, spherical, prismatic and revolute joints in one tree) scrambled by 150 mm and
@@ -134,8 +122,8 @@ TEST(Assembly, DeltaFromAScrambledPoseMeetsForwardKinematics) {
         EXPECT_LT(Eigen::AngleAxisd(platform.rotation).angle(), 1e-9);
         for (int i = 0; i < 3; ++i) EXPECT_NEAR(joint_value(m, d.motor[i]), motors[i], 1e-9);
         EXPECT_NEAR(joint_value(m, d.tcp_rot), 30.0, 1e-9);
-        if (run == 0) first = poses(m);
-        else EXPECT_TRUE(bit_identical(first, poses(m))) << "the same inputs must assemble bit for bit alike";
+        if (run == 0) first = all_poses(m);
+        else EXPECT_TRUE(same_bits(first, all_poses(m))) << "the same inputs must assemble bit for bit alike";
     }
 }
 

@@ -24,17 +24,6 @@ Vec3 inverse_trajectory_point(double platform_z, int k) {
     return Vec3(150 * std::cos(2 * M_PI * k / 200), 150 * std::sin(2 * M_PI * k / 200), platform_z + 100 * std::sin(2 * M_PI * k / 100));
 }
 
-std::vector<kj_pose> all_poses(kj_mechanism_id m) {
-    int32_t n = 0;
-    kj_mechanism_get_body_poses(m, nullptr, 0, &n);
-    std::vector<kj_pose> poses(n);
-    kj_mechanism_get_body_poses(m, poses.data(), n, &n);
-    return poses;
-}
-
-bool same_bits(const std::vector<kj_pose>& a, const std::vector<kj_pose>& b) {
-    return a.size() == b.size() && std::memcmp(a.data(), b.data(), sizeof(kj_pose) * a.size()) == 0;
-}
 
 double largest_rod_error(const Delta& delta) {
     const DeltaGeometry g = geometry();

@@ -36,12 +36,6 @@ std::string with_exact_pi(std::string text) {
     return text;
 }
 
-kj_mechanism_id import(const std::string& text) {
-    kj_mechanism_id m = KJ_NULL_MECHANISM;
-    char notes[2048];
-    EXPECT_EQ(kj_mechanism_import_urdf(text.data(), text.size(), &m, notes, sizeof notes), KJ_OK) << notes;
-    return m;
-}
 
 void set_tolerance(kj_mechanism_id m, double tolerance_mm) {
     kj_solver_settings s;
@@ -57,7 +51,7 @@ constexpr double kFileTolerance = 1e-8;
 class Strandbeest : public ::testing::Test {
 protected:
     void SetUp() override {
-        m_ = import(read_model("drake/legacy_loop_joint/Strandbeest.urdf"));
+        m_ = import_urdf(read_model("drake/legacy_loop_joint/Strandbeest.urdf"));
         set_tolerance(m_, kFileTolerance);
         crank_ = joint_named(m_, "joint_crossbar_crank");
         KJ_ASSERT_OK(kj_joint_set_drive(m_, crank_, 0.0));
@@ -169,7 +163,7 @@ TEST_F(Strandbeest, EveryFootFollowsJansensLinkageThroughTwoCrankTurns) {
 TEST(StrandbeestFile, ClosesToRoundoffOnlyWithPiInFull) {
     for (bool exact : {false, true}) {
         const std::string text = read_model("drake/legacy_loop_joint/Strandbeest.urdf");
-        const kj_mechanism_id m = import(exact ? with_exact_pi(text) : text);
+        const kj_mechanism_id m = import_urdf(exact ? with_exact_pi(text) : text);
         KJ_ASSERT_OK(kj_joint_set_drive(m, joint_named(m, "joint_crossbar_crank"), 30.0));
         kj_assembly_report a{};
         KJ_ASSERT_OK(kj_mechanism_assemble(m, &a));
@@ -190,7 +184,7 @@ TEST(StrandbeestFile, ClosesToRoundoffOnlyWithPiInFull) {
 // The first solve from the open file fails and escalates its damping to the limit; after assembly
 // the next solves must get the solver they would have had without that failure, and walk.
 TEST(StrandbeestFile, AFailedFirstSolveLeavesNothingBehind) {
-    const kj_mechanism_id m = import(read_model("drake/legacy_loop_joint/Strandbeest.urdf"));
+    const kj_mechanism_id m = import_urdf(read_model("drake/legacy_loop_joint/Strandbeest.urdf"));
     set_tolerance(m, kFileTolerance);
     const int32_t crank = joint_named(m, "joint_crossbar_crank");
     KJ_ASSERT_OK(kj_joint_set_drive(m, crank, 0.0));

@@ -10,12 +10,6 @@ namespace {
 
 std::string model(const char* file) { return read_model(std::string("drake/legacy_loop_joint/") + file); }
 
-kj_mechanism_id import(const std::string& text) {
-    kj_mechanism_id m = KJ_NULL_MECHANISM;
-    char notes[2048];
-    EXPECT_EQ(kj_mechanism_import_urdf(text.data(), text.size(), &m, notes, sizeof notes), KJ_OK) << notes;
-    return m;
-}
 
 double wrapped_gap(double a_rad, double b_rad) { return std::abs(std::remainder(a_rad - b_rad, 2 * M_PI)); }
 
@@ -23,7 +17,7 @@ double wrapped_gap(double a_rad, double b_rad) { return std::abs(std::remainder(
 // rank 1 there: a solve is reported as failed with the chain kept as it was. Assembly closes it onto
 // one of the README's two mirror branches, and driving on follows that branch's row at 0.3 rad.
 TEST(Urdf, DrakeFourBarAssemblesOntoItsReferenceSolutions) {
-    const kj_mechanism_id m = import(model("FourBar.urdf"));
+    const kj_mechanism_id m = import_urdf(model("FourBar.urdf"));
     const kj_validation_report v = validate(m);
     EXPECT_EQ(v.loop_count, 1);
     EXPECT_EQ(v.joint_count, 4);
@@ -48,7 +42,7 @@ TEST(Urdf, DrakeFourBarAssemblesOntoItsReferenceSolutions) {
 
 // 92 links, 18 of them welded by fixed joints; 73 moving joints plus 42 loop joints; 1 DOF.
 TEST(Urdf, StrandbeestReadsEveryLoop) {
-    const kj_mechanism_id m = import(model("Strandbeest.urdf"));
+    const kj_mechanism_id m = import_urdf(model("Strandbeest.urdf"));
     const kj_validation_report v = validate(m);
     EXPECT_EQ(v.body_count, 92 - 18);
     EXPECT_EQ(v.joint_count, 73 + 42);

@@ -408,16 +408,18 @@ static class Program
         catch (ArgumentException e) { Check(e.Message.Contains("missing"), e.Message); }
     }
 
-    // The slider-crank of JsonRoundTrip, its rod and slider thrown 80 mm off: a solve from there is not
-    // needed; Assemble closes it onto x = r cos(th) + sqrt(l^2 - r^2 sin^2(th)) (measured from assembly).
+    // A slider-crank (crank 50, rod 150) as a JSON file: the crank driven, the slider on x.
+    const string SliderCrankJson = "{\"bodies\": [{\"name\": \"crank\"}, {\"name\": \"rod\", \"position\": [0, 50, 0]}, {\"name\": \"slider\", \"position\": [141.42135623730951, 0, 0]}]," +
+        "\"joints\": [{\"name\": \"crank_pivot\", \"type\": \"revolute\", \"body_b\": \"crank\", \"drive\": 0}," +
+        "{\"type\": \"revolute\", \"body_a\": \"crank\", \"body_b\": \"rod\", \"anchor_a\": [0, 50, 0]}," +
+        "{\"type\": \"revolute\", \"body_a\": \"rod\", \"body_b\": \"slider\", \"anchor_a\": [141.42135623730951, -50, 0]}," +
+        "{\"name\": \"slide\", \"type\": \"prismatic\", \"body_b\": \"slider\", \"anchor_a\": [141.42135623730951, 0, 0], \"axis_a\": [1, 0, 0]}]}";
+
+    // The slider-crank with its rod and slider thrown 80 mm off: Assemble closes it onto
+    // x = r cos(th) + sqrt(l^2 - r^2 sin^2(th)) (measured from assembly).
     static void AssemblyClosesSliderCrank()
     {
-        const string file = "{\"bodies\": [{\"name\": \"crank\"}, {\"name\": \"rod\", \"position\": [0, 50, 0]}, {\"name\": \"slider\", \"position\": [141.42135623730951, 0, 0]}]," +
-            "\"joints\": [{\"name\": \"crank_pivot\", \"type\": \"revolute\", \"body_b\": \"crank\", \"drive\": 0}," +
-            "{\"type\": \"revolute\", \"body_a\": \"crank\", \"body_b\": \"rod\", \"anchor_a\": [0, 50, 0]}," +
-            "{\"type\": \"revolute\", \"body_a\": \"rod\", \"body_b\": \"slider\", \"anchor_a\": [141.42135623730951, -50, 0]}," +
-            "{\"name\": \"slide\", \"type\": \"prismatic\", \"body_b\": \"slider\", \"anchor_a\": [141.42135623730951, 0, 0], \"axis_a\": [1, 0, 0]}]}";
-        using (Mechanism m = Mechanism.FromJson(file))
+        using (Mechanism m = Mechanism.FromJson(SliderCrankJson))
         {
             JointId crank = m.FindJoint("crank_pivot"), slide = m.FindJoint("slide");
             foreach (string name in new[] { "rod", "slider" })
@@ -439,12 +441,7 @@ static class Program
 
     static void JsonRoundTrip()
     {
-        const string file = "{\"bodies\": [{\"name\": \"crank\"}, {\"name\": \"rod\", \"position\": [0, 50, 0]}, {\"name\": \"slider\", \"position\": [141.42135623730951, 0, 0]}]," +
-            "\"joints\": [{\"name\": \"crank_pivot\", \"type\": \"revolute\", \"body_b\": \"crank\", \"drive\": 0}," +
-            "{\"type\": \"revolute\", \"body_a\": \"crank\", \"body_b\": \"rod\", \"anchor_a\": [0, 50, 0]}," +
-            "{\"type\": \"revolute\", \"body_a\": \"rod\", \"body_b\": \"slider\", \"anchor_a\": [141.42135623730951, -50, 0]}," +
-            "{\"name\": \"slide\", \"type\": \"prismatic\", \"body_b\": \"slider\", \"anchor_a\": [141.42135623730951, 0, 0], \"axis_a\": [1, 0, 0]}]}";
-        using (Mechanism a = Mechanism.FromJson(file))
+        using (Mechanism a = Mechanism.FromJson(SliderCrankJson))
         using (Mechanism b = Mechanism.FromJson(a.ToJson()))
         {
             Check(a.ToJson() == b.ToJson(), "saving a loaded file gives the same text");
