@@ -147,6 +147,39 @@ TEST(Mjcf, CassieHomeKeyframeIsProjectedOntoItsLoops) {
     kj_mechanism_destroy(m);
 }
 
+// The README's drive test: from qpos0, knee = -1.0 rad on both legs, the other joints held. The
+// README computed it without joint ranges, and qpos0 puts each foot (0) outside its range (-140 to
+// -30 deg), so the ranges are lifted here; with them, the held foot drive is clamped and reported so.
+// The tarsus lands on the README's 1.223618511. The plantar loop sits at a tangency of foot-crank
+// and plantar-rod there (at qpos0 both are 0): its residual grows with the square of their error, so
+// a solve within 1e-10 mm fixes them only to about sqrt(1e-10 mm / 50 mm), 1.4e-6 rad.
+TEST(Mjcf, CassieKneeDriveMeetsTheReadmeFromQpos0) {
+    const kj_mechanism_id m = import_cassie(nullptr);
+    int32_t joints = 0;
+    KJ_ASSERT_OK(kj_mechanism_joint_count(m, &joints));
+    hold_cassie(m);
+    EXPECT_EQ(solve(m).clamped_drive_count, 2);  // both feet held outside their ranges
+    kj_joint_state foot;
+    KJ_ASSERT_OK(kj_joint_get_state(m, joint_named(m, "left-foot"), &foot));
+    EXPECT_EQ(foot.drive_clamped, 1);
+    kj_mechanism_destroy(m);
+
+    const kj_mechanism_id free = import_cassie(nullptr);
+    for (int32_t j = 0; j < joints; ++j) KJ_ASSERT_OK(kj_joint_set_limits(free, j, 0, 0.0, 0.0));
+    hold_cassie(free);
+    for (const char* side : {"left", "right"}) KJ_ASSERT_OK(kj_joint_set_drive(free, joint_named(free, std::string(side) + "-knee"), -1.0 / kDeg));
+    const kj_solve_report r = solve(free);
+    ASSERT_TRUE(r.converged) << r.residual_mm;
+    for (const char* side : {"left", "right"}) {
+        const std::string s(side);
+        EXPECT_NEAR(joint_value(free, joint_named(free, s + "-tarsus")) * kDeg, 1.223618511, 1e-8) << side;
+        EXPECT_NEAR(joint_value(free, joint_named(free, s + "-foot-crank")) * kDeg, 0.0, 5e-6) << side;
+        EXPECT_NEAR(joint_value(free, joint_named(free, s + "-plantar-rod")) * kDeg, 0.0, 5e-6) << side;
+        EXPECT_NEAR(joint_value(free, joint_named(free, s + "-knee")) * kDeg, -1.0, 1e-9) << side;
+    }
+    kj_mechanism_destroy(free);
+}
+
 std::string import_error(const std::string& text) {
     kj_mechanism_id m = 777;
     char buffer[512];
