@@ -150,7 +150,10 @@ PeerResult mujoco_delta19(int warmup, int steps) {
         forward_targets(k, target, target + 3);
         const auto start = std::chrono::steady_clock::now();
         for (int s = 1; s <= kSubsteps; ++s) {
-            const double t = static_cast<double>(s) / kSubsteps;
+            // The PD acts on the state at the substep's start, so its target is the one for that
+            // time: the target at the substep's end lagged every joint by one substep (0.14 deg on
+            // tcp_rot at 70 deg/s), this tracks to 0.002 deg as peers.md reports.
+            const double t = static_cast<double>(s - 1) / kSubsteps;
             for (int j = 0; j < 4; ++j) {
                 data->ctrl[2 * j] = previous[j] + t * (target[j] - previous[j]);
                 data->ctrl[2 * j + 1] = (target[j] - previous[j]) / kFixedUpdate;
