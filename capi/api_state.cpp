@@ -77,6 +77,7 @@ KJ_API kj_status kj_mechanism_assemble(kj_mechanism_id mechanism, kj_assembly_re
         out_report->open_group_count = report.open_group_count;
         out_report->starts = report.starts;
         out_report->iterations = report.iterations;
+        out_report->unsearched_group_count = report.unsearched_group_count;
         out_report->residual_mm = report.residual_mm;
     });
 }

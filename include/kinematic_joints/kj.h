@@ -164,6 +164,8 @@ typedef struct kj_assembly_report {
     int32_t open_group_count; /* groups no start could close: left exactly where they were */
     int32_t starts;           /* starting points tried, over all groups */
     int32_t iterations;       /* assembly iterations, over all starts */
+    int32_t unsearched_group_count; /* groups above 600 tree coordinates: left to the finishing solve alone */
+    int32_t _reserved;
     double residual_mm;       /* largest loop error after assembly, before the finishing solve (open groups included) */
 } kj_assembly_report;
 

@@ -132,6 +132,16 @@ AssemblyReport assemble(Mechanism& m, const AssemblySettings& settings) {
     std::vector<JointState> initial_states;
     for (const Joint& j : m.joints()) initial_states.push_back(j.state);
 
+    const auto restore_initial = [&](const std::vector<int>* bodies) {
+        auto& all = m.mutable_bodies();
+        if (bodies) {
+            for (int b : *bodies) all[b].pose = initial_poses[b];
+            return;
+        }
+        for (size_t b = 0; b < initial_poses.size(); ++b) all[b].pose = initial_poses[b];
+        for (size_t j = 0; j < initial_states.size(); ++j) m.mutable_joints()[j].state = initial_states[j];
+    };
+
     const double length_scale = m.length_scale();
     // Closed when within the solve's tolerance, or at roundoff for a mechanism this size: the solve
     // that follows finishes the pose.
@@ -149,6 +159,12 @@ AssemblyReport assemble(Mechanism& m, const AssemblySettings& settings) {
         solver.save(original_poses);
         std::vector<double> original_values;
         for (const assembly::Coordinate& q : group.coordinates) original_values.push_back(q.value);
+        // Tree coordinates make the Jacobian dense: past this size one iteration takes seconds, so such
+        // a group is left to the finishing solve (sparse, from where it is).
+        if (static_cast<int>(group.coordinates.size()) > settings.max_group_coordinates) {
+            ++report.unsearched_group_count;
+            continue;
+        }
         double residual = HUGE_VAL;
         for (int start = 0; start < settings.max_starts && residual > closed_within; ++start) {
             if (start > 0) {
@@ -160,7 +176,9 @@ AssemblyReport assemble(Mechanism& m, const AssemblySettings& settings) {
             residual = solver.minimise(report.iterations);
         }
         if (residual > closed_within) {
-            solver.restore(original_poses);
+            std::vector<int> bodies;
+            for (const assembly::TreeEdge& e : group.edges) bodies.push_back(e.child);
+            restore_initial(&bodies);
             ++report.open_group_count;
             Eigen::VectorXd r;
             assembly::evaluate_group(m, t, group, length_scale, r, nullptr);
@@ -180,9 +198,7 @@ AssemblyReport assemble(Mechanism& m, const AssemblySettings& settings) {
     }
 
     if (report.open_group_count == report.group_count && report.group_count > 0) {
-        // Nothing closed: leave the mechanism exactly as it was.
-        for (size_t b = 0; b < initial_poses.size(); ++b) m.mutable_bodies()[b].pose = initial_poses[b];
-        for (size_t j = 0; j < initial_states.size(); ++j) joints[j].state = initial_states[j];
+        restore_initial(nullptr);  // nothing closed: leave the mechanism exactly as it was
         return report;
     }
     for (size_t j = 0; j < joints.size(); ++j) {

@@ -9,12 +9,14 @@ namespace kj {
 struct AssemblySettings {
     int max_starts = 256;      // starting points tried per group before it is declared open
     int max_iterations = 200;  // bounded Levenberg-Marquardt iterations per start
+    int max_group_coordinates = 600;  // larger groups are left to the finishing solve (dense tree Jacobian)
 };
 
 struct AssemblyReport {
     bool closed = false;      // every group closed within its limits, and the solve that followed converged
     int group_count = 0;      // independent groups of moving bodies (legs of a walker, fingers of a hand)
     int open_group_count = 0; // groups no start closed: left where they were
+    int unsearched_group_count = 0;  // groups too large for the search: left to the finishing solve
     int starts = 0;           // starting points tried, over all groups
     int iterations = 0;       // Levenberg-Marquardt iterations, over all starts
     double residual_mm = 0.0; // largest loop-equation error once done (groups left open included)
@@ -23,7 +25,8 @@ struct AssemblyReport {
 // Finds, for each group of bodies coupled by loops, joint values of a spanning tree that close its
 // loops within the limits: bounded Levenberg-Marquardt from the current values, then from a
 // deterministic sequence of starts spread over the limits. Closed groups are moved there, open ones
-// left as they were; then a solve finishes the pose. Drives are held at their targets.
+// left as they were; then a solve finishes the pose (and closes, if it can, the groups too large to
+// search). Drives are held at their targets.
 AssemblyReport assemble(Mechanism& m, const AssemblySettings& settings = {});
 
 }  // namespace kj

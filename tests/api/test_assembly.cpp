@@ -143,6 +143,22 @@ TEST(Assembly, ScissorFromAScrambledPoseMeetsItsHeight) {
     EXPECT_LT(Eigen::AngleAxisd(platform.rotation).angle(), 1e-9);
 }
 
+// scissor_300 has 603 tree coordinates, past the 600 the dense search takes: its group is left to
+// the finishing (sparse) solve, which closes it from a mildly scrambled pose onto its height.
+TEST(Assembly, AGroupTooLargeToSearchIsLeftToTheSolve) {
+    MechanismHandle m;
+    kjref_scissor sc{};
+    KJ_ASSERT_OK(kjref_build_scissor(m, 300, &sc));
+    const double L = KJREF_SCISSOR_BAR, theta = 35.0;
+    KJ_ASSERT_OK(kj_joint_set_drive(m, sc.span_drive, L * std::cos(theta * kDeg)));
+    scramble_moving(m, sc.frame, 3.0, 0.2);
+    const kj_assembly_report r = assemble(m);
+    EXPECT_EQ(r.unsearched_group_count, 1);
+    EXPECT_EQ(r.starts, 0);
+    ASSERT_TRUE(r.closed);
+    EXPECT_NEAR(pose_of(m, sc.platform).position.z(), 300 * L * std::sin(theta * kDeg), 1e-6 * 30);
+}
+
 TEST(Assembly, AnAssembledMechanismStaysWhereItIs) {
     MechanismHandle m;
     kjref_fourbar fb{};

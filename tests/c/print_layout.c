@@ -30,7 +30,7 @@ int main(void) {
     FIELD(kj_solve_report, target_count); FIELD(kj_solve_report, target_distance_mm);
     SIZE(kj_assembly_report); FIELD(kj_assembly_report, struct_size); FIELD(kj_assembly_report, closed);
     FIELD(kj_assembly_report, group_count); FIELD(kj_assembly_report, open_group_count); FIELD(kj_assembly_report, starts);
-    FIELD(kj_assembly_report, iterations); FIELD(kj_assembly_report, residual_mm);
+    FIELD(kj_assembly_report, iterations); FIELD(kj_assembly_report, unsearched_group_count); FIELD(kj_assembly_report, residual_mm);
     SIZE(kj_joint_state); FIELD(kj_joint_state, struct_size); FIELD(kj_joint_state, type); FIELD(kj_joint_state, driven);
     FIELD(kj_joint_state, drive_clamped); FIELD(kj_joint_state, limit_active); FIELD(kj_joint_state, coordinate_count);
     FIELD(kj_joint_state, value); FIELD(kj_joint_state, drive_request); FIELD(kj_joint_state, drive_target); FIELD(kj_joint_state, coordinates);

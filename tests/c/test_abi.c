@@ -31,8 +31,8 @@ STATIC_ASSERT(offsetof(kj_solver_settings, use_dense_backend) == 56, settings_de
 STATIC_ASSERT(sizeof(kj_solve_report) == 96, report_size);
 STATIC_ASSERT(offsetof(kj_solve_report, target_distance_mm) == 88, report_target_distance);
 STATIC_ASSERT(offsetof(kj_solve_report, residual_mm) == 40, report_residual);
-STATIC_ASSERT(sizeof(kj_assembly_report) == 32, assembly_report_size);
-STATIC_ASSERT(offsetof(kj_assembly_report, residual_mm) == 24, assembly_report_residual);
+STATIC_ASSERT(sizeof(kj_assembly_report) == 40, assembly_report_size);
+STATIC_ASSERT(offsetof(kj_assembly_report, residual_mm) == 32, assembly_report_residual);
 STATIC_ASSERT(sizeof(kj_joint_state) == 72, joint_state_size);
 STATIC_ASSERT(offsetof(kj_joint_state, value) == 24, joint_state_value);
 STATIC_ASSERT(sizeof(kj_validation_report) == 56, validation_size);

@@ -105,7 +105,7 @@ namespace KinematicJoints
         public bool IsReachable { get { return Reachable != 0; } }
     }
 
-    [StructLayout(LayoutKind.Explicit, Size = 32)]
+    [StructLayout(LayoutKind.Explicit, Size = 40)]
     public struct AssemblyReport
     {
         [FieldOffset(0)] public uint StructSize;
@@ -114,7 +114,9 @@ namespace KinematicJoints
         [FieldOffset(12)] public int OpenGroupCount;
         [FieldOffset(16)] public int Starts;
         [FieldOffset(20)] public int Iterations;
-        [FieldOffset(24)] public double ResidualMm;
+        [FieldOffset(24)] public int UnsearchedGroupCount;
+        [FieldOffset(28)] public int Reserved;
+        [FieldOffset(32)] public double ResidualMm;
         public bool IsClosed { get { return Closed != 0; } }
     }
 

@@ -58,7 +58,8 @@ class SolveReport(Structure):
 
 class AssemblyReport(Structure):
     _fields_ = [("struct_size", c_uint32), ("closed", c_int32), ("group_count", c_int32), ("open_group_count", c_int32),
-                ("starts", c_int32), ("iterations", c_int32), ("residual_mm", c_double)]
+                ("starts", c_int32), ("iterations", c_int32), ("unsearched_group_count", c_int32), ("_reserved", c_int32),
+                ("residual_mm", c_double)]
 
 
 class JointState(Structure):

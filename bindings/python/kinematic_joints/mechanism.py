@@ -64,11 +64,13 @@ class AssemblyReport:
     open_group_count: int
     starts: int
     iterations: int
+    unsearched_group_count: int
     residual_mm: float
 
     @classmethod
     def from_native(cls, r: n.AssemblyReport) -> "AssemblyReport":
-        return cls(bool(r.closed), r.group_count, r.open_group_count, r.starts, r.iterations, r.residual_mm)
+        return cls(bool(r.closed), r.group_count, r.open_group_count, r.starts, r.iterations, r.unsearched_group_count,
+                   r.residual_mm)
 
 
 @dataclass
