@@ -154,17 +154,17 @@ AssemblyReport assemble(Mechanism& m, const AssemblySettings& settings) {
 
     auto& joints = m.mutable_joints();
     for (Group& group : t.groups) {
+        // Tree coordinates make the Jacobian dense: past this size one iteration takes seconds, so such
+        // a group is left to the finishing solve (sparse, from its tree put together exactly).
+        if (static_cast<int>(group.coordinates.size()) > settings.max_group_coordinates) {
+            ++report.unsearched_group_count;
+            continue;
+        }
         GroupSolver solver(m, t, group, length_scale, settings);
         std::vector<Pose> original_poses;
         solver.save(original_poses);
         std::vector<double> original_values;
         for (const assembly::Coordinate& q : group.coordinates) original_values.push_back(q.value);
-        // Tree coordinates make the Jacobian dense: past this size one iteration takes seconds, so such
-        // a group is left to the finishing solve (sparse, from where it is).
-        if (static_cast<int>(group.coordinates.size()) > settings.max_group_coordinates) {
-            ++report.unsearched_group_count;
-            continue;
-        }
         double residual = HUGE_VAL;
         for (int start = 0; start < settings.max_starts && residual > closed_within; ++start) {
             if (start > 0) {
