@@ -125,13 +125,11 @@ private:
 
 }  // namespace
 
-AssemblyReport assemble(Mechanism& m, const AssemblySettings& settings) {
-    AssemblyReport report;
-    std::vector<Pose> initial_poses;
-    for (const Body& b : m.bodies()) initial_poses.push_back(b.pose);
-    std::vector<JointState> initial_states;
-    for (const Joint& j : m.joints()) initial_states.push_back(j.state);
+namespace {
 
+AssemblyReport assemble_from_snapshot(Mechanism& m, const AssemblySettings& settings, const std::vector<Pose>& initial_poses,
+                                      const std::vector<JointState>& initial_states) {
+    AssemblyReport report;
     const auto restore_initial = [&](const std::vector<int>* bodies) {
         auto& all = m.mutable_bodies();
         if (bodies) {
@@ -208,6 +206,23 @@ AssemblyReport assemble(Mechanism& m, const AssemblySettings& settings) {
     const SolveReport& solved = solve_forward(m);
     report.closed = report.open_group_count == 0 && solved.converged;
     return report;
+}
+
+}  // namespace
+
+AssemblyReport assemble(Mechanism& m, const AssemblySettings& settings) {
+    std::vector<Pose> initial_poses;
+    for (const Body& b : m.bodies()) initial_poses.push_back(b.pose);
+    std::vector<JointState> initial_states;
+    for (const Joint& j : m.joints()) initial_states.push_back(j.state);
+    try {
+        return assemble_from_snapshot(m, settings, initial_poses, initial_states);
+    } catch (...) {
+        // A failed call changes nothing: every pose and joint state as it was.
+        for (size_t b = 0; b < initial_poses.size(); ++b) m.mutable_bodies()[b].pose = initial_poses[b];
+        for (size_t j = 0; j < initial_states.size(); ++j) m.mutable_joints()[j].state = initial_states[j];
+        throw;
+    }
 }
 
 }  // namespace kj
