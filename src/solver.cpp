@@ -150,6 +150,9 @@ InverseOutcome solve_tracked_inverse(Mechanism& m, SolveReport& report) {
     phase.save(ws.substep_start_poses, ws.substep_start_values);
     for (size_t j = 0; j < m.joints().size(); ++j) ws.start_states[j] = m.joints()[j].state;
     if (ws.predictor.predict(m)) {
+        // As in a forward step: a fresh factorization at the predicted pose converges there in one
+        // Newton step, where the last step's factorization needed two chord steps and a refactor.
+        m.inverse_workspace().factor_valid = false;
         const InverseOutcome predicted = solve_inverse_in_place(m, report);
         if (predicted.reachable && predicted.chain_closed) return predicted;
         phase.restore(ws.substep_start_poses, ws.substep_start_values);
