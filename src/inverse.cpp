@@ -25,10 +25,10 @@ constexpr RowWeights kCompliantTargetWeights{.drive = 1e-12, .target = 1e-6, .dr
 // The chain alone, targets only measured.
 constexpr RowWeights kProjectionWeights{.drive = 0.0, .drives_required = false, .include_targets = true, .limits_within_phase = true};
 constexpr int kProximalRounds = 4;
-// The first round takes one step and re-anchors its holds: converging onto its biased minimum only
-// to re-anchor there cost delta19 2.7 iterations and 0.4 factorizations per step (callgrind: 215 M
-// against 175 M instructions for 1000 tracked steps). The later rounds run to convergence, so a
-// hard target still gets every iteration it needs.
+// The first round takes one step and re-anchors its holds, rather than converge onto its biased
+// minimum only to re-anchor there. With the fresh factorization at a predicted start (solver.cpp),
+// delta19's tracked step went from 5.3 to 2.6 iterations and from 1.43 to 1 factorization. The later
+// rounds run to convergence, so a hard target still gets every iteration it needs.
 constexpr int kFirstRoundIterations = 1;
 
 class InverseSolver {

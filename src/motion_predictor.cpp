@@ -77,7 +77,7 @@ bool MotionPredictor::predict(Mechanism& m) const {
     if (!now_vs_last.continues()) return false;
     const double u = now_vs_last.dot / now_vs_last.b_sq;
     if (u > kMaxRatio) return false;
-    // Older solves count while each step continues the one after it.
+    // Older solves count while their steps continue the last one (direction and size).
     std::array<double, kDepth> node{0.0, -1.0};
     int used = 2;
     // A tracked solve anchors the joints the targets leave free on their predicted values, so the

@@ -169,7 +169,7 @@ const SolveReport& solve_forward(Mechanism& m) {
     SolverWorkspace& ws = m.workspace();
     SolveReport report;
     report.clamped_drive_count = clamp_drive_targets(m);
-    // Each solve starts at the damping floor: the damping a failed solve escalated to (up to 1e10)
+    // Each solve starts at the damping floor: the damping a failed solve escalated to (up to 1e8)
     // would otherwise make the next solves' steps tiny and call reachable drives unreachable.
     ws.lambda = m.settings().damping;
 

@@ -127,18 +127,23 @@ TEST(Assembly, DeltaFromAScrambledPoseMeetsForwardKinematics) {
     }
 }
 
+// scissor_N driven to theta, every moving body thrown off, then assembled.
+kj_assembly_report assemble_scrambled_scissor(kj_mechanism_id m, int stages, double theta_deg, double distance_mm, double angle_deg,
+                                              kjref_scissor& sc) {
+    EXPECT_EQ(kjref_build_scissor(m, stages, &sc), KJ_OK);
+    EXPECT_EQ(kj_joint_set_drive(m, sc.span_drive, KJREF_SCISSOR_BAR * std::cos(theta_deg * kDeg)), KJ_OK);
+    scramble_moving(m, sc.frame, distance_mm, angle_deg);
+    return assemble(m);
+}
+
 // scissor_10 (prismatic slides and 30 pins) scrambled: the platform height is N L sin(theta).
 TEST(Assembly, ScissorFromAScrambledPoseMeetsItsHeight) {
     MechanismHandle m;
     kjref_scissor sc{};
-    KJ_ASSERT_OK(kjref_build_scissor(m, 10, &sc));
-    const double L = KJREF_SCISSOR_BAR, theta = 40.0;
-    KJ_ASSERT_OK(kj_joint_set_drive(m, sc.span_drive, L * std::cos(theta * kDeg)));
-    scramble_moving(m, sc.frame, 40.0, 8.0);
-    const kj_assembly_report r = assemble(m);
+    const kj_assembly_report r = assemble_scrambled_scissor(m, 10, 40.0, 40.0, 8.0, sc);
     ASSERT_TRUE(r.closed) << "residual " << r.residual_mm;
     const BodyPose platform = pose_of(m, sc.platform);
-    EXPECT_NEAR(platform.position.z(), 10 * L * std::sin(theta * kDeg), 1e-6);
+    EXPECT_NEAR(platform.position.z(), 10 * KJREF_SCISSOR_BAR * std::sin(40.0 * kDeg), 1e-6);
     EXPECT_NEAR(platform.position.x(), 0.0, 1e-6);
     EXPECT_LT(Eigen::AngleAxisd(platform.rotation).angle(), 1e-9);
 }
@@ -148,15 +153,11 @@ TEST(Assembly, ScissorFromAScrambledPoseMeetsItsHeight) {
 TEST(Assembly, AGroupTooLargeToSearchIsLeftToTheSolve) {
     MechanismHandle m;
     kjref_scissor sc{};
-    KJ_ASSERT_OK(kjref_build_scissor(m, 300, &sc));
-    const double L = KJREF_SCISSOR_BAR, theta = 35.0;
-    KJ_ASSERT_OK(kj_joint_set_drive(m, sc.span_drive, L * std::cos(theta * kDeg)));
-    scramble_moving(m, sc.frame, 3.0, 0.2);
-    const kj_assembly_report r = assemble(m);
+    const kj_assembly_report r = assemble_scrambled_scissor(m, 300, 35.0, 3.0, 0.2, sc);
     EXPECT_EQ(r.unsearched_group_count, 1);
     EXPECT_EQ(r.starts, 0);
     ASSERT_TRUE(r.closed);
-    EXPECT_NEAR(pose_of(m, sc.platform).position.z(), 300 * L * std::sin(theta * kDeg), 1e-6 * 30);
+    EXPECT_NEAR(pose_of(m, sc.platform).position.z(), 300 * KJREF_SCISSOR_BAR * std::sin(35.0 * kDeg), 1e-6 * 30);
 }
 
 TEST(Assembly, AnAssembledMechanismStaysWhereItIs) {
