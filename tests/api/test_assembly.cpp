@@ -2,6 +2,8 @@
 // their closed forms; the limits choose the branch; what cannot close is left exactly as it was.
 #include "delta_closed_form.hpp"
 
+#include <algorithm>
+#include <cstring>
 #include <vector>
 
 using namespace kjtest;
@@ -98,6 +100,26 @@ TEST(Assembly, WhatCannotCloseIsLeftExactlyAsItWas) {
     EXPECT_GT(r.starts, 1);
     EXPECT_GT(r.residual_mm, 1.0);
     EXPECT_TRUE(same_bits(before, all_poses(m)));
+}
+
+// With its frame freed the four-bar floats: a group attached to nothing. Its first body (the frame)
+// is held where it is, and the rocker closes on a Freudenstein root, relative to it.
+TEST(Assembly, AFloatingGroupIsHeldByItsFirstBody) {
+    MechanismHandle m;
+    kjref_fourbar fb{};
+    KJ_ASSERT_OK(kjref_build_fourbar(m, 1, &fb));
+    KJ_ASSERT_OK(kj_body_set_fixed(m, fb.frame, 0));
+    KJ_ASSERT_OK(kj_joint_set_drive(m, fb.ground_crank, 100.0));
+    scramble_moving(m, fb.frame, 60.0, 20.0);
+    const std::vector<kj_pose> before = all_poses(m);
+    const kj_assembly_report r = assemble(m);
+    ASSERT_TRUE(r.closed) << r.residual_mm;
+    EXPECT_EQ(r.group_count, 1);
+    EXPECT_EQ(std::memcmp(&before[fb.frame], &all_poses(m)[fb.frame], sizeof(kj_pose)), 0);
+    EXPECT_NEAR(joint_value(m, fb.ground_crank), 100.0, 1e-9);
+    const double rocker = joint_value(m, fb.rocker_ground);  // no limit: either root closes the loop
+    EXPECT_LT(std::min(std::abs(wrap_deg(rocker - freudenstein_rocker_deg(100.0, 1.0))),
+                       std::abs(wrap_deg(rocker - freudenstein_rocker_deg(100.0, -1.0)))), 1e-7);
 }
 
 // delta19 (universal, spherical, prismatic and revolute joints in one tree) scrambled by 150 mm and
