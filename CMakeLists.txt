@@ -38,6 +38,7 @@ add_library(kj_core OBJECT
   src/motion_predictor.cpp
   src/phase_solver.cpp
   src/inverse.cpp
+  src/drive_space_newton.cpp
   src/validation.cpp
   src/rank.cpp
   src/assembly/tree.cpp

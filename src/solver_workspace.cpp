@@ -56,6 +56,11 @@ SolverWorkspace::SolverWorkspace(Mechanism& m) : topology_version_(m.topology_ve
     solve_start_values.resize(joint_count);
     held_limits.assign(joint_count, 0);
     start_states.resize(joint_count);
+    pass_start_poses.resize(body_count);
+    pass_start_values.resize(joint_count);
+    pass_start_states.resize(joint_count);
+    active_joint_list.reserve(joint_count);
+    base_increment = Eigen::VectorXd::Zero(6 * pattern.block_count);
     predictor.resize(body_count, joint_count);
     lambda = m.settings().damping;
 }

@@ -63,6 +63,14 @@ public:
     std::vector<double> saved_values, substep_start_values, solve_start_values;
     std::vector<char> held_limits;    // per joint: limits held before a release attempt
     std::vector<JointState> start_states;  // per joint: states at the start of an inverse solve
+    // The start of a pass that is kept only if it improves on where it began (inverse mode).
+    std::vector<Pose> pass_start_poses;
+    std::vector<double> pass_start_values;
+    std::vector<JointState> pass_start_states;
+    // Inverse mode's drive-space Newton: sized on first use, then reused.
+    std::vector<int> active_joint_list;
+    Eigen::MatrixXd drive_rates, drive_normal;
+    Eigen::VectorXd target_error, drive_step, base_increment;
 
     // Factorization reuse across iterations and steps; depends only on the mechanism's own history.
     bool factor_valid = false;

@@ -14,7 +14,8 @@ add_executable(kj_api_tests
   api/test_mjcf.cpp
   api/test_urdf.cpp
   api/test_assembly.cpp
-  api/test_strandbeest.cpp)
+  api/test_strandbeest.cpp
+  api/test_correctness_regressions.cpp)
 if(KJ_WITH_SDFORMAT)
   target_sources(kj_api_tests PRIVATE api/test_sdformat.cpp)
   add_dependencies(kj_api_tests kinematic_joints_sdformat)  # loaded at run time
@@ -22,7 +23,7 @@ endif()
 target_link_libraries(kj_api_tests PRIVATE kj_reference_mechanisms Eigen3::Eigen GTest::gtest_main)
 target_compile_options(kj_api_tests PRIVATE ${KJ_WARNINGS})
 target_compile_definitions(kj_api_tests PRIVATE KJ_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/mechanisms"
-  KJ_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
+  KJ_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models" KJ_REGRESSIONS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/regressions")
 gtest_discover_tests(kj_api_tests DISCOVERY_TIMEOUT 60)
 
 # Plain C99 over the ABI; strict flags also prove kj.h is clean C99.
