@@ -19,175 +19,148 @@ namespace {
 
 // The forward corrector: drives as stiff as the chain, targets measured but not
 // acting.
-constexpr RowWeights kCorrectorWeights{
-    .drive = 1.0, .include_targets = true, .limits_within_phase = true};
-constexpr int kMaxNewtonSteps =
-    40; // at a fold each step halves the drive error: 40 reach 1e-12 of it
+constexpr RowWeights kCorrectorWeights{.drive = 1.0, .include_targets = true, .limits_within_phase = true};
+constexpr int kMaxNewtonSteps = 40;  // at a fold each step halves the drive error: 40 reach 1e-12 of it
 constexpr int kMaxStepHalvings = 8;
-constexpr double kRelativeDamping =
-    1e-14; // settles what the targets leave free without biasing the rest
+constexpr double kRelativeDamping = 1e-14;  // settles what the targets leave free without biasing the rest
 
-int stacked_target_rows(const Mechanism &m, const SolverWorkspace &ws) {
-  int rows = 0;
-  for (size_t t = 0; t < m.targets().size(); ++t)
-    rows += ws.target_rows[t].count;
-  return rows;
+int stacked_target_rows(const Mechanism& m, const SolverWorkspace& ws) {
+    int rows = 0;
+    for (size_t t = 0; t < m.targets().size(); ++t) rows += ws.target_rows[t].count;
+    return rows;
 }
 
-void stack_target_errors(const Mechanism &m, const SolverWorkspace &ws,
-                         Eigen::VectorXd &out) {
-  int row = 0;
-  for (size_t t = 0; t < m.targets().size(); ++t) {
-    const TargetRows &rows = ws.target_rows[t];
-    out.segment(row, rows.count) = rows.residual.head(rows.count);
-    row += rows.count;
-  }
+void stack_target_errors(const Mechanism& m, const SolverWorkspace& ws, Eigen::VectorXd& out) {
+    int row = 0;
+    for (size_t t = 0; t < m.targets().size(); ++t) {
+        const TargetRows& rows = ws.target_rows[t];
+        out.segment(row, rows.count) = rows.residual.head(rows.count);
+        row += rows.count;
+    }
 }
 
 // Column of the target rows' rate for the pose increment in ws.increment.
-void target_rates(const Mechanism &m, const SolverWorkspace &ws,
-                  Eigen::Ref<Eigen::VectorXd> column) {
-  int row = 0;
-  for (size_t t = 0; t < m.targets().size(); ++t) {
-    const TargetRows &rows = ws.target_rows[t];
-    const auto motion = ws.increment.segment<6>(6 * rows.block);
-    column.segment(row, rows.count) = (rows.jacobian * motion).head(rows.count);
-    row += rows.count;
-  }
+void target_rates(const Mechanism& m, const SolverWorkspace& ws, Eigen::Ref<Eigen::VectorXd> column) {
+    int row = 0;
+    for (size_t t = 0; t < m.targets().size(); ++t) {
+        const TargetRows& rows = ws.target_rows[t];
+        const auto motion = ws.increment.segment<6>(6 * rows.block);
+        column.segment(row, rows.count) = (rows.jacobian * motion).head(rows.count);
+        row += rows.count;
+    }
 }
 
 class DriveSpaceNewton {
 public:
-  DriveSpaceNewton(Mechanism &m, SolverWorkspace &ws, PhaseSolver &phase)
-      : m_(m), ws_(ws), phase_(phase) {}
+    DriveSpaceNewton(Mechanism& m, SolverWorkspace& ws, PhaseSolver& phase) : m_(m), ws_(ws), phase_(phase) {}
 
-  void run() {
-    active_.clear();
-    for (size_t j = 0; j < m_.joints().size(); ++j) {
-      if (m_.joints()[j].state.driven)
-        active_.push_back(static_cast<int>(j));
+    void run() {
+        active_.clear();
+        for (size_t j = 0; j < m_.joints().size(); ++j) {
+            if (m_.joints()[j].state.driven) active_.push_back(static_cast<int>(j));
+        }
+        const double tolerance = phase_.tolerance();
+        hold_active_joints_where_they_are();
+        ResidualNorms norms = evaluate_rows(m_, ws_, kCorrectorWeights);
+        for (int step = 0; step < kMaxNewtonSteps && norms.target > tolerance && norms.structural <= tolerance; ++step) {
+            if (!drive_rates()) return;
+            if (!gauss_newton_step()) return;
+            if (!take_step(norms)) return;
+        }
     }
-    const double tolerance = phase_.tolerance();
-    hold_active_joints_where_they_are();
-    ResidualNorms norms = evaluate_rows(m_, ws_, kCorrectorWeights);
-    for (int step = 0; step < kMaxNewtonSteps && norms.target > tolerance &&
-                       norms.structural <= tolerance;
-         ++step) {
-      if (!drive_rates())
-        return;
-      if (!gauss_newton_step())
-        return;
-      if (!take_step(norms))
-        return;
-    }
-  }
 
 private:
-  void hold_active_joints_where_they_are() {
-    for (int j : active_)
-      ws_.step_target[j] = m_.joints()[j].state.value;
-  }
-
-  // ws.drive_rates: the target rows' change per unit of each active joint, at
-  // the current pose.
-  bool drive_rates() {
-    for (const TargetRows &rows : ws_.target_rows) {
-      if (rows.block < 0)
-        return false; // a target on a fixed body does not move
+    void hold_active_joints_where_they_are() {
+        for (int j : active_) ws_.step_target[j] = m_.joints()[j].state.value;
     }
-    evaluate_rows(m_, ws_, kCorrectorWeights);
-    assemble_normal_equations(m_, ws_);
-    if (!ws_.system->factorize(ws_.diagonal, ws_.off_diagonal,
-                               std::max(m_.settings().damping, 1e-12)))
-      return false;
-    ws_.factor_valid = false; // the phases' own factorization is gone
-    const int rows = stacked_target_rows(m_, ws_);
-    ws_.drive_rates.resize(rows, static_cast<Eigen::Index>(active_.size()));
-    ws_.target_error.resize(rows);
-    stack_target_errors(m_, ws_, ws_.target_error);
-    // The closure correction at this pose, subtracted from each column: what is
-    // left is linear in the drive change, so a unit change gives the exact
-    // rate.
-    assemble_gradient(m_, ws_);
-    ws_.system->solve(ws_.gradient, ws_.base_increment);
-    for (size_t i = 0; i < active_.size(); ++i) {
-      const int j = active_[i];
-      const double value = ws_.step_target[j];
-      ws_.step_target[j] = value + 1.0;
-      evaluate_rows(m_, ws_, kCorrectorWeights);
-      assemble_gradient(m_, ws_);
-      ws_.system->solve(ws_.gradient, ws_.increment);
-      ws_.increment = ws_.base_increment - ws_.increment;
-      ws_.step_target[j] = value;
-      target_rates(m_, ws_, ws_.drive_rates.col(static_cast<Eigen::Index>(i)));
+
+    // ws.drive_rates: the target rows' change per unit of each active joint, at
+    // the current pose.
+    bool drive_rates() {
+        for (const TargetRows& rows : ws_.target_rows) {
+            if (rows.block < 0) return false;  // a target on a fixed body does not move
+        }
+        evaluate_rows(m_, ws_, kCorrectorWeights);
+        assemble_normal_equations(m_, ws_);
+        if (!ws_.system->factorize(ws_.diagonal, ws_.off_diagonal, std::max(m_.settings().damping, 1e-12))) return false;
+        ws_.factor_valid = false;  // the phases' own factorization is gone
+        const int rows = stacked_target_rows(m_, ws_);
+        ws_.drive_rates.resize(rows, static_cast<Eigen::Index>(active_.size()));
+        ws_.target_error.resize(rows);
+        stack_target_errors(m_, ws_, ws_.target_error);
+        // The closure correction at this pose, subtracted from each column: what is
+        // left is linear in the drive change, so a unit change gives the exact
+        // rate.
+        assemble_gradient(m_, ws_);
+        ws_.system->solve(ws_.gradient, ws_.base_increment);
+        for (size_t i = 0; i < active_.size(); ++i) {
+            const int j = active_[i];
+            const double value = ws_.step_target[j];
+            ws_.step_target[j] = value + 1.0;
+            evaluate_rows(m_, ws_, kCorrectorWeights);
+            assemble_gradient(m_, ws_);
+            ws_.system->solve(ws_.gradient, ws_.increment);
+            ws_.increment = ws_.base_increment - ws_.increment;
+            ws_.step_target[j] = value;
+            target_rates(m_, ws_, ws_.drive_rates.col(static_cast<Eigen::Index>(i)));
+        }
+        evaluate_rows(m_, ws_, kCorrectorWeights);
+        return ws_.drive_rates.allFinite();
     }
-    evaluate_rows(m_, ws_, kCorrectorWeights);
-    return ws_.drive_rates.allFinite();
-  }
 
-  // ws.drive_step: the damped least-squares change of the active joints towards
-  // the targets.
-  bool gauss_newton_step() {
-    ws_.drive_normal.noalias() = ws_.drive_rates.transpose() * ws_.drive_rates;
-    const double largest = ws_.drive_normal.diagonal().maxCoeff();
-    if (!(largest > 0.0))
-      return false;
-    ws_.drive_normal.diagonal().array() += kRelativeDamping * largest;
-    ws_.drive_step.noalias() =
-        -(ws_.drive_rates.transpose() * ws_.target_error);
-    ws_.drive_step = ws_.drive_normal.ldlt().solve(ws_.drive_step);
-    return ws_.drive_step.allFinite();
-  }
+    // ws.drive_step: the damped least-squares change of the active joints towards
+    // the targets.
+    bool gauss_newton_step() {
+        ws_.drive_normal.noalias() = ws_.drive_rates.transpose() * ws_.drive_rates;
+        const double largest = ws_.drive_normal.diagonal().maxCoeff();
+        if (!(largest > 0.0)) return false;
+        ws_.drive_normal.diagonal().array() += kRelativeDamping * largest;
+        ws_.drive_step.noalias() = -(ws_.drive_rates.transpose() * ws_.target_error);
+        ws_.drive_step = ws_.drive_normal.ldlt().solve(ws_.drive_step);
+        return ws_.drive_step.allFinite();
+    }
 
-  // Closes the chain at the new drive values; keeps the trial only if the
-  // targets came closer.
-  bool take_step(ResidualNorms &norms) {
-    phase_.save(ws_.pass_start_poses, ws_.pass_start_values);
-    for (size_t j = 0; j < m_.joints().size(); ++j)
-      ws_.pass_start_states[j] = m_.joints()[j].state;
-    double fraction = 1.0;
-    for (int halving = 0; halving <= kMaxStepHalvings;
-         ++halving, fraction *= 0.5) {
-      for (size_t i = 0; i < active_.size(); ++i) {
-        const int j = active_[i];
-        ws_.step_target[j] =
-            ws_.pass_start_values[j] +
-            fraction * ws_.drive_step(static_cast<Eigen::Index>(i));
-      }
-      const PhaseResult trial = phase_.run(kCorrectorWeights);
-      if (trial.structure_met && trial.drives_met &&
-          trial.norms.target < norms.target) {
-        norms = trial.norms;
+    // Closes the chain at the new drive values; keeps the trial only if the
+    // targets came closer.
+    bool take_step(ResidualNorms& norms) {
+        phase_.save(ws_.pass_start_poses, ws_.pass_start_values);
+        for (size_t j = 0; j < m_.joints().size(); ++j) ws_.pass_start_states[j] = m_.joints()[j].state;
+        double fraction = 1.0;
+        for (int halving = 0; halving <= kMaxStepHalvings; ++halving, fraction *= 0.5) {
+            for (size_t i = 0; i < active_.size(); ++i) {
+                const int j = active_[i];
+                ws_.step_target[j] = ws_.pass_start_values[j] + fraction * ws_.drive_step(static_cast<Eigen::Index>(i));
+            }
+            const PhaseResult trial = phase_.run(kCorrectorWeights);
+            if (trial.structure_met && trial.drives_met && trial.norms.target < norms.target) {
+                norms = trial.norms;
+                hold_active_joints_where_they_are();
+                return true;
+            }
+            phase_.restore(ws_.pass_start_poses, ws_.pass_start_values);
+            for (size_t j = 0; j < m_.joints().size(); ++j) m_.mutable_joints()[j].state = ws_.pass_start_states[j];
+            ws_.factor_valid = false;
+        }
         hold_active_joints_where_they_are();
-        return true;
-      }
-      phase_.restore(ws_.pass_start_poses, ws_.pass_start_values);
-      for (size_t j = 0; j < m_.joints().size(); ++j)
-        m_.mutable_joints()[j].state = ws_.pass_start_states[j];
-      ws_.factor_valid = false;
+        return false;
     }
-    hold_active_joints_where_they_are();
-    return false;
-  }
 
-  Mechanism &m_;
-  SolverWorkspace &ws_;
-  PhaseSolver &phase_;
-  std::vector<int> &active_ = ws_.active_joint_list;
+    Mechanism& m_;
+    SolverWorkspace& ws_;
+    PhaseSolver& phase_;
+    std::vector<int>& active_ = ws_.active_joint_list;
 };
 
-} // namespace
+}  // namespace
 
-PhaseResult drive_space_newton(Mechanism &m, SolverWorkspace &ws,
-                               PhaseSolver &phase, const RowWeights &measure) {
-  if (!m.targets().empty())
-    DriveSpaceNewton(m, ws, phase).run();
-  PhaseResult result;
-  result.norms = evaluate_rows(m, ws, measure);
-  result.structure_met = result.norms.structural <= phase.tolerance();
-  result.drives_met = result.norms.drive <= phase.tolerance();
-  result.targets_met = result.norms.target <= phase.tolerance();
-  return result;
+PhaseResult drive_space_newton(Mechanism& m, SolverWorkspace& ws, PhaseSolver& phase, const RowWeights& measure) {
+    if (!m.targets().empty()) DriveSpaceNewton(m, ws, phase).run();
+    PhaseResult result;
+    result.norms = evaluate_rows(m, ws, measure);
+    result.structure_met = result.norms.structural <= phase.tolerance();
+    result.drives_met = result.norms.drive <= phase.tolerance();
+    result.targets_met = result.norms.target <= phase.tolerance();
+    return result;
 }
 
-} // namespace kj
+}  // namespace kj

@@ -1,8 +1,7 @@
-// Inverse mode. The active joints become outputs: their drive rows turn into
-// soft holds at their current values (re-anchored every round, a proximal
-// iteration), which settle any freedom the targets leave open without biasing
-// the answer. Targets that cannot be met give way to the chain and the limits,
-// as unreachable drives do in a forward solve.
+// Inverse mode. The active joints become outputs: their drive rows turn into soft holds at their
+// current values (re-anchored every round, a proximal iteration), which settle any freedom the
+// targets leave open without biasing the answer. Targets that cannot be met give way to the chain
+// and the limits, as unreachable drives do in a forward solve.
 #include "inverse.hpp"
 
 #include "drive_space_newton.hpp"
@@ -18,228 +17,177 @@ namespace kj {
 namespace {
 
 // Targets as stiff as the chain, active joints held softly where they are.
-constexpr RowWeights kTargetWeights{.drive = 1e-6,
-                                    .target = 1.0,
-                                    .drives_required = false,
-                                    .targets_required = true,
-                                    .include_targets = true,
-                                    .limits_within_phase = true,
-                                    .stall_without_refactor = true};
+constexpr RowWeights kTargetWeights{.drive = 1e-6, .target = 1.0, .drives_required = false, .targets_required = true,
+                                     .include_targets = true, .limits_within_phase = true, .stall_without_refactor = true};
 // Targets compliant: the closest pose the chain and limits allow.
-constexpr RowWeights kCompliantTargetWeights{.drive = 1e-12,
-                                             .target = 1e-6,
-                                             .drives_required = false,
-                                             .targets_required = true,
-                                             .include_targets = true,
-                                             .restore_structure = true,
-                                             .limits_within_phase = true,
-                                             .stall_ratio = 1e-13};
+constexpr RowWeights kCompliantTargetWeights{.drive = 1e-12, .target = 1e-6, .drives_required = false, .targets_required = true,
+                                              .include_targets = true, .restore_structure = true, .limits_within_phase = true,
+                                              .stall_ratio = 1e-13};
 // The chain alone, targets only measured.
-constexpr RowWeights kProjectionWeights{.drive = 0.0,
-                                        .drives_required = false,
-                                        .include_targets = true,
-                                        .limits_within_phase = true};
+constexpr RowWeights kProjectionWeights{.drive = 0.0, .drives_required = false, .include_targets = true, .limits_within_phase = true};
 constexpr int kProximalRounds = 4;
-// The first round takes one step and re-anchors its holds, rather than converge
-// onto its biased minimum only to re-anchor there. With the fresh factorization
-// at a predicted start (solver.cpp), delta19's tracked step went from 5.3
-// to 2.6 iterations and from 1.43 to 1 factorization. The later rounds run to
-// convergence, so a hard target still gets every iteration it needs.
+// The first round takes one step and re-anchors its holds, rather than converge onto its biased
+// minimum only to re-anchor there. With the fresh factorization at a predicted start (solver.cpp),
+// delta19's tracked step went from 5.3 to 2.6 iterations and from 1.43 to 1 factorization. The later
+// rounds run to convergence, so a hard target still gets every iteration it needs.
 constexpr int kFirstRoundIterations = 1;
 
 class InverseSolver {
 public:
-  InverseSolver(Mechanism &m, SolveReport &report)
-      : m_(m), ws_(m.inverse_workspace()), phase_(m, ws_, report) {}
+    InverseSolver(Mechanism& m, SolveReport& report) : m_(m), ws_(m.inverse_workspace()), phase_(m, ws_, report) {}
 
-  InverseOutcome run() {
-    InverseOutcome outcome;
-    release_active_joint_limits();
-    save_start();
-    PhaseResult result = with_limits(kTargetWeights, kProximalRounds);
-    // Where the point moves slowly per unit of drive, the rounds' holds stop
-    // short of the target.
-    if (result.structure_met && !result.targets_met)
-      result = drive_space_newton(m_, ws_, phase_, kProjectionWeights);
-    if (!result.structure_met || !result.targets_met) {
-      // Start again from the closed pose, limits and damping as they were, with
-      // compliant targets.
-      restore_start();
-      result = with_limits(kCompliantTargetWeights, 1);
-      if (!result.structure_met)
-        result = with_limits(kProjectionWeights, 1);
-      // The compliant minimum is biased by its soft targets: from there, Newton
-      // on the active joints reaches a target the chain allows, and keeps the
-      // pose when it is out of reach.
-      if (result.structure_met && !result.targets_met)
-        result = drive_space_newton(m_, ws_, phase_, kProjectionWeights);
+    InverseOutcome run() {
+        InverseOutcome outcome;
+        release_active_joint_limits();
+        save_start();
+        PhaseResult result = with_limits(kTargetWeights, kProximalRounds);
+        // Where the point moves slowly per unit of drive, the rounds' holds stop short of the target.
+        if (result.structure_met && !result.targets_met) result = drive_space_newton(m_, ws_, phase_, kProjectionWeights);
+        if (!result.structure_met || !result.targets_met) {
+            // Start again from the closed pose, limits and damping as they were, with compliant targets.
+            restore_start();
+            result = with_limits(kCompliantTargetWeights, 1);
+            if (!result.structure_met) result = with_limits(kProjectionWeights, 1);
+            // The compliant minimum is biased by its soft targets: from there, Newton on the active
+            // joints reaches a target the chain allows, and keeps the pose when it is out of reach.
+            if (result.structure_met && !result.targets_met) result = drive_space_newton(m_, ws_, phase_, kProjectionWeights);
+        }
+        if (!result.structure_met) {
+            restore_start();
+            result.norms = evaluate_rows(m_, ws_, kProjectionWeights);
+        }
+        outcome.chain_closed = result.norms.structural <= phase_.tolerance();
+        outcome.target_distance_mm = result.norms.target;
+        outcome.reachable = outcome.chain_closed && result.norms.target <= phase_.tolerance() && !active_joint_at_limit();
+        release_active_joint_limits();  // forward solves never hold a driven joint by a limit row
+        return outcome;
     }
-    if (!result.structure_met) {
-      restore_start();
-      result.norms = evaluate_rows(m_, ws_, kProjectionWeights);
-    }
-    outcome.chain_closed = result.norms.structural <= phase_.tolerance();
-    outcome.target_distance_mm = result.norms.target;
-    outcome.reachable = outcome.chain_closed &&
-                        result.norms.target <= phase_.tolerance() &&
-                        !active_joint_at_limit();
-    release_active_joint_limits(); // forward solves never hold a driven joint
-                                   // by a limit row
-    return outcome;
-  }
 
 private:
-  PhaseResult with_limits(const RowWeights &weights, int rounds) {
-    PhaseResult result;
-    const int passes = 2 + static_cast<int>(m_.joints().size());
-    for (int pass = 0; pass < passes; ++pass) {
-      for (int round = 0; round < rounds; ++round) {
-        hold_active_joints_where_they_are();
-        result = phase_.run(
-            weights, round == 0 && rounds > 1 ? kFirstRoundIterations : 0);
-        // Each round's soft holds bias the pose a little; re-anchoring them
-        // removes it.
-        if (result.structure_met && result.targets_met)
-          break;
-      }
-      if (!activate_violated_limits(m_, limit_slack(), true))
-        break;
-      ws_.factor_valid = false;
+    PhaseResult with_limits(const RowWeights& weights, int rounds) {
+        PhaseResult result;
+        const int passes = 2 + static_cast<int>(m_.joints().size());
+        for (int pass = 0; pass < passes; ++pass) {
+            for (int round = 0; round < rounds; ++round) {
+                hold_active_joints_where_they_are();
+                result = phase_.run(weights, round == 0 && rounds > 1 ? kFirstRoundIterations : 0);
+                // Each round's soft holds bias the pose a little; re-anchoring them removes it.
+                if (result.structure_met && result.targets_met) break;
+            }
+            if (!activate_violated_limits(m_, limit_slack(), true)) break;
+            ws_.factor_valid = false;
+        }
+        return result;
     }
-    return result;
-  }
 
-  void save_start() {
-    phase_.save(ws_.solve_start_poses, ws_.solve_start_values);
-    for (size_t j = 0; j < m_.joints().size(); ++j)
-      ws_.start_states[j] = m_.joints()[j].state;
-    ws_.lambda = m_.settings().damping;
-  }
-
-  void restore_start() {
-    phase_.restore(ws_.solve_start_poses, ws_.solve_start_values);
-    for (size_t j = 0; j < m_.joints().size(); ++j)
-      m_.mutable_joints()[j].state = ws_.start_states[j];
-    ws_.lambda = m_.settings().damping;
-    ws_.factor_valid = false;
-  }
-
-  void hold_active_joints_where_they_are() {
-    for (size_t j = 0; j < m_.joints().size(); ++j) {
-      if (m_.joints()[j].state.driven)
-        ws_.step_target[j] = m_.joints()[j].state.value;
+    void save_start() {
+        phase_.save(ws_.solve_start_poses, ws_.solve_start_values);
+        for (size_t j = 0; j < m_.joints().size(); ++j) ws_.start_states[j] = m_.joints()[j].state;
+        ws_.lambda = m_.settings().damping;
     }
-  }
 
-  void release_active_joint_limits() {
-    bool changed = false;
-    for (Joint &joint : m_.mutable_joints()) {
-      if (joint.state.driven && joint.state.limit_active) {
-        joint.state.limit_active = false;
-        changed = true;
-      }
+    void restore_start() {
+        phase_.restore(ws_.solve_start_poses, ws_.solve_start_values);
+        for (size_t j = 0; j < m_.joints().size(); ++j) m_.mutable_joints()[j].state = ws_.start_states[j];
+        ws_.lambda = m_.settings().damping;
+        ws_.factor_valid = false;
     }
-    if (changed)
-      ws_.factor_valid = false;
-  }
 
-  bool active_joint_at_limit() const {
-    for (const Joint &joint : m_.joints()) {
-      if (!joint.state.driven || !joint.spec.use_limits)
-        continue;
-      if (joint.state.limit_active)
-        return true;
-      const double slack = limit_slack();
-      if (joint.state.value <= joint.spec.lower_limit + slack ||
-          joint.state.value >= joint.spec.upper_limit - slack)
-        return true;
+    void hold_active_joints_where_they_are() {
+        for (size_t j = 0; j < m_.joints().size(); ++j) {
+            if (m_.joints()[j].state.driven) ws_.step_target[j] = m_.joints()[j].state.value;
+        }
     }
-    return false;
-  }
 
-  double limit_slack() const { return phase_.tolerance() / ws_.length_scale; }
+    void release_active_joint_limits() {
+        bool changed = false;
+        for (Joint& joint : m_.mutable_joints()) {
+            if (joint.state.driven && joint.state.limit_active) {
+                joint.state.limit_active = false;
+                changed = true;
+            }
+        }
+        if (changed) ws_.factor_valid = false;
+    }
 
-  Mechanism &m_;
-  SolverWorkspace &ws_;
-  PhaseSolver phase_;
+    bool active_joint_at_limit() const {
+        for (const Joint& joint : m_.joints()) {
+            if (!joint.state.driven || !joint.spec.use_limits) continue;
+            if (joint.state.limit_active) return true;
+            const double slack = limit_slack();
+            if (joint.state.value <= joint.spec.lower_limit + slack || joint.state.value >= joint.spec.upper_limit - slack) return true;
+        }
+        return false;
+    }
+
+    double limit_slack() const { return phase_.tolerance() / ws_.length_scale; }
+
+    Mechanism& m_;
+    SolverWorkspace& ws_;
+    PhaseSolver phase_;
 };
 
-void require_inverse_inputs(const Mechanism &m) {
-  if (!has_active_joint(m)) {
-    throw Error(ErrorCode::InvalidState,
-                "the mechanism has no active (driven) joint for inverse mode "
-                "to move; set a drive first");
-  }
-  if (m.targets().empty())
-    throw Error(ErrorCode::InvalidState, "no target is set");
+void require_inverse_inputs(const Mechanism& m) {
+    if (!has_active_joint(m)) {
+        throw Error(ErrorCode::InvalidState, "the mechanism has no active (driven) joint for inverse mode to move; set a drive first");
+    }
+    if (m.targets().empty()) throw Error(ErrorCode::InvalidState, "no target is set");
 }
 
-} // namespace
+}  // namespace
 
-std::vector<int> active_joints(const Mechanism &m) {
-  std::vector<int> out;
-  for (size_t j = 0; j < m.joints().size(); ++j) {
-    if (m.joints()[j].state.driven)
-      out.push_back(static_cast<int>(j));
-  }
-  return out;
+std::vector<int> active_joints(const Mechanism& m) {
+    std::vector<int> out;
+    for (size_t j = 0; j < m.joints().size(); ++j) {
+        if (m.joints()[j].state.driven) out.push_back(static_cast<int>(j));
+    }
+    return out;
 }
 
-bool has_active_joint(const Mechanism &m) {
-  return std::any_of(m.joints().begin(), m.joints().end(),
-                     [](const Joint &j) { return j.state.driven; });
+bool has_active_joint(const Mechanism& m) {
+    return std::any_of(m.joints().begin(), m.joints().end(), [](const Joint& j) { return j.state.driven; });
 }
 
-InverseOutcome solve_inverse_in_place(Mechanism &m, SolveReport &report) {
-  require_inverse_inputs(m);
-  return InverseSolver(m, report).run();
+InverseOutcome solve_inverse_in_place(Mechanism& m, SolveReport& report) {
+    require_inverse_inputs(m);
+    return InverseSolver(m, report).run();
 }
 
-InverseOutcome query_inverse(Mechanism &m, const Target &target,
-                             std::vector<double> &values) {
-  m.check_target(target);
-  if (!has_active_joint(m)) {
-    throw Error(ErrorCode::InvalidState,
-                "the mechanism has no active (driven) joint for inverse mode "
-                "to move; set a drive first");
-  }
-  // Everything an inverse solve touches, saved and put back: poses, joint
-  // states, report, targets.
-  std::vector<Pose> poses;
-  for (const Body &b : m.bodies())
-    poses.push_back(b.pose);
-  std::vector<JointState> states;
-  for (const Joint &j : m.joints())
-    states.push_back(j.state);
-  const SolveReport saved_report = m.report();
-  std::vector<Target> targets{target};
-  m.swap_targets(targets);
-
-  SolveReport scratch;
-  InverseOutcome outcome;
-  try {
-    outcome = InverseSolver(m, scratch).run();
-    values.clear();
-    for (int j : active_joints(m))
-      values.push_back(m.joints()[j].state.value);
-  } catch (...) {
+InverseOutcome query_inverse(Mechanism& m, const Target& target, std::vector<double>& values) {
+    m.check_target(target);
+    if (!has_active_joint(m)) {
+        throw Error(ErrorCode::InvalidState, "the mechanism has no active (driven) joint for inverse mode to move; set a drive first");
+    }
+    // Everything an inverse solve touches, saved and put back: poses, joint states, report, targets.
+    std::vector<Pose> poses;
+    for (const Body& b : m.bodies()) poses.push_back(b.pose);
+    std::vector<JointState> states;
+    for (const Joint& j : m.joints()) states.push_back(j.state);
+    const SolveReport saved_report = m.report();
+    std::vector<Target> targets{target};
     m.swap_targets(targets);
-    throw;
-  }
-  m.swap_targets(targets);
-  for (size_t b = 0; b < poses.size(); ++b)
-    m.mutable_bodies()[b].pose = poses[b];
-  for (size_t j = 0; j < states.size(); ++j)
-    m.mutable_joints()[j].state = states[j];
-  m.mutable_report() = saved_report;
-  return outcome;
+
+    SolveReport scratch;
+    InverseOutcome outcome;
+    try {
+        outcome = InverseSolver(m, scratch).run();
+        values.clear();
+        for (int j : active_joints(m)) values.push_back(m.joints()[j].state.value);
+    } catch (...) {
+        m.swap_targets(targets);
+        throw;
+    }
+    m.swap_targets(targets);
+    for (size_t b = 0; b < poses.size(); ++b) m.mutable_bodies()[b].pose = poses[b];
+    for (size_t j = 0; j < states.size(); ++j) m.mutable_joints()[j].state = states[j];
+    m.mutable_report() = saved_report;
+    return outcome;
 }
 
-void adopt_active_values_as_drives(Mechanism &m) {
-  for (Joint &joint : m.mutable_joints()) {
-    if (joint.state.driven)
-      joint.state.drive_request = joint.state.value;
-  }
+void adopt_active_values_as_drives(Mechanism& m) {
+    for (Joint& joint : m.mutable_joints()) {
+        if (joint.state.driven) joint.state.drive_request = joint.state.value;
+    }
 }
 
-} // namespace kj
+}  // namespace kj

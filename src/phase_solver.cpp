@@ -17,7 +17,9 @@ constexpr double kMaxLambda = 1e8;
 PhaseSolver::PhaseSolver(Mechanism& m, SolverWorkspace& ws, SolveReport& report)
     : m_(m), ws_(ws), report_(report), tolerance_(ws.tolerance(m.settings())) {}
 
-PhaseResult PhaseSolver::run(const RowWeights& weights, int iteration_limit) {
+PhaseResult PhaseSolver::run(const RowWeights& weights, int iteration_limit, bool monitor_contraction) {
+    PhaseResult result;
+    double last_step = -1.0;  // the last accepted step's norm
     ResidualNorms norms = evaluate_rows(m_, ws_, weights);
     const int max_iterations = iteration_limit > 0 ? std::min(iteration_limit, m_.settings().max_iterations) : m_.settings().max_iterations;
     bool refactor = !ws_.factor_valid || !(ws_.factor_weights == weights) || ws_.factor_rows_version != m_.rows_version() ||
@@ -37,9 +39,19 @@ PhaseResult PhaseSolver::run(const RowWeights& weights, int iteration_limit) {
             ws_.factor_valid = false;
             break;
         }
+        const double step = ws_.increment.norm();
+        // Steps at the resolution cannot change which root is reached; only larger ones are judged.
+        if (monitor_contraction && last_step >= 0.0 && step > tolerance_ && step > kMaxContraction * last_step) {
+            result.off_branch = true;
+            break;
+        }
         save(ws_.saved_poses, ws_.saved_values);
-        apply_increment();
+        const double scale = apply_increment();
         ++report_.iterations;
+        if (monitor_contraction && scale < 1.0) {
+            result.off_branch = true;
+            break;
+        }
         if (weights.restore_structure) {
             restore_structure();
             refactor = true;
@@ -47,6 +59,8 @@ PhaseResult PhaseSolver::run(const RowWeights& weights, int iteration_limit) {
         const ResidualNorms trial = evaluate_rows(m_, ws_, weights);
         if (std::isfinite(trial.cost) && trial.cost < norms.cost) {
             commit_values();
+            last_step = step;
+            result.travelled += step;
             const double contraction = std::sqrt(trial.cost / norms.cost);
             const double improvement = norms.cost - trial.cost;
             norms = trial;
@@ -69,6 +83,10 @@ PhaseResult PhaseSolver::run(const RowWeights& weights, int iteration_limit) {
                 norms = evaluate_rows(m_, ws_, weights);
                 break;
             }
+            if (fresh && monitor_contraction) {
+                result.off_branch = true;
+                break;
+            }
             if (fresh) {
                 ws_.lambda = std::max(ws_.lambda * 10.0, 1e-12);
                 if (ws_.lambda > kMaxLambda) break;
@@ -77,7 +95,6 @@ PhaseResult PhaseSolver::run(const RowWeights& weights, int iteration_limit) {
             norms = evaluate_rows(m_, ws_, weights);
         }
     }
-    PhaseResult result;
     result.norms = norms;
     result.structure_met = norms.structural <= tolerance_;
     result.drives_met = norms.drive <= tolerance_;
@@ -121,7 +138,7 @@ bool PhaseSolver::factorize(const RowWeights& weights) {
     return true;
 }
 
-void PhaseSolver::apply_increment() {
+double PhaseSolver::apply_increment() {
     const double L = ws_.length_scale;
     double largest_rotation = 0.0, largest_translation = 0.0;
     const int blocks = static_cast<int>(ws_.moving_bodies.size());
@@ -138,6 +155,7 @@ void PhaseSolver::apply_increment() {
         pose.position += scale * ws_.increment.segment<3>(6 * k);
         pose.rotation = (quat_exp((scale / L) * ws_.increment.segment<3>(6 * k + 3)) * pose.rotation).normalized();
     }
+    return scale;
 }
 
 // Gauss-Newton on the joint rows alone: one fresh factorization of them, then chord steps. The phase's

@@ -12,14 +12,25 @@ struct PhaseResult {
     bool structure_met = false;
     bool drives_met = false;
     bool targets_met = false;
+    // With the contraction monitor on: Newton left its contraction region, so the root it would reach
+    // need not be the one the start pose continues to. The caller restores and takes smaller steps.
+    bool off_branch = false;
+    double travelled = 0.0;  // sum of the accepted steps' norms (mm, rotations times the length scale)
     ResidualNorms norms;
 };
+
+// Deuflhard's error-oriented test: from a closed pose, each Newton step must be at most this share of
+// the one before, so the steps sum to at most twice the first (the linearised response to the drive
+// change) and the root reached is the one in the start's contraction ball.
+constexpr double kMaxContraction = 0.5;
 
 class PhaseSolver {
 public:
     PhaseSolver(Mechanism& m, SolverWorkspace& ws, SolveReport& report);
 
-    PhaseResult run(const RowWeights& weights, int iteration_limit = 0);  // 0: the settings' max_iterations
+    // iteration_limit 0: the settings' max_iterations. monitor_contraction: stop with off_branch as
+    // soon as a step is clamped, rejected with a fresh factorization, or contracts less than kMaxContraction.
+    PhaseResult run(const RowWeights& weights, int iteration_limit = 0, bool monitor_contraction = false);
 
     void save(std::vector<Pose>& poses, std::vector<double>& values) const;
     void restore(const std::vector<Pose>& poses, const std::vector<double>& values);
@@ -28,7 +39,7 @@ public:
 private:
     bool met(const ResidualNorms& norms, const RowWeights& weights) const;
     bool factorize(const RowWeights& weights);
-    void apply_increment();
+    double apply_increment();  // returns the scale the per-iteration caps applied (1: none)
     void restore_structure();
     void commit_values();
 

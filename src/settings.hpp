@@ -29,7 +29,8 @@ struct SolveReport {
     Termination termination = Termination::NoSolve;
     int iterations = 0;
     int factorizations = 0;
-    int substeps = 0;
+    int substeps = 0;           // sub-steps that closed (the ones the solve took)
+    int rejected_substeps = 0;  // sub-steps redone smaller because Newton left its contraction region
     int active_limit_count = 0;
     int clamped_drive_count = 0;
     int worst_joint = -1;

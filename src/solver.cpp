@@ -19,20 +19,36 @@ namespace {
 constexpr RowWeights kCompliantWeights{.drive = 1e-6, .restore_structure = true, .stall_ratio = 1e-13};
 constexpr RowWeights kProjectionWeights{.drive = 0.0, .drives_required = false};
 constexpr double kSingularRcond = 1e-14;
+// A predicted step is kept when Newton's total correction is at most this share of the predicted motion.
+constexpr double kPredictionTrust = 0.5;
+// A sub-step Newton cannot show to be on its branch is halved, at most this many times in a row; at
+// that floor it is solved as before the monitor (with its fallbacks for unreachable drives).
+constexpr int kMaxSubstepHalvings = 6;
 
 class StepSolver {
 public:
     StepSolver(Mechanism& m, SolverWorkspace& ws, SolveReport& report) : m_(m), ws_(ws), phase_(m, ws, report) {}
 
     // One sub-step towards ws.step_target. False if the chain could not be closed (pose restored).
-    PhaseResult run() {
+    // `monitor`: the start is closed, and the step is refused (off_branch, everything restored) when
+    // Newton leaves its contraction region, so that the caller can retry with a smaller step.
+    PhaseResult run(bool monitor) {
+        monitor_ = monitor;
         phase_.save(ws_.substep_start_poses, ws_.substep_start_values);
+        for (size_t j = 0; j < m_.joints().size(); ++j) ws_.substep_start_states[j] = m_.joints()[j].state;
         PhaseResult result = try_release_limits();
         if (!result.structure_met || !result.drives_met) result = solve_with_active_set();
+        if (result.off_branch) {
+            phase_.restore(ws_.substep_start_poses, ws_.substep_start_values);
+            for (size_t j = 0; j < m_.joints().size(); ++j) m_.mutable_joints()[j].state = ws_.substep_start_states[j];
+            bump_rows();
+        }
         return result;
     }
 
 private:
+    PhaseResult track() { return phase_.run(kTrackingWeights, 0, monitor_); }
+
     // While limits hold joints, first see whether the drives now pull them back inside.
     PhaseResult try_release_limits() {
         PhaseResult none;
@@ -41,7 +57,7 @@ private:
         for (size_t j = 0; j < active.size(); ++j) active[j] = m_.joints()[j].state.limit_active;
         set_limits_active(m_, nullptr);
         bump_rows();
-        const PhaseResult released = phase_.run(kTrackingWeights);
+        const PhaseResult released = track();
         if (released.structure_met && released.drives_met && !violates_limits()) return released;
         phase_.restore(ws_.substep_start_poses, ws_.substep_start_values);
         set_limits_active(m_, &active);
@@ -53,7 +69,8 @@ private:
         PhaseResult result;
         const int passes = 2 + static_cast<int>(m_.joints().size());
         for (int pass = 0; pass < passes; ++pass) {
-            result = phase_.run(kTrackingWeights);
+            result = track();
+            if (result.off_branch) return result;
             if (!result.structure_met || !result.drives_met) {
                 // The drives conflict with the chain: start again from the last closed pose with compliant drives.
                 phase_.restore(ws_.substep_start_poses, ws_.substep_start_values);
@@ -84,6 +101,7 @@ private:
     Mechanism& m_;
     SolverWorkspace& ws_;
     PhaseSolver phase_;
+    bool monitor_ = false;
 };
 
 // Clamp each drive request into its limits and report how many were clamped.
@@ -98,6 +116,17 @@ int clamp_drive_targets(Mechanism& m) {
         clamped += joint.state.drive_clamped ? 1 : 0;
     }
     return clamped;
+}
+
+// Distance of the current pose from `poses`, in the solver's step norm (mm, rotations times L).
+double pose_distance(const std::vector<Pose>& poses, const Mechanism& m, double length_scale) {
+    double sum = 0.0;
+    for (size_t b = 0; b < poses.size(); ++b) {
+        const Pose& now = m.bodies()[b].pose;
+        const double angle = now.rotation.angularDistance(poses[b].rotation);
+        sum += (now.position - poses[b].position).squaredNorm() + length_scale * length_scale * angle * angle;
+    }
+    return std::sqrt(sum);
 }
 
 int substep_count(const Mechanism& m, const SolverWorkspace& ws) {
@@ -127,9 +156,14 @@ bool solve_predicted(Mechanism& m, SolverWorkspace& ws, SolveReport& report, Res
     // The predicted pose is close enough for Newton to converge fast from a fresh factorization;
     // the previous step's factorization contracts only about 30x per step from there (measured).
     ws.factor_valid = false;
-    const PhaseResult result = phase.run(kTrackingWeights);
+    const double predicted_move = pose_distance(ws.substep_start_poses, m, ws.length_scale);
+    const PhaseResult result = phase.run(kTrackingWeights, 0, true);
     const double slack = ws.tolerance(m.settings()) / ws.length_scale;
-    bool clean = result.structure_met && result.drives_met;
+    // The predictor may only make a step cheaper, never choose its root: Newton must contract from the
+    // prediction, and the correction must be small beside the predicted motion, so that the root is
+    // the one the last closed pose continues to (a solve from there with small sub-steps reaches it).
+    bool clean = !result.off_branch && result.travelled <= kPredictionTrust * predicted_move + phase.tolerance();
+    clean = clean && result.structure_met && result.drives_met;
     for (const Joint& joint : m.joints()) clean = clean && (joint.state.driven || within_limits(joint, joint.state.value, slack));
     if (!clean) {
         phase.restore(ws.substep_start_poses, ws.substep_start_values);
@@ -187,32 +221,47 @@ const SolveReport& solve_forward(Mechanism& m) {
         if (substeps == 1 && solve_predicted(m, ws, report, norms)) {
             final_rows_evaluated = true;
         }
-        for (int s = 1; s <= substeps && !final_rows_evaluated; ++s) {
-            const double t = static_cast<double>(s) / substeps;
+        // Continuation in t from 0 (the start values) to 1 (the targets). From a closed start every
+        // sub-step is monitored; one Newton cannot show on its branch is redone at half the size.
+        const double nominal = 1.0 / substeps;
+        const double floor = std::max(nominal / (1 << kMaxSubstepHalvings), 1.0 / m.settings().max_substeps);
+        bool closed = evaluate_rows(m, ws, kProjectionWeights).structural <= ws.tolerance(m.settings());
+        double t = 0.0, size = nominal;
+        while (!final_rows_evaluated && t < 1.0) {
+            const double t_next = 1.0 - t <= size * (1.0 + 1e-9) ? 1.0 : t + size;
             for (size_t j = 0; j < m.joints().size(); ++j) {
                 const Joint& joint = m.joints()[j];
                 if (!joint.state.driven) continue;
-                ws.step_target[j] = s == substeps ? joint.state.drive_target
-                                                  : start_values[j] + t * (joint.state.drive_target - start_values[j]);
+                ws.step_target[j] = t_next == 1.0 ? joint.state.drive_target
+                                                  : start_values[j] + t_next * (joint.state.drive_target - start_values[j]);
+            }
+            const bool monitor = closed && size > floor * (1.0 + 1e-9);
+            const PhaseResult result = step.run(monitor);
+            if (result.off_branch) {
+                size = std::max(floor, 0.5 * size);
+                ++report.rejected_substeps;
+                continue;
             }
             ++report.substeps;
-            const PhaseResult result = step.run();
+            t = t_next;
             norms = result.norms;
-            final_rows_evaluated = s == substeps;
+            final_rows_evaluated = t == 1.0;
             if (!result.structure_met) {
                 chain_closed = false;
                 break;
             }
             // Once the drives cannot follow, later sub-steps cannot do better: stop at the closest pose.
-            if (!result.drives_met && s < substeps) {
+            if (!result.drives_met && t < 1.0) {
                 for (size_t j = 0; j < m.joints().size(); ++j) {
                     if (m.joints()[j].state.driven) ws.step_target[j] = m.joints()[j].state.drive_target;
                 }
-                norms = step.run().norms;
+                norms = step.run(false).norms;
                 chain_closed = norms.structural <= ws.tolerance(m.settings());
                 final_rows_evaluated = true;
                 break;
             }
+            closed = true;
+            size = std::min(nominal, 2.0 * size);  // a step that held lets the next one grow back
         }
         // The report measures the final targets, not a sub-step's.
         if (!final_rows_evaluated) {

@@ -56,6 +56,7 @@ SolverWorkspace::SolverWorkspace(Mechanism& m) : topology_version_(m.topology_ve
     solve_start_values.resize(joint_count);
     held_limits.assign(joint_count, 0);
     start_states.resize(joint_count);
+    substep_start_states.resize(joint_count);
     pass_start_poses.resize(body_count);
     pass_start_values.resize(joint_count);
     pass_start_states.resize(joint_count);

@@ -63,6 +63,7 @@ public:
     std::vector<double> saved_values, substep_start_values, solve_start_values;
     std::vector<char> held_limits;    // per joint: limits held before a release attempt
     std::vector<JointState> start_states;  // per joint: states at the start of an inverse solve
+    std::vector<JointState> substep_start_states;  // per joint: states at the start of a forward sub-step
     // The start of a pass that is kept only if it improves on where it began (inverse mode).
     std::vector<Pose> pass_start_poses;
     std::vector<double> pass_start_values;
