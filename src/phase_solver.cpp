@@ -11,6 +11,9 @@ constexpr double kMaxRotationPerIteration = 0.35;     // rad: keeps each iterate
 constexpr double kMaxTranslationPerIteration = 0.35;  // times the length scale
 constexpr double kRefactorContraction = 0.03;  // refactor unless an iteration shrinks the residual 30x (measured best on delta19)
 constexpr double kMaxLambda = 1e8;
+// Contraction is judged on steps above this share of the length scale: below it roundoff sets the
+// ratio, and such steps cannot carry the pose to another branch (a larger step after them is judged).
+constexpr double kJudgedStep = 1e-7;
 
 }  // namespace
 
@@ -19,7 +22,7 @@ PhaseSolver::PhaseSolver(Mechanism& m, SolverWorkspace& ws, SolveReport& report)
 
 PhaseResult PhaseSolver::run(const RowWeights& weights, int iteration_limit, bool monitor_contraction) {
     PhaseResult result;
-    double last_step = -1.0;  // the last accepted step's norm
+    double last_step = -1.0, last_fresh_step = -1.0;  // the last accepted steps' norms
     ResidualNorms norms = evaluate_rows(m_, ws_, weights);
     const int max_iterations = iteration_limit > 0 ? std::min(iteration_limit, m_.settings().max_iterations) : m_.settings().max_iterations;
     bool refactor = !ws_.factor_valid || !(ws_.factor_weights == weights) || ws_.factor_rows_version != m_.rows_version() ||
@@ -40,8 +43,15 @@ PhaseResult PhaseSolver::run(const RowWeights& weights, int iteration_limit, boo
             break;
         }
         const double step = ws_.increment.norm();
-        // Steps at the resolution cannot change which root is reached; only larger ones are judged.
-        if (monitor_contraction && last_step >= 0.0 && step > tolerance_ && step > kMaxContraction * last_step) {
+        // A reused factorization's step misjudges the distance to the root, so a fresh step is judged
+        // against the last fresh one; a reused one that fails is first recomputed with a fresh one.
+        const double judged_against = fresh && last_fresh_step >= 0.0 ? last_fresh_step : last_step;
+        if (monitor_contraction && judged_against >= 0.0 && step > kJudgedStep * ws_.length_scale &&
+            step > kMaxContraction * judged_against) {
+            if (!fresh) {
+                refactor = true;
+                continue;
+            }
             result.off_branch = true;
             break;
         }
@@ -60,6 +70,7 @@ PhaseResult PhaseSolver::run(const RowWeights& weights, int iteration_limit, boo
         if (std::isfinite(trial.cost) && trial.cost < norms.cost) {
             commit_values();
             last_step = step;
+            if (fresh) last_fresh_step = step;
             result.travelled += step;
             const double contraction = std::sqrt(trial.cost / norms.cost);
             const double improvement = norms.cost - trial.cost;

@@ -120,3 +120,11 @@ if(KJ_TEST_MUJOCO_INCLUDE AND KJ_TEST_MUJOCO_LIBRARY AND NOT KJ_SANITIZE)
   target_compile_definitions(kj_mjcf_oracle_tests PRIVATE KJ_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
   gtest_discover_tests(kj_mjcf_oracle_tests DISCOVERY_TIMEOUT 60)
 endif()
+
+# Random closed chains against an independent minimal-coordinate reference (scripts/random-mechanisms.sh
+# runs longer seed ranges).
+add_executable(kj_random_mechanisms random/kj_random_mechanisms.cpp random/random_chain.cpp)
+target_include_directories(kj_random_mechanisms PRIVATE ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(kj_random_mechanisms PRIVATE kinematic_joints Eigen3::Eigen)
+target_compile_options(kj_random_mechanisms PRIVATE ${KJ_WARNINGS})
+add_test(NAME random_mechanisms COMMAND kj_random_mechanisms --seeds 0:300 --known ${CMAKE_CURRENT_SOURCE_DIR}/random/known_findings.txt)

@@ -1,0 +1,318 @@
+// Differential test on random closed chains: the library, driven along a smooth sweep, against the
+// minimal-coordinate reference continued in fine sub-steps. Per step: every body's pose agrees, the
+// solve is converged exactly where the reference closes (and, where it cannot, says so with the chain
+// intact), inverse queries for points of the path are reachable with the path's drive values, and
+// two fresh mechanisms give the same bits.
+//
+// Usage: kj_random_mechanisms [--seeds FIRST:END] [--steps N] [--known FILE] [--verbose]. Exit 1 on any
+// disagreement not listed in the known-findings file (seed and step per line).
+#include "kinematic_joints/kj.h"
+#include "random_chain.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+using namespace kjrandom;
+
+namespace {
+
+constexpr double kPoseTolerance = 1e-8;     // mm, and deg for rotations
+constexpr double kDriveTolerance = 1e-9;    // deg or mm, inverse answers where the point moves regularly
+constexpr double kRegularPointSpeed = 1.0;  // mm per deg (or per mm): the smallest singular value called regular
+constexpr double kReferenceSubstep = 0.05;  // deg or mm per reference sub-step
+
+struct Figures {
+    int mechanisms = 0, planar = 0, steps = 0, unreachable_steps = 0, inverse_queries = 0, inverse_regular = 0;
+    int mobility_mismatches = 0, pose_disagreements = 0, branch_changes = 0, converged_mismatches = 0;
+    int broken_chains = 0, inverse_unreachable = 0, inverse_value_disagreements = 0, nondeterministic = 0;
+    long iterations = 0, substeps = 0;
+    double worst_position = 0, worst_rotation = 0, worst_inverse = 0, solve_ms = 0;
+    int disagreements() const {
+        return mobility_mismatches + pose_disagreements + branch_changes + converged_mismatches + broken_chains + inverse_unreachable +
+               inverse_value_disagreements + nondeterministic;
+    }
+};
+
+bool verbose = false;
+// Findings already filed (seed step), read from --known FILE: reported, but they do not fail the run.
+std::set<std::pair<uint64_t, int>> known;
+int new_findings = 0;
+
+void say(const Chain& c, int step, const char* what, double value) {
+    const bool is_known = known.count({c.seed, step}) != 0;
+    new_findings += is_known ? 0 : 1;
+    if (verbose || !is_known) {
+        std::printf("seed %llu step %d: %s (%.3g)%s\n", static_cast<unsigned long long>(c.seed), step, what, value,
+                    is_known ? " [known]" : "");
+    }
+}
+
+void read_known(const char* path) {
+    std::ifstream in(path);
+    std::string line;
+    while (std::getline(in, line)) {
+        if (line.empty() || line[0] == '#') continue;
+        std::istringstream fields(line);
+        unsigned long long seed = 0;
+        int step = 0;
+        if (fields >> seed >> step) known.insert({seed, step});
+    }
+}
+
+kj_vec3 v3(const Vec3& v) { return kj_vec3{v.x(), v.y(), v.z()}; }
+
+kj_mechanism_id build(const Chain& c) {
+    kj_mechanism_id m = KJ_NULL_MECHANISM;
+    if (kj_mechanism_create(&m) != KJ_OK) return KJ_NULL_MECHANISM;
+    for (size_t b = 0; b < c.assembly.size(); ++b) {
+        kj_body_def def;
+        kj_body_def_init(&def, sizeof def);
+        const Quat q(c.assembly[b].linear());
+        def.pose.position = v3(c.assembly[b].translation());
+        def.pose.rotation = kj_quat{q.x(), q.y(), q.z(), q.w()};
+        def.fixed = b == 0;
+        int32_t id = -1;
+        if (kj_mechanism_add_body(m, &def, &id) != KJ_OK) return KJ_NULL_MECHANISM;
+    }
+    static constexpr int32_t kTypes[] = {KJ_JOINT_REVOLUTE, KJ_JOINT_PRISMATIC, KJ_JOINT_SPHERICAL, KJ_JOINT_UNIVERSAL};
+    for (const JointSpec& s : c.joints) {
+        const Eigen::Isometry3d& a = c.assembly[s.body_a];
+        const Eigen::Isometry3d& b = c.assembly[s.body_b];
+        kj_joint_def def;
+        kj_joint_def_init(&def, sizeof def);
+        def.type = kTypes[static_cast<int>(s.type)];
+        def.body_a = s.body_a;
+        def.body_b = s.body_b;
+        def.anchor_a = v3(a.inverse() * s.anchor);
+        def.anchor_b = v3(b.inverse() * s.anchor);
+        def.axis_a = v3(a.linear().transpose() * s.axis);
+        if (s.type == Type::Universal) def.axis_b = v3(b.linear().transpose() * s.secondary_axis);
+        int32_t id = -1;
+        if (kj_mechanism_add_joint(m, &def, &id) != KJ_OK) {
+            std::printf("seed %llu: add_joint failed: %s\n", static_cast<unsigned long long>(c.seed), kj_last_error_message());
+            return KJ_NULL_MECHANISM;
+        }
+    }
+    for (int d : c.drives) kj_joint_set_drive(m, d, 0.0);
+    return m;
+}
+
+std::vector<kj_pose> poses_of(kj_mechanism_id m) {
+    int32_t n = 0;
+    kj_mechanism_get_body_poses(m, nullptr, 0, &n);
+    std::vector<kj_pose> out(n);
+    kj_mechanism_get_body_poses(m, out.data(), n, &n);
+    return out;
+}
+
+// Largest position (mm) and rotation (deg) gaps between the library's and the reference's bodies.
+std::pair<double, double> pose_gap(const std::vector<kj_pose>& lib, const std::vector<Eigen::Isometry3d>& ref) {
+    double position = 0, rotation = 0;
+    for (size_t b = 1; b < ref.size(); ++b) {
+        const Vec3 p(lib[b].position.x, lib[b].position.y, lib[b].position.z);
+        const Quat q(lib[b].rotation.w, lib[b].rotation.x, lib[b].rotation.y, lib[b].rotation.z);
+        position = std::max(position, (p - ref[b].translation()).norm());
+        rotation = std::max(rotation, q.angularDistance(Quat(ref[b].linear())) * 180.0 / M_PI);
+    }
+    return {position, rotation};
+}
+
+// The drive values of the sweep at step k: a smooth, accelerating motion per drive.
+struct Sweep {
+    std::vector<double> speed, acceleration;
+    std::vector<double> at(int k) const {
+        std::vector<double> v(speed.size());
+        for (size_t d = 0; d < v.size(); ++d) v[d] = speed[d] * k + acceleration[d] * k * k;
+        return v;
+    }
+};
+
+Sweep draw_sweep(const Chain& c) {
+    Random rng(c.seed ^ 0x5EEDull);
+    Sweep s;
+    for (size_t d = 0; d < c.drives.size(); ++d) {
+        s.speed.push_back((rng.below(2) ? 1 : -1) * rng.uniform(0.5, 3.0));
+        s.acceleration.push_back(rng.uniform(-0.06, 0.06));
+    }
+    return s;
+}
+
+// The point's rate per unit drive along the reference path, by central differences.
+double smallest_point_speed(const Reference& ref, const Eigen::VectorXd& q, const std::vector<double>& drives, int body,
+                            const Vec3& local) {
+    Eigen::MatrixXd rate(3, static_cast<Eigen::Index>(drives.size()));
+    std::vector<Eigen::Isometry3d> poses;
+    constexpr double h = 1e-4;
+    for (size_t d = 0; d < drives.size(); ++d) {
+        Vec3 ends[2];
+        for (int side = 0; side < 2; ++side) {
+            std::vector<double> moved = drives;
+            moved[d] += side == 0 ? h : -h;
+            Eigen::VectorXd p = q;
+            ref.set_drives(p, moved);
+            if (!ref.close(p, ref.free(), 1e-12)) return 0.0;
+            ref.place(p, poses);
+            ends[side] = poses[body] * local;
+        }
+        rate.col(static_cast<Eigen::Index>(d)) = (ends[0] - ends[1]) / (2 * h);
+    }
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(rate);
+    return svd.singularValues()(svd.singularValues().size() - 1);
+}
+
+void run_mechanism(const Chain& c, int steps, Figures& f) {
+    const kj_mechanism_id m = build(c), twin = build(c);
+    if (m == KJ_NULL_MECHANISM || twin == KJ_NULL_MECHANISM) {
+        ++f.broken_chains;
+        return;
+    }
+    ++f.mechanisms;
+    f.planar += c.planar ? 1 : 0;
+    kj_validation_report v{};
+    kj_mechanism_validate(m, &v);
+    if (v.mobility != c.mobility) {
+        ++f.mobility_mismatches;
+        say(c, 0, "mobility differs from the generator's count", v.mobility);
+    }
+    const Reference ref(c);
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(ref.coordinate_count());
+    const Sweep sweep = draw_sweep(c);
+    Random rng(c.seed ^ 0x1A9Eull);
+    std::vector<Eigen::Isometry3d> ref_poses;
+    std::vector<double> previous = sweep.at(0);
+    for (int k = 1; k <= steps; ++k) {
+        const std::vector<double> drives = sweep.at(k);
+        double change = 0;
+        for (size_t d = 0; d < drives.size(); ++d) change = std::max(change, std::abs(drives[d] - previous[d]));
+        const int substeps = std::max(8, static_cast<int>(std::ceil(change / kReferenceSubstep)));
+        const bool closes = ref.continue_to(q, drives, substeps);
+        ref.place(q, ref_poses);
+
+        // Inverse query from the last step's pose for a point of this step's pose.
+        if (closes && k % 3 == 0) {
+            const int body = 1 + rng.below(static_cast<int>(c.assembly.size()) - 1);
+            const Vec3 local(rng.uniform(-100, 100), rng.uniform(-100, 100), rng.uniform(-100, 100));
+            const Vec3 target = ref_poses[body] * local;
+            std::vector<double> values(drives.size());
+            int32_t reachable = 0;
+            ++f.inverse_queries;
+            kj_mechanism_solve_inverse(m, body, v3(local), v3(target), values.data(), static_cast<int32_t>(values.size()), &reachable);
+            if (!reachable) {
+                ++f.inverse_unreachable;
+                say(c, k, "inverse: a point of the path reported unreachable", 0);
+            }
+            if (smallest_point_speed(ref, q, drives, body, local) >= kRegularPointSpeed) {
+                ++f.inverse_regular;
+                double worst = 0;
+                for (size_t d = 0; d < drives.size(); ++d) worst = std::max(worst, std::abs(values[d] - drives[d]));
+                f.worst_inverse = std::max(f.worst_inverse, worst);
+                if (worst > kDriveTolerance) {
+                    ++f.inverse_value_disagreements;
+                    say(c, k, "inverse: drive values differ from the path's", worst);
+                }
+            }
+        }
+
+        for (kj_mechanism_id id : {m, twin}) {
+            for (size_t d = 0; d < drives.size(); ++d) kj_joint_set_drive(id, c.drives[d], drives[d]);
+        }
+        kj_solve_report r{}, r_twin{};
+        kj_mechanism_solve(m, &r);
+        kj_mechanism_solve(twin, &r_twin);
+        ++f.steps;
+        f.iterations += r.iterations;
+        f.substeps += r.substeps;
+        f.solve_ms += r.solve_time_ms;
+        const std::vector<kj_pose> lib = poses_of(m), lib_twin = poses_of(twin);
+        if (std::memcmp(lib.data(), lib_twin.data(), lib.size() * sizeof(kj_pose)) != 0 || r.iterations != r_twin.iterations) {
+            ++f.nondeterministic;
+            say(c, k, "two fresh mechanisms differ", 0);
+        }
+        if (!closes) {
+            // The reference cannot follow: the library must say so and keep its chain closed.
+            ++f.unreachable_steps;
+            if (r.converged) {
+                ++f.converged_mismatches;
+                say(c, k, "converged where the continued branch cannot close", r.residual_mm);
+            }
+            if (r.structural_residual_mm > 1e-9) {
+                ++f.broken_chains;
+                say(c, k, "chain left open", r.structural_residual_mm);
+            }
+            break;
+        }
+        if (!r.converged) {
+            ++f.converged_mismatches;
+            say(c, k, "not converged where the reference closes", r.residual_mm);
+            break;
+        }
+        const auto [position, rotation] = pose_gap(lib, ref_poses);
+        f.worst_position = std::max(f.worst_position, position);
+        f.worst_rotation = std::max(f.worst_rotation, rotation);
+        if (position > 1e-3) {
+            ++f.branch_changes;
+            say(c, k, "on another branch than the continuation, mm", position);
+            break;
+        }
+        if (position > kPoseTolerance || rotation > kPoseTolerance) {
+            ++f.pose_disagreements;
+            say(c, k, "pose differs from the reference, mm", position);
+        }
+        previous = drives;
+    }
+    kj_mechanism_destroy(m);
+    kj_mechanism_destroy(twin);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    uint64_t first = 0, end = 300;
+    int steps = 24;
+    for (int i = 1; i < argc; ++i) {
+        const std::string arg = argv[i];
+        if (arg == "--seeds" && i + 1 < argc) {
+            const std::string range = argv[++i];
+            const size_t colon = range.find(':');
+            first = std::strtoull(range.substr(0, colon).c_str(), nullptr, 10);
+            end = colon == std::string::npos ? first + 1 : std::strtoull(range.substr(colon + 1).c_str(), nullptr, 10);
+        } else if (arg == "--steps" && i + 1 < argc) {
+            steps = std::atoi(argv[++i]);
+        } else if (arg == "--known" && i + 1 < argc) {
+            read_known(argv[++i]);
+        } else if (arg == "--verbose") {
+            verbose = true;
+        } else {
+            std::fprintf(stderr, "usage: kj_random_mechanisms [--seeds FIRST:END] [--steps N] [--known FILE] [--verbose]\n");
+            return 2;
+        }
+    }
+    const auto start = std::chrono::steady_clock::now();
+    Figures f;
+    for (uint64_t seed = first; seed < end; ++seed) run_mechanism(generate_chain(seed), steps, f);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::printf(
+        "seeds %llu:%llu: %d mechanisms (%d planar), %d steps (%d where the branch cannot close), %d inverse queries (%d regular)\n",
+        static_cast<unsigned long long>(first), static_cast<unsigned long long>(end), f.mechanisms, f.planar, f.steps, f.unreachable_steps,
+        f.inverse_queries, f.inverse_regular);
+    std::printf(
+        "disagreements: %d (mobility %d, pose %d, branch %d, converged %d, open chain %d, inverse unreachable %d, inverse values %d, "
+        "nondeterministic %d)\n",
+        f.disagreements(), f.mobility_mismatches, f.pose_disagreements, f.branch_changes, f.converged_mismatches, f.broken_chains,
+        f.inverse_unreachable, f.inverse_value_disagreements, f.nondeterministic);
+    std::printf(
+        "worst gaps: pose %.2e mm, %.2e deg; inverse %.2e; library per step: %.2f iterations, %.2f sub-steps, %.1f us; %.1f s in all\n",
+        f.worst_position, f.worst_rotation, f.worst_inverse, f.steps ? double(f.iterations) / f.steps : 0.0,
+        f.steps ? double(f.substeps) / f.steps : 0.0, f.steps ? 1000.0 * f.solve_ms / f.steps : 0.0, seconds);
+    std::printf("findings not in the known list: %d\n", new_findings);
+    return new_findings == 0 ? 0 : 1;
+}
