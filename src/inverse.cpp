@@ -42,7 +42,12 @@ public:
         save_start();
         PhaseResult result = with_limits(kTargetWeights, kProximalRounds);
         // Where the point moves slowly per unit of drive, the rounds' holds stop short of the target.
-        if (result.structure_met && !result.targets_met) result = drive_space_newton(m_, ws_, phase_, kProjectionWeights);
+        if (result.structure_met && !result.targets_met) result = refine_in_drive_space();
+        if (!result.structure_met) {
+            // The rounds bent the chain: Newton on the active joints from the closed start keeps it whole.
+            restore_start();
+            result = refine_in_drive_space();
+        }
         if (!result.structure_met || !result.targets_met) {
             // Start again from the closed pose, limits and damping as they were, with compliant targets.
             restore_start();
@@ -50,7 +55,7 @@ public:
             if (!result.structure_met) result = with_limits(kProjectionWeights, 1);
             // The compliant minimum is biased by its soft targets: from there, Newton on the active
             // joints reaches a target the chain allows, and keeps the pose when it is out of reach.
-            if (result.structure_met && !result.targets_met) result = drive_space_newton(m_, ws_, phase_, kProjectionWeights);
+            if (result.structure_met && !result.targets_met) result = refine_in_drive_space();
         }
         if (!result.structure_met) {
             restore_start();
@@ -78,6 +83,23 @@ private:
             ws_.factor_valid = false;
         }
         return result;
+    }
+
+    // Newton on the active joints, then the proximal rounds from where it ended: each of its trials is
+    // closed only to the tolerance, which can leave the point just outside it at an ill-conditioned pose,
+    // and from that close the rounds' holds no longer bias the result.
+    PhaseResult refine_in_drive_space() {
+        const PhaseResult newton = drive_space_newton(m_, ws_, phase_, kProjectionWeights);
+        if (!newton.structure_met || newton.targets_met) return newton;
+        phase_.save(ws_.pass_start_poses, ws_.pass_start_values);
+        for (size_t j = 0; j < m_.joints().size(); ++j) ws_.pass_start_states[j] = m_.joints()[j].state;
+        ws_.factor_valid = false;
+        const PhaseResult polished = with_limits(kTargetWeights, kProximalRounds);
+        if (polished.structure_met && polished.norms.target < newton.norms.target) return polished;
+        phase_.restore(ws_.pass_start_poses, ws_.pass_start_values);
+        for (size_t j = 0; j < m_.joints().size(); ++j) m_.mutable_joints()[j].state = ws_.pass_start_states[j];
+        ws_.factor_valid = false;
+        return newton;
     }
 
     void save_start() {

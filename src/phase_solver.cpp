@@ -11,9 +11,13 @@ constexpr double kMaxRotationPerIteration = 0.35;     // rad: keeps each iterate
 constexpr double kMaxTranslationPerIteration = 0.35;  // times the length scale
 constexpr double kRefactorContraction = 0.03;  // refactor unless an iteration shrinks the residual 30x (measured best on delta19)
 constexpr double kMaxLambda = 1e8;
-// Contraction is judged on steps above this share of the length scale: below it roundoff sets the
-// ratio, and such steps cannot carry the pose to another branch (a larger step after them is judged).
+// Contraction is judged on steps above this share of the length scale and of the first step: below
+// them roundoff and conditioning set the ratio. Such steps cannot carry the pose to another branch on
+// their own, and the travel bound below keeps many of them from wandering there.
 constexpr double kJudgedStep = 1e-7;
+constexpr double kTailShare = 1e-3;
+// With each step at most kMaxContraction of the one before, the steps sum to below this many first steps.
+constexpr double kTravelBound = 1.0 / (1.0 - kMaxContraction);
 
 }  // namespace
 
@@ -22,7 +26,7 @@ PhaseSolver::PhaseSolver(Mechanism& m, SolverWorkspace& ws, SolveReport& report)
 
 PhaseResult PhaseSolver::run(const RowWeights& weights, int iteration_limit, bool monitor_contraction) {
     PhaseResult result;
-    double last_step = -1.0, last_fresh_step = -1.0;  // the last accepted steps' norms
+    double last_step = -1.0, last_fresh_step = -1.0, first_step = -1.0;  // accepted steps' norms
     ResidualNorms norms = evaluate_rows(m_, ws_, weights);
     const int max_iterations = iteration_limit > 0 ? std::min(iteration_limit, m_.settings().max_iterations) : m_.settings().max_iterations;
     bool refactor = !ws_.factor_valid || !(ws_.factor_weights == weights) || ws_.factor_rows_version != m_.rows_version() ||
@@ -44,10 +48,12 @@ PhaseResult PhaseSolver::run(const RowWeights& weights, int iteration_limit, boo
         }
         const double step = ws_.increment.norm();
         // A reused factorization's step misjudges the distance to the root, so a fresh step is judged
-        // against the last fresh one; a reused one that fails is first recomputed with a fresh one.
-        const double judged_against = fresh && last_fresh_step >= 0.0 ? last_fresh_step : last_step;
-        if (monitor_contraction && judged_against >= 0.0 && step > kJudgedStep * ws_.length_scale &&
-            step > kMaxContraction * judged_against) {
+        // against the last fresh one (the first against the first step); a reused one that fails is
+        // first recomputed with a fresh one.
+        const double judged_against = !fresh ? last_step : last_fresh_step >= 0.0 ? last_fresh_step : first_step;
+        const bool judged = step > kJudgedStep * ws_.length_scale && step > kTailShare * first_step;
+        const bool wanders = first_step > 0.0 && result.travelled + step > kTravelBound * first_step + kJudgedStep * ws_.length_scale;
+        if (monitor_contraction && judged_against >= 0.0 && ((judged && step > kMaxContraction * judged_against) || wanders)) {
             if (!fresh) {
                 refactor = true;
                 continue;
@@ -71,6 +77,7 @@ PhaseResult PhaseSolver::run(const RowWeights& weights, int iteration_limit, boo
             commit_values();
             last_step = step;
             if (fresh) last_fresh_step = step;
+            if (first_step < 0.0) first_step = step;
             result.travelled += step;
             const double contraction = std::sqrt(trial.cost / norms.cost);
             const double improvement = norms.cost - trial.cost;

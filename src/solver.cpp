@@ -21,8 +21,10 @@ constexpr RowWeights kProjectionWeights{.drive = 0.0, .drives_required = false};
 constexpr double kSingularRcond = 1e-14;
 // A predicted step is kept when Newton's total correction is at most this share of the predicted motion.
 constexpr double kPredictionTrust = 0.5;
-// A sub-step Newton cannot show to be on its branch is halved, at most this many times in a row; at
-// that floor it is solved as before the monitor (with its fallbacks for unreachable drives).
+// ... or when it is below this share of the length scale: no two branches lie that close but at a
+// singular pose, and where the drives turn the predicted motion itself is that small.
+constexpr double kNegligibleMove = 1e-5;
+// A sub-step Newton cannot show to be on its branch is halved, at most this many times in a row.
 constexpr int kMaxSubstepHalvings = 6;
 
 class StepSolver {
@@ -162,7 +164,7 @@ bool solve_predicted(Mechanism& m, SolverWorkspace& ws, SolveReport& report, Res
     // The predictor may only make a step cheaper, never choose its root: Newton must contract from the
     // prediction, and the correction must be small beside the predicted motion, so that the root is
     // the one the last closed pose continues to (a solve from there with small sub-steps reaches it).
-    bool clean = !result.off_branch && result.travelled <= kPredictionTrust * predicted_move + phase.tolerance();
+    bool clean = !result.off_branch && result.travelled <= kPredictionTrust * predicted_move + kNegligibleMove * ws.length_scale;
     clean = clean && result.structure_met && result.drives_met;
     for (const Joint& joint : m.joints()) clean = clean && (joint.state.driven || within_limits(joint, joint.state.value, slack));
     if (!clean) {
@@ -235,11 +237,13 @@ const SolveReport& solve_forward(Mechanism& m) {
                 ws.step_target[j] = t_next == 1.0 ? joint.state.drive_target
                                                   : start_values[j] + t_next * (joint.state.drive_target - start_values[j]);
             }
-            const bool monitor = closed && size > floor * (1.0 + 1e-9);
-            const PhaseResult result = step.run(monitor);
+            // At the floor the step is solved unmonitored, with the fallbacks for unreachable drives:
+            // near a singular pose (a tangency, a toggle) Newton contracts only linearly, as the test
+            // cannot tell from leaving the branch.
+            const PhaseResult result = step.run(closed && size > floor * (1.0 + 1e-9));
             if (result.off_branch) {
-                size = std::max(floor, 0.5 * size);
                 ++report.rejected_substeps;
+                size = std::max(floor, 0.5 * size);
                 continue;
             }
             ++report.substeps;

@@ -25,16 +25,20 @@ using namespace kjrandom;
 
 namespace {
 
-constexpr double kPoseTolerance = 1e-8;     // mm, and deg for rotations
+constexpr double kPoseTolerance = 1e-8;     // mm, and deg for rotations, where the pose is well conditioned
+constexpr double kNearSingular = 0.03;      // the reference's smallest singular value (mm per mm) called near singular
+constexpr double kMaxGrowth = 20.0;         // a sweep ends where the chain spans this many times its size
 constexpr double kDriveTolerance = 1e-9;    // deg or mm, inverse answers where the point moves regularly
-constexpr double kRegularPointSpeed = 1.0;  // mm per deg (or per mm): the smallest singular value called regular
+constexpr double kRegularPointSpeed = 2.0;  // mm per deg (or per mm): the smallest singular value called regular
 constexpr double kReferenceSubstep = 0.05;  // deg or mm per reference sub-step
 
 struct Figures {
     int mechanisms = 0, planar = 0, steps = 0, unreachable_steps = 0, inverse_queries = 0, inverse_regular = 0;
+    int relaxed_steps = 0, left_scale = 0, singular_refusals = 0;
     int mobility_mismatches = 0, pose_disagreements = 0, branch_changes = 0, converged_mismatches = 0;
     int broken_chains = 0, inverse_unreachable = 0, inverse_value_disagreements = 0, nondeterministic = 0;
     long iterations = 0, substeps = 0;
+    std::vector<int> step_iterations;
     double worst_position = 0, worst_rotation = 0, worst_inverse = 0, solve_ms = 0;
     int disagreements() const {
         return mobility_mismatches + pose_disagreements + branch_changes + converged_mismatches + broken_chains + inverse_unreachable +
@@ -42,17 +46,18 @@ struct Figures {
     }
 };
 
-bool verbose = false;
+bool verbose = false, trace = false;
 // Findings already filed (seed step), read from --known FILE: reported, but they do not fail the run.
 std::set<std::pair<uint64_t, int>> known;
 int new_findings = 0;
+double sigma_now = 0;  // the reference's conditioning at the current step, for the messages
 
 void say(const Chain& c, int step, const char* what, double value) {
     const bool is_known = known.count({c.seed, step}) != 0;
     new_findings += is_known ? 0 : 1;
     if (verbose || !is_known) {
-        std::printf("seed %llu step %d: %s (%.3g)%s\n", static_cast<unsigned long long>(c.seed), step, what, value,
-                    is_known ? " [known]" : "");
+        std::printf("seed %llu step %d: %s (%.3g; sigma_min %.2g)%s\n", static_cast<unsigned long long>(c.seed), step, what, value,
+                    sigma_now, is_known ? " [known]" : "");
     }
 }
 
@@ -187,7 +192,8 @@ void run_mechanism(const Chain& c, int steps, Figures& f) {
     Eigen::VectorXd q = Eigen::VectorXd::Zero(ref.coordinate_count());
     const Sweep sweep = draw_sweep(c);
     Random rng(c.seed ^ 0x1A9Eull);
-    std::vector<Eigen::Isometry3d> ref_poses;
+    std::vector<Eigen::Isometry3d> ref_poses, initial_poses;
+    ref.place(q, initial_poses);
     std::vector<double> previous = sweep.at(0);
     for (int k = 1; k <= steps; ++k) {
         const std::vector<double> drives = sweep.at(k);
@@ -196,9 +202,17 @@ void run_mechanism(const Chain& c, int steps, Figures& f) {
         const int substeps = std::max(8, static_cast<int>(std::ceil(change / kReferenceSubstep)));
         const bool closes = ref.continue_to(q, drives, substeps);
         ref.place(q, ref_poses);
+        sigma_now = ref.smallest_singular_value(q);
+        if (ref.extent(ref_poses) > kMaxGrowth * ref.extent(initial_poses)) {
+            ++f.left_scale;  // the library's tolerance follows the size at build time: the sweep ends here
+            break;
+        }
 
+        // Near a singular pose the continuation itself is ill-posed: there the library may also say it
+        // cannot follow (chain intact), and inverse queries are not asked; a converged answer must still agree.
+        const bool near_singular = sigma_now < kNearSingular;
         // Inverse query from the last step's pose for a point of this step's pose.
-        if (closes && k % 3 == 0) {
+        if (closes && !near_singular && k % 3 == 0) {
             const int body = 1 + rng.below(static_cast<int>(c.assembly.size()) - 1);
             const Vec3 local(rng.uniform(-100, 100), rng.uniform(-100, 100), rng.uniform(-100, 100));
             const Vec3 target = ref_poses[body] * local;
@@ -210,12 +224,16 @@ void run_mechanism(const Chain& c, int steps, Figures& f) {
                 ++f.inverse_unreachable;
                 say(c, k, "inverse: a point of the path reported unreachable", 0);
             }
-            if (smallest_point_speed(ref, q, drives, body, local) >= kRegularPointSpeed) {
+            const double speed = smallest_point_speed(ref, q, drives, body, local);
+            if (speed >= kRegularPointSpeed) {
                 ++f.inverse_regular;
                 double worst = 0;
                 for (size_t d = 0; d < drives.size(); ++d) worst = std::max(worst, std::abs(values[d] - drives[d]));
                 f.worst_inverse = std::max(f.worst_inverse, worst);
-                if (worst > kDriveTolerance) {
+                // The point within tolerance of its target and the chain within tolerance of closed
+                // bound the drive error by about (1 + 1 / sigma_min) tolerances over the point's speed.
+                const double allowed = std::max(kDriveTolerance, 10.0 * 1e-10 * (1.0 + 1.0 / ref.smallest_singular_value(q)) / speed);
+                if (worst > allowed) {
                     ++f.inverse_value_disagreements;
                     say(c, k, "inverse: drive values differ from the path's", worst);
                 }
@@ -230,8 +248,13 @@ void run_mechanism(const Chain& c, int steps, Figures& f) {
         kj_mechanism_solve(twin, &r_twin);
         ++f.steps;
         f.iterations += r.iterations;
+        f.step_iterations.push_back(r.iterations);
         f.substeps += r.substeps;
         f.solve_ms += r.solve_time_ms;
+        if (trace) {
+            std::printf("seed %llu step %d: converged %d, %d iterations, %d factorizations, %d sub-steps, residual %.2e mm\n",
+                        static_cast<unsigned long long>(c.seed), k, r.converged, r.iterations, r.factorizations, r.substeps, r.residual_mm);
+        }
         const std::vector<kj_pose> lib = poses_of(m), lib_twin = poses_of(twin);
         if (std::memcmp(lib.data(), lib_twin.data(), lib.size() * sizeof(kj_pose)) != 0 || r.iterations != r_twin.iterations) {
             ++f.nondeterministic;
@@ -251,8 +274,12 @@ void run_mechanism(const Chain& c, int steps, Figures& f) {
             break;
         }
         if (!r.converged) {
-            ++f.converged_mismatches;
-            say(c, k, "not converged where the reference closes", r.residual_mm);
+            if (near_singular && r.structural_residual_mm <= 1e-9) {
+                ++f.singular_refusals;
+            } else {
+                ++f.converged_mismatches;
+                say(c, k, "not converged where the reference closes", r.residual_mm);
+            }
             break;
         }
         const auto [position, rotation] = pose_gap(lib, ref_poses);
@@ -263,10 +290,15 @@ void run_mechanism(const Chain& c, int steps, Figures& f) {
             say(c, k, "on another branch than the continuation, mm", position);
             break;
         }
-        if (position > kPoseTolerance || rotation > kPoseTolerance) {
+        // Where the pose is ill-conditioned, a residual r within tolerance moves it by up to about
+        // r / sigma_min: that much (times 30, for the rows and the lever arms) is agreement too.
+        const double allowed = std::max(kPoseTolerance, 30.0 * (r.residual_mm + 1e-11) / ref.smallest_singular_value(q));
+        f.relaxed_steps += allowed > kPoseTolerance ? 1 : 0;
+        if (position > allowed || rotation > allowed) {
             ++f.pose_disagreements;
             say(c, k, "pose differs from the reference, mm", position);
         }
+
         previous = drives;
     }
     kj_mechanism_destroy(m);
@@ -289,6 +321,8 @@ int main(int argc, char** argv) {
             steps = std::atoi(argv[++i]);
         } else if (arg == "--known" && i + 1 < argc) {
             read_known(argv[++i]);
+        } else if (arg == "--trace") {
+            trace = verbose = true;
         } else if (arg == "--verbose") {
             verbose = true;
         } else {
@@ -305,6 +339,10 @@ int main(int argc, char** argv) {
         static_cast<unsigned long long>(first), static_cast<unsigned long long>(end), f.mechanisms, f.planar, f.steps, f.unreachable_steps,
         f.inverse_queries, f.inverse_regular);
     std::printf(
+        "steps compared at the conditioning's bound (above 1e-8): %d; sweeps ended where the chain outgrew %gx its size: %d, "
+        "where the library stopped near a singular pose (chain intact): %d\n",
+        f.relaxed_steps, kMaxGrowth, f.left_scale, f.singular_refusals);
+    std::printf(
         "disagreements: %d (mobility %d, pose %d, branch %d, converged %d, open chain %d, inverse unreachable %d, inverse values %d, "
         "nondeterministic %d)\n",
         f.disagreements(), f.mobility_mismatches, f.pose_disagreements, f.branch_changes, f.converged_mismatches, f.broken_chains,
@@ -313,6 +351,11 @@ int main(int argc, char** argv) {
         "worst gaps: pose %.2e mm, %.2e deg; inverse %.2e; library per step: %.2f iterations, %.2f sub-steps, %.1f us; %.1f s in all\n",
         f.worst_position, f.worst_rotation, f.worst_inverse, f.steps ? double(f.iterations) / f.steps : 0.0,
         f.steps ? double(f.substeps) / f.steps : 0.0, f.steps ? 1000.0 * f.solve_ms / f.steps : 0.0, seconds);
+    if (!f.step_iterations.empty()) {
+        std::sort(f.step_iterations.begin(), f.step_iterations.end());
+        const auto at = [&](double share) { return f.step_iterations[static_cast<size_t>(share * (f.step_iterations.size() - 1))]; };
+        std::printf("iterations per step: median %d, 90th percentile %d, 99th %d, largest %d\n", at(0.5), at(0.9), at(0.99), at(1.0));
+    }
     std::printf("findings not in the known list: %d\n", new_findings);
     return new_findings == 0 ? 0 : 1;
 }

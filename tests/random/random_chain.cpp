@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace kjrandom {
 
@@ -264,6 +265,27 @@ bool Reference::close(Eigen::VectorXd& q, const std::vector<char>& free, double 
     return r.cwiseAbs().maxCoeff() <= tolerance_mm;
 }
 
+double Reference::smallest_singular_value(const Eigen::VectorXd& q) const {
+    Eigen::MatrixXd j = closure_jacobian(q, free_);
+    int column = 0;
+    for (size_t joint = 0; joint + 1 < chain_.joints.size(); ++joint) {
+        for (int k = 0; k < freedoms(chain_.joints[joint].type); ++k) {
+            if (!free_[offset_[joint] + k]) continue;
+            if (chain_.joints[joint].type != Type::Prismatic) j.col(column) /= length_scale_;
+            ++column;
+        }
+    }
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(j);
+    return svd.singularValues()(svd.singularValues().size() - 1);
+}
+
+double Reference::extent(const std::vector<Eigen::Isometry3d>& poses) const {
+    double largest = 0.0;
+    for (const Eigen::Isometry3d& p : poses) largest = std::max(largest, p.translation().norm());
+    for (const JointSpec& s : chain_.joints) largest = std::max(largest, s.anchor.norm());
+    return largest;
+}
+
 void Reference::set_drives(Eigen::VectorXd& q, const std::vector<double>& drive_values) const {
     for (size_t d = 0; d < chain_.drives.size(); ++d) {
         const int joint = chain_.drives[d];
@@ -281,7 +303,9 @@ bool Reference::continue_to(Eigen::VectorXd& q, const std::vector<double>& drive
         for (size_t d = 0; d < now.size(); ++d) now[d] = from[d] + (drive_values[d] - from[d]) * s / substeps;
         Eigen::VectorXd next = q;
         set_drives(next, now);
-        if (!close(next, free_, 1e-11)) return false;
+        // 1e-11 mm, or what doubles resolve where a slider has run far out.
+        const double tolerance = std::max(1e-11, 64 * std::numeric_limits<double>::epsilon() * (1000.0 + next.cwiseAbs().maxCoeff()));
+        if (!close(next, free_, tolerance)) return false;
         q = next;
     }
     return true;

@@ -78,6 +78,11 @@ public:
     // (q left at the last closed sub-step) where the chain cannot follow.
     bool continue_to(Eigen::VectorXd& q, const std::vector<double>& drive_values, int substeps) const;
     void set_drives(Eigen::VectorXd& q, const std::vector<double>& drive_values) const;
+    // Smallest singular value of the closure Jacobian in the free coordinates, angles taken as mm of
+    // arc at the length scale: how far a residual of 1 mm can move the pose.
+    double smallest_singular_value(const Eigen::VectorXd& q) const;
+    // Largest distance of a body origin or joint anchor from the world origin.
+    double extent(const std::vector<Eigen::Isometry3d>& poses) const;
     const std::vector<char>& free() const { return free_; }
 
 private:
