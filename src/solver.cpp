@@ -36,6 +36,9 @@ public:
     // Newton leaves its contraction region, so that the caller can retry with a smaller step.
     PhaseResult run(bool monitor) {
         monitor_ = monitor;
+        // The monitor's first step must be the exact Newton step at the closed start (the linearised
+        // response to the drive change): a reused factorization's would not bound where the root lies.
+        if (monitor) bump_rows();
         phase_.save(ws_.substep_start_poses, ws_.substep_start_values);
         for (size_t j = 0; j < m_.joints().size(); ++j) ws_.substep_start_states[j] = m_.joints()[j].state;
         PhaseResult result = try_release_limits();
