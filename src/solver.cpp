@@ -128,8 +128,10 @@ double pose_distance(const std::vector<Pose>& poses, const Mechanism& m, double 
     double sum = 0.0;
     for (size_t b = 0; b < poses.size(); ++b) {
         const Pose& now = m.bodies()[b].pose;
-        const double angle = now.rotation.angularDistance(poses[b].rotation);
-        sum += (now.position - poses[b].position).squaredNorm() + length_scale * length_scale * angle * angle;
+        // Twice the quaternions' chord is the rotation angle to second order, without trigonometry.
+        const double side = now.rotation.coeffs().dot(poses[b].rotation.coeffs()) < 0.0 ? -1.0 : 1.0;
+        const double angle_sq = 4.0 * (now.rotation.coeffs() - side * poses[b].rotation.coeffs()).squaredNorm();
+        sum += (now.position - poses[b].position).squaredNorm() + length_scale * length_scale * angle_sq;
     }
     return std::sqrt(sum);
 }
@@ -230,7 +232,7 @@ const SolveReport& solve_forward(Mechanism& m) {
         // sub-step is monitored; one Newton cannot show on its branch is redone at half the size.
         const double nominal = 1.0 / substeps;
         const double floor = std::max(nominal / (1 << kMaxSubstepHalvings), 1.0 / m.settings().max_substeps);
-        bool closed = evaluate_rows(m, ws, kProjectionWeights).structural <= ws.tolerance(m.settings());
+        bool closed = !final_rows_evaluated && evaluate_rows(m, ws, kProjectionWeights).structural <= ws.tolerance(m.settings());
         double t = 0.0, size = nominal;
         while (!final_rows_evaluated && t < 1.0) {
             const double t_next = 1.0 - t <= size * (1.0 + 1e-9) ? 1.0 : t + size;
