@@ -171,6 +171,11 @@ void Mechanism::set_body_fixed(int body, bool fixed) {
         fail(ErrorCode::OutOfRange, "body = " + std::to_string(body) + " is not a body of this mechanism");
     }
     if (bodies_[body].fixed == fixed) return;
+    // A target's rows live on a moving body's block: a pinned body would have none to write.
+    if (fixed && std::any_of(targets_.begin(), targets_.end(), [&](const Target& t) { return t.body == body; })) {
+        fail(ErrorCode::InvalidState, "body '" + bodies_[body].name + "' (" + std::to_string(body) +
+                                          ") has a target; clear it with kj_mechanism_clear_target before fixing the body");
+    }
     bodies_[body].fixed = fixed;
     ++topology_version_;  // the moving bodies, and so the pattern, change
     ++rows_version_;
