@@ -13,20 +13,44 @@ namespace {
 
 [[noreturn]] void fail(ErrorCode code, const std::string& message) { throw Error(code, message); }
 
-void require_finite(const Vec3& v, const std::string& what) {
-    if (!all_finite(v)) fail(ErrorCode::InvalidArgument, what + " has a non-finite component");
+void require_value(double x, const std::string& what) {
+    if (!std::isfinite(x)) fail(ErrorCode::InvalidArgument, what + " is not finite");
+    if (std::abs(x) > kMaxMagnitude) {
+        fail(ErrorCode::InvalidArgument, what + " = " + std::to_string(x) + " is beyond the accepted range of +-1e+09 (mm, or rad for an angle)");
+    }
 }
 
-void require_direction(const Vec3& v, const std::string& what) {
-    require_finite(v, what);
-    if (v.norm() < 1e-12) fail(ErrorCode::InvalidArgument, what + " is a zero vector; it must give a direction");
+// Positions, anchors and points: finite and within +-kMaxMagnitude, so that no norm or product overflows.
+void require_finite(const Vec3& v, const std::string& what) {
+    if (!all_finite(v)) fail(ErrorCode::InvalidArgument, what + " has a non-finite component");
+    if (v.cwiseAbs().maxCoeff() > kMaxMagnitude) {
+        fail(ErrorCode::InvalidArgument, what + " has a component beyond the accepted range of +-1e+09 mm");
+    }
+}
+
+// Directions and quaternions may have any finite length: scaling by the largest component first
+// keeps their norm from overflowing (1e200) or underflowing.
+template <typename Vector>
+Vector unit_or_fail(const Vector& v, const std::string& what, const char* zero_message) {
+    if (!v.allFinite()) fail(ErrorCode::InvalidArgument, what + " has a non-finite component");
+    const double largest = v.cwiseAbs().maxCoeff();
+    const Vector scaled = largest > 0.0 ? Vector(v / largest) : v;
+    if (largest == 0.0 || scaled.norm() * largest < 1e-300) fail(ErrorCode::InvalidArgument, what + zero_message);
+    return scaled.normalized();
+}
+
+Vec3 checked_direction(const Vec3& v, const std::string& what) {
+    return unit_or_fail(v, what, " is a zero vector; it must give a direction");
 }
 
 Quat checked_rotation(const Quat& q, const std::string& what) {
-    if (!q.coeffs().allFinite()) fail(ErrorCode::InvalidArgument, what + " has a non-finite component");
-    const double norm = q.norm();
-    if (norm < 1e-12) fail(ErrorCode::InvalidArgument, what + " is a zero quaternion");
-    return Quat(q.coeffs() / norm);
+    return Quat(unit_or_fail(Eigen::Vector4d(q.coeffs()), what, " is a zero quaternion"));
+}
+
+void require_limits(double lower, double upper) {
+    require_value(lower, "lower_limit");
+    require_value(upper, "upper_limit");
+    if (lower > upper) fail(ErrorCode::InvalidArgument, "lower_limit is above upper_limit");
 }
 
 }  // namespace
@@ -61,23 +85,26 @@ int Mechanism::add_joint(const JointSpec& spec) {
     require_finite(spec.anchor_a, "anchor_a");
     require_finite(spec.anchor_b, "anchor_b");
     const JointTypeOps& ops = joint_type_ops(spec.type);
-    if (spec.type != JointType::Spherical) require_direction(spec.axis_a, "axis_a");
+    // The geometry is frozen from unit axes; the spec keeps what the caller gave.
+    JointSpec unit_spec = spec;
+    if (spec.type != JointType::Spherical) unit_spec.axis_a = checked_direction(spec.axis_a, "axis_a");
     if (spec.type == JointType::Universal) {
-        require_direction(spec.axis_b, "axis_b (the universal joint's secondary axis)");
-    } else {
-        require_finite(spec.axis_b, "axis_b");
+        unit_spec.axis_b = checked_direction(spec.axis_b, "axis_b (the universal joint's secondary axis)");
+    } else if (!all_finite(spec.axis_b)) {
+        fail(ErrorCode::InvalidArgument, "axis_b has a non-finite component");
+    } else if (spec.axis_b != Vec3::Zero()) {
+        unit_spec.axis_b = checked_direction(spec.axis_b, "axis_b");
     }
-    if (!std::isfinite(spec.value_at_assembly)) fail(ErrorCode::InvalidArgument, "value_at_assembly is not finite");
-    if (spec.use_limits) {
-        if (!ops.drivable) fail(ErrorCode::InvalidArgument, std::string("limits apply to revolute and prismatic joints, not ") + ops.name);
-        if (!std::isfinite(spec.lower_limit) || !std::isfinite(spec.upper_limit)) fail(ErrorCode::InvalidArgument, "joint limits must be finite");
-        if (spec.lower_limit > spec.upper_limit) fail(ErrorCode::InvalidArgument, "lower_limit is above upper_limit");
+    require_value(spec.value_at_assembly, "value_at_assembly");
+    require_limits(spec.lower_limit, spec.upper_limit);
+    if (spec.use_limits && !ops.drivable) {
+        fail(ErrorCode::InvalidArgument, std::string("limits apply to revolute and prismatic joints, not ") + ops.name);
     }
     if (!spec.name.empty() && find_joint(spec.name) != -1) fail(ErrorCode::DuplicateName, "a joint named '" + spec.name + "' already exists");
 
     Joint joint;
     joint.spec = spec;
-    ops.freeze(spec, frame(spec.body_a), frame(spec.body_b), joint.geometry);
+    ops.freeze(unit_spec, frame(spec.body_a), frame(spec.body_b), joint.geometry);
     joint.state.value = spec.value_at_assembly;
     joints_.push_back(joint);
     ++topology_version_;
@@ -108,7 +135,7 @@ void Mechanism::require_joint(int joint) const {
 
 void Mechanism::set_drive(int joint, double value) {
     require_joint(joint);
-    if (!std::isfinite(value)) fail(ErrorCode::InvalidArgument, "drive value is not finite");
+    require_value(value, "the drive value");
     Joint& j = joints_[joint];
     if (!joint_type_ops(j.spec.type).drivable) {
         fail(ErrorCode::InvalidState, std::string("joint '") + j.spec.name + "' is " + joint_type_ops(j.spec.type).name +
@@ -131,11 +158,8 @@ void Mechanism::clear_drive(int joint) {
 void Mechanism::set_limits(int joint, bool enabled, double lower, double upper) {
     require_joint(joint);
     Joint& j = joints_[joint];
-    if (enabled) {
-        if (!joint_type_ops(j.spec.type).drivable) fail(ErrorCode::InvalidState, "limits apply to revolute and prismatic joints only");
-        if (!std::isfinite(lower) || !std::isfinite(upper)) fail(ErrorCode::InvalidArgument, "joint limits must be finite");
-        if (lower > upper) fail(ErrorCode::InvalidArgument, "lower limit is above upper limit");
-    }
+    require_limits(lower, upper);  // kept even when not in use, so checked even then
+    if (enabled && !joint_type_ops(j.spec.type).drivable) fail(ErrorCode::InvalidState, "limits apply to revolute and prismatic joints only");
     j.spec.use_limits = enabled;
     j.spec.lower_limit = lower;
     j.spec.upper_limit = upper;
@@ -185,7 +209,9 @@ void Mechanism::set_settings(const SolverSettings& s) {
     if (s.max_iterations < 1 || s.max_iterations > 100000) fail(ErrorCode::InvalidArgument, "max_iterations must be in 1 .. 100000");
     if (!std::isfinite(s.damping) || s.damping < 0.0 || s.damping > 1e6) fail(ErrorCode::InvalidArgument, "damping must be finite, in 0 .. 1e6");
     if (!std::isfinite(s.tolerance_mm) || s.tolerance_mm <= 0.0) fail(ErrorCode::InvalidArgument, "tolerance_mm must be finite and positive");
-    if (!std::isfinite(s.length_scale_mm) || s.length_scale_mm < 0.0) fail(ErrorCode::InvalidArgument, "length_scale_mm must be finite and >= 0 (0 = automatic)");
+    if (!std::isfinite(s.length_scale_mm) || s.length_scale_mm < 0.0 || s.length_scale_mm > kMaxMagnitude) {
+        fail(ErrorCode::InvalidArgument, "length_scale_mm must be in 0 .. 1e+09 (0 = automatic)");
+    }
     if (!std::isfinite(s.max_drive_step_rad) || s.max_drive_step_rad <= 0.0) fail(ErrorCode::InvalidArgument, "max_drive_step_deg must be finite and positive");
     if (!std::isfinite(s.max_drive_step_mm) || s.max_drive_step_mm < 0.0) fail(ErrorCode::InvalidArgument, "max_drive_step_mm must be finite and >= 0 (0 = automatic)");
     if (s.max_substeps < 1) fail(ErrorCode::InvalidArgument, "max_substeps must be at least 1");

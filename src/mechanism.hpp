@@ -28,6 +28,11 @@ struct Target {
 
 class SolverWorkspace;
 
+// Every number that comes in (positions, anchors, targets, drive values, limits; mm, deg or rad) lies
+// within +-kMaxMagnitude: far beyond any mechanism (1000 km, or 160 million turns), and far enough
+// inside double's range that no norm or product of two overflows.
+constexpr double kMaxMagnitude = 1e9;
+
 class Mechanism {
 public:
     Mechanism();

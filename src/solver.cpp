@@ -288,10 +288,11 @@ const SolveReport& solve_forward(Mechanism& m) {
     report.worst_joint = norms.worst_joint;
     report.singularity_measure = std::sqrt(std::max(0.0, ws.last_tracking_rcond));
     for (const Joint& joint : m.joints()) report.active_limit_count += joint.state.limit_active ? 1 : 0;
-    report.converged = chain_closed && norms.structural <= tolerance && norms.drive <= tolerance;
+    const bool finite = std::isfinite(norms.structural) && std::isfinite(norms.drive) && std::isfinite(tolerance);
+    report.converged = finite && chain_closed && norms.structural <= tolerance && norms.drive <= tolerance;
     if (report.converged) {
         report.termination = Termination::Converged;
-    } else if (!chain_closed || norms.structural > tolerance) {
+    } else if (!finite || !chain_closed || norms.structural > tolerance) {
         report.termination = Termination::Failed;
     } else {
         report.termination = ws.last_tracking_rcond < kSingularRcond ? Termination::Singular : Termination::Unreachable;

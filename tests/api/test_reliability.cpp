@@ -2,7 +2,9 @@
 // and leaves the mechanism as it was, or gives a finite, honest answer.
 #include "support.hpp"
 
+#include <cmath>
 #include <limits>
+#include <string>
 
 namespace kjtest {
 namespace {
@@ -39,6 +41,79 @@ TEST(Reliability, PinningEveryBodyAfterATargetIsRefused) {
     EXPECT_EQ(kj_body_set_fixed(f.m, f.fb.rocker, 1), KJ_ERROR_INVALID_STATE);
     kj_solve_report r{};
     EXPECT_EQ(kj_mechanism_solve(f.m, &r), KJ_OK) << kj_last_error_message();
+}
+
+int32_t add_body(kj_mechanism_id m, kj_quat rotation, kj_vec3 position = kj_vec3{0, 0, 0}, kj_status expected = KJ_OK) {
+    kj_body_def def;
+    kj_body_def_init(&def, sizeof def);
+    def.pose.position = position;
+    def.pose.rotation = rotation;
+    int32_t id = -1;
+    EXPECT_EQ(kj_mechanism_add_body(m, &def, &id), expected) << kj_last_error_message();
+    return id;
+}
+
+// A crank about `axis` (any length), driven to 30 deg: its body must turn by 30 deg about the unit axis.
+double crank_turn_deg(kj_vec3 axis) {
+    MechanismHandle m;
+    const int32_t crank = add_body(m, kj_quat{0, 0, 0, 1});
+    kj_joint_def def;
+    kj_joint_def_init(&def, sizeof def);
+    def.type = KJ_JOINT_REVOLUTE;
+    def.body_a = KJ_WORLD;
+    def.body_b = crank;
+    def.axis_a = axis;
+    int32_t joint = -1;
+    EXPECT_EQ(kj_mechanism_add_joint(m, &def, &joint), KJ_OK) << kj_last_error_message();
+    EXPECT_EQ(kj_joint_set_drive(m, joint, 30.0), KJ_OK);
+    EXPECT_TRUE(solve(m).converged);
+    const Quat q = pose_of(m, crank).rotation;
+    return 2.0 * std::atan2(q.vec().norm(), q.w()) / kDeg;
+}
+
+TEST(Reliability, HugeButFiniteDirectionsNormaliseExactly) {
+    MechanismHandle m;
+    const int32_t b = add_body(m, kj_quat{1e200, 0, 0, 1e200});
+    const Quat q = pose_of(m, b).rotation;
+    EXPECT_NEAR(q.norm(), 1.0, 1e-15);
+    EXPECT_NEAR(q.x(), std::sqrt(0.5), 1e-15);
+    EXPECT_NEAR(q.w(), std::sqrt(0.5), 1e-15);
+    EXPECT_NEAR(crank_turn_deg(kj_vec3{0, 0, 1e200}), 30.0, 1e-9);
+    EXPECT_NEAR(crank_turn_deg(kj_vec3{0, 0, 1e-100}), 30.0, 1e-9);
+    kj_pose p{};
+    KJ_ASSERT_OK(kj_body_get_pose(m, b, &p));
+    p.rotation = kj_quat{0, 1e300, 0, 0};
+    KJ_ASSERT_OK(kj_body_set_pose(m, b, &p));
+    EXPECT_NEAR(pose_of(m, b).rotation.y(), 1.0, 1e-15);
+}
+
+TEST(Reliability, NumbersBeyondTheAcceptedRangeAreRefusedWithTheLimit) {
+    MechanismHandle m;
+    add_body(m, kj_quat{0, 0, 0, 1}, kj_vec3{1e300, 0, 0}, KJ_ERROR_INVALID_ARGUMENT);
+    EXPECT_NE(std::string(kj_last_error_message()).find("1e+09"), std::string::npos) << kj_last_error_message();
+    FourBar f;
+    kj_pose frame{};
+    KJ_ASSERT_OK(kj_body_get_pose(f.m, f.fb.frame, &frame));
+    const std::vector<kj_pose> before = all_poses(f.m);
+    frame.position.x = 1e300;
+    EXPECT_EQ(kj_body_set_pose(f.m, f.fb.frame, &frame), KJ_ERROR_INVALID_ARGUMENT);
+    EXPECT_TRUE(same_bits(before, all_poses(f.m)));
+    kj_joint_def def;
+    kj_joint_def_init(&def, sizeof def);
+    def.type = KJ_JOINT_SPHERICAL;
+    def.body_a = f.fb.crank;
+    def.body_b = f.fb.rocker;
+    def.anchor_a = kj_vec3{0, 0, 1e300};
+    int32_t joint = -1;
+    EXPECT_EQ(kj_mechanism_add_joint(f.m, &def, &joint), KJ_ERROR_INVALID_ARGUMENT);
+    EXPECT_EQ(kj_joint_set_drive(f.m, f.fb.ground_crank, 1e300), KJ_ERROR_INVALID_ARGUMENT);
+    EXPECT_EQ(kj_mechanism_set_target(f.m, f.fb.coupler, kj_vec3{0, 0, 0}, kj_vec3{1e300, 0, 0}), KJ_ERROR_INVALID_ARGUMENT);
+    // Limits are checked whether or not they are in use.
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_EQ(kj_joint_set_limits(f.m, f.fb.rocker_ground, 0, nan, 10.0), KJ_ERROR_INVALID_ARGUMENT);
+    EXPECT_EQ(kj_joint_set_limits(f.m, f.fb.rocker_ground, 0, 20.0, 10.0), KJ_ERROR_INVALID_ARGUMENT);
+    EXPECT_TRUE(same_bits(before, all_poses(f.m)));
+    EXPECT_TRUE(solve(f.m).converged);
 }
 
 }  // namespace

@@ -164,7 +164,9 @@ static void test_bad_input(void) {
     joint.lower_limit = 10;
     joint.upper_limit = -10;
     CHECK_FAILS(kj_mechanism_add_joint(m, &joint, &index), KJ_ERROR_INVALID_ARGUMENT);
-    joint.use_limits = 0;
+    joint.use_limits = 0; /* limits are checked even when not in use */
+    CHECK_FAILS(kj_mechanism_add_joint(m, &joint, &index), KJ_ERROR_INVALID_ARGUMENT);
+    joint.lower_limit = joint.upper_limit = 0;
     joint.type = KJ_JOINT_UNIVERSAL;
     CHECK_FAILS(kj_mechanism_add_joint(m, &joint, &index), KJ_ERROR_INVALID_ARGUMENT);
     joint.type = KJ_JOINT_REVOLUTE;
