@@ -206,15 +206,24 @@ void Mechanism::set_body_fixed(int body, bool fixed) {
 }
 
 void Mechanism::set_settings(const SolverSettings& s) {
-    if (s.max_iterations < 1 || s.max_iterations > 100000) fail(ErrorCode::InvalidArgument, "max_iterations must be in 1 .. 100000");
+    // The ranges bound one solve's work (docs/c-api.md): at most 7 x max_substeps sub-step attempts
+    // (each accepted one with at most six halvings before it), each of a bounded number of phases of
+    // at most max_iterations iterations.
+    if (s.max_iterations < 1 || s.max_iterations > kMaxIterationsSetting) fail(ErrorCode::InvalidArgument, "max_iterations must be in 1 .. 1000");
     if (!std::isfinite(s.damping) || s.damping < 0.0 || s.damping > 1e6) fail(ErrorCode::InvalidArgument, "damping must be finite, in 0 .. 1e6");
-    if (!std::isfinite(s.tolerance_mm) || s.tolerance_mm <= 0.0) fail(ErrorCode::InvalidArgument, "tolerance_mm must be finite and positive");
+    if (!std::isfinite(s.tolerance_mm) || s.tolerance_mm <= 0.0 || s.tolerance_mm > 1e3) {
+        fail(ErrorCode::InvalidArgument, "tolerance_mm must be in (0, 1000] mm");
+    }
     if (!std::isfinite(s.length_scale_mm) || s.length_scale_mm < 0.0 || s.length_scale_mm > kMaxMagnitude) {
         fail(ErrorCode::InvalidArgument, "length_scale_mm must be in 0 .. 1e+09 (0 = automatic)");
     }
-    if (!std::isfinite(s.max_drive_step_rad) || s.max_drive_step_rad <= 0.0) fail(ErrorCode::InvalidArgument, "max_drive_step_deg must be finite and positive");
-    if (!std::isfinite(s.max_drive_step_mm) || s.max_drive_step_mm < 0.0) fail(ErrorCode::InvalidArgument, "max_drive_step_mm must be finite and >= 0 (0 = automatic)");
-    if (s.max_substeps < 1) fail(ErrorCode::InvalidArgument, "max_substeps must be at least 1");
+    if (!(s.max_drive_step_rad >= kMinDriveStepRad * (1.0 - 1e-12) && s.max_drive_step_rad <= 2.0 * M_PI)) {
+        fail(ErrorCode::InvalidArgument, "max_drive_step_deg must be in 0.001 .. 360");
+    }
+    if (!(s.max_drive_step_mm == 0.0 || (s.max_drive_step_mm >= kMinDriveStepMm && s.max_drive_step_mm <= kMaxMagnitude))) {
+        fail(ErrorCode::InvalidArgument, "max_drive_step_mm must be 0 (automatic) or in 0.001 .. 1e+09");
+    }
+    if (s.max_substeps < 1 || s.max_substeps > kMaxSubstepsSetting) fail(ErrorCode::InvalidArgument, "max_substeps must be in 1 .. 10000");
     // The workspace caches the backend and the length scale: rebuild it only when they change.
     const bool workspace_changed = s.use_dense_backend != settings_.use_dense_backend || s.length_scale_mm != settings_.length_scale_mm;
     settings_ = s;

@@ -32,6 +32,11 @@ class SolverWorkspace;
 // within +-kMaxMagnitude: far beyond any mechanism (1000 km, or 160 million turns), and far enough
 // inside double's range that no norm or product of two overflows.
 constexpr double kMaxMagnitude = 1e9;
+// Solver settings' ranges, which bound one solve's work.
+constexpr int kMaxIterationsSetting = 1000;
+constexpr int kMaxSubstepsSetting = 10000;
+constexpr double kMinDriveStepRad = 1e-3 * 3.14159265358979323846 / 180.0;  // 0.001 deg
+constexpr double kMinDriveStepMm = 1e-3;
 
 class Mechanism {
 public:

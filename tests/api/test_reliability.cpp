@@ -116,5 +116,35 @@ TEST(Reliability, NumbersBeyondTheAcceptedRangeAreRefusedWithTheLimit) {
     EXPECT_TRUE(solve(f.m).converged);
 }
 
+TEST(Reliability, SettingsOutsideTheirDocumentedRangesAreRefused) {
+    FourBar f;
+    kj_solver_settings good;
+    kj_solver_settings_init(&good, sizeof good);
+    KJ_ASSERT_OK(kj_mechanism_get_solver_settings(f.m, &good));
+    auto refused = [&](auto change) {
+        kj_solver_settings s = good;
+        change(s);
+        const kj_status status = kj_mechanism_set_solver_settings(f.m, &s);
+        kj_solver_settings now;
+        kj_solver_settings_init(&now, sizeof now);
+        kj_mechanism_get_solver_settings(f.m, &now);
+        return status == KJ_ERROR_INVALID_ARGUMENT && now.max_substeps == good.max_substeps &&
+               now.max_drive_step_deg == good.max_drive_step_deg && now.max_iterations == good.max_iterations;
+    };
+    // One solve's work is bounded by these: no setting may make it run for ever.
+    EXPECT_TRUE(refused([](kj_solver_settings& s) { s.max_substeps = 2147483647; }));
+    EXPECT_TRUE(refused([](kj_solver_settings& s) { s.max_drive_step_deg = 1e-300; }));
+    EXPECT_TRUE(refused([](kj_solver_settings& s) { s.max_drive_step_mm = 1e-300; }));
+    EXPECT_TRUE(refused([](kj_solver_settings& s) { s.max_iterations = 100000; }));
+    EXPECT_TRUE(refused([](kj_solver_settings& s) { s.tolerance_mm = 1e300; }));
+    // The edges of the ranges are accepted.
+    kj_solver_settings edge = good;
+    edge.max_substeps = 10000;
+    edge.max_iterations = 1000;
+    edge.max_drive_step_deg = 1e-3;
+    edge.max_drive_step_mm = 1e-3;
+    KJ_ASSERT_OK(kj_mechanism_set_solver_settings(f.m, &edge));
+}
+
 }  // namespace
 }  // namespace kjtest
