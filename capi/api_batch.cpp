@@ -65,7 +65,9 @@ KJ_API kj_status kj_solve_batch(const kj_mechanism_id* mechanisms, int32_t count
         b.errors.assign(count, nullptr);
         const int32_t hardware = static_cast<int32_t>(std::max(1u, std::thread::hardware_concurrency()));
         BatchJob job{b.mechanisms.data(), out, b.errors.data()};
-        WorkerPool::instance().run(count, threads == 0 ? hardware : threads, solve_one, &job);
+        // Each worker is an OS thread kept until kj_shutdown: the pool never grows past the cap.
+        const int32_t workers = std::min<int32_t>(threads == 0 ? hardware : threads, KJ_MAX_BATCH_THREADS);
+        WorkerPool::instance().run(count, workers, solve_one, &job);
         for (int32_t i = 0; i < count; ++i) {
             if (b.errors[i]) std::rethrow_exception(b.errors[i]);  // the first failure, in batch order
         }

@@ -370,6 +370,7 @@ KJ_API kj_status kj_mechanism_save_json(kj_mechanism_id mechanism, char* buffer,
    once. Engines with their own job system may instead call kj_mechanism_solve on distinct mechanisms
    from their own threads. On failure the first failing mechanism's status and message are returned;
    the others were still solved. */
+#define KJ_MAX_BATCH_THREADS 64 /* a larger threads argument uses this many */
 KJ_API kj_status kj_solve_batch(const kj_mechanism_id* mechanisms, int32_t count, int32_t threads, kj_solve_report* out);
 /* Joins the pool's threads (an engine plugin about to be unloaded); the next batch starts them again. */
 KJ_API kj_status kj_shutdown(void);

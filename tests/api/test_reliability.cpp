@@ -3,7 +3,9 @@
 #include "support.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <limits>
+#include <memory>
 #include <string>
 
 namespace kjtest {
@@ -144,6 +146,28 @@ TEST(Reliability, SettingsOutsideTheirDocumentedRangesAreRefused) {
     edge.max_drive_step_deg = 1e-3;
     edge.max_drive_step_mm = 1e-3;
     KJ_ASSERT_OK(kj_mechanism_set_solver_settings(f.m, &edge));
+}
+
+int thread_count() {
+    int n = 0;
+    for (const auto& entry : std::filesystem::directory_iterator("/proc/self/task")) n += entry.is_directory() ? 1 : 0;
+    return n;
+}
+
+TEST(Reliability, BatchThreadsAreCappedAtTheDocumentedMaximum) {
+    KJ_ASSERT_OK(kj_shutdown());
+    const int before = thread_count();
+    std::vector<std::unique_ptr<FourBar>> fleet;
+    std::vector<kj_mechanism_id> ids;
+    for (int k = 0; k < 100; ++k) {
+        fleet.push_back(std::make_unique<FourBar>());
+        ids.push_back(fleet.back()->m);
+    }
+    std::vector<kj_solve_report> reports(ids.size());
+    KJ_ASSERT_OK(kj_solve_batch(ids.data(), static_cast<int32_t>(ids.size()), 30000, reports.data()));
+    EXPECT_LE(thread_count() - before, KJ_MAX_BATCH_THREADS);
+    for (const kj_solve_report& r : reports) EXPECT_TRUE(r.converged);
+    KJ_ASSERT_OK(kj_shutdown());
 }
 
 }  // namespace
