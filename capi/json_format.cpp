@@ -67,6 +67,15 @@ void write(const ordered& value, int indent, std::string& out) {
     }
 }
 
+// An integer field as int32: out-of-range values are errors naming the field, never truncated.
+int32_t checked_int32(const json& v, const std::string& where) {
+    if (!v.is_number_integer()) fail(where, "expected an integer");
+    const bool fits = v.is_number_unsigned() ? v.get<uint64_t>() <= static_cast<uint64_t>(INT32_MAX)
+                                             : v.get<int64_t>() >= INT32_MIN && v.get<int64_t>() <= INT32_MAX;
+    if (!fits) fail(where, v.dump() + " is out of range (-2147483648 .. 2147483647)");
+    return static_cast<int32_t>(v.get<int64_t>());
+}
+
 // The reader's view of one JSON object: typed fields, every key accounted for, errors with a pointer.
 class Reader {
 public:
@@ -96,8 +105,7 @@ public:
     }
     int32_t integer(const char* key, int32_t fallback) const {
         if (!has(key)) return fallback;
-        if (!value_.at(key).is_number_integer()) fail(at(key), "expected an integer");
-        return value_.at(key).get<int32_t>();
+        return checked_int32(value_.at(key), at(key));
     }
     bool boolean(const char* key, bool fallback) const {
         if (!has(key)) return fallback;
@@ -140,7 +148,7 @@ int32_t body_from(const Reader& r, const char* key, kj_mechanism_id m, int32_t b
     if (!r.has(key)) return KJ_WORLD;
     const json& v = r.raw(key);
     if (v.is_number_integer()) {
-        const int32_t index = v.get<int32_t>();
+        const int32_t index = checked_int32(v, r.at(key));
         if (index < -1 || index >= body_count) fail(r.at(key), "no body has index " + std::to_string(index));
         return index;
     }
@@ -260,6 +268,15 @@ void load_json(std::string_view text, kj_mechanism_id m) {
     json root;
     try {
         root = json::parse(text.begin(), text.end());
+    } catch (const json::out_of_range& e) {
+        // A number beyond double's range (1e400): nlohmann quotes the number but not where it is, so
+        // the position is that of the number's first appearance in the text.
+        const std::string what = e.what();
+        const size_t open = what.find('\''), close = what.rfind('\'');
+        const std::string number = open != std::string::npos && close > open ? what.substr(open + 1, close - open - 1) : "";
+        const size_t at = number.empty() ? std::string_view::npos : text.find(number);
+        throw ApiError(KJ_ERROR_PARSE, "malformed JSON" + (at == std::string_view::npos ? std::string() : " at " + line_and_column(text, at + 1)) +
+                                           ": the number " + number + " is beyond the range of a double");
     } catch (const json::parse_error& e) {
         // nlohmann's message names the byte; the sentence after its prefix says what was wrong.
         std::string what = e.what();

@@ -132,6 +132,18 @@ TEST(Json, BadFilesNameThePositionAndCreateNothing) {
     EXPECT_NE(load_error("[1, 2, 3]").find("expected an object"), std::string::npos);
 }
 
+TEST(Json, OutOfRangeNumbersAreErrorsThatNameTheField) {
+    const std::string two_bodies = R"("bodies": [{"name": "a"}, {"name": "b"}])";
+    EXPECT_NE(load_error("{" + two_bodies + R"(, "joints": [{"type": "revolute", "body_a": 4294967296, "body_b": 4294967297}]})")
+                  .find("/joints/0/body_a"),
+              std::string::npos);
+    EXPECT_NE(load_error(R"({"version": 4294967297})").find("/version"), std::string::npos);
+    EXPECT_NE(load_error(R"({"solver": {"max_iterations": 4294967346}})").find("/solver/max_iterations"), std::string::npos);
+    EXPECT_NE(load_error(R"({"solver": {"max_iterations": -9223372036854775807}})").find("/solver/max_iterations"), std::string::npos);
+    // Beyond double's range: the file's parse error, with its position.
+    EXPECT_NE(load_error(R"({"bodies": [{"position": [1e400, 0, 0]}]})").find("line 1"), std::string::npos);
+}
+
 TEST(Json, ArgumentsAreChecked) {
     kj_mechanism_id m = 0;
     EXPECT_EQ(kj_mechanism_load_json(nullptr, 3, &m, nullptr, 0), KJ_ERROR_NULL_POINTER);
