@@ -47,6 +47,31 @@ Quat checked_rotation(const Quat& q, const std::string& what) {
     return Quat(unit_or_fail(Eigen::Vector4d(q.coeffs()), what, " is a zero quaternion"));
 }
 
+// Names are saved to JSON and handed to engines as UTF-8: well-formed sequences only (no overlong
+// forms, no surrogates, nothing above U+10FFFF).
+bool is_utf8(const std::string& text) {
+    const auto* p = reinterpret_cast<const unsigned char*>(text.data());
+    const auto* end = p + text.size();
+    while (p < end) {
+        const unsigned char c = *p;
+        int length = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
+        if (length == 0 || end - p < length) return false;
+        uint32_t code = length == 1 ? c : c & (0x7F >> length);
+        for (int k = 1; k < length; ++k) {
+            if ((p[k] & 0xC0) != 0x80) return false;
+            code = (code << 6) | (p[k] & 0x3F);
+        }
+        static constexpr uint32_t kSmallest[] = {0, 0, 0x80, 0x800, 0x10000};
+        if (code < kSmallest[length] || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) return false;
+        p += length;
+    }
+    return true;
+}
+
+void require_name(const std::string& name, const char* what) {
+    if (!is_utf8(name)) fail(ErrorCode::InvalidArgument, std::string(what) + " is not valid UTF-8");
+}
+
 void require_limits(double lower, double upper) {
     require_value(lower, "lower_limit");
     require_value(upper, "upper_limit");
@@ -59,10 +84,12 @@ Mechanism::Mechanism() = default;
 Mechanism::~Mechanism() = default;
 
 int Mechanism::add_body(const std::string& name, const Pose& pose, bool fixed) {
+    require_name(name, "the body's name");
     require_finite(pose.position, "body pose position");
     const Quat rotation = checked_rotation(pose.rotation, "body pose rotation");
     if (!name.empty() && find_body(name) != -2) fail(ErrorCode::DuplicateName, "a body named '" + name + "' already exists");
     bodies_.push_back(Body{name, Pose{pose.position, rotation}, fixed});
+    if (!name.empty()) body_names_.emplace(name, static_cast<int>(bodies_.size()) - 1);
     ++topology_version_;
     return static_cast<int>(bodies_.size()) - 1;
 }
@@ -79,6 +106,7 @@ int Mechanism::add_joint(const JointSpec& spec) {
     if (type < 0 || type > static_cast<int>(JointType::Universal)) {
         fail(ErrorCode::InvalidArgument, "joint type " + std::to_string(type) + " is not a known joint type");
     }
+    require_name(spec.name, "the joint's name");
     check_body_reference(spec.body_a, "body_a");
     check_body_reference(spec.body_b, "body_b");
     if (spec.body_a == spec.body_b) fail(ErrorCode::InvalidArgument, "a joint must connect two different bodies (body_a == body_b)");
@@ -107,23 +135,20 @@ int Mechanism::add_joint(const JointSpec& spec) {
     ops.freeze(unit_spec, frame(spec.body_a), frame(spec.body_b), joint.geometry);
     joint.state.value = spec.value_at_assembly;
     joints_.push_back(joint);
+    if (!spec.name.empty()) joint_names_.emplace(spec.name, static_cast<int>(joints_.size()) - 1);
     ++topology_version_;
     ++rows_version_;
     return static_cast<int>(joints_.size()) - 1;
 }
 
 int Mechanism::find_body(const std::string& name) const {
-    for (size_t i = 0; i < bodies_.size(); ++i) {
-        if (bodies_[i].name == name) return static_cast<int>(i);
-    }
-    return -2;
+    const auto it = body_names_.find(name);
+    return it == body_names_.end() ? -2 : it->second;
 }
 
 int Mechanism::find_joint(const std::string& name) const {
-    for (size_t i = 0; i < joints_.size(); ++i) {
-        if (joints_[i].spec.name == name) return static_cast<int>(i);
-    }
-    return -1;
+    const auto it = joint_names_.find(name);
+    return it == joint_names_.end() ? -1 : it->second;
 }
 
 void Mechanism::require_joint(int joint) const {

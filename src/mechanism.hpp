@@ -6,6 +6,7 @@
 
 #include <memory>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace kj {
@@ -98,6 +99,7 @@ private:
 
     std::vector<Body> bodies_;
     std::vector<Joint> joints_;
+    std::unordered_map<std::string, int> body_names_, joint_names_;  // named ones: lookups in constant time
     std::vector<Target> targets_;
     SolverSettings settings_;
     SolveReport report_;

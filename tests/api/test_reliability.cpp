@@ -148,6 +148,49 @@ TEST(Reliability, SettingsOutsideTheirDocumentedRangesAreRefused) {
     KJ_ASSERT_OK(kj_mechanism_set_solver_settings(f.m, &edge));
 }
 
+TEST(Reliability, NamesMustBeValidUtf8) {
+    FourBar f;
+    kj_body_def def;
+    kj_body_def_init(&def, sizeof def);
+    int32_t id = -1;
+    for (const char* bad : {"x\xff\xfe", "\xc3", "\xe2\x82", "\xed\xa0\x80", "\xc0\xaf"}) {
+        def.name = bad;
+        EXPECT_EQ(kj_mechanism_add_body(f.m, &def, &id), KJ_ERROR_INVALID_ARGUMENT) << "accepted a name that is not UTF-8";
+        EXPECT_NE(std::string(kj_last_error_message()).find("UTF-8"), std::string::npos);
+    }
+    def.name = "Gr\xc3\xbc\xc3\x9f \xe2\x9c\x93 \xf0\x9f\xa6\xbe";  // two-, three- and four-byte characters
+    KJ_ASSERT_OK(kj_mechanism_add_body(f.m, &def, &id));
+    size_t needed = 0;
+    EXPECT_EQ(kj_mechanism_save_json(f.m, nullptr, 0, &needed), KJ_ERROR_CAPACITY);
+    std::string text(needed, '\0');
+    KJ_ASSERT_OK(kj_mechanism_save_json(f.m, text.data(), text.size(), &needed));
+}
+
+// Name lookups are a hash map (100,000 named bodies took 16 s to add through the linear scan); every
+// name is still found and a duplicate still refused.
+TEST(Reliability, ManyNamesAreFoundAndDuplicatesRefused) {
+    MechanismHandle m;
+    kj_body_def def;
+    kj_body_def_init(&def, sizeof def);
+    for (int k = 0; k < 5000; ++k) {
+        const std::string name = "body " + std::to_string(k);
+        def.name = name.c_str();
+        int32_t id = -1;
+        KJ_ASSERT_OK(kj_mechanism_add_body(m, &def, &id));
+    }
+    for (int k = 0; k < 5000; k += 7) {
+        int32_t found = -1;
+        KJ_ASSERT_OK(kj_mechanism_find_body(m, ("body " + std::to_string(k)).c_str(), &found));
+        EXPECT_EQ(found, k);
+    }
+    def.name = "body 4321";
+    int32_t id = -1;
+    EXPECT_EQ(kj_mechanism_add_body(m, &def, &id), KJ_ERROR_DUPLICATE_NAME);
+    int32_t count = 0;
+    KJ_ASSERT_OK(kj_mechanism_body_count(m, &count));
+    EXPECT_EQ(count, 5000);
+}
+
 int thread_count() {
     int n = 0;
     for (const auto& entry : std::filesystem::directory_iterator("/proc/self/task")) n += entry.is_directory() ? 1 : 0;
