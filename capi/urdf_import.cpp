@@ -61,6 +61,7 @@ public:
             for (const std::string& l : {child, parent}) {
                 if (!links_.count(l)) fail(j, "no link is named '" + l + "'");
             }
+            if (child == parent) fail(j, "joins link '" + child + "' to itself");
             if (!parent_joint.emplace(child, j).second) fail(j, "link '" + child + "' has two parent joints: close loops with <loop_joint>");
             children_[parent].push_back(j);
         }
@@ -73,6 +74,10 @@ public:
             place_subtree(name, base, Frame{});
         }
         if (roots == 0 && !links_.empty()) fail(robot, "the joints form a cycle: every link has a parent");
+        // A link no root reaches has a parent chain that closes on itself.
+        for (const auto& [name, joint] : parent_joint) {
+            if (!places_.count(name)) fail(joint, "link '" + name + "' is not connected to a root: its parent joints form a cycle");
+        }
         for (const Element* j = robot->FirstChildElement("loop_joint"); j; j = j->NextSiblingElement("loop_joint")) add_loop_joint(j);
         if (robot->FirstChildElement("transmission")) notes_ << "transmissions carry no kinematics: drive their joints directly\n";
         return notes_.str();
@@ -118,54 +123,75 @@ private:
         return def;
     }
 
-    // Tree joints place each child link at the middle of its joint's range (value_at_assembly says so):
-    // loops are open there anyway, and the middle of the limits picks the branch the model means.
-    void place_subtree(const std::string& link, const Placed& placed, const Frame& world) {
-        places_[link] = LinkPlace{placed, world};
-        for (const Element* j : children_[link]) {
-            const std::string child = link_of(j, "child");
-            const char* type_text = j->Attribute("type");
-            const std::string type = type_text ? type_text : "";
-            const Frame joint_frame = world * origin_of(j);
-            Vec3 axis = triple(j->FirstChildElement("axis"), "xyz", Vec3::UnitX());
-            if (axis.norm() == 0) fail(j, "axis is zero");
-            axis.normalize();
-            if (type == "fixed") {
-                place_subtree(child, placed, joint_frame);  // welded into this body
+    // A link to place, and how far through its child joints the walk has come.
+    struct Visit {
+        std::string link;
+        Placed placed;
+        Frame world;
+        size_t next_child = 0;
+    };
+
+    // Depth first in document order, on an explicit stack: a file's depth must not be the thread's.
+    void place_subtree(const std::string& root, const Placed& placed, const Frame& world) {
+        std::vector<Visit> stack{Visit{root, placed, world}};
+        places_[root] = LinkPlace{placed, world};
+        while (!stack.empty()) {
+            const std::vector<const Element*>& children = children_[stack.back().link];
+            if (stack.back().next_child == children.size()) {
+                stack.pop_back();
                 continue;
             }
-            int32_t kind = KJ_JOINT_REVOLUTE;
-            if (type == "prismatic") kind = KJ_JOINT_PRISMATIC;
-            else if (type == "floating") kind = -1;
-            else if (type != "revolute" && type != "continuous") fail(j, "type=\"" + type + "\" is not supported (revolute, continuous, prismatic, fixed, floating)");
-            double lower = 0, upper = 0, start = 0;
-            const Element* limit = j->FirstChildElement("limit");
-            const bool limited = type != "continuous" && kind >= 0 && limit && limit->Attribute("lower") && limit->Attribute("upper");
-            if (limited) {
-                lower = limit->DoubleAttribute("lower");
-                upper = limit->DoubleAttribute("upper");
-                if (!(lower <= upper)) fail(limit, "lower is above upper");
-                start = 0.5 * (lower + upper);
-            }
-            Frame motion;
-            if (kind == KJ_JOINT_REVOLUTE) motion.rotation = Quat(Eigen::AngleAxisd(start, axis));
-            if (kind == KJ_JOINT_PRISMATIC) motion.position = start * axis;
-            const Frame child_world = joint_frame * motion;
-            const char* child_name = links_.at(child)->Attribute("name");
-            const Placed child_placed{add_body(child_name, child_world, false, j), child_world};
-            places_[child] = LinkPlace{child_placed, child_world};
-            if (kind >= 0) {
-                kj_joint_def def = joint_def(kind, places_[link], origin_of(j).position, origin_of(j).rotation * axis, places_[child], Vec3::Zero(), axis);
-                def.name = j->Attribute("name");
-                const double unit = kind == KJ_JOINT_REVOLUTE ? kDegPerRad : kMmPerM;
-                def.value_at_assembly = start * unit;
-                def.use_limits = limited ? 1 : 0;
-                def.lower_limit = lower * unit;
-                def.upper_limit = upper * unit;
-                call(kj_mechanism_add_joint(m_, &def, nullptr), j);
-            }
-            place_subtree(child, child_placed, child_world);
+            const Element* j = children[stack.back().next_child++];
+            const Visit parent = stack.back();  // a copy: the push below may move the stack
+            stack.push_back(place_child(j, parent));
         }
+    }
+
+    // Tree joints place each child link at the middle of its joint's range (value_at_assembly says so):
+    // loops are open there anyway, and the middle of the limits picks the branch the model means.
+    Visit place_child(const Element* j, const Visit& parent) {
+        const std::string child = link_of(j, "child");
+        const char* type_text = j->Attribute("type");
+        const std::string type = type_text ? type_text : "";
+        const Frame joint_frame = parent.world * origin_of(j);
+        Vec3 axis = triple(j->FirstChildElement("axis"), "xyz", Vec3::UnitX());
+        if (axis.norm() == 0) fail(j, "axis is zero");
+        axis.normalize();
+        if (type == "fixed") {
+            places_[child] = LinkPlace{parent.placed, joint_frame};  // welded into the parent's body
+            return Visit{child, parent.placed, joint_frame};
+        }
+        int32_t kind = KJ_JOINT_REVOLUTE;
+        if (type == "prismatic") kind = KJ_JOINT_PRISMATIC;
+        else if (type == "floating") kind = -1;
+        else if (type != "revolute" && type != "continuous") fail(j, "type=\"" + type + "\" is not supported (revolute, continuous, prismatic, fixed, floating)");
+        double lower = 0, upper = 0, start = 0;
+        const Element* limit = j->FirstChildElement("limit");
+        const bool limited = type != "continuous" && kind >= 0 && limit && limit->Attribute("lower") && limit->Attribute("upper");
+        if (limited) {
+            lower = limit->DoubleAttribute("lower");
+            upper = limit->DoubleAttribute("upper");
+            if (!(lower <= upper)) fail(limit, "lower is above upper");
+            start = 0.5 * (lower + upper);
+        }
+        Frame motion;
+        if (kind == KJ_JOINT_REVOLUTE) motion.rotation = Quat(Eigen::AngleAxisd(start, axis));
+        if (kind == KJ_JOINT_PRISMATIC) motion.position = start * axis;
+        const Frame child_world = joint_frame * motion;
+        const char* child_name = links_.at(child)->Attribute("name");
+        const Placed child_placed{add_body(child_name, child_world, false, j), child_world};
+        places_[child] = LinkPlace{child_placed, child_world};
+        if (kind >= 0) {
+            kj_joint_def def = joint_def(kind, places_[parent.link], origin_of(j).position, origin_of(j).rotation * axis, places_[child], Vec3::Zero(), axis);
+            def.name = j->Attribute("name");
+            const double unit = kind == KJ_JOINT_REVOLUTE ? kDegPerRad : kMmPerM;
+            def.value_at_assembly = start * unit;
+            def.use_limits = limited ? 1 : 0;
+            def.lower_limit = lower * unit;
+            def.upper_limit = upper * unit;
+            call(kj_mechanism_add_joint(m_, &def, nullptr), j);
+        }
+        return Visit{child, child_placed, child_world};
     }
 
     // Drake's loop joint: a revolute about `axis`, expressed in frame F1 (xyz, rpy on link1) and in

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <limits>
 #include <memory>
+#include <sstream>
 #include <string>
 
 namespace kjtest {
@@ -189,6 +190,63 @@ TEST(Reliability, ManyNamesAreFoundAndDuplicatesRefused) {
     int32_t count = 0;
     KJ_ASSERT_OK(kj_mechanism_body_count(m, &count));
     EXPECT_EQ(count, 5000);
+}
+
+kj_status import_urdf_status(const std::string& text, std::string& message) {
+    kj_mechanism_id m = KJ_NULL_MECHANISM;
+    char notes[1024] = "";
+    const kj_status status = kj_mechanism_import_urdf(text.data(), text.size(), &m, notes, sizeof notes);
+    message = notes;
+    if (status == KJ_OK) kj_mechanism_destroy(m);
+    return status;
+}
+
+std::string urdf_joint(const std::string& name, const std::string& parent, const std::string& child) {
+    std::ostringstream s;
+    s << "<joint name=\"" << name << "\" type=\"revolute\"><parent link=\"" << parent << "\"/><child link=\"" << child
+      << "\"/><axis xyz=\"0 0 1\"/><origin xyz=\"0.1 0 0\"/></joint>";
+    return s.str();
+}
+
+TEST(Reliability, UrdfJointsThatNoRootReachesAreErrorsNotDropped) {
+    std::string message;
+    const std::string links = R"(<link name="base"/><link name="a"/><link name="b"/>)";
+    // a -> b -> a beside the root: no path from the root places them.
+    EXPECT_EQ(
+        import_urdf_status("<robot name=\"r\">" + links + urdf_joint("ab", "a", "b") + urdf_joint("ba", "b", "a") + "</robot>", message),
+        KJ_ERROR_PARSE);
+    EXPECT_NE(message.find("cycle"), std::string::npos) << message;
+    EXPECT_EQ(
+        import_urdf_status(R"(<robot name="r"><link name="base"/><link name="a"/>)" + urdf_joint("aa", "a", "a") + "</robot>", message),
+        KJ_ERROR_PARSE);
+    EXPECT_NE(message.find("itself"), std::string::npos) << message;
+}
+
+TEST(Reliability, UrdfChainsAreReadWithoutRecursion) {
+    // 20,000 links overflowed the stack when each link was placed by a recursive call (1.1 KB each).
+    std::ostringstream urdf;
+    urdf << R"(<robot name="r"><link name="l0"/>)";
+    constexpr int kLinks = 20000;
+    for (int k = 1; k < kLinks; ++k) {
+        std::ostringstream joint, parent, child;
+        joint << 'j' << k;
+        parent << 'l' << k - 1;
+        child << 'l' << k;
+        urdf << "<link name=\"" << child.str() << "\"/>" << urdf_joint(joint.str(), parent.str(), child.str());
+    }
+    urdf << "</robot>";
+    const std::string text = urdf.str();
+    kj_mechanism_id m = KJ_NULL_MECHANISM;
+    char notes[256];
+    ASSERT_EQ(kj_mechanism_import_urdf(text.data(), text.size(), &m, notes, sizeof notes), KJ_OK) << notes;
+    int32_t bodies = 0, joints = 0;
+    KJ_ASSERT_OK(kj_mechanism_body_count(m, &bodies));
+    KJ_ASSERT_OK(kj_mechanism_joint_count(m, &joints));
+    EXPECT_EQ(bodies, kLinks);
+    EXPECT_EQ(joints, kLinks - 1);
+    // The last link sits 0.1 m further along x per joint, in mm.
+    EXPECT_NEAR(pose_of(m, kLinks - 1).position.x(), 100.0 * (kLinks - 1), 1e-6 * kLinks);
+    kj_mechanism_destroy(m);
 }
 
 int thread_count() {
