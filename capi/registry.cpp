@@ -2,22 +2,17 @@
 
 #include "guard.hpp"
 
-#include <deque>
 #include <mutex>
 
 namespace kj::api {
 
 namespace {
 
-struct Slot {
-    std::unique_ptr<Entry> entry;
-    uint32_t generation = 1;
-};
+uint64_t make_id(uint32_t slot, uint32_t generation) { return (static_cast<uint64_t>(generation) << 32) | (slot + 1u); }
 
 struct Registry {
     std::mutex mutex;
-    std::deque<Slot> slots;
-    std::vector<uint32_t> free_slots;
+    SlotTable table;
 };
 
 Registry& registry() {
@@ -25,53 +20,64 @@ Registry& registry() {
     return instance;
 }
 
-uint64_t make_id(uint32_t slot, uint32_t generation) { return (static_cast<uint64_t>(generation) << 32) | (slot + 1u); }
+}  // namespace
 
-Slot& slot_of(Registry& r, uint64_t id) {
+SlotTable::Slot& SlotTable::slot_of(uint64_t id) {
     const uint32_t index = static_cast<uint32_t>(id & 0xffffffffu);
     const uint32_t generation = static_cast<uint32_t>(id >> 32);
-    if (id == 0 || index == 0 || index > r.slots.size()) {
+    if (id == 0 || index == 0 || index > slots_.size()) {
         throw ApiError(KJ_ERROR_INVALID_HANDLE, "mechanism id " + std::to_string(id) + " is not a mechanism (null or never created)");
     }
-    Slot& slot = r.slots[index - 1];
+    Slot& slot = slots_[index - 1];
     if (slot.generation != generation || !slot.entry) {
         throw ApiError(KJ_ERROR_INVALID_HANDLE, "mechanism id " + std::to_string(id) + " is stale: that mechanism was destroyed");
     }
     return slot;
 }
 
-}  // namespace
+uint64_t SlotTable::insert(std::unique_ptr<Entry> entry) {
+    uint32_t index;
+    if (!free_slots_.empty()) {
+        index = free_slots_.back();
+        free_slots_.pop_back();
+    } else {
+        if (slots_.size() >= 0xffffffffu) throw ApiError(KJ_ERROR_OUT_OF_MEMORY, "every mechanism id is in use or retired");
+        slots_.emplace_back();
+        index = static_cast<uint32_t>(slots_.size() - 1);
+    }
+    slots_[index].entry = std::move(entry);
+    return make_id(index, slots_[index].generation);
+}
+
+Entry& SlotTable::at(uint64_t id) { return *slot_of(id).entry; }
+
+std::unique_ptr<Entry> SlotTable::erase(uint64_t id) {
+    Slot& slot = slot_of(id);
+    std::unique_ptr<Entry> entry = std::move(slot.entry);
+    // A slot whose generations are used up is retired, never reused: a stale id can never be valid
+    // again (one slot per 2^32 - 1 create/destroy pairs on it).
+    if (slot.generation == last_generation_) return entry;
+    ++slot.generation;
+    free_slots_.push_back(static_cast<uint32_t>(id & 0xffffffffu) - 1u);  // deque slots are not contiguous: use the id
+    return entry;
+}
 
 uint64_t register_entry(std::unique_ptr<Entry> entry) {
     Registry& r = registry();
     std::lock_guard<std::mutex> lock(r.mutex);
-    uint32_t index;
-    if (!r.free_slots.empty()) {
-        index = r.free_slots.back();
-        r.free_slots.pop_back();
-    } else {
-        r.slots.emplace_back();
-        index = static_cast<uint32_t>(r.slots.size() - 1);
-    }
-    r.slots[index].entry = std::move(entry);
-    return make_id(index, r.slots[index].generation);
+    return r.table.insert(std::move(entry));
 }
 
 Entry& lookup(uint64_t id) {
     Registry& r = registry();
     std::lock_guard<std::mutex> lock(r.mutex);
-    return *slot_of(r, id).entry;
+    return r.table.at(id);
 }
 
 std::unique_ptr<Entry> unregister_entry(uint64_t id) {
     Registry& r = registry();
     std::lock_guard<std::mutex> lock(r.mutex);
-    Slot& slot = slot_of(r, id);
-    std::unique_ptr<Entry> entry = std::move(slot.entry);
-    ++slot.generation;
-    if (slot.generation == 0) slot.generation = 1;
-    r.free_slots.push_back(static_cast<uint32_t>(id & 0xffffffffu) - 1u);  // deque slots are not contiguous: use the id
-    return entry;
+    return r.table.erase(id);
 }
 
 }  // namespace kj::api

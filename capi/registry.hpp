@@ -6,6 +6,7 @@
 #include "definition.hpp"
 
 #include <cstdint>
+#include <deque>
 #include <memory>
 #include <vector>
 
@@ -15,6 +16,26 @@ struct Entry {
     Mechanism mechanism;
     std::vector<ValidationMessage> messages;  // from the last validation
     Definition definition;                    // the values as given, for saving
+};
+
+// Slots with generations: an id is (generation << 32) | (slot + 1). Not thread-safe by itself; the
+// functions below lock around the process's one table.
+class SlotTable {
+public:
+    explicit SlotTable(uint32_t last_generation = 0xffffffffu) : last_generation_(last_generation) {}
+    uint64_t insert(std::unique_ptr<Entry> entry);
+    Entry& at(uint64_t id);                      // throws ApiError(KJ_ERROR_INVALID_HANDLE)
+    std::unique_ptr<Entry> erase(uint64_t id);  // the slot is reused, or retired at its last generation
+
+private:
+    struct Slot {
+        std::unique_ptr<Entry> entry;
+        uint32_t generation = 1;
+    };
+    Slot& slot_of(uint64_t id);
+    std::deque<Slot> slots_;
+    std::vector<uint32_t> free_slots_;
+    uint32_t last_generation_;
 };
 
 uint64_t register_entry(std::unique_ptr<Entry> entry);

@@ -129,3 +129,10 @@ target_include_directories(kj_random_mechanisms PRIVATE ${PROJECT_SOURCE_DIR}/in
 target_link_libraries(kj_random_mechanisms PRIVATE kinematic_joints Eigen3::Eigen)
 target_compile_options(kj_random_mechanisms PRIVATE ${KJ_WARNINGS})
 add_test(NAME random_mechanisms COMMAND kj_random_mechanisms --seeds 0:300 --known ${CMAKE_CURRENT_SOURCE_DIR}/random/known_findings.txt)
+
+# The C ABI's internals that no call can reach in a test's time (2^32 reuses of an id's slot).
+add_executable(kj_capi_tests capi/test_registry.cpp)
+target_include_directories(kj_capi_tests PRIVATE ${PROJECT_SOURCE_DIR}/capi ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(kj_capi_tests PRIVATE kinematic_joints_static Eigen3::Eigen GTest::gtest_main)
+target_compile_options(kj_capi_tests PRIVATE ${KJ_WARNINGS})
+gtest_discover_tests(kj_capi_tests DISCOVERY_TIMEOUT 60)
