@@ -21,8 +21,20 @@ private:
 void set_last_error(kj_status status, const char* function, const std::string& message);
 kj_status status_from_current_exception(const char* function);
 
+// Ends this thread's hold on the mechanisms its call looked up (registry.cpp).
+void release_lookups() noexcept;
+
+// Calls nest where the file formats use the public ABI: the outermost one releases the lookups.
+inline thread_local int guarded_depth = 0;
+
 template <class Body>
 kj_status guarded(const char* function, Body&& body) noexcept {
+    struct Depth {
+        Depth() { ++guarded_depth; }
+        ~Depth() {
+            if (--guarded_depth == 0) release_lookups();
+        }
+    } depth;
     try {
         body();
         return KJ_OK;

@@ -2,7 +2,9 @@
 
 #include "guard.hpp"
 
+#include <algorithm>
 #include <mutex>
+#include <vector>
 
 namespace kj::api {
 
@@ -20,7 +22,14 @@ Registry& registry() {
     return instance;
 }
 
+thread_local std::vector<Entry*> held;  // this thread's lookups, until its outermost call returns
+
 }  // namespace
+
+void release_lookups() noexcept {
+    for (Entry* entry : held) entry->users.fetch_sub(1, std::memory_order_release);
+    held.clear();
+}
 
 SlotTable::Slot& SlotTable::slot_of(uint64_t id) {
     const uint32_t index = static_cast<uint32_t>(id & 0xffffffffu);
@@ -71,12 +80,29 @@ uint64_t register_entry(std::unique_ptr<Entry> entry) {
 Entry& lookup(uint64_t id) {
     Registry& r = registry();
     std::lock_guard<std::mutex> lock(r.mutex);
-    return r.table.at(id);
+    Entry& entry = r.table.at(id);
+    held.push_back(&entry);  // may throw bad_alloc before the count moves: nothing to undo
+    entry.users.fetch_add(1, std::memory_order_acquire);
+    return entry;
 }
 
 std::unique_ptr<Entry> unregister_entry(uint64_t id) {
     Registry& r = registry();
     std::lock_guard<std::mutex> lock(r.mutex);
+    Entry& entry = r.table.at(id);
+    const auto own = std::count(held.begin(), held.end(), &entry);
+    if (entry.users.load(std::memory_order_acquire) > own) {
+        throw ApiError(KJ_ERROR_INVALID_STATE, "mechanism id " + std::to_string(id) +
+                                                   " is in use by a call on another thread (a solve or a batch); destroy it after that call returns");
+    }
+    for (auto it = held.begin(); it != held.end();) {
+        if (*it == &entry) {
+            entry.users.fetch_sub(1, std::memory_order_release);
+            it = held.erase(it);
+        } else {
+            ++it;
+        }
+    }
     return r.table.erase(id);
 }
 

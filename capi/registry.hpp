@@ -5,6 +5,7 @@
 #include "../src/validation.hpp"
 #include "definition.hpp"
 
+#include <atomic>
 #include <cstdint>
 #include <deque>
 #include <memory>
@@ -13,6 +14,7 @@
 namespace kj::api {
 
 struct Entry {
+    std::atomic<int> users{0};  // calls in flight that looked it up (see lookup)
     Mechanism mechanism;
     std::vector<ValidationMessage> messages;  // from the last validation
     Definition definition;                    // the values as given, for saving
@@ -39,9 +41,11 @@ private:
 };
 
 uint64_t register_entry(std::unique_ptr<Entry> entry);
-// Throws ApiError(KJ_ERROR_INVALID_HANDLE) for a null, stale or destroyed id.
+// Throws ApiError(KJ_ERROR_INVALID_HANDLE) for a null, stale or destroyed id. The entry counts as in
+// use until the outermost guarded() call on this thread returns (release_lookups).
 Entry& lookup(uint64_t id);
-// Returns the entry so that it is destroyed outside the registry's lock.
+// Returns the entry so that it is destroyed outside the registry's lock. Throws
+// ApiError(KJ_ERROR_INVALID_STATE) while another thread's call is using it.
 std::unique_ptr<Entry> unregister_entry(uint64_t id);
 
 }  // namespace kj::api

@@ -11,7 +11,8 @@
  * - Every call returns a kj_status (KJ_OK = 0). A failed call changes nothing and leaves a message
  *   for kj_last_error_message(). Not converging is a result (see kj_solve_report), not an error.
  * - Threading: distinct mechanisms may be used from different threads at once; one mechanism from
- *   one thread at a time.
+ *   one thread at a time. kj_mechanism_destroy refuses (KJ_ERROR_INVALID_STATE) while another
+ *   thread's call is using the mechanism.
  * - Input structs begin with struct_size and must be filled by their kj_<type>_init() first.
  */
 #ifndef KINEMATIC_JOINTS_KJ_H

@@ -2,12 +2,14 @@
 // and leaves the mechanism as it was, or gives a finite, honest answer.
 #include "support.hpp"
 
+#include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <limits>
 #include <memory>
 #include <sstream>
 #include <string>
+#include <thread>
 
 namespace kjtest {
 namespace {
@@ -247,6 +249,48 @@ TEST(Reliability, UrdfChainsAreReadWithoutRecursion) {
     // The last link sits 0.1 m further along x per joint, in mm.
     EXPECT_NEAR(pose_of(m, kLinks - 1).position.x(), 100.0 * (kLinks - 1), 1e-6 * kLinks);
     kj_mechanism_destroy(m);
+}
+
+// Two threads on one mechanism are outside the contract, but destroy racing a solve must not free
+// the mechanism under it: it is refused while the solve runs, and the solve's later calls see a
+// stale id.
+TEST(Reliability, DestroyRacingASolveIsRefusedNotAUseAfterFree) {
+    kj_mechanism_id m = KJ_NULL_MECHANISM;
+    KJ_ASSERT_OK(kj_mechanism_create(&m));
+    kjref_scissor sc{};
+    KJ_ASSERT_OK(kjref_build_scissor(m, 30, &sc));
+    std::atomic<bool> destroyed{false};
+    std::atomic<int> solves{0};
+    std::thread solver([&] {
+        for (int k = 0; !destroyed.load(); ++k) {
+            kj_joint_set_drive(m, sc.span_drive, 866.0 + 20.0 * std::sin(0.1 * k));
+            kj_solve_report r{};
+            const kj_status status = kj_mechanism_solve(m, &r);
+            if (status == KJ_OK)
+                solves.fetch_add(1);
+            else
+                EXPECT_EQ(status, KJ_ERROR_INVALID_HANDLE);
+        }
+    });
+    int refusals = 0;
+    while (solves.load() < 3) std::this_thread::yield();
+    for (;;) {
+        const kj_status status = kj_mechanism_destroy(m);
+        if (status == KJ_OK) break;
+        EXPECT_EQ(status, KJ_ERROR_INVALID_STATE);
+        ++refusals;
+    }
+    destroyed.store(true);
+    solver.join();
+    kj_solve_report r{};
+    EXPECT_EQ(kj_mechanism_solve(m, &r), KJ_ERROR_INVALID_HANDLE);
+    // A mechanism that no other call is using is destroyed at once.
+    kj_mechanism_id quiet = KJ_NULL_MECHANISM;
+    KJ_ASSERT_OK(kj_mechanism_create(&quiet));
+    KJ_ASSERT_OK(kjref_build_scissor(quiet, 3, &sc));
+    solve(quiet);
+    KJ_ASSERT_OK(kj_mechanism_destroy(quiet));
+    RecordProperty("refusals", refusals);
 }
 
 int thread_count() {
