@@ -20,7 +20,7 @@ struct PhaseResult {
 };
 
 // Deuflhard's error-oriented test: from a closed pose, each Newton step must be at most this share of
-// the one before, so the steps sum to at most twice the first (the linearised response to the drive
+// the one before, so the steps sum to at most 4/3 of the first (the linearised response to the drive
 // change) and the root reached is the one in the start's contraction ball.
 constexpr double kMaxContraction = 0.25;
 
