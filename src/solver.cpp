@@ -149,6 +149,24 @@ int substep_count(const Mechanism& m, const SolverWorkspace& ws) {
     return static_cast<int>(std::min<double>(count, s.max_substeps));
 }
 
+// Once the drives cannot follow: the closest pose to the final targets the chain allows. From a
+// continued branch (`continuing`), a pose that meets them lies past this branch's fold, on another
+// branch: the closest pose of this sub-step is kept instead. Returns the rows at the final targets.
+ResidualNorms closest_pose_towards_targets(Mechanism& m, SolverWorkspace& ws, StepSolver& step, bool continuing) {
+    PhaseSolver phase(m, ws, m.mutable_report());
+    phase.save(ws.pass_start_poses, ws.pass_start_values);
+    for (size_t j = 0; j < m.joints().size(); ++j) {
+        ws.pass_start_states[j] = m.joints()[j].state;
+        if (m.joints()[j].state.driven) ws.step_target[j] = m.joints()[j].state.drive_target;
+    }
+    const PhaseResult closest = step.run(false);
+    if (!continuing || !(closest.structure_met && closest.drives_met)) return closest.norms;
+    phase.restore(ws.pass_start_poses, ws.pass_start_values);
+    for (size_t j = 0; j < m.joints().size(); ++j) m.mutable_joints()[j].state = ws.pass_start_states[j];
+    ws.factor_valid = false;
+    return evaluate_rows(m, ws, kTrackingWeights);
+}
+
 // A single-step solve started from the motion predictor's pose. Only a clean success is kept: the
 // drives met with the chain closed and no passive limit crossed. Anything else restores the last
 // closed pose, so the regular path (and its fallbacks) starts from where it always would.
@@ -261,10 +279,7 @@ const SolveReport& solve_forward(Mechanism& m) {
             }
             // Once the drives cannot follow, later sub-steps cannot do better: stop at the closest pose.
             if (!result.drives_met && t < 1.0) {
-                for (size_t j = 0; j < m.joints().size(); ++j) {
-                    if (m.joints()[j].state.driven) ws.step_target[j] = m.joints()[j].state.drive_target;
-                }
-                norms = step.run(false).norms;
+                norms = closest_pose_towards_targets(m, ws, step, closed);
                 chain_closed = norms.structural <= ws.tolerance(m.settings());
                 final_rows_evaluated = true;
                 break;
