@@ -123,8 +123,7 @@ private:
     // Closes the chain at the new drive values; keeps the trial only if the
     // targets came closer.
     bool take_step(ResidualNorms& norms) {
-        phase_.save(ws_.pass_start_poses, ws_.pass_start_values);
-        for (size_t j = 0; j < m_.joints().size(); ++j) ws_.pass_start_states[j] = m_.joints()[j].state;
+        phase_.save_pass_start();
         double fraction = 1.0;
         for (int halving = 0; halving <= kMaxStepHalvings; ++halving, fraction *= 0.5) {
             for (size_t i = 0; i < active_.size(); ++i) {
@@ -137,9 +136,7 @@ private:
                 hold_active_joints_where_they_are();
                 return true;
             }
-            phase_.restore(ws_.pass_start_poses, ws_.pass_start_values);
-            for (size_t j = 0; j < m_.joints().size(); ++j) m_.mutable_joints()[j].state = ws_.pass_start_states[j];
-            ws_.factor_valid = false;
+            phase_.restore_pass_start();
         }
         hold_active_joints_where_they_are();
         return false;

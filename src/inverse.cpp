@@ -91,14 +91,11 @@ private:
     PhaseResult refine_in_drive_space() {
         const PhaseResult newton = drive_space_newton(m_, ws_, phase_, kProjectionWeights);
         if (!newton.structure_met || newton.targets_met) return newton;
-        phase_.save(ws_.pass_start_poses, ws_.pass_start_values);
-        for (size_t j = 0; j < m_.joints().size(); ++j) ws_.pass_start_states[j] = m_.joints()[j].state;
+        phase_.save_pass_start();
         ws_.factor_valid = false;
         const PhaseResult polished = with_limits(kTargetWeights, kProximalRounds);
         if (polished.structure_met && polished.norms.target < newton.norms.target) return polished;
-        phase_.restore(ws_.pass_start_poses, ws_.pass_start_values);
-        for (size_t j = 0; j < m_.joints().size(); ++j) m_.mutable_joints()[j].state = ws_.pass_start_states[j];
-        ws_.factor_valid = false;
+        phase_.restore_pass_start();
         return newton;
     }
 

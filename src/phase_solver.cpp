@@ -132,6 +132,18 @@ void PhaseSolver::restore(const std::vector<Pose>& poses, const std::vector<doub
     for (size_t j = 0; j < values.size(); ++j) joints[j].state.value = values[j];
 }
 
+void PhaseSolver::save_pass_start() {
+    save(ws_.pass_start_poses, ws_.pass_start_values);
+    for (size_t j = 0; j < m_.joints().size(); ++j) ws_.pass_start_states[j] = m_.joints()[j].state;
+}
+
+void PhaseSolver::restore_pass_start() {
+    restore(ws_.pass_start_poses, ws_.pass_start_values);
+    auto& joints = m_.mutable_joints();
+    for (size_t j = 0; j < joints.size(); ++j) joints[j].state = ws_.pass_start_states[j];
+    ws_.factor_valid = false;
+}
+
 bool PhaseSolver::met(const ResidualNorms& norms, const RowWeights& weights) const {
     return norms.structural <= tolerance_ && (!weights.drives_required || norms.drive <= tolerance_) &&
            (!weights.targets_required || norms.target <= tolerance_);

@@ -34,6 +34,10 @@ public:
 
     void save(std::vector<Pose>& poses, std::vector<double>& values) const;
     void restore(const std::vector<Pose>& poses, const std::vector<double>& values);
+    // Poses and joint states into ws.pass_start_*, for a pass kept only if it improves on its start;
+    // restoring also drops the factorization, which belonged to the pass.
+    void save_pass_start();
+    void restore_pass_start();
     double tolerance() const { return tolerance_; }
 
 private:

@@ -154,16 +154,13 @@ int substep_count(const Mechanism& m, const SolverWorkspace& ws) {
 // branch: the closest pose of this sub-step is kept instead. Returns the rows at the final targets.
 ResidualNorms closest_pose_towards_targets(Mechanism& m, SolverWorkspace& ws, StepSolver& step, bool continuing) {
     PhaseSolver phase(m, ws, m.mutable_report());
-    phase.save(ws.pass_start_poses, ws.pass_start_values);
+    phase.save_pass_start();
     for (size_t j = 0; j < m.joints().size(); ++j) {
-        ws.pass_start_states[j] = m.joints()[j].state;
         if (m.joints()[j].state.driven) ws.step_target[j] = m.joints()[j].state.drive_target;
     }
     const PhaseResult closest = step.run(false);
     if (!continuing || !(closest.structure_met && closest.drives_met)) return closest.norms;
-    phase.restore(ws.pass_start_poses, ws.pass_start_values);
-    for (size_t j = 0; j < m.joints().size(); ++j) m.mutable_joints()[j].state = ws.pass_start_states[j];
-    ws.factor_valid = false;
+    phase.restore_pass_start();
     return evaluate_rows(m, ws, kTrackingWeights);
 }
 
