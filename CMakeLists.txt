@@ -5,6 +5,7 @@ option(KJ_BUILD_TESTS "Build the test suite" ON)
 option(KJ_BUILD_EXAMPLES "Build the demo" ON)
 option(KJ_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(KJ_SANITIZE_THREAD "Build with ThreadSanitizer" OFF)
+option(KJ_BUILD_FUZZERS "Build the libFuzzer programs of tests/fuzz (clang; implies KJ_SANITIZE)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -20,6 +21,13 @@ include(GNUInstallDirs)
 include(cmake/Dependencies.cmake)
 
 set(KJ_WARNINGS -Wall -Wextra -Wpedantic -Werror)
+if(KJ_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "KJ_BUILD_FUZZERS needs clang (CXX=clang++ CC=clang), whose libFuzzer it links")
+  endif()
+  set(KJ_SANITIZE ON)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 if(KJ_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
@@ -55,6 +63,10 @@ add_library(kj_core OBJECT
 target_include_directories(kj_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(kj_core PUBLIC Eigen3::Eigen kj::suitesparse)
 target_compile_options(kj_core PRIVATE ${KJ_WARNINGS})
+if(KJ_BUILD_FUZZERS)
+  # Comparison tracing in the numeric core cost the campaigns four fifths of their time; edges stay covered.
+  target_compile_options(kj_core PRIVATE -fno-sanitize-coverage=trace-cmp)
+endif()
 set_target_properties(kj_core PROPERTIES POSITION_INDEPENDENT_CODE ON
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
@@ -82,14 +94,19 @@ if(KJ_WITH_SDFORMAT)
   target_link_libraries(kinematic_joints_sdformat PRIVATE kinematic_joints sdformat12::sdformat12)
   target_compile_options(kinematic_joints_sdformat PRIVATE ${KJ_WARNINGS})
   # ignition-math pulls in <regex>, where g++ 12 under ASan reports a false maybe-uninitialized.
-  target_compile_options(kinematic_joints_sdformat PRIVATE -Wno-maybe-uninitialized)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(kinematic_joints_sdformat PRIVATE -Wno-maybe-uninitialized)
+  endif()
   set_target_properties(kinematic_joints_sdformat PROPERTIES PREFIX "lib" CXX_VISIBILITY_PRESET hidden
     LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} INSTALL_RPATH "$ORIGIN")
   install(TARGETS kinematic_joints_sdformat LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 endif()
 target_compile_options(kinematic_joints PRIVATE ${KJ_WARNINGS})
-target_link_options(kinematic_joints PRIVATE
-  "-Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/capi/kinematic_joints.map" -Wl,--no-undefined)
+target_link_options(kinematic_joints PRIVATE "-Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/capi/kinematic_joints.map")
+# clang's sanitizer runtimes live in the executable, so a sanitized clang library has undefined symbols.
+if(NOT (KJ_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang"))
+  target_link_options(kinematic_joints PRIVATE -Wl,--no-undefined)
+endif()
 set_target_properties(kinematic_joints PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON

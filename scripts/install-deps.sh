@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
 # Installs the Debian packages of dependencies.txt that are missing (as root, Debian 12).
+# With no argument: the unmarked lines (build, demo, tests). With GROUP (e.g. fuzz): also "GROUP: package" lines.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
-mapfile -t packages < <(grep -vE '^\s*(#|$)' "$here/dependencies.txt")
+group=${1:-}
+mapfile -t packages < <(grep -vE '^\s*(#|$)' "$here/dependencies.txt" | awk -v g="$group" '
+  /^[a-z]+:/ { sub(/:$/, "", $1); if ($1 == g) print $2; next } { print $1 }')
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -136,3 +136,6 @@ target_include_directories(kj_capi_tests PRIVATE ${PROJECT_SOURCE_DIR}/capi ${PR
 target_link_libraries(kj_capi_tests PRIVATE kinematic_joints_static Eigen3::Eigen GTest::gtest_main)
 target_compile_options(kj_capi_tests PRIVATE ${KJ_WARNINGS})
 gtest_discover_tests(kj_capi_tests DISCOVERY_TIMEOUT 60)
+
+# Fuzz targets: the kept corpus and every input that once failed, replayed (tests/fuzz, scripts/fuzz.sh).
+add_subdirectory(fuzz)

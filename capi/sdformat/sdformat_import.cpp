@@ -3,6 +3,7 @@
 // It builds the mechanism through the public C ABI alone.
 #include "kinematic_joints/kj.h"
 
+#include <sdf/Console.hh>
 #include <sdf/Joint.hh>
 #include <sdf/JointAxis.hh>
 #include <sdf/Link.hh>
@@ -53,7 +54,10 @@ void check(const sdf::Errors& errors, const std::string& what) {
 struct Groups {
     std::vector<size_t> parent;
     explicit Groups(size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-    size_t find(size_t i) { return parent[i] == i ? i : parent[i] = find(parent[i]); }
+    size_t find(size_t i) {  // path halving: no recursion on the length of a chain of fixed joints
+        while (parent[i] != i) i = parent[i] = parent[parent[i]];
+        return i;
+    }
     void join(size_t a, size_t b) { parent[find(b)] = find(a); }
 };
 
@@ -61,6 +65,8 @@ kj_vec3 mm(const Vector& v) { return {kMmPerM * v.X(), kMmPerM * v.Y(), kMmPerM 
 kj_vec3 unit(const Vector& v) { return {v.X(), v.Y(), v.Z()}; }
 
 std::string import_sdformat(std::string_view text, kj_mechanism_id m) {
+    // libsdformat prints its errors to the host's console; they reach the caller in the message instead.
+    sdf::Console::Instance()->SetQuiet(true);
     sdf::Root root;
     check(root.LoadSdfString(std::string(text)), "libsdformat could not read the file");
     const sdf::Model* model = root.Model();

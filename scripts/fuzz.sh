@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# A fuzz campaign: scripts/fuzz.sh TARGET RUNS [libFuzzer options...]
+#   TARGET: api_sequence, json, mjcf, urdf or sdformat; RUNS: executions (libFuzzer -runs).
+# Builds the libFuzzer programs with clang under ASan + UBSan in build-fuzz/, seeds a working corpus
+# from tests/fuzz/corpus, tests/fuzz/regressions and (file targets) the example files and tests/models,
+# and runs until RUNS executions or a finding. Findings land in build-fuzz/findings/TARGET/; copy each
+# into tests/fuzz/regressions/TARGET/ with its fix. KJ_FUZZ_MERGE=1 afterwards minimises the working
+# corpus into tests/fuzz/corpus/TARGET (only inputs that add coverage, at most 4 KB each).
+set -euo pipefail
+here=$(cd "$(dirname "$0")/.." && pwd)
+target=${1:?usage: scripts/fuzz.sh TARGET RUNS [libFuzzer options]}
+runs=${2:?usage: scripts/fuzz.sh TARGET RUNS [libFuzzer options]}
+shift 2
+build=$here/build-fuzz
+"$here/scripts/install-deps.sh" fuzz
+
+CC=clang CXX=clang++ cmake -S "$here" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DKJ_BUILD_FUZZERS=ON \
+  -DKJ_BUILD_TESTS=ON -DKJ_BUILD_BENCH=OFF -DKJ_BUILD_EXAMPLES=OFF -DKJ_BUILD_TOOLS=OFF >/dev/null
+cmake --build "$build" -j "$(nproc)" --target "kj_fuzz_$target"
+
+work=$build/corpus/$target
+findings=$build/findings/$target
+mkdir -p "$work" "$findings" "$build/logs"
+seeds=("$here/tests/fuzz/corpus/$target" "$here/tests/fuzz/regressions/$target")
+case $target in
+  json) seeds+=("$here/examples/mechanisms"); dict=json ;;
+  mjcf) mapfile -t -O ${#seeds[@]} seeds < <(find "$here/tests/models" -name '*.xml' -printf '%h\n' | sort -u); dict=mjcf ;;
+  urdf) mapfile -t -O ${#seeds[@]} seeds < <(find "$here/tests/models" -name '*.urdf' -printf '%h\n' | sort -u); dict=urdf ;;
+  sdformat) mapfile -t -O ${#seeds[@]} seeds < <(find "$here/tests/models" -name '*.sdf' -printf '%h\n' | sort -u); dict=sdformat ;;
+  api_sequence) dict= ;;
+  *) echo "unknown target $target"; exit 2 ;;
+esac
+options=(-runs="$runs" -detect_leaks=0 -timeout=20 -rss_limit_mb=4096 -max_len=65536 -print_final_stats=1 -artifact_prefix="$findings/")
+[ -n "$dict" ] && options+=(-dict="$here/tests/fuzz/dict/$dict.dict")
+[ "$target" = api_sequence ] && options+=(-max_len=512)
+
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+log=$build/logs/$target-$(date +%Y%m%d-%H%M%S).log
+echo "campaign: $target, $runs executions; log $log"
+start=$(date +%s)
+set +e
+"$build/tests/fuzz/kj_fuzz_$target" "${options[@]}" "$@" "$work" "${seeds[@]}" 2>&1 | tee "$log" | grep -E '^#[0-9]+.*(pulse|DONE)|ERROR|invariant|SUMMARY|stat::'
+status=${PIPESTATUS[0]}
+set -e
+echo "exit $status after $(( $(date +%s) - start )) s; findings: $(find "$findings" -type f | wc -l) in $findings"
+if [ "${KJ_FUZZ_MERGE:-0}" = 1 ]; then
+  minimised=$(mktemp -d)
+  "$build/tests/fuzz/kj_fuzz_$target" -merge=1 -max_len=4096 "$minimised" "$work" >/dev/null 2>&1
+  rm -rf "$here/tests/fuzz/corpus/$target" && mv "$minimised" "$here/tests/fuzz/corpus/$target"
+  echo "corpus: $(ls "$here/tests/fuzz/corpus/$target" | wc -l) inputs in tests/fuzz/corpus/$target"
+fi
+exit "$status"
