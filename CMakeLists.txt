@@ -71,7 +71,7 @@ set_target_properties(kj_core PROPERTIES POSITION_INDEPENDENT_CODE ON
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
 set(KJ_CAPI_SOURCES capi/guard.cpp capi/registry.cpp capi/api_library.cpp capi/api_build.cpp capi/api_state.cpp
-  capi/api_inverse.cpp capi/api_batch.cpp capi/worker_pool.cpp capi/api_files.cpp capi/json_format.cpp capi/mjcf_import.cpp capi/urdf_import.cpp)
+  capi/api_inverse.cpp capi/api_batch.cpp capi/worker_pool.cpp capi/api_files.cpp capi/file_limits.cpp capi/json_format.cpp capi/mjcf_import.cpp capi/urdf_import.cpp)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(tinyxml2 REQUIRED CONFIG)
 # SDFormat import through libsdformat (libsdformat-dev), in a plugin the library loads on first use.

@@ -4,6 +4,8 @@
 using namespace kj;
 using namespace kj::api;
 
+static_assert(kMaxBodies == KJ_MAX_BODIES && kMaxJoints == KJ_MAX_JOINTS && kMaxNameBytes == KJ_MAX_NAME_BYTES, "kj.h states the core's limits");
+
 namespace {
 
 JointSpec joint_spec_from(const kj_joint_def& def) {

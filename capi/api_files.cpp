@@ -2,6 +2,7 @@
 #include "convert.hpp"
 #include "json_format.hpp"
 #include "mjcf_import.hpp"
+#include "file_limits.hpp"
 #include "sdformat_import.hpp"
 #include "urdf_import.hpp"
 
@@ -30,6 +31,7 @@ kj_status build_from_text(const char* function, const char* text, size_t length,
     const kj_status status = guarded(function, [&] {
         require_pointer(text, "text");
         require_pointer(out_mechanism, "out_mechanism");
+        check_file_size(std::string_view(text, length));
         kj_mechanism_id built = KJ_NULL_MECHANISM;
         if (kj_mechanism_create(&built) != KJ_OK) throw ApiError(KJ_ERROR_INTERNAL, kj_last_error_message());
         try {
@@ -51,6 +53,7 @@ extern "C" {
 KJ_API kj_status kj_mechanism_load_json(const char* text, size_t length, kj_mechanism_id* out_mechanism, char* error_buffer,
                                         size_t capacity) {
     return build_from_text(__func__, text, length, out_mechanism, error_buffer, capacity, [](std::string_view t, kj_mechanism_id m) {
+        check_json_nesting(t);
         load_json(t, m);
         return std::string();
     });

@@ -1,5 +1,7 @@
 #include "sdformat_import.hpp"
 
+#include "file_limits.hpp"
+
 #include "guard.hpp"
 
 #include <dlfcn.h>
@@ -48,6 +50,7 @@ const Plugin& plugin() {
 }  // namespace
 
 std::string import_sdformat(std::string_view text, kj_mechanism_id mechanism) {
+    check_sdformat_text(text);
     const Plugin& p = plugin();
     if (!p.import) throw ApiError(KJ_ERROR_INVALID_STATE, p.problem);
     std::string message(4096, '\0');

@@ -12,6 +12,8 @@
 
 namespace kj::api::xml {
 
+static_assert(TINYXML2_MAX_ELEMENT_DEPTH == KJ_MAX_XML_DEPTH, "the XML nesting limit is tinyxml2's");
+
 using Vec3 = Eigen::Vector3d;
 using Quat = Eigen::Quaterniond;
 using Element = tinyxml2::XMLElement;
@@ -34,7 +36,12 @@ struct Frame {  // a world frame at the model's initial configuration, metres
 
 // The document's root element, which must be `root_name`.
 inline const Element* parse(tinyxml2::XMLDocument& doc, std::string_view text, const char* root_name, const char* format) {
-    if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) {
+    const tinyxml2::XMLError parsed = doc.Parse(text.data(), text.size());
+    if (parsed == tinyxml2::XML_ELEMENT_DEPTH_EXCEEDED) {
+        throw ApiError(KJ_ERROR_PARSE, "line " + std::to_string(doc.ErrorLineNum()) + ": elements nest deeper than " +
+                                           std::to_string(KJ_MAX_XML_DEPTH) + " levels (KJ_MAX_XML_DEPTH)");
+    }
+    if (parsed != tinyxml2::XML_SUCCESS) {
         throw ApiError(KJ_ERROR_PARSE, "malformed XML at line " + std::to_string(doc.ErrorLineNum()) + ": " + doc.ErrorStr());
     }
     const Element* root = doc.RootElement();

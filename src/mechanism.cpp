@@ -69,6 +69,10 @@ bool is_utf8(const std::string& text) {
 }
 
 void require_name(const std::string& name, const char* what) {
+    if (name.size() > kMaxNameBytes) {
+        fail(ErrorCode::InvalidArgument, std::string(what) + " is " + std::to_string(name.size()) + " bytes long, beyond the limit of " +
+                                             std::to_string(kMaxNameBytes));
+    }
     if (!is_utf8(name)) fail(ErrorCode::InvalidArgument, std::string(what) + " is not valid UTF-8");
 }
 
@@ -84,6 +88,9 @@ Mechanism::Mechanism() = default;
 Mechanism::~Mechanism() = default;
 
 int Mechanism::add_body(const std::string& name, const Pose& pose, bool fixed) {
+    if (bodies_.size() >= static_cast<size_t>(kMaxBodies)) {
+        fail(ErrorCode::InvalidState, "the mechanism has " + std::to_string(kMaxBodies) + " bodies, the most one mechanism may have");
+    }
     require_name(name, "the body's name");
     require_finite(pose.position, "body pose position");
     const Quat rotation = checked_rotation(pose.rotation, "body pose rotation");
@@ -105,6 +112,9 @@ int Mechanism::add_joint(const JointSpec& spec) {
     const int type = static_cast<int>(spec.type);
     if (type < 0 || type > static_cast<int>(JointType::Universal)) {
         fail(ErrorCode::InvalidArgument, "joint type " + std::to_string(type) + " is not a known joint type");
+    }
+    if (joints_.size() >= static_cast<size_t>(kMaxJoints)) {
+        fail(ErrorCode::InvalidState, "the mechanism has " + std::to_string(kMaxJoints) + " joints, the most one mechanism may have");
     }
     require_name(spec.name, "the joint's name");
     check_body_reference(spec.body_a, "body_a");

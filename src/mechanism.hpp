@@ -33,6 +33,10 @@ class SolverWorkspace;
 // within +-kMaxMagnitude: far beyond any mechanism (1000 km, or 160 million turns), and far enough
 // inside double's range that no norm or product of two overflows.
 constexpr double kMaxMagnitude = 1e9;
+// The largest mechanism and the longest name (UTF-8 bytes) accepted; kj.h publishes the same values.
+constexpr int kMaxBodies = 1'000'000;
+constexpr int kMaxJoints = 1'000'000;
+constexpr size_t kMaxNameBytes = 1024;
 // Solver settings' ranges, which bound one solve's work.
 constexpr int kMaxIterationsSetting = 1000;
 constexpr int kMaxSubstepsSetting = 10000;

@@ -63,6 +63,15 @@ typedef int32_t kj_status;
 #define KJ_ERROR_INTERNAL 13
 #define KJ_ERROR_PARSE 14           /* a mechanism file is malformed or describes no valid mechanism */
 
+/* ---- Limits (docs/reliability.md): an input past one is refused with a message that names it ---- */
+#define KJ_MAX_BODIES 1000000                /* bodies in one mechanism (KJ_ERROR_INVALID_STATE beyond) */
+#define KJ_MAX_JOINTS 1000000                /* joints in one mechanism */
+#define KJ_MAX_NAME_BYTES 1024               /* a body's or joint's name, UTF-8 bytes without the NUL */
+#define KJ_MAX_FILE_BYTES (16 * 1024 * 1024) /* the text of one mechanism file, any format */
+#define KJ_MAX_XML_DEPTH 100                 /* element nesting in MJCF, URDF and SDFormat files */
+#define KJ_MAX_JSON_DEPTH 64                 /* array and object nesting in JSON files */
+#define KJ_MAX_SDFORMAT_LINKS 250            /* <link> elements, and <joint> elements, in an SDFormat file */
+
 /* ---- Basic types --------------------------------------------------------------------------- */
 typedef uint64_t kj_mechanism_id; /* slot and generation; 0 is the null id */
 #define KJ_NULL_MECHANISM ((kj_mechanism_id)0)

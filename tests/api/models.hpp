@@ -13,13 +13,15 @@
 
 namespace kjtest {
 
-inline std::string read_model(const std::string& relative) {
-    std::ifstream in(std::string(KJ_MODELS_DIR) + "/" + relative);
-    EXPECT_TRUE(in) << relative;
+inline std::string read_text(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    EXPECT_TRUE(in) << path;
     std::stringstream s;
     s << in.rdbuf();
     return s.str();
 }
+
+inline std::string read_model(const std::string& relative) { return read_text(std::string(KJ_MODELS_DIR) + "/" + relative); }
 
 inline int32_t joint_named(kj_mechanism_id m, const std::string& name) {
     int32_t j = -1;

@@ -1,6 +1,6 @@
 // Inputs found by fuzzing and by hostile hand-made cases: each call refuses with a status and a message
 // and leaves the mechanism as it was, or gives a finite, honest answer.
-#include "support.hpp"
+#include "models.hpp"
 
 #include <atomic>
 #include <cmath>
@@ -314,6 +314,119 @@ TEST(Reliability, BatchThreadsAreCappedAtTheDocumentedMaximum) {
     for (const kj_solve_report& r : reports) EXPECT_TRUE(r.converged);
     KJ_ASSERT_OK(kj_shutdown());
 }
+
+// ---- Limits: each input past one is refused with a message that names it ---------------------------
+
+std::string message_of_json_load(const std::string& text, kj_status& status) {
+    kj_mechanism_id m = KJ_NULL_MECHANISM;
+    char message[512] = "";
+    status = kj_mechanism_load_json(text.data(), text.size(), &m, message, sizeof message);
+    if (status == KJ_OK) kj_mechanism_destroy(m);
+    return message;
+}
+
+TEST(InputLimits, NamesLongerThanTheLimitAreRefused) {
+    FourBar f;
+    kj_body_def body;
+    kj_body_def_init(&body, sizeof body);
+    const std::string longest(KJ_MAX_NAME_BYTES, 'n'), too_long(KJ_MAX_NAME_BYTES + 1, 'n');
+    int32_t id = -1;
+    body.name = longest.c_str();
+    KJ_ASSERT_OK(kj_mechanism_add_body(f.m, &body, &id));
+    body.name = too_long.c_str();
+    EXPECT_EQ(kj_mechanism_add_body(f.m, &body, &id), KJ_ERROR_INVALID_ARGUMENT);
+    EXPECT_NE(std::string(kj_last_error_message()).find(std::to_string(KJ_MAX_NAME_BYTES)), std::string::npos) << kj_last_error_message();
+    kj_joint_def joint;
+    kj_joint_def_init(&joint, sizeof joint);
+    joint.body_a = KJ_WORLD;
+    joint.body_b = id;
+    joint.name = too_long.c_str();
+    EXPECT_EQ(kj_mechanism_add_joint(f.m, &joint, &id), KJ_ERROR_INVALID_ARGUMENT);
+}
+
+TEST(InputLimits, FilesLargerThanTheLimitAreRefusedBeforeParsing) {
+    std::string text = read_text(std::string(KJ_EXAMPLES_DIR) + "/fourbar.json");
+    text.append(KJ_MAX_FILE_BYTES + 1 - text.size(), ' ');  // valid JSON, one byte too long
+    kj_status status = KJ_OK;
+    const std::string message = message_of_json_load(text, status);
+    EXPECT_EQ(status, KJ_ERROR_PARSE);
+    EXPECT_NE(message.find("MiB"), std::string::npos) << message;
+    kj_mechanism_id m = KJ_NULL_MECHANISM;
+    char notes[256] = "";
+    EXPECT_EQ(kj_mechanism_import_urdf(text.data(), text.size(), &m, notes, sizeof notes), KJ_ERROR_PARSE);
+    EXPECT_NE(std::string(notes).find("MiB"), std::string::npos) << notes;
+}
+
+TEST(InputLimits, DeeplyNestedJsonIsAParseErrorNotACrash) {
+    const std::string deep = "{\"comment\": " + std::string(100000, '[') + std::string(100000, ']') + "}";
+    kj_status status = KJ_OK;
+    const std::string message = message_of_json_load(deep, status);
+    EXPECT_EQ(status, KJ_ERROR_PARSE);
+    EXPECT_NE(message.find("nest"), std::string::npos) << message;
+}
+
+TEST(InputLimits, DeeplyNestedXmlNamesTheDepthLimit) {
+    std::string mjcf = "<mujoco><worldbody>";
+    for (int k = 0; k < KJ_MAX_XML_DEPTH; ++k) mjcf += "<body><joint type=\"hinge\"/>";
+    for (int k = 0; k < KJ_MAX_XML_DEPTH; ++k) mjcf += "</body>";
+    mjcf += "</worldbody></mujoco>";
+    kj_mechanism_id m = KJ_NULL_MECHANISM;
+    char message[512] = "";
+    EXPECT_EQ(kj_mechanism_import_mjcf(mjcf.data(), mjcf.size(), nullptr, &m, message, sizeof message), KJ_ERROR_PARSE);
+    EXPECT_NE(std::string(message).find(std::to_string(KJ_MAX_XML_DEPTH)), std::string::npos) << message;
+}
+
+std::string sdformat_chain(int links) {
+    std::ostringstream s;
+    s << R"(<?xml version="1.0"?><sdf version="1.9"><model name="chain"><link name="l0"/>)"
+      << R"(<joint name="j0" type="fixed"><parent>world</parent><child>l0</child></joint>)";
+    for (int k = 1; k < links; ++k) {
+        s << "<link name=\"l" << k << "\"><pose relative_to=\"l" << k - 1 << "\">0.1 0 0 0 0 0</pose></link>"
+          << "<joint name=\"j" << k << "\" type=\"revolute\"><pose relative_to=\"l" << k << "\"/><parent>l" << k - 1
+          << "</parent><child>l" << k << "</child><axis><xyz>0 0 1</xyz></axis></joint>";
+    }
+    s << "</model></sdf>";
+    return s.str();
+}
+
+TEST(InputLimits, SdformatFilesPastTheLinkLimitAreRefusedBeforeLibsdformat) {
+    // libsdformat took 19 s and gigabytes for 2,000 links: the count is checked on the text first.
+    const std::string text = sdformat_chain(KJ_MAX_SDFORMAT_LINKS + 1);
+    kj_mechanism_id m = KJ_NULL_MECHANISM;
+    char message[512] = "";
+    const kj_status status = kj_mechanism_import_sdformat(text.data(), text.size(), &m, message, sizeof message);
+    if (status == KJ_ERROR_INVALID_STATE) GTEST_SKIP() << "no SDFormat plugin in this build";
+    EXPECT_EQ(status, KJ_ERROR_PARSE);
+    EXPECT_NE(std::string(message).find(std::to_string(KJ_MAX_SDFORMAT_LINKS)), std::string::npos) << message;
+    // Below the limit the same chain imports.
+    const std::string small = sdformat_chain(8);
+    ASSERT_EQ(kj_mechanism_import_sdformat(small.data(), small.size(), &m, message, sizeof message), KJ_OK) << message;
+    kj_mechanism_destroy(m);
+}
+
+TEST(InputLimits, SdformatIncludesAreRefused) {
+    // An <include> would make libsdformat read other files (or ask a model server) on the host's behalf.
+    const std::string text = R"(<?xml version="1.0"?><sdf version="1.9"><model name="m"><include><uri>model://x</uri></include>)"
+                             R"(<link name="a"/></model></sdf>)";
+    kj_mechanism_id m = KJ_NULL_MECHANISM;
+    char message[512] = "";
+    const kj_status status = kj_mechanism_import_sdformat(text.data(), text.size(), &m, message, sizeof message);
+    if (status == KJ_ERROR_INVALID_STATE) GTEST_SKIP() << "no SDFormat plugin in this build";
+    EXPECT_EQ(status, KJ_ERROR_PARSE);
+    EXPECT_NE(std::string(message).find("include"), std::string::npos) << message;
+}
+
+#if !defined(__SANITIZE_ADDRESS__)  // a million bodies: seconds and a gigabyte under ASan
+TEST(InputLimits, TheLargestMechanismIsTheDocumentedBodyCount) {
+    MechanismHandle m;
+    kj_body_def def;
+    kj_body_def_init(&def, sizeof def);
+    int32_t id = -1;
+    for (int k = 0; k < KJ_MAX_BODIES; ++k) ASSERT_EQ(kj_mechanism_add_body(m, &def, &id), KJ_OK) << kj_last_error_message();
+    EXPECT_EQ(kj_mechanism_add_body(m, &def, &id), KJ_ERROR_INVALID_STATE);
+    EXPECT_NE(std::string(kj_last_error_message()).find("bodies"), std::string::npos) << kj_last_error_message();
+}
+#endif
 
 }  // namespace
 }  // namespace kjtest
