@@ -43,6 +43,7 @@ add_library(kj_core OBJECT
   src/solver_workspace.cpp
   src/evaluation.cpp
   src/solver.cpp
+  src/driven_chains.cpp
   src/motion_predictor.cpp
   src/phase_solver.cpp
   src/inverse.cpp

@@ -41,6 +41,7 @@ public:
         if (monitor) bump_rows();
         phase_.save(ws_.substep_start_poses, ws_.substep_start_values);
         for (size_t j = 0; j < m_.joints().size(); ++j) ws_.substep_start_states[j] = m_.joints()[j].state;
+        ws_.driven_chains.place(m_, ws_.step_target);
         PhaseResult result = try_release_limits();
         if (!result.structure_met || !result.drives_met) result = solve_with_active_set();
         if (result.off_branch) {
@@ -175,6 +176,7 @@ bool solve_predicted(Mechanism& m, SolverWorkspace& ws, SolveReport& report, Res
     PhaseSolver phase(m, ws, report);
     phase.save(ws.substep_start_poses, ws.substep_start_values);
     if (!ws.predictor.predict(m)) return false;
+    ws.driven_chains.place(m, ws.step_target);
     // The predicted pose is close enough for Newton to converge fast from a fresh factorization;
     // the previous step's factorization contracts only about 30x per step from there (measured).
     ws.factor_valid = false;

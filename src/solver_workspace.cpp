@@ -6,7 +6,7 @@
 
 namespace kj {
 
-SolverWorkspace::SolverWorkspace(Mechanism& m) : topology_version_(m.topology_version()) {
+SolverWorkspace::SolverWorkspace(Mechanism& m) : driven_chains(m), topology_version_(m.topology_version()) {
     const int body_count = static_cast<int>(m.bodies().size());
     const int joint_count = static_cast<int>(m.joints().size());
     length_scale = m.length_scale();

@@ -2,6 +2,7 @@
 // row buffers and saved poses. Rebuilt only when bodies or joints are added.
 #pragma once
 
+#include "driven_chains.hpp"
 #include "joints/joint_type.hpp"
 #include "linear/block_system.hpp"
 #include "mechanism.hpp"
@@ -49,6 +50,7 @@ public:
     std::vector<char> joint_off_transposed;  // the off-diagonal block is stored (B, A)
     BlockPattern pattern;
     std::unique_ptr<BlockSystem> system;
+    DrivenChains driven_chains;
 
     // Per step, preallocated.
     std::vector<Frame> frames;        // per body

@@ -168,6 +168,13 @@ Coordinate make_coordinate(const Mechanism& m, const Joint& joint, int joint_ind
 
 }  // namespace
 
+void place_child_at(Mechanism& m, const TreeEdge& edge, double value) {
+    snap_child(m, edge);
+    const double delta = value - m.joint_value(edge.joint);
+    move_child(m, edge, &delta);
+    m.mutable_joints()[edge.joint].state.value = value;
+}
+
 Topology build_topology(Mechanism& m) {
     const auto& joints = m.joints();
     const int body_count = static_cast<int>(m.bodies().size());
@@ -188,11 +195,7 @@ Topology build_topology(Mechanism& m) {
             const int a = joint.spec.body_a, b = joint.spec.body_b;
             if (placed_side(a) == placed_side(b)) continue;
             const TreeEdge e{static_cast<int>(j), placed_side(a) ? a : b, placed_side(a) ? b : a, placed_side(a), 0, 1};
-            snap_child(m, e);
-            const double target = clamped_drive_target(joint);
-            const double delta = target - m.joint_value(e.joint);
-            move_child(m, e, &delta);
-            m.mutable_joints()[j].state.value = target;
+            place_child_at(m, e, clamped_drive_target(joint));
             placed[e.child] = 1;
             is_edge[j] = 1;
             changed = true;

@@ -60,6 +60,10 @@ void move_group(Mechanism& m, const Topology& t, Group& group, const Eigen::Vect
 void evaluate_group(const Mechanism& m, const Topology& t, const Group& group, double length_scale, Eigen::VectorXd& residual,
                     Eigen::MatrixXd* jacobian);
 
+// Places the child of a revolute or prismatic tree joint on its parent with the joint at `value`
+// (rad or mm) exactly, moving the child only.
+void place_child_at(Mechanism& m, const TreeEdge& edge, double value);
+
 // The drive target a driven joint is held at: its request clamped into its limits.
 double clamped_drive_target(const Joint& joint);
 

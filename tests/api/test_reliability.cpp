@@ -315,6 +315,102 @@ TEST(Reliability, BatchThreadsAreCappedAtTheDocumentedMaximum) {
     KJ_ASSERT_OK(kj_shutdown());
 }
 
+// A serial chain of revolute links along x, each joint at its link's start; all joints about z.
+struct SerialChain {
+    MechanismHandle m;
+    int links = 0;
+    double link_mm = 0.0;
+    SerialChain(int count, double length) : links(count), link_mm(length) {
+        kj_body_def body;
+        kj_body_def_init(&body, sizeof body);
+        kj_joint_def joint;
+        kj_joint_def_init(&joint, sizeof joint);
+        for (int k = 0; k < count; ++k) {
+            body.pose.position = {k * length, 0, 0};
+            int32_t id = -1;
+            EXPECT_EQ(kj_mechanism_add_body(m, &body, &id), KJ_OK);
+            joint.body_a = k == 0 ? KJ_WORLD : k - 1;
+            joint.body_b = k;
+            joint.anchor_a = {k == 0 ? 0.0 : length, 0, 0};
+            joint.anchor_b = {0, 0, 0};
+            EXPECT_EQ(kj_mechanism_add_joint(m, &joint, &id), KJ_OK);
+        }
+    }
+    // Link k after every joint turned by `deg`: at the sum of the previous links, turned (k+1) deg.
+    Eigen::Vector3d closed_form_start(int k, double deg) const {
+        Eigen::Vector3d p = Eigen::Vector3d::Zero();
+        for (int i = 0; i < k; ++i) {
+            const double angle = (i + 1) * deg * M_PI / 180.0;
+            p += link_mm * Eigen::Vector3d(std::cos(angle), std::sin(angle), 0.0);
+        }
+        return p;
+    }
+};
+
+TEST(Reliability, LongSerialChainsAreReachedExactly) {
+    // 1,000 links each driven by 1 deg were reported unreachable (300 converged): the bodies the
+    // drives determine are placed by forward kinematics before Newton starts.
+    SerialChain chain(1000, 10.0);
+    std::vector<int32_t> joints(1000);
+    std::vector<double> values(1000, 1.0);
+    for (int k = 0; k < 1000; ++k) joints[k] = k;
+    KJ_ASSERT_OK(kj_mechanism_set_drive_values(chain.m, joints.data(), values.data(), 1000));
+    kj_solve_report r{};
+    KJ_ASSERT_OK(kj_mechanism_solve(chain.m, &r));
+    EXPECT_TRUE(r.converged) << "residual " << r.residual_mm;
+    // Placed exactly, the chain needs no Newton iteration (it took 64 sub-steps and 196 iterations).
+    EXPECT_EQ(r.substeps, 1);
+    EXPECT_LE(r.iterations, 1);
+    for (int k : {1, 10, 500, 999}) {
+        EXPECT_LT((pose_of(chain.m, k).position - chain.closed_form_start(k, 1.0)).norm(), 1e-8) << "link " << k;
+    }
+    // Driven further, a whole turn and a half of the chain's end: still exact.
+    std::fill(values.begin(), values.end(), 1.5);
+    KJ_ASSERT_OK(kj_mechanism_set_drive_values(chain.m, joints.data(), values.data(), 1000));
+    KJ_ASSERT_OK(kj_mechanism_solve(chain.m, &r));
+    EXPECT_TRUE(r.converged) << "residual " << r.residual_mm;
+    EXPECT_LT((pose_of(chain.m, 999).position - chain.closed_form_start(999, 1.5)).norm(), 1e-8);
+}
+
+TEST(Reliability, ADrivenOpenChainOnALoopIsPlacedAndTheLoopStillCloses) {
+    // The four-bar's coupler carries a three-link driven arm: the arm is an open chain on a loop body.
+    FourBar f;
+    kj_body_def body;
+    kj_body_def_init(&body, sizeof body);
+    kj_joint_def joint;
+    kj_joint_def_init(&joint, sizeof joint);
+    int32_t previous = f.fb.coupler;
+    const kj_pose coupler = all_poses(f.m)[static_cast<size_t>(f.fb.coupler)];
+    const Eigen::Quaterniond coupler_rotation(coupler.rotation.w, coupler.rotation.x, coupler.rotation.y, coupler.rotation.z);
+    std::vector<int32_t> arm_joints;
+    for (int k = 0; k < 3; ++k) {
+        // Link k starts 20 mm along the coupler's x per link before it, in line with the coupler.
+        const Eigen::Vector3d start = pose_of(f.m, f.fb.coupler).position + coupler_rotation * Eigen::Vector3d(20.0 * k, 0, 0);
+        body.pose = coupler;
+        body.pose.position = {start.x(), start.y(), start.z()};
+        int32_t id = -1;
+        KJ_ASSERT_OK(kj_mechanism_add_body(f.m, &body, &id));
+        joint.body_a = previous;
+        joint.body_b = id;
+        joint.anchor_a = {k == 0 ? 0.0 : 20.0, 0, 0};
+        joint.anchor_b = {0, 0, 0};
+        int32_t jid = -1;
+        KJ_ASSERT_OK(kj_mechanism_add_joint(f.m, &joint, &jid));
+        arm_joints.push_back(jid);
+        previous = id;
+    }
+    for (int32_t j : arm_joints) KJ_ASSERT_OK(kj_joint_set_drive(f.m, j, 30.0));
+    KJ_ASSERT_OK(kj_joint_set_drive(f.m, f.fb.ground_crank, 75.0));
+    kj_solve_report r{};
+    KJ_ASSERT_OK(kj_mechanism_solve(f.m, &r));
+    EXPECT_TRUE(r.converged) << "residual " << r.residual_mm;
+    for (int32_t j : arm_joints) {
+        double value = 0.0;
+        KJ_ASSERT_OK(kj_joint_get_value(f.m, j, &value));
+        EXPECT_NEAR(value, 30.0, 1e-9);
+    }
+}
+
 // ---- Limits: each input past one is refused with a message that names it ---------------------------
 
 std::string message_of_json_load(const std::string& text, kj_status& status) {
