@@ -33,8 +33,9 @@ public:
     GroupSolver(Mechanism& m, const Topology& t, Group& g, double length_scale, const AssemblySettings& settings)
         : m_(m), t_(t), g_(g), length_scale_(length_scale), settings_(settings) {}
 
-    // Bounded Levenberg-Marquardt from the group's current values; returns the largest row error.
-    double minimise(int& iterations) {
+    // Bounded Levenberg-Marquardt from the group's current values, until `work` reaches `work_end`;
+    // returns the largest row error.
+    double minimise(int& iterations, double& work, double work_end) {
         const Eigen::Index n = static_cast<Eigen::Index>(g_.coordinates.size());
         const double tolerance = m_.settings().tolerance_mm;
         Eigen::VectorXd r, trial;
@@ -43,7 +44,8 @@ public:
         double cost = r.squaredNorm();
         double lambda = 1e-3;
         std::vector<Pose> before;
-        for (int it = 0; it < settings_.max_iterations && r.size() > 0 && r.lpNorm<Eigen::Infinity>() > tolerance; ++it) {
+        const double rows = static_cast<double>(r.size());
+        for (int it = 0; it < settings_.max_iterations && r.size() > 0 && r.lpNorm<Eigen::Infinity>() > tolerance && work < work_end; ++it) {
             ++iterations;
             const Eigen::VectorXd gradient = jacobian.transpose() * r;
             // Coordinates at a bound that the gradient pushes outwards stay there this iteration.
@@ -56,12 +58,15 @@ public:
             if (free.empty()) break;
             Eigen::MatrixXd jf(jacobian.rows(), static_cast<Eigen::Index>(free.size()));
             for (size_t i = 0; i < free.size(); ++i) jf.col(static_cast<Eigen::Index>(i)) = jacobian.col(free[i]);
+            const double width = static_cast<double>(free.size());
+            work += rows * width * (width + 1.0);  // the Jacobian and the normal matrix
             const Eigen::MatrixXd normal = jf.transpose() * jf;
             const Eigen::VectorXd gf = jf.transpose() * r;
             const double largest = normal.diagonal().maxCoeff();
             if (!(largest > 0.0)) break;
             bool accepted = false;
-            while (!accepted && lambda < 1e12) {
+            while (!accepted && lambda < 1e12 && work < work_end) {
+                work += width * width * width / 3.0 + rows * static_cast<double>(n);  // a factorization and a trial
                 Eigen::MatrixXd damped = normal;
                 damped.diagonal().array() += lambda * (normal.diagonal().array() + 1e-9 * largest);
                 const Eigen::VectorXd step = -damped.ldlt().solve(gf);
@@ -151,6 +156,8 @@ AssemblyReport assemble_from_snapshot(Mechanism& m, const AssemblySettings& sett
     const std::vector<unsigned> primes = first_primes(widest);
 
     auto& joints = m.mutable_joints();
+    int groups_to_search = 0;
+    for (const Group& g : t.groups) groups_to_search += static_cast<int>(g.coordinates.size()) <= settings.max_group_coordinates ? 1 : 0;
     for (Group& group : t.groups) {
         // Tree coordinates make the Jacobian dense: past this size one iteration takes seconds, so such
         // a group is left to the finishing solve (sparse, from its tree put together exactly).
@@ -158,20 +165,21 @@ AssemblyReport assemble_from_snapshot(Mechanism& m, const AssemblySettings& sett
             ++report.unsearched_group_count;
             continue;
         }
+        const double work_end = report.work + (settings.work_budget - report.work) / std::max(groups_to_search--, 1);
         GroupSolver solver(m, t, group, length_scale, settings);
         std::vector<Pose> original_poses;
         solver.save(original_poses);
         std::vector<double> original_values;
         for (const assembly::Coordinate& q : group.coordinates) original_values.push_back(q.value);
         double residual = HUGE_VAL;
-        for (int start = 0; start < settings.max_starts && residual > closed_within; ++start) {
+        for (int start = 0; start < settings.max_starts && residual > closed_within && report.work < work_end; ++start) {
             if (start > 0) {
                 solver.restore(original_poses);
                 for (size_t c = 0; c < original_values.size(); ++c) group.coordinates[c].value = original_values[c];
             }
             ++report.starts;
             solver.go_to_start(start, original_values, primes);
-            residual = solver.minimise(report.iterations);
+            residual = solver.minimise(report.iterations, report.work, work_end);
         }
         if (residual > closed_within) {
             std::vector<int> bodies;

@@ -10,6 +10,9 @@ struct AssemblySettings {
     int max_starts = 256;      // starting points tried per group before it is declared open
     int max_iterations = 200;  // bounded Levenberg-Marquardt iterations per start
     int max_group_coordinates = 600;  // larger groups are left to the finishing solve (dense tree Jacobian)
+    // Dense multiply-adds one call may spend on the search (0.8 s here), shared out evenly among
+    // the groups still to search, so that no group the starts cannot close takes another's share.
+    double work_budget = 5e9;
 };
 
 struct AssemblyReport {
@@ -19,6 +22,7 @@ struct AssemblyReport {
     int unsearched_group_count = 0;  // groups too large for the search: left to the finishing solve
     int starts = 0;           // starting points tried, over all groups
     int iterations = 0;       // Levenberg-Marquardt iterations, over all starts
+    double work = 0.0;        // dense multiply-adds spent, at most the budget and one iteration more
     double residual_mm = 0.0; // largest loop-equation error once done (groups left open included)
 };
 
