@@ -92,7 +92,9 @@ target_compile_definitions(kinematic_joints PRIVATE KJ_BUILDING_LIBRARY)
 target_link_libraries(kinematic_joints PRIVATE ${CMAKE_DL_LIBS})
 if(KJ_WITH_SDFORMAT)
   add_library(kinematic_joints_sdformat MODULE capi/sdformat/sdformat_import.cpp)
-  target_link_libraries(kinematic_joints_sdformat PRIVATE kinematic_joints sdformat12::sdformat12)
+  # libsdformat falls back to urdfdom, which logs through console_bridge: silenced in the plugin.
+  find_package(console_bridge REQUIRED CONFIG)
+  target_link_libraries(kinematic_joints_sdformat PRIVATE kinematic_joints sdformat12::sdformat12 console_bridge::console_bridge)
   target_compile_options(kinematic_joints_sdformat PRIVATE ${KJ_WARNINGS})
   # ignition-math pulls in <regex>, where g++ 12 under ASan reports a false maybe-uninitialized.
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")

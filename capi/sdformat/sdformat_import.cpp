@@ -3,6 +3,7 @@
 // It builds the mechanism through the public C ABI alone.
 #include "kinematic_joints/kj.h"
 
+#include <console_bridge/console.h>
 #include <sdf/Console.hh>
 #include <sdf/Joint.hh>
 #include <sdf/JointAxis.hh>
@@ -65,8 +66,10 @@ kj_vec3 mm(const Vector& v) { return {kMmPerM * v.X(), kMmPerM * v.Y(), kMmPerM 
 kj_vec3 unit(const Vector& v) { return {v.X(), v.Y(), v.Z()}; }
 
 std::string import_sdformat(std::string_view text, kj_mechanism_id m) {
-    // libsdformat prints its errors to the host's console; they reach the caller in the message instead.
+    // libsdformat (and urdfdom, which it tries when a file is not SDFormat) print errors to the host's
+    // console; they reach the caller in the message instead.
     sdf::Console::Instance()->SetQuiet(true);
+    console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);
     sdf::Root root;
     check(root.LoadSdfString(std::string(text)), "libsdformat could not read the file");
     const sdf::Model* model = root.Model();

@@ -3,7 +3,10 @@
 // Cassie's joint graph (SDFormat 1.6; links with two parent joints) closed at its declared poses.
 #include "models.hpp"
 
+#include <cstdio>
 #include <string>
+
+#include <unistd.h>
 
 namespace kjtest {
 namespace {
@@ -96,6 +99,33 @@ TEST(Sdformat, BadFilesGiveLibsdformatsReason) {
     EXPECT_EQ(m, 9u);
     EXPECT_NE(std::string(buffer).find("zz"), std::string::npos) << buffer;
     EXPECT_EQ(kj_mechanism_import_sdformat("<sdf", 4, &m, buffer, sizeof buffer), KJ_ERROR_PARSE);
+}
+
+// The library runs inside a host's process: a bad file's reasons go to the caller's message, never to
+// the host's console (libsdformat, and urdfdom that it falls back to, printed them on stderr and stdout).
+TEST(Sdformat, BadFilesPrintNothingOnTheHostsConsole) {
+    std::fflush(stdout);
+    std::fflush(stderr);
+    std::FILE* capture = std::tmpfile();
+    ASSERT_NE(capture, nullptr);
+    const int saved_out = dup(1), saved_err = dup(2);
+    dup2(fileno(capture), 1);
+    dup2(fileno(capture), 2);
+    const std::string text = R"(<sdf version="1.9"><model name="m"><link name="a"><pose>1 2</pose></link></model></sdf>)";
+    kj_mechanism_id m = KJ_NULL_MECHANISM;
+    char message[512] = "";
+    const kj_status status = kj_mechanism_import_sdformat(text.data(), text.size(), &m, message, sizeof message);
+    std::fflush(stdout);
+    std::fflush(stderr);
+    dup2(saved_out, 1);
+    dup2(saved_err, 2);
+    close(saved_out);
+    close(saved_err);
+    const long printed = std::ftell(capture);
+    std::fclose(capture);
+    EXPECT_EQ(status, KJ_ERROR_PARSE);
+    EXPECT_NE(std::string(message).find("<pose>"), std::string::npos) << message;
+    EXPECT_EQ(printed, 0) << "bytes printed on the console";
 }
 
 }  // namespace
