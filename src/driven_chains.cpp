@@ -26,6 +26,7 @@ DrivenChains::DrivenChains(const Mechanism& m) {
         for (int body : {joints[j].spec.body_a, joints[j].spec.body_b}) joint_list_[fill[slot_of(body, body_count)]++] = static_cast<int>(j);
     }
     order_.reserve(body_count);
+    chain_bodies_.reserve(body_count);
     parent_joint_.assign(body_count, -1);
     parent_body_.assign(body_count, kGround);
     determined_.assign(body_count, 0);
@@ -49,7 +50,7 @@ void DrivenChains::determine(const Mechanism& m, int source) {
     }
 }
 
-void DrivenChains::place(Mechanism& m, const std::vector<double>& step_target) {
+void DrivenChains::find_chains(const Mechanism& m) {
     const int body_count = static_cast<int>(m.bodies().size());
     for (int b : order_) determined_[b] = coupled_[b] = 0;
     order_.clear();
@@ -58,6 +59,7 @@ void DrivenChains::place(Mechanism& m, const std::vector<double>& step_target) {
         if (m.bodies()[b].fixed) determine(m, b);
     }
     for (size_t next = 0; next < order_.size(); ++next) determine(m, order_[next]);
+    chain_bodies_.clear();
     if (order_.empty()) return;
 
     // A body is coupled when one of its joints, other than its own and its children's tree joints,
@@ -76,7 +78,16 @@ void DrivenChains::place(Mechanism& m, const std::vector<double>& step_target) {
         if (coupled_[*it] && parent != kGround && determined_[parent]) coupled_[parent] = 1;
     }
     for (int b : order_) {
-        if (coupled_[b]) continue;
+        if (!coupled_[b]) chain_bodies_.push_back(b);
+    }
+}
+
+void DrivenChains::place(Mechanism& m, const std::vector<double>& step_target) {
+    if (found_for_rows_version_ != m.rows_version()) {
+        find_chains(m);
+        found_for_rows_version_ = m.rows_version();
+    }
+    for (int b : chain_bodies_) {
         const int j = parent_joint_[b];
         const assembly::TreeEdge edge{j, parent_body_[b], b, m.joints()[j].spec.body_b == b, 0, 1};
         assembly::place_child_at(m, edge, step_target[j]);

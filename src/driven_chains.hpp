@@ -20,6 +20,10 @@ public:
 
 private:
     void determine(const Mechanism& m, int source);
+    void find_chains(const Mechanism& m);  // again whenever the drives or the fixed bodies change
+
+    unsigned found_for_rows_version_ = ~0u;
+    std::vector<int> chain_bodies_;  // the bodies to place, parents before children
 
     std::vector<int> first_joint_;  // per body + 1 (the world last): its joints in joint_list_
     std::vector<int> joint_list_;

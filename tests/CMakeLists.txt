@@ -139,3 +139,11 @@ gtest_discover_tests(kj_capi_tests DISCOVERY_TIMEOUT 60)
 
 # Fuzz targets: the kept corpus and every input that once failed, replayed (tests/fuzz, scripts/fuzz.sh).
 add_subdirectory(fuzz)
+
+# The ABI gate (scripts/check-abi.sh): abidiff against the last release's dump in tests/abi. It needs
+# the debug information of the sanitizer build (RelWithDebInfo), where the test command runs it.
+find_program(KJ_ABIDIFF abidiff)
+if(KJ_ABIDIFF AND CMAKE_BUILD_TYPE MATCHES "RelWithDebInfo|Debug")
+  add_test(NAME abi_compatibility COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-abi.sh $<TARGET_FILE:kinematic_joints>)
+  add_test(NAME abi_gate_flags_a_break COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-abi.sh $<TARGET_FILE:kinematic_joints> --self-test)
+endif()
