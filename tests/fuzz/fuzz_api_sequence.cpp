@@ -87,21 +87,32 @@ private:
     }
 
     // Runs one call on a live mechanism and checks the contract around it.
+    // What a call may change: nothing it reports (reads, the inverse query), only the live state
+    // (solve, assemble, validate: the saved JSON holds the definition), or the definition too.
+    enum class Changes { Nothing, State, Definition };
+
     // The state after one call is the state before the next on the same mechanism, so each call costs
-    // one snapshot (a batch, which solves outside this wrapper, forgets them).
+    // one snapshot (a batch, which solves outside this wrapper, forgets them). The saved JSON is taken
+    // after a failed call, to compare, and after a successful one that may change the definition.
     template <typename Call>
-    kj_status checked(kj_mechanism_id m, const char* name, bool pure, Call&& call) {
+    kj_status checked(kj_mechanism_id m, const char* name, Changes changes, Call&& call) {
         auto known = snapshots_.find(m);
         if (known == snapshots_.end()) known = snapshots_.emplace(m, kj_fuzz::take_snapshot(m)).first;
-        const MechanismSnapshot before = std::move(known->second);
+        MechanismSnapshot before = std::move(known->second);
         const kj_status status = call();
-        known->second = kj_fuzz::take_snapshot(m);
-        const MechanismSnapshot& after = known->second;
+        const bool definition_may_differ = status != KJ_OK || changes == Changes::Definition;
+        known->second = kj_fuzz::take_snapshot(m, definition_may_differ || !before.has_json);
+        MechanismSnapshot& after = known->second;
+        if (!after.has_json) {
+            after.saved_json = std::move(before.saved_json);
+            after.has_json = true;
+            before.has_json = false;
+        }
         if (status != KJ_OK) {
             if (kj_last_error_message()[0] == '\0') violation("a failed call left no message:", name);
             if (!(before == after)) violation("a failed call changed the mechanism:", name);
         } else {
-            if (pure && !(before == after)) violation("a pure query changed the mechanism:", name);
+            if (changes == Changes::Nothing && !(before == after)) violation("a pure query changed the mechanism:", name);
             if (!after.all_finite()) violation("an OK call left a non-finite number in the mechanism:", name);
         }
         return status;
@@ -175,7 +186,7 @@ private:
             def.fixed = in_.small(3) == 0;
             if (in_.byte() == 255) def.struct_size = 7;
             int32_t body = -7;
-            checked(m, "kj_mechanism_add_body", false, [&] { return kj_mechanism_add_body(m, &def, &body); });
+            checked(m, "kj_mechanism_add_body", Changes::Definition, [&] { return kj_mechanism_add_body(m, &def, &body); });
             return;
         }
         case 7:
@@ -198,19 +209,19 @@ private:
             def.value_at_assembly = in_.byte() < 160 ? 0.0 : in_.number();
             if (in_.byte() == 255) def.internal_cookie ^= 1u;
             int32_t joint = -7;
-            checked(m, "kj_mechanism_add_joint", false, [&] { return kj_mechanism_add_joint(m, &def, &joint); });
+            checked(m, "kj_mechanism_add_joint", Changes::Definition, [&] { return kj_mechanism_add_joint(m, &def, &joint); });
             return;
         }
         case 9:
         case 10: {
             const int32_t j = in_.index(joints);
             const double value = in_.number();
-            checked(m, "kj_joint_set_drive", false, [&] { return kj_joint_set_drive(m, j, value); });
+            checked(m, "kj_joint_set_drive", Changes::Definition, [&] { return kj_joint_set_drive(m, j, value); });
             return;
         }
         case 11: {
             const int32_t j = in_.index(joints);
-            checked(m, "kj_joint_clear_drive", false, [&] { return kj_joint_clear_drive(m, j); });
+            checked(m, "kj_joint_clear_drive", Changes::Definition, [&] { return kj_joint_clear_drive(m, j); });
             return;
         }
         case 12: {
@@ -222,7 +233,7 @@ private:
                 values[i] = in_.number();
             }
             const int32_t passed = count >= 0 && count <= 8 ? count : (count < 0 ? count : 8);
-            checked(m, "kj_mechanism_set_drive_values", false, [&] {
+            checked(m, "kj_mechanism_set_drive_values", Changes::Definition, [&] {
                 return kj_mechanism_set_drive_values(m, in_.byte() == 0 ? nullptr : list.data(), values.data(), passed);
             });
             return;
@@ -231,7 +242,7 @@ private:
             const int32_t j = in_.index(joints);
             const int32_t use = in_.small(3) - 1;
             const double lower = in_.number(), upper = in_.number();
-            checked(m, "kj_joint_set_limits", false, [&] { return kj_joint_set_limits(m, j, use, lower, upper); });
+            checked(m, "kj_joint_set_limits", Changes::Definition, [&] { return kj_joint_set_limits(m, j, use, lower, upper); });
             return;
         }
         case 14: {
@@ -249,26 +260,26 @@ private:
             if (in_.byte() < 64) settings.max_drive_step_deg = in_.number();
             if (in_.byte() < 64) settings.max_drive_step_mm = in_.number();
             settings.use_dense_backend = in_.small(3);
-            checked(m, "kj_mechanism_set_solver_settings", false, [&] { return kj_mechanism_set_solver_settings(m, &settings); });
+            checked(m, "kj_mechanism_set_solver_settings", Changes::Definition, [&] { return kj_mechanism_set_solver_settings(m, &settings); });
             return;
         }
         case 15:
         case 16: {
             kj_solve_report report;
             const bool with_report = in_.byte() != 0;
-            const kj_status s = checked(m, "kj_mechanism_solve", false, [&] { return kj_mechanism_solve(m, with_report ? &report : nullptr); });
+            const kj_status s = checked(m, "kj_mechanism_solve", Changes::State, [&] { return kj_mechanism_solve(m, with_report ? &report : nullptr); });
             if (s == KJ_OK && with_report && report.converged && !std::isfinite(report.residual_mm)) violation("converged with a non-finite residual");
             return;
         }
         case 17: {
             kj_assembly_report report;
-            const kj_status s = checked(m, "kj_mechanism_assemble", false, [&] { return kj_mechanism_assemble(m, &report); });
+            const kj_status s = checked(m, "kj_mechanism_assemble", Changes::State, [&] { return kj_mechanism_assemble(m, &report); });
             if (s == KJ_OK && !std::isfinite(report.residual_mm)) violation("assembly reported a non-finite residual");
             return;
         }
         case 18: {
             kj_validation_report report;
-            const kj_status s = checked(m, "kj_mechanism_validate", false, [&] { return kj_mechanism_validate(m, &report); });
+            const kj_status s = checked(m, "kj_mechanism_validate", Changes::State, [&] { return kj_mechanism_validate(m, &report); });
             if (s != KJ_OK) return;
             for (int32_t i = -1; i <= report.message_count; ++i) {
                 kj_message message;
@@ -284,13 +295,13 @@ private:
         case 19: {
             const int32_t b = in_.index(bodies + 1) - 1;
             const kj_pose p = pose();
-            checked(m, "kj_body_set_pose", false, [&] { return kj_body_set_pose(m, b, &p); });
+            checked(m, "kj_body_set_pose", Changes::Definition, [&] { return kj_body_set_pose(m, b, &p); });
             return;
         }
         case 20: {
             const int32_t b = in_.index(bodies + 1) - 1;
             const int32_t fixed = in_.small(3);
-            checked(m, "kj_body_set_fixed", false, [&] { return kj_body_set_fixed(m, b, fixed); });
+            checked(m, "kj_body_set_fixed", Changes::Definition, [&] { return kj_body_set_fixed(m, b, fixed); });
             return;
         }
         case 21: read_calls(m, bodies, joints); return;
@@ -303,7 +314,7 @@ private:
             const int32_t capacity = in_.index(17);
             const int32_t passed_capacity = capacity >= 0 && capacity <= 16 ? capacity : 16;
             int32_t reachable = -1;
-            const kj_status s = checked(m, "kj_mechanism_solve_inverse", true, [&] {
+            const kj_status s = checked(m, "kj_mechanism_solve_inverse", Changes::Nothing, [&] {
                 return kj_mechanism_solve_inverse(m, link, local, target, values.data(), passed_capacity, &reachable);
             });
             if (s == KJ_OK) {
@@ -317,7 +328,7 @@ private:
             const int32_t link = in_.index(bodies + 1) - 1;
             const kj_vec3 local = vec3(), target = vec3();
             int32_t reachable = -1;
-            checked(m, "kj_mechanism_drive_to_position", false, [&] { return kj_mechanism_drive_to_position(m, link, local, target, &reachable); });
+            checked(m, "kj_mechanism_drive_to_position", Changes::Definition, [&] { return kj_mechanism_drive_to_position(m, link, local, target, &reachable); });
             return;
         }
         case 25:
@@ -326,16 +337,16 @@ private:
             const kj_vec3 local = in_.byte() < 128 ? kj_vec3{0, 0, 0} : vec3();
             if (in_.byte() < 128) {
                 const kj_vec3 target = vec3();
-                checked(m, "kj_mechanism_set_target", false, [&] { return kj_mechanism_set_target(m, link, local, target); });
+                checked(m, "kj_mechanism_set_target", Changes::Definition, [&] { return kj_mechanism_set_target(m, link, local, target); });
             } else {
                 const kj_pose target = pose();
-                checked(m, "kj_mechanism_set_target_pose", false, [&] { return kj_mechanism_set_target_pose(m, link, local, &target); });
+                checked(m, "kj_mechanism_set_target_pose", Changes::Definition, [&] { return kj_mechanism_set_target_pose(m, link, local, &target); });
             }
             return;
         }
         case 27: {
             const int32_t link = in_.index(bodies + 1) - 1;
-            checked(m, "kj_mechanism_clear_target", false, [&] { return kj_mechanism_clear_target(m, link); });
+            checked(m, "kj_mechanism_clear_target", Changes::Definition, [&] { return kj_mechanism_clear_target(m, link); });
             return;
         }
         case 28: save_and_load(m); return;
@@ -343,8 +354,8 @@ private:
         case 30: {
             const std::string name = in_.name();
             int32_t found = -7;
-            checked(m, "kj_mechanism_find_body", true, [&] { return kj_mechanism_find_body(m, in_.byte() == 0 ? nullptr : name.c_str(), &found); });
-            checked(m, "kj_mechanism_find_joint", true, [&] { return kj_mechanism_find_joint(m, name.c_str(), &found); });
+            checked(m, "kj_mechanism_find_body", Changes::Nothing, [&] { return kj_mechanism_find_body(m, in_.byte() == 0 ? nullptr : name.c_str(), &found); });
+            checked(m, "kj_mechanism_find_joint", Changes::Nothing, [&] { return kj_mechanism_find_joint(m, name.c_str(), &found); });
             return;
         }
         default: {
@@ -362,34 +373,34 @@ private:
         std::vector<double> values(static_cast<size_t>(std::max(joints, 0)) + 4);
         int32_t count = 0;
         kj_pose single;
-        checked(m, "kj_body_get_pose", true, [&] { return kj_body_get_pose(m, b, &single); });
-        checked(m, "kj_mechanism_get_body_poses", true, [&] { return kj_mechanism_get_body_poses(m, poses.data(), capacity, &count); });
-        checked(m, "kj_joint_get_value", true, [&] { return kj_joint_get_value(m, j, values.data()); });
+        checked(m, "kj_body_get_pose", Changes::Nothing, [&] { return kj_body_get_pose(m, b, &single); });
+        checked(m, "kj_mechanism_get_body_poses", Changes::Nothing, [&] { return kj_mechanism_get_body_poses(m, poses.data(), capacity, &count); });
+        checked(m, "kj_joint_get_value", Changes::Nothing, [&] { return kj_joint_get_value(m, j, values.data()); });
         const int32_t coordinate_capacity = in_.index(4);
-        checked(m, "kj_joint_get_coordinates", true, [&] {
+        checked(m, "kj_joint_get_coordinates", Changes::Nothing, [&] {
             return kj_joint_get_coordinates(m, j, values.data(), std::min<int32_t>(coordinate_capacity, static_cast<int32_t>(values.size())), &count);
         });
         const size_t name_capacity = static_cast<size_t>(in_.small(6));
         char name[8];
         size_t needed = 0;
-        checked(m, "kj_body_get_name", true, [&] { return kj_body_get_name(m, b, name, name_capacity, &needed); });
-        checked(m, "kj_joint_get_name", true, [&] { return kj_joint_get_name(m, j, name, name_capacity, &needed); });
+        checked(m, "kj_body_get_name", Changes::Nothing, [&] { return kj_body_get_name(m, b, name, name_capacity, &needed); });
+        checked(m, "kj_joint_get_name", Changes::Nothing, [&] { return kj_joint_get_name(m, j, name, name_capacity, &needed); });
         kj_joint_state state;
-        checked(m, "kj_joint_get_state", true, [&] { return kj_joint_get_state(m, j, &state); });
+        checked(m, "kj_joint_get_state", Changes::Nothing, [&] { return kj_joint_get_state(m, j, &state); });
         kj_solver_settings settings;
         settings.struct_size = in_.byte() == 0 ? 3 : sizeof settings;
-        checked(m, "kj_mechanism_get_solver_settings", true, [&] { return kj_mechanism_get_solver_settings(m, &settings); });
+        checked(m, "kj_mechanism_get_solver_settings", Changes::Nothing, [&] { return kj_mechanism_get_solver_settings(m, &settings); });
         std::vector<int32_t> active(4);
-        checked(m, "kj_mechanism_get_active_joints", true, [&] { return kj_mechanism_get_active_joints(m, active.data(), in_.small(5), &count); });
+        checked(m, "kj_mechanism_get_active_joints", Changes::Nothing, [&] { return kj_mechanism_get_active_joints(m, active.data(), in_.small(5), &count); });
     }
 
     void save_and_load(kj_mechanism_id m) {
         size_t needed = 0;
         std::string text(static_cast<size_t>(in_.small(3) * 64), '\0');
-        kj_status s = checked(m, "kj_mechanism_save_json", true, [&] { return kj_mechanism_save_json(m, text.empty() ? nullptr : text.data(), text.size(), &needed); });
+        kj_status s = checked(m, "kj_mechanism_save_json", Changes::Nothing, [&] { return kj_mechanism_save_json(m, text.empty() ? nullptr : text.data(), text.size(), &needed); });
         if (s == KJ_ERROR_CAPACITY) {
             text.assign(needed, '\0');
-            s = checked(m, "kj_mechanism_save_json", true, [&] { return kj_mechanism_save_json(m, text.data(), text.size(), &needed); });
+            s = checked(m, "kj_mechanism_save_json", Changes::Nothing, [&] { return kj_mechanism_save_json(m, text.data(), text.size(), &needed); });
         }
         if (s != KJ_OK) violation("kj_mechanism_save_json failed with room enough");
         kj_mechanism_id copy = KJ_NULL_MECHANISM;

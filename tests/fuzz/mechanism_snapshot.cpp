@@ -39,7 +39,7 @@ void violation(const char* what, const char* detail) {
 }
 
 bool MechanismSnapshot::operator==(const MechanismSnapshot& other) const {
-    return saved_json == other.saved_json && same_bytes(poses, other.poses) && same_bytes(joint_values, other.joint_values) &&
+    return (!has_json || !other.has_json || saved_json == other.saved_json) && same_bytes(poses, other.poses) && same_bytes(joint_values, other.joint_values) &&
            same_bytes(joint_states, other.joint_states) && same_bytes(active_joints, other.active_joints) &&
            same_bytes(report, other.report) && same_bytes(settings, other.settings);
 }
@@ -62,14 +62,17 @@ bool MechanismSnapshot::all_finite() const {
     return true;
 }
 
-MechanismSnapshot take_snapshot(kj_mechanism_id mechanism) {
+MechanismSnapshot take_snapshot(kj_mechanism_id mechanism, bool with_json) {
     MechanismSnapshot s;
-    size_t needed = 0;
-    if (kj_mechanism_save_json(mechanism, nullptr, 0, &needed) != KJ_ERROR_CAPACITY || needed == 0) {
-        violation("kj_mechanism_save_json did not report its size on a live mechanism");
+    if (with_json) {
+        size_t needed = 0;
+        if (kj_mechanism_save_json(mechanism, nullptr, 0, &needed) != KJ_ERROR_CAPACITY || needed == 0) {
+            violation("kj_mechanism_save_json did not report its size on a live mechanism");
+        }
+        s.saved_json.resize(needed);
+        check(kj_mechanism_save_json(mechanism, s.saved_json.data(), needed, &needed), "kj_mechanism_save_json");
+        s.has_json = true;
     }
-    s.saved_json.resize(needed);
-    check(kj_mechanism_save_json(mechanism, s.saved_json.data(), needed, &needed), "kj_mechanism_save_json");
 
     int32_t bodies = 0, joints = 0, count = 0;
     check(kj_mechanism_body_count(mechanism, &bodies), "kj_mechanism_body_count");

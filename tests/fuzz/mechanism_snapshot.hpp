@@ -10,6 +10,7 @@
 namespace kj_fuzz {
 
 struct MechanismSnapshot {
+    bool has_json = false;  // the saved JSON is the costly part: taken when a call may have changed it
     std::string saved_json;
     std::vector<kj_pose> poses;
     std::vector<double> joint_values;
@@ -23,7 +24,7 @@ struct MechanismSnapshot {
 };
 
 // Reads every readable part of a live mechanism; a read that fails is itself an invariant violation.
-MechanismSnapshot take_snapshot(kj_mechanism_id mechanism);
+MechanismSnapshot take_snapshot(kj_mechanism_id mechanism, bool with_json = true);
 
 // Reports an invariant violation and aborts, which the fuzzer records as a finding.
 [[noreturn]] void violation(const char* what, const char* detail = "");
