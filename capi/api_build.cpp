@@ -126,6 +126,7 @@ KJ_API kj_status kj_mechanism_set_drive_values(kj_mechanism_id mechanism, const 
             if (!joint_type_ops(m.joints()[joints[k]].spec.type).drivable) {
                 throw ApiError(KJ_ERROR_INVALID_STATE, "joints[" + std::to_string(k) + "] is not a revolute or prismatic joint");
             }
+            m.check_drive(joints[k], values[k] / value_unit(m.joints()[joints[k]].spec.type));  // the range, before any is set
         }
         for (int32_t k = 0; k < count; ++k) {
             m.set_drive(joints[k], values[k] / value_unit(m.joints()[joints[k]].spec.type));

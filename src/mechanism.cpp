@@ -168,14 +168,19 @@ void Mechanism::require_joint(int joint) const {
     }
 }
 
-void Mechanism::set_drive(int joint, double value) {
+void Mechanism::check_drive(int joint, double value) const {
     require_joint(joint);
     require_value(value, "the drive value");
-    Joint& j = joints_[joint];
+    const Joint& j = joints_[joint];
     if (!joint_type_ops(j.spec.type).drivable) {
         fail(ErrorCode::InvalidState, std::string("joint '") + j.spec.name + "' is " + joint_type_ops(j.spec.type).name +
                                           "; only revolute and prismatic joints take a drive");
     }
+}
+
+void Mechanism::set_drive(int joint, double value) {
+    check_drive(joint, value);
+    Joint& j = joints_[joint];
     if (!j.state.driven) ++rows_version_;
     j.state.driven = true;
     j.state.limit_active = false;

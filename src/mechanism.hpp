@@ -56,6 +56,8 @@ public:
     int find_body(const std::string& name) const;   // -2 if absent (-1 is the world)
     int find_joint(const std::string& name) const;  // -1 if absent
 
+    // Throws what set_drive would, changing nothing: for calls that set several drives or none.
+    void check_drive(int joint, double value) const;
     void set_drive(int joint, double value);
     void clear_drive(int joint);
     void set_limits(int joint, bool enabled, double lower, double upper);

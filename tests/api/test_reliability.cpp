@@ -411,6 +411,24 @@ TEST(Reliability, ADrivenOpenChainOnALoopIsPlacedAndTheLoopStillCloses) {
     }
 }
 
+// A value past the accepted range in a later entry was refused only after the earlier entries'
+// drives had been set (the range was checked per entry while setting).
+TEST(Reliability, SetDriveValuesRefusedAsAWholeChangesNoDrive) {
+    MechanismHandle m;
+    kjref_slidercrank sc{};
+    KJ_ASSERT_OK(kjref_build_slidercrank(m, &sc));
+    kj_joint_state before{};
+    KJ_ASSERT_OK(kj_joint_get_state(m, sc.ground_crank, &before));
+    const int32_t joints[2] = {sc.ground_crank, sc.slider_track};
+    const double values[2] = {120.0, 2e9};  // the slide is 2e9 mm: beyond the accepted +-1e9
+    EXPECT_EQ(kj_mechanism_set_drive_values(m, joints, values, 2), KJ_ERROR_INVALID_ARGUMENT);
+    EXPECT_NE(std::string(kj_last_error_message()).find("1e+09"), std::string::npos) << kj_last_error_message();
+    kj_joint_state after{};
+    KJ_ASSERT_OK(kj_joint_get_state(m, sc.ground_crank, &after));
+    EXPECT_EQ(after.driven, before.driven);
+    EXPECT_EQ(after.drive_request, before.drive_request) << "the first entry's drive was set by a refused call";
+}
+
 // ---- Limits: each input past one is refused with a message that names it ---------------------------
 
 std::string message_of_json_load(const std::string& text, kj_status& status) {

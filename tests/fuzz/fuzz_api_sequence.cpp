@@ -13,6 +13,8 @@
 
 #include <array>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -61,6 +63,7 @@ private:
     std::vector<kj_mechanism_id> live_;
     std::vector<kj_mechanism_id> dead_;
     std::unordered_map<kj_mechanism_id, MechanismSnapshot> snapshots_;
+    const bool trace_ = std::getenv("KJ_FUZZ_TRACE") != nullptr;  // each call and its status on stderr
     int built_parts_ = 0;
 
     kj_vec3 vec3() { return {in_.number(), in_.number(), in_.number()}; }
@@ -88,7 +91,8 @@ private:
 
     // Runs one call on a live mechanism and checks the contract around it.
     // What a call may change: nothing it reports (reads, the inverse query), only the live state
-    // (solve, assemble, validate: the saved JSON holds the definition), or the definition too.
+    // (assemble, validate: the saved JSON holds the definition), or the definition too (a solve
+    // with targets moves the drives, which are saved).
     enum class Changes { Nothing, State, Definition };
 
     // The state after one call is the state before the next on the same mechanism, so each call costs
@@ -100,6 +104,7 @@ private:
         if (known == snapshots_.end()) known = snapshots_.emplace(m, kj_fuzz::take_snapshot(m)).first;
         MechanismSnapshot before = std::move(known->second);
         const kj_status status = call();
+        const std::string message = status == KJ_OK ? std::string() : kj_last_error_message();  // before the snapshot's calls
         const bool definition_may_differ = status != KJ_OK || changes == Changes::Definition;
         known->second = kj_fuzz::take_snapshot(m, definition_may_differ || !before.has_json);
         MechanismSnapshot& after = known->second;
@@ -108,9 +113,13 @@ private:
             after.has_json = true;
             before.has_json = false;
         }
+        if (trace_) std::fprintf(stderr, "%s -> %d %s\n", name, status, message.c_str());
         if (status != KJ_OK) {
-            if (kj_last_error_message()[0] == '\0') violation("a failed call left no message:", name);
-            if (!(before == after)) violation("a failed call changed the mechanism:", name);
+            if (message.empty()) violation("a failed call left no message:", name);
+            if (const char* what = before.first_difference(after)) {
+                if (trace_) std::fprintf(stderr, "before:\n%s\nafter:\n%s\n", before.saved_json.c_str(), after.saved_json.c_str());
+                violation(name, (std::string("failed and changed ") + what).c_str());
+            }
         } else {
             if (changes == Changes::Nothing && !(before == after)) violation("a pure query changed the mechanism:", name);
             if (!after.all_finite()) violation("an OK call left a non-finite number in the mechanism:", name);
@@ -267,7 +276,7 @@ private:
         case 16: {
             kj_solve_report report;
             const bool with_report = in_.byte() != 0;
-            const kj_status s = checked(m, "kj_mechanism_solve", Changes::State, [&] { return kj_mechanism_solve(m, with_report ? &report : nullptr); });
+            const kj_status s = checked(m, "kj_mechanism_solve", Changes::Definition, [&] { return kj_mechanism_solve(m, with_report ? &report : nullptr); });
             if (s == KJ_OK && with_report && report.converged && !std::isfinite(report.residual_mm)) violation("converged with a non-finite residual");
             return;
         }
@@ -368,7 +377,7 @@ private:
     // Reads with short and exact buffers; every one is pure.
     void read_calls(kj_mechanism_id m, int32_t bodies, int32_t joints) {
         const int32_t b = in_.index(bodies + 1) - 1, j = in_.index(joints);
-        const int32_t capacity = in_.index(bodies + 2);
+        const int32_t capacity = std::min(in_.index(bodies + 2), bodies + 2);  // never more than the buffer holds
         std::vector<kj_pose> poses(static_cast<size_t>(std::max(capacity, 0)) + 1);
         std::vector<double> values(static_cast<size_t>(std::max(joints, 0)) + 4);
         int32_t count = 0;

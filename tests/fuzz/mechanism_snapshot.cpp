@@ -38,11 +38,18 @@ void violation(const char* what, const char* detail) {
     std::abort();
 }
 
-bool MechanismSnapshot::operator==(const MechanismSnapshot& other) const {
-    return (!has_json || !other.has_json || saved_json == other.saved_json) && same_bytes(poses, other.poses) && same_bytes(joint_values, other.joint_values) &&
-           same_bytes(joint_states, other.joint_states) && same_bytes(active_joints, other.active_joints) &&
-           same_bytes(report, other.report) && same_bytes(settings, other.settings);
+const char* MechanismSnapshot::first_difference(const MechanismSnapshot& other) const {
+    if (has_json && other.has_json && saved_json != other.saved_json) return "its saved JSON";
+    if (!same_bytes(poses, other.poses)) return "its body poses";
+    if (!same_bytes(joint_values, other.joint_values)) return "its joint values";
+    if (!same_bytes(joint_states, other.joint_states)) return "its joint states";
+    if (!same_bytes(active_joints, other.active_joints)) return "its active joints";
+    if (!same_bytes(report, other.report)) return "its solve report";
+    if (!same_bytes(settings, other.settings)) return "its solver settings";
+    return nullptr;
 }
+
+bool MechanismSnapshot::operator==(const MechanismSnapshot& other) const { return first_difference(other) == nullptr; }
 
 bool MechanismSnapshot::all_finite() const {
     for (const kj_pose& p : poses) {

@@ -20,6 +20,7 @@ struct MechanismSnapshot {
     kj_solver_settings settings{};
 
     bool operator==(const MechanismSnapshot& other) const;
+    const char* first_difference(const MechanismSnapshot& other) const;  // for the finding's report
     bool all_finite() const;
 };
 
