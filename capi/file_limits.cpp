@@ -46,14 +46,16 @@ void check_json_nesting(std::string_view text) {
     for (size_t k = 0; k < text.size(); ++k) {
         const char c = text[k];
         if (in_string) {
-            if (c == '\\') ++k;
-            else if (c == '"') in_string = false;
+            if (c == '\\')
+                ++k;
+            else if (c == '"')
+                in_string = false;
         } else if (c == '"') {
             in_string = true;
         } else if (c == '[' || c == '{') {
             if (++depth > KJ_MAX_JSON_DEPTH) {
-                refuse("line " + std::to_string(line_at(text, k)) + ": arrays and objects nest deeper than " + std::to_string(KJ_MAX_JSON_DEPTH) +
-                       " levels (KJ_MAX_JSON_DEPTH)");
+                refuse("line " + std::to_string(line_at(text, k)) + ": arrays and objects nest deeper than " +
+                       std::to_string(KJ_MAX_JSON_DEPTH) + " levels (KJ_MAX_JSON_DEPTH)");
             }
         } else if (c == ']' || c == '}') {
             --depth;
@@ -69,7 +71,8 @@ void check_sdformat_text(std::string_view text) {
         const size_t count = count_elements(text, name);
         if (count > static_cast<size_t>(KJ_MAX_SDFORMAT_LINKS)) {
             refuse("the file has " + std::to_string(count) + " <" + name + "> elements, beyond the limit of " +
-                   std::to_string(KJ_MAX_SDFORMAT_LINKS) + " (KJ_MAX_SDFORMAT_LINKS): libsdformat's time and memory grow with them; larger models load as URDF or JSON");
+                   std::to_string(KJ_MAX_SDFORMAT_LINKS) +
+                   " (KJ_MAX_SDFORMAT_LINKS): libsdformat's time and memory grow with them; larger models load as URDF or JSON");
         }
     }
 }

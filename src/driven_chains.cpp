@@ -23,7 +23,8 @@ DrivenChains::DrivenChains(const Mechanism& m) {
     joint_list_.resize(2 * joints.size());
     std::vector<int> fill(first_joint_.begin(), first_joint_.end() - 1);
     for (size_t j = 0; j < joints.size(); ++j) {
-        for (int body : {joints[j].spec.body_a, joints[j].spec.body_b}) joint_list_[fill[slot_of(body, body_count)]++] = static_cast<int>(j);
+        for (int body : {joints[j].spec.body_a, joints[j].spec.body_b})
+            joint_list_[fill[slot_of(body, body_count)]++] = static_cast<int>(j);
     }
     order_.reserve(body_count);
     chain_bodies_.reserve(body_count);

@@ -27,7 +27,7 @@ private:
 
     std::vector<int> first_joint_;  // per body + 1 (the world last): its joints in joint_list_
     std::vector<int> joint_list_;
-    std::vector<int> order_;        // determined bodies, parents before children
+    std::vector<int> order_;  // determined bodies, parents before children
     std::vector<int> parent_joint_, parent_body_;
     std::vector<char> determined_, coupled_;
 };

@@ -28,9 +28,9 @@ using kj_fuzz::FuzzInput;
 using kj_fuzz::MechanismSnapshot;
 using kj_fuzz::violation;
 
-constexpr int kMaxCalls = 48;      // per input: keeps one execution in milliseconds
-constexpr int kMaxMechanisms = 4;  // live at once
-constexpr int kMaxBuiltParts = 40; // bodies or joints added per input
+constexpr int kMaxCalls = 48;       // per input: keeps one execution in milliseconds
+constexpr int kMaxMechanisms = 4;   // live at once
+constexpr int kMaxBuiltParts = 40;  // bodies or joints added per input
 
 std::vector<std::string> g_example_texts;
 
@@ -75,7 +75,9 @@ private:
         return p;
     }
 
-    kj_mechanism_id pick_live() { return live_.empty() ? KJ_NULL_MECHANISM : live_[static_cast<size_t>(in_.small(static_cast<int32_t>(live_.size())))]; }
+    kj_mechanism_id pick_live() {
+        return live_.empty() ? KJ_NULL_MECHANISM : live_[static_cast<size_t>(in_.small(static_cast<int32_t>(live_.size())))];
+    }
     int32_t count_of(kj_mechanism_id m, kj_status (*counter)(kj_mechanism_id, int32_t*)) {
         int32_t n = 0;
         counter(m, &n);
@@ -130,36 +132,39 @@ private:
     void step() {
         const uint8_t op = in_.byte();
         switch (op % 32) {
-        case 0:
-        case 1: {
-            if (live_.size() >= kMaxMechanisms) return;
-            kj_mechanism_id id = KJ_NULL_MECHANISM;
-            // delta19 (the last example, 19 bodies) one time in eight: the small ones keep executions fast.
-            const int32_t choice = in_.small(8);
-            const std::string& text = g_example_texts[static_cast<size_t>(choice < 7 ? choice % 4 : 4)];
-            char message[64];
-            const kj_status status = kj_mechanism_load_json(text.data(), text.size(), &id, message, sizeof message);
-            adopt(status, id);
-            return;
-        }
-        case 2: {
-            if (live_.size() >= kMaxMechanisms) return;
-            kj_mechanism_id id = KJ_NULL_MECHANISM;
-            const kj_status status = kj_mechanism_create(&id);
-            adopt(status, id);
-            return;
-        }
-        case 3: {
-            if (live_.empty()) return;
-            const size_t which = static_cast<size_t>(in_.small(static_cast<int32_t>(live_.size())));
-            if (kj_mechanism_destroy(live_[which]) != KJ_OK) violation("destroying a live mechanism failed");
-            snapshots_.erase(live_[which]);
-            dead_.push_back(live_[which]);
-            live_.erase(live_.begin() + static_cast<std::ptrdiff_t>(which));
-            return;
-        }
-        case 4: stale_call(); return;
-        default: break;
+            case 0:
+            case 1: {
+                if (live_.size() >= kMaxMechanisms) return;
+                kj_mechanism_id id = KJ_NULL_MECHANISM;
+                // delta19 (the last example, 19 bodies) one time in eight: the small ones keep executions fast.
+                const int32_t choice = in_.small(8);
+                const std::string& text = g_example_texts[static_cast<size_t>(choice < 7 ? choice % 4 : 4)];
+                char message[64];
+                const kj_status status = kj_mechanism_load_json(text.data(), text.size(), &id, message, sizeof message);
+                adopt(status, id);
+                return;
+            }
+            case 2: {
+                if (live_.size() >= kMaxMechanisms) return;
+                kj_mechanism_id id = KJ_NULL_MECHANISM;
+                const kj_status status = kj_mechanism_create(&id);
+                adopt(status, id);
+                return;
+            }
+            case 3: {
+                if (live_.empty()) return;
+                const size_t which = static_cast<size_t>(in_.small(static_cast<int32_t>(live_.size())));
+                if (kj_mechanism_destroy(live_[which]) != KJ_OK) violation("destroying a live mechanism failed");
+                snapshots_.erase(live_[which]);
+                dead_.push_back(live_[which]);
+                live_.erase(live_.begin() + static_cast<std::ptrdiff_t>(which));
+                return;
+            }
+            case 4:
+                stale_call();
+                return;
+            default:
+                break;
         }
         const kj_mechanism_id m = pick_live();
         if (m == KJ_NULL_MECHANISM) return;
@@ -167,14 +172,15 @@ private:
     }
 
     void stale_call() {
-        kj_mechanism_id id = dead_.empty() ? static_cast<kj_mechanism_id>(in_.u32()) : dead_[static_cast<size_t>(in_.small(static_cast<int32_t>(dead_.size())))];
+        kj_mechanism_id id = dead_.empty() ? static_cast<kj_mechanism_id>(in_.u32())
+                                           : dead_[static_cast<size_t>(in_.small(static_cast<int32_t>(dead_.size())))];
         for (kj_mechanism_id live : live_) {
             if (live == id) return;  // a random id that happens to be live
         }
         kj_solve_report report;
         int32_t count = 0;
-        const kj_status statuses[] = {kj_mechanism_solve(id, &report), kj_mechanism_body_count(id, &count),
-                                      kj_joint_set_drive(id, 0, 1.0), kj_mechanism_destroy(id)};
+        const kj_status statuses[] = {kj_mechanism_solve(id, &report), kj_mechanism_body_count(id, &count), kj_joint_set_drive(id, 0, 1.0),
+                                      kj_mechanism_destroy(id)};
         for (kj_status s : statuses) {
             if (s != KJ_ERROR_INVALID_HANDLE) violation("a destroyed or unknown id was not refused");
         }
@@ -184,193 +190,205 @@ private:
         const int32_t bodies = count_of(m, kj_mechanism_body_count);
         const int32_t joints = count_of(m, kj_mechanism_joint_count);
         switch (op) {
-        case 5:
-        case 6: {
-            if (built_parts_++ >= kMaxBuiltParts) return;
-            kj_body_def def;
-            kj_body_def_init(&def, sizeof def);
-            const std::string name = in_.name();
-            def.name = name.c_str();
-            def.pose = pose();
-            def.fixed = in_.small(3) == 0;
-            if (in_.byte() == 255) def.struct_size = 7;
-            int32_t body = -7;
-            checked(m, "kj_mechanism_add_body", Changes::Definition, [&] { return kj_mechanism_add_body(m, &def, &body); });
-            return;
-        }
-        case 7:
-        case 8: {
-            if (built_parts_++ >= kMaxBuiltParts) return;
-            kj_joint_def def;
-            kj_joint_def_init(&def, sizeof def);
-            const std::string name = in_.name();
-            def.name = name.c_str();
-            def.type = in_.byte() < 250 ? in_.small(4) : in_.index(4) + 4;
-            def.body_a = in_.index(bodies + 1) - 1;
-            def.body_b = in_.index(bodies + 1) - 1;
-            def.anchor_a = vec3();
-            def.anchor_b = vec3();
-            def.axis_a = in_.byte() < 128 ? kj_vec3{0, 0, 1} : vec3();
-            def.axis_b = in_.byte() < 160 ? kj_vec3{0, 0, 0} : vec3();
-            def.use_limits = in_.small(3) == 0;
-            def.lower_limit = in_.number();
-            def.upper_limit = in_.number();
-            def.value_at_assembly = in_.byte() < 160 ? 0.0 : in_.number();
-            if (in_.byte() == 255) def.internal_cookie ^= 1u;
-            int32_t joint = -7;
-            checked(m, "kj_mechanism_add_joint", Changes::Definition, [&] { return kj_mechanism_add_joint(m, &def, &joint); });
-            return;
-        }
-        case 9:
-        case 10: {
-            const int32_t j = in_.index(joints);
-            const double value = in_.number();
-            checked(m, "kj_joint_set_drive", Changes::Definition, [&] { return kj_joint_set_drive(m, j, value); });
-            return;
-        }
-        case 11: {
-            const int32_t j = in_.index(joints);
-            checked(m, "kj_joint_clear_drive", Changes::Definition, [&] { return kj_joint_clear_drive(m, j); });
-            return;
-        }
-        case 12: {
-            const int32_t count = in_.index(4);
-            std::array<int32_t, 8> list{};
-            std::array<double, 8> values{};
-            for (size_t i = 0; i < list.size(); ++i) {
-                list[i] = in_.index(joints);
-                values[i] = in_.number();
+            case 5:
+            case 6: {
+                if (built_parts_++ >= kMaxBuiltParts) return;
+                kj_body_def def;
+                kj_body_def_init(&def, sizeof def);
+                const std::string name = in_.name();
+                def.name = name.c_str();
+                def.pose = pose();
+                def.fixed = in_.small(3) == 0;
+                if (in_.byte() == 255) def.struct_size = 7;
+                int32_t body = -7;
+                checked(m, "kj_mechanism_add_body", Changes::Definition, [&] { return kj_mechanism_add_body(m, &def, &body); });
+                return;
             }
-            const int32_t passed = count >= 0 && count <= 8 ? count : (count < 0 ? count : 8);
-            checked(m, "kj_mechanism_set_drive_values", Changes::Definition, [&] {
-                return kj_mechanism_set_drive_values(m, in_.byte() == 0 ? nullptr : list.data(), values.data(), passed);
-            });
-            return;
-        }
-        case 13: {
-            const int32_t j = in_.index(joints);
-            const int32_t use = in_.small(3) - 1;
-            const double lower = in_.number(), upper = in_.number();
-            checked(m, "kj_joint_set_limits", Changes::Definition, [&] { return kj_joint_set_limits(m, j, use, lower, upper); });
-            return;
-        }
-        case 14: {
-            kj_solver_settings settings;
-            kj_solver_settings_init(&settings, sizeof settings);
-            kj_mechanism_get_solver_settings(m, &settings);
-            // Bounded so that one execution stays short; the out-of-range values are refused anyway.
-            static constexpr int32_t kIterations[] = {50, 1, 5, 0, -1, 1000, 1001, 20};
-            static constexpr int32_t kSubsteps[] = {1000, 1, 4, 0, -3, 10001, 64, 2};
-            settings.max_iterations = kIterations[in_.small(8)];
-            settings.max_substeps = kSubsteps[in_.small(8)];
-            if (in_.byte() < 64) settings.damping = in_.number();
-            if (in_.byte() < 64) settings.tolerance_mm = in_.number();
-            if (in_.byte() < 64) settings.length_scale_mm = in_.number();
-            if (in_.byte() < 64) settings.max_drive_step_deg = in_.number();
-            if (in_.byte() < 64) settings.max_drive_step_mm = in_.number();
-            settings.use_dense_backend = in_.small(3);
-            checked(m, "kj_mechanism_set_solver_settings", Changes::Definition, [&] { return kj_mechanism_set_solver_settings(m, &settings); });
-            return;
-        }
-        case 15:
-        case 16: {
-            kj_solve_report report;
-            const bool with_report = in_.byte() != 0;
-            const kj_status s = checked(m, "kj_mechanism_solve", Changes::Definition, [&] { return kj_mechanism_solve(m, with_report ? &report : nullptr); });
-            if (s == KJ_OK && with_report && report.converged && !std::isfinite(report.residual_mm)) violation("converged with a non-finite residual");
-            return;
-        }
-        case 17: {
-            kj_assembly_report report;
-            const kj_status s = checked(m, "kj_mechanism_assemble", Changes::State, [&] { return kj_mechanism_assemble(m, &report); });
-            if (s == KJ_OK && !std::isfinite(report.residual_mm)) violation("assembly reported a non-finite residual");
-            return;
-        }
-        case 18: {
-            kj_validation_report report;
-            const kj_status s = checked(m, "kj_mechanism_validate", Changes::State, [&] { return kj_mechanism_validate(m, &report); });
-            if (s != KJ_OK) return;
-            for (int32_t i = -1; i <= report.message_count; ++i) {
-                kj_message message;
-                const kj_status ms = kj_mechanism_get_message(m, i, &message);
-                const bool valid = i >= 0 && i < report.message_count;
-                if ((ms == KJ_OK) != valid) violation("kj_mechanism_get_message disagrees with message_count");
-                if (valid && (message.text[0] == '\0' || std::memchr(message.text, '\0', sizeof message.text) == nullptr)) {
-                    violation("a validation message is empty or not terminated");
+            case 7:
+            case 8: {
+                if (built_parts_++ >= kMaxBuiltParts) return;
+                kj_joint_def def;
+                kj_joint_def_init(&def, sizeof def);
+                const std::string name = in_.name();
+                def.name = name.c_str();
+                def.type = in_.byte() < 250 ? in_.small(4) : in_.index(4) + 4;
+                def.body_a = in_.index(bodies + 1) - 1;
+                def.body_b = in_.index(bodies + 1) - 1;
+                def.anchor_a = vec3();
+                def.anchor_b = vec3();
+                def.axis_a = in_.byte() < 128 ? kj_vec3{0, 0, 1} : vec3();
+                def.axis_b = in_.byte() < 160 ? kj_vec3{0, 0, 0} : vec3();
+                def.use_limits = in_.small(3) == 0;
+                def.lower_limit = in_.number();
+                def.upper_limit = in_.number();
+                def.value_at_assembly = in_.byte() < 160 ? 0.0 : in_.number();
+                if (in_.byte() == 255) def.internal_cookie ^= 1u;
+                int32_t joint = -7;
+                checked(m, "kj_mechanism_add_joint", Changes::Definition, [&] { return kj_mechanism_add_joint(m, &def, &joint); });
+                return;
+            }
+            case 9:
+            case 10: {
+                const int32_t j = in_.index(joints);
+                const double value = in_.number();
+                checked(m, "kj_joint_set_drive", Changes::Definition, [&] { return kj_joint_set_drive(m, j, value); });
+                return;
+            }
+            case 11: {
+                const int32_t j = in_.index(joints);
+                checked(m, "kj_joint_clear_drive", Changes::Definition, [&] { return kj_joint_clear_drive(m, j); });
+                return;
+            }
+            case 12: {
+                const int32_t count = in_.index(4);
+                std::array<int32_t, 8> list{};
+                std::array<double, 8> values{};
+                for (size_t i = 0; i < list.size(); ++i) {
+                    list[i] = in_.index(joints);
+                    values[i] = in_.number();
                 }
+                const int32_t passed = count >= 0 && count <= 8 ? count : (count < 0 ? count : 8);
+                checked(m, "kj_mechanism_set_drive_values", Changes::Definition,
+                        [&] { return kj_mechanism_set_drive_values(m, in_.byte() == 0 ? nullptr : list.data(), values.data(), passed); });
+                return;
             }
-            return;
-        }
-        case 19: {
-            const int32_t b = in_.index(bodies + 1) - 1;
-            const kj_pose p = pose();
-            checked(m, "kj_body_set_pose", Changes::Definition, [&] { return kj_body_set_pose(m, b, &p); });
-            return;
-        }
-        case 20: {
-            const int32_t b = in_.index(bodies + 1) - 1;
-            const int32_t fixed = in_.small(3);
-            checked(m, "kj_body_set_fixed", Changes::Definition, [&] { return kj_body_set_fixed(m, b, fixed); });
-            return;
-        }
-        case 21: read_calls(m, bodies, joints); return;
-        case 22:
-        case 23: {
-            const int32_t link = in_.index(bodies + 1) - 1;
-            const kj_vec3 local = in_.byte() < 128 ? kj_vec3{0, 0, 0} : vec3();
-            const kj_vec3 target = vec3();
-            std::array<double, 16> values{};
-            const int32_t capacity = in_.index(17);
-            const int32_t passed_capacity = capacity >= 0 && capacity <= 16 ? capacity : 16;
-            int32_t reachable = -1;
-            const kj_status s = checked(m, "kj_mechanism_solve_inverse", Changes::Nothing, [&] {
-                return kj_mechanism_solve_inverse(m, link, local, target, values.data(), passed_capacity, &reachable);
-            });
-            if (s == KJ_OK) {
-                for (int32_t i = 0; i < passed_capacity && i < count_of(m, kj_mechanism_active_joint_count); ++i) {
-                    if (!finite(values[static_cast<size_t>(i)])) violation("kj_mechanism_solve_inverse wrote a non-finite value");
+            case 13: {
+                const int32_t j = in_.index(joints);
+                const int32_t use = in_.small(3) - 1;
+                const double lower = in_.number(), upper = in_.number();
+                checked(m, "kj_joint_set_limits", Changes::Definition, [&] { return kj_joint_set_limits(m, j, use, lower, upper); });
+                return;
+            }
+            case 14: {
+                kj_solver_settings settings;
+                kj_solver_settings_init(&settings, sizeof settings);
+                kj_mechanism_get_solver_settings(m, &settings);
+                // Bounded so that one execution stays short; the out-of-range values are refused anyway.
+                static constexpr int32_t kIterations[] = {50, 1, 5, 0, -1, 1000, 1001, 20};
+                static constexpr int32_t kSubsteps[] = {1000, 1, 4, 0, -3, 10001, 64, 2};
+                settings.max_iterations = kIterations[in_.small(8)];
+                settings.max_substeps = kSubsteps[in_.small(8)];
+                if (in_.byte() < 64) settings.damping = in_.number();
+                if (in_.byte() < 64) settings.tolerance_mm = in_.number();
+                if (in_.byte() < 64) settings.length_scale_mm = in_.number();
+                if (in_.byte() < 64) settings.max_drive_step_deg = in_.number();
+                if (in_.byte() < 64) settings.max_drive_step_mm = in_.number();
+                settings.use_dense_backend = in_.small(3);
+                checked(m, "kj_mechanism_set_solver_settings", Changes::Definition,
+                        [&] { return kj_mechanism_set_solver_settings(m, &settings); });
+                return;
+            }
+            case 15:
+            case 16: {
+                kj_solve_report report;
+                const bool with_report = in_.byte() != 0;
+                const kj_status s = checked(m, "kj_mechanism_solve", Changes::Definition,
+                                            [&] { return kj_mechanism_solve(m, with_report ? &report : nullptr); });
+                if (s == KJ_OK && with_report && report.converged && !std::isfinite(report.residual_mm))
+                    violation("converged with a non-finite residual");
+                return;
+            }
+            case 17: {
+                kj_assembly_report report;
+                const kj_status s = checked(m, "kj_mechanism_assemble", Changes::State, [&] { return kj_mechanism_assemble(m, &report); });
+                if (s == KJ_OK && !std::isfinite(report.residual_mm)) violation("assembly reported a non-finite residual");
+                return;
+            }
+            case 18: {
+                kj_validation_report report;
+                const kj_status s = checked(m, "kj_mechanism_validate", Changes::State, [&] { return kj_mechanism_validate(m, &report); });
+                if (s != KJ_OK) return;
+                for (int32_t i = -1; i <= report.message_count; ++i) {
+                    kj_message message;
+                    const kj_status ms = kj_mechanism_get_message(m, i, &message);
+                    const bool valid = i >= 0 && i < report.message_count;
+                    if ((ms == KJ_OK) != valid) violation("kj_mechanism_get_message disagrees with message_count");
+                    if (valid && (message.text[0] == '\0' || std::memchr(message.text, '\0', sizeof message.text) == nullptr)) {
+                        violation("a validation message is empty or not terminated");
+                    }
                 }
+                return;
             }
-            return;
-        }
-        case 24: {
-            const int32_t link = in_.index(bodies + 1) - 1;
-            const kj_vec3 local = vec3(), target = vec3();
-            int32_t reachable = -1;
-            checked(m, "kj_mechanism_drive_to_position", Changes::Definition, [&] { return kj_mechanism_drive_to_position(m, link, local, target, &reachable); });
-            return;
-        }
-        case 25:
-        case 26: {
-            const int32_t link = in_.index(bodies + 1) - 1;
-            const kj_vec3 local = in_.byte() < 128 ? kj_vec3{0, 0, 0} : vec3();
-            if (in_.byte() < 128) {
+            case 19: {
+                const int32_t b = in_.index(bodies + 1) - 1;
+                const kj_pose p = pose();
+                checked(m, "kj_body_set_pose", Changes::Definition, [&] { return kj_body_set_pose(m, b, &p); });
+                return;
+            }
+            case 20: {
+                const int32_t b = in_.index(bodies + 1) - 1;
+                const int32_t fixed = in_.small(3);
+                checked(m, "kj_body_set_fixed", Changes::Definition, [&] { return kj_body_set_fixed(m, b, fixed); });
+                return;
+            }
+            case 21:
+                read_calls(m, bodies, joints);
+                return;
+            case 22:
+            case 23: {
+                const int32_t link = in_.index(bodies + 1) - 1;
+                const kj_vec3 local = in_.byte() < 128 ? kj_vec3{0, 0, 0} : vec3();
                 const kj_vec3 target = vec3();
-                checked(m, "kj_mechanism_set_target", Changes::Definition, [&] { return kj_mechanism_set_target(m, link, local, target); });
-            } else {
-                const kj_pose target = pose();
-                checked(m, "kj_mechanism_set_target_pose", Changes::Definition, [&] { return kj_mechanism_set_target_pose(m, link, local, &target); });
+                std::array<double, 16> values{};
+                const int32_t capacity = in_.index(17);
+                const int32_t passed_capacity = capacity >= 0 && capacity <= 16 ? capacity : 16;
+                int32_t reachable = -1;
+                const kj_status s = checked(m, "kj_mechanism_solve_inverse", Changes::Nothing, [&] {
+                    return kj_mechanism_solve_inverse(m, link, local, target, values.data(), passed_capacity, &reachable);
+                });
+                if (s == KJ_OK) {
+                    for (int32_t i = 0; i < passed_capacity && i < count_of(m, kj_mechanism_active_joint_count); ++i) {
+                        if (!finite(values[static_cast<size_t>(i)])) violation("kj_mechanism_solve_inverse wrote a non-finite value");
+                    }
+                }
+                return;
             }
-            return;
-        }
-        case 27: {
-            const int32_t link = in_.index(bodies + 1) - 1;
-            checked(m, "kj_mechanism_clear_target", Changes::Definition, [&] { return kj_mechanism_clear_target(m, link); });
-            return;
-        }
-        case 28: save_and_load(m); return;
-        case 29: batch(); return;
-        case 30: {
-            const std::string name = in_.name();
-            int32_t found = -7;
-            checked(m, "kj_mechanism_find_body", Changes::Nothing, [&] { return kj_mechanism_find_body(m, in_.byte() == 0 ? nullptr : name.c_str(), &found); });
-            checked(m, "kj_mechanism_find_joint", Changes::Nothing, [&] { return kj_mechanism_find_joint(m, name.c_str(), &found); });
-            return;
-        }
-        default: {
-            if (in_.byte() == 0) kj_shutdown();
-            return;
-        }
+            case 24: {
+                const int32_t link = in_.index(bodies + 1) - 1;
+                const kj_vec3 local = vec3(), target = vec3();
+                int32_t reachable = -1;
+                checked(m, "kj_mechanism_drive_to_position", Changes::Definition,
+                        [&] { return kj_mechanism_drive_to_position(m, link, local, target, &reachable); });
+                return;
+            }
+            case 25:
+            case 26: {
+                const int32_t link = in_.index(bodies + 1) - 1;
+                const kj_vec3 local = in_.byte() < 128 ? kj_vec3{0, 0, 0} : vec3();
+                if (in_.byte() < 128) {
+                    const kj_vec3 target = vec3();
+                    checked(m, "kj_mechanism_set_target", Changes::Definition,
+                            [&] { return kj_mechanism_set_target(m, link, local, target); });
+                } else {
+                    const kj_pose target = pose();
+                    checked(m, "kj_mechanism_set_target_pose", Changes::Definition,
+                            [&] { return kj_mechanism_set_target_pose(m, link, local, &target); });
+                }
+                return;
+            }
+            case 27: {
+                const int32_t link = in_.index(bodies + 1) - 1;
+                checked(m, "kj_mechanism_clear_target", Changes::Definition, [&] { return kj_mechanism_clear_target(m, link); });
+                return;
+            }
+            case 28:
+                save_and_load(m);
+                return;
+            case 29:
+                batch();
+                return;
+            case 30: {
+                const std::string name = in_.name();
+                int32_t found = -7;
+                checked(m, "kj_mechanism_find_body", Changes::Nothing,
+                        [&] { return kj_mechanism_find_body(m, in_.byte() == 0 ? nullptr : name.c_str(), &found); });
+                checked(m, "kj_mechanism_find_joint", Changes::Nothing, [&] { return kj_mechanism_find_joint(m, name.c_str(), &found); });
+                return;
+            }
+            default: {
+                if (in_.byte() == 0) kj_shutdown();
+                return;
+            }
         }
     }
 
@@ -383,11 +401,13 @@ private:
         int32_t count = 0;
         kj_pose single;
         checked(m, "kj_body_get_pose", Changes::Nothing, [&] { return kj_body_get_pose(m, b, &single); });
-        checked(m, "kj_mechanism_get_body_poses", Changes::Nothing, [&] { return kj_mechanism_get_body_poses(m, poses.data(), capacity, &count); });
+        checked(m, "kj_mechanism_get_body_poses", Changes::Nothing,
+                [&] { return kj_mechanism_get_body_poses(m, poses.data(), capacity, &count); });
         checked(m, "kj_joint_get_value", Changes::Nothing, [&] { return kj_joint_get_value(m, j, values.data()); });
         const int32_t coordinate_capacity = in_.index(4);
         checked(m, "kj_joint_get_coordinates", Changes::Nothing, [&] {
-            return kj_joint_get_coordinates(m, j, values.data(), std::min<int32_t>(coordinate_capacity, static_cast<int32_t>(values.size())), &count);
+            return kj_joint_get_coordinates(m, j, values.data(),
+                                            std::min<int32_t>(coordinate_capacity, static_cast<int32_t>(values.size())), &count);
         });
         const size_t name_capacity = static_cast<size_t>(in_.small(6));
         char name[8];
@@ -400,16 +420,19 @@ private:
         settings.struct_size = in_.byte() == 0 ? 3 : sizeof settings;
         checked(m, "kj_mechanism_get_solver_settings", Changes::Nothing, [&] { return kj_mechanism_get_solver_settings(m, &settings); });
         std::vector<int32_t> active(4);
-        checked(m, "kj_mechanism_get_active_joints", Changes::Nothing, [&] { return kj_mechanism_get_active_joints(m, active.data(), in_.small(5), &count); });
+        checked(m, "kj_mechanism_get_active_joints", Changes::Nothing,
+                [&] { return kj_mechanism_get_active_joints(m, active.data(), in_.small(5), &count); });
     }
 
     void save_and_load(kj_mechanism_id m) {
         size_t needed = 0;
         std::string text(static_cast<size_t>(in_.small(3) * 64), '\0');
-        kj_status s = checked(m, "kj_mechanism_save_json", Changes::Nothing, [&] { return kj_mechanism_save_json(m, text.empty() ? nullptr : text.data(), text.size(), &needed); });
+        kj_status s = checked(m, "kj_mechanism_save_json", Changes::Nothing,
+                              [&] { return kj_mechanism_save_json(m, text.empty() ? nullptr : text.data(), text.size(), &needed); });
         if (s == KJ_ERROR_CAPACITY) {
             text.assign(needed, '\0');
-            s = checked(m, "kj_mechanism_save_json", Changes::Nothing, [&] { return kj_mechanism_save_json(m, text.data(), text.size(), &needed); });
+            s = checked(m, "kj_mechanism_save_json", Changes::Nothing,
+                        [&] { return kj_mechanism_save_json(m, text.data(), text.size(), &needed); });
         }
         if (s != KJ_OK) violation("kj_mechanism_save_json failed with room enough");
         kj_mechanism_id copy = KJ_NULL_MECHANISM;

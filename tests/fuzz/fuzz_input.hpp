@@ -31,8 +31,8 @@ public:
 
     // A number from a table of hostile and ordinary values, or a small decimal.
     double number() {
-        static constexpr double kValues[] = {0.0, 1.0, -1.0, 0.5, 10.0, -10.0, 30.0, -45.0, 90.0, 180.0, 360.0, 100.0, 250.0,
-                                             1e-12, 1e-300, 4.9e-324, 1e9, -1e9, 1.0000001e9, 1e10, 1e154, 1e200, -1e300, 1e308};
+        static constexpr double kValues[] = {0.0,   1.0,   -1.0,   0.5,      10.0, -10.0, 30.0,        -45.0, 90.0,  180.0, 360.0,  100.0,
+                                             250.0, 1e-12, 1e-300, 4.9e-324, 1e9,  -1e9,  1.0000001e9, 1e10,  1e154, 1e200, -1e300, 1e308};
         const uint8_t choice = byte();
         constexpr size_t kCount = sizeof(kValues) / sizeof(kValues[0]);
         if (choice < kCount) return kValues[choice];

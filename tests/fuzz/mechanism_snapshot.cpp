@@ -61,8 +61,8 @@ bool MechanismSnapshot::all_finite() const {
     for (const kj_joint_state& s : joint_states) {
         if (!std::isfinite(s.value) || !std::isfinite(s.drive_target) || !std::isfinite(s.drive_request)) return false;
     }
-    const double report_values[] = {report.residual_mm, report.structural_residual_mm, report.drive_residual_mm,
-                                    report.singularity_measure, report.target_distance_mm};
+    const double report_values[] = {report.residual_mm, report.structural_residual_mm, report.drive_residual_mm, report.singularity_measure,
+                                    report.target_distance_mm};
     for (double v : report_values) {
         if (!std::isfinite(v)) return false;
     }
