@@ -21,7 +21,8 @@ cmake --build "$build" -j "$(nproc)" --target "kj_fuzz_$target"
 work=$build/corpus/$target
 findings=$build/findings/$target
 mkdir -p "$work" "$findings" "$build/logs"
-seeds=("$here/tests/fuzz/corpus/$target" "$here/tests/fuzz/regressions/$target")
+seeds=("$here/tests/fuzz/corpus/$target")
+[ -d "$here/tests/fuzz/regressions/$target" ] && seeds+=("$here/tests/fuzz/regressions/$target")
 case $target in
   json) seeds+=("$here/examples/mechanisms"); dict=json ;;
   mjcf) mapfile -t -O ${#seeds[@]} seeds < <(find "$here/tests/models" -name '*.xml' -printf '%h\n' | sort -u); dict=mjcf ;;
