@@ -211,9 +211,9 @@ private:
                 kj_joint_def_init(&def, sizeof def);
                 const std::string name = in_.name();
                 def.name = name.c_str();
-                def.type = in_.byte() < 250 ? in_.small(4) : in_.index(4) + 4;
-                def.body_a = in_.index(bodies + 1) - 1;
-                def.body_b = in_.index(bodies + 1) - 1;
+                def.type = in_.byte() < 250 ? in_.small(4) : in_.shifted_index(4, 4);
+                def.body_a = in_.shifted_index(bodies + 1, -1);
+                def.body_b = in_.shifted_index(bodies + 1, -1);
                 def.anchor_a = vec3();
                 def.anchor_b = vec3();
                 def.axis_a = in_.byte() < 128 ? kj_vec3{0, 0, 1} : vec3();
@@ -310,13 +310,13 @@ private:
                 return;
             }
             case 19: {
-                const int32_t b = in_.index(bodies + 1) - 1;
+                const int32_t b = in_.shifted_index(bodies + 1, -1);
                 const kj_pose p = pose();
                 checked(m, "kj_body_set_pose", Changes::Definition, [&] { return kj_body_set_pose(m, b, &p); });
                 return;
             }
             case 20: {
-                const int32_t b = in_.index(bodies + 1) - 1;
+                const int32_t b = in_.shifted_index(bodies + 1, -1);
                 const int32_t fixed = in_.small(3);
                 checked(m, "kj_body_set_fixed", Changes::Definition, [&] { return kj_body_set_fixed(m, b, fixed); });
                 return;
@@ -326,7 +326,7 @@ private:
                 return;
             case 22:
             case 23: {
-                const int32_t link = in_.index(bodies + 1) - 1;
+                const int32_t link = in_.shifted_index(bodies + 1, -1);
                 const kj_vec3 local = in_.byte() < 128 ? kj_vec3{0, 0, 0} : vec3();
                 const kj_vec3 target = vec3();
                 std::array<double, 16> values{};
@@ -344,7 +344,7 @@ private:
                 return;
             }
             case 24: {
-                const int32_t link = in_.index(bodies + 1) - 1;
+                const int32_t link = in_.shifted_index(bodies + 1, -1);
                 const kj_vec3 local = vec3(), target = vec3();
                 int32_t reachable = -1;
                 checked(m, "kj_mechanism_drive_to_position", Changes::Definition,
@@ -353,7 +353,7 @@ private:
             }
             case 25:
             case 26: {
-                const int32_t link = in_.index(bodies + 1) - 1;
+                const int32_t link = in_.shifted_index(bodies + 1, -1);
                 const kj_vec3 local = in_.byte() < 128 ? kj_vec3{0, 0, 0} : vec3();
                 if (in_.byte() < 128) {
                     const kj_vec3 target = vec3();
@@ -367,7 +367,7 @@ private:
                 return;
             }
             case 27: {
-                const int32_t link = in_.index(bodies + 1) - 1;
+                const int32_t link = in_.shifted_index(bodies + 1, -1);
                 checked(m, "kj_mechanism_clear_target", Changes::Definition, [&] { return kj_mechanism_clear_target(m, link); });
                 return;
             }
@@ -394,7 +394,7 @@ private:
 
     // Reads with short and exact buffers; every one is pure.
     void read_calls(kj_mechanism_id m, int32_t bodies, int32_t joints) {
-        const int32_t b = in_.index(bodies + 1) - 1, j = in_.index(joints);
+        const int32_t b = in_.shifted_index(bodies + 1, -1), j = in_.index(joints);
         const int32_t capacity = std::min(in_.index(bodies + 2), bodies + 2);  // never more than the buffer holds
         std::vector<kj_pose> poses(static_cast<size_t>(std::max(capacity, 0)) + 1);
         std::vector<double> values(static_cast<size_t>(std::max(joints, 0)) + 4);

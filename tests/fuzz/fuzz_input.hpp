@@ -2,6 +2,7 @@
 // complete program and a shorter input is a prefix of a longer one (libFuzzer's mutations stay local).
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -27,6 +28,12 @@ public:
         static constexpr int32_t kOutside[] = {-1, -2, INT32_MIN, INT32_MAX, 1 << 20};
         if (choice < 205) return kOutside[choice - 200];
         return count + (choice - 205) % 4;
+    }
+
+    // `index(count)` shifted by `offset`, in 64 bits and clamped: the wild values stay wild without overflowing.
+    int32_t shifted_index(int32_t count, int32_t offset) {
+        const int64_t shifted = static_cast<int64_t>(index(count)) + offset;
+        return static_cast<int32_t>(std::clamp<int64_t>(shifted, INT32_MIN, INT32_MAX));
     }
 
     // A number from a table of hostile and ordinary values, or a small decimal.
