@@ -23,6 +23,9 @@ constexpr RowWeights kCorrectorWeights{.drive = 1.0, .include_targets = true, .l
 constexpr int kMaxNewtonSteps = 40;  // at a fold each step halves the drive error: 40 reach 1e-12 of it
 constexpr int kMaxStepHalvings = 8;
 constexpr double kRelativeDamping = 1e-14;  // settles what the targets leave free without biasing the rest
+// A rate below 1e-8 of the largest (squared here) is taken for rounding noise: a
+// rate computed as a difference of two solves carries about 1e-11 of the largest.
+constexpr double kNoiseRateSquared = 1e-16;
 
 int stacked_target_rows(const Mechanism& m, const SolverWorkspace& ws) {
     int rows = 0;
@@ -109,15 +112,51 @@ private:
     }
 
     // ws.drive_step: the damped least-squares change of the active joints towards
-    // the targets.
+    // the targets. Two kinds of joint are held where they are (their columns leave
+    // the system), so that the others move the whole way, not the fraction a
+    // shared step length allows:
+    // - one whose rate is rounding noise (delta19's tcp_rot under a target on a
+    //   rod: 1e-11 of the motor's), which the damping alone turns into a step of
+    //   hundreds of turns;
+    // - one at a limit that the descent pushes further out, which the corrector
+    //   would clamp on every trial.
+    // With no joint left free the pose is the closest the limits allow.
     bool gauss_newton_step() {
         ws_.drive_normal.noalias() = ws_.drive_rates.transpose() * ws_.drive_rates;
         const double largest = ws_.drive_normal.diagonal().maxCoeff();
         if (!(largest > 0.0)) return false;
-        ws_.drive_normal.diagonal().array() += kRelativeDamping * largest;
         ws_.drive_step.noalias() = -(ws_.drive_rates.transpose() * ws_.target_error);
+        bool any_free = false;
+        for (size_t i = 0; i < active_.size(); ++i) {
+            const auto k = static_cast<Eigen::Index>(i);
+            const bool rate_is_noise = ws_.drive_normal(k, k) <= kNoiseRateSquared * largest;
+            ws_.drive_normal(k, k) += kRelativeDamping * largest;
+            if (!rate_is_noise && !pushed_against_limit(active_[i], ws_.drive_step(k))) {
+                any_free = true;
+                continue;
+            }
+            ws_.drive_normal.row(k).setZero();
+            ws_.drive_normal.col(k).setZero();
+            ws_.drive_normal(k, k) = 1.0;
+            ws_.drive_step(k) = 0.0;
+        }
+        if (!any_free) return false;
         ws_.drive_step = ws_.drive_normal.ldlt().solve(ws_.drive_step);
         return ws_.drive_step.allFinite();
+    }
+
+    // Whether joint j sits at one of its limits and `descent` points beyond it.
+    bool pushed_against_limit(int j, double descent) const {
+        const Joint& joint = m_.joints()[j];
+        if (!joint.spec.use_limits) return false;
+        const double slack = phase_.tolerance() / ws_.length_scale;
+        const double value = ws_.step_target[j];
+        return (descent > 0.0 && value >= joint.spec.upper_limit - slack) || (descent < 0.0 && value <= joint.spec.lower_limit + slack);
+    }
+
+    double within_limits(int j, double value) const {
+        const Joint& joint = m_.joints()[j];
+        return joint.spec.use_limits ? std::clamp(value, joint.spec.lower_limit, joint.spec.upper_limit) : value;
     }
 
     // Closes the chain at the new drive values; keeps the trial only if the
@@ -128,7 +167,7 @@ private:
         for (int halving = 0; halving <= kMaxStepHalvings; ++halving, fraction *= 0.5) {
             for (size_t i = 0; i < active_.size(); ++i) {
                 const int j = active_[i];
-                ws_.step_target[j] = ws_.pass_start_values[j] + fraction * ws_.drive_step(static_cast<Eigen::Index>(i));
+                ws_.step_target[j] = within_limits(j, ws_.pass_start_values[j] + fraction * ws_.drive_step(static_cast<Eigen::Index>(i)));
             }
             const PhaseResult trial = phase_.run(kCorrectorWeights);
             if (trial.structure_met && trial.drives_met && trial.norms.target < norms.target) {

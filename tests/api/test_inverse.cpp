@@ -125,12 +125,11 @@ TEST(Inverse, QueryLeavesLaterSolvesBitIdentical) {
     }
 }
 
-class UnreachableTarget : public ::testing::TestWithParam<Vec3> {};
-
-TEST_P(UnreachableTarget, ClosestPoseWithinLimitsIsALocalMinimum) {
-    Delta delta;
+// Drives `body`'s origin towards `target`, which no pose reaches, and checks that the pose it ends at
+// is the closest within the motors' limits: no small move of any motor gets the point closer.
+void expect_closest_pose_within_limits(Delta& delta, int32_t body, const Vec3& target) {
     int32_t reachable = -1;
-    KJ_ASSERT_OK(kj_mechanism_drive_to_position(delta.m, delta.d.platform, kOrigin, v(GetParam()), &reachable));
+    KJ_ASSERT_OK(kj_mechanism_drive_to_position(delta.m, body, kOrigin, v(target), &reachable));
     EXPECT_EQ(reachable, 0);
     kj_solve_report r{};
     KJ_ASSERT_OK(kj_mechanism_get_solve_report(delta.m, &r));
@@ -144,23 +143,42 @@ TEST_P(UnreachableTarget, ClosestPoseWithinLimitsIsALocalMinimum) {
         EXPECT_GE(motors[i], -45.0 - 1e-9);
         EXPECT_LE(motors[i], 75.0 + 1e-9);
     }
-    const double best = (delta.platform() - GetParam()).norm();
+    const auto distance = [&] { return (pose_of(delta.m, body).position - target).norm(); };
+    const double best = distance();
     EXPECT_NEAR(r.target_distance_mm, best, 1e-6);
-    // No small move of any motor, within its limits, gets the platform closer.
+    // Bounded work: the rod target and (-200, 350, -1050) took 13,588 and 23,018 iterations while a
+    // motor at its limit and tcp_rot's noise-sized rate shortened every step; now 110-260.
+    EXPECT_LT(r.iterations, 1000);
     for (int i = 0; i < 3; ++i) {
         for (double step : {-0.05, 0.05}) {
             const double moved = motors[i] + step;
             if (moved < -45.0 || moved > 75.0) continue;
             KJ_ASSERT_OK(kj_joint_set_drive(delta.m, delta.d.motor[i], moved));
             ASSERT_TRUE(solve(delta.m).converged);
-            EXPECT_GE((delta.platform() - GetParam()).norm(), best - 1e-7) << std::setprecision(15) << "motor " << i << " step " << step << " best " << best << " now " << (delta.platform() - GetParam()).norm();
+            EXPECT_GE(distance(), best - 1e-7) << std::setprecision(15) << "motor " << i << " step " << step << " best " << best
+                                               << " now " << distance();
             KJ_ASSERT_OK(kj_joint_set_drive(delta.m, delta.d.motor[i], motors[i]));
         }
     }
 }
 
+class UnreachableTarget : public ::testing::TestWithParam<Vec3> {};
+
+TEST_P(UnreachableTarget, ClosestPoseWithinLimitsIsALocalMinimum) {
+    Delta delta;
+    expect_closest_pose_within_limits(delta, delta.d.platform, GetParam());
+}
+
 INSTANTIATE_TEST_SUITE_P(OutsideWorkspaceAndBeyondLimits, UnreachableTarget,
                          ::testing::Values(Vec3(0, 0, -2000), Vec3(900, 0, -900), Vec3(0, 0, -300), Vec3(-200, 350, -1050)));
+
+// A rod's origin (its elbow end) aimed in the base plane, where the closest pose holds motor 0 at its
+// upper limit: the steps that push against the limit must not stall the others (found by the fuzzer,
+// which ended 40 steps later still 500 mm away and still closing in).
+TEST(Inverse, RodTargetInTheBasePlaneEndsAtTheClosestPoseWithAMotorAtItsLimit) {
+    Delta delta;
+    expect_closest_pose_within_limits(delta, delta.d.rod[0][0], Vec3(1, 64.4062, 0));
+}
 
 TEST(Inverse, BadInputGetsAClearErrorAndChangesNothing) {
     Delta delta;
