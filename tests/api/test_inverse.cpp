@@ -24,7 +24,6 @@ Vec3 inverse_trajectory_point(double platform_z, int k) {
     return Vec3(150 * std::cos(2 * M_PI * k / 200), 150 * std::sin(2 * M_PI * k / 200), platform_z + 100 * std::sin(2 * M_PI * k / 100));
 }
 
-
 double largest_rod_error(const Delta& delta) {
     const DeltaGeometry g = geometry();
     double worst = 0;
@@ -65,7 +64,8 @@ TEST(Inverse, Delta19TrackedTrajectoryMatchesClosedFormInverseKinematics) {
         ASSERT_TRUE(r.reachable) << "step " << k;
         EXPECT_EQ(r.target_count, 1);
         EXPECT_LT(r.target_distance_mm, 1e-9);
-        for (int i = 0; i < 3; ++i) worst_motor = std::max(worst_motor, std::abs(joint_value(delta.m, delta.d.motor[i]) - delta_inverse_deg(g, i, target)));
+        for (int i = 0; i < 3; ++i)
+            worst_motor = std::max(worst_motor, std::abs(joint_value(delta.m, delta.d.motor[i]) - delta_inverse_deg(g, i, target)));
         worst_platform = std::max(worst_platform, (delta.platform() - target).norm());
         // The target leaves the tcp rotation free: it keeps its drive.
         ASSERT_NEAR(joint_value(delta.m, delta.d.tcp_rot), 0.0, 1e-6);
@@ -155,8 +155,8 @@ void expect_closest_pose_within_limits(Delta& delta, int32_t body, const Vec3& t
             if (moved < -45.0 || moved > 75.0) continue;
             KJ_ASSERT_OK(kj_joint_set_drive(delta.m, delta.d.motor[i], moved));
             ASSERT_TRUE(solve(delta.m).converged);
-            EXPECT_GE(distance(), best - 1e-7) << std::setprecision(15) << "motor " << i << " step " << step << " best " << best
-                                               << " now " << distance();
+            EXPECT_GE(distance(), best - 1e-7) << std::setprecision(15) << "motor " << i << " step " << step << " best " << best << " now "
+                                               << distance();
             KJ_ASSERT_OK(kj_joint_set_drive(delta.m, delta.d.motor[i], motors[i]));
         }
     }
@@ -189,8 +189,10 @@ TEST(Inverse, BadInputGetsAClearErrorAndChangesNothing) {
     EXPECT_EQ(kj_mechanism_solve_inverse(delta.m, 99, kOrigin, target, values, 4, nullptr), KJ_ERROR_OUT_OF_RANGE);
     EXPECT_EQ(kj_mechanism_solve_inverse(delta.m, delta.d.base, kOrigin, target, values, 4, nullptr), KJ_ERROR_INVALID_ARGUMENT);
     EXPECT_NE(std::string(kj_last_error_message()).find("fixed"), std::string::npos);
-    EXPECT_EQ(kj_mechanism_solve_inverse(delta.m, delta.d.platform, kOrigin, kj_vec3{NAN, 0, 0}, values, 4, nullptr), KJ_ERROR_INVALID_ARGUMENT);
-    EXPECT_EQ(kj_mechanism_solve_inverse(delta.m, delta.d.platform, kj_vec3{0, INFINITY, 0}, target, values, 4, nullptr), KJ_ERROR_INVALID_ARGUMENT);
+    EXPECT_EQ(kj_mechanism_solve_inverse(delta.m, delta.d.platform, kOrigin, kj_vec3{NAN, 0, 0}, values, 4, nullptr),
+              KJ_ERROR_INVALID_ARGUMENT);
+    EXPECT_EQ(kj_mechanism_solve_inverse(delta.m, delta.d.platform, kj_vec3{0, INFINITY, 0}, target, values, 4, nullptr),
+              KJ_ERROR_INVALID_ARGUMENT);
     EXPECT_EQ(kj_mechanism_solve_inverse(delta.m, delta.d.platform, kOrigin, target, values, 3, nullptr), KJ_ERROR_CAPACITY);
     EXPECT_EQ(kj_mechanism_solve_inverse(delta.m, delta.d.platform, kOrigin, target, nullptr, 4, nullptr), KJ_ERROR_NULL_POINTER);
     EXPECT_EQ(kj_mechanism_drive_to_position(delta.m, 99, kOrigin, target, nullptr), KJ_ERROR_OUT_OF_RANGE);
@@ -271,7 +273,8 @@ TEST(Inverse, OrientationTargetTurnsAGimbal) {
         KJ_ASSERT_OK(kj_mechanism_add_joint(m, &j, &joints[k]));
         KJ_ASSERT_OK(kj_joint_set_drive(m, joints[k], 0.0));
     }
-    const Quat goal = Eigen::AngleAxisd(0.4, Vec3::UnitX()) * Eigen::AngleAxisd(-0.7, Vec3::UnitY()) * Eigen::AngleAxisd(1.1, Vec3::UnitZ());
+    const Quat goal =
+        Eigen::AngleAxisd(0.4, Vec3::UnitX()) * Eigen::AngleAxisd(-0.7, Vec3::UnitY()) * Eigen::AngleAxisd(1.1, Vec3::UnitZ());
     kj_pose target{};
     target.rotation = {goal.x(), goal.y(), goal.z(), goal.w()};
     KJ_ASSERT_OK(kj_mechanism_set_target_pose(m, bodies[2], kOrigin, &target));
