@@ -10,16 +10,18 @@
 #include <sdf/Link.hh>
 #include <sdf/Model.hh>
 #include <sdf/Root.hh>
+#include <sdf/SDFImpl.hh>
+#include <sdf/parser.hh>
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <stdexcept>
-#include <string>
-#include <string_view>
 #include <map>
 #include <numeric>
 #include <sstream>
+#include <stdexcept>
+#include <string>
+#include <string_view>
 #include <vector>
 
 namespace {
@@ -65,13 +67,38 @@ struct Groups {
 kj_vec3 mm(const Vector& v) { return {kMmPerM * v.X(), kMmPerM * v.Y(), kMmPerM * v.Z()}; }
 kj_vec3 unit(const Vector& v) { return {v.X(), v.Y(), v.Z()}; }
 
+// sdf::Root::LoadSdfString parses libsdformat's whole format description before every file (about
+// 150 ms, most of an import). The description is parsed once here and each file reads into a copy:
+// the same three steps LoadSdfString takes (initialise, read the string, load the document).
+const sdf::ElementPtr& format_description() {
+    static const sdf::ElementPtr description = [] {
+        auto sdf = std::make_shared<sdf::SDF>();
+        sdf::init(sdf);
+        return sdf->Root();
+    }();  // thread-safe initialisation; Clone only reads it
+    return description;
+}
+
+sdf::Errors read_sdformat(const std::string& text, sdf::Root& root) {
+    auto document = std::make_shared<sdf::SDF>();
+    document->Root(format_description()->Clone());
+    sdf::Errors errors;
+    if (!sdf::readString(text, sdf::ParserConfig::GlobalConfig(), document, errors)) {
+        if (errors.empty()) errors.emplace_back(sdf::ErrorCode::STRING_READ, "the text is not SDFormat");
+        return errors;
+    }
+    sdf::Errors load_errors = root.Load(document, sdf::ParserConfig::GlobalConfig());
+    errors.insert(errors.end(), load_errors.begin(), load_errors.end());
+    return errors;
+}
+
 std::string import_sdformat(std::string_view text, kj_mechanism_id m) {
     // libsdformat (and urdfdom, which it tries when a file is not SDFormat) print errors to the host's
     // console; they reach the caller in the message instead.
     sdf::Console::Instance()->SetQuiet(true);
     console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);
     sdf::Root root;
-    check(root.LoadSdfString(std::string(text)), "libsdformat could not read the file");
+    check(read_sdformat(std::string(text), root), "libsdformat could not read the file");
     const sdf::Model* model = root.Model();
     if (!model) fail("the file holds no <model>");
     std::ostringstream notes;
@@ -98,8 +125,10 @@ std::string import_sdformat(std::string_view text, kj_mechanism_id m) {
         const sdf::Joint* joint = model->JointByIndex(j);
         if (joint->Type() != sdf::JointType::FIXED) continue;
         const long parent = link_of(joint->ParentLinkName(), joint), child = link_of(joint->ChildLinkName(), joint);
-        if (parent < 0 || child < 0) fixed_to_world[parent < 0 ? child : parent] = 1;
-        else groups.join(parent, child);
+        if (parent < 0 || child < 0)
+            fixed_to_world[parent < 0 ? child : parent] = 1;
+        else
+            groups.join(parent, child);
     }
     // One body per group, in the frame of its first link.
     std::vector<int32_t> body_of(links, -1);
@@ -134,11 +163,20 @@ std::string import_sdformat(std::string_view text, kj_mechanism_id m) {
         def.name = name.c_str();
         switch (type) {
             case sdf::JointType::REVOLUTE:
-            case sdf::JointType::CONTINUOUS: def.type = KJ_JOINT_REVOLUTE; break;
-            case sdf::JointType::PRISMATIC: def.type = KJ_JOINT_PRISMATIC; break;
-            case sdf::JointType::BALL: def.type = KJ_JOINT_SPHERICAL; break;
-            case sdf::JointType::UNIVERSAL: def.type = KJ_JOINT_UNIVERSAL; break;
-            default: fail("joint '" + name + "': its type is not supported (revolute, continuous, prismatic, ball, universal, fixed)");
+            case sdf::JointType::CONTINUOUS:
+                def.type = KJ_JOINT_REVOLUTE;
+                break;
+            case sdf::JointType::PRISMATIC:
+                def.type = KJ_JOINT_PRISMATIC;
+                break;
+            case sdf::JointType::BALL:
+                def.type = KJ_JOINT_SPHERICAL;
+                break;
+            case sdf::JointType::UNIVERSAL:
+                def.type = KJ_JOINT_UNIVERSAL;
+                break;
+            default:
+                fail("joint '" + name + "': its type is not supported (revolute, continuous, prismatic, ball, universal, fixed)");
         }
         const long parent = link_of(joint->ParentLinkName(), joint), child = link_of(joint->ChildLinkName(), joint);
         if (child < 0) fail("joint '" + name + "' has the world as its child");
@@ -164,7 +202,8 @@ std::string import_sdformat(std::string_view text, kj_mechanism_id m) {
                 def.axis_b = unit(child_pose.Rot().Inverse() * xyz2);
             }
             const double lower = axis->Lower(), upper = axis->Upper();
-            if (type != sdf::JointType::CONTINUOUS && def.type != KJ_JOINT_UNIVERSAL && std::abs(lower) < kUnlimited && std::abs(upper) < kUnlimited) {
+            if (type != sdf::JointType::CONTINUOUS && def.type != KJ_JOINT_UNIVERSAL && std::abs(lower) < kUnlimited &&
+                std::abs(upper) < kUnlimited) {
                 const double scale = def.type == KJ_JOINT_REVOLUTE ? kDegPerRad : kMmPerM;
                 def.use_limits = 1;
                 def.lower_limit = lower * scale;
@@ -181,7 +220,7 @@ std::string import_sdformat(std::string_view text, kj_mechanism_id m) {
 // The plugin's one entry point: builds `text` into the fresh mechanism `m`. Returns KJ_OK with the
 // notes in `message`, or KJ_ERROR_PARSE with the error; never throws.
 extern "C" __attribute__((visibility("default"))) kj_status kj_sdformat_plugin_import(const char* text, size_t length, kj_mechanism_id m,
-                                                                                     char* message, size_t capacity) {
+                                                                                      char* message, size_t capacity) {
     std::string out;
     kj_status status = KJ_OK;
     try {
