@@ -45,6 +45,7 @@ add_library(kj_core OBJECT
   src/solver.cpp
   src/driven_chains.cpp
   src/motion_predictor.cpp
+  src/phases.cpp
   src/phase_solver.cpp
   src/inverse.cpp
   src/drive_space_newton.cpp

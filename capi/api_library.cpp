@@ -25,23 +25,50 @@ KJ_API kj_status kj_check_abi(int32_t header_abi_version) {
 
 KJ_API const char* kj_status_string(kj_status status) {
     switch (status) {
-        case KJ_OK: return "ok";
-        case KJ_ERROR_INVALID_ARGUMENT: return "invalid argument";
-        case KJ_ERROR_NULL_POINTER: return "null pointer";
-        case KJ_ERROR_INVALID_HANDLE: return "invalid mechanism handle";
-        case KJ_ERROR_OUT_OF_RANGE: return "index out of range";
-        case KJ_ERROR_NOT_FOUND: return "not found";
-        case KJ_ERROR_DUPLICATE_NAME: return "duplicate name";
-        case KJ_ERROR_CAPACITY: return "buffer too small";
-        case KJ_ERROR_STRUCT_SIZE: return "struct not initialised or of the wrong size";
-        case KJ_ERROR_INVALID_STATE: return "not applicable in this state";
-        case KJ_ERROR_NUMERIC: return "numerical failure";
-        case KJ_ERROR_OUT_OF_MEMORY: return "out of memory";
-        case KJ_ERROR_ABI_MISMATCH: return "ABI version mismatch";
-        case KJ_ERROR_INTERNAL: return "internal error";
-        case KJ_ERROR_PARSE: return "malformed mechanism file";
-        default: return "unknown status";
+        case KJ_OK:
+            return "ok";
+        case KJ_ERROR_INVALID_ARGUMENT:
+            return "invalid argument";
+        case KJ_ERROR_NULL_POINTER:
+            return "null pointer";
+        case KJ_ERROR_INVALID_HANDLE:
+            return "invalid mechanism handle";
+        case KJ_ERROR_OUT_OF_RANGE:
+            return "index out of range";
+        case KJ_ERROR_NOT_FOUND:
+            return "not found";
+        case KJ_ERROR_DUPLICATE_NAME:
+            return "duplicate name";
+        case KJ_ERROR_CAPACITY:
+            return "buffer too small";
+        case KJ_ERROR_STRUCT_SIZE:
+            return "struct not initialised or of the wrong size";
+        case KJ_ERROR_INVALID_STATE:
+            return "not applicable in this state";
+        case KJ_ERROR_NUMERIC:
+            return "numerical failure";
+        case KJ_ERROR_OUT_OF_MEMORY:
+            return "out of memory";
+        case KJ_ERROR_ABI_MISMATCH:
+            return "ABI version mismatch";
+        case KJ_ERROR_INTERNAL:
+            return "internal error";
+        case KJ_ERROR_PARSE:
+            return "malformed mechanism file";
+        default:
+            return "unknown status";
     }
+}
+
+KJ_API kj_status kj_joint_type_name(int32_t type, const char** out_name) {
+    return guarded(__func__, [&] {
+        require_pointer(out_name, "out_name");
+        if (type < 0 || type >= kJointTypeCount) {
+            throw ApiError(KJ_ERROR_INVALID_ARGUMENT, "joint type " + std::to_string(type) + " is not a known joint type (" +
+                                                          joint_type_names() + " are 0 to " + std::to_string(kJointTypeCount - 1) + ")");
+        }
+        *out_name = joint_type_ops(static_cast<JointType>(type)).name;
+    });
 }
 
 KJ_API kj_status kj_mechanism_create(kj_mechanism_id* out_mechanism) {

@@ -11,17 +11,15 @@ using namespace kj::api;
 
 namespace {
 
-// Coordinates in ABI units: revolute/universal/spherical angles in degrees, prismatic in mm.
+// Coordinates in ABI units: angles in degrees, lengths in mm.
 int coordinates_in_abi_units(const Mechanism& m, int joint, double out[3]) {
     const int count = m.joint_coordinates(joint, out);
-    const double unit = m.joints()[joint].spec.type == JointType::Prismatic ? 1.0 : kDegPerRad;
-    for (int k = 0; k < count; ++k) out[k] *= unit;
+    const JointTypeOps& ops = joint_type_ops(m.joints()[joint].spec.type);
+    for (int k = 0; k < count; ++k) out[k] *= abi_unit(ops.coordinate[k].quantity);
     return count;
 }
 
-double value_in_abi_units(const Mechanism& m, int joint) {
-    return m.joint_value(joint) * (m.joints()[joint].spec.type == JointType::Prismatic ? 1.0 : kDegPerRad);
-}
+double value_in_abi_units(const Mechanism& m, int joint) { return m.joint_value(joint) * value_unit(m.joints()[joint].spec.type); }
 
 }  // namespace
 
@@ -30,8 +28,8 @@ namespace {
 void copy_name(const std::string& name, char* buffer, size_t capacity, size_t* out_needed) {
     if (out_needed) *out_needed = name.size() + 1;
     if (capacity < name.size() + 1) {
-        throw ApiError(KJ_ERROR_CAPACITY, "the buffer holds " + std::to_string(capacity) + " bytes, the name needs " +
-                                              std::to_string(name.size() + 1));
+        throw ApiError(KJ_ERROR_CAPACITY,
+                       "the buffer holds " + std::to_string(capacity) + " bytes, the name needs " + std::to_string(name.size() + 1));
     }
     require_pointer(buffer, "buffer");
     std::memcpy(buffer, name.c_str(), name.size() + 1);
@@ -56,7 +54,6 @@ KJ_API kj_status kj_joint_get_name(kj_mechanism_id mechanism, int32_t joint, cha
         copy_name(m.joints()[joint].spec.name, buffer, capacity, out_needed);
     });
 }
-
 
 KJ_API kj_status kj_mechanism_solve(kj_mechanism_id mechanism, kj_solve_report* out_report) {
     return guarded(__func__, [&] {
@@ -146,7 +143,8 @@ KJ_API kj_status kj_joint_get_value(kj_mechanism_id mechanism, int32_t joint, do
     });
 }
 
-KJ_API kj_status kj_joint_get_coordinates(kj_mechanism_id mechanism, int32_t joint, double* out_values, int32_t capacity, int32_t* out_count) {
+KJ_API kj_status kj_joint_get_coordinates(kj_mechanism_id mechanism, int32_t joint, double* out_values, int32_t capacity,
+                                          int32_t* out_count) {
     return guarded(__func__, [&] {
         const Mechanism& m = lookup(mechanism).mechanism;
         require_joint_index(m, joint);

@@ -1,32 +1,32 @@
 // Between the ABI's structs and units (mm, degrees) and the core's (mm, radians).
 #pragma once
 
+#include "../src/joints/joint_type.hpp"
 #include "guard.hpp"
 #include "registry.hpp"
-#include "../src/joints/joint_type.hpp"
 
 #include <cmath>
 #include <cstring>
 
 namespace kj::api {
 
-constexpr uint32_t kBodyDefCookie = 0x4b4a4244u;      // "KJBD"
-constexpr uint32_t kJointDefCookie = 0x4b4a4a44u;     // "KJJD"
-constexpr uint32_t kSettingsCookie = 0x4b4a5353u;     // "KJSS"
+constexpr uint32_t kBodyDefCookie = 0x4b4a4244u;   // "KJBD"
+constexpr uint32_t kJointDefCookie = 0x4b4a4a44u;  // "KJJD"
+constexpr uint32_t kSettingsCookie = 0x4b4a5353u;  // "KJSS"
 
 constexpr double kDegPerRad = 180.0 / M_PI;
 
 inline Vec3 to_core(const kj_vec3& v) { return Vec3(v.x, v.y, v.z); }
 inline kj_vec3 to_abi(const Vec3& v) { return kj_vec3{v.x(), v.y(), v.z()}; }
-inline Pose to_core(const kj_pose& p) {
-    return Pose{to_core(p.position), Quat(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z)};
-}
+inline Pose to_core(const kj_pose& p) { return Pose{to_core(p.position), Quat(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z)}; }
 inline kj_pose to_abi(const Pose& p) {
     return kj_pose{to_abi(p.position), kj_quat{p.rotation.x(), p.rotation.y(), p.rotation.z(), p.rotation.w()}};
 }
 
-// Degrees per internal unit of a joint's scalar value: revolute values are angles, prismatic lengths.
-inline double value_unit(JointType type) { return type == JointType::Revolute ? kDegPerRad : 1.0; }
+// ABI units per core unit: degrees per radian for angles, 1 for lengths (mm in both).
+inline double abi_unit(Quantity quantity) { return quantity == Quantity::Angle ? kDegPerRad : 1.0; }
+// ... of a joint's primary value, and so of its drive, limits and value at assembly.
+inline double value_unit(JointType type) { return abi_unit(joint_type_ops(type).value_quantity); }
 
 template <class Def>
 void require_initialised(const Def* def, uint32_t cookie, const char* name) {
@@ -41,8 +41,8 @@ template <class Def>
 void require_struct_size(Def* def, uint32_t struct_size, const char* name) {
     require_pointer(def, name);
     if (struct_size != sizeof(Def)) {
-        throw ApiError(KJ_ERROR_STRUCT_SIZE, std::string(name) + ": struct_size " + std::to_string(struct_size) + " is not sizeof = " +
-                                                 std::to_string(sizeof(Def)) + " (header and library disagree)");
+        throw ApiError(KJ_ERROR_STRUCT_SIZE, std::string(name) + ": struct_size " + std::to_string(struct_size) +
+                                                 " is not sizeof = " + std::to_string(sizeof(Def)) + " (header and library disagree)");
     }
 }
 

@@ -18,15 +18,6 @@ using ordered = nlohmann::ordered_json;  // the writer keeps the format's own ke
 constexpr int kFormatVersion = 1;
 constexpr const char* kFormatName = "kinematic-joints";
 
-const char* type_name(int32_t type) {
-    switch (type) {
-        case KJ_JOINT_REVOLUTE: return "revolute";
-        case KJ_JOINT_PRISMATIC: return "prismatic";
-        case KJ_JOINT_SPHERICAL: return "spherical";
-        default: return "universal";
-    }
-}
-
 [[noreturn]] void fail(const std::string& where, const std::string& sentence) {
     throw ApiError(KJ_ERROR_PARSE, "at " + (where.empty() ? std::string("/") : where) + ": " + sentence);
 }
@@ -79,8 +70,7 @@ int32_t checked_int32(const json& v, const std::string& where) {
 // The reader's view of one JSON object: typed fields, every key accounted for, errors with a pointer.
 class Reader {
 public:
-    Reader(const json& value, std::string where, double mm, double deg)
-        : value_(value), where_(std::move(where)), mm_(mm), deg_(deg) {
+    Reader(const json& value, std::string where, double mm, double deg) : value_(value), where_(std::move(where)), mm_(mm), deg_(deg) {
         if (!value_.is_object()) fail(where_, "expected an object");
     }
 
@@ -136,11 +126,9 @@ private:
 };
 
 int32_t joint_type_from(const std::string& name, const std::string& where) {
-    if (name == "revolute") return KJ_JOINT_REVOLUTE;
-    if (name == "prismatic") return KJ_JOINT_PRISMATIC;
-    if (name == "spherical") return KJ_JOINT_SPHERICAL;
-    if (name == "universal") return KJ_JOINT_UNIVERSAL;
-    fail(where, "unknown joint type '" + name + "' (revolute, prismatic, spherical or universal)");
+    JointType type = JointType::Revolute;
+    if (!find_joint_type(name, &type)) fail(where, "unknown joint type '" + name + "' (" + joint_type_names() + ")");
+    return static_cast<int32_t>(type);
 }
 
 // A body reference: a name, an index, or null / "world" for the world frame.
@@ -167,17 +155,21 @@ void read_units(const json& root, double& mm, double& deg) {
     const Reader units(root.at("units"), "/units", 1.0, 1.0);
     units.allow_only({"length", "angle"});
     const std::string length = units.text("length", "mm"), angle = units.text("angle", "deg");
-    if (length == "m") mm = 1000.0;
-    else if (length != "mm") fail(units.at("length"), "length unit '" + length + "' is neither \"mm\" nor \"m\"");
-    if (angle == "rad") deg = kDegPerRad;
-    else if (angle != "deg") fail(units.at("angle"), "angle unit '" + angle + "' is neither \"deg\" nor \"rad\"");
+    if (length == "m")
+        mm = 1000.0;
+    else if (length != "mm")
+        fail(units.at("length"), "length unit '" + length + "' is neither \"mm\" nor \"m\"");
+    if (angle == "rad")
+        deg = kDegPerRad;
+    else if (angle != "deg")
+        fail(units.at("angle"), "angle unit '" + angle + "' is neither \"deg\" nor \"rad\"");
 }
 
 void read_settings(const json& root, kj_mechanism_id m, double mm, double deg) {
     if (!root.contains("solver")) return;
     const Reader r(root.at("solver"), "/solver", mm, deg);
-    r.allow_only({"max_iterations", "max_substeps", "damping", "tolerance_mm", "length_scale_mm", "max_drive_step_deg",
-                  "max_drive_step_mm", "use_dense_backend"});
+    r.allow_only({"max_iterations", "max_substeps", "damping", "tolerance_mm", "length_scale_mm", "max_drive_step_deg", "max_drive_step_mm",
+                  "use_dense_backend"});
     kj_solver_settings s;
     kj_solver_settings_init(&s, sizeof s);
     s.max_iterations = r.integer("max_iterations", s.max_iterations);
@@ -220,8 +212,8 @@ void read_joints(const json& root, kj_mechanism_id m, double mm, double deg) {
     for (size_t j = 0; j < joints.size(); ++j) {
         const std::string where = "/joints/" + std::to_string(j);
         const Reader r(joints[j], where, mm, deg);
-        r.allow_only({"name", "type", "body_a", "body_b", "anchor_a", "anchor_b", "axis_a", "axis_b", "limits", "value_at_assembly",
-                      "drive"});
+        r.allow_only(
+            {"name", "type", "body_a", "body_b", "anchor_a", "anchor_b", "axis_a", "axis_b", "limits", "value_at_assembly", "drive"});
         if (!r.has("type")) fail(where, "a joint needs a \"type\"");
         kj_joint_def def;
         kj_joint_def_init(&def, sizeof def);
@@ -234,7 +226,8 @@ void read_joints(const json& root, kj_mechanism_id m, double mm, double deg) {
         r.numbers("anchor_b", &def.anchor_b.x, 3, mm);
         r.numbers("axis_a", &def.axis_a.x, 3, 1.0);
         r.numbers("axis_b", &def.axis_b.x, 3, 1.0);
-        const double value_unit = def.type == KJ_JOINT_REVOLUTE ? deg : mm;  // file unit to the ABI's
+        const bool angle = joint_type_ops(static_cast<JointType>(def.type)).value_quantity == Quantity::Angle;
+        const double value_unit = angle ? deg : mm;  // file unit to the ABI's
         if (r.has("limits")) {
             double limits[2] = {0, 0};
             r.numbers("limits", limits, 2, value_unit);
@@ -275,7 +268,8 @@ void load_json(std::string_view text, kj_mechanism_id m) {
         const size_t open = what.find('\''), close = what.rfind('\'');
         const std::string number = open != std::string::npos && close > open ? what.substr(open + 1, close - open - 1) : "";
         const size_t at = number.empty() ? std::string_view::npos : text.find(number);
-        throw ApiError(KJ_ERROR_PARSE, "malformed JSON" + (at == std::string_view::npos ? std::string() : " at " + line_and_column(text, at + 1)) +
+        throw ApiError(KJ_ERROR_PARSE, "malformed JSON" +
+                                           (at == std::string_view::npos ? std::string() : " at " + line_and_column(text, at + 1)) +
                                            ": the number " + number + " is beyond the range of a double");
     } catch (const json::parse_error& e) {
         // nlohmann's message names the byte; the sentence after its prefix says what was wrong.
@@ -305,13 +299,13 @@ std::string save_json(const Entry& e) {
     kj_solver_settings s;
     kj_solver_settings_init(&s, sizeof s);
     const SolverSettings& core = m.settings();
-    const double step_deg =
-        e.definition.max_drive_step_deg >= 0 ? abi_value(e.definition.max_drive_step_deg, core.max_drive_step_rad, kDegPerRad)
-                                             : shortest_abi_value(core.max_drive_step_rad, kDegPerRad);
-    root["solver"] = {{"max_iterations", core.max_iterations}, {"max_substeps", core.max_substeps}, {"damping", core.damping},
-                      {"tolerance_mm", core.tolerance_mm}, {"length_scale_mm", core.length_scale_mm},
-                      {"max_drive_step_deg", step_deg}, {"max_drive_step_mm", core.max_drive_step_mm},
-                      {"use_dense_backend", core.use_dense_backend}};
+    const double step_deg = e.definition.max_drive_step_deg >= 0
+                                ? abi_value(e.definition.max_drive_step_deg, core.max_drive_step_rad, kDegPerRad)
+                                : shortest_abi_value(core.max_drive_step_rad, kDegPerRad);
+    root["solver"] = {
+        {"max_iterations", core.max_iterations},       {"max_substeps", core.max_substeps},          {"damping", core.damping},
+        {"tolerance_mm", core.tolerance_mm},           {"length_scale_mm", core.length_scale_mm},    {"max_drive_step_deg", step_deg},
+        {"max_drive_step_mm", core.max_drive_step_mm}, {"use_dense_backend", core.use_dense_backend}};
     ordered bodies = ordered::array();
     for (size_t b = 0; b < m.bodies().size(); ++b) {
         const Body& body = m.bodies()[b];
@@ -337,15 +331,17 @@ std::string save_json(const Entry& e) {
         const double unit = value_unit(spec.type);
         ordered out;
         if (!spec.name.empty()) out["name"] = spec.name;
-        out["type"] = type_name(static_cast<int32_t>(spec.type));
+        const JointTypeOps& ops = joint_type_ops(spec.type);
+        out["type"] = ops.name;
         out["body_a"] = body_ref(spec.body_a);
         out["body_b"] = body_ref(spec.body_b);
         out["anchor_a"] = vec(to_abi(spec.anchor_a));
         out["anchor_b"] = vec(to_abi(spec.anchor_b));
-        if (spec.type != JointType::Spherical) out["axis_a"] = vec(to_abi(spec.axis_a));
+        if (ops.uses_axis_a) out["axis_a"] = vec(to_abi(spec.axis_a));
         if (!spec.axis_b.isZero(0.0)) out["axis_b"] = vec(to_abi(spec.axis_b));
         if (spec.use_limits) {
-            out["limits"] = ordered::array({abi_value(given.lower_limit, spec.lower_limit, unit), abi_value(given.upper_limit, spec.upper_limit, unit)});
+            out["limits"] = ordered::array(
+                {abi_value(given.lower_limit, spec.lower_limit, unit), abi_value(given.upper_limit, spec.upper_limit, unit)});
         }
         const double assembly = abi_value(given.value_at_assembly, spec.value_at_assembly, unit);
         if (assembly != 0.0) out["value_at_assembly"] = assembly;

@@ -17,9 +17,6 @@ namespace kj {
 
 namespace {
 
-// The forward corrector: drives as stiff as the chain, targets measured but not
-// acting.
-constexpr RowWeights kCorrectorWeights{.drive = 1.0, .include_targets = true, .limits_within_phase = true};
 constexpr int kMaxNewtonSteps = 40;  // at a fold each step halves the drive error: 40 reach 1e-12 of it
 constexpr int kMaxStepHalvings = 8;
 constexpr double kRelativeDamping = 1e-14;  // settles what the targets leave free without biasing the rest
@@ -64,7 +61,7 @@ public:
         }
         const double tolerance = phase_.tolerance();
         hold_active_joints_where_they_are();
-        ResidualNorms norms = evaluate_rows(m_, ws_, kCorrectorWeights);
+        ResidualNorms norms = evaluate_rows(m_, ws_, Phase::InverseCorrector);
         for (int step = 0; step < kMaxNewtonSteps && norms.target > tolerance && norms.structural <= tolerance; ++step) {
             if (!drive_rates()) return;
             if (!gauss_newton_step()) return;
@@ -83,7 +80,7 @@ private:
         for (const TargetRows& rows : ws_.target_rows) {
             if (rows.block < 0) return false;  // a target on a fixed body does not move
         }
-        evaluate_rows(m_, ws_, kCorrectorWeights);
+        evaluate_rows(m_, ws_, Phase::InverseCorrector);
         assemble_normal_equations(m_, ws_);
         if (!ws_.system->factorize(ws_.diagonal, ws_.off_diagonal, std::max(m_.settings().damping, 1e-12))) return false;
         ws_.factor_valid = false;  // the phases' own factorization is gone
@@ -100,14 +97,14 @@ private:
             const int j = active_[i];
             const double value = ws_.step_target[j];
             ws_.step_target[j] = value + 1.0;
-            evaluate_rows(m_, ws_, kCorrectorWeights);
+            evaluate_rows(m_, ws_, Phase::InverseCorrector);
             assemble_gradient(m_, ws_);
             ws_.system->solve(ws_.gradient, ws_.increment);
             ws_.increment = ws_.base_increment - ws_.increment;
             ws_.step_target[j] = value;
             target_rates(m_, ws_, ws_.drive_rates.col(static_cast<Eigen::Index>(i)));
         }
-        evaluate_rows(m_, ws_, kCorrectorWeights);
+        evaluate_rows(m_, ws_, Phase::InverseCorrector);
         return ws_.drive_rates.allFinite();
     }
 
@@ -149,7 +146,7 @@ private:
     bool pushed_against_limit(int j, double descent) const {
         const Joint& joint = m_.joints()[j];
         if (!joint.spec.use_limits) return false;
-        const double slack = phase_.tolerance() / ws_.length_scale;
+        const double slack = phase_.limit_slack();
         const double value = ws_.step_target[j];
         return (descent > 0.0 && value >= joint.spec.upper_limit - slack) || (descent < 0.0 && value <= joint.spec.lower_limit + slack);
     }
@@ -169,7 +166,7 @@ private:
                 const int j = active_[i];
                 ws_.step_target[j] = within_limits(j, ws_.pass_start_values[j] + fraction * ws_.drive_step(static_cast<Eigen::Index>(i)));
             }
-            const PhaseResult trial = phase_.run(kCorrectorWeights);
+            const PhaseResult trial = phase_.run(Phase::InverseCorrector);
             if (trial.structure_met && trial.drives_met && trial.norms.target < norms.target) {
                 norms = trial.norms;
                 hold_active_joints_where_they_are();
@@ -189,7 +186,7 @@ private:
 
 }  // namespace
 
-PhaseResult drive_space_newton(Mechanism& m, SolverWorkspace& ws, PhaseSolver& phase, const RowWeights& measure) {
+PhaseResult drive_space_newton(Mechanism& m, SolverWorkspace& ws, PhaseSolver& phase, Phase measure) {
     if (!m.targets().empty()) DriveSpaceNewton(m, ws, phase).run();
     PhaseResult result;
     result.norms = evaluate_rows(m, ws, measure);

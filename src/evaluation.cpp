@@ -6,13 +6,6 @@ namespace kj {
 
 namespace {
 
-// Continuous value of a drivable joint from its raw coordinate, near its last accepted value.
-double continuous_value(const Joint& joint, double raw) {
-    const double value = raw + joint.spec.value_at_assembly;
-    if (joint.spec.type != JointType::Revolute) return value;
-    return joint.state.value + wrap_angle(value - joint.state.value);
-}
-
 // Target point (3 rows) and orientation (3 rows, rotation vector times L) against the world.
 void evaluate_target_rows(const Mechanism& m, SolverWorkspace& ws, double weight, ResidualNorms& norms) {
     const auto& targets = m.targets();
@@ -44,7 +37,8 @@ void evaluate_target_rows(const Mechanism& m, SolverWorkspace& ws, double weight
 
 }  // namespace
 
-ResidualNorms evaluate_rows(const Mechanism& m, SolverWorkspace& ws, const RowWeights& weights) {
+ResidualNorms evaluate_rows(const Mechanism& m, SolverWorkspace& ws, Phase phase) {
+    const PhasePolicy& weights = policy(phase);
     const double drive_weight = weights.drive;
     const auto& bodies = m.bodies();
     for (size_t b = 0; b < bodies.size(); ++b) ws.frames[b] = frame_of(bodies[b].pose);
@@ -130,15 +124,21 @@ void add_joint_normal_blocks(const JointRows& rows, Mat6* diagonal_a, Mat6* diag
     if (diagonal_a) diagonal_a->noalias() += ta * wa;
     if (diagonal_b) diagonal_b->noalias() += tb * wb;
     if (off_diagonal) {
-        if (transposed) off_diagonal->noalias() += tb * wa;
-        else off_diagonal->noalias() += ta * wb;
+        if (transposed)
+            off_diagonal->noalias() += tb * wa;
+        else
+            off_diagonal->noalias() += ta * wb;
     }
 }
 
 using AddNormalBlocks = void (*)(const JointRows&, Mat6*, Mat6*, Mat6*, bool);
-constexpr AddNormalBlocks kAddNormalBlocks[kMaxJointRows + 1] = {
-    nullptr, add_joint_normal_blocks<1>, add_joint_normal_blocks<2>, add_joint_normal_blocks<3>,
-    add_joint_normal_blocks<4>, add_joint_normal_blocks<5>, add_joint_normal_blocks<6>};
+constexpr AddNormalBlocks kAddNormalBlocks[kMaxJointRows + 1] = {nullptr,
+                                                                 add_joint_normal_blocks<1>,
+                                                                 add_joint_normal_blocks<2>,
+                                                                 add_joint_normal_blocks<3>,
+                                                                 add_joint_normal_blocks<4>,
+                                                                 add_joint_normal_blocks<5>,
+                                                                 add_joint_normal_blocks<6>};
 static_assert(kMaxJointRows == 6, "one specialisation per row count");
 
 }  // namespace

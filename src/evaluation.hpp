@@ -14,7 +14,7 @@ struct ResidualNorms {
 };
 
 // Fills ws.rows for every joint (and ws.target_rows for every target when included).
-ResidualNorms evaluate_rows(const Mechanism& m, SolverWorkspace& ws, const RowWeights& weights);
+ResidualNorms evaluate_rows(const Mechanism& m, SolverWorkspace& ws, Phase phase);
 
 // J^T W J into ws.diagonal / ws.off_diagonal, and J^T W r into ws.gradient.
 void assemble_normal_equations(const Mechanism& m, SolverWorkspace& ws);

@@ -16,15 +16,6 @@ namespace kj {
 
 namespace {
 
-// Targets as stiff as the chain, active joints held softly where they are.
-constexpr RowWeights kTargetWeights{.drive = 1e-6, .target = 1.0, .drives_required = false, .targets_required = true,
-                                     .include_targets = true, .limits_within_phase = true, .stall_without_refactor = true};
-// Targets compliant: the closest pose the chain and limits allow.
-constexpr RowWeights kCompliantTargetWeights{.drive = 1e-12, .target = 1e-6, .drives_required = false, .targets_required = true,
-                                              .include_targets = true, .restore_structure = true, .limits_within_phase = true,
-                                              .stall_ratio = 1e-13};
-// The chain alone, targets only measured.
-constexpr RowWeights kProjectionWeights{.drive = 0.0, .drives_required = false, .include_targets = true, .limits_within_phase = true};
 constexpr int kProximalRounds = 4;
 // The first round takes one step and re-anchors its holds, rather than converge onto its biased
 // minimum only to re-anchor there. With the fresh factorization at a predicted start (solver.cpp),
@@ -40,7 +31,7 @@ public:
         InverseOutcome outcome;
         release_active_joint_limits();
         save_start();
-        PhaseResult result = with_limits(kTargetWeights, kProximalRounds);
+        PhaseResult result = with_limits(Phase::InverseTargets, kProximalRounds);
         // Where the point moves slowly per unit of drive, the rounds' holds stop short of the target.
         if (result.structure_met && !result.targets_met) result = refine_in_drive_space();
         if (!result.structure_met) {
@@ -51,15 +42,15 @@ public:
         if (!result.structure_met || !result.targets_met) {
             // Start again from the closed pose, limits and damping as they were, with compliant targets.
             restore_start();
-            result = with_limits(kCompliantTargetWeights, 1);
-            if (!result.structure_met) result = with_limits(kProjectionWeights, 1);
+            result = with_limits(Phase::InverseCompliantTargets, 1);
+            if (!result.structure_met) result = with_limits(Phase::InverseProjection, 1);
             // The compliant minimum is biased by its soft targets: from there, Newton on the active
             // joints reaches a target the chain allows, and keeps the pose when it is out of reach.
             if (result.structure_met && !result.targets_met) result = refine_in_drive_space();
         }
         if (!result.structure_met) {
             restore_start();
-            result.norms = evaluate_rows(m_, ws_, kProjectionWeights);
+            result.norms = evaluate_rows(m_, ws_, Phase::InverseProjection);
         }
         outcome.chain_closed = result.norms.structural <= phase_.tolerance();
         outcome.target_distance_mm = result.norms.target;
@@ -69,31 +60,28 @@ public:
     }
 
 private:
-    PhaseResult with_limits(const RowWeights& weights, int rounds) {
-        PhaseResult result;
-        const int passes = 2 + static_cast<int>(m_.joints().size());
-        for (int pass = 0; pass < passes; ++pass) {
+    PhaseResult with_limits(Phase phase, int rounds) {
+        return phase_.with_active_limits(true, [&] {
+            PhaseResult result;
             for (int round = 0; round < rounds; ++round) {
                 hold_active_joints_where_they_are();
-                result = phase_.run(weights, round == 0 && rounds > 1 ? kFirstRoundIterations : 0);
+                result = phase_.run(phase, round == 0 && rounds > 1 ? kFirstRoundIterations : 0);
                 // Each round's soft holds bias the pose a little; re-anchoring them removes it.
                 if (result.structure_met && result.targets_met) break;
             }
-            if (!activate_violated_limits(m_, limit_slack(), true)) break;
-            ws_.factor_valid = false;
-        }
-        return result;
+            return result;
+        });
     }
 
     // Newton on the active joints, then the proximal rounds from where it ended: each of its trials is
     // closed only to the tolerance, which can leave the point just outside it at an ill-conditioned pose,
     // and from that close the rounds' holds no longer bias the result.
     PhaseResult refine_in_drive_space() {
-        const PhaseResult newton = drive_space_newton(m_, ws_, phase_, kProjectionWeights);
+        const PhaseResult newton = drive_space_newton(m_, ws_, phase_, Phase::InverseProjection);
         if (!newton.structure_met || newton.targets_met) return newton;
         phase_.save_pass_start();
         ws_.factor_valid = false;
-        const PhaseResult polished = with_limits(kTargetWeights, kProximalRounds);
+        const PhaseResult polished = with_limits(Phase::InverseTargets, kProximalRounds);
         if (polished.structure_met && polished.norms.target < newton.norms.target) return polished;
         phase_.restore_pass_start();
         return newton;
@@ -139,7 +127,7 @@ private:
         return false;
     }
 
-    double limit_slack() const { return phase_.tolerance() / ws_.length_scale; }
+    double limit_slack() const { return phase_.limit_slack(); }
 
     Mechanism& m_;
     SolverWorkspace& ws_;

@@ -16,7 +16,8 @@ namespace {
 void require_value(double x, const std::string& what) {
     if (!std::isfinite(x)) fail(ErrorCode::InvalidArgument, what + " is not finite");
     if (std::abs(x) > kMaxMagnitude) {
-        fail(ErrorCode::InvalidArgument, what + " = " + std::to_string(x) + " is beyond the accepted range of +-1e+09 (mm, or rad for an angle)");
+        fail(ErrorCode::InvalidArgument,
+             what + " = " + std::to_string(x) + " is beyond the accepted range of +-1e+09 (mm, or rad for an angle)");
     }
 }
 
@@ -110,7 +111,7 @@ void Mechanism::check_body_reference(int body, const char* what) const {
 
 int Mechanism::add_joint(const JointSpec& spec) {
     const int type = static_cast<int>(spec.type);
-    if (type < 0 || type > static_cast<int>(JointType::Universal)) {
+    if (type < 0 || type >= kJointTypeCount) {
         fail(ErrorCode::InvalidArgument, "joint type " + std::to_string(type) + " is not a known joint type");
     }
     if (joints_.size() >= static_cast<size_t>(kMaxJoints)) {
@@ -125,9 +126,9 @@ int Mechanism::add_joint(const JointSpec& spec) {
     const JointTypeOps& ops = joint_type_ops(spec.type);
     // The geometry is frozen from unit axes; the spec keeps what the caller gave.
     JointSpec unit_spec = spec;
-    if (spec.type != JointType::Spherical) unit_spec.axis_a = checked_direction(spec.axis_a, "axis_a");
-    if (spec.type == JointType::Universal) {
-        unit_spec.axis_b = checked_direction(spec.axis_b, "axis_b (the universal joint's secondary axis)");
+    if (ops.uses_axis_a) unit_spec.axis_a = checked_direction(spec.axis_a, "axis_a");
+    if (ops.axis_b_role) {
+        unit_spec.axis_b = checked_direction(spec.axis_b, ops.axis_b_role);
     } else if (!all_finite(spec.axis_b)) {
         fail(ErrorCode::InvalidArgument, "axis_b has a non-finite component");
     } else if (spec.axis_b != Vec3::Zero()) {
@@ -138,7 +139,8 @@ int Mechanism::add_joint(const JointSpec& spec) {
     if (spec.use_limits && !ops.drivable) {
         fail(ErrorCode::InvalidArgument, std::string("limits apply to revolute and prismatic joints, not ") + ops.name);
     }
-    if (!spec.name.empty() && find_joint(spec.name) != -1) fail(ErrorCode::DuplicateName, "a joint named '" + spec.name + "' already exists");
+    if (!spec.name.empty() && find_joint(spec.name) != -1)
+        fail(ErrorCode::DuplicateName, "a joint named '" + spec.name + "' already exists");
 
     Joint joint;
     joint.spec = spec;
@@ -163,8 +165,8 @@ int Mechanism::find_joint(const std::string& name) const {
 
 void Mechanism::require_joint(int joint) const {
     if (joint < 0 || joint >= static_cast<int>(joints_.size())) {
-        fail(ErrorCode::OutOfRange, "joint = " + std::to_string(joint) + " is not a joint of this mechanism (" +
-                                        std::to_string(joints_.size()) + " joints)");
+        fail(ErrorCode::OutOfRange,
+             "joint = " + std::to_string(joint) + " is not a joint of this mechanism (" + std::to_string(joints_.size()) + " joints)");
     }
 }
 
@@ -199,7 +201,8 @@ void Mechanism::set_limits(int joint, bool enabled, double lower, double upper) 
     require_joint(joint);
     Joint& j = joints_[joint];
     require_limits(lower, upper);  // kept even when not in use, so checked even then
-    if (enabled && !joint_type_ops(j.spec.type).drivable) fail(ErrorCode::InvalidState, "limits apply to revolute and prismatic joints only");
+    if (enabled && !joint_type_ops(j.spec.type).drivable)
+        fail(ErrorCode::InvalidState, "limits apply to revolute and prismatic joints only");
     j.spec.use_limits = enabled;
     j.spec.lower_limit = lower;
     j.spec.upper_limit = upper;
@@ -249,8 +252,10 @@ void Mechanism::set_settings(const SolverSettings& s) {
     // The ranges bound one solve's work (docs/c-api.md): at most 7 x max_substeps sub-step attempts
     // (each accepted one with at most six halvings before it), each of a bounded number of phases of
     // at most max_iterations iterations.
-    if (s.max_iterations < 1 || s.max_iterations > kMaxIterationsSetting) fail(ErrorCode::InvalidArgument, "max_iterations must be in 1 .. 1000");
-    if (!std::isfinite(s.damping) || s.damping < 0.0 || s.damping > 1e6) fail(ErrorCode::InvalidArgument, "damping must be finite, in 0 .. 1e6");
+    if (s.max_iterations < 1 || s.max_iterations > kMaxIterationsSetting)
+        fail(ErrorCode::InvalidArgument, "max_iterations must be in 1 .. 1000");
+    if (!std::isfinite(s.damping) || s.damping < 0.0 || s.damping > 1e6)
+        fail(ErrorCode::InvalidArgument, "damping must be finite, in 0 .. 1e6");
     if (!std::isfinite(s.tolerance_mm) || s.tolerance_mm <= 0.0 || s.tolerance_mm > 1e3) {
         fail(ErrorCode::InvalidArgument, "tolerance_mm must be in (0, 1000] mm");
     }
@@ -283,14 +288,10 @@ double Mechanism::joint_value(int joint) const {
     require_joint(joint);
     const Joint& j = joints_[joint];
     double c[3] = {0.0, 0.0, 0.0};
-    const int count = joint_type_ops(j.spec.type).coordinates(j.geometry, frame(j.spec.body_a), frame(j.spec.body_b), c);
-    switch (j.spec.type) {
-        case JointType::Revolute: return j.state.value + wrap_angle(c[0] + j.spec.value_at_assembly - j.state.value);
-        case JointType::Prismatic: return c[0] + j.spec.value_at_assembly;
-        case JointType::Spherical: return Vec3(c[0], c[1], c[2]).norm();
-        case JointType::Universal: break;
-    }
-    return count > 0 ? c[0] : 0.0;
+    const JointTypeOps& ops = joint_type_ops(j.spec.type);
+    ops.coordinates(j.geometry, frame(j.spec.body_a), frame(j.spec.body_b), c);
+    const double raw = ops.primary_value(c);
+    return ops.drivable ? continuous_value(j, raw) : raw;
 }
 
 double Mechanism::length_scale() const {
@@ -318,10 +319,11 @@ SolverWorkspace& Mechanism::inverse_workspace() { return current(inverse_workspa
 
 void Mechanism::check_target(const Target& t) const {
     if (t.body < 0 || t.body >= static_cast<int>(bodies_.size())) {
-        fail(ErrorCode::OutOfRange, "link = " + std::to_string(t.body) + " is not a body of this mechanism (" +
-                                        std::to_string(bodies_.size()) + " bodies)");
+        fail(ErrorCode::OutOfRange,
+             "link = " + std::to_string(t.body) + " is not a body of this mechanism (" + std::to_string(bodies_.size()) + " bodies)");
     }
-    if (bodies_[t.body].fixed) fail(ErrorCode::InvalidArgument, "link '" + bodies_[t.body].name + "' is fixed; a target needs a moving body");
+    if (bodies_[t.body].fixed)
+        fail(ErrorCode::InvalidArgument, "link '" + bodies_[t.body].name + "' is fixed; a target needs a moving body");
     require_finite(t.local_point, "local_point");
     require_finite(t.world_point, "world_target");
     if (t.has_orientation) checked_rotation(t.world_rotation, "target rotation");

@@ -9,7 +9,7 @@ namespace {
 
 constexpr double kMaxRotationPerIteration = 0.35;     // rad: keeps each iterate in its basin
 constexpr double kMaxTranslationPerIteration = 0.35;  // times the length scale
-constexpr double kRefactorContraction = 0.03;  // refactor unless an iteration shrinks the residual 30x (measured best on delta19)
+constexpr double kRefactorContraction = 0.03;         // refactor unless an iteration shrinks the residual 30x (measured best on delta19)
 constexpr double kMaxLambda = 1e8;
 // Contraction is judged on steps above this share of the length scale and of the first step: below
 // them roundoff and conditioning set the ratio. Such steps cannot carry the pose to another branch on
@@ -24,18 +24,19 @@ constexpr double kTravelBound = 1.0 / (1.0 - kMaxContraction);
 PhaseSolver::PhaseSolver(Mechanism& m, SolverWorkspace& ws, SolveReport& report)
     : m_(m), ws_(ws), report_(report), tolerance_(ws.tolerance(m.settings())) {}
 
-PhaseResult PhaseSolver::run(const RowWeights& weights, int iteration_limit, bool monitor_contraction) {
+PhaseResult PhaseSolver::run(Phase phase, int iteration_limit, bool monitor_contraction) {
+    const PhasePolicy& weights = policy(phase);
     PhaseResult result;
     double last_step = -1.0, last_fresh_step = -1.0, first_step = -1.0;  // accepted steps' norms
-    ResidualNorms norms = evaluate_rows(m_, ws_, weights);
+    ResidualNorms norms = evaluate_rows(m_, ws_, phase);
     const int max_iterations = iteration_limit > 0 ? std::min(iteration_limit, m_.settings().max_iterations) : m_.settings().max_iterations;
-    bool refactor = !ws_.factor_valid || !(ws_.factor_weights == weights) || ws_.factor_rows_version != m_.rows_version() ||
+    bool refactor = !ws_.factor_valid || ws_.factor_phase != phase || ws_.factor_rows_version != m_.rows_version() ||
                     (weights.include_targets && ws_.factor_targets_version != m_.targets_version());
     for (int iteration = 0; iteration < max_iterations; ++iteration) {
         if (met(norms, weights)) break;
         bool fresh = false;
         if (refactor) {
-            if (!factorize(weights)) break;
+            if (!factorize(phase)) break;
             fresh = true;
             refactor = false;
         }
@@ -72,7 +73,7 @@ PhaseResult PhaseSolver::run(const RowWeights& weights, int iteration_limit, boo
             restore_structure();
             refactor = true;
         }
-        const ResidualNorms trial = evaluate_rows(m_, ws_, weights);
+        const ResidualNorms trial = evaluate_rows(m_, ws_, phase);
         if (std::isfinite(trial.cost) && trial.cost < norms.cost) {
             commit_values();
             last_step = step;
@@ -86,8 +87,8 @@ PhaseResult PhaseSolver::run(const RowWeights& weights, int iteration_limit, boo
             // left to gain before paying for another (the round's minimum is not zero: the holds).
             if (contraction > kRefactorContraction && !(fresh && weights.stall_without_refactor)) refactor = true;
             if (fresh && ws_.lambda > m_.settings().damping) ws_.lambda = std::max(m_.settings().damping, ws_.lambda * 0.1);
-            if (weights.limits_within_phase && activate_violated_limits(m_, tolerance_ / ws_.length_scale, true)) {
-                norms = evaluate_rows(m_, ws_, weights);  // new rows: the next step pulls the joint back to its limit
+            if (weights.limits_within_phase && activate_violated_limits(m_, limit_slack(), true)) {
+                norms = evaluate_rows(m_, ws_, phase);  // new rows: the next step pulls the joint back to its limit
                 refactor = true;
                 ws_.factor_valid = false;
                 continue;
@@ -98,7 +99,7 @@ PhaseResult PhaseSolver::run(const RowWeights& weights, int iteration_limit, boo
             restore(ws_.saved_poses, ws_.saved_values);
             // Rejected by roundoff alone: the minimum of the phase, not a reason to damp harder.
             if (fresh && std::isfinite(trial.cost) && trial.cost - norms.cost <= weights.stall_ratio * norms.cost) {
-                norms = evaluate_rows(m_, ws_, weights);
+                norms = evaluate_rows(m_, ws_, phase);
                 break;
             }
             if (fresh && monitor_contraction) {
@@ -110,7 +111,7 @@ PhaseResult PhaseSolver::run(const RowWeights& weights, int iteration_limit, boo
                 if (ws_.lambda > kMaxLambda) break;
             }
             refactor = true;
-            norms = evaluate_rows(m_, ws_, weights);
+            norms = evaluate_rows(m_, ws_, phase);
         }
     }
     result.norms = norms;
@@ -119,6 +120,8 @@ PhaseResult PhaseSolver::run(const RowWeights& weights, int iteration_limit, boo
     result.targets_met = norms.target <= tolerance_;
     return result;
 }
+
+double PhaseSolver::limit_slack() const { return tolerance_ / ws_.length_scale; }
 
 void PhaseSolver::save(std::vector<Pose>& poses, std::vector<double>& values) const {
     for (size_t b = 0; b < poses.size(); ++b) poses[b] = m_.bodies()[b].pose;
@@ -144,12 +147,12 @@ void PhaseSolver::restore_pass_start() {
     ws_.factor_valid = false;
 }
 
-bool PhaseSolver::met(const ResidualNorms& norms, const RowWeights& weights) const {
+bool PhaseSolver::met(const ResidualNorms& norms, const PhasePolicy& weights) const {
     return norms.structural <= tolerance_ && (!weights.drives_required || norms.drive <= tolerance_) &&
            (!weights.targets_required || norms.target <= tolerance_);
 }
 
-bool PhaseSolver::factorize(const RowWeights& weights) {
+bool PhaseSolver::factorize(Phase phase) {
     assemble_normal_equations(m_, ws_);
     ws_.lambda = std::max(ws_.lambda, m_.settings().damping);  // settings may have raised the floor
     while (!ws_.system->factorize(ws_.diagonal, ws_.off_diagonal, ws_.lambda)) {
@@ -161,10 +164,10 @@ bool PhaseSolver::factorize(const RowWeights& weights) {
     }
     ++report_.factorizations;
     ws_.factor_valid = true;
-    ws_.factor_weights = weights;
+    ws_.factor_phase = phase;
     ws_.factor_rows_version = m_.rows_version();
     ws_.factor_targets_version = m_.targets_version();
-    if (weights == kTrackingWeights) ws_.last_tracking_rcond = ws_.system->reciprocal_condition();
+    if (phase == Phase::Tracking) ws_.last_tracking_rcond = ws_.system->reciprocal_condition();
     return true;
 }
 
@@ -191,11 +194,10 @@ double PhaseSolver::apply_increment() {
 // Gauss-Newton on the joint rows alone: one fresh factorization of them, then chord steps. The phase's
 // own factorization is gone afterwards, so the caller refactors.
 void PhaseSolver::restore_structure() {
-    constexpr RowWeights kStructureOnly{.drive = 0.0, .drives_required = false};
     constexpr int kRestorationSteps = 10;
     ws_.factor_valid = false;
     for (int k = 0; k < kRestorationSteps; ++k) {
-        const ResidualNorms norms = evaluate_rows(m_, ws_, kStructureOnly);
+        const ResidualNorms norms = evaluate_rows(m_, ws_, Phase::Projection);
         if (norms.structural <= tolerance_) break;
         {
             assemble_normal_equations(m_, ws_);

@@ -1,4 +1,4 @@
-// One phase of a solve: damped Gauss-Newton on the rows weighted by RowWeights, reusing one
+// One phase of a solve: damped Gauss-Newton on the rows weighted by its policy, reusing one
 // factorization across iterations and steps (chord / modified Newton) while it keeps contracting.
 #pragma once
 
@@ -24,13 +24,21 @@ struct PhaseResult {
 // change) and the root reached is the one in the start's contraction ball.
 constexpr double kMaxContraction = 0.25;
 
+// Limits as an active set: joints past a limit get held there.
+bool within_limits(const Joint& joint, double value, double slack);
+// Holds every joint past a limit (passive ones; active ones too in inverse mode); true if any.
+bool activate_violated_limits(Mechanism& m, double slack, bool include_driven);
+bool any_limit_active(const Mechanism& m);
+// Hold the limits recorded in `active`, or release them all with nullptr.
+void set_limits_active(Mechanism& m, const std::vector<char>* active);
+
 class PhaseSolver {
 public:
     PhaseSolver(Mechanism& m, SolverWorkspace& ws, SolveReport& report);
 
     // iteration_limit 0: the settings' max_iterations. monitor_contraction: stop with off_branch as
     // soon as a step is clamped, rejected with a fresh factorization, or contracts less than kMaxContraction.
-    PhaseResult run(const RowWeights& weights, int iteration_limit = 0, bool monitor_contraction = false);
+    PhaseResult run(Phase phase, int iteration_limit = 0, bool monitor_contraction = false);
 
     void save(std::vector<Pose>& poses, std::vector<double>& values) const;
     void restore(const std::vector<Pose>& poses, const std::vector<double>& values);
@@ -39,10 +47,29 @@ public:
     void save_pass_start();
     void restore_pass_start();
     double tolerance() const { return tolerance_; }
+    // How far past a limit (rad or mm) a joint may sit before it is held there: the tolerance in the
+    // joint's own units.
+    double limit_slack() const;
+
+    // The limits as an active set: runs `pass` (a PhaseResult()) again while it leaves joints past
+    // their limits, each time holding those at them (the active joints too when include_driven), at
+    // most once per joint and twice more; a pass that ends off its branch ends it at once.
+    template <class Pass>
+    PhaseResult with_active_limits(bool include_driven, Pass&& pass) {
+        PhaseResult result;
+        const int passes = 2 + static_cast<int>(m_.joints().size());
+        for (int p = 0; p < passes; ++p) {
+            result = pass();
+            if (result.off_branch) return result;
+            if (!activate_violated_limits(m_, limit_slack(), include_driven)) break;
+            ws_.factor_valid = false;
+        }
+        return result;
+    }
 
 private:
-    bool met(const ResidualNorms& norms, const RowWeights& weights) const;
-    bool factorize(const RowWeights& weights);
+    bool met(const ResidualNorms& norms, const PhasePolicy& weights) const;
+    bool factorize(Phase phase);
     double apply_increment();  // returns the scale the per-iteration caps applied (1: none)
     void restore_structure();
     void commit_values();
@@ -52,17 +79,5 @@ private:
     SolveReport& report_;
     double tolerance_;
 };
-
-// Limits as an active set: joints past a limit get held there.
-bool within_limits(const Joint& joint, double value, double slack);
-// Holds every joint past a limit (passive ones; active ones too in inverse mode); true if any.
-bool activate_violated_limits(Mechanism& m, double slack, bool include_driven);
-bool any_limit_active(const Mechanism& m);
-// Hold the limits recorded in `active`, or release them all with nullptr.
-void set_limits_active(Mechanism& m, const std::vector<char>* active);
-
-// The tracking phase's weights: drives as stiff as the chain. Its factorization gives the
-// singularity measure.
-constexpr RowWeights kTrackingWeights{.drive = 1.0};
 
 }  // namespace kj

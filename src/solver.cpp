@@ -14,10 +14,6 @@ namespace kj {
 
 namespace {
 
-// Phases of one sub-step: drives as stiff as the chain (fast, well conditioned); drives compliant
-// (closest achievable pose when they conflict); chain alone (projection back onto the constraints).
-constexpr RowWeights kCompliantWeights{.drive = 1e-6, .restore_structure = true, .stall_ratio = 1e-13};
-constexpr RowWeights kProjectionWeights{.drive = 0.0, .drives_required = false};
 constexpr double kSingularRcond = 1e-14;
 // A predicted step is kept when Newton's total correction is at most this share of the predicted motion.
 constexpr double kPredictionTrust = 0.5;
@@ -53,7 +49,7 @@ public:
     }
 
 private:
-    PhaseResult track() { return phase_.run(kTrackingWeights, 0, monitor_); }
+    PhaseResult track() { return phase_.run(Phase::Tracking, 0, monitor_); }
 
     // While limits hold joints, first see whether the drives now pull them back inside.
     PhaseResult try_release_limits() {
@@ -72,23 +68,18 @@ private:
     }
 
     PhaseResult solve_with_active_set() {
-        PhaseResult result;
-        const int passes = 2 + static_cast<int>(m_.joints().size());
-        for (int pass = 0; pass < passes; ++pass) {
-            result = track();
-            if (result.off_branch) return result;
-            if (!result.structure_met || !result.drives_met) {
-                // The drives conflict with the chain: start again from the last closed pose with compliant drives.
-                phase_.restore(ws_.substep_start_poses, ws_.substep_start_values);
-                result = phase_.run(kCompliantWeights);
-                if (!result.structure_met) result = phase_.run(kProjectionWeights);
-            }
-            if (!activate_violated_limits(m_, limit_slack(), false)) break;
-            bump_rows();
-        }
+        PhaseResult result = phase_.with_active_limits(false, [&] {
+            PhaseResult pass = track();
+            if (pass.off_branch || (pass.structure_met && pass.drives_met)) return pass;
+            // The drives conflict with the chain: start again from the last closed pose with compliant drives.
+            phase_.restore(ws_.substep_start_poses, ws_.substep_start_values);
+            pass = phase_.run(Phase::CompliantDrives);
+            return pass.structure_met ? pass : phase_.run(Phase::Projection);
+        });
+        if (result.off_branch) return result;
         if (!result.structure_met) {
             phase_.restore(ws_.substep_start_poses, ws_.substep_start_values);
-            result.norms = evaluate_rows(m_, ws_, kTrackingWeights);
+            result.norms = evaluate_rows(m_, ws_, Phase::Tracking);
         }
         return result;
     }
@@ -100,7 +91,7 @@ private:
         return false;
     }
 
-    double limit_slack() const { return ws_.tolerance(m_.settings()) / ws_.length_scale; }
+    double limit_slack() const { return phase_.limit_slack(); }
 
     void bump_rows() { ws_.factor_valid = false; }
 
@@ -144,7 +135,7 @@ int substep_count(const Mechanism& m, const SolverWorkspace& ws) {
     for (const Joint& joint : m.joints()) {
         if (!joint.state.driven) continue;
         const double change = std::abs(joint.state.drive_target - joint.state.value);
-        const double step = joint.spec.type == JointType::Revolute ? s.max_drive_step_rad : step_mm;
+        const double step = joint_type_ops(joint.spec.type).value_quantity == Quantity::Angle ? s.max_drive_step_rad : step_mm;
         count = std::max(count, std::ceil(change / step));
     }
     return static_cast<int>(std::min<double>(count, s.max_substeps));
@@ -162,7 +153,7 @@ ResidualNorms closest_pose_towards_targets(Mechanism& m, SolverWorkspace& ws, St
     const PhaseResult closest = step.run(false);
     if (!continuing || !(closest.structure_met && closest.drives_met)) return closest.norms;
     phase.restore_pass_start();
-    return evaluate_rows(m, ws, kTrackingWeights);
+    return evaluate_rows(m, ws, Phase::Tracking);
 }
 
 // A single-step solve started from the motion predictor's pose. Only a clean success is kept: the
@@ -181,7 +172,7 @@ bool solve_predicted(Mechanism& m, SolverWorkspace& ws, SolveReport& report, Res
     // the previous step's factorization contracts only about 30x per step from there (measured).
     ws.factor_valid = false;
     const double predicted_move = pose_distance(ws.substep_start_poses, m, ws.length_scale);
-    const PhaseResult result = phase.run(kTrackingWeights, 0, true);
+    const PhaseResult result = phase.run(Phase::Tracking, 0, true);
     const double slack = ws.tolerance(m.settings()) / ws.length_scale;
     // The predictor may only make a step cheaper, never choose its root: Newton must contract from the
     // prediction, and the correction must be small beside the predicted motion, so that the root is
@@ -234,7 +225,7 @@ const SolveReport& solve_forward(Mechanism& m) {
     ResidualNorms norms;
     bool chain_closed = true;
     if (ws.moving_bodies.empty()) {
-        norms = evaluate_rows(m, ws, kTrackingWeights);
+        norms = evaluate_rows(m, ws, Phase::Tracking);
         chain_closed = norms.structural <= ws.tolerance(m.settings());
     } else {
         const int substeps = substep_count(m, ws);
@@ -249,15 +240,15 @@ const SolveReport& solve_forward(Mechanism& m) {
         // sub-step is monitored; one Newton cannot show on its branch is redone at half the size.
         const double nominal = 1.0 / substeps;
         const double floor = std::max(nominal / (1 << kMaxSubstepHalvings), 1.0 / m.settings().max_substeps);
-        bool closed = !final_rows_evaluated && evaluate_rows(m, ws, kProjectionWeights).structural <= ws.tolerance(m.settings());
+        bool closed = !final_rows_evaluated && evaluate_rows(m, ws, Phase::Projection).structural <= ws.tolerance(m.settings());
         double t = 0.0, size = nominal;
         while (!final_rows_evaluated && t < 1.0) {
             const double t_next = 1.0 - t <= size * (1.0 + 1e-9) ? 1.0 : t + size;
             for (size_t j = 0; j < m.joints().size(); ++j) {
                 const Joint& joint = m.joints()[j];
                 if (!joint.state.driven) continue;
-                ws.step_target[j] = t_next == 1.0 ? joint.state.drive_target
-                                                  : start_values[j] + t_next * (joint.state.drive_target - start_values[j]);
+                ws.step_target[j] =
+                    t_next == 1.0 ? joint.state.drive_target : start_values[j] + t_next * (joint.state.drive_target - start_values[j]);
             }
             // At the floor the step is solved unmonitored, with the fallbacks for unreachable drives:
             // near a singular pose (a tangency, a toggle) Newton contracts only linearly, as the test
@@ -291,7 +282,7 @@ const SolveReport& solve_forward(Mechanism& m) {
             for (size_t j = 0; j < m.joints().size(); ++j) {
                 if (m.joints()[j].state.driven) ws.step_target[j] = m.joints()[j].state.drive_target;
             }
-            norms = evaluate_rows(m, ws, kTrackingWeights);
+            norms = evaluate_rows(m, ws, Phase::Tracking);
         }
     }
 

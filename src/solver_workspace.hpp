@@ -7,7 +7,7 @@
 #include "linear/block_system.hpp"
 #include "mechanism.hpp"
 #include "motion_predictor.hpp"
-#include "row_weights.hpp"
+#include "phases.hpp"
 
 #include <algorithm>
 #include <memory>
@@ -43,18 +43,18 @@ public:
     double length_scale = 1.0;
     // The settings' tolerance, but never below what doubles resolve on a mechanism this size.
     double tolerance(const SolverSettings& s) const { return std::max(s.tolerance_mm, resolution_mm); }
-    double resolution_mm = 0.0;  // 64 machine epsilons of the length scale
-    std::vector<int> moving_index;    // per body: its block, or -1 for a fixed body
-    std::vector<int> moving_bodies;   // per block: the body
+    double resolution_mm = 0.0;                                      // 64 machine epsilons of the length scale
+    std::vector<int> moving_index;                                   // per body: its block, or -1 for a fixed body
+    std::vector<int> moving_bodies;                                  // per block: the body
     std::vector<int> joint_block_a, joint_block_b, joint_off_block;  // -1 where absent
-    std::vector<char> joint_off_transposed;  // the off-diagonal block is stored (B, A)
+    std::vector<char> joint_off_transposed;                          // the off-diagonal block is stored (B, A)
     BlockPattern pattern;
     std::unique_ptr<BlockSystem> system;
     DrivenChains driven_chains;
 
     // Per step, preallocated.
-    std::vector<Frame> frames;        // per body
-    std::vector<JointRows> rows;      // per joint
+    std::vector<Frame> frames;            // per body
+    std::vector<JointRows> rows;          // per joint
     std::vector<TargetRows> target_rows;  // per target, while targets are evaluated
     bool targets_evaluated = false;       // the last evaluation included target rows
     size_t active_target_count(const Mechanism& m) const { return targets_evaluated ? m.targets().size() : 0; }
@@ -63,8 +63,8 @@ public:
     Eigen::VectorXd gradient, increment;
     std::vector<Pose> saved_poses, substep_start_poses, solve_start_poses;
     std::vector<double> saved_values, substep_start_values, solve_start_values;
-    std::vector<char> held_limits;    // per joint: limits held before a release attempt
-    std::vector<JointState> start_states;  // per joint: states at the start of an inverse solve
+    std::vector<char> held_limits;                 // per joint: limits held before a release attempt
+    std::vector<JointState> start_states;          // per joint: states at the start of an inverse solve
     std::vector<JointState> substep_start_states;  // per joint: states at the start of a forward sub-step
     // The start of a pass that is kept only if it improves on where it began (inverse mode).
     std::vector<Pose> pass_start_poses;
@@ -77,7 +77,7 @@ public:
 
     // Factorization reuse across iterations and steps; depends only on the mechanism's own history.
     bool factor_valid = false;
-    RowWeights factor_weights{.drive = -1.0, .target = -1.0};  // matches no phase
+    Phase factor_phase = Phase::Tracking;  // the phase the factorization belongs to, while factor_valid
     unsigned factor_rows_version = ~0u;
     unsigned factor_targets_version = ~0u;
     double lambda = 0.0;

@@ -60,11 +60,13 @@ private:
         for (int j = 0; j < report_.joint_count; ++j) {
             const Joint& joint = m_.joints()[j];
             if (joint.spec.body_a == joint.spec.body_b) {
-                say(MessageCode::JointToItself, Severity::Error, joint.spec.body_a, j, "joint " + joint_name(j) + " connects a body to itself");
+                say(MessageCode::JointToItself, Severity::Error, joint.spec.body_a, j,
+                    "joint " + joint_name(j) + " connects a body to itself");
             }
             const JointGeometry& g = joint.geometry;
             if (!all_finite(g.anchor_a) || !all_finite(g.anchor_b) || !all_finite(g.axis_a) || !all_finite(g.axis_b)) {
-                say(MessageCode::DegenerateGeometry, Severity::Error, -1, j, "joint " + joint_name(j) + " has a non-finite or zero axis or anchor");
+                say(MessageCode::DegenerateGeometry, Severity::Error, -1, j,
+                    "joint " + joint_name(j) + " has a non-finite or zero axis or anchor");
             }
             if (joint.spec.type == JointType::Universal) {
                 const Vec3 n = m_.frame(joint.spec.body_a).rotation * g.axis_a;
@@ -115,7 +117,8 @@ private:
         for (int k = 0; k < report_.moving_body_count; ++k) {
             const int body = ws_.moving_bodies[k];
             if (degree[k + 1] == 0) {
-                say(MessageCode::UnconnectedBody, Severity::Warning, body, -1, "no joint reaches body " + body_name(body) + "; the solver leaves it where it is");
+                say(MessageCode::UnconnectedBody, Severity::Warning, body, -1,
+                    "no joint reaches body " + body_name(body) + "; the solver leaves it where it is");
             } else if (find(k + 1) != find(0)) {
                 auto [it, first] = floating.emplace(find(k + 1), std::make_pair(body, 0));
                 ++it->second.second;
@@ -131,7 +134,7 @@ private:
     }
 
     void check_rank() {
-        const ResidualNorms norms = evaluate_rows(m_, ws_, RowWeights{});
+        const ResidualNorms norms = evaluate_rows(m_, ws_, Phase::Tracking);
         std::vector<Eigen::Triplet<double>> structure, with_drives;
         int structural_rows = 0, all_rows = 0;
         for (int j = 0; j < report_.joint_count; ++j) {
@@ -194,14 +197,15 @@ private:
             std::vector<Vec3> anchors;
             for (int j : joints_of[body]) {
                 const Joint& joint = m_.joints()[j];
-                anchors.push_back(f.position + f.rotation * (joint.spec.body_a == body ? joint.geometry.anchor_a : joint.geometry.anchor_b));
+                anchors.push_back(f.position +
+                                  f.rotation * (joint.spec.body_a == body ? joint.geometry.anchor_a : joint.geometry.anchor_b));
             }
             if (anchors.size() < 2) continue;
             Vec3 axis = Vec3::Zero();
             for (size_t k = 1; k < anchors.size() && axis.norm() < 1e-9; ++k) axis = anchors[k] - anchors[0];
             if (axis.norm() < 1e-9) continue;
             Eigen::Matrix<double, 6, 1> spin;
-            spin << (-axis.normalized().cross(anchors[0] - f.position)) , axis.normalized() * ws_.length_scale;
+            spin << (-axis.normalized().cross(anchors[0] - f.position)), axis.normalized() * ws_.length_scale;
             double largest = 0.0;
             for (int j : joints_of[body]) {
                 const JointRows& rows = ws_.rows[j];
@@ -210,7 +214,8 @@ private:
             }
             if (largest < 1e-9 * ws_.length_scale) {
                 say(MessageCode::IdleSpin, Severity::Warning, body, -1,
-                    "body " + body_name(body) + " spins freely about the line through its joint anchors (an idle DOF, e.g. a rod between two spherical joints)");
+                    "body " + body_name(body) +
+                        " spins freely about the line through its joint anchors (an idle DOF, e.g. a rod between two spherical joints)");
             }
         }
     }

@@ -385,6 +385,11 @@ KJ_API kj_status kj_solve_batch(const kj_mechanism_id* mechanisms, int32_t count
 /* Joins the pool's threads (an engine plugin about to be unloaded); the next batch starts them again. */
 KJ_API kj_status kj_shutdown(void);
 
+/* ---- Joint types --------------------------------------------------------------------------- */
+/* The name of a KJ_JOINT_* type as the file formats spell it ("revolute"), static text; an unknown
+   type gives KJ_ERROR_INVALID_ARGUMENT and leaves *out_name alone. */
+KJ_API kj_status kj_joint_type_name(int32_t type, const char** out_name);
+
 #ifdef __cplusplus
 }
 #endif

@@ -45,7 +45,8 @@ public:
         double lambda = 1e-3;
         std::vector<Pose> before;
         const double rows = static_cast<double>(r.size());
-        for (int it = 0; it < settings_.max_iterations && r.size() > 0 && r.lpNorm<Eigen::Infinity>() > tolerance && work < work_end; ++it) {
+        for (int it = 0; it < settings_.max_iterations && r.size() > 0 && r.lpNorm<Eigen::Infinity>() > tolerance && work < work_end;
+             ++it) {
             ++iterations;
             const Eigen::VectorXd gradient = jacobian.transpose() * r;
             // Coordinates at a bound that the gradient pushes outwards stay there this iteration.
@@ -105,7 +106,8 @@ public:
         for (size_t c = 0; c < original.size(); ++c) {
             const assembly::Coordinate& q = g_.coordinates[c];
             double value = std::clamp(original[c], q.lower, q.upper);
-            if (start > 0) value = q.sample_lower + radical_inverse(static_cast<unsigned>(start), primes[c]) * (q.sample_upper - q.sample_lower);
+            if (start > 0)
+                value = q.sample_lower + radical_inverse(static_cast<unsigned>(start), primes[c]) * (q.sample_upper - q.sample_lower);
             if (q.locked) value = q.held_value;
             delta(static_cast<Eigen::Index>(c)) = value - q.value;
         }
@@ -196,7 +198,7 @@ AssemblyReport assemble_from_snapshot(Mechanism& m, const AssemblySettings& sett
                 double value = group.coordinates[e.first_coordinate].value;
                 // A start may have been drawn a turn away: an unlimited revolute keeps the turn it was on.
                 const double before = original_values[e.first_coordinate];
-                if (joint.spec.type == JointType::Revolute && !joint.spec.use_limits) value = before + wrap_angle(value - before);
+                if (joint_type_ops(joint.spec.type).value_wraps && !joint.spec.use_limits) value = before + wrap_angle(value - before);
                 joint.state.value = value;
             }
         }

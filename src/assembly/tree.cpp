@@ -49,25 +49,17 @@ int generators(const Mechanism& m, const TreeEdge& e, Generator out[3]) {
     const Frame b = m.frame(joint.spec.body_b);
     const double sign = e.child_is_b ? 1.0 : -1.0;
     const Vec3 pivot = e.child_is_b ? Vec3(a.position + a.rotation * g.anchor_a) : Vec3(b.position + b.rotation * g.anchor_b);
-    switch (joint.spec.type) {
-        case JointType::Revolute: out[0] = Generator{true, a.rotation * g.axis_a, pivot, sign}; return 1;
-        case JointType::Prismatic: out[0] = Generator{false, a.rotation * g.axis_a, pivot, sign}; return 1;
-        case JointType::Universal:
-            out[0] = Generator{true, a.rotation * g.axis_a, pivot, sign};
-            out[1] = Generator{true, b.rotation * g.axis_b, pivot, sign};
-            return 2;
-        case JointType::Spherical:
-            for (int k = 0; k < 3; ++k) out[k] = Generator{true, Vec3::Unit(k), pivot, sign};
-            return 3;
-    }
-    return 0;
+    MotionAxis axes[3];
+    const int count = joint_type_ops(joint.spec.type).motion_axes(g, a, b, axes);
+    for (int k = 0; k < count; ++k) out[k] = Generator{axes[k].rotation, axes[k].axis, pivot, sign};
+    return count;
 }
 
 // The child's rigid motion for coordinate increments `delta` (generators taken before anything moved).
-Motion edge_motion(const Generator* gens, int count, const double* delta, bool spherical) {
-    if (spherical) {
-        const Vec3 rotation_vector = gens[0].sign * Vec3(delta[0], delta[1], delta[2]);
-        return rotation_about(gens[0].point, quat_exp(rotation_vector));
+Motion edge_motion(const Generator* gens, int count, const double* delta, bool rotation_vector) {
+    if (rotation_vector) {
+        const Vec3 rotation_vector_delta = gens[0].sign * Vec3(delta[0], delta[1], delta[2]);
+        return rotation_about(gens[0].point, quat_exp(rotation_vector_delta));
     }
     Motion motion;
     for (int k = 0; k < count; ++k) {
@@ -79,52 +71,20 @@ Motion edge_motion(const Generator* gens, int count, const double* delta, bool s
     return motion;
 }
 
-// Rotation taking unit vector `from` to unit vector `to` (a half turn when they are opposite).
-Quat aligning(const Vec3& from, const Vec3& to) { return Quat::FromTwoVectors(from, to); }
-
 // Puts the child of a tree joint onto its parent so the joint holds exactly, moving the child only.
 void snap_child(Mechanism& m, const TreeEdge& e) {
     const Joint& joint = m.joints()[e.joint];
+    const JointTypeOps& ops = joint_type_ops(joint.spec.type);
     const JointGeometry& g = joint.geometry;
     Pose& child = m.mutable_bodies()[e.child].pose;
-    Frame a = m.frame(joint.spec.body_a);
-    Frame b = m.frame(joint.spec.body_b);
-    const Vec3 na = a.rotation * g.axis_a;
-    const Vec3 nb = b.rotation * g.axis_b;
-    Quat turn = Quat::Identity();
-    switch (joint.spec.type) {
-        case JointType::Revolute: turn = e.child_is_b ? aligning(nb, na) : aligning(na, nb); break;
-        case JointType::Prismatic: {
-            // No rotation is free: the child's frame follows the parent's as it did at assembly.
-            Mat3 frame_a, frame_b;
-            frame_a << g.perp_a1, g.perp_a2, g.axis_a;
-            frame_b << g.perp_b1, g.perp_b2, g.axis_b;
-            const Mat3 target = e.child_is_b ? Mat3(a.rotation * frame_a * frame_b.transpose())
-                                             : Mat3(b.rotation * frame_b * frame_a.transpose());
-            child.rotation = Quat(target).normalized();
-            break;
-        }
-        case JointType::Universal: {
-            const Vec3 moving = e.child_is_b ? nb : na;
-            const Vec3 held = e.child_is_b ? na : nb;
-            Vec3 wanted = moving - moving.dot(held) * held;
-            if (wanted.norm() < 1e-9) {
-                Vec3 u1, u2;
-                perpendicular_basis(held, u1, u2);
-                wanted = u1;
-            }
-            turn = aligning(moving, wanted.normalized());
-            break;
-        }
-        case JointType::Spherical: break;
-    }
-    child.rotation = (turn * child.rotation).normalized();
-    a = m.frame(joint.spec.body_a);
-    b = m.frame(joint.spec.body_b);
+    child.rotation = ops.aligned_rotation(g, m.frame(joint.spec.body_a), m.frame(joint.spec.body_b), e.child_is_b, child.rotation);
+    const Frame a = m.frame(joint.spec.body_a);
+    const Frame b = m.frame(joint.spec.body_b);
     Vec3 gap = (b.position + b.rotation * g.anchor_b) - (a.position + a.rotation * g.anchor_a);
-    if (joint.spec.type == JointType::Prismatic) {
-        const Vec3 n = a.rotation * g.axis_a;
-        gap -= gap.dot(n) * n;  // the slide along the axis is the joint's value, kept
+    MotionAxis axes[3];
+    const int count = ops.motion_axes(g, a, b, axes);
+    for (int k = 0; k < count; ++k) {
+        if (!axes[k].rotation) gap -= gap.dot(axes[k].axis) * axes[k].axis;  // a slide is the joint's value, kept
     }
     child.position += e.child_is_b ? Vec3(-gap) : gap;
 }
@@ -133,36 +93,26 @@ void snap_child(Mechanism& m, const TreeEdge& e) {
 void move_child(Mechanism& m, const TreeEdge& e, const double* delta) {
     Generator gens[3];
     const int count = generators(m, e, gens);
-    const bool spherical = m.joints()[e.joint].spec.type == JointType::Spherical;
-    apply(edge_motion(gens, count, delta, spherical), m.mutable_bodies()[e.child].pose);
+    const bool rotation_vector = joint_type_ops(m.joints()[e.joint].spec.type).rotation_vector_coordinates;
+    apply(edge_motion(gens, count, delta, rotation_vector), m.mutable_bodies()[e.child].pose);
 }
 
-Coordinate make_coordinate(const Mechanism& m, const Joint& joint, int joint_index, double length_scale) {
+// Coordinate `k` of a tree joint. A drivable joint's coordinate is its value, within its limits and
+// held at its drive target when driven; the others are increments since the assembly began.
+Coordinate make_coordinate(const Mechanism& m, const Joint& joint, int joint_index, int k, double length_scale) {
+    const JointTypeOps& ops = joint_type_ops(joint.spec.type);
+    const CoordinateInfo& info = ops.coordinate[k];
     Coordinate c;
-    switch (joint.spec.type) {
-        case JointType::Revolute:
-        case JointType::Prismatic: {
-            c.value = m.joint_value(joint_index);
-            const double reach = joint.spec.type == JointType::Revolute ? M_PI : 0.5 * length_scale;
-            c.sample_lower = c.value - reach;
-            c.sample_upper = c.value + reach;
-            if (joint.spec.use_limits) {
-                c.lower = c.sample_lower = joint.spec.lower_limit;
-                c.upper = c.sample_upper = joint.spec.upper_limit;
-            }
-            c.locked = joint.state.driven;
-            if (c.locked) c.held_value = clamped_drive_target(joint);
-            break;
-        }
-        case JointType::Universal:
-            c.sample_lower = -M_PI;
-            c.sample_upper = M_PI;
-            break;
-        case JointType::Spherical:
-            c.sample_lower = -0.5 * M_PI;
-            c.sample_upper = 0.5 * M_PI;
-            break;
+    if (ops.drivable) c.value = m.joint_value(joint_index);
+    const double reach = info.sample_reach * (info.quantity == Quantity::Length ? length_scale : 1.0);
+    c.sample_lower = c.value - reach;
+    c.sample_upper = c.value + reach;
+    if (ops.drivable && joint.spec.use_limits) {
+        c.lower = c.sample_lower = joint.spec.lower_limit;
+        c.upper = c.sample_upper = joint.spec.upper_limit;
     }
+    c.locked = ops.drivable && joint.state.driven;
+    if (c.locked) c.held_value = clamped_drive_target(joint);
     return c;
 }
 
@@ -240,8 +190,10 @@ Topology build_topology(Mechanism& m) {
         for (size_t j = 0; j < joints.size(); ++j) {
             if (is_edge[j]) continue;
             const int a = joints[j].spec.body_a, b = joints[j].spec.body_b;
-            if (placed_side(a) && !placed_side(b) && t.group_of_body[b] == group_index && !reached[b]) add_edge(static_cast<int>(j), a, b);
-            else if (placed_side(b) && !placed_side(a) && t.group_of_body[a] == group_index && !reached[a]) add_edge(static_cast<int>(j), b, a);
+            if (placed_side(a) && !placed_side(b) && t.group_of_body[b] == group_index && !reached[b])
+                add_edge(static_cast<int>(j), a, b);
+            else if (placed_side(b) && !placed_side(a) && t.group_of_body[a] == group_index && !reached[a])
+                add_edge(static_cast<int>(j), b, a);
         }
         if (group.edges.empty()) add_edge(-1, kGround, first);  // attached to nothing: its first body is held
         for (size_t next = 0; next < group.edges.size(); ++next) {
@@ -259,7 +211,7 @@ Topology build_topology(Mechanism& m) {
             const JointTypeOps& ops = joint_type_ops(joint.spec.type);
             e.first_coordinate = static_cast<int>(group.coordinates.size());
             e.coordinate_count = ops.coordinate_count;
-            for (int k = 0; k < ops.coordinate_count; ++k) group.coordinates.push_back(make_coordinate(m, joint, e.joint, length_scale));
+            for (int k = 0; k < ops.coordinate_count; ++k) group.coordinates.push_back(make_coordinate(m, joint, e.joint, k, length_scale));
         }
         t.groups.push_back(std::move(group));
     }
@@ -286,8 +238,8 @@ void move_group(Mechanism& m, const Topology& t, Group& group, const Eigen::Vect
         const TreeEdge& e = group.edges[k];
         Motion own;
         if (e.joint >= 0) {
-            const bool spherical = m.joints()[e.joint].spec.type == JointType::Spherical;
-            own = edge_motion(&gens[3 * k], e.coordinate_count, delta.data() + e.first_coordinate, spherical);
+            const bool rotation_vector = joint_type_ops(m.joints()[e.joint].spec.type).rotation_vector_coordinates;
+            own = edge_motion(&gens[3 * k], e.coordinate_count, delta.data() + e.first_coordinate, rotation_vector);
         }
         // The child moves with its parent, then turns about the joint as it stood before the move.
         motions[k] = is_placed(t, e.parent) ? own : compose(motions[t.edge_of_body[e.parent]], own);
@@ -321,8 +273,8 @@ void evaluate_group(const Mechanism& m, const Topology& t, const Group& group, d
             JointValueRow value_row;
             ops.value_row(joint.geometry, fa, fb, length_scale, value_row);
             const double value = m.joint_value(j);
-            const double goal = joint.state.driven ? clamped_drive_target(joint)
-                                                   : std::clamp(value, joint.spec.lower_limit, joint.spec.upper_limit);
+            const double goal =
+                joint.state.driven ? clamped_drive_target(joint) : std::clamp(value, joint.spec.lower_limit, joint.spec.upper_limit);
             const int k = block.count++;
             block.residual(k) = value_row.row_scale * (value - goal);
             if (value != goal) {  // a limit row only pulls while the joint is outside its range

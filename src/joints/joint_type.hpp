@@ -4,6 +4,9 @@
 
 #include "../joint_model.hpp"
 
+#include <string>
+#include <string_view>
+
 namespace kj {
 
 constexpr int kMaxJointRows = 6;  // five structural rows plus one drive or limit row
@@ -24,11 +27,34 @@ struct JointValueRow {
     Eigen::Matrix<double, 1, 6> jac_b;
 };
 
+// What a coordinate measures: an angle (rad inside, degrees at the ABI) or a length (mm in both).
+enum class Quantity { Angle, Length };
+
+struct CoordinateInfo {
+    const char* name = "";
+    Quantity quantity = Quantity::Angle;
+    // Assembly restarts draw the coordinate within +-reach of where it is (angles in rad, lengths
+    // in length scales).
+    double sample_reach = 0.0;
+};
+
+// One coordinate's instantaneous motion of B relative to A, in the world: a rotation about `axis`
+// (through the joint's anchor) or a translation along it.
+struct MotionAxis {
+    bool rotation = true;
+    Vec3 axis = Vec3::UnitZ();
+};
+
 struct JointTypeOps {
-    const char* name;
+    const char* name;      // as the file formats and the kj command spell it
     int structural_rows;   // rows that hold the joint together (also its Grubler count)
     int coordinate_count;  // DOF the joint leaves free
     bool drivable;         // has a scalar value that drives and limits act on
+    CoordinateInfo coordinate[3];
+    Quantity value_quantity;  // of the primary value (joint_value)
+    bool value_wraps;         // the primary value is an angle kept continuous across turns
+    bool uses_axis_a;
+    const char* axis_b_role;  // non-null: axis_b is required, and this names it in messages
     // Freeze the assembly references from the current world frames of A and B.
     void (*freeze)(const JointSpec& spec, const Frame& a, const Frame& b, JointGeometry& out);
     // Append the structural rows.
@@ -37,8 +63,31 @@ struct JointTypeOps {
     void (*value_row)(const JointGeometry& g, const Frame& a, const Frame& b, double length_scale, JointValueRow& out);
     // The free coordinates for reporting (rad or mm), relative to the assembled pose; returns how many.
     int (*coordinates)(const JointGeometry& g, const Frame& a, const Frame& b, double out[3]);
+    // The primary value from the coordinates, before value_at_assembly and turn counting.
+    double (*primary_value)(const double coordinates[3]);
+    // The motion each coordinate gives B relative to A, at the current pose (assembly moves trees
+    // of joints with these); returns coordinate_count.
+    int (*motion_axes)(const JointGeometry& g, const Frame& a, const Frame& b, MotionAxis out[3]);
+    // Spherical: the coordinates are one rotation vector, not three turns in sequence.
+    bool rotation_vector_coordinates;
+    // The rotation of the moving body (B when moving_is_b, else A) that makes the joint's axes hold
+    // with the other body where it is, nearest to `moving_rotation`.
+    Quat (*aligned_rotation)(const JointGeometry& g, const Frame& a, const Frame& b, bool moving_is_b, const Quat& moving_rotation);
 };
 
+// The first coordinate: revolute, prismatic and universal joints report it as their value.
+double first_coordinate(const double coordinates[3]);
+
+constexpr int kJointTypeCount = 4;
+
 const JointTypeOps& joint_type_ops(JointType type);
+// The type a file names, or null.
+const JointTypeOps* find_joint_type(std::string_view name, JointType* out_type);
+// "revolute, prismatic, spherical or universal": for messages that list the types.
+std::string joint_type_names();
+
+// A drivable joint's value from its raw primary value: value_at_assembly added, and revolute angles
+// kept continuous across turns near the last accepted value.
+double continuous_value(const Joint& joint, double raw);
 
 }  // namespace kj

@@ -29,8 +29,7 @@ void structure(const JointGeometry& g, const Frame& a, const Frame& b, double le
 
 void value_row(const JointGeometry& g, const Frame& a, const Frame& b, double length_scale, JointValueRow& out) {
     const Vec3 n = a.rotation * g.axis_a;
-    out.value = rows::separation_along(n, rows::anchor(a, g.anchor_a), rows::anchor(b, g.anchor_b), length_scale,
-                                       out.jac_a, out.jac_b) -
+    out.value = rows::separation_along(n, rows::anchor(a, g.anchor_a), rows::anchor(b, g.anchor_b), length_scale, out.jac_a, out.jac_b) -
                 g.offset_at_assembly;
     out.row_scale = 1.0;
 }
@@ -41,8 +40,38 @@ int coordinates(const JointGeometry& g, const Frame& a, const Frame& b, double o
     return 1;
 }
 
+int motion_axes(const JointGeometry& g, const Frame& a, const Frame&, MotionAxis out[3]) {
+    out[0] = MotionAxis{false, a.rotation * g.axis_a};
+    return 1;
+}
+
+// No rotation is free: the moving body's frame follows the other's as it did at assembly.
+Quat aligned_rotation(const JointGeometry& g, const Frame& a, const Frame& b, bool moving_is_b, const Quat&) {
+    Mat3 frame_a, frame_b;
+    frame_a << g.perp_a1, g.perp_a2, g.axis_a;
+    frame_b << g.perp_b1, g.perp_b2, g.axis_b;
+    const Mat3 target = moving_is_b ? Mat3(a.rotation * frame_a * frame_b.transpose()) : Mat3(b.rotation * frame_b * frame_a.transpose());
+    return Quat(target).normalized();
+}
+
 }  // namespace
 
-extern const JointTypeOps kPrismaticOps{"prismatic", 5, 1, true, freeze, structure, value_row, coordinates};
+extern const JointTypeOps kPrismaticOps{.name = "prismatic",
+                                        .structural_rows = 5,
+                                        .coordinate_count = 1,
+                                        .drivable = true,
+                                        .coordinate = {{"slide", Quantity::Length, 0.5}},
+                                        .value_quantity = Quantity::Length,
+                                        .value_wraps = false,
+                                        .uses_axis_a = true,
+                                        .axis_b_role = nullptr,
+                                        .freeze = freeze,
+                                        .structure = structure,
+                                        .value_row = value_row,
+                                        .coordinates = coordinates,
+                                        .primary_value = first_coordinate,
+                                        .motion_axes = motion_axes,
+                                        .rotation_vector_coordinates = false,
+                                        .aligned_rotation = aligned_rotation};
 
 }  // namespace kj

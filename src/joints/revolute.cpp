@@ -30,8 +30,36 @@ int coordinates(const JointGeometry& g, const Frame& a, const Frame& b, double o
     return 1;
 }
 
+int motion_axes(const JointGeometry& g, const Frame& a, const Frame&, MotionAxis out[3]) {
+    out[0] = MotionAxis{true, a.rotation * g.axis_a};
+    return 1;
+}
+
+// The moving body turns so that B's axis lies on A's.
+Quat aligned_rotation(const JointGeometry& g, const Frame& a, const Frame& b, bool moving_is_b, const Quat& moving_rotation) {
+    const Vec3 na = a.rotation * g.axis_a;
+    const Vec3 nb = b.rotation * g.axis_b;
+    return ((moving_is_b ? rows::aligning(nb, na) : rows::aligning(na, nb)) * moving_rotation).normalized();
+}
+
 }  // namespace
 
-extern const JointTypeOps kRevoluteOps{"revolute", 5, 1, true, freeze, structure, value_row, coordinates};
+extern const JointTypeOps kRevoluteOps{.name = "revolute",
+                                       .structural_rows = 5,
+                                       .coordinate_count = 1,
+                                       .drivable = true,
+                                       .coordinate = {{"angle", Quantity::Angle, M_PI}},
+                                       .value_quantity = Quantity::Angle,
+                                       .value_wraps = true,
+                                       .uses_axis_a = true,
+                                       .axis_b_role = nullptr,
+                                       .freeze = freeze,
+                                       .structure = structure,
+                                       .value_row = value_row,
+                                       .coordinates = coordinates,
+                                       .primary_value = first_coordinate,
+                                       .motion_axes = motion_axes,
+                                       .rotation_vector_coordinates = false,
+                                       .aligned_rotation = aligned_rotation};
 
 }  // namespace kj

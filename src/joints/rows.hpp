@@ -37,8 +37,8 @@ inline void direction_dot(const Vec3& n_a, const Vec3& w_b, double length_scale,
 }
 
 // (a_B - a_A) . u = target for an A-fixed direction u; Jacobian returned through the two rows.
-inline double separation_along(const Vec3& u_a, const Anchor& a, const Anchor& b, double length_scale,
-                               Eigen::Matrix<double, 1, 6>& jac_a, Eigen::Matrix<double, 1, 6>& jac_b) {
+inline double separation_along(const Vec3& u_a, const Anchor& a, const Anchor& b, double length_scale, Eigen::Matrix<double, 1, 6>& jac_a,
+                               Eigen::Matrix<double, 1, 6>& jac_b) {
     const Vec3 d = b.world - a.world;
     jac_a << -u_a.transpose(), (u_a.cross(d) - a.lever.cross(u_a)).transpose() / length_scale;
     jac_b << u_a.transpose(), b.lever.cross(u_a).transpose() / length_scale;
@@ -53,6 +53,9 @@ inline void point_on_line(const Vec3& u_a, const Anchor& a, const Anchor& b, dou
     out.jac_b.row(k) = jb;
     out.count += 1;
 }
+
+// Rotation taking unit vector `from` to unit vector `to` (a half turn when they are opposite).
+inline Quat aligning(const Vec3& from, const Vec3& to) { return Quat::FromTwoVectors(from, to); }
 
 // Signed angle from u to v about unit axis n.
 inline double angle_about(const Vec3& n, const Vec3& u, const Vec3& v) { return std::atan2(u.cross(v).dot(n), u.dot(v)); }

@@ -24,8 +24,38 @@ int coordinates(const JointGeometry& g, const Frame& a, const Frame& b, double o
     return 3;
 }
 
+// The value: the rotation angle since assembly.
+double rotation_angle(const double c[3]) { return Vec3(c[0], c[1], c[2]).norm(); }
+
+int motion_axes(const JointGeometry&, const Frame&, const Frame&, MotionAxis out[3]) {
+    for (int k = 0; k < 3; ++k) out[k] = MotionAxis{true, Vec3::Unit(k)};
+    return 3;
+}
+
+Quat aligned_rotation(const JointGeometry&, const Frame&, const Frame&, bool, const Quat& moving_rotation) {
+    return moving_rotation.normalized();  // any rotation holds
+}
+
 }  // namespace
 
-extern const JointTypeOps kSphericalOps{"spherical", 3, 3, false, freeze, structure, nullptr, coordinates};
+extern const JointTypeOps kSphericalOps{.name = "spherical",
+                                        .structural_rows = 3,
+                                        .coordinate_count = 3,
+                                        .drivable = false,
+                                        .coordinate = {{"rotation_x", Quantity::Angle, 0.5 * M_PI},
+                                                       {"rotation_y", Quantity::Angle, 0.5 * M_PI},
+                                                       {"rotation_z", Quantity::Angle, 0.5 * M_PI}},
+                                        .value_quantity = Quantity::Angle,
+                                        .value_wraps = false,
+                                        .uses_axis_a = false,
+                                        .axis_b_role = nullptr,
+                                        .freeze = freeze,
+                                        .structure = structure,
+                                        .value_row = nullptr,
+                                        .coordinates = coordinates,
+                                        .primary_value = rotation_angle,
+                                        .motion_axes = motion_axes,
+                                        .rotation_vector_coordinates = true,
+                                        .aligned_rotation = aligned_rotation};
 
 }  // namespace kj

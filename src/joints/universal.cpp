@@ -28,8 +28,45 @@ int coordinates(const JointGeometry& g, const Frame& a, const Frame& b, double o
     return 2;
 }
 
+int motion_axes(const JointGeometry& g, const Frame& a, const Frame& b, MotionAxis out[3]) {
+    out[0] = MotionAxis{true, a.rotation * g.axis_a};
+    out[1] = MotionAxis{true, b.rotation * g.axis_b};
+    return 2;
+}
+
+// The moving body's axis turns into the plane perpendicular to the other's axis, the least turn.
+Quat aligned_rotation(const JointGeometry& g, const Frame& a, const Frame& b, bool moving_is_b, const Quat& moving_rotation) {
+    const Vec3 na = a.rotation * g.axis_a;
+    const Vec3 nb = b.rotation * g.axis_b;
+    const Vec3 moving = moving_is_b ? nb : na;
+    const Vec3 held = moving_is_b ? na : nb;
+    Vec3 wanted = moving - moving.dot(held) * held;
+    if (wanted.norm() < 1e-9) {
+        Vec3 u1, u2;
+        perpendicular_basis(held, u1, u2);
+        wanted = u1;
+    }
+    return (rows::aligning(moving, wanted.normalized()) * moving_rotation).normalized();
+}
+
 }  // namespace
 
-extern const JointTypeOps kUniversalOps{"universal", 4, 2, false, freeze, structure, nullptr, coordinates};
+extern const JointTypeOps kUniversalOps{.name = "universal",
+                                        .structural_rows = 4,
+                                        .coordinate_count = 2,
+                                        .drivable = false,
+                                        .coordinate = {{"angle_a", Quantity::Angle, M_PI}, {"angle_b", Quantity::Angle, M_PI}},
+                                        .value_quantity = Quantity::Angle,
+                                        .value_wraps = false,
+                                        .uses_axis_a = true,
+                                        .axis_b_role = "axis_b (the universal joint's secondary axis)",
+                                        .freeze = freeze,
+                                        .structure = structure,
+                                        .value_row = nullptr,
+                                        .coordinates = coordinates,
+                                        .primary_value = first_coordinate,
+                                        .motion_axes = motion_axes,
+                                        .rotation_vector_coordinates = false,
+                                        .aligned_rotation = aligned_rotation};
 
 }  // namespace kj

@@ -120,10 +120,13 @@ TEST(Json, UnitsInTheFileAreHonoured) {
 TEST(Json, BadFilesNameThePositionAndCreateNothing) {
     EXPECT_NE(load_error("{\"bodies\": [\n  {\"name\": \"a\",}\n]}").find("line 2"), std::string::npos);
     EXPECT_NE(load_error(R"({"joints": [{"type": "hinge"}]})").find("/joints/0/type"), std::string::npos);
-    EXPECT_NE(load_error(R"({"joints": [{"type": "revolute", "body_b": "missing"}]})").find("no body is named 'missing'"), std::string::npos);
-    EXPECT_NE(load_error(R"({"bodies": [{"name": "a"}], "joints": [{"type": "revolute", "body_a": "a", "body_b": "a"}]})").find("/joints/0"),
+    EXPECT_NE(load_error(R"({"joints": [{"type": "revolute", "body_b": "missing"}]})").find("no body is named 'missing'"),
               std::string::npos);
-    EXPECT_NE(load_error(R"({"bodies": [{"name": "a"}], "joints": [{"type": "revolute", "body_b": "a", "axis_a": [0, 0, 0]}]})").find("/joints/0"),
+    EXPECT_NE(
+        load_error(R"({"bodies": [{"name": "a"}], "joints": [{"type": "revolute", "body_a": "a", "body_b": "a"}]})").find("/joints/0"),
+        std::string::npos);
+    EXPECT_NE(load_error(R"({"bodies": [{"name": "a"}], "joints": [{"type": "revolute", "body_b": "a", "axis_a": [0, 0, 0]}]})")
+                  .find("/joints/0"),
               std::string::npos);
     EXPECT_NE(load_error(R"({"bodies": [{"name": "a", "mass": 3}]})").find("unknown key 'mass'"), std::string::npos);
     EXPECT_NE(load_error(R"({"units": {"length": "inch"}})").find("/units/length"), std::string::npos);
@@ -156,6 +159,49 @@ TEST(Json, ArgumentsAreChecked) {
     EXPECT_EQ(kj_mechanism_save_json(empty, small, sizeof small, &needed), KJ_ERROR_CAPACITY);
     EXPECT_STREQ(small, "keep");
     EXPECT_GT(needed, sizeof small);
+}
+
+// Each joint type's name, as kj_joint_type_name gives it, is what a saved file says and what a file
+// is read by; the type comes back the same.
+TEST(Json, JointTypeNamesAreTheFilesSpelling) {
+    const int32_t types[] = {KJ_JOINT_REVOLUTE, KJ_JOINT_PRISMATIC, KJ_JOINT_SPHERICAL, KJ_JOINT_UNIVERSAL};
+    for (int32_t type : types) {
+        const char* name = nullptr;
+        KJ_ASSERT_OK(kj_joint_type_name(type, &name));
+        ASSERT_NE(name, nullptr);
+        MechanismHandle m;
+        kj_body_def body;
+        kj_body_def_init(&body, sizeof body);
+        int32_t b = -1;
+        KJ_ASSERT_OK(kj_mechanism_add_body(m, &body, &b));
+        kj_joint_def joint;
+        kj_joint_def_init(&joint, sizeof joint);
+        joint.type = type;
+        joint.body_a = KJ_WORLD;
+        joint.body_b = b;
+        joint.axis_b = type == KJ_JOINT_UNIVERSAL ? kj_vec3{1, 0, 0} : kj_vec3{0, 0, 0};
+        int32_t j = -1;
+        KJ_ASSERT_OK(kj_mechanism_add_joint(m, &joint, &j));
+        const std::string text = save(m);
+        EXPECT_NE(text.find(std::string("\"type\": \"") + name + "\""), std::string::npos) << text;
+        const kj_mechanism_id copy = load(text);
+        kj_joint_state state{};
+        KJ_ASSERT_OK(kj_joint_get_state(copy, 0, &state));
+        EXPECT_EQ(state.type, type) << name;
+        kj_mechanism_destroy(copy);
+    }
+    const char* untouched = "untouched";
+    for (int32_t unknown : {-1, 4, 1000}) {
+        EXPECT_EQ(kj_joint_type_name(unknown, &untouched), KJ_ERROR_INVALID_ARGUMENT);
+        EXPECT_NE(std::string(kj_last_error_message()).find("revolute, prismatic, spherical or universal"), std::string::npos)
+            << kj_last_error_message();
+    }
+    EXPECT_STREQ(untouched, "untouched");
+    EXPECT_EQ(kj_joint_type_name(KJ_JOINT_REVOLUTE, nullptr), KJ_ERROR_NULL_POINTER);
+    EXPECT_NE(load_error(R"({"format": "kinematic-joints", "version": 1, "bodies": [{"name": "b"}],
+                            "joints": [{"type": "hinge", "body_b": "b"}]})")
+                  .find("unknown joint type 'hinge' (revolute, prismatic, spherical or universal)"),
+              std::string::npos);
 }
 
 }  // namespace

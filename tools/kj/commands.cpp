@@ -15,18 +15,16 @@ namespace kjcli {
 namespace {
 
 const char* joint_type_name(int32_t type) {
-    switch (type) {
-        case KJ_JOINT_REVOLUTE: return "revolute";
-        case KJ_JOINT_PRISMATIC: return "prismatic";
-        case KJ_JOINT_SPHERICAL: return "spherical";
-        default: return "universal";
-    }
+    const char* name = "unknown";
+    kj_joint_type_name(type, &name);
+    return name;
 }
 
 std::string name_of(kj_mechanism_id m, int32_t index, bool joint) {
     char buffer[256];
     size_t needed = 0;
-    const kj_status s = joint ? kj_joint_get_name(m, index, buffer, sizeof buffer, &needed) : kj_body_get_name(m, index, buffer, sizeof buffer, &needed);
+    const kj_status s =
+        joint ? kj_joint_get_name(m, index, buffer, sizeof buffer, &needed) : kj_body_get_name(m, index, buffer, sizeof buffer, &needed);
     std::string name = s == KJ_OK ? buffer : "";
     return name.empty() ? (joint ? "joint_" : "body_") + std::to_string(index) : name;
 }
@@ -67,11 +65,16 @@ double number(const std::string& text, const std::string& what) {
 
 const char* termination_name(int32_t t) {
     switch (t) {
-        case KJ_TERMINATION_CONVERGED: return "converged";
-        case KJ_TERMINATION_UNREACHABLE: return "unreachable";
-        case KJ_TERMINATION_SINGULAR: return "singular";
-        case KJ_TERMINATION_FAILED: return "failed";
-        default: return "no solve";
+        case KJ_TERMINATION_CONVERGED:
+            return "converged";
+        case KJ_TERMINATION_UNREACHABLE:
+            return "unreachable";
+        case KJ_TERMINATION_SINGULAR:
+            return "singular";
+        case KJ_TERMINATION_FAILED:
+            return "failed";
+        default:
+            return "no solve";
     }
 }
 
@@ -102,8 +105,8 @@ void apply_tolerance(kj_mechanism_id m, const StartOptions& start) {
 void assemble(kj_mechanism_id m) {
     kj_assembly_report a;
     check(kj_mechanism_assemble(m, &a), "assemble");
-    std::fprintf(stderr, "kj: assembly %s: %d of %d groups closed, %d starts, loop error %.3e mm\n", a.closed ? "closed the loops" : "incomplete",
-                 a.group_count - a.open_group_count, a.group_count, a.starts, a.residual_mm);
+    std::fprintf(stderr, "kj: assembly %s: %d of %d groups closed, %d starts, loop error %.3e mm\n",
+                 a.closed ? "closed the loops" : "incomplete", a.group_count - a.open_group_count, a.group_count, a.starts, a.residual_mm);
 }
 
 // The first solve. A file whose pose does not close (an imported tree with open loop joints) cannot
@@ -117,7 +120,8 @@ kj_solve_report first_solve(kj_mechanism_id m, const StartOptions& start) {
     }
     check(kj_mechanism_solve(m, &report), "solve");
     if (report.converged) return report;
-    std::fprintf(stderr, "kj: the first solve did not close the chain from the file's pose (residual %.3e mm); assembling\n", report.residual_mm);
+    std::fprintf(stderr, "kj: the first solve did not close the chain from the file's pose (residual %.3e mm); assembling\n",
+                 report.residual_mm);
     assemble(m);
     check(kj_mechanism_solve(m, &report), "solve");
     return report;
@@ -134,16 +138,19 @@ int validate(const std::string& path, const std::string& keyframe, bool json) {
     std::vector<kj_message> messages(r.message_count);
     for (int32_t i = 0; i < r.message_count; ++i) check(kj_mechanism_get_message(m, i, &messages[i]), "message");
     if (json) {
-        std::printf("{\"file\": %s, \"bodies\": %d, \"moving_bodies\": %d, \"joints\": %d, \"drives\": %d, \"loops\": %d, "
-                    "\"grubler_dof\": %d, \"mobility\": %d, \"redundant_constraints\": %d, \"undriven_dof\": %d, \"errors\": %d, "
-                    "\"warnings\": %d, \"messages\": [",
-                    quoted(path).c_str(), r.body_count, r.moving_body_count, r.joint_count, r.drive_count, r.loop_count, r.grubler_dof,
-                    r.mobility, r.redundant_constraints, r.undriven_dof, r.error_count, r.warning_count);
+        std::printf(
+            "{\"file\": %s, \"bodies\": %d, \"moving_bodies\": %d, \"joints\": %d, \"drives\": %d, \"loops\": %d, "
+            "\"grubler_dof\": %d, \"mobility\": %d, \"redundant_constraints\": %d, \"undriven_dof\": %d, \"errors\": %d, "
+            "\"warnings\": %d, \"messages\": [",
+            quoted(path).c_str(), r.body_count, r.moving_body_count, r.joint_count, r.drive_count, r.loop_count, r.grubler_dof, r.mobility,
+            r.redundant_constraints, r.undriven_dof, r.error_count, r.warning_count);
         for (size_t i = 0; i < messages.size(); ++i) {
             const kj_message& msg = messages[i];
             std::printf("%s{\"severity\": \"%s\", \"code\": %d, \"body\": %d, \"joint\": %d, \"text\": %s}", i ? ", " : "",
-                        msg.severity == KJ_SEVERITY_ERROR ? "error" : msg.severity == KJ_SEVERITY_WARNING ? "warning" : "info", msg.code,
-                        msg.body, msg.joint, quoted(msg.text).c_str());
+                        msg.severity == KJ_SEVERITY_ERROR     ? "error"
+                        : msg.severity == KJ_SEVERITY_WARNING ? "warning"
+                                                              : "info",
+                        msg.code, msg.body, msg.joint, quoted(msg.text).c_str());
         }
         std::printf("]}\n");
     } else {
@@ -154,7 +161,10 @@ int validate(const std::string& path, const std::string& keyframe, bool json) {
         std::printf("  %-24s %6d\n  %-24s %6d\n  %-24s %6d\n  %-24s %6d\n", "Grubler-Kutzbach DOF", r.grubler_dof, "true mobility",
                     r.mobility, "redundant constraints", r.redundant_constraints, "undriven DOF", r.undriven_dof);
         for (const kj_message& msg : messages) {
-            std::printf("  %-8s %s\n", msg.severity == KJ_SEVERITY_ERROR ? "error" : msg.severity == KJ_SEVERITY_WARNING ? "warning" : "info",
+            std::printf("  %-8s %s\n",
+                        msg.severity == KJ_SEVERITY_ERROR     ? "error"
+                        : msg.severity == KJ_SEVERITY_WARNING ? "warning"
+                                                              : "info",
                         msg.text);
         }
     }
@@ -173,8 +183,10 @@ int solve(const std::string& path, const std::string& keyframe, const std::vecto
     }
     const kj_solve_report report = first_solve(m, start);
     const int32_t bodies = count_of(m, false), joints = count_of(m, true);
-    if (json) std::printf("{\"report\": %s, \"bodies\": [", report_json(report).c_str());
-    else std::printf("%-20s %14s %14s %14s   %s\n", "body", "x mm", "y mm", "z mm", "rotation (x y z w)");
+    if (json)
+        std::printf("{\"report\": %s, \"bodies\": [", report_json(report).c_str());
+    else
+        std::printf("%-20s %14s %14s %14s   %s\n", "body", "x mm", "y mm", "z mm", "rotation (x y z w)");
     for (int32_t b = 0; b < bodies; ++b) {
         kj_pose p;
         check(kj_body_get_pose(m, b, &p), "pose");
@@ -187,24 +199,27 @@ int solve(const std::string& path, const std::string& keyframe, const std::vecto
                         p.position.z, p.rotation.x, p.rotation.y, p.rotation.z, p.rotation.w);
         }
     }
-    if (json) std::printf("], \"joints\": [");
-    else std::printf("\n%-20s %-10s %16s  %s\n", "joint", "type", "value", "");
+    if (json)
+        std::printf("], \"joints\": [");
+    else
+        std::printf("\n%-20s %-10s %16s  %s\n", "joint", "type", "value", "");
     for (int32_t j = 0; j < joints; ++j) {
         kj_joint_state s;
         check(kj_joint_get_state(m, j, &s), "joint state");
         if (json) {
-            std::printf("%s{\"name\": %s, \"type\": \"%s\", \"value\": %.17g, \"driven\": %s}", j ? ", " : "", quoted(name_of(m, j, true)).c_str(),
-                        joint_type_name(s.type), s.value, s.driven ? "true" : "false");
+            std::printf("%s{\"name\": %s, \"type\": \"%s\", \"value\": %.17g, \"driven\": %s}", j ? ", " : "",
+                        quoted(name_of(m, j, true)).c_str(), joint_type_name(s.type), s.value, s.driven ? "true" : "false");
         } else {
-            std::printf("%-20s %-10s %16.9f  %s%s\n", name_of(m, j, true).c_str(), joint_type_name(s.type), s.value, s.driven ? "driven" : "",
-                        s.limit_active ? "at limit" : "");
+            std::printf("%-20s %-10s %16.9f  %s%s\n", name_of(m, j, true).c_str(), joint_type_name(s.type), s.value,
+                        s.driven ? "driven" : "", s.limit_active ? "at limit" : "");
         }
     }
     if (json) {
         std::printf("]}\n");
     } else {
-        std::printf("\n%s: residual %.3e mm, %d iterations, %d factorizations, %d sub-steps, %.3f ms\n", termination_name(report.termination),
-                    report.residual_mm, report.iterations, report.factorizations, report.substeps, report.solve_time_ms);
+        std::printf("\n%s: residual %.3e mm, %d iterations, %d factorizations, %d sub-steps, %.3f ms\n",
+                    termination_name(report.termination), report.residual_mm, report.iterations, report.factorizations, report.substeps,
+                    report.solve_time_ms);
     }
     return report.converged ? kOk : kNotConverged;
 }
@@ -240,8 +255,10 @@ int sweep(const std::string& path, const std::string& keyframe, const std::strin
         const double value = from + direction * step * static_cast<double>(k);
         check(kj_joint_set_drive(m, joint, value), "drive");
         kj_solve_report r;
-        if (k == 0) r = first_solve(m, start);
-        else check(kj_mechanism_solve(m, &r), "solve");
+        if (k == 0)
+            r = first_solve(m, start);
+        else
+            check(kj_mechanism_solve(m, &r), "solve");
         unconverged += r.converged ? 0 : 1;
         int32_t n = 0;
         check(kj_mechanism_get_joint_values(m, values.data(), joints, &n), "joint values");
