@@ -80,14 +80,27 @@ double first_coordinate(const double coordinates[3]);
 
 constexpr int kJointTypeCount = 4;
 
-const JointTypeOps& joint_type_ops(JointType type);
+// In JointType order: a type's number is its index here.
+extern const JointTypeOps* const kJointTypeTable[kJointTypeCount];
+
+// Inline: the solver asks at every row of every iteration. A number outside the table (a caller's
+// unchecked type) reads as revolute; add_joint refuses such types.
+inline const JointTypeOps& joint_type_ops(JointType type) {
+    const auto index = static_cast<unsigned>(type);
+    return *kJointTypeTable[index < kJointTypeCount ? index : 0];
+}
 // The type a file names, or null.
 const JointTypeOps* find_joint_type(std::string_view name, JointType* out_type);
 // "revolute, prismatic, spherical or universal": for messages that list the types.
 std::string joint_type_names();
 
 // A drivable joint's value from its raw primary value: value_at_assembly added, and revolute angles
-// kept continuous across turns near the last accepted value.
-double continuous_value(const Joint& joint, double raw);
+// kept continuous across turns near the last accepted value. Inline: the rows' evaluation calls it
+// for every driven or limited joint at every iteration.
+inline double continuous_value(const Joint& joint, double raw) {
+    const double value = raw + joint.spec.value_at_assembly;
+    if (!joint_type_ops(joint.spec.type).value_wraps) return value;
+    return joint.state.value + wrap_angle(value - joint.state.value);
+}
 
 }  // namespace kj
