@@ -39,18 +39,18 @@ endif()
 
 # The solver core: C++, no knowledge of the C ABI.
 add_library(kj_core OBJECT
-  src/mechanism.cpp
-  src/solver_workspace.cpp
-  src/evaluation.cpp
-  src/solver.cpp
-  src/driven_chains.cpp
-  src/motion_predictor.cpp
-  src/phases.cpp
-  src/phase_solver.cpp
-  src/inverse.cpp
-  src/drive_space_newton.cpp
-  src/validation.cpp
-  src/rank.cpp
+  src/model/mechanism.cpp
+  src/solve/solver_workspace.cpp
+  src/solve/evaluation.cpp
+  src/solve/solver.cpp
+  src/solve/driven_chains.cpp
+  src/solve/motion_predictor.cpp
+  src/solve/phases.cpp
+  src/solve/phase_solver.cpp
+  src/solve/inverse.cpp
+  src/solve/drive_space_newton.cpp
+  src/analysis/validation.cpp
+  src/analysis/rank.cpp
   src/assembly/tree.cpp
   src/assembly/assembler.cpp
   src/joints/joint_type.cpp
@@ -73,13 +73,13 @@ set_target_properties(kj_core PROPERTIES POSITION_INDEPENDENT_CODE ON
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
 set(KJ_CAPI_SOURCES capi/guard.cpp capi/registry.cpp capi/api_library.cpp capi/api_build.cpp capi/api_state.cpp
-  capi/api_inverse.cpp capi/api_batch.cpp capi/worker_pool.cpp capi/api_files.cpp capi/file_limits.cpp capi/json_format.cpp capi/mjcf_import.cpp capi/urdf_import.cpp)
+  capi/api_inverse.cpp capi/api_batch.cpp capi/worker_pool.cpp capi/api_files.cpp formats/file_limits.cpp formats/json_format.cpp formats/mjcf_import.cpp formats/urdf_import.cpp)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(tinyxml2 REQUIRED CONFIG)
 # SDFormat import through libsdformat (libsdformat-dev), in a plugin the library loads on first use.
 find_package(sdformat12 QUIET CONFIG)
 option(KJ_WITH_SDFORMAT "Build the SDFormat import plugin (libsdformat)" ${sdformat12_FOUND})
-list(APPEND KJ_CAPI_SOURCES capi/sdformat_plugin.cpp)
+list(APPEND KJ_CAPI_SOURCES formats/sdformat_plugin.cpp)
 
 # The shared library engines load: only kj_* is exported.
 add_library(kinematic_joints SHARED ${KJ_CAPI_SOURCES} $<TARGET_OBJECTS:kj_core>)
@@ -92,7 +92,7 @@ target_link_libraries(kinematic_joints PRIVATE $<BUILD_INTERFACE:Eigen3::Eigen> 
 target_compile_definitions(kinematic_joints PRIVATE KJ_BUILDING_LIBRARY)
 target_link_libraries(kinematic_joints PRIVATE ${CMAKE_DL_LIBS})
 if(KJ_WITH_SDFORMAT)
-  add_library(kinematic_joints_sdformat MODULE capi/sdformat/sdformat_import.cpp)
+  add_library(kinematic_joints_sdformat MODULE formats/sdformat/sdformat_import.cpp)
   # libsdformat falls back to urdfdom, which logs through console_bridge: silenced in the plugin.
   find_package(console_bridge REQUIRED CONFIG)
   target_link_libraries(kinematic_joints_sdformat PRIVATE kinematic_joints sdformat12::sdformat12 console_bridge::console_bridge)

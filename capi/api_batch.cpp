@@ -3,7 +3,7 @@
 #include "convert.hpp"
 #include "worker_pool.hpp"
 
-#include "../src/solver.hpp"
+#include "../src/solve/solver.hpp"
 
 #include <algorithm>
 #include <exception>

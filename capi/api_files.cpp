@@ -1,10 +1,10 @@
 // Mechanism files through the C ABI: JSON in, JSON out, never a half-built mechanism.
 #include "convert.hpp"
-#include "json_format.hpp"
-#include "mjcf_import.hpp"
-#include "file_limits.hpp"
-#include "sdformat_import.hpp"
-#include "urdf_import.hpp"
+#include "../formats/json_format.hpp"
+#include "../formats/mjcf_import.hpp"
+#include "../formats/file_limits.hpp"
+#include "../formats/sdformat_import.hpp"
+#include "../formats/urdf_import.hpp"
 
 #include <algorithm>
 #include <cstring>

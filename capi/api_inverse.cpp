@@ -1,8 +1,8 @@
 // Inverse mode: Cartesian targets in, active-joint values out.
 #include "convert.hpp"
 
-#include "../src/inverse.hpp"
-#include "../src/solver.hpp"
+#include "../src/solve/inverse.hpp"
+#include "../src/solve/solver.hpp"
 
 using namespace kj;
 using namespace kj::api;

@@ -2,7 +2,7 @@
 #include "convert.hpp"
 
 #include "../src/assembly/assembler.hpp"
-#include "../src/solver.hpp"
+#include "../src/solve/solver.hpp"
 
 #include <algorithm>
 

@@ -1,6 +1,6 @@
 #include "guard.hpp"
 
-#include "../src/error.hpp"
+#include "../src/model/error.hpp"
 
 #include <new>
 

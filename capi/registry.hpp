@@ -1,8 +1,8 @@
 // Mechanism ids: slot + generation, so a stale or destroyed id is caught, never dereferenced.
 #pragma once
 
-#include "../src/mechanism.hpp"
-#include "../src/validation.hpp"
+#include "../src/model/mechanism.hpp"
+#include "../src/analysis/validation.hpp"
 #include "definition.hpp"
 
 #include <atomic>

@@ -1,7 +1,7 @@
 #include "assembler.hpp"
 
 #include "../joints/joint_type.hpp"
-#include "../solver.hpp"
+#include "../solve/solver.hpp"
 #include "tree.hpp"
 
 #include <algorithm>

@@ -2,7 +2,7 @@
 // limits allow. Used once (after an import, or before the first solve), never per step.
 #pragma once
 
-#include "../mechanism.hpp"
+#include "../model/mechanism.hpp"
 
 namespace kj {
 

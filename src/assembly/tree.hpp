@@ -3,7 +3,7 @@
 // tree coordinate is an exact rigid motion of its subtree, so the tree joints always hold.
 #pragma once
 
-#include "../mechanism.hpp"
+#include "../model/mechanism.hpp"
 
 #include <Eigen/Dense>
 

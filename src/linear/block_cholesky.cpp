@@ -5,7 +5,7 @@
 // indices (shared/linear-algebra.md: a 6x6 block Cholesky is 2.1-2.5x faster than CHOLMOD).
 #include "block_system.hpp"
 
-#include "../error.hpp"
+#include "../model/error.hpp"
 
 #include <cholmod.h>
 

@@ -5,7 +5,7 @@
 #include "block_system.hpp"
 #include "fixed_pattern_ldl.hpp"
 
-#include "../error.hpp"
+#include "../model/error.hpp"
 
 #include <cholmod.h>
 

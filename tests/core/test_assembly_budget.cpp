@@ -2,7 +2,7 @@
 // the call's budget of dense arithmetic (an unclosable 100-link loop took 256 starts and 19.5 s), and
 // the budget never takes a group's share from another.
 #include "assembly/assembler.hpp"
-#include "mechanism.hpp"
+#include "model/mechanism.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 #include "json_format.hpp"
 
-#include "convert.hpp"
+#include "../capi/convert.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -1,7 +1,7 @@
 // Structural analysis of a mechanism, callable before any solve.
 #pragma once
 
-#include "mechanism.hpp"
+#include "../model/mechanism.hpp"
 
 #include <Eigen/SparseCore>
 

@@ -4,7 +4,7 @@
 // the quartic leaves about 1e-5 mm, and one iteration reaches 1e-11 mm.
 #pragma once
 
-#include "mechanism.hpp"
+#include "../model/mechanism.hpp"
 
 #include <array>
 #include <vector>

@@ -3,9 +3,9 @@
 #pragma once
 
 #include "driven_chains.hpp"
-#include "joints/joint_type.hpp"
-#include "linear/block_system.hpp"
-#include "mechanism.hpp"
+#include "../joints/joint_type.hpp"
+#include "../linear/block_system.hpp"
+#include "../model/mechanism.hpp"
 #include "motion_predictor.hpp"
 #include "phases.hpp"
 

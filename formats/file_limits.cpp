@@ -1,6 +1,6 @@
 #include "file_limits.hpp"
 
-#include "guard.hpp"
+#include "../capi/guard.hpp"
 
 #include <cctype>
 #include <string>

@@ -2,7 +2,7 @@
 
 #include "file_limits.hpp"
 
-#include "guard.hpp"
+#include "../capi/guard.hpp"
 
 #include <dlfcn.h>
 

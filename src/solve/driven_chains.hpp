@@ -4,7 +4,7 @@
 // sub-steps and 196 iterations, and 10,000 links 645, as Newton's steps on a long chain shrink.
 #pragma once
 
-#include "mechanism.hpp"
+#include "../model/mechanism.hpp"
 
 #include <vector>
 

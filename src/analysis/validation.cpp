@@ -1,6 +1,6 @@
 #include "validation.hpp"
 
-#include "evaluation.hpp"
+#include "../solve/evaluation.hpp"
 
 #include <map>
 #include <numeric>

@@ -1,6 +1,6 @@
 #include "motion_predictor.hpp"
 
-#include "joints/joint_type.hpp"
+#include "../joints/joint_type.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,8 +1,8 @@
 #include "mechanism.hpp"
 
 #include "error.hpp"
-#include "joints/joint_type.hpp"
-#include "solver_workspace.hpp"
+#include "../joints/joint_type.hpp"
+#include "../solve/solver_workspace.hpp"
 
 #include <algorithm>
 #include <cmath>

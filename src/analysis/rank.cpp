@@ -2,7 +2,7 @@
 // SuiteSparseQR's rank-revealing sparse QR (validation time only, never per step).
 #include "validation.hpp"
 
-#include "error.hpp"
+#include "../model/error.hpp"
 
 #include <Eigen/Dense>
 #if KJ_WITH_SPQR

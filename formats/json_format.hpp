@@ -2,7 +2,7 @@
 // solver settings, read into a fresh mechanism through the same calls a caller would make.
 #pragma once
 
-#include "registry.hpp"
+#include "../capi/registry.hpp"
 
 #include <string>
 #include <string_view>

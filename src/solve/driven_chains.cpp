@@ -1,7 +1,7 @@
 #include "driven_chains.hpp"
 
-#include "assembly/tree.hpp"
-#include "joints/joint_type.hpp"
+#include "../assembly/tree.hpp"
+#include "../joints/joint_type.hpp"
 
 namespace kj {
 

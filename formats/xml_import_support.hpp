@@ -2,7 +2,7 @@
 // bodies in the ABI's mm.
 #pragma once
 
-#include "guard.hpp"
+#include "../capi/guard.hpp"
 
 #include <Eigen/Geometry>
 #include <tinyxml2.h>

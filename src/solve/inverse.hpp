@@ -1,7 +1,7 @@
 // Inverse mode: Cartesian targets in, active-joint values out, by the same damped least squares.
 #pragma once
 
-#include "mechanism.hpp"
+#include "../model/mechanism.hpp"
 
 #include <vector>
 

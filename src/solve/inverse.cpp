@@ -5,7 +5,7 @@
 #include "inverse.hpp"
 
 #include "drive_space_newton.hpp"
-#include "error.hpp"
+#include "../model/error.hpp"
 #include "phase_solver.hpp"
 #include "solver_workspace.hpp"
 

@@ -1,7 +1,7 @@
 // One solve: move every passive body so that all joints hold and the drives are met.
 #pragma once
 
-#include "mechanism.hpp"
+#include "../model/mechanism.hpp"
 
 namespace kj {
 
