@@ -68,7 +68,9 @@ KJ_API kj_status kj_mechanism_drive_to_position(kj_mechanism_id mechanism, int32
         const Target target = target_from(link, local_point, world_target);
         m.check_target(target);
         if (!has_active_joint(m)) throw ApiError(KJ_ERROR_INVALID_STATE, "the mechanism has no active (driven) joint; set a drive first");
-        // The one target stands in for any tracked ones during this call.
+        // The one target stands in for any tracked ones during this call; a failure changes nothing.
+        State before;
+        m.save_state(before);
         std::vector<Target> targets{target};
         m.swap_targets(targets);
         try {
@@ -76,6 +78,7 @@ KJ_API kj_status kj_mechanism_drive_to_position(kj_mechanism_id mechanism, int32
             if (out_reachable) *out_reachable = report.reachable ? 1 : 0;
         } catch (...) {
             m.swap_targets(targets);
+            m.restore_state(before);
             throw;
         }
         m.swap_targets(targets);

@@ -134,17 +134,11 @@ private:
 
 namespace {
 
-AssemblyReport assemble_from_snapshot(Mechanism& m, const AssemblySettings& settings, const std::vector<Pose>& initial_poses,
-                                      const std::vector<JointState>& initial_states) {
+AssemblyReport assemble_from_snapshot(Mechanism& m, const AssemblySettings& settings, const State& initial) {
     AssemblyReport report;
     const auto restore_initial = [&](const std::vector<int>* bodies) {
-        auto& all = m.mutable_bodies();
-        if (bodies) {
-            for (int b : *bodies) all[b].pose = initial_poses[b];
-            return;
-        }
-        for (size_t b = 0; b < initial_poses.size(); ++b) all[b].pose = initial_poses[b];
-        for (size_t j = 0; j < initial_states.size(); ++j) m.mutable_joints()[j].state = initial_states[j];
+        if (!bodies) return m.restore_state(initial);
+        for (int b : *bodies) m.mutable_bodies()[b].pose = initial.poses[b];
     };
 
     const double length_scale = m.length_scale();
@@ -221,16 +215,12 @@ AssemblyReport assemble_from_snapshot(Mechanism& m, const AssemblySettings& sett
 }  // namespace
 
 AssemblyReport assemble(Mechanism& m, const AssemblySettings& settings) {
-    std::vector<Pose> initial_poses;
-    for (const Body& b : m.bodies()) initial_poses.push_back(b.pose);
-    std::vector<JointState> initial_states;
-    for (const Joint& j : m.joints()) initial_states.push_back(j.state);
+    State initial;
+    m.save_state(initial);
     try {
-        return assemble_from_snapshot(m, settings, initial_poses, initial_states);
+        return assemble_from_snapshot(m, settings, initial);
     } catch (...) {
-        // A failed call changes nothing: every pose and joint state as it was.
-        for (size_t b = 0; b < initial_poses.size(); ++b) m.mutable_bodies()[b].pose = initial_poses[b];
-        for (size_t j = 0; j < initial_states.size(); ++j) m.mutable_joints()[j].state = initial_states[j];
+        m.restore_state(initial);  // a failed call changes nothing
         throw;
     }
 }

@@ -1,8 +1,8 @@
 #include "mechanism.hpp"
 
-#include "error.hpp"
 #include "../joints/joint_type.hpp"
 #include "../solve/solver_workspace.hpp"
+#include "error.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -292,6 +292,20 @@ double Mechanism::joint_value(int joint) const {
     ops.coordinates(j.geometry, frame(j.spec.body_a), frame(j.spec.body_b), c);
     const double raw = ops.primary_value(c);
     return ops.drivable ? continuous_value(j, raw) : raw;
+}
+
+void Mechanism::save_state(State& out) const {
+    out.poses.resize(bodies_.size());
+    for (size_t b = 0; b < bodies_.size(); ++b) out.poses[b] = bodies_[b].pose;
+    out.joints.resize(joints_.size());
+    for (size_t j = 0; j < joints_.size(); ++j) out.joints[j] = joints_[j].state;
+    out.report = report_;
+}
+
+void Mechanism::restore_state(const State& saved) {
+    for (size_t b = 0; b < bodies_.size(); ++b) bodies_[b].pose = saved.poses[b];
+    for (size_t j = 0; j < joints_.size(); ++j) joints_[j].state = saved.joints[j];
+    report_ = saved.report;
 }
 
 double Mechanism::length_scale() const {

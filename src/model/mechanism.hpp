@@ -3,6 +3,7 @@
 
 #include "joint_model.hpp"
 #include "settings.hpp"
+#include "state.hpp"
 
 #include <memory>
 #include <string>
@@ -93,6 +94,11 @@ public:
     unsigned rows_version() const { return rows_version_; }
     // Bumped whenever the targets change (they only enter inverse solves).
     unsigned targets_version() const { return targets_version_; }
+
+    // Copies the live state into `out` (reusing its storage); restore_state puts such a copy back.
+    // The bodies and joints must be the ones it was saved with.
+    void save_state(State& out) const;
+    void restore_state(const State& saved);
 
     SolverWorkspace& workspace();
     // Inverse solves run in a workspace of their own, so a pure inverse query leaves the forward

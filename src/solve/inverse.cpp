@@ -4,8 +4,8 @@
 // and the limits, as unreachable drives do in a forward solve.
 #include "inverse.hpp"
 
-#include "drive_space_newton.hpp"
 #include "../model/error.hpp"
+#include "drive_space_newton.hpp"
 #include "phase_solver.hpp"
 #include "solver_workspace.hpp"
 
@@ -165,12 +165,9 @@ InverseOutcome query_inverse(Mechanism& m, const Target& target, std::vector<dou
     if (!has_active_joint(m)) {
         throw Error(ErrorCode::InvalidState, "the mechanism has no active (driven) joint for inverse mode to move; set a drive first");
     }
-    // Everything an inverse solve touches, saved and put back: poses, joint states, report, targets.
-    std::vector<Pose> poses;
-    for (const Body& b : m.bodies()) poses.push_back(b.pose);
-    std::vector<JointState> states;
-    for (const Joint& j : m.joints()) states.push_back(j.state);
-    const SolveReport saved_report = m.report();
+    // Everything an inverse solve touches, saved and put back: the state and the targets.
+    State saved;
+    m.save_state(saved);
     std::vector<Target> targets{target};
     m.swap_targets(targets);
 
@@ -182,12 +179,11 @@ InverseOutcome query_inverse(Mechanism& m, const Target& target, std::vector<dou
         for (int j : active_joints(m)) values.push_back(m.joints()[j].state.value);
     } catch (...) {
         m.swap_targets(targets);
+        m.restore_state(saved);
         throw;
     }
     m.swap_targets(targets);
-    for (size_t b = 0; b < poses.size(); ++b) m.mutable_bodies()[b].pose = poses[b];
-    for (size_t j = 0; j < states.size(); ++j) m.mutable_joints()[j].state = states[j];
-    m.mutable_report() = saved_report;
+    m.restore_state(saved);
     return outcome;
 }
 
