@@ -4,7 +4,8 @@
 using namespace kj;
 using namespace kj::api;
 
-static_assert(kMaxBodies == KJ_MAX_BODIES && kMaxJoints == KJ_MAX_JOINTS && kMaxNameBytes == KJ_MAX_NAME_BYTES, "kj.h states the core's limits");
+static_assert(kMaxBodies == KJ_MAX_BODIES && kMaxJoints == KJ_MAX_JOINTS && kMaxNameBytes == KJ_MAX_NAME_BYTES,
+              "kj.h states the core's limits");
 
 namespace {
 
@@ -58,7 +59,7 @@ KJ_API kj_status kj_mechanism_find_body(kj_mechanism_id mechanism, const char* n
         require_pointer(name, "name");
         require_pointer(out_body, "out_body");
         const int body = lookup(mechanism).mechanism.find_body(name);
-        if (body < 0) throw ApiError(KJ_ERROR_NOT_FOUND, std::string("no body is named '") + name + "'");
+        if (body == kNotFound) throw ApiError(KJ_ERROR_NOT_FOUND, std::string("no body is named '") + name + "'");
         *out_body = body;
     });
 }
@@ -92,7 +93,7 @@ KJ_API kj_status kj_mechanism_find_joint(kj_mechanism_id mechanism, const char* 
         require_pointer(name, "name");
         require_pointer(out_joint, "out_joint");
         const int joint = lookup(mechanism).mechanism.find_joint(name);
-        if (joint < 0) throw ApiError(KJ_ERROR_NOT_FOUND, std::string("no joint is named '") + name + "'");
+        if (joint == kNotFound) throw ApiError(KJ_ERROR_NOT_FOUND, std::string("no joint is named '") + name + "'");
         *out_joint = joint;
     });
 }

@@ -46,19 +46,9 @@ void require_struct_size(Def* def, uint32_t struct_size, const char* name) {
     }
 }
 
-inline void require_joint_index(const Mechanism& m, int32_t joint) {
-    if (joint < 0 || joint >= static_cast<int32_t>(m.joints().size())) {
-        throw ApiError(KJ_ERROR_OUT_OF_RANGE, "joint = " + std::to_string(joint) + " is not a joint of this mechanism (" +
-                                                  std::to_string(m.joints().size()) + " joints)");
-    }
-}
-
-inline void require_body_index(const Mechanism& m, int32_t body) {
-    if (body < 0 || body >= static_cast<int32_t>(m.bodies().size())) {
-        throw ApiError(KJ_ERROR_OUT_OF_RANGE, "body = " + std::to_string(body) + " is not a body of this mechanism (" +
-                                                  std::to_string(m.bodies().size()) + " bodies)");
-    }
-}
+// The core words the fact (Mechanism::require_joint/require_body); the guard maps it to KJ_ERROR_OUT_OF_RANGE.
+inline void require_joint_index(const Mechanism& m, int32_t joint) { m.require_joint(joint); }
+inline void require_body_index(const Mechanism& m, int32_t body) { m.require_body(body, "body"); }
 
 inline void require_capacity(int32_t capacity, size_t needed, const char* name) {
     if (capacity < 0 || static_cast<size_t>(capacity) < needed) {

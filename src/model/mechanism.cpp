@@ -95,11 +95,18 @@ int Mechanism::add_body(const std::string& name, const Pose& pose, bool fixed) {
     require_name(name, "the body's name");
     require_finite(pose.position, "body pose position");
     const Quat rotation = checked_rotation(pose.rotation, "body pose rotation");
-    if (!name.empty() && find_body(name) != -2) fail(ErrorCode::DuplicateName, "a body named '" + name + "' already exists");
+    if (!name.empty() && find_body(name) != kNotFound) fail(ErrorCode::DuplicateName, "a body named '" + name + "' already exists");
     bodies_.push_back(Body{name, Pose{pose.position, rotation}, fixed});
     if (!name.empty()) body_names_.emplace(name, static_cast<int>(bodies_.size()) - 1);
     ++topology_version_;
     return static_cast<int>(bodies_.size()) - 1;
+}
+
+void Mechanism::require_body(int body, const char* what) const {
+    if (body < 0 || body >= static_cast<int>(bodies_.size())) {
+        fail(ErrorCode::OutOfRange, std::string(what) + " = " + std::to_string(body) + " is not a body of this mechanism (" +
+                                        std::to_string(bodies_.size()) + " bodies)");
+    }
 }
 
 void Mechanism::check_body_reference(int body, const char* what) const {
@@ -139,7 +146,7 @@ int Mechanism::add_joint(const JointSpec& spec) {
     if (spec.use_limits && !ops.drivable) {
         fail(ErrorCode::InvalidArgument, std::string("limits apply to revolute and prismatic joints, not ") + ops.name);
     }
-    if (!spec.name.empty() && find_joint(spec.name) != -1)
+    if (!spec.name.empty() && find_joint(spec.name) != kNotFound)
         fail(ErrorCode::DuplicateName, "a joint named '" + spec.name + "' already exists");
 
     Joint joint;
@@ -155,12 +162,12 @@ int Mechanism::add_joint(const JointSpec& spec) {
 
 int Mechanism::find_body(const std::string& name) const {
     const auto it = body_names_.find(name);
-    return it == body_names_.end() ? -2 : it->second;
+    return it == body_names_.end() ? kNotFound : it->second;
 }
 
 int Mechanism::find_joint(const std::string& name) const {
     const auto it = joint_names_.find(name);
-    return it == joint_names_.end() ? -1 : it->second;
+    return it == joint_names_.end() ? kNotFound : it->second;
 }
 
 void Mechanism::require_joint(int joint) const {
@@ -211,9 +218,7 @@ void Mechanism::set_limits(int joint, bool enabled, double lower, double upper) 
 }
 
 void Mechanism::set_body_pose(int body, const Pose& pose) {
-    if (body < 0 || body >= static_cast<int>(bodies_.size())) {
-        fail(ErrorCode::OutOfRange, "body = " + std::to_string(body) + " is not a body of this mechanism");
-    }
+    require_body(body, "body");
     require_finite(pose.position, "pose position");
     const Pose target{pose.position, checked_rotation(pose.rotation, "pose rotation")};
     Body& b = bodies_[body];
@@ -234,9 +239,7 @@ void Mechanism::set_body_pose(int body, const Pose& pose) {
 }
 
 void Mechanism::set_body_fixed(int body, bool fixed) {
-    if (body < 0 || body >= static_cast<int>(bodies_.size())) {
-        fail(ErrorCode::OutOfRange, "body = " + std::to_string(body) + " is not a body of this mechanism");
-    }
+    require_body(body, "body");
     if (bodies_[body].fixed == fixed) return;
     // A target's rows live on a moving body's block: a pinned body would have none to write.
     if (fixed && std::any_of(targets_.begin(), targets_.end(), [&](const Target& t) { return t.body == body; })) {
@@ -332,10 +335,7 @@ SolverWorkspace& Mechanism::workspace() { return current(workspace_, *this); }
 SolverWorkspace& Mechanism::inverse_workspace() { return current(inverse_workspace_, *this); }
 
 void Mechanism::check_target(const Target& t) const {
-    if (t.body < 0 || t.body >= static_cast<int>(bodies_.size())) {
-        fail(ErrorCode::OutOfRange,
-             "link = " + std::to_string(t.body) + " is not a body of this mechanism (" + std::to_string(bodies_.size()) + " bodies)");
-    }
+    require_body(t.body, "link");
     if (bodies_[t.body].fixed)
         fail(ErrorCode::InvalidArgument, "link '" + bodies_[t.body].name + "' is fixed; a target needs a moving body");
     require_finite(t.local_point, "local_point");
@@ -361,9 +361,7 @@ void Mechanism::set_target(const Target& target) {
 }
 
 void Mechanism::clear_target(int body) {
-    if (body < 0 || body >= static_cast<int>(bodies_.size())) {
-        fail(ErrorCode::OutOfRange, "link = " + std::to_string(body) + " is not a body of this mechanism");
-    }
+    require_body(body, "link");
     const auto before = targets_.size();
     targets_.erase(std::remove_if(targets_.begin(), targets_.end(), [&](const Target& t) { return t.body == body; }), targets_.end());
     if (targets_.size() != before) ++targets_version_;

@@ -38,6 +38,8 @@ constexpr double kMaxMagnitude = 1e9;
 constexpr int kMaxBodies = 1'000'000;
 constexpr int kMaxJoints = 1'000'000;
 constexpr size_t kMaxNameBytes = 1024;
+// find_body and find_joint: no body or joint has the name (-1 is the world's index).
+constexpr int kNotFound = -2;
 // Solver settings' ranges, which bound one solve's work.
 constexpr int kMaxIterationsSetting = 1000;
 constexpr int kMaxSubstepsSetting = 10000;
@@ -54,8 +56,13 @@ public:
     int add_body(const std::string& name, const Pose& pose, bool fixed);
     // The assembled pose (the current body poses) becomes joint value `value_at_assembly`.
     int add_joint(const JointSpec& spec);
-    int find_body(const std::string& name) const;   // -2 if absent (-1 is the world)
-    int find_joint(const std::string& name) const;  // -1 if absent
+    int find_body(const std::string& name) const;   // kNotFound if absent
+    int find_joint(const std::string& name) const;  // kNotFound if absent
+
+    // The one check of each index, worded once: throws OutOfRange naming `what` and the count.
+    void require_body(int body, const char* what) const;          // a body, not the world
+    void check_body_reference(int body, const char* what) const;  // a body, or the world (-1)
+    void require_joint(int joint) const;
 
     // Throws what set_drive would, changing nothing: for calls that set several drives or none.
     void check_drive(int joint, double value) const;
@@ -106,9 +113,6 @@ public:
     SolverWorkspace& inverse_workspace();
 
 private:
-    void require_joint(int joint) const;
-    void check_body_reference(int body, const char* what) const;
-
     std::vector<Body> bodies_;
     std::vector<Joint> joints_;
     std::unordered_map<std::string, int> body_names_, joint_names_;  // named ones: lookups in constant time
