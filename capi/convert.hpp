@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <numbers>
 
 namespace kj::api {
 
@@ -14,7 +15,7 @@ constexpr uint32_t kBodyDefCookie = 0x4b4a4244u;   // "KJBD"
 constexpr uint32_t kJointDefCookie = 0x4b4a4a44u;  // "KJJD"
 constexpr uint32_t kSettingsCookie = 0x4b4a5353u;  // "KJSS"
 
-constexpr double kDegPerRad = 180.0 / M_PI;
+constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
 inline Vec3 to_core(const kj_vec3& v) { return Vec3(v.x, v.y, v.z); }
 inline kj_vec3 to_abi(const Vec3& v) { return kj_vec3{v.x(), v.y(), v.z()}; }

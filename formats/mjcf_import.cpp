@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <numbers>
 #include <sstream>
 #include <vector>
 
@@ -15,7 +16,6 @@ namespace {
 
 using namespace xml;
 using Attributes = std::map<std::string, std::string>;
-
 
 std::vector<double> numbers(const Element* e, const char* attribute, const std::string& text, size_t count) {
     std::istringstream in(text);
@@ -28,7 +28,8 @@ std::vector<double> numbers(const Element* e, const char* attribute, const std::
         out.push_back(v);
     }
     if (count && out.size() != count) {
-        fail(e, std::string(attribute) + "=\"" + text + "\" needs " + std::to_string(count) + " numbers, not " + std::to_string(out.size()));
+        fail(e,
+             std::string(attribute) + "=\"" + text + "\" needs " + std::to_string(count) + " numbers, not " + std::to_string(out.size()));
     }
     return out;
 }
@@ -42,15 +43,19 @@ public:
         const Element* root = parse(doc, text, "mujoco", "MJCF");
         for (const Element* e = root->FirstChildElement(); e; e = e->NextSiblingElement()) {
             const std::string name = e->Name();
-            if (name == "compiler") read_compiler(e);
-            else if (name == "include") fail(e, "<include> is not supported: merge the included file first");
+            if (name == "compiler")
+                read_compiler(e);
+            else if (name == "include")
+                fail(e, "<include> is not supported: merge the included file first");
         }
         for (const Element* e = root->FirstChildElement("default"); e; e = e->NextSiblingElement("default")) read_default(e, {}, true);
         for (const Element* w = root->FirstChildElement("worldbody"); w; w = w->NextSiblingElement("worldbody")) {
             for (const Element* b = w->FirstChildElement(); b; b = b->NextSiblingElement()) {
                 const std::string name = b->Name();
-                if (name == "body") read_body(b, Placed{KJ_WORLD, Frame{}}, Frame{}, "main");
-                else if (name == "frame" || name == "replicate") fail(b, "is not supported yet");
+                if (name == "body")
+                    read_body(b, Placed{KJ_WORLD, Frame{}}, Frame{}, "main");
+                else if (name == "frame" || name == "replicate")
+                    fail(b, "is not supported yet");
             }
         }
         for (const Element* q = root->FirstChildElement("equality"); q; q = q->NextSiblingElement("equality")) {
@@ -62,7 +67,7 @@ public:
     }
 
 private:
-    struct Placed {  // where an MJCF body lives in the mechanism
+    struct Placed {    // where an MJCF body lives in the mechanism
         int32_t body;  // kj body, or KJ_WORLD
         Frame frame;   // that kj body's frame at assembly
     };
@@ -71,8 +76,8 @@ private:
     struct TreeJoint {
         Motion motion;
         Vec3 pos = Vec3::Zero(), axis = Vec3::UnitZ();  // in the body frame
-        double ref = 0;                                  // rad or m
-        int32_t body = -1;                               // the kj body this joint moves
+        double ref = 0;                                 // rad or m
+        int32_t body = -1;                              // the kj body this joint moves
     };
     struct TreeBody {
         int parent = -1;  // index in tree_, -1 for the world
@@ -87,16 +92,21 @@ private:
 
     void read_compiler(const Element* e) {
         if (const char* a = e->Attribute("angle")) {
-            if (std::strcmp(a, "radian") == 0) degrees_ = false;
-            else if (std::strcmp(a, "degree") == 0) degrees_ = true;
-            else fail(e, std::string("angle=\"") + a + "\" is neither degree nor radian");
+            if (std::strcmp(a, "radian") == 0)
+                degrees_ = false;
+            else if (std::strcmp(a, "degree") == 0)
+                degrees_ = true;
+            else
+                fail(e, std::string("angle=\"") + a + "\" is neither degree nor radian");
         }
         if (const char* s = e->Attribute("eulerseq")) {
             euler_sequence_ = s;
-            if (euler_sequence_.size() != 3 || euler_sequence_.find_first_not_of("xyzXYZ") != std::string::npos) fail(e, "eulerseq must be three of xyzXYZ");
+            if (euler_sequence_.size() != 3 || euler_sequence_.find_first_not_of("xyzXYZ") != std::string::npos)
+                fail(e, "eulerseq must be three of xyzXYZ");
         }
         if (const char* a = e->Attribute("autolimits")) autolimits_ = std::strcmp(a, "true") == 0;
-        if (const char* c = e->Attribute("coordinate"); c && std::strcmp(c, "local") != 0) fail(e, "coordinate=\"global\" is not supported");
+        if (const char* c = e->Attribute("coordinate"); c && std::strcmp(c, "local") != 0)
+            fail(e, "coordinate=\"global\" is not supported");
     }
 
     // Default classes: each inherits its parent's joint attributes and overrides them.
@@ -114,7 +124,7 @@ private:
         }
     }
 
-    double angle(double value) const { return degrees_ ? value * M_PI / 180.0 : value; }
+    double angle(double value) const { return degrees_ ? value * std::numbers::pi / 180.0 : value; }
 
     Quat orientation(const Element* e) {
         int given = 0;
@@ -221,8 +231,10 @@ private:
             if (kind == "joint") {
                 const std::string cls = c->Attribute("class") ? c->Attribute("class") : child_class;
                 if (!joint_defaults_.count(cls) && cls != "main") fail(c, "class '" + cls + "' is not defined");
-                if (joint_attribute(c, cls, "type") == "free") free = true;
-                else joints.push_back(c);
+                if (joint_attribute(c, cls, "type") == "free")
+                    free = true;
+                else
+                    joints.push_back(c);
             }
         }
         if (free && !joints.empty()) fail(e, "a free body cannot have other joints");
@@ -243,8 +255,8 @@ private:
                 const bool last = k + 1 == joints.size();
                 const std::string link_name = last || !name ? std::string(name ? name : "") : std::string(name) + "#" + std::to_string(k);
                 const Placed next{add_body(link_name.empty() ? nullptr : link_name.c_str(), world, false, e), world};
-                tree_[tree_index].joints.push_back(
-                    add_body_joint(joints[k], joints[k]->Attribute("class") ? joints[k]->Attribute("class") : child_class, previous, next, world));
+                tree_[tree_index].joints.push_back(add_body_joint(
+                    joints[k], joints[k]->Attribute("class") ? joints[k]->Attribute("class") : child_class, previous, next, world));
                 previous = next;
             }
             placed = previous;
@@ -252,7 +264,8 @@ private:
         if (name) bodies_[name] = {placed, world};
         const int outer = current_parent_;
         current_parent_ = tree_index;
-        for (const Element* c = e->FirstChildElement("body"); c; c = c->NextSiblingElement("body")) read_body(c, placed, world, child_class);
+        for (const Element* c = e->FirstChildElement("body"); c; c = c->NextSiblingElement("body"))
+            read_body(c, placed, world, child_class);
         current_parent_ = outer;
     }
 
@@ -264,22 +277,26 @@ private:
         if (axis.norm() == 0) fail(j, "axis is zero");
         const Vec3 point = world.to_world(pos), world_axis = world.rotation * axis.normalized();
         int32_t kind = KJ_JOINT_REVOLUTE;
-        if (type == "slide") kind = KJ_JOINT_PRISMATIC;
-        else if (type == "ball") kind = KJ_JOINT_SPHERICAL;
-        else if (type != "hinge") fail(j, "type=\"" + type + "\" is not a joint type kinematic-joints knows (hinge, slide, ball, free)");
+        if (type == "slide")
+            kind = KJ_JOINT_PRISMATIC;
+        else if (type == "ball")
+            kind = KJ_JOINT_SPHERICAL;
+        else if (type != "hinge")
+            fail(j, "type=\"" + type + "\" is not a joint type kinematic-joints knows (hinge, slide, ball, free)");
         kj_joint_def def = joint_between(kind, parent, child, point, world_axis);
         const char* joint_name = j->Attribute("name");
         def.name = joint_name;
         if (kind == KJ_JOINT_SPHERICAL) def.axis_b = {0, 0, 0};
         // Values in the ABI's units: hinges in degrees, slides in mm.
-        const auto value = [&](double v) { return kind == KJ_JOINT_REVOLUTE ? angle(v) * 180.0 / M_PI : kMmPerM * v; };
+        const auto value = [&](double v) { return kind == KJ_JOINT_REVOLUTE ? angle(v) * 180.0 / std::numbers::pi : kMmPerM * v; };
         if (const std::string r = joint_attribute(j, cls, "ref"); !r.empty() && kind != KJ_JOINT_SPHERICAL) {
             def.value_at_assembly = value(numbers(j, "ref", r, 1)[0]);
         }
         const std::string range = joint_attribute(j, cls, "range"), limited = joint_attribute(j, cls, "limited");
         const bool use_range = !range.empty() && (limited == "true" || ((limited.empty() || limited == "auto") && autolimits_));
         if (use_range && kind == KJ_JOINT_SPHERICAL) {
-            note(j, std::string("the ball joint ") + (joint_name ? joint_name : "") + "'s cone limit (range) is not supported yet: imported without it");
+            note(j, std::string("the ball joint ") + (joint_name ? joint_name : "") +
+                        "'s cone limit (range) is not supported yet: imported without it");
         } else if (use_range) {
             const auto r = numbers(j, "range", range, 2);
             def.use_limits = 1;
@@ -287,8 +304,10 @@ private:
             def.upper_limit = value(r[1]);
         }
         add_joint(def, j);
-        TreeJoint tree_joint{kind == KJ_JOINT_REVOLUTE ? Motion::Hinge : kind == KJ_JOINT_PRISMATIC ? Motion::Slide : Motion::Ball, pos,
-                             axis.normalized(), 0.0, child.body};
+        TreeJoint tree_joint{kind == KJ_JOINT_REVOLUTE    ? Motion::Hinge
+                             : kind == KJ_JOINT_PRISMATIC ? Motion::Slide
+                                                          : Motion::Ball,
+                             pos, axis.normalized(), 0.0, child.body};
         if (const std::string r = joint_attribute(j, cls, "ref"); !r.empty() && kind != KJ_JOINT_SPHERICAL) {
             tree_joint.ref = kind == KJ_JOINT_REVOLUTE ? angle(numbers(j, "ref", r, 1)[0]) : numbers(j, "ref", r, 1)[0];
         }
@@ -318,7 +337,8 @@ private:
             Frame f = (body.parent < 0 ? Frame{} : world[body.parent]) * body.local;
             for (const TreeJoint& j : body.joints) {
                 if (j.motion == Motion::Free) {
-                    const auto v = take(7, {f.position.x(), f.position.y(), f.position.z(), f.rotation.w(), f.rotation.x(), f.rotation.y(), f.rotation.z()});
+                    const auto v = take(7, {f.position.x(), f.position.y(), f.position.z(), f.rotation.w(), f.rotation.x(), f.rotation.y(),
+                                            f.rotation.z()});
                     f = Frame{Vec3(v[0], v[1], v[2]), Quat(v[3], v[4], v[5], v[6]).normalized()};
                 } else if (j.motion == Motion::Slide) {
                     f.position += f.rotation * j.axis * (take(1, {j.ref})[0] - j.ref);
@@ -340,7 +360,8 @@ private:
             }
             world[b] = f;
         }
-        if (next < qpos.size()) fail(key, "qpos has " + std::to_string(qpos.size()) + " numbers, more than the model's " + std::to_string(next));
+        if (next < qpos.size())
+            fail(key, "qpos has " + std::to_string(qpos.size()) + " numbers, more than the model's " + std::to_string(next));
     }
 
     void read_equality(const Element* e) {

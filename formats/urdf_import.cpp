@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <numbers>
 #include <sstream>
 #include <vector>
 
@@ -14,7 +15,7 @@ namespace {
 
 using namespace xml;
 
-constexpr double kDegPerRad = 180.0 / M_PI;
+constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
 Vec3 triple(const Element* e, const char* attribute, const Vec3& fallback) {
     const char* text = e ? e->Attribute(attribute) : nullptr;
@@ -22,13 +23,15 @@ Vec3 triple(const Element* e, const char* attribute, const Vec3& fallback) {
     std::istringstream in(text);
     Vec3 v;
     std::string extra;
-    if (!(in >> v.x() >> v.y() >> v.z()) || (in >> extra) || !v.allFinite()) fail(e, std::string(attribute) + "=\"" + text + "\" needs 3 numbers");
+    if (!(in >> v.x() >> v.y() >> v.z()) || (in >> extra) || !v.allFinite())
+        fail(e, std::string(attribute) + "=\"" + text + "\" needs 3 numbers");
     return v;
 }
 
 // URDF's rpy: fixed-axis roll, pitch, yaw, so R = Rz(yaw) Ry(pitch) Rx(roll).
 Quat from_rpy(const Vec3& rpy) {
-    return Quat(Eigen::AngleAxisd(rpy.z(), Vec3::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Vec3::UnitY()) * Eigen::AngleAxisd(rpy.x(), Vec3::UnitX()));
+    return Quat(Eigen::AngleAxisd(rpy.z(), Vec3::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Vec3::UnitY()) *
+                Eigen::AngleAxisd(rpy.x(), Vec3::UnitX()));
 }
 
 Frame origin_of(const Element* e) {
@@ -62,7 +65,8 @@ public:
                 if (!links_.count(l)) fail(j, "no link is named '" + l + "'");
             }
             if (child == parent) fail(j, "joins link '" + child + "' to itself");
-            if (!parent_joint.emplace(child, j).second) fail(j, "link '" + child + "' has two parent joints: close loops with <loop_joint>");
+            if (!parent_joint.emplace(child, j).second)
+                fail(j, "link '" + child + "' has two parent joints: close loops with <loop_joint>");
             children_[parent].push_back(j);
         }
         int roots = 0;
@@ -162,9 +166,12 @@ private:
             return Visit{child, parent.placed, joint_frame};
         }
         int32_t kind = KJ_JOINT_REVOLUTE;
-        if (type == "prismatic") kind = KJ_JOINT_PRISMATIC;
-        else if (type == "floating") kind = -1;
-        else if (type != "revolute" && type != "continuous") fail(j, "type=\"" + type + "\" is not supported (revolute, continuous, prismatic, fixed, floating)");
+        if (type == "prismatic")
+            kind = KJ_JOINT_PRISMATIC;
+        else if (type == "floating")
+            kind = -1;
+        else if (type != "revolute" && type != "continuous")
+            fail(j, "type=\"" + type + "\" is not supported (revolute, continuous, prismatic, fixed, floating)");
         double lower = 0, upper = 0, start = 0;
         const Element* limit = j->FirstChildElement("limit");
         const bool limited = type != "continuous" && kind >= 0 && limit && limit->Attribute("lower") && limit->Attribute("upper");
@@ -182,7 +189,8 @@ private:
         const Placed child_placed{add_body(child_name, child_world, false, j), child_world};
         places_[child] = LinkPlace{child_placed, child_world};
         if (kind >= 0) {
-            kj_joint_def def = joint_def(kind, places_[parent.link], origin_of(j).position, origin_of(j).rotation * axis, places_[child], Vec3::Zero(), axis);
+            kj_joint_def def = joint_def(kind, places_[parent.link], origin_of(j).position, origin_of(j).rotation * axis, places_[child],
+                                         Vec3::Zero(), axis);
             def.name = j->Attribute("name");
             const double unit = kind == KJ_JOINT_REVOLUTE ? kDegPerRad : kMmPerM;
             def.value_at_assembly = start * unit;
@@ -198,7 +206,8 @@ private:
     // frame F2 (on link2), whose origins coincide.
     void add_loop_joint(const Element* j) {
         const char* type = j->Attribute("type");
-        if (!type || (std::strcmp(type, "continuous") != 0 && std::strcmp(type, "revolute") != 0)) fail(j, "a loop joint must be continuous");
+        if (!type || (std::strcmp(type, "continuous") != 0 && std::strcmp(type, "revolute") != 0))
+            fail(j, "a loop joint must be continuous");
         Vec3 axis = triple(j->FirstChildElement("axis"), "xyz", Vec3::UnitX());
         if (axis.norm() == 0) fail(j, "axis is zero");
         axis.normalize();
@@ -208,7 +217,8 @@ private:
         const LinkPlace& a = place(l1);
         const LinkPlace& b = place(l2);
         const Quat r1 = from_rpy(triple(l1, "rpy", Vec3::Zero())), r2 = from_rpy(triple(l2, "rpy", Vec3::Zero()));
-        kj_joint_def def = joint_def(KJ_JOINT_REVOLUTE, a, triple(l1, "xyz", Vec3::Zero()), r1 * axis, b, triple(l2, "xyz", Vec3::Zero()), r2 * axis);
+        kj_joint_def def =
+            joint_def(KJ_JOINT_REVOLUTE, a, triple(l1, "xyz", Vec3::Zero()), r1 * axis, b, triple(l2, "xyz", Vec3::Zero()), r2 * axis);
         def.name = j->Attribute("name");
         call(kj_mechanism_add_joint(m_, &def, nullptr), j);
     }

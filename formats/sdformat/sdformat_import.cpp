@@ -17,6 +17,7 @@
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <numbers>
 #include <numeric>
 #include <sstream>
 #include <stdexcept>
@@ -30,7 +31,7 @@ using Pose = ignition::math::Pose3d;
 using Vector = ignition::math::Vector3d;
 
 constexpr double kMmPerM = 1000.0;
-constexpr double kDegPerRad = 180.0 / M_PI;
+constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 constexpr double kUnlimited = 1e15;  // libsdformat's default limits are +-1e16
 
 std::string describe(const sdf::Errors& errors) {

@@ -1,6 +1,8 @@
 // Revolute: point coincidence and two axis-alignment rows; value = rotation of B about the axis.
 #include "rows.hpp"
 
+#include <numbers>
+
 namespace kj {
 namespace {
 
@@ -48,7 +50,7 @@ extern const JointTypeOps kRevoluteOps{.name = "revolute",
                                        .structural_rows = 5,
                                        .coordinate_count = 1,
                                        .drivable = true,
-                                       .coordinate = {{"angle", Quantity::Angle, M_PI}},
+                                       .coordinate = {{"angle", Quantity::Angle, std::numbers::pi}},
                                        .value_quantity = Quantity::Angle,
                                        .value_wraps = true,
                                        .uses_axis_a = true,

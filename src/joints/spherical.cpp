@@ -1,6 +1,8 @@
 // Spherical: point coincidence only; coordinates = rotation vector of B relative to A since assembly.
 #include "rows.hpp"
 
+#include <numbers>
+
 namespace kj {
 namespace {
 
@@ -42,9 +44,9 @@ extern const JointTypeOps kSphericalOps{.name = "spherical",
                                         .structural_rows = 3,
                                         .coordinate_count = 3,
                                         .drivable = false,
-                                        .coordinate = {{"rotation_x", Quantity::Angle, 0.5 * M_PI},
-                                                       {"rotation_y", Quantity::Angle, 0.5 * M_PI},
-                                                       {"rotation_z", Quantity::Angle, 0.5 * M_PI}},
+                                        .coordinate = {{"rotation_x", Quantity::Angle, 0.5 * std::numbers::pi},
+                                                       {"rotation_y", Quantity::Angle, 0.5 * std::numbers::pi},
+                                                       {"rotation_z", Quantity::Angle, 0.5 * std::numbers::pi}},
                                         .value_quantity = Quantity::Angle,
                                         .value_wraps = false,
                                         .uses_axis_a = false,

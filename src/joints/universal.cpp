@@ -1,6 +1,8 @@
 // Universal: point coincidence and the cross row keeping axis A (on A) perpendicular to axis B (on B).
 #include "rows.hpp"
 
+#include <numbers>
+
 namespace kj {
 namespace {
 
@@ -51,22 +53,23 @@ Quat aligned_rotation(const JointGeometry& g, const Frame& a, const Frame& b, bo
 
 }  // namespace
 
-extern const JointTypeOps kUniversalOps{.name = "universal",
-                                        .structural_rows = 4,
-                                        .coordinate_count = 2,
-                                        .drivable = false,
-                                        .coordinate = {{"angle_a", Quantity::Angle, M_PI}, {"angle_b", Quantity::Angle, M_PI}},
-                                        .value_quantity = Quantity::Angle,
-                                        .value_wraps = false,
-                                        .uses_axis_a = true,
-                                        .axis_b_role = "axis_b (the universal joint's secondary axis)",
-                                        .freeze = freeze,
-                                        .structure = structure,
-                                        .value_row = nullptr,
-                                        .coordinates = coordinates,
-                                        .primary_value = first_coordinate,
-                                        .motion_axes = motion_axes,
-                                        .rotation_vector_coordinates = false,
-                                        .aligned_rotation = aligned_rotation};
+extern const JointTypeOps kUniversalOps{
+    .name = "universal",
+    .structural_rows = 4,
+    .coordinate_count = 2,
+    .drivable = false,
+    .coordinate = {{"angle_a", Quantity::Angle, std::numbers::pi}, {"angle_b", Quantity::Angle, std::numbers::pi}},
+    .value_quantity = Quantity::Angle,
+    .value_wraps = false,
+    .uses_axis_a = true,
+    .axis_b_role = "axis_b (the universal joint's secondary axis)",
+    .freeze = freeze,
+    .structure = structure,
+    .value_row = nullptr,
+    .coordinates = coordinates,
+    .primary_value = first_coordinate,
+    .motion_axes = motion_axes,
+    .rotation_vector_coordinates = false,
+    .aligned_rotation = aligned_rotation};
 
 }  // namespace kj

@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 
 #include <cmath>
+#include <numbers>
 
 namespace kj {
 
@@ -55,7 +56,7 @@ inline void perpendicular_basis(const Vec3& axis, Vec3& u1, Vec3& u2) {
     u2 = axis.cross(u1);
 }
 
-inline double wrap_angle(double a) { return std::remainder(a, 2.0 * M_PI); }
+inline double wrap_angle(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
 
 inline bool all_finite(const Vec3& v) { return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()); }
 

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace kj {
 
@@ -265,7 +266,7 @@ void Mechanism::set_settings(const SolverSettings& s) {
     if (!std::isfinite(s.length_scale_mm) || s.length_scale_mm < 0.0 || s.length_scale_mm > kMaxMagnitude) {
         fail(ErrorCode::InvalidArgument, "length_scale_mm must be in 0 .. 1e+09 (0 = automatic)");
     }
-    if (!(s.max_drive_step_rad >= kMinDriveStepRad * (1.0 - 1e-12) && s.max_drive_step_rad <= 2.0 * M_PI)) {
+    if (!(s.max_drive_step_rad >= kMinDriveStepRad * (1.0 - 1e-12) && s.max_drive_step_rad <= 2.0 * std::numbers::pi)) {
         fail(ErrorCode::InvalidArgument, "max_drive_step_deg must be in 0.001 .. 360");
     }
     if (!(s.max_drive_step_mm == 0.0 || (s.max_drive_step_mm >= kMinDriveStepMm && s.max_drive_step_mm <= kMaxMagnitude))) {
