@@ -1,6 +1,8 @@
 // Building a mechanism: bodies, joints, drives, limits and settings.
 #include "convert.hpp"
 
+#include "../src/model/error.hpp"
+
 using namespace kj;
 using namespace kj::api;
 
@@ -120,14 +122,14 @@ KJ_API kj_status kj_mechanism_set_drive_values(kj_mechanism_id mechanism, const 
         if (count == 0) return;
         require_pointer(joints, "joints");
         require_pointer(values, "values");
-        // Check every entry before changing any.
+        // Check every entry before changing any: the checks set_drive makes, the entry named.
         for (int32_t k = 0; k < count; ++k) {
-            require_joint_index(m, joints[k]);
-            if (!std::isfinite(values[k])) throw ApiError(KJ_ERROR_INVALID_ARGUMENT, "values[" + std::to_string(k) + "] is not finite");
-            if (!joint_type_ops(m.joints()[joints[k]].spec.type).drivable) {
-                throw ApiError(KJ_ERROR_INVALID_STATE, "joints[" + std::to_string(k) + "] is not a revolute or prismatic joint");
+            try {
+                require_joint_index(m, joints[k]);
+                m.check_drive(joints[k], values[k] / value_unit(m.joints()[joints[k]].spec.type));
+            } catch (const Error& error) {
+                throw Error(error.code(), "entry " + std::to_string(k) + ": " + error.what());
             }
-            m.check_drive(joints[k], values[k] / value_unit(m.joints()[joints[k]].spec.type));  // the range, before any is set
         }
         for (int32_t k = 0; k < count; ++k) {
             m.set_drive(joints[k], values[k] / value_unit(m.joints()[joints[k]].spec.type));
