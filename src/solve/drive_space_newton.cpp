@@ -151,7 +151,7 @@ private:
         return (descent > 0.0 && value >= joint.spec.upper_limit - slack) || (descent < 0.0 && value <= joint.spec.lower_limit + slack);
     }
 
-    double within_limits(int j, double value) const {
+    double clamped_into_limits(int j, double value) const {
         const Joint& joint = m_.joints()[j];
         return joint.spec.use_limits ? std::clamp(value, joint.spec.lower_limit, joint.spec.upper_limit) : value;
     }
@@ -164,7 +164,8 @@ private:
         for (int halving = 0; halving <= kMaxStepHalvings; ++halving, fraction *= 0.5) {
             for (size_t i = 0; i < active_.size(); ++i) {
                 const int j = active_[i];
-                ws_.step_target[j] = within_limits(j, ws_.pass_start_values[j] + fraction * ws_.drive_step(static_cast<Eigen::Index>(i)));
+                ws_.step_target[j] =
+                    clamped_into_limits(j, ws_.pass_start_values[j] + fraction * ws_.drive_step(static_cast<Eigen::Index>(i)));
             }
             const PhaseResult trial = phase_.run(Phase::InverseCorrector);
             if (trial.structure_met && trial.drives_met && trial.norms.target < norms.target) {
