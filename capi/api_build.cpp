@@ -24,11 +24,10 @@ JointSpec joint_spec_from(const kj_joint_def& def) {
     spec.anchor_b = to_core(def.anchor_b);
     spec.axis_a = to_core(def.axis_a);
     spec.axis_b = to_core(def.axis_b);
-    const double unit = value_unit(spec.type);
     spec.use_limits = def.use_limits != 0;
-    spec.lower_limit = def.lower_limit / unit;
-    spec.upper_limit = def.upper_limit / unit;
-    spec.value_at_assembly = def.value_at_assembly / unit;
+    spec.lower_limit = def.lower_limit;
+    spec.upper_limit = def.upper_limit;
+    spec.value_at_assembly = def.value_at_assembly;
     return spec;
 }
 
@@ -49,9 +48,7 @@ KJ_API kj_status kj_body_def_init(kj_body_def* def, uint32_t struct_size) {
 KJ_API kj_status kj_mechanism_add_body(kj_mechanism_id mechanism, const kj_body_def* def, int32_t* out_body) {
     return guarded(__func__, [&] {
         require_initialised(def, kBodyDefCookie, "def");
-        Entry& e = lookup(mechanism);
-        const int body = e.mechanism.add_body(name_of(def->name), to_core(def->pose), def->fixed != 0);
-        e.definition.assembled_poses.push_back(def->pose);
+        const int body = lookup(mechanism).mechanism.add_body(name_of(def->name), to_core(def->pose), def->fixed != 0);
         if (out_body) *out_body = body;
     });
 }
@@ -83,10 +80,41 @@ KJ_API kj_status kj_mechanism_add_joint(kj_mechanism_id mechanism, const kj_join
     return guarded(__func__, [&] {
         require_initialised(def, kJointDefCookie, "def");
         const JointSpec spec = joint_spec_from(*def);
-        Entry& e = lookup(mechanism);
-        const int joint = e.mechanism.add_joint(spec);
-        e.definition.joints.push_back(ApiJointValues{def->lower_limit, def->upper_limit, def->value_at_assembly, 0.0});
+        const int joint = lookup(mechanism).mechanism.add_joint(spec);
         if (out_joint) *out_joint = joint;
+    });
+}
+
+KJ_API kj_status kj_mechanism_get_body_def(kj_mechanism_id mechanism, int32_t body, kj_body_def* out_def) {
+    return guarded(__func__, [&] {
+        require_initialised(out_def, kBodyDefCookie, "out_def");
+        const Mechanism& m = lookup(mechanism).mechanism;
+        require_body_index(m, body);
+        const Body& b = m.bodies()[body];
+        out_def->name = b.name.c_str();
+        out_def->pose = to_abi(b.assembled_pose);
+        out_def->fixed = b.fixed ? 1 : 0;
+    });
+}
+
+KJ_API kj_status kj_mechanism_get_joint_def(kj_mechanism_id mechanism, int32_t joint, kj_joint_def* out_def) {
+    return guarded(__func__, [&] {
+        require_initialised(out_def, kJointDefCookie, "out_def");
+        const Mechanism& m = lookup(mechanism).mechanism;
+        require_joint_index(m, joint);
+        const JointSpec& spec = m.joints()[joint].spec;
+        out_def->name = spec.name.c_str();
+        out_def->type = static_cast<int32_t>(spec.type);
+        out_def->body_a = spec.body_a;
+        out_def->body_b = spec.body_b;
+        out_def->use_limits = spec.use_limits ? 1 : 0;
+        out_def->anchor_a = to_abi(spec.anchor_a);
+        out_def->anchor_b = to_abi(spec.anchor_b);
+        out_def->axis_a = to_abi(spec.axis_a);
+        out_def->axis_b = to_abi(spec.axis_b);
+        out_def->lower_limit = spec.lower_limit;
+        out_def->upper_limit = spec.upper_limit;
+        out_def->value_at_assembly = spec.value_at_assembly;
     });
 }
 
@@ -102,11 +130,7 @@ KJ_API kj_status kj_mechanism_find_joint(kj_mechanism_id mechanism, const char* 
 
 KJ_API kj_status kj_joint_set_drive(kj_mechanism_id mechanism, int32_t joint, double value) {
     return guarded(__func__, [&] {
-        Entry& e = lookup(mechanism);
-        Mechanism& m = e.mechanism;
-        require_joint_index(m, joint);
-        m.set_drive(joint, value / value_unit(m.joints()[joint].spec.type));
-        e.definition.joints[joint].drive_request = value;
+        lookup(mechanism).mechanism.set_drive(joint, value);
     });
 }
 
@@ -116,8 +140,7 @@ KJ_API kj_status kj_joint_clear_drive(kj_mechanism_id mechanism, int32_t joint) 
 
 KJ_API kj_status kj_mechanism_set_drive_values(kj_mechanism_id mechanism, const int32_t* joints, const double* values, int32_t count) {
     return guarded(__func__, [&] {
-        Entry& e = lookup(mechanism);
-        Mechanism& m = e.mechanism;
+        Mechanism& m = lookup(mechanism).mechanism;
         if (count < 0) throw ApiError(KJ_ERROR_INVALID_ARGUMENT, "count is negative");
         if (count == 0) return;
         require_pointer(joints, "joints");
@@ -125,28 +148,18 @@ KJ_API kj_status kj_mechanism_set_drive_values(kj_mechanism_id mechanism, const 
         // Check every entry before changing any: the checks set_drive makes, the entry named.
         for (int32_t k = 0; k < count; ++k) {
             try {
-                require_joint_index(m, joints[k]);
-                m.check_drive(joints[k], values[k] / value_unit(m.joints()[joints[k]].spec.type));
+                m.check_drive(joints[k], values[k]);
             } catch (const Error& error) {
                 throw Error(error.code(), "entry " + std::to_string(k) + ": " + error.what());
             }
         }
-        for (int32_t k = 0; k < count; ++k) {
-            m.set_drive(joints[k], values[k] / value_unit(m.joints()[joints[k]].spec.type));
-            e.definition.joints[joints[k]].drive_request = values[k];
-        }
+        for (int32_t k = 0; k < count; ++k) m.set_drive(joints[k], values[k]);
     });
 }
 
 KJ_API kj_status kj_joint_set_limits(kj_mechanism_id mechanism, int32_t joint, int32_t use_limits, double lower, double upper) {
     return guarded(__func__, [&] {
-        Entry& e = lookup(mechanism);
-        Mechanism& m = e.mechanism;
-        require_joint_index(m, joint);
-        const double unit = value_unit(m.joints()[joint].spec.type);
-        m.set_limits(joint, use_limits != 0, lower / unit, upper / unit);
-        e.definition.joints[joint].lower_limit = lower;
-        e.definition.joints[joint].upper_limit = upper;
+        lookup(mechanism).mechanism.set_limits(joint, use_limits != 0, lower, upper);
     });
 }
 
@@ -162,7 +175,7 @@ KJ_API kj_status kj_solver_settings_init(kj_solver_settings* settings, uint32_t 
         settings->damping = d.damping;
         settings->tolerance_mm = d.tolerance_mm;
         settings->length_scale_mm = d.length_scale_mm;
-        settings->max_drive_step_deg = d.max_drive_step_rad * kDegPerRad;
+        settings->max_drive_step_deg = d.max_drive_step_deg;
         settings->max_drive_step_mm = d.max_drive_step_mm;
         settings->use_dense_backend = d.use_dense_backend ? 1 : 0;
     });
@@ -171,19 +184,16 @@ KJ_API kj_status kj_solver_settings_init(kj_solver_settings* settings, uint32_t 
 KJ_API kj_status kj_mechanism_set_solver_settings(kj_mechanism_id mechanism, const kj_solver_settings* settings) {
     return guarded(__func__, [&] {
         require_initialised(settings, kSettingsCookie, "settings");
-        Entry& e = lookup(mechanism);
-        Mechanism& m = e.mechanism;
         SolverSettings s;
         s.max_iterations = settings->max_iterations;
         s.max_substeps = settings->max_substeps;
         s.damping = settings->damping;
         s.tolerance_mm = settings->tolerance_mm;
         s.length_scale_mm = settings->length_scale_mm;
-        s.max_drive_step_rad = settings->max_drive_step_deg / kDegPerRad;
+        s.max_drive_step_deg = settings->max_drive_step_deg;
         s.max_drive_step_mm = settings->max_drive_step_mm;
         s.use_dense_backend = settings->use_dense_backend != 0;
-        m.set_settings(s);
-        e.definition.max_drive_step_deg = settings->max_drive_step_deg;
+        lookup(mechanism).mechanism.set_settings(s);
     });
 }
 
@@ -198,8 +208,7 @@ KJ_API kj_status kj_mechanism_get_solver_settings(kj_mechanism_id mechanism, kj_
         out.damping = s.damping;
         out.tolerance_mm = s.tolerance_mm;
         out.length_scale_mm = s.length_scale_mm;
-        const double given = lookup(mechanism).definition.max_drive_step_deg;
-        out.max_drive_step_deg = given >= 0 ? abi_value(given, s.max_drive_step_rad, kDegPerRad) : s.max_drive_step_rad * kDegPerRad;
+        out.max_drive_step_deg = s.max_drive_step_deg;
         out.max_drive_step_mm = s.max_drive_step_mm;
         out.use_dense_backend = s.use_dense_backend ? 1 : 0;
         *out_settings = out;

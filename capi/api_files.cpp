@@ -78,7 +78,7 @@ KJ_API kj_status kj_mechanism_import_sdformat(const char* text, size_t length, k
 KJ_API kj_status kj_mechanism_save_json(kj_mechanism_id mechanism, char* buffer, size_t capacity, size_t* out_needed) {
     return guarded(__func__, [&] {
         require_pointer(out_needed, "out_needed");
-        const std::string text = save_json(lookup(mechanism));
+        const std::string text = save_json(mechanism);
         *out_needed = text.size() + 1;
         if (capacity < text.size() + 1) {
             throw ApiError(KJ_ERROR_CAPACITY, "the buffer holds " + std::to_string(capacity) + " bytes, the text needs " +

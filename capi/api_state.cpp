@@ -15,7 +15,7 @@ namespace {
 int coordinates_in_abi_units(const Mechanism& m, int joint, double out[3]) {
     const int count = m.joint_coordinates(joint, out);
     const JointTypeOps& ops = joint_type_ops(m.joints()[joint].spec.type);
-    for (int k = 0; k < count; ++k) out[k] *= abi_unit(ops.coordinate[k].quantity);
+    for (int k = 0; k < count; ++k) out[k] *= caller_unit(ops.coordinate[k].quantity);
     return count;
 }
 
@@ -188,7 +188,7 @@ KJ_API kj_status kj_joint_get_state(kj_mechanism_id mechanism, int32_t joint, kj
         s.drive_clamped = j.state.drive_clamped ? 1 : 0;
         s.limit_active = j.state.limit_active ? 1 : 0;
         s.value = value_in_abi_units(m, joint);
-        s.drive_request = j.state.drive_request * unit;
+        s.drive_request = j.state.drive_request_as_given;
         s.drive_target = j.state.drive_target * unit;
         s.coordinate_count = coordinates_in_abi_units(m, joint, s.coordinates);
         *out_state = s;

@@ -1,4 +1,5 @@
-// Between the ABI's structs and units (mm, degrees) and the core's (mm, radians).
+// Between the ABI's structs and the core's. The model takes the ABI's units (mm, degrees) as given;
+// the core's readouts (rad or mm) convert with caller_unit and value_unit (src/model/units.hpp).
 #pragma once
 
 #include "../src/joints/joint_type.hpp"
@@ -15,19 +16,12 @@ constexpr uint32_t kBodyDefCookie = 0x4b4a4244u;   // "KJBD"
 constexpr uint32_t kJointDefCookie = 0x4b4a4a44u;  // "KJJD"
 constexpr uint32_t kSettingsCookie = 0x4b4a5353u;  // "KJSS"
 
-constexpr double kDegPerRad = 180.0 / std::numbers::pi;
-
 inline Vec3 to_core(const kj_vec3& v) { return Vec3(v.x, v.y, v.z); }
 inline kj_vec3 to_abi(const Vec3& v) { return kj_vec3{v.x(), v.y(), v.z()}; }
 inline Pose to_core(const kj_pose& p) { return Pose{to_core(p.position), Quat(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z)}; }
 inline kj_pose to_abi(const Pose& p) {
     return kj_pose{to_abi(p.position), kj_quat{p.rotation.x(), p.rotation.y(), p.rotation.z(), p.rotation.w()}};
 }
-
-// ABI units per core unit: degrees per radian for angles, 1 for lengths (mm in both).
-inline double abi_unit(Quantity quantity) { return quantity == Quantity::Angle ? kDegPerRad : 1.0; }
-// ... of a joint's primary value, and so of its drive, limits and value at assembly.
-inline double value_unit(JointType type) { return abi_unit(joint_type_ops(type).value_quantity); }
 
 template <class Def>
 void require_initialised(const Def* def, uint32_t cookie, const char* name) {

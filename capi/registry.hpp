@@ -3,7 +3,6 @@
 
 #include "../src/model/mechanism.hpp"
 #include "../src/analysis/validation.hpp"
-#include "definition.hpp"
 
 #include <atomic>
 #include <cstdint>
@@ -17,7 +16,6 @@ struct Entry {
     std::atomic<int> users{0};  // calls in flight that looked it up (see lookup)
     Mechanism mechanism;
     std::vector<ValidationMessage> messages;  // from the last validation
-    Definition definition;                    // the values as given, for saving
 };
 
 // Slots with generations: an id is (generation << 32) | (slot + 1). Not thread-safe by itself; the

@@ -1,12 +1,14 @@
 #include "json_format.hpp"
 
-#include "../capi/convert.hpp"
+#include "../capi/guard.hpp"
+#include "../src/joints/joint_type.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <initializer_list>
 #include <string>
+#include <vector>
 
 namespace kj::api {
 
@@ -227,18 +229,18 @@ void read_joints(const json& root, kj_mechanism_id m, double mm, double deg) {
         r.numbers("axis_a", &def.axis_a.x, 3, 1.0);
         r.numbers("axis_b", &def.axis_b.x, 3, 1.0);
         const bool angle = joint_type_ops(static_cast<JointType>(def.type)).value_quantity == Quantity::Angle;
-        const double value_unit = angle ? deg : mm;  // file unit to the ABI's
+        const double file_unit = angle ? deg : mm;  // file unit to the ABI's
         if (r.has("limits")) {
             double limits[2] = {0, 0};
-            r.numbers("limits", limits, 2, value_unit);
+            r.numbers("limits", limits, 2, file_unit);
             def.use_limits = 1;
             def.lower_limit = limits[0];
             def.upper_limit = limits[1];
         }
-        def.value_at_assembly = r.number("value_at_assembly", 0.0, value_unit);
+        def.value_at_assembly = r.number("value_at_assembly", 0.0, file_unit);
         int32_t joint = -1;
         call(kj_mechanism_add_joint(m, &def, &joint), where);
-        if (r.has("drive")) call(kj_joint_set_drive(m, joint, r.number("drive", 0.0, value_unit)), r.at("drive"));
+        if (r.has("drive")) call(kj_joint_set_drive(m, joint, r.number("drive", 0.0, file_unit)), r.at("drive"));
     }
 }
 
@@ -290,65 +292,89 @@ void load_json(std::string_view text, kj_mechanism_id m) {
     read_joints(root, m, mm, deg);
 }
 
-std::string save_json(const Entry& e) {
-    const Mechanism& m = e.mechanism;
+namespace {
+
+// A kj_* call made while saving: it cannot fail on a live mechanism, and says why if it does.
+void require_ok(kj_status status) {
+    if (status != KJ_OK) throw ApiError(status, kj_last_error_message());
+}
+
+ordered saved_settings(kj_mechanism_id m) {
+    kj_solver_settings s;
+    kj_solver_settings_init(&s, sizeof s);
+    require_ok(kj_mechanism_get_solver_settings(m, &s));
+    return {{"max_iterations", s.max_iterations},
+            {"max_substeps", s.max_substeps},
+            {"damping", s.damping},
+            {"tolerance_mm", s.tolerance_mm},
+            {"length_scale_mm", s.length_scale_mm},
+            {"max_drive_step_deg", s.max_drive_step_deg},
+            {"max_drive_step_mm", s.max_drive_step_mm},
+            {"use_dense_backend", s.use_dense_backend != 0}};
+}
+
+// Bodies are referred to by name where they have one, else by index.
+ordered saved_bodies(kj_mechanism_id m, std::vector<ordered>& references) {
+    int32_t count = 0;
+    require_ok(kj_mechanism_body_count(m, &count));
+    ordered bodies = ordered::array();
+    for (int32_t b = 0; b < count; ++b) {
+        kj_body_def def;
+        kj_body_def_init(&def, sizeof def);
+        require_ok(kj_mechanism_get_body_def(m, b, &def));
+        const std::string name = def.name;
+        references.push_back(name.empty() ? ordered(b) : ordered(name));
+        ordered out;
+        if (!name.empty()) out["name"] = name;
+        if (def.fixed) out["fixed"] = true;
+        out["position"] = vec(def.pose.position);
+        out["rotation"] = ordered::array({def.pose.rotation.x, def.pose.rotation.y, def.pose.rotation.z, def.pose.rotation.w});
+        bodies.push_back(out);
+    }
+    return bodies;
+}
+
+ordered saved_joints(kj_mechanism_id m, const std::vector<ordered>& references) {
+    auto body_ref = [&](int32_t body) -> ordered { return body == KJ_WORLD ? ordered(nullptr) : references[body]; };
+    int32_t count = 0;
+    require_ok(kj_mechanism_joint_count(m, &count));
+    ordered joints = ordered::array();
+    for (int32_t j = 0; j < count; ++j) {
+        kj_joint_def def;
+        kj_joint_def_init(&def, sizeof def);
+        require_ok(kj_mechanism_get_joint_def(m, j, &def));
+        kj_joint_state state;
+        require_ok(kj_joint_get_state(m, j, &state));
+        const char* type_name = "";
+        require_ok(kj_joint_type_name(def.type, &type_name));
+        ordered out;
+        if (def.name[0] != '\0') out["name"] = def.name;
+        out["type"] = type_name;
+        out["body_a"] = body_ref(def.body_a);
+        out["body_b"] = body_ref(def.body_b);
+        out["anchor_a"] = vec(def.anchor_a);
+        out["anchor_b"] = vec(def.anchor_b);
+        if (joint_type_ops(static_cast<JointType>(def.type)).uses_axis_a) out["axis_a"] = vec(def.axis_a);
+        if (def.axis_b.x != 0.0 || def.axis_b.y != 0.0 || def.axis_b.z != 0.0) out["axis_b"] = vec(def.axis_b);
+        if (def.use_limits) out["limits"] = ordered::array({def.lower_limit, def.upper_limit});
+        if (def.value_at_assembly != 0.0) out["value_at_assembly"] = def.value_at_assembly;
+        if (state.driven) out["drive"] = state.drive_request;
+        joints.push_back(out);
+    }
+    return joints;
+}
+
+}  // namespace
+
+std::string save_json(kj_mechanism_id m) {
     ordered root;
     root["format"] = kFormatName;
     root["version"] = kFormatVersion;
     root["units"] = {{"length", "mm"}, {"angle", "deg"}};
-    kj_solver_settings s;
-    kj_solver_settings_init(&s, sizeof s);
-    const SolverSettings& core = m.settings();
-    const double step_deg = e.definition.max_drive_step_deg >= 0
-                                ? abi_value(e.definition.max_drive_step_deg, core.max_drive_step_rad, kDegPerRad)
-                                : shortest_abi_value(core.max_drive_step_rad, kDegPerRad);
-    root["solver"] = {
-        {"max_iterations", core.max_iterations},       {"max_substeps", core.max_substeps},          {"damping", core.damping},
-        {"tolerance_mm", core.tolerance_mm},           {"length_scale_mm", core.length_scale_mm},    {"max_drive_step_deg", step_deg},
-        {"max_drive_step_mm", core.max_drive_step_mm}, {"use_dense_backend", core.use_dense_backend}};
-    ordered bodies = ordered::array();
-    for (size_t b = 0; b < m.bodies().size(); ++b) {
-        const Body& body = m.bodies()[b];
-        const kj_pose& pose = e.definition.assembled_poses[b];
-        ordered out;
-        if (!body.name.empty()) out["name"] = body.name;
-        if (body.fixed) out["fixed"] = true;
-        out["position"] = vec(pose.position);
-        out["rotation"] = ordered::array({pose.rotation.x, pose.rotation.y, pose.rotation.z, pose.rotation.w});
-        bodies.push_back(out);
-    }
-    root["bodies"] = bodies;
-    auto body_ref = [&](int body) -> ordered {
-        if (body == kGround) return nullptr;
-        const std::string& name = m.bodies()[body].name;
-        return name.empty() ? ordered(body) : ordered(name);
-    };
-    ordered joints = ordered::array();
-    for (size_t j = 0; j < m.joints().size(); ++j) {
-        const Joint& joint = m.joints()[j];
-        const JointSpec& spec = joint.spec;
-        const ApiJointValues& given = e.definition.joints[j];
-        const double unit = value_unit(spec.type);
-        ordered out;
-        if (!spec.name.empty()) out["name"] = spec.name;
-        const JointTypeOps& ops = joint_type_ops(spec.type);
-        out["type"] = ops.name;
-        out["body_a"] = body_ref(spec.body_a);
-        out["body_b"] = body_ref(spec.body_b);
-        out["anchor_a"] = vec(to_abi(spec.anchor_a));
-        out["anchor_b"] = vec(to_abi(spec.anchor_b));
-        if (ops.uses_axis_a) out["axis_a"] = vec(to_abi(spec.axis_a));
-        if (!spec.axis_b.isZero(0.0)) out["axis_b"] = vec(to_abi(spec.axis_b));
-        if (spec.use_limits) {
-            out["limits"] = ordered::array(
-                {abi_value(given.lower_limit, spec.lower_limit, unit), abi_value(given.upper_limit, spec.upper_limit, unit)});
-        }
-        const double assembly = abi_value(given.value_at_assembly, spec.value_at_assembly, unit);
-        if (assembly != 0.0) out["value_at_assembly"] = assembly;
-        if (joint.state.driven) out["drive"] = abi_value(given.drive_request, joint.state.drive_request, unit);
-        joints.push_back(out);
-    }
-    root["joints"] = joints;
+    root["solver"] = saved_settings(m);
+    std::vector<ordered> references;
+    root["bodies"] = saved_bodies(m, references);
+    root["joints"] = saved_joints(m, references);
     std::string text;
     write(root, 0, text);
     return text;

@@ -390,6 +390,13 @@ KJ_API kj_status kj_shutdown(void);
    type gives KJ_ERROR_INVALID_ARGUMENT and leaves *out_name alone. */
 KJ_API kj_status kj_joint_type_name(int32_t type, const char** out_name);
 
+/* ---- Definitions, read back ---------------------------------------------------------------- */
+/* A body's or a joint's definition as the caller gave it (limits and `fixed` as last set), written
+   into a def prepared by its _init function, so that it can be added to another mechanism as is.
+   `name` points into the mechanism: valid until the mechanism gains a body or joint, or is destroyed. */
+KJ_API kj_status kj_mechanism_get_body_def(kj_mechanism_id mechanism, int32_t body, kj_body_def* out_def);
+KJ_API kj_status kj_mechanism_get_joint_def(kj_mechanism_id mechanism, int32_t joint, kj_joint_def* out_def);
+
 #ifdef __cplusplus
 }
 #endif

@@ -8,7 +8,7 @@ namespace kj::assembly {
 
 double clamped_drive_target(const Joint& joint) {
     const double request = joint.state.drive_request;
-    return joint.spec.use_limits ? std::clamp(request, joint.spec.lower_limit, joint.spec.upper_limit) : request;
+    return joint.spec.use_limits ? std::clamp(request, joint.limits.lower, joint.limits.upper) : request;
 }
 
 namespace {
@@ -108,8 +108,8 @@ Coordinate make_coordinate(const Mechanism& m, const Joint& joint, int joint_ind
     c.sample_lower = c.value - reach;
     c.sample_upper = c.value + reach;
     if (ops.drivable && joint.spec.use_limits) {
-        c.lower = c.sample_lower = joint.spec.lower_limit;
-        c.upper = c.sample_upper = joint.spec.upper_limit;
+        c.lower = c.sample_lower = joint.limits.lower;
+        c.upper = c.sample_upper = joint.limits.upper;
     }
     c.locked = ops.drivable && joint.state.driven;
     if (c.locked) c.held_value = clamped_drive_target(joint);
@@ -274,7 +274,7 @@ void evaluate_group(const Mechanism& m, const Topology& t, const Group& group, d
             ops.value_row(joint.geometry, fa, fb, length_scale, value_row);
             const double value = m.joint_value(j);
             const double goal =
-                joint.state.driven ? clamped_drive_target(joint) : std::clamp(value, joint.spec.lower_limit, joint.spec.upper_limit);
+                joint.state.driven ? clamped_drive_target(joint) : std::clamp(value, joint.limits.lower, joint.limits.upper);
             const int k = block.count++;
             block.residual(k) = value_row.row_scale * (value - goal);
             if (value != goal) {  // a limit row only pulls while the joint is outside its range

@@ -27,9 +27,6 @@ struct JointValueRow {
     Eigen::Matrix<double, 1, 6> jac_b;
 };
 
-// What a coordinate measures: an angle (rad inside, degrees at the ABI) or a length (mm in both).
-enum class Quantity { Angle, Length };
-
 struct CoordinateInfo {
     const char* name = "";
     Quantity quantity = Quantity::Angle;
@@ -89,6 +86,8 @@ inline const JointTypeOps& joint_type_ops(JointType type) {
     const auto index = static_cast<unsigned>(type);
     return *kJointTypeTable[index < kJointTypeCount ? index : 0];
 }
+// The caller's units per core unit of a joint's primary value, and so of its drive and limits.
+inline double value_unit(JointType type) { return caller_unit(joint_type_ops(type).value_quantity); }
 // The type a file names, or null.
 const JointTypeOps* find_joint_type(std::string_view name, JointType* out_type);
 // "revolute, prismatic, spherical or universal": for messages that list the types.
@@ -98,7 +97,7 @@ std::string joint_type_names();
 // kept continuous across turns near the last accepted value. Inline: the rows' evaluation calls it
 // for every driven or limited joint at every iteration.
 inline double continuous_value(const Joint& joint, double raw) {
-    const double value = raw + joint.spec.value_at_assembly;
+    const double value = raw + joint.geometry.value_at_assembly;
     if (!joint_type_ops(joint.spec.type).value_wraps) return value;
     return joint.state.value + wrap_angle(value - joint.state.value);
 }

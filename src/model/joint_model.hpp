@@ -2,6 +2,7 @@
 #pragma once
 
 #include "math.hpp"
+#include "units.hpp"
 
 #include <string>
 
@@ -11,7 +12,8 @@ enum class JointType : int { Revolute = 0, Prismatic = 1, Spherical = 2, Univers
 
 constexpr int kGround = -1;  // body index of the world frame
 
-// The user's description of a joint. Angles in radians and lengths in mm inside the core.
+// The caller's description of a joint, as given: lengths in mm, the limits and the value at
+// assembly in the primary value's caller unit (degrees for an angle, mm for a length).
 struct JointSpec {
     std::string name;
     JointType type = JointType::Revolute;
@@ -41,11 +43,20 @@ struct JointGeometry {
     Vec3 secondary_ref_a = Vec3::UnitX(); // universal: axis_b as A saw it at assembly
     Quat relative_at_assembly = Quat::Identity();  // R_A^T R_B at assembly
     double offset_at_assembly = 0.0;  // prismatic: anchor separation along the axis at assembly
+    double value_at_assembly = 0.0;   // the spec's, in core units (rad or mm)
+};
+
+// The spec's limits in core units (rad or mm), converted once when they are set; they apply while
+// spec.use_limits is set.
+struct JointLimits {
+    double lower = 0.0;
+    double upper = 0.0;
 };
 
 struct JointState {
     bool driven = false;
-    double drive_request = 0.0;  // what the caller asked for
+    double drive_request = 0.0;           // what the caller asked for, in core units (rad or mm)
+    double drive_request_as_given = 0.0;  // the same in the caller's unit (deg or mm), as given
     double drive_target = 0.0;   // the request clamped into the limits
     bool drive_clamped = false;
     bool limit_active = false;   // a passive joint held at limit_bound
@@ -56,6 +67,7 @@ struct JointState {
 struct Joint {
     JointSpec spec;
     JointGeometry geometry;
+    JointLimits limits;
     JointState state;
 };
 

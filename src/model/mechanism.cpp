@@ -18,7 +18,7 @@ void require_value(double x, const std::string& what) {
     if (!std::isfinite(x)) fail(ErrorCode::InvalidArgument, what + " is not finite");
     if (std::abs(x) > kMaxMagnitude) {
         fail(ErrorCode::InvalidArgument,
-             what + " = " + std::to_string(x) + " is beyond the accepted range of +-1e+09 (mm, or rad for an angle)");
+             what + " = " + std::to_string(x) + " is beyond the accepted range of +-1e+09 (mm, or deg for an angle)");
     }
 }
 
@@ -97,7 +97,7 @@ int Mechanism::add_body(const std::string& name, const Pose& pose, bool fixed) {
     require_finite(pose.position, "body pose position");
     const Quat rotation = checked_rotation(pose.rotation, "body pose rotation");
     if (!name.empty() && find_body(name) != kNotFound) fail(ErrorCode::DuplicateName, "a body named '" + name + "' already exists");
-    bodies_.push_back(Body{name, Pose{pose.position, rotation}, fixed});
+    bodies_.push_back(Body{name, Pose{pose.position, rotation}, fixed, pose});
     if (!name.empty()) body_names_.emplace(name, static_cast<int>(bodies_.size()) - 1);
     ++topology_version_;
     return static_cast<int>(bodies_.size()) - 1;
@@ -153,7 +153,10 @@ int Mechanism::add_joint(const JointSpec& spec) {
     Joint joint;
     joint.spec = spec;
     ops.freeze(unit_spec, frame(spec.body_a), frame(spec.body_b), joint.geometry);
-    joint.state.value = spec.value_at_assembly;
+    const double unit = value_unit(spec.type);
+    joint.geometry.value_at_assembly = spec.value_at_assembly / unit;
+    joint.limits = JointLimits{spec.lower_limit / unit, spec.upper_limit / unit};
+    joint.state.value = joint.geometry.value_at_assembly;
     joints_.push_back(joint);
     if (!spec.name.empty()) joint_names_.emplace(spec.name, static_cast<int>(joints_.size()) - 1);
     ++topology_version_;
@@ -194,7 +197,8 @@ void Mechanism::set_drive(int joint, double value) {
     if (!j.state.driven) ++rows_version_;
     j.state.driven = true;
     j.state.limit_active = false;
-    j.state.drive_request = value;
+    j.state.drive_request = value / value_unit(j.spec.type);
+    j.state.drive_request_as_given = value;
 }
 
 void Mechanism::clear_drive(int joint) {
@@ -214,6 +218,8 @@ void Mechanism::set_limits(int joint, bool enabled, double lower, double upper) 
     j.spec.use_limits = enabled;
     j.spec.lower_limit = lower;
     j.spec.upper_limit = upper;
+    const double unit = value_unit(j.spec.type);
+    j.limits = JointLimits{lower / unit, upper / unit};
     j.state.limit_active = false;
     ++rows_version_;
 }
@@ -266,7 +272,7 @@ void Mechanism::set_settings(const SolverSettings& s) {
     if (!std::isfinite(s.length_scale_mm) || s.length_scale_mm < 0.0 || s.length_scale_mm > kMaxMagnitude) {
         fail(ErrorCode::InvalidArgument, "length_scale_mm must be in 0 .. 1e+09 (0 = automatic)");
     }
-    if (!(s.max_drive_step_rad >= kMinDriveStepRad * (1.0 - 1e-12) && s.max_drive_step_rad <= 2.0 * std::numbers::pi)) {
+    if (!(s.max_drive_step_deg >= kMinDriveStepDeg && s.max_drive_step_deg <= 360.0)) {
         fail(ErrorCode::InvalidArgument, "max_drive_step_deg must be in 0.001 .. 360");
     }
     if (!(s.max_drive_step_mm == 0.0 || (s.max_drive_step_mm >= kMinDriveStepMm && s.max_drive_step_mm <= kMaxMagnitude))) {

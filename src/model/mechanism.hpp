@@ -14,8 +14,9 @@ namespace kj {
 
 struct Body {
     std::string name;
-    Pose pose;
+    Pose pose;  // where it is now (unit rotation)
     bool fixed = false;
+    Pose assembled_pose;  // as the caller gave it when adding the body (the rotation's length too)
 };
 
 // A Cartesian goal for inverse mode: `local_point` of `body` at `world_point`, optionally with the
@@ -30,8 +31,9 @@ struct Target {
 
 class SolverWorkspace;
 
-// Every number that comes in (positions, anchors, targets, drive values, limits; mm, deg or rad) lies
-// within +-kMaxMagnitude: far beyond any mechanism (1000 km, or 160 million turns), and far enough
+// The model takes and keeps numbers in the caller's units (mm, degrees) and converts them once into
+// the core's (mm, radians). Every number that comes in (positions, anchors, targets, drive values,
+// limits) lies within +-kMaxMagnitude: far beyond any mechanism (1000 km, or 160 million turns), and far enough
 // inside double's range that no norm or product of two overflows.
 constexpr double kMaxMagnitude = 1e9;
 // The largest mechanism and the longest name (UTF-8 bytes) accepted; kj.h publishes the same values.
@@ -43,7 +45,7 @@ constexpr int kNotFound = -2;
 // Solver settings' ranges, which bound one solve's work.
 constexpr int kMaxIterationsSetting = 1000;
 constexpr int kMaxSubstepsSetting = 10000;
-constexpr double kMinDriveStepRad = 1e-3 * 3.14159265358979323846 / 180.0;  // 0.001 deg
+constexpr double kMinDriveStepDeg = 1e-3;
 constexpr double kMinDriveStepMm = 1e-3;
 
 class Mechanism {
@@ -64,7 +66,8 @@ public:
     void check_body_reference(int body, const char* what) const;  // a body, or the world (-1)
     void require_joint(int joint) const;
 
-    // Throws what set_drive would, changing nothing: for calls that set several drives or none.
+    // Drive values and limits in the joint's caller unit (deg or mm). check_drive throws what
+    // set_drive would, changing nothing: for calls that set several drives or none.
     void check_drive(int joint, double value) const;
     void set_drive(int joint, double value);
     void clear_drive(int joint);
@@ -90,7 +93,7 @@ public:
     SolveReport& mutable_report() { return report_; }
 
     Frame frame(int body) const { return body == kGround ? Frame{} : frame_of(bodies_[body].pose); }
-    // Free coordinates of a joint at the current pose (rad or mm); returns how many.
+    // Free coordinates of a joint at the current pose (core units: rad or mm); returns how many.
     int joint_coordinates(int joint, double out[3]) const;
     // The primary value: revolute/prismatic value, universal first angle, spherical rotation angle.
     double joint_value(int joint) const;

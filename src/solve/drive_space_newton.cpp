@@ -148,12 +148,12 @@ private:
         if (!joint.spec.use_limits) return false;
         const double slack = phase_.limit_slack();
         const double value = ws_.step_target[j];
-        return (descent > 0.0 && value >= joint.spec.upper_limit - slack) || (descent < 0.0 && value <= joint.spec.lower_limit + slack);
+        return (descent > 0.0 && value >= joint.limits.upper - slack) || (descent < 0.0 && value <= joint.limits.lower + slack);
     }
 
     double clamped_into_limits(int j, double value) const {
         const Joint& joint = m_.joints()[j];
-        return joint.spec.use_limits ? std::clamp(value, joint.spec.lower_limit, joint.spec.upper_limit) : value;
+        return joint.spec.use_limits ? std::clamp(value, joint.limits.lower, joint.limits.upper) : value;
     }
 
     // Closes the chain at the new drive values; keeps the trial only if the

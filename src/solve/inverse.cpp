@@ -122,7 +122,7 @@ private:
             if (!joint.state.driven || !joint.spec.use_limits) continue;
             if (joint.state.limit_active) return true;
             const double slack = limit_slack();
-            if (joint.state.value <= joint.spec.lower_limit + slack || joint.state.value >= joint.spec.upper_limit - slack) return true;
+            if (joint.state.value <= joint.limits.lower + slack || joint.state.value >= joint.limits.upper - slack) return true;
         }
         return false;
     }
@@ -189,7 +189,9 @@ InverseOutcome query_inverse(Mechanism& m, const Target& target, std::vector<dou
 
 void adopt_active_values_as_drives(Mechanism& m) {
     for (Joint& joint : m.mutable_joints()) {
-        if (joint.state.driven) joint.state.drive_request = joint.state.value;
+        if (!joint.state.driven) continue;
+        joint.state.drive_request = joint.state.value;
+        joint.state.drive_request_as_given = joint.state.value * value_unit(joint.spec.type);
     }
 }
 

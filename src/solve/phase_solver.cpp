@@ -221,7 +221,7 @@ void PhaseSolver::commit_values() {
 }
 
 bool within_limits(const Joint& joint, double value, double slack) {
-    return !joint.spec.use_limits || (value >= joint.spec.lower_limit - slack && value <= joint.spec.upper_limit + slack);
+    return !joint.spec.use_limits || (value >= joint.limits.lower - slack && value <= joint.limits.upper + slack);
 }
 
 bool activate_violated_limits(Mechanism& m, double slack, bool include_driven) {
@@ -230,7 +230,7 @@ bool activate_violated_limits(Mechanism& m, double slack, bool include_driven) {
         if (!joint.spec.use_limits || joint.state.limit_active || (joint.state.driven && !include_driven)) continue;
         if (within_limits(joint, joint.state.value, slack)) continue;
         joint.state.limit_active = true;
-        joint.state.limit_bound = joint.state.value > joint.spec.upper_limit ? joint.spec.upper_limit : joint.spec.lower_limit;
+        joint.state.limit_bound = joint.state.value > joint.limits.upper ? joint.limits.upper : joint.limits.lower;
         changed = true;
     }
     return changed;

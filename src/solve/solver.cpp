@@ -107,7 +107,7 @@ int clamp_drive_targets(Mechanism& m) {
     for (Joint& joint : m.mutable_joints()) {
         if (!joint.state.driven) continue;
         double target = joint.state.drive_request;
-        if (joint.spec.use_limits) target = std::clamp(target, joint.spec.lower_limit, joint.spec.upper_limit);
+        if (joint.spec.use_limits) target = std::clamp(target, joint.limits.lower, joint.limits.upper);
         joint.state.drive_clamped = target != joint.state.drive_request;
         joint.state.drive_target = target;
         clamped += joint.state.drive_clamped ? 1 : 0;
@@ -135,7 +135,7 @@ int substep_count(const Mechanism& m, const SolverWorkspace& ws) {
     for (const Joint& joint : m.joints()) {
         if (!joint.state.driven) continue;
         const double change = std::abs(joint.state.drive_target - joint.state.value);
-        const double step = joint_type_ops(joint.spec.type).value_quantity == Quantity::Angle ? s.max_drive_step_rad : step_mm;
+        const double step = joint_type_ops(joint.spec.type).value_quantity == Quantity::Angle ? s.max_drive_step_rad() : step_mm;
         count = std::max(count, std::ceil(change / step));
     }
     return static_cast<int>(std::min<double>(count, s.max_substeps));
