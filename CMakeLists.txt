@@ -41,6 +41,7 @@ endif()
 add_library(kj_core OBJECT
   src/model/mechanism.cpp
   src/solve/solver_workspace.cpp
+  src/solve/workspaces.cpp
   src/solve/evaluation.cpp
   src/solve/solver.cpp
   src/solve/driven_chains.cpp

@@ -15,14 +15,14 @@ using namespace kj::api;
 namespace {
 
 struct BatchJob {
-    Mechanism** mechanisms;
+    Entry** entries;
     kj_solve_report* out;
     std::exception_ptr* errors;
 };
 
 // Reused across calls: the batch path allocates only when a larger batch than ever before arrives.
 struct BatchBuffers {
-    std::vector<Mechanism*> mechanisms;
+    std::vector<Entry*> entries;
     std::vector<std::exception_ptr> errors;
     std::vector<kj_mechanism_id> sorted_ids;
 };
@@ -35,7 +35,8 @@ BatchBuffers& buffers() {
 void solve_one(void* context, int32_t i) {
     BatchJob& job = *static_cast<BatchJob*>(context);
     try {
-        const SolveReport& report = kj::solve(*job.mechanisms[i]);
+        Entry& entry = *job.entries[i];
+        const SolveReport& report = kj::solve(entry.mechanism, entry.workspaces);
         if (job.out) job.out[i] = to_abi_report(report);
     } catch (...) {
         job.errors[i] = std::current_exception();
@@ -60,11 +61,11 @@ KJ_API kj_status kj_solve_batch(const kj_mechanism_id* mechanisms, int32_t count
         if (std::adjacent_find(b.sorted_ids.begin(), b.sorted_ids.end()) != b.sorted_ids.end()) {
             throw ApiError(KJ_ERROR_INVALID_ARGUMENT, "a mechanism appears twice in the batch; one mechanism is one thread's at a time");
         }
-        b.mechanisms.resize(count);
-        for (int32_t i = 0; i < count; ++i) b.mechanisms[i] = &lookup(mechanisms[i]).mechanism;  // every id checked first
+        b.entries.resize(count);
+        for (int32_t i = 0; i < count; ++i) b.entries[i] = &lookup(mechanisms[i]);  // every id checked first
         b.errors.assign(count, nullptr);
         const int32_t hardware = static_cast<int32_t>(std::max(1u, std::thread::hardware_concurrency()));
-        BatchJob job{b.mechanisms.data(), out, b.errors.data()};
+        BatchJob job{b.entries.data(), out, b.errors.data()};
         // Each worker is an OS thread kept until kj_shutdown: the pool never grows past the cap.
         const int32_t workers = std::min<int32_t>(threads == 0 ? hardware : threads, KJ_MAX_BATCH_THREADS);
         WorkerPool::instance().run(count, workers, solve_one, &job);

@@ -129,9 +129,7 @@ KJ_API kj_status kj_mechanism_find_joint(kj_mechanism_id mechanism, const char* 
 }
 
 KJ_API kj_status kj_joint_set_drive(kj_mechanism_id mechanism, int32_t joint, double value) {
-    return guarded(__func__, [&] {
-        lookup(mechanism).mechanism.set_drive(joint, value);
-    });
+    return guarded(__func__, [&] { lookup(mechanism).mechanism.set_drive(joint, value); });
 }
 
 KJ_API kj_status kj_joint_clear_drive(kj_mechanism_id mechanism, int32_t joint) {
@@ -158,9 +156,7 @@ KJ_API kj_status kj_mechanism_set_drive_values(kj_mechanism_id mechanism, const 
 }
 
 KJ_API kj_status kj_joint_set_limits(kj_mechanism_id mechanism, int32_t joint, int32_t use_limits, double lower, double upper) {
-    return guarded(__func__, [&] {
-        lookup(mechanism).mechanism.set_limits(joint, use_limits != 0, lower, upper);
-    });
+    return guarded(__func__, [&] { lookup(mechanism).mechanism.set_limits(joint, use_limits != 0, lower, upper); });
 }
 
 KJ_API kj_status kj_solver_settings_init(kj_solver_settings* settings, uint32_t struct_size) {

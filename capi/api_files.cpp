@@ -1,10 +1,10 @@
 // Mechanism files through the C ABI: JSON in, JSON out, never a half-built mechanism.
-#include "convert.hpp"
+#include "../formats/file_limits.hpp"
 #include "../formats/json_format.hpp"
 #include "../formats/mjcf_import.hpp"
-#include "../formats/file_limits.hpp"
 #include "../formats/sdformat_import.hpp"
 #include "../formats/urdf_import.hpp"
+#include "convert.hpp"
 
 #include <algorithm>
 #include <cstring>
@@ -81,8 +81,8 @@ KJ_API kj_status kj_mechanism_save_json(kj_mechanism_id mechanism, char* buffer,
         const std::string text = save_json(mechanism);
         *out_needed = text.size() + 1;
         if (capacity < text.size() + 1) {
-            throw ApiError(KJ_ERROR_CAPACITY, "the buffer holds " + std::to_string(capacity) + " bytes, the text needs " +
-                                                  std::to_string(text.size() + 1));
+            throw ApiError(KJ_ERROR_CAPACITY,
+                           "the buffer holds " + std::to_string(capacity) + " bytes, the text needs " + std::to_string(text.size() + 1));
         }
         require_pointer(buffer, "buffer");
         std::memcpy(buffer, text.c_str(), text.size() + 1);

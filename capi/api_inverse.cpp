@@ -48,14 +48,15 @@ KJ_API kj_status kj_mechanism_solve_inverse(kj_mechanism_id mechanism, int32_t l
                                             double* out_values, int32_t capacity, int32_t* out_reachable) {
     return guarded(__func__, [&] {
         require_pointer(out_values, "out_values");
-        Mechanism& m = lookup(mechanism).mechanism;
+        Entry& e = lookup(mechanism);
+        Mechanism& m = e.mechanism;
         const Target target = target_from(link, local_point, world_target);
         m.check_target(target);
         const std::vector<int> active = active_joints(m);
         if (active.empty()) throw ApiError(KJ_ERROR_INVALID_STATE, "the mechanism has no active (driven) joint; set a drive first");
         require_capacity(capacity, active.size(), "out_values");
         std::vector<double> values;
-        const InverseOutcome outcome = query_inverse(m, target, values);
+        const InverseOutcome outcome = query_inverse(m, e.workspaces, target, values);
         for (size_t k = 0; k < active.size(); ++k) out_values[k] = abi_value(m, active[k], values[k]);
         if (out_reachable) *out_reachable = outcome.reachable ? 1 : 0;
     });
@@ -64,7 +65,8 @@ KJ_API kj_status kj_mechanism_solve_inverse(kj_mechanism_id mechanism, int32_t l
 KJ_API kj_status kj_mechanism_drive_to_position(kj_mechanism_id mechanism, int32_t link, kj_vec3 local_point, kj_vec3 world_target,
                                                 int32_t* out_reachable) {
     return guarded(__func__, [&] {
-        Mechanism& m = lookup(mechanism).mechanism;
+        Entry& e = lookup(mechanism);
+        Mechanism& m = e.mechanism;
         const Target target = target_from(link, local_point, world_target);
         m.check_target(target);
         if (!has_active_joint(m)) throw ApiError(KJ_ERROR_INVALID_STATE, "the mechanism has no active (driven) joint; set a drive first");
@@ -74,7 +76,7 @@ KJ_API kj_status kj_mechanism_drive_to_position(kj_mechanism_id mechanism, int32
         std::vector<Target> targets{target};
         m.swap_targets(targets);
         try {
-            const SolveReport& report = solve(m);
+            const SolveReport& report = solve(m, e.workspaces);
             if (out_reachable) *out_reachable = report.reachable ? 1 : 0;
         } catch (...) {
             m.swap_targets(targets);

@@ -57,15 +57,16 @@ KJ_API kj_status kj_joint_get_name(kj_mechanism_id mechanism, int32_t joint, cha
 
 KJ_API kj_status kj_mechanism_solve(kj_mechanism_id mechanism, kj_solve_report* out_report) {
     return guarded(__func__, [&] {
-        Mechanism& m = lookup(mechanism).mechanism;
-        const SolveReport& report = kj::solve(m);
+        Entry& e = lookup(mechanism);
+        const SolveReport& report = kj::solve(e.mechanism, e.workspaces);
         if (out_report) *out_report = to_abi_report(report);
     });
 }
 
 KJ_API kj_status kj_mechanism_assemble(kj_mechanism_id mechanism, kj_assembly_report* out_report) {
     return guarded(__func__, [&] {
-        const AssemblyReport report = kj::assemble(lookup(mechanism).mechanism);
+        Entry& e = lookup(mechanism);
+        const AssemblyReport report = kj::assemble(e.mechanism, e.workspaces);
         if (!out_report) return;
         *out_report = kj_assembly_report{};
         out_report->struct_size = sizeof *out_report;
@@ -198,7 +199,7 @@ KJ_API kj_status kj_joint_get_state(kj_mechanism_id mechanism, int32_t joint, kj
 KJ_API kj_status kj_mechanism_validate(kj_mechanism_id mechanism, kj_validation_report* out_report) {
     return guarded(__func__, [&] {
         Entry& e = lookup(mechanism);
-        ValidationReport r = validate(e.mechanism);
+        ValidationReport r = validate(e.mechanism, e.workspaces);
         kj_validation_report out{};
         out.struct_size = sizeof out;
         out.body_count = r.body_count;

@@ -1,8 +1,9 @@
 // Mechanism ids: slot + generation, so a stale or destroyed id is caught, never dereferenced.
 #pragma once
 
-#include "../src/model/mechanism.hpp"
 #include "../src/analysis/validation.hpp"
+#include "../src/model/mechanism.hpp"
+#include "../src/solve/workspaces.hpp"
 
 #include <atomic>
 #include <cstdint>
@@ -15,6 +16,7 @@ namespace kj::api {
 struct Entry {
     std::atomic<int> users{0};  // calls in flight that looked it up (see lookup)
     Mechanism mechanism;
+    Workspaces workspaces;                    // the solver's caches for it
     std::vector<ValidationMessage> messages;  // from the last validation
 };
 
@@ -24,7 +26,7 @@ class SlotTable {
 public:
     explicit SlotTable(uint32_t last_generation = 0xffffffffu) : last_generation_(last_generation) {}
     uint64_t insert(std::unique_ptr<Entry> entry);
-    Entry& at(uint64_t id);                      // throws ApiError(KJ_ERROR_INVALID_HANDLE)
+    Entry& at(uint64_t id);                     // throws ApiError(KJ_ERROR_INVALID_HANDLE)
     std::unique_ptr<Entry> erase(uint64_t id);  // the slot is reused, or retired at its last generation
 
 private:

@@ -22,15 +22,15 @@
 #include <stdint.h>
 
 #if defined(_WIN32)
-#  if defined(KJ_BUILDING_LIBRARY)
-#    define KJ_API __declspec(dllexport)
-#  else
-#    define KJ_API __declspec(dllimport)
-#  endif
-#elif defined(__GNUC__)
-#  define KJ_API __attribute__((visibility("default")))
+#if defined(KJ_BUILDING_LIBRARY)
+#define KJ_API __declspec(dllexport)
 #else
-#  define KJ_API
+#define KJ_API __declspec(dllimport)
+#endif
+#elif defined(__GNUC__)
+#define KJ_API __attribute__((visibility("default")))
+#else
+#define KJ_API
 #endif
 
 #ifdef __cplusplus
@@ -61,7 +61,7 @@ typedef int32_t kj_status;
 #define KJ_ERROR_OUT_OF_MEMORY 11
 #define KJ_ERROR_ABI_MISMATCH 12
 #define KJ_ERROR_INTERNAL 13
-#define KJ_ERROR_PARSE 14           /* a mechanism file is malformed or describes no valid mechanism */
+#define KJ_ERROR_PARSE 14 /* a mechanism file is malformed or describes no valid mechanism */
 
 /* ---- Limits (docs/reliability.md): an input past one is refused with a message that names it ---- */
 #define KJ_MAX_BODIES 1000000                /* bodies in one mechanism (KJ_ERROR_INVALID_STATE beyond) */
@@ -146,51 +146,51 @@ typedef struct kj_solver_settings {
 #define KJ_TERMINATION_NO_SOLVE 4    /* no solve has run yet */
 
 typedef struct kj_solve_report {
-    uint32_t struct_size;       /* written by the library */
-    int32_t converged;          /* 1 when termination is KJ_TERMINATION_CONVERGED */
-    int32_t termination;        /* KJ_TERMINATION_* */
-    int32_t iterations;         /* Gauss-Newton iterations over all sub-steps and phases */
-    int32_t factorizations;     /* numeric factorizations (the rest reused one) */
-    int32_t substeps;           /* drive sub-steps taken (large drive changes are split) */
-    int32_t active_limit_count; /* passive joints held at a limit (kj_joint_get_state says which) */
-    int32_t clamped_drive_count;/* drive targets clamped into their limits */
-    int32_t worst_joint;        /* the joint with the largest error, or -1 */
+    uint32_t struct_size;        /* written by the library */
+    int32_t converged;           /* 1 when termination is KJ_TERMINATION_CONVERGED */
+    int32_t termination;         /* KJ_TERMINATION_* */
+    int32_t iterations;          /* Gauss-Newton iterations over all sub-steps and phases */
+    int32_t factorizations;      /* numeric factorizations (the rest reused one) */
+    int32_t substeps;            /* drive sub-steps taken (large drive changes are split) */
+    int32_t active_limit_count;  /* passive joints held at a limit (kj_joint_get_state says which) */
+    int32_t clamped_drive_count; /* drive targets clamped into their limits */
+    int32_t worst_joint;         /* the joint with the largest error, or -1 */
     int32_t _reserved;
     double residual_mm;            /* largest error of any row, mm (angles scaled by the length scale) */
     double structural_residual_mm; /* largest joint-constraint error, mm */
     double drive_residual_mm;      /* largest drive error, mm (revolute: rad x length scale) */
     double solve_time_ms;
-    double singularity_measure;    /* ~1 well conditioned, tends to 0 near a toggle position */
-    int32_t reachable;             /* with targets: all met and no active joint at a limit; else = converged */
-    int32_t target_count;          /* targets tracked in this solve */
-    double target_distance_mm;     /* largest remaining target error, mm */
+    double singularity_measure; /* ~1 well conditioned, tends to 0 near a toggle position */
+    int32_t reachable;          /* with targets: all met and no active joint at a limit; else = converged */
+    int32_t target_count;       /* targets tracked in this solve */
+    double target_distance_mm;  /* largest remaining target error, mm */
 } kj_solve_report;
 
 /* ---- Assembly ------------------------------------------------------------------------------ */
 typedef struct kj_assembly_report {
-    uint32_t struct_size;     /* written by the library */
-    int32_t closed;           /* 1: every loop closed within the limits, and the solve that followed converged */
-    int32_t group_count;      /* independent groups of moving bodies (each leg of a walker, each finger) */
-    int32_t open_group_count; /* groups no start could close: left exactly where they were */
-    int32_t starts;           /* starting points tried, over all groups */
-    int32_t iterations;       /* assembly iterations, over all starts */
+    uint32_t struct_size;           /* written by the library */
+    int32_t closed;                 /* 1: every loop closed within the limits, and the solve that followed converged */
+    int32_t group_count;            /* independent groups of moving bodies (each leg of a walker, each finger) */
+    int32_t open_group_count;       /* groups no start could close: left exactly where they were */
+    int32_t starts;                 /* starting points tried, over all groups */
+    int32_t iterations;             /* assembly iterations, over all starts */
     int32_t unsearched_group_count; /* groups above 600 tree coordinates: left to the finishing solve alone */
     int32_t _reserved;
-    double residual_mm;       /* largest loop error after assembly, before the finishing solve (open groups included) */
+    double residual_mm; /* largest loop error after assembly, before the finishing solve (open groups included) */
 } kj_assembly_report;
 
 /* ---- Joint state --------------------------------------------------------------------------- */
 typedef struct kj_joint_state {
-    uint32_t struct_size;  /* written by the library */
-    int32_t type;          /* KJ_JOINT_* */
-    int32_t driven;        /* 1: active joint, its drive target is a boundary condition */
-    int32_t drive_clamped; /* 1: the drive request lay beyond the limits and was clamped */
-    int32_t limit_active;  /* 1: a passive joint held at one of its limits */
+    uint32_t struct_size;     /* written by the library */
+    int32_t type;             /* KJ_JOINT_* */
+    int32_t driven;           /* 1: active joint, its drive target is a boundary condition */
+    int32_t drive_clamped;    /* 1: the drive request lay beyond the limits and was clamped */
+    int32_t limit_active;     /* 1: a passive joint held at one of its limits */
     int32_t coordinate_count; /* 1 revolute/prismatic, 2 universal, 3 spherical */
-    double value;          /* deg or mm: the primary coordinate (see kj_joint_get_value) */
-    double drive_request;  /* deg or mm, as set */
-    double drive_target;   /* deg or mm, after clamping */
-    double coordinates[3]; /* deg or mm: see kj_joint_get_coordinates */
+    double value;             /* deg or mm: the primary coordinate (see kj_joint_get_value) */
+    double drive_request;     /* deg or mm, as set */
+    double drive_target;      /* deg or mm, after clamping */
+    double coordinates[3];    /* deg or mm: see kj_joint_get_coordinates */
 } kj_joint_state;
 
 /* ---- Validation ---------------------------------------------------------------------------- */
@@ -198,17 +198,17 @@ typedef struct kj_joint_state {
 #define KJ_SEVERITY_WARNING 1
 #define KJ_SEVERITY_ERROR 2
 
-#define KJ_MESSAGE_IDLE_SPIN 1                   /* a body spins freely about the line through its anchors */
+#define KJ_MESSAGE_IDLE_SPIN 1 /* a body spins freely about the line through its anchors */
 #define KJ_MESSAGE_UNIVERSAL_NOT_PERPENDICULAR 2
-#define KJ_MESSAGE_UNCONNECTED_BODY 3            /* no joint reaches the body */
+#define KJ_MESSAGE_UNCONNECTED_BODY 3 /* no joint reaches the body */
 #define KJ_MESSAGE_MULTIPLE_STATIC_BASES 4
 #define KJ_MESSAGE_JOINT_TO_ITSELF 5
 #define KJ_MESSAGE_DEGENERATE_GEOMETRY 6
 #define KJ_MESSAGE_UNDRIVEN_FREEDOM 7
 #define KJ_MESSAGE_CONFLICTING_DRIVES 8
 #define KJ_MESSAGE_REDUNDANT_CONSTRAINTS 9
-#define KJ_MESSAGE_NOT_ASSEMBLED 10              /* the current pose does not satisfy the joints */
-#define KJ_MESSAGE_FLOATING_GROUP 11             /* a group of bodies not connected to the world or a fixed body (one message per group) */
+#define KJ_MESSAGE_NOT_ASSEMBLED 10  /* the current pose does not satisfy the joints */
+#define KJ_MESSAGE_FLOATING_GROUP 11 /* a group of bodies not connected to the world or a fixed body (one message per group) */
 
 #define KJ_MESSAGE_TEXT_CAPACITY 256
 
@@ -240,11 +240,11 @@ typedef struct kj_message {
 } kj_message;
 
 /* ---- Library ------------------------------------------------------------------------------- */
-KJ_API int32_t kj_version_number(void);        /* KJ_VERSION_NUMBER of the library */
-KJ_API const char* kj_version_string(void);    /* "major.minor.patch", static */
+KJ_API int32_t kj_version_number(void);                    /* KJ_VERSION_NUMBER of the library */
+KJ_API const char* kj_version_string(void);                /* "major.minor.patch", static */
 KJ_API kj_status kj_check_abi(int32_t header_abi_version); /* pass KJ_ABI_VERSION */
 KJ_API const char* kj_status_string(kj_status status);     /* static text */
-KJ_API const char* kj_last_error_message(void); /* this thread's last failure; "" if none; valid until the next failing call */
+KJ_API const char* kj_last_error_message(void);            /* this thread's last failure; "" if none; valid until the next failing call */
 
 /* ---- Mechanisms ---------------------------------------------------------------------------- */
 KJ_API kj_status kj_mechanism_create(kj_mechanism_id* out_mechanism);
@@ -297,7 +297,8 @@ KJ_API kj_status kj_mechanism_get_body_poses(kj_mechanism_id mechanism, kj_pose*
 KJ_API kj_status kj_joint_get_value(kj_mechanism_id mechanism, int32_t joint, double* out_value);
 /* All free coordinates: revolute/prismatic 1; universal 2 (about axis A, then about axis B);
    spherical 3 (rotation vector since assembly, A's frame, deg). */
-KJ_API kj_status kj_joint_get_coordinates(kj_mechanism_id mechanism, int32_t joint, double* out_values, int32_t capacity, int32_t* out_count);
+KJ_API kj_status kj_joint_get_coordinates(kj_mechanism_id mechanism, int32_t joint, double* out_values, int32_t capacity,
+                                          int32_t* out_count);
 KJ_API kj_status kj_mechanism_get_joint_values(kj_mechanism_id mechanism, double* values, int32_t capacity, int32_t* out_count);
 /* The name given at creation, NUL-terminated, into buffer (capacity bytes). *out_needed (may be NULL)
    receives the bytes needed, the NUL included; a smaller capacity returns KJ_ERROR_CAPACITY and writes

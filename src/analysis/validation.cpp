@@ -12,7 +12,7 @@ namespace {
 
 class Validator {
 public:
-    explicit Validator(Mechanism& m) : m_(m), ws_(m.workspace()) {}
+    Validator(Mechanism& m, Workspaces& workspaces) : m_(m), ws_(workspaces.forward(m)) {}
 
     ValidationReport run() {
         count();
@@ -227,6 +227,6 @@ private:
 
 }  // namespace
 
-ValidationReport validate(Mechanism& mechanism) { return Validator(mechanism).run(); }
+ValidationReport validate(Mechanism& mechanism, Workspaces& workspaces) { return Validator(mechanism, workspaces).run(); }
 
 }  // namespace kj

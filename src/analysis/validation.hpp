@@ -2,6 +2,7 @@
 #pragma once
 
 #include "../model/mechanism.hpp"
+#include "../solve/workspaces.hpp"
 
 #include <Eigen/SparseCore>
 
@@ -11,17 +12,17 @@
 namespace kj {
 
 enum class MessageCode : int {
-    IdleSpin = 1,                 // a body spins freely about the line through its anchors
+    IdleSpin = 1,  // a body spins freely about the line through its anchors
     UniversalNotPerpendicular = 2,
-    UnconnectedBody = 3,          // no joint reaches the body
+    UnconnectedBody = 3,  // no joint reaches the body
     MultipleStaticBases = 4,
     JointToItself = 5,
-    DegenerateGeometry = 6,       // zero or non-finite axis or anchor
+    DegenerateGeometry = 6,  // zero or non-finite axis or anchor
     UndrivenFreedom = 7,
     ConflictingDrives = 8,
     RedundantConstraints = 9,
-    NotAssembled = 10,            // the current pose does not satisfy the joints
-    FloatingGroup = 11,           // bodies joined to each other but not to the world or a fixed body
+    NotAssembled = 10,   // the current pose does not satisfy the joints
+    FloatingGroup = 11,  // bodies joined to each other but not to the world or a fixed body
 };
 
 enum class Severity : int { Info = 0, Warning = 1, Error = 2 };
@@ -50,7 +51,7 @@ struct ValidationReport {
     std::vector<ValidationMessage> messages;
 };
 
-ValidationReport validate(Mechanism& mechanism);
+ValidationReport validate(Mechanism& mechanism, Workspaces& workspaces);
 
 // Numerical rank of a sparse matrix given by triplets (dense QR when small, SuiteSparseQR when large).
 int numerical_rank(int rows, int cols, const std::vector<Eigen::Triplet<double>>& entries);

@@ -134,7 +134,7 @@ private:
 
 namespace {
 
-AssemblyReport assemble_from_snapshot(Mechanism& m, const AssemblySettings& settings, const State& initial) {
+AssemblyReport assemble_from_snapshot(Mechanism& m, Workspaces& workspaces, const AssemblySettings& settings, const State& initial) {
     AssemblyReport report;
     const auto restore_initial = [&](const std::vector<int>* bodies) {
         if (!bodies) return m.restore_state(initial);
@@ -207,18 +207,18 @@ AssemblyReport assemble_from_snapshot(Mechanism& m, const AssemblySettings& sett
         joints[j].state.limit_active = false;
         if (joint_type_ops(joints[j].spec.type).drivable) joints[j].state.value = m.joint_value(static_cast<int>(j));
     }
-    const SolveReport& solved = solve_forward(m);
+    const SolveReport& solved = solve_forward(m, workspaces);
     report.closed = report.open_group_count == 0 && solved.converged;
     return report;
 }
 
 }  // namespace
 
-AssemblyReport assemble(Mechanism& m, const AssemblySettings& settings) {
+AssemblyReport assemble(Mechanism& m, Workspaces& workspaces, const AssemblySettings& settings) {
     State initial;
     m.save_state(initial);
     try {
-        return assemble_from_snapshot(m, settings, initial);
+        return assemble_from_snapshot(m, workspaces, settings, initial);
     } catch (...) {
         m.restore_state(initial);  // a failed call changes nothing
         throw;

@@ -33,17 +33,17 @@ struct JointSpec {
 struct JointGeometry {
     Vec3 anchor_a = Vec3::Zero();
     Vec3 anchor_b = Vec3::Zero();
-    Vec3 axis_a = Vec3::UnitZ();       // unit
-    Vec3 perp_a1 = Vec3::UnitX();      // unit, perpendicular to axis_a
-    Vec3 perp_a2 = Vec3::UnitY();      // axis_a x perp_a1
-    Vec3 axis_b = Vec3::UnitZ();       // revolute/prismatic: the axis as B carries it; universal: the secondary axis
-    Vec3 perp_b1 = Vec3::UnitX();      // B's copies of perp_a1/perp_a2 at assembly, perpendicular to axis_b
+    Vec3 axis_a = Vec3::UnitZ();   // unit
+    Vec3 perp_a1 = Vec3::UnitX();  // unit, perpendicular to axis_a
+    Vec3 perp_a2 = Vec3::UnitY();  // axis_a x perp_a1
+    Vec3 axis_b = Vec3::UnitZ();   // revolute/prismatic: the axis as B carries it; universal: the secondary axis
+    Vec3 perp_b1 = Vec3::UnitX();  // B's copies of perp_a1/perp_a2 at assembly, perpendicular to axis_b
     Vec3 perp_b2 = Vec3::UnitY();
-    Vec3 primary_ref_b = Vec3::UnitZ();   // universal: axis_a as B saw it at assembly
-    Vec3 secondary_ref_a = Vec3::UnitX(); // universal: axis_b as A saw it at assembly
+    Vec3 primary_ref_b = Vec3::UnitZ();            // universal: axis_a as B saw it at assembly
+    Vec3 secondary_ref_a = Vec3::UnitX();          // universal: axis_b as A saw it at assembly
     Quat relative_at_assembly = Quat::Identity();  // R_A^T R_B at assembly
-    double offset_at_assembly = 0.0;  // prismatic: anchor separation along the axis at assembly
-    double value_at_assembly = 0.0;   // the spec's, in core units (rad or mm)
+    double offset_at_assembly = 0.0;               // prismatic: anchor separation along the axis at assembly
+    double value_at_assembly = 0.0;                // the spec's, in core units (rad or mm)
 };
 
 // The spec's limits in core units (rad or mm), converted once when they are set; they apply while
@@ -57,11 +57,11 @@ struct JointState {
     bool driven = false;
     double drive_request = 0.0;           // what the caller asked for, in core units (rad or mm)
     double drive_request_as_given = 0.0;  // the same in the caller's unit (deg or mm), as given
-    double drive_target = 0.0;   // the request clamped into the limits
+    double drive_target = 0.0;            // the request clamped into the limits
     bool drive_clamped = false;
-    bool limit_active = false;   // a passive joint held at limit_bound
+    bool limit_active = false;  // a passive joint held at limit_bound
     double limit_bound = 0.0;
-    double value = 0.0;          // primary coordinate, continuous across turns for revolutes
+    double value = 0.0;  // primary coordinate, continuous across turns for revolutes
 };
 
 struct Joint {

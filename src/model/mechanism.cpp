@@ -1,7 +1,6 @@
 #include "mechanism.hpp"
 
 #include "../joints/joint_type.hpp"
-#include "../solve/solver_workspace.hpp"
 #include "error.hpp"
 
 #include <algorithm>
@@ -85,9 +84,6 @@ void require_limits(double lower, double upper) {
 }
 
 }  // namespace
-
-Mechanism::Mechanism() = default;
-Mechanism::~Mechanism() = default;
 
 int Mechanism::add_body(const std::string& name, const Pose& pose, bool fixed) {
     if (bodies_.size() >= static_cast<size_t>(kMaxBodies)) {
@@ -328,18 +324,6 @@ double Mechanism::length_scale() const {
     const double half_diagonal = box.isEmpty() ? 0.0 : 0.5 * box.diagonal().norm();
     return std::max(1.0, half_diagonal);
 }
-
-namespace {
-
-SolverWorkspace& current(std::unique_ptr<SolverWorkspace>& slot, Mechanism& m) {
-    if (!slot || slot->topology_version() != m.topology_version()) slot = std::make_unique<SolverWorkspace>(m);
-    return *slot;
-}
-
-}  // namespace
-
-SolverWorkspace& Mechanism::workspace() { return current(workspace_, *this); }
-SolverWorkspace& Mechanism::inverse_workspace() { return current(inverse_workspace_, *this); }
 
 void Mechanism::check_target(const Target& t) const {
     require_body(t.body, "link");

@@ -5,7 +5,6 @@
 #include "settings.hpp"
 #include "state.hpp"
 
-#include <memory>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -29,8 +28,6 @@ struct Target {
     Quat world_rotation = Quat::Identity();
 };
 
-class SolverWorkspace;
-
 // The model takes and keeps numbers in the caller's units (mm, degrees) and converts them once into
 // the core's (mm, radians). Every number that comes in (positions, anchors, targets, drive values,
 // limits) lies within +-kMaxMagnitude: far beyond any mechanism (1000 km, or 160 million turns), and far enough
@@ -50,11 +47,6 @@ constexpr double kMinDriveStepMm = 1e-3;
 
 class Mechanism {
 public:
-    Mechanism();
-    ~Mechanism();
-    Mechanism(const Mechanism&) = delete;
-    Mechanism& operator=(const Mechanism&) = delete;
-
     int add_body(const std::string& name, const Pose& pose, bool fixed);
     // The assembled pose (the current body poses) becomes joint value `value_at_assembly`.
     int add_joint(const JointSpec& spec);
@@ -110,11 +102,6 @@ public:
     void save_state(State& out) const;
     void restore_state(const State& saved);
 
-    SolverWorkspace& workspace();
-    // Inverse solves run in a workspace of their own, so a pure inverse query leaves the forward
-    // solver's factorization, and so every later forward solve, exactly as it was.
-    SolverWorkspace& inverse_workspace();
-
 private:
     std::vector<Body> bodies_;
     std::vector<Joint> joints_;
@@ -125,8 +112,6 @@ private:
     unsigned topology_version_ = 0;
     unsigned rows_version_ = 0;
     unsigned targets_version_ = 0;
-    std::unique_ptr<SolverWorkspace> workspace_;
-    std::unique_ptr<SolverWorkspace> inverse_workspace_;
 };
 
 }  // namespace kj

@@ -6,12 +6,12 @@
 namespace kj {
 
 struct SolverSettings {
-    int max_iterations = 50;                                     // per phase of one sub-step
-    double damping = 1e-16;                                      // smallest Levenberg-Marquardt damping, in scaled units
-    double tolerance_mm = 1e-10;                                 // largest row error, every row measured in mm
-    double length_scale_mm = 0.0;                                // converts angles to mm; 0 = the mechanism's size
-    double max_drive_step_deg = 5.0;                             // largest revolute drive change per sub-step
-    double max_drive_step_mm = 0.0;                              // largest prismatic drive change per sub-step; 0 = 5 % of the length scale
+    int max_iterations = 50;          // per phase of one sub-step
+    double damping = 1e-16;           // smallest Levenberg-Marquardt damping, in scaled units
+    double tolerance_mm = 1e-10;      // largest row error, every row measured in mm
+    double length_scale_mm = 0.0;     // converts angles to mm; 0 = the mechanism's size
+    double max_drive_step_deg = 5.0;  // largest revolute drive change per sub-step
+    double max_drive_step_mm = 0.0;   // largest prismatic drive change per sub-step; 0 = 5 % of the length scale
     int max_substeps = 1000;
     bool use_dense_backend = false;  // dense Cholesky instead of the block-sparse one (cross-checks)
 

@@ -25,7 +25,7 @@ constexpr int kFirstRoundIterations = 1;
 
 class InverseSolver {
 public:
-    InverseSolver(Mechanism& m, SolveReport& report) : m_(m), ws_(m.inverse_workspace()), phase_(m, ws_, report) {}
+    InverseSolver(Mechanism& m, SolverWorkspace& ws, SolveReport& report) : m_(m), ws_(ws), phase_(m, ws_, report) {}
 
     InverseOutcome run() {
         InverseOutcome outcome;
@@ -155,12 +155,12 @@ bool has_active_joint(const Mechanism& m) {
     return std::any_of(m.joints().begin(), m.joints().end(), [](const Joint& j) { return j.state.driven; });
 }
 
-InverseOutcome solve_inverse_in_place(Mechanism& m, SolveReport& report) {
+InverseOutcome solve_inverse_in_place(Mechanism& m, Workspaces& workspaces, SolveReport& report) {
     require_inverse_inputs(m);
-    return InverseSolver(m, report).run();
+    return InverseSolver(m, workspaces.inverse(m), report).run();
 }
 
-InverseOutcome query_inverse(Mechanism& m, const Target& target, std::vector<double>& values) {
+InverseOutcome query_inverse(Mechanism& m, Workspaces& workspaces, const Target& target, std::vector<double>& values) {
     m.check_target(target);
     if (!has_active_joint(m)) {
         throw Error(ErrorCode::InvalidState, "the mechanism has no active (driven) joint for inverse mode to move; set a drive first");
@@ -174,7 +174,7 @@ InverseOutcome query_inverse(Mechanism& m, const Target& target, std::vector<dou
     SolveReport scratch;
     InverseOutcome outcome;
     try {
-        outcome = InverseSolver(m, scratch).run();
+        outcome = InverseSolver(m, workspaces.inverse(m), scratch).run();
         values.clear();
         for (int j : active_joints(m)) values.push_back(m.joints()[j].state.value);
     } catch (...) {

@@ -2,24 +2,25 @@
 #pragma once
 
 #include "../model/mechanism.hpp"
+#include "workspaces.hpp"
 
 #include <vector>
 
 namespace kj {
 
 struct InverseOutcome {
-    bool reachable = false;    // targets met, no active joint at a limit
-    bool chain_closed = false; // every joint held (else the pose was restored)
+    bool reachable = false;     // targets met, no active joint at a limit
+    bool chain_closed = false;  // every joint held (else the pose was restored)
     double target_distance_mm = 0.0;
 };
 
 // Moves the mechanism towards its targets by changing the active joints (the driven ones), which
 // stay within their limits; their drives are left untouched. Needs a driven joint and a target.
-InverseOutcome solve_inverse_in_place(Mechanism& m, SolveReport& report);
+InverseOutcome solve_inverse_in_place(Mechanism& m, Workspaces& workspaces, SolveReport& report);
 
 // The same as a pure query for one target: the active joints' values (in joint order) into
 // `values`; the mechanism is left exactly as it was.
-InverseOutcome query_inverse(Mechanism& m, const Target& target, std::vector<double>& values);
+InverseOutcome query_inverse(Mechanism& m, Workspaces& workspaces, const Target& target, std::vector<double>& values);
 
 // Writes the active joints' current values into their drives.
 void adopt_active_values_as_drives(Mechanism& m);

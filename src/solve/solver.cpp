@@ -193,29 +193,29 @@ bool solve_predicted(Mechanism& m, SolverWorkspace& ws, SolveReport& report, Res
 // The inverse phase of a tracked solve, from the predicted pose when the targets keep moving the same
 // way. Only a reachable result is kept; otherwise the pose and joint states are put back and the
 // inverse runs from the last closed pose as always.
-InverseOutcome solve_tracked_inverse(Mechanism& m, SolveReport& report) {
-    SolverWorkspace& ws = m.workspace();
+InverseOutcome solve_tracked_inverse(Mechanism& m, Workspaces& workspaces, SolveReport& report) {
+    SolverWorkspace& ws = workspaces.forward(m);
     PhaseSolver phase(m, ws, report);
     phase.save(ws.substep_start_poses, ws.substep_start_values);
     for (size_t j = 0; j < m.joints().size(); ++j) ws.start_states[j] = m.joints()[j].state;
     if (ws.predictor.predict(m)) {
         // As in a forward step: a fresh factorization at the predicted pose converges there in one
         // Newton step, where the last step's factorization needed two chord steps and a refactor.
-        m.inverse_workspace().factor_valid = false;
-        const InverseOutcome predicted = solve_inverse_in_place(m, report);
+        workspaces.inverse(m).factor_valid = false;
+        const InverseOutcome predicted = solve_inverse_in_place(m, workspaces, report);
         if (predicted.reachable && predicted.chain_closed) return predicted;
         phase.restore(ws.substep_start_poses, ws.substep_start_values);
         for (size_t j = 0; j < m.joints().size(); ++j) m.mutable_joints()[j].state = ws.start_states[j];
         ws.predictor.forget();
     }
-    return solve_inverse_in_place(m, report);
+    return solve_inverse_in_place(m, workspaces, report);
 }
 
 }  // namespace
 
-const SolveReport& solve_forward(Mechanism& m) {
+const SolveReport& solve_forward(Mechanism& m, Workspaces& workspaces) {
     const auto start = std::chrono::steady_clock::now();
-    SolverWorkspace& ws = m.workspace();
+    SolverWorkspace& ws = workspaces.forward(m);
     SolveReport report;
     report.clamped_drive_count = clamp_drive_targets(m);
     // Each solve starts at the damping floor: the damping a failed solve escalated to (up to 1e8)
@@ -308,9 +308,9 @@ const SolveReport& solve_forward(Mechanism& m) {
     return m.mutable_report();
 }
 
-const SolveReport& solve(Mechanism& m) {
+const SolveReport& solve(Mechanism& m, Workspaces& workspaces) {
     if (m.targets().empty() || !has_active_joint(m)) {
-        solve_forward(m);
+        solve_forward(m, workspaces);
         SolveReport& report = m.mutable_report();
         report.reachable = report.converged;
         report.target_count = 0;
@@ -320,11 +320,11 @@ const SolveReport& solve(Mechanism& m) {
     // Tracking: the targets move the drives first, then a forward solve confirms the pose.
     const auto start = std::chrono::steady_clock::now();
     SolveReport inverse_report;
-    const InverseOutcome outcome = solve_tracked_inverse(m, inverse_report);
+    const InverseOutcome outcome = solve_tracked_inverse(m, workspaces, inverse_report);
     adopt_active_values_as_drives(m);
-    solve_forward(m);
+    solve_forward(m, workspaces);
     SolveReport& report = m.mutable_report();
-    if (!(outcome.reachable && report.converged)) m.workspace().predictor.forget();  // only met targets make history
+    if (!(outcome.reachable && report.converged)) workspaces.forward(m).predictor.forget();  // only met targets make history
     report.iterations += inverse_report.iterations;
     report.factorizations += inverse_report.factorizations;
     report.reachable = outcome.reachable && report.converged;

@@ -39,7 +39,8 @@ TEST(AssemblyBudget, AnUnclosableLoopStopsAtItsBudget) {
     Mechanism m;
     add_pinned_chain(m, 100, 5000.0, 0.0);  // 1,000 mm of chain, 5,000 mm away
     const AssemblySettings settings;
-    const AssemblyReport report = assemble(m, settings);
+    Workspaces workspaces;
+    const AssemblyReport report = assemble(m, workspaces, settings);
     EXPECT_FALSE(report.closed);
     EXPECT_EQ(report.open_group_count, 1);
     EXPECT_LE(report.work, settings.work_budget * 1.05);  // one iteration may run past the line
@@ -50,7 +51,8 @@ TEST(AssemblyBudget, AnUnclosableGroupLeavesTheOthersTheirShare) {
     Mechanism m;
     add_pinned_chain(m, 100, 5000.0, 0.0);  // unclosable
     add_pinned_chain(m, 4, 30.0, 500.0);    // a small closable loop beside it
-    const AssemblyReport report = assemble(m, AssemblySettings{});
+    Workspaces workspaces;
+    const AssemblyReport report = assemble(m, workspaces, AssemblySettings{});
     EXPECT_EQ(report.group_count, 2);
     EXPECT_EQ(report.open_group_count, 1) << "the closable group was starved";
 }
