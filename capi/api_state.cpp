@@ -106,7 +106,7 @@ KJ_API kj_status kj_body_get_pose(kj_mechanism_id mechanism, int32_t body, kj_po
         require_pointer(out_pose, "out_pose");
         const Mechanism& m = lookup(mechanism).mechanism;
         require_body_index(m, body);
-        *out_pose = to_abi(m.bodies()[body].pose);
+        *out_pose = to_abi(m.poses()[body]);
     });
 }
 
@@ -131,7 +131,7 @@ KJ_API kj_status kj_mechanism_get_body_poses(kj_mechanism_id mechanism, kj_pose*
             return;
         }
         require_capacity(capacity, count, "poses");
-        for (size_t b = 0; b < count; ++b) poses[b] = to_abi(m.bodies()[b].pose);
+        for (size_t b = 0; b < count; ++b) poses[b] = to_abi(m.poses()[b]);
     });
 }
 
@@ -185,12 +185,13 @@ KJ_API kj_status kj_joint_get_state(kj_mechanism_id mechanism, int32_t joint, kj
         kj_joint_state s{};
         s.struct_size = sizeof s;
         s.type = static_cast<int32_t>(j.spec.type);
-        s.driven = j.state.driven ? 1 : 0;
-        s.drive_clamped = j.state.drive_clamped ? 1 : 0;
-        s.limit_active = j.state.limit_active ? 1 : 0;
+        const JointState& state = m.joint_states()[joint];
+        s.driven = state.driven ? 1 : 0;
+        s.drive_clamped = state.drive_clamped ? 1 : 0;
+        s.limit_active = state.limit_active ? 1 : 0;
         s.value = value_in_abi_units(m, joint);
-        s.drive_request = j.state.drive_request_as_given;
-        s.drive_target = j.state.drive_target * unit;
+        s.drive_request = state.drive_request_as_given;
+        s.drive_target = state.drive_target * unit;
         s.coordinate_count = coordinates_in_abi_units(m, joint, s.coordinates);
         *out_state = s;
     });

@@ -48,10 +48,8 @@ private:
         report_.moving_body_count = static_cast<int>(ws_.moving_bodies.size());
         report_.joint_count = static_cast<int>(m_.joints().size());
         int rows = 0;
-        for (const Joint& j : m_.joints()) {
-            rows += joint_type_ops(j.spec.type).structural_rows;
-            report_.drive_count += j.state.driven ? 1 : 0;
-        }
+        for (const Joint& j : m_.joints()) rows += joint_type_ops(j.spec.type).structural_rows;
+        for (const JointState& s : m_.joint_states()) report_.drive_count += s.driven ? 1 : 0;
         report_.structural_rows = rows;
         report_.grubler_dof = 6 * report_.moving_body_count - rows;
     }

@@ -116,10 +116,10 @@ public:
 
     void save(std::vector<Pose>& out) const {
         out.resize(g_.edges.size());
-        for (size_t k = 0; k < g_.edges.size(); ++k) out[k] = m_.bodies()[g_.edges[k].child].pose;
+        for (size_t k = 0; k < g_.edges.size(); ++k) out[k] = m_.poses()[g_.edges[k].child];
     }
     void restore(const std::vector<Pose>& poses) {
-        for (size_t k = 0; k < g_.edges.size(); ++k) m_.mutable_bodies()[g_.edges[k].child].pose = poses[k];
+        for (size_t k = 0; k < g_.edges.size(); ++k) m_.mutable_poses()[g_.edges[k].child] = poses[k];
     }
 
 private:
@@ -138,7 +138,7 @@ AssemblyReport assemble_from_snapshot(Mechanism& m, Workspaces& workspaces, cons
     AssemblyReport report;
     const auto restore_initial = [&](const std::vector<int>* bodies) {
         if (!bodies) return m.restore_state(initial);
-        for (int b : *bodies) m.mutable_bodies()[b].pose = initial.poses[b];
+        for (int b : *bodies) m.mutable_poses()[b] = initial.poses[b];
     };
 
     const double length_scale = m.length_scale();
@@ -151,7 +151,7 @@ AssemblyReport assemble_from_snapshot(Mechanism& m, Workspaces& workspaces, cons
     for (const Group& g : t.groups) widest = std::max(widest, g.coordinates.size());
     const std::vector<unsigned> primes = first_primes(widest);
 
-    auto& joints = m.mutable_joints();
+    const auto& joints = m.joints();
     int groups_to_search = 0;
     for (const Group& g : t.groups) groups_to_search += static_cast<int>(g.coordinates.size()) <= settings.max_group_coordinates ? 1 : 0;
     for (Group& group : t.groups) {
@@ -188,12 +188,12 @@ AssemblyReport assemble_from_snapshot(Mechanism& m, Workspaces& workspaces, cons
         } else {
             for (const assembly::TreeEdge& e : group.edges) {
                 if (e.joint < 0 || e.coordinate_count != 1) continue;
-                Joint& joint = joints[e.joint];
+                const Joint& joint = joints[e.joint];
                 double value = group.coordinates[e.first_coordinate].value;
                 // A start may have been drawn a turn away: an unlimited revolute keeps the turn it was on.
                 const double before = original_values[e.first_coordinate];
                 if (joint_type_ops(joint.spec.type).value_wraps && !joint.spec.use_limits) value = before + wrap_angle(value - before);
-                joint.state.value = value;
+                m.mutable_joint_states()[e.joint].value = value;
             }
         }
         report.residual_mm = std::max(report.residual_mm, residual);
@@ -204,8 +204,9 @@ AssemblyReport assemble_from_snapshot(Mechanism& m, Workspaces& workspaces, cons
         return report;
     }
     for (size_t j = 0; j < joints.size(); ++j) {
-        joints[j].state.limit_active = false;
-        if (joint_type_ops(joints[j].spec.type).drivable) joints[j].state.value = m.joint_value(static_cast<int>(j));
+        JointState& state = m.mutable_joint_states()[j];
+        state.limit_active = false;
+        if (joint_type_ops(joints[j].spec.type).drivable) state.value = m.joint_value(static_cast<int>(j));
     }
     const SolveReport& solved = solve_forward(m, workspaces);
     report.closed = report.open_group_count == 0 && solved.converged;

@@ -6,11 +6,6 @@
 
 namespace kj::assembly {
 
-double clamped_drive_target(const Joint& joint) {
-    const double request = joint.state.drive_request;
-    return joint.spec.use_limits ? std::clamp(request, joint.limits.lower, joint.limits.upper) : request;
-}
-
 namespace {
 
 // The instantaneous motion one coordinate gives the child side: a rotation about a world axis through
@@ -76,7 +71,7 @@ void snap_child(Mechanism& m, const TreeEdge& e) {
     const Joint& joint = m.joints()[e.joint];
     const JointTypeOps& ops = joint_type_ops(joint.spec.type);
     const JointGeometry& g = joint.geometry;
-    Pose& child = m.mutable_bodies()[e.child].pose;
+    Pose& child = m.mutable_poses()[e.child];
     child.rotation = ops.aligned_rotation(g, m.frame(joint.spec.body_a), m.frame(joint.spec.body_b), e.child_is_b, child.rotation);
     const Frame a = m.frame(joint.spec.body_a);
     const Frame b = m.frame(joint.spec.body_b);
@@ -94,7 +89,7 @@ void move_child(Mechanism& m, const TreeEdge& e, const double* delta) {
     Generator gens[3];
     const int count = generators(m, e, gens);
     const bool rotation_vector = joint_type_ops(m.joints()[e.joint].spec.type).rotation_vector_coordinates;
-    apply(edge_motion(gens, count, delta, rotation_vector), m.mutable_bodies()[e.child].pose);
+    apply(edge_motion(gens, count, delta, rotation_vector), m.mutable_poses()[e.child]);
 }
 
 // Coordinate `k` of a tree joint. A drivable joint's coordinate is its value, within its limits and
@@ -111,8 +106,9 @@ Coordinate make_coordinate(const Mechanism& m, const Joint& joint, int joint_ind
         c.lower = c.sample_lower = joint.limits.lower;
         c.upper = c.sample_upper = joint.limits.upper;
     }
-    c.locked = ops.drivable && joint.state.driven;
-    if (c.locked) c.held_value = clamped_drive_target(joint);
+    const JointState& state = m.joint_states()[joint_index];
+    c.locked = ops.drivable && state.driven;
+    if (c.locked) c.held_value = clamped_into_limits(joint, state.drive_request);
     return c;
 }
 
@@ -122,7 +118,7 @@ void place_child_at(Mechanism& m, const TreeEdge& edge, double value) {
     snap_child(m, edge);
     const double delta = value - m.joint_value(edge.joint);
     move_child(m, edge, &delta);
-    m.mutable_joints()[edge.joint].state.value = value;
+    m.mutable_joint_states()[edge.joint].value = value;
 }
 
 Topology build_topology(Mechanism& m) {
@@ -141,11 +137,12 @@ Topology build_topology(Mechanism& m) {
         changed = false;
         for (size_t j = 0; j < joints.size(); ++j) {
             const Joint& joint = joints[j];
-            if (is_edge[j] || !joint.state.driven) continue;
+            const JointState& state = m.joint_states()[j];
+            if (is_edge[j] || !state.driven) continue;
             const int a = joint.spec.body_a, b = joint.spec.body_b;
             if (placed_side(a) == placed_side(b)) continue;
             const TreeEdge e{static_cast<int>(j), placed_side(a) ? a : b, placed_side(a) ? b : a, placed_side(a), 0, 1};
-            place_child_at(m, e, clamped_drive_target(joint));
+            place_child_at(m, e, clamped_into_limits(joint, state.drive_request));
             placed[e.child] = 1;
             is_edge[j] = 1;
             changed = true;
@@ -224,7 +221,7 @@ Topology build_topology(Mechanism& m) {
         Group& group = t.groups[group_index];
         group.loop_joints.push_back(static_cast<int>(j));
         const JointTypeOps& ops = joint_type_ops(joints[j].spec.type);
-        group.rows += ops.structural_rows + (ops.drivable && (joints[j].state.driven || joints[j].spec.use_limits) ? 1 : 0);
+        group.rows += ops.structural_rows + (ops.drivable && (m.joint_states()[j].driven || joints[j].spec.use_limits) ? 1 : 0);
     }
     return t;
 }
@@ -243,7 +240,7 @@ void move_group(Mechanism& m, const Topology& t, Group& group, const Eigen::Vect
         }
         // The child moves with its parent, then turns about the joint as it stood before the move.
         motions[k] = is_placed(t, e.parent) ? own : compose(motions[t.edge_of_body[e.parent]], own);
-        apply(motions[k], m.mutable_bodies()[e.child].pose);
+        apply(motions[k], m.mutable_poses()[e.child]);
     }
     for (size_t c = 0; c < group.coordinates.size(); ++c) group.coordinates[c].value += delta(static_cast<Eigen::Index>(c));
 }
@@ -269,12 +266,12 @@ void evaluate_group(const Mechanism& m, const Topology& t, const Group& group, d
         block.jac_a.setZero();
         block.jac_b.setZero();
         ops.structure(joint.geometry, fa, fb, length_scale, block);
-        if (ops.drivable && (joint.state.driven || joint.spec.use_limits)) {
+        const JointState& state = m.joint_states()[j];
+        if (ops.drivable && (state.driven || joint.spec.use_limits)) {
             JointValueRow value_row;
             ops.value_row(joint.geometry, fa, fb, length_scale, value_row);
             const double value = m.joint_value(j);
-            const double goal =
-                joint.state.driven ? clamped_drive_target(joint) : std::clamp(value, joint.limits.lower, joint.limits.upper);
+            const double goal = clamped_into_limits(joint, state.driven ? state.drive_request : value);
             const int k = block.count++;
             block.residual(k) = value_row.row_scale * (value - goal);
             if (value != goal) {  // a limit row only pulls while the joint is outside its range
@@ -288,7 +285,7 @@ void evaluate_group(const Mechanism& m, const Topology& t, const Group& group, d
                 const int body = side == 0 ? joint.spec.body_a : joint.spec.body_b;
                 if (is_placed(t, body)) continue;
                 const auto jac = side == 0 ? block.jac_a.topRows(block.count) : block.jac_b.topRows(block.count);
-                const Vec3 position = m.bodies()[body].pose.position;
+                const Vec3 position = m.poses()[body].position;
                 // Every tree coordinate between the body and its group's root moves it.
                 for (int b = body; !is_placed(t, b);) {
                     const int edge_index = t.edge_of_body[b];

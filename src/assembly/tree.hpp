@@ -27,23 +27,23 @@ struct Coordinate {
     double value = 0.0;
     double lower = -HUGE_VAL;  // the joint's limits, if any
     double upper = HUGE_VAL;
-    bool locked = false;       // a driven joint: held at held_value, its drive target
+    bool locked = false;  // a driven joint: held at held_value, its drive target
     double held_value = 0.0;
-    double sample_lower = 0.0; // where restarts draw their starting values
+    double sample_lower = 0.0;  // where restarts draw their starting values
     double sample_upper = 0.0;
 };
 
 // Bodies that one set of loop equations couples, with their spanning tree.
 struct Group {
-    std::vector<TreeEdge> edges;  // in placement order: every edge's parent comes before its child
-    std::vector<int> loop_joints; // joints touching the group that are not tree edges
+    std::vector<TreeEdge> edges;   // in placement order: every edge's parent comes before its child
+    std::vector<int> loop_joints;  // joints touching the group that are not tree edges
     std::vector<Coordinate> coordinates;
-    int rows = 0;                 // loop equations (structural rows, plus one per driven or limited loop joint)
+    int rows = 0;  // loop equations (structural rows, plus one per driven or limited loop joint)
 };
 
 struct Topology {
-    std::vector<int> edge_of_body;  // index into its group's edges, or -1 for a placed (fixed or driven-to-fixed) body
-    std::vector<int> group_of_body; // -1 for placed bodies
+    std::vector<int> edge_of_body;   // index into its group's edges, or -1 for a placed (fixed or driven-to-fixed) body
+    std::vector<int> group_of_body;  // -1 for placed bodies
     std::vector<Group> groups;
 };
 
@@ -63,8 +63,5 @@ void evaluate_group(const Mechanism& m, const Topology& t, const Group& group, d
 // Places the child of a revolute or prismatic tree joint on its parent with the joint at `value`
 // (rad or mm) exactly, moving the child only.
 void place_child_at(Mechanism& m, const TreeEdge& edge, double value);
-
-// The drive target a driven joint is held at: its request clamped into its limits.
-double clamped_drive_target(const Joint& joint);
 
 }  // namespace kj::assembly

@@ -96,10 +96,10 @@ std::string joint_type_names();
 // A drivable joint's value from its raw primary value: value_at_assembly added, and revolute angles
 // kept continuous across turns near the last accepted value. Inline: the rows' evaluation calls it
 // for every driven or limited joint at every iteration.
-inline double continuous_value(const Joint& joint, double raw) {
+inline double continuous_value(const Joint& joint, double last_value, double raw) {
     const double value = raw + joint.geometry.value_at_assembly;
     if (!joint_type_ops(joint.spec.type).value_wraps) return value;
-    return joint.state.value + wrap_angle(value - joint.state.value);
+    return last_value + wrap_angle(value - last_value);
 }
 
 }  // namespace kj

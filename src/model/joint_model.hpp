@@ -4,6 +4,7 @@
 #include "math.hpp"
 #include "units.hpp"
 
+#include <algorithm>
 #include <string>
 
 namespace kj {
@@ -64,11 +65,21 @@ struct JointState {
     double value = 0.0;  // primary coordinate, continuous across turns for revolutes
 };
 
+// A joint of the model: what the caller gave and what was frozen from it. Its live state is the
+// mechanism's State (Mechanism::joint_states).
 struct Joint {
     JointSpec spec;
     JointGeometry geometry;
     JointLimits limits;
-    JointState state;
 };
+
+// A value (core units) held within the joint's limits; unchanged while it has none.
+inline double clamped_into_limits(const Joint& joint, double value) {
+    return joint.spec.use_limits ? std::clamp(value, joint.limits.lower, joint.limits.upper) : value;
+}
+
+inline bool within_limits(const Joint& joint, double value, double slack) {
+    return !joint.spec.use_limits || (value >= joint.limits.lower - slack && value <= joint.limits.upper + slack);
+}
 
 }  // namespace kj

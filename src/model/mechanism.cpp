@@ -93,7 +93,8 @@ int Mechanism::add_body(const std::string& name, const Pose& pose, bool fixed) {
     require_finite(pose.position, "body pose position");
     const Quat rotation = checked_rotation(pose.rotation, "body pose rotation");
     if (!name.empty() && find_body(name) != kNotFound) fail(ErrorCode::DuplicateName, "a body named '" + name + "' already exists");
-    bodies_.push_back(Body{name, Pose{pose.position, rotation}, fixed, pose});
+    bodies_.push_back(Body{name, fixed, pose});
+    state_.poses.push_back(Pose{pose.position, rotation});
     if (!name.empty()) body_names_.emplace(name, static_cast<int>(bodies_.size()) - 1);
     ++topology_version_;
     return static_cast<int>(bodies_.size()) - 1;
@@ -152,8 +153,10 @@ int Mechanism::add_joint(const JointSpec& spec) {
     const double unit = value_unit(spec.type);
     joint.geometry.value_at_assembly = spec.value_at_assembly / unit;
     joint.limits = JointLimits{spec.lower_limit / unit, spec.upper_limit / unit};
-    joint.state.value = joint.geometry.value_at_assembly;
+    JointState state;
+    state.value = joint.geometry.value_at_assembly;
     joints_.push_back(joint);
+    state_.joints.push_back(state);
     if (!spec.name.empty()) joint_names_.emplace(spec.name, static_cast<int>(joints_.size()) - 1);
     ++topology_version_;
     ++rows_version_;
@@ -189,20 +192,20 @@ void Mechanism::check_drive(int joint, double value) const {
 
 void Mechanism::set_drive(int joint, double value) {
     check_drive(joint, value);
-    Joint& j = joints_[joint];
-    if (!j.state.driven) ++rows_version_;
-    j.state.driven = true;
-    j.state.limit_active = false;
-    j.state.drive_request = value / value_unit(j.spec.type);
-    j.state.drive_request_as_given = value;
+    JointState& state = state_.joints[joint];
+    if (!state.driven) ++rows_version_;
+    state.driven = true;
+    state.limit_active = false;
+    state.drive_request = value / value_unit(joints_[joint].spec.type);
+    state.drive_request_as_given = value;
 }
 
 void Mechanism::clear_drive(int joint) {
     require_joint(joint);
-    Joint& j = joints_[joint];
-    if (j.state.driven) ++rows_version_;
-    j.state.driven = false;
-    j.state.drive_clamped = false;
+    JointState& state = state_.joints[joint];
+    if (state.driven) ++rows_version_;
+    state.driven = false;
+    state.drive_clamped = false;
 }
 
 void Mechanism::set_limits(int joint, bool enabled, double lower, double upper) {
@@ -216,7 +219,7 @@ void Mechanism::set_limits(int joint, bool enabled, double lower, double upper) 
     j.spec.upper_limit = upper;
     const double unit = value_unit(j.spec.type);
     j.limits = JointLimits{lower / unit, upper / unit};
-    j.state.limit_active = false;
+    state_.joints[joint].limit_active = false;
     ++rows_version_;
 }
 
@@ -224,20 +227,20 @@ void Mechanism::set_body_pose(int body, const Pose& pose) {
     require_body(body, "body");
     require_finite(pose.position, "pose position");
     const Pose target{pose.position, checked_rotation(pose.rotation, "pose rotation")};
-    Body& b = bodies_[body];
-    if (b.fixed) {
+    std::vector<Pose>& poses = state_.poses;
+    if (bodies_[body].fixed) {
         // Moving the fixed frame carries every moving body with it, so the warm start stays assembled.
-        const Quat delta_rotation = target.rotation * b.pose.rotation.conjugate();
-        for (Body& other : bodies_) {
-            if (other.fixed) continue;
-            other.pose.position = target.position + delta_rotation * (other.pose.position - b.pose.position);
-            other.pose.rotation = (delta_rotation * other.pose.rotation).normalized();
+        const Pose from = poses[body];
+        const Quat delta_rotation = target.rotation * from.rotation.conjugate();
+        for (size_t other = 0; other < bodies_.size(); ++other) {
+            if (bodies_[other].fixed) continue;
+            poses[other].position = target.position + delta_rotation * (poses[other].position - from.position);
+            poses[other].rotation = (delta_rotation * poses[other].rotation).normalized();
         }
     }
-    b.pose = target;
+    poses[body] = target;
     for (size_t j = 0; j < joints_.size(); ++j) {
-        Joint& joint = joints_[j];
-        if (joint_type_ops(joint.spec.type).drivable) joint.state.value = joint_value(static_cast<int>(j));
+        if (joint_type_ops(joints_[j].spec.type).drivable) state_.joints[j].value = joint_value(static_cast<int>(j));
     }
 }
 
@@ -297,21 +300,15 @@ double Mechanism::joint_value(int joint) const {
     const JointTypeOps& ops = joint_type_ops(j.spec.type);
     ops.coordinates(j.geometry, frame(j.spec.body_a), frame(j.spec.body_b), c);
     const double raw = ops.primary_value(c);
-    return ops.drivable ? continuous_value(j, raw) : raw;
-}
-
-void Mechanism::save_state(State& out) const {
-    out.poses.resize(bodies_.size());
-    for (size_t b = 0; b < bodies_.size(); ++b) out.poses[b] = bodies_[b].pose;
-    out.joints.resize(joints_.size());
-    for (size_t j = 0; j < joints_.size(); ++j) out.joints[j] = joints_[j].state;
-    out.report = report_;
+    return ops.drivable ? continuous_value(j, state_.joints[joint].value, raw) : raw;
 }
 
 void Mechanism::restore_state(const State& saved) {
-    for (size_t b = 0; b < bodies_.size(); ++b) bodies_[b].pose = saved.poses[b];
-    for (size_t j = 0; j < joints_.size(); ++j) joints_[j].state = saved.joints[j];
-    report_ = saved.report;
+    if (saved.poses.size() != bodies_.size() || saved.joints.size() != joints_.size()) {
+        fail(ErrorCode::InvalidState, "a saved state of another topology (" + std::to_string(saved.poses.size()) + " bodies, " +
+                                          std::to_string(saved.joints.size()) + " joints) cannot be restored");
+    }
+    state_ = saved;
 }
 
 double Mechanism::length_scale() const {

@@ -11,9 +11,9 @@
 
 namespace kj {
 
+// A body of the model. Where it is now is the mechanism's State (Mechanism::poses).
 struct Body {
     std::string name;
-    Pose pose;  // where it is now (unit rotation)
     bool fixed = false;
     Pose assembled_pose;  // as the caller gave it when adding the body (the rotation's length too)
 };
@@ -76,15 +76,21 @@ public:
     const std::vector<Target>& targets() const { return targets_; }
     void check_target(const Target& target) const;
 
+    // The model: what the caller defined.
     const std::vector<Body>& bodies() const { return bodies_; }
     const std::vector<Joint>& joints() const { return joints_; }
-    std::vector<Body>& mutable_bodies() { return bodies_; }
-    std::vector<Joint>& mutable_joints() { return joints_; }
     const SolverSettings& settings() const { return settings_; }
-    const SolveReport& report() const { return report_; }
-    SolveReport& mutable_report() { return report_; }
 
-    Frame frame(int body) const { return body == kGround ? Frame{} : frame_of(bodies_[body].pose); }
+    // The live state: what solving, assembly and inverse queries change.
+    const State& state() const { return state_; }
+    const std::vector<Pose>& poses() const { return state_.poses; }
+    const std::vector<JointState>& joint_states() const { return state_.joints; }
+    const SolveReport& report() const { return state_.report; }
+    std::vector<Pose>& mutable_poses() { return state_.poses; }
+    std::vector<JointState>& mutable_joint_states() { return state_.joints; }
+    SolveReport& mutable_report() { return state_.report; }
+
+    Frame frame(int body) const { return body == kGround ? Frame{} : frame_of(state_.poses[body]); }
     // Free coordinates of a joint at the current pose (core units: rad or mm); returns how many.
     int joint_coordinates(int joint, double out[3]) const;
     // The primary value: revolute/prismatic value, universal first angle, spherical rotation angle.
@@ -99,7 +105,7 @@ public:
 
     // Copies the live state into `out` (reusing its storage); restore_state puts such a copy back.
     // The bodies and joints must be the ones it was saved with.
-    void save_state(State& out) const;
+    void save_state(State& out) const { out = state_; }
     void restore_state(const State& saved);
 
 private:
@@ -108,7 +114,7 @@ private:
     std::unordered_map<std::string, int> body_names_, joint_names_;  // named ones: lookups in constant time
     std::vector<Target> targets_;
     SolverSettings settings_;
-    SolveReport report_;
+    State state_;
     unsigned topology_version_ = 0;
     unsigned rows_version_ = 0;
     unsigned targets_version_ = 0;

@@ -11,7 +11,7 @@
 namespace kj {
 
 struct State {
-    std::vector<Pose> poses;         // per body
+    std::vector<Pose> poses;         // per body: where it is now (unit rotation)
     std::vector<JointState> joints;  // per joint: drives, limits held, values with their turns
     SolveReport report;              // of the last solve
 };

@@ -57,7 +57,7 @@ public:
     void run() {
         active_.clear();
         for (size_t j = 0; j < m_.joints().size(); ++j) {
-            if (m_.joints()[j].state.driven) active_.push_back(static_cast<int>(j));
+            if (m_.joint_states()[j].driven) active_.push_back(static_cast<int>(j));
         }
         const double tolerance = phase_.tolerance();
         hold_active_joints_where_they_are();
@@ -71,7 +71,7 @@ public:
 
 private:
     void hold_active_joints_where_they_are() {
-        for (int j : active_) ws_.step_target[j] = m_.joints()[j].state.value;
+        for (int j : active_) ws_.step_target[j] = m_.joint_states()[j].value;
     }
 
     // ws.drive_rates: the target rows' change per unit of each active joint, at
@@ -151,11 +151,6 @@ private:
         return (descent > 0.0 && value >= joint.limits.upper - slack) || (descent < 0.0 && value <= joint.limits.lower + slack);
     }
 
-    double clamped_into_limits(int j, double value) const {
-        const Joint& joint = m_.joints()[j];
-        return joint.spec.use_limits ? std::clamp(value, joint.limits.lower, joint.limits.upper) : value;
-    }
-
     // Closes the chain at the new drive values; keeps the trial only if the
     // targets came closer.
     bool take_step(ResidualNorms& norms) {
@@ -165,7 +160,7 @@ private:
             for (size_t i = 0; i < active_.size(); ++i) {
                 const int j = active_[i];
                 ws_.step_target[j] =
-                    clamped_into_limits(j, ws_.pass_start_values[j] + fraction * ws_.drive_step(static_cast<Eigen::Index>(i)));
+                    clamped_into_limits(m_.joints()[j], ws_.pass_start_values[j] + fraction * ws_.drive_step(static_cast<Eigen::Index>(i)));
             }
             const PhaseResult trial = phase_.run(Phase::InverseCorrector);
             if (trial.structure_met && trial.drives_met && trial.norms.target < norms.target) {

@@ -41,7 +41,7 @@ void DrivenChains::determine(const Mechanism& m, int source) {
     for (int k = first_joint_[slot]; k < first_joint_[slot + 1]; ++k) {
         const int j = joint_list_[k];
         const Joint& joint = m.joints()[j];
-        if (!joint.state.driven || !joint_type_ops(joint.spec.type).drivable) continue;
+        if (!m.joint_states()[j].driven || !joint_type_ops(joint.spec.type).drivable) continue;
         const int other = joint.spec.body_a == source ? joint.spec.body_b : joint.spec.body_a;
         if (other == kGround || m.bodies()[other].fixed || determined_[other]) continue;
         determined_[other] = 1;

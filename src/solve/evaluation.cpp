@@ -40,8 +40,8 @@ void evaluate_target_rows(const Mechanism& m, SolverWorkspace& ws, double weight
 ResidualNorms evaluate_rows(const Mechanism& m, SolverWorkspace& ws, Phase phase) {
     const PhasePolicy& weights = policy(phase);
     const double drive_weight = weights.drive;
-    const auto& bodies = m.bodies();
-    for (size_t b = 0; b < bodies.size(); ++b) ws.frames[b] = frame_of(bodies[b].pose);
+    const auto& poses = m.poses();
+    for (size_t b = 0; b < poses.size(); ++b) ws.frames[b] = frame_of(poses[b]);
     const Frame ground;
     const double L = ws.length_scale;
 
@@ -50,6 +50,7 @@ ResidualNorms evaluate_rows(const Mechanism& m, SolverWorkspace& ws, Phase phase
     const auto& joints = m.joints();
     for (size_t j = 0; j < joints.size(); ++j) {
         const Joint& joint = joints[j];
+        const JointState& state = m.joint_states()[j];
         const JointTypeOps& ops = joint_type_ops(joint.spec.type);
         const Frame& fa = joint.spec.body_a == kGround ? ground : ws.frames[joint.spec.body_a];
         const Frame& fb = joint.spec.body_b == kGround ? ground : ws.frames[joint.spec.body_b];
@@ -68,13 +69,13 @@ ResidualNorms evaluate_rows(const Mechanism& m, SolverWorkspace& ws, Phase phase
         if (ops.drivable) {
             JointValueRow value_row;
             ops.value_row(joint.geometry, fa, fb, L, value_row);
-            out.value = continuous_value(joint, value_row.value);
+            out.value = continuous_value(joint, state.value, value_row.value);
             double target = 0.0;
             // A limit wins over a drive: in inverse mode active joints are outputs held within their limits.
-            if (joint.state.limit_active) {
+            if (state.limit_active) {
                 out.extra = ExtraRow::Limit;
-                target = joint.state.limit_bound;
-            } else if (joint.state.driven) {
+                target = state.limit_bound;
+            } else if (state.driven) {
                 out.extra = ExtraRow::Drive;
                 target = ws.step_target[j];
             }

@@ -89,28 +89,28 @@ private:
 
     void save_start() {
         phase_.save(ws_.solve_start_poses, ws_.solve_start_values);
-        for (size_t j = 0; j < m_.joints().size(); ++j) ws_.start_states[j] = m_.joints()[j].state;
+        ws_.start_states = m_.joint_states();
         ws_.lambda = m_.settings().damping;
     }
 
     void restore_start() {
         phase_.restore(ws_.solve_start_poses, ws_.solve_start_values);
-        for (size_t j = 0; j < m_.joints().size(); ++j) m_.mutable_joints()[j].state = ws_.start_states[j];
+        m_.mutable_joint_states() = ws_.start_states;
         ws_.lambda = m_.settings().damping;
         ws_.factor_valid = false;
     }
 
     void hold_active_joints_where_they_are() {
         for (size_t j = 0; j < m_.joints().size(); ++j) {
-            if (m_.joints()[j].state.driven) ws_.step_target[j] = m_.joints()[j].state.value;
+            if (m_.joint_states()[j].driven) ws_.step_target[j] = m_.joint_states()[j].value;
         }
     }
 
     void release_active_joint_limits() {
         bool changed = false;
-        for (Joint& joint : m_.mutable_joints()) {
-            if (joint.state.driven && joint.state.limit_active) {
-                joint.state.limit_active = false;
+        for (JointState& state : m_.mutable_joint_states()) {
+            if (state.driven && state.limit_active) {
+                state.limit_active = false;
                 changed = true;
             }
         }
@@ -118,11 +118,13 @@ private:
     }
 
     bool active_joint_at_limit() const {
-        for (const Joint& joint : m_.joints()) {
-            if (!joint.state.driven || !joint.spec.use_limits) continue;
-            if (joint.state.limit_active) return true;
+        for (size_t j = 0; j < m_.joints().size(); ++j) {
+            const Joint& joint = m_.joints()[j];
+            const JointState& state = m_.joint_states()[j];
+            if (!state.driven || !joint.spec.use_limits) continue;
+            if (state.limit_active) return true;
             const double slack = limit_slack();
-            if (joint.state.value <= joint.limits.lower + slack || joint.state.value >= joint.limits.upper - slack) return true;
+            if (state.value <= joint.limits.lower + slack || state.value >= joint.limits.upper - slack) return true;
         }
         return false;
     }
@@ -146,13 +148,14 @@ void require_inverse_inputs(const Mechanism& m) {
 std::vector<int> active_joints(const Mechanism& m) {
     std::vector<int> out;
     for (size_t j = 0; j < m.joints().size(); ++j) {
-        if (m.joints()[j].state.driven) out.push_back(static_cast<int>(j));
+        if (m.joint_states()[j].driven) out.push_back(static_cast<int>(j));
     }
     return out;
 }
 
 bool has_active_joint(const Mechanism& m) {
-    return std::any_of(m.joints().begin(), m.joints().end(), [](const Joint& j) { return j.state.driven; });
+    const auto& states = m.joint_states();
+    return std::any_of(states.begin(), states.end(), [](const JointState& s) { return s.driven; });
 }
 
 InverseOutcome solve_inverse_in_place(Mechanism& m, Workspaces& workspaces, SolveReport& report) {
@@ -176,7 +179,7 @@ InverseOutcome query_inverse(Mechanism& m, Workspaces& workspaces, const Target&
     try {
         outcome = InverseSolver(m, workspaces.inverse(m), scratch).run();
         values.clear();
-        for (int j : active_joints(m)) values.push_back(m.joints()[j].state.value);
+        for (int j : active_joints(m)) values.push_back(m.joint_states()[j].value);
     } catch (...) {
         m.swap_targets(targets);
         m.restore_state(saved);
@@ -188,10 +191,11 @@ InverseOutcome query_inverse(Mechanism& m, Workspaces& workspaces, const Target&
 }
 
 void adopt_active_values_as_drives(Mechanism& m) {
-    for (Joint& joint : m.mutable_joints()) {
-        if (!joint.state.driven) continue;
-        joint.state.drive_request = joint.state.value;
-        joint.state.drive_request_as_given = joint.state.value * value_unit(joint.spec.type);
+    for (size_t j = 0; j < m.joints().size(); ++j) {
+        JointState& state = m.mutable_joint_states()[j];
+        if (!state.driven) continue;
+        state.drive_request = state.value;
+        state.drive_request_as_given = state.value * value_unit(m.joints()[j].spec.type);
     }
 }
 

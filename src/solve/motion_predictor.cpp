@@ -33,8 +33,8 @@ void MotionPredictor::resize(size_t body_count, size_t joint_count) {
 void MotionPredictor::motion_coordinates(const Mechanism& m, bool requested, std::vector<double>& out) {
     out.clear();  // keeps the capacity: no allocation once sized
     if (m.targets().empty()) {
-        for (const Joint& joint : m.joints()) {
-            if (joint.state.driven) out.push_back(requested ? joint.state.drive_target : joint.state.value);
+        for (const JointState& state : m.joint_states()) {
+            if (state.driven) out.push_back(requested ? state.drive_target : state.value);
         }
     } else {
         for (const Target& t : m.targets()) {
@@ -48,11 +48,11 @@ bool MotionPredictor::history_matches(const Mechanism& m) const {
     // Anything that moved the bodies since the last solve (a pose set by the caller) voids the history.
     const std::vector<Pose>& last = back(0).poses;
     for (size_t b = 0; b < last.size(); ++b) {
-        const Pose& pose = m.bodies()[b].pose;
+        const Pose& pose = m.poses()[b];
         if (pose.position != last[b].position || pose.rotation.coeffs() != last[b].rotation.coeffs()) return false;
     }
-    for (const Joint& joint : m.joints()) {
-        if (joint.state.limit_active) return false;  // the active set may change: no extrapolation across it
+    for (const JointState& state : m.joint_states()) {
+        if (state.limit_active) return false;  // the active set may change: no extrapolation across it
     }
     return true;
 }
@@ -109,7 +109,8 @@ bool MotionPredictor::predict(Mechanism& m) const {
     }
     // A body's quaternion traces a smooth curve in R^4 (each taken on the last one's side), so its
     // components extrapolate as accurately as the positions do; normalising puts it back on the sphere.
-    auto& bodies = m.mutable_bodies();
+    const auto& bodies = m.bodies();
+    std::vector<Pose>& poses = m.mutable_poses();
     for (size_t b = 0; b < bodies.size(); ++b) {
         if (bodies[b].fixed) continue;
         const Pose& p0 = back(0).poses[b];
@@ -121,16 +122,15 @@ bool MotionPredictor::predict(Mechanism& m) const {
             const double side = p.rotation.coeffs().dot(p0.rotation.coeffs()) < 0.0 ? -1.0 : 1.0;
             rotation += (side * weight[age]) * p.rotation.coeffs();
         }
-        bodies[b].pose.position = position;
+        poses[b].position = position;
         // A body turning so fast that the extrapolation nearly cancels keeps its last orientation.
-        bodies[b].pose.rotation = rotation.squaredNorm() > 0.25 ? Quat(rotation.normalized()) : p0.rotation;
+        poses[b].rotation = rotation.squaredNorm() > 0.25 ? Quat(rotation.normalized()) : p0.rotation;
     }
     // Inverse mode holds the active joints at their values: they must be the predicted ones. (A forward
     // solve only uses them as the reference for revolute turns, which the last values serve as well.)
     if (tracking_) {
-        auto& joints = m.mutable_joints();
-        for (size_t j = 0; j < joints.size(); ++j) {
-            if (joint_type_ops(joints[j].spec.type).drivable) joints[j].state.value = m.joint_value(static_cast<int>(j));
+        for (size_t j = 0; j < m.joints().size(); ++j) {
+            if (joint_type_ops(m.joints()[j].spec.type).drivable) m.mutable_joint_states()[j].value = m.joint_value(static_cast<int>(j));
         }
     }
     return true;
@@ -142,7 +142,7 @@ void MotionPredictor::record(const Mechanism& m, bool met) {
     if (!met) return;
     newest_ = (newest_ + 1) % kDepth;
     Closed& slot = history_[newest_];
-    for (size_t b = 0; b < slot.poses.size(); ++b) slot.poses[b] = m.bodies()[b].pose;
+    for (size_t b = 0; b < slot.poses.size(); ++b) slot.poses[b] = m.poses()[b];
     motion_coordinates(m, false, slot.inputs);
     rows_version_ = m.rows_version();
     tracking_ = tracking;

@@ -124,26 +124,25 @@ PhaseResult PhaseSolver::run(Phase phase, int iteration_limit, bool monitor_cont
 double PhaseSolver::limit_slack() const { return tolerance_ / ws_.length_scale; }
 
 void PhaseSolver::save(std::vector<Pose>& poses, std::vector<double>& values) const {
-    for (size_t b = 0; b < poses.size(); ++b) poses[b] = m_.bodies()[b].pose;
-    for (size_t j = 0; j < values.size(); ++j) values[j] = m_.joints()[j].state.value;
+    for (size_t b = 0; b < poses.size(); ++b) poses[b] = m_.poses()[b];
+    for (size_t j = 0; j < values.size(); ++j) values[j] = m_.joint_states()[j].value;
 }
 
 void PhaseSolver::restore(const std::vector<Pose>& poses, const std::vector<double>& values) {
-    auto& bodies = m_.mutable_bodies();
-    for (size_t b = 0; b < poses.size(); ++b) bodies[b].pose = poses[b];
-    auto& joints = m_.mutable_joints();
-    for (size_t j = 0; j < values.size(); ++j) joints[j].state.value = values[j];
+    std::vector<Pose>& now = m_.mutable_poses();
+    for (size_t b = 0; b < poses.size(); ++b) now[b] = poses[b];
+    std::vector<JointState>& states = m_.mutable_joint_states();
+    for (size_t j = 0; j < values.size(); ++j) states[j].value = values[j];
 }
 
 void PhaseSolver::save_pass_start() {
     save(ws_.pass_start_poses, ws_.pass_start_values);
-    for (size_t j = 0; j < m_.joints().size(); ++j) ws_.pass_start_states[j] = m_.joints()[j].state;
+    ws_.pass_start_states = m_.joint_states();
 }
 
 void PhaseSolver::restore_pass_start() {
     restore(ws_.pass_start_poses, ws_.pass_start_values);
-    auto& joints = m_.mutable_joints();
-    for (size_t j = 0; j < joints.size(); ++j) joints[j].state = ws_.pass_start_states[j];
+    m_.mutable_joint_states() = ws_.pass_start_states;
     ws_.factor_valid = false;
 }
 
@@ -182,9 +181,9 @@ double PhaseSolver::apply_increment() {
     double scale = 1.0;
     if (largest_rotation > kMaxRotationPerIteration) scale = kMaxRotationPerIteration / largest_rotation;
     if (largest_translation * scale > kMaxTranslationPerIteration * L) scale = kMaxTranslationPerIteration * L / largest_translation;
-    auto& bodies = m_.mutable_bodies();
+    std::vector<Pose>& poses = m_.mutable_poses();
     for (int k = 0; k < blocks; ++k) {
-        Pose& pose = bodies[ws_.moving_bodies[k]].pose;
+        Pose& pose = poses[ws_.moving_bodies[k]];
         pose.position += scale * ws_.increment.segment<3>(6 * k);
         pose.rotation = (quat_exp((scale / L) * ws_.increment.segment<3>(6 * k + 3)) * pose.rotation).normalized();
     }
@@ -214,35 +213,34 @@ void PhaseSolver::restore_structure() {
 
 // Joint values follow the accepted pose, so revolutes stay continuous across turns.
 void PhaseSolver::commit_values() {
-    auto& joints = m_.mutable_joints();
-    for (size_t j = 0; j < joints.size(); ++j) {
-        if (joint_type_ops(joints[j].spec.type).drivable) joints[j].state.value = ws_.rows[j].value;
+    std::vector<JointState>& states = m_.mutable_joint_states();
+    for (size_t j = 0; j < states.size(); ++j) {
+        if (joint_type_ops(m_.joints()[j].spec.type).drivable) states[j].value = ws_.rows[j].value;
     }
-}
-
-bool within_limits(const Joint& joint, double value, double slack) {
-    return !joint.spec.use_limits || (value >= joint.limits.lower - slack && value <= joint.limits.upper + slack);
 }
 
 bool activate_violated_limits(Mechanism& m, double slack, bool include_driven) {
     bool changed = false;
-    for (Joint& joint : m.mutable_joints()) {
-        if (!joint.spec.use_limits || joint.state.limit_active || (joint.state.driven && !include_driven)) continue;
-        if (within_limits(joint, joint.state.value, slack)) continue;
-        joint.state.limit_active = true;
-        joint.state.limit_bound = joint.state.value > joint.limits.upper ? joint.limits.upper : joint.limits.lower;
+    for (size_t j = 0; j < m.joints().size(); ++j) {
+        const Joint& joint = m.joints()[j];
+        JointState& state = m.mutable_joint_states()[j];
+        if (!joint.spec.use_limits || state.limit_active || (state.driven && !include_driven)) continue;
+        if (within_limits(joint, state.value, slack)) continue;
+        state.limit_active = true;
+        state.limit_bound = state.value > joint.limits.upper ? joint.limits.upper : joint.limits.lower;
         changed = true;
     }
     return changed;
 }
 
 bool any_limit_active(const Mechanism& m) {
-    return std::any_of(m.joints().begin(), m.joints().end(), [](const Joint& j) { return j.state.limit_active; });
+    const auto& states = m.joint_states();
+    return std::any_of(states.begin(), states.end(), [](const JointState& s) { return s.limit_active; });
 }
 
 void set_limits_active(Mechanism& m, const std::vector<char>* active) {
-    auto& joints = m.mutable_joints();
-    for (size_t j = 0; j < joints.size(); ++j) joints[j].state.limit_active = active != nullptr && (*active)[j] != 0;
+    std::vector<JointState>& states = m.mutable_joint_states();
+    for (size_t j = 0; j < states.size(); ++j) states[j].limit_active = active != nullptr && (*active)[j] != 0;
 }
 
 }  // namespace kj

@@ -24,8 +24,6 @@ struct PhaseResult {
 // change) and the root reached is the one in the start's contraction ball.
 constexpr double kMaxContraction = 0.25;
 
-// Limits as an active set: joints past a limit get held there.
-bool within_limits(const Joint& joint, double value, double slack);
 // Holds every joint past a limit (passive ones; active ones too in inverse mode); true if any.
 bool activate_violated_limits(Mechanism& m, double slack, bool include_driven);
 bool any_limit_active(const Mechanism& m);

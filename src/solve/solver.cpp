@@ -36,13 +36,13 @@ public:
         // response to the drive change): a reused factorization's would not bound where the root lies.
         if (monitor) bump_rows();
         phase_.save(ws_.substep_start_poses, ws_.substep_start_values);
-        for (size_t j = 0; j < m_.joints().size(); ++j) ws_.substep_start_states[j] = m_.joints()[j].state;
+        ws_.substep_start_states = m_.joint_states();
         ws_.driven_chains.place(m_, ws_.step_target);
         PhaseResult result = try_release_limits();
         if (!result.structure_met || !result.drives_met) result = solve_with_active_set();
         if (result.off_branch) {
             phase_.restore(ws_.substep_start_poses, ws_.substep_start_values);
-            for (size_t j = 0; j < m_.joints().size(); ++j) m_.mutable_joints()[j].state = ws_.substep_start_states[j];
+            m_.mutable_joint_states() = ws_.substep_start_states;
             bump_rows();
         }
         return result;
@@ -56,7 +56,7 @@ private:
         PhaseResult none;
         if (!any_limit_active(m_)) return none;
         std::vector<char>& active = ws_.held_limits;
-        for (size_t j = 0; j < active.size(); ++j) active[j] = m_.joints()[j].state.limit_active;
+        for (size_t j = 0; j < active.size(); ++j) active[j] = m_.joint_states()[j].limit_active;
         set_limits_active(m_, nullptr);
         bump_rows();
         const PhaseResult released = track();
@@ -85,8 +85,9 @@ private:
     }
 
     bool violates_limits() const {
-        for (const Joint& joint : m_.joints()) {
-            if (!joint.state.driven && !within_limits(joint, joint.state.value, limit_slack())) return true;
+        for (size_t j = 0; j < m_.joints().size(); ++j) {
+            const JointState& state = m_.joint_states()[j];
+            if (!state.driven && !within_limits(m_.joints()[j], state.value, limit_slack())) return true;
         }
         return false;
     }
@@ -104,13 +105,14 @@ private:
 // Clamp each drive request into its limits and report how many were clamped.
 int clamp_drive_targets(Mechanism& m) {
     int clamped = 0;
-    for (Joint& joint : m.mutable_joints()) {
-        if (!joint.state.driven) continue;
-        double target = joint.state.drive_request;
-        if (joint.spec.use_limits) target = std::clamp(target, joint.limits.lower, joint.limits.upper);
-        joint.state.drive_clamped = target != joint.state.drive_request;
-        joint.state.drive_target = target;
-        clamped += joint.state.drive_clamped ? 1 : 0;
+    for (size_t j = 0; j < m.joints().size(); ++j) {
+        const Joint& joint = m.joints()[j];
+        JointState& state = m.mutable_joint_states()[j];
+        if (!state.driven) continue;
+        const double target = clamped_into_limits(joint, state.drive_request);
+        state.drive_clamped = target != state.drive_request;
+        state.drive_target = target;
+        clamped += state.drive_clamped ? 1 : 0;
     }
     return clamped;
 }
@@ -119,7 +121,7 @@ int clamp_drive_targets(Mechanism& m) {
 double pose_distance(const std::vector<Pose>& poses, const Mechanism& m, double length_scale) {
     double sum = 0.0;
     for (size_t b = 0; b < poses.size(); ++b) {
-        const Pose& now = m.bodies()[b].pose;
+        const Pose& now = m.poses()[b];
         // Twice the quaternions' chord is the rotation angle to second order, without trigonometry.
         const double side = now.rotation.coeffs().dot(poses[b].rotation.coeffs()) < 0.0 ? -1.0 : 1.0;
         const double angle_sq = 4.0 * (now.rotation.coeffs() - side * poses[b].rotation.coeffs()).squaredNorm();
@@ -132,9 +134,11 @@ int substep_count(const Mechanism& m, const SolverWorkspace& ws) {
     const SolverSettings& s = m.settings();
     const double step_mm = s.max_drive_step_mm > 0.0 ? s.max_drive_step_mm : 0.05 * ws.length_scale;
     double count = 1.0;
-    for (const Joint& joint : m.joints()) {
-        if (!joint.state.driven) continue;
-        const double change = std::abs(joint.state.drive_target - joint.state.value);
+    for (size_t j = 0; j < m.joints().size(); ++j) {
+        const Joint& joint = m.joints()[j];
+        const JointState& state = m.joint_states()[j];
+        if (!state.driven) continue;
+        const double change = std::abs(state.drive_target - state.value);
         const double step = joint_type_ops(joint.spec.type).value_quantity == Quantity::Angle ? s.max_drive_step_rad() : step_mm;
         count = std::max(count, std::ceil(change / step));
     }
@@ -148,7 +152,7 @@ ResidualNorms closest_pose_towards_targets(Mechanism& m, SolverWorkspace& ws, St
     PhaseSolver phase(m, ws, m.mutable_report());
     phase.save_pass_start();
     for (size_t j = 0; j < m.joints().size(); ++j) {
-        if (m.joints()[j].state.driven) ws.step_target[j] = m.joints()[j].state.drive_target;
+        if (m.joint_states()[j].driven) ws.step_target[j] = m.joint_states()[j].drive_target;
     }
     const PhaseResult closest = step.run(false);
     if (!continuing || !(closest.structure_met && closest.drives_met)) return closest.norms;
@@ -162,7 +166,7 @@ ResidualNorms closest_pose_towards_targets(Mechanism& m, SolverWorkspace& ws, St
 bool solve_predicted(Mechanism& m, SolverWorkspace& ws, SolveReport& report, ResidualNorms& norms) {
     if (!m.targets().empty()) return false;  // a tracked solve's forward pass starts where the inverse left it
     for (size_t j = 0; j < m.joints().size(); ++j) {
-        if (m.joints()[j].state.driven) ws.step_target[j] = m.joints()[j].state.drive_target;
+        if (m.joint_states()[j].driven) ws.step_target[j] = m.joint_states()[j].drive_target;
     }
     PhaseSolver phase(m, ws, report);
     phase.save(ws.substep_start_poses, ws.substep_start_values);
@@ -179,7 +183,10 @@ bool solve_predicted(Mechanism& m, SolverWorkspace& ws, SolveReport& report, Res
     // the one the last closed pose continues to (a solve from there with small sub-steps reaches it).
     bool clean = !result.off_branch && result.travelled <= kPredictionTrust * predicted_move + kNegligibleMove * ws.length_scale;
     clean = clean && result.structure_met && result.drives_met;
-    for (const Joint& joint : m.joints()) clean = clean && (joint.state.driven || within_limits(joint, joint.state.value, slack));
+    for (size_t j = 0; j < m.joints().size(); ++j) {
+        const JointState& state = m.joint_states()[j];
+        clean = clean && (state.driven || within_limits(m.joints()[j], state.value, slack));
+    }
     if (!clean) {
         phase.restore(ws.substep_start_poses, ws.substep_start_values);
         ws.predictor.forget();
@@ -197,7 +204,7 @@ InverseOutcome solve_tracked_inverse(Mechanism& m, Workspaces& workspaces, Solve
     SolverWorkspace& ws = workspaces.forward(m);
     PhaseSolver phase(m, ws, report);
     phase.save(ws.substep_start_poses, ws.substep_start_values);
-    for (size_t j = 0; j < m.joints().size(); ++j) ws.start_states[j] = m.joints()[j].state;
+    ws.start_states = m.joint_states();
     if (ws.predictor.predict(m)) {
         // As in a forward step: a fresh factorization at the predicted pose converges there in one
         // Newton step, where the last step's factorization needed two chord steps and a refactor.
@@ -205,7 +212,7 @@ InverseOutcome solve_tracked_inverse(Mechanism& m, Workspaces& workspaces, Solve
         const InverseOutcome predicted = solve_inverse_in_place(m, workspaces, report);
         if (predicted.reachable && predicted.chain_closed) return predicted;
         phase.restore(ws.substep_start_poses, ws.substep_start_values);
-        for (size_t j = 0; j < m.joints().size(); ++j) m.mutable_joints()[j].state = ws.start_states[j];
+        m.mutable_joint_states() = ws.start_states;
         ws.predictor.forget();
     }
     return solve_inverse_in_place(m, workspaces, report);
@@ -230,7 +237,7 @@ const SolveReport& solve_forward(Mechanism& m, Workspaces& workspaces) {
     } else {
         const int substeps = substep_count(m, ws);
         std::vector<double>& start_values = ws.solve_start_values;
-        for (size_t j = 0; j < m.joints().size(); ++j) start_values[j] = m.joints()[j].state.value;
+        for (size_t j = 0; j < m.joints().size(); ++j) start_values[j] = m.joint_states()[j].value;
         StepSolver step(m, ws, report);
         bool final_rows_evaluated = false;
         if (substeps == 1 && solve_predicted(m, ws, report, norms)) {
@@ -245,10 +252,9 @@ const SolveReport& solve_forward(Mechanism& m, Workspaces& workspaces) {
         while (!final_rows_evaluated && t < 1.0) {
             const double t_next = 1.0 - t <= size * (1.0 + 1e-9) ? 1.0 : t + size;
             for (size_t j = 0; j < m.joints().size(); ++j) {
-                const Joint& joint = m.joints()[j];
-                if (!joint.state.driven) continue;
-                ws.step_target[j] =
-                    t_next == 1.0 ? joint.state.drive_target : start_values[j] + t_next * (joint.state.drive_target - start_values[j]);
+                const JointState& state = m.joint_states()[j];
+                if (!state.driven) continue;
+                ws.step_target[j] = t_next == 1.0 ? state.drive_target : start_values[j] + t_next * (state.drive_target - start_values[j]);
             }
             // At the floor the step is solved unmonitored, with the fallbacks for unreachable drives:
             // near a singular pose (a tangency, a toggle) Newton contracts only linearly, as the test
@@ -280,7 +286,7 @@ const SolveReport& solve_forward(Mechanism& m, Workspaces& workspaces) {
         // The report measures the final targets, not a sub-step's.
         if (!final_rows_evaluated) {
             for (size_t j = 0; j < m.joints().size(); ++j) {
-                if (m.joints()[j].state.driven) ws.step_target[j] = m.joints()[j].state.drive_target;
+                if (m.joint_states()[j].driven) ws.step_target[j] = m.joint_states()[j].drive_target;
             }
             norms = evaluate_rows(m, ws, Phase::Tracking);
         }
@@ -292,7 +298,7 @@ const SolveReport& solve_forward(Mechanism& m, Workspaces& workspaces) {
     report.residual_mm = std::max(norms.structural, norms.drive);
     report.worst_joint = norms.worst_joint;
     report.singularity_measure = std::sqrt(std::max(0.0, ws.last_tracking_rcond));
-    for (const Joint& joint : m.joints()) report.active_limit_count += joint.state.limit_active ? 1 : 0;
+    for (const JointState& state : m.joint_states()) report.active_limit_count += state.limit_active ? 1 : 0;
     const bool finite = std::isfinite(norms.structural) && std::isfinite(norms.drive) && std::isfinite(tolerance);
     report.converged = finite && chain_closed && norms.structural <= tolerance && norms.drive <= tolerance;
     if (report.converged) {
