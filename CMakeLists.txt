@@ -82,8 +82,17 @@ find_package(sdformat12 QUIET CONFIG)
 option(KJ_WITH_SDFORMAT "Build the SDFormat import plugin (libsdformat)" ${sdformat12_FOUND})
 list(APPEND KJ_CAPI_SOURCES formats/sdformat_plugin.cpp)
 
+# The C ABI and the file formats, compiled once for both libraries.
+add_library(kj_capi OBJECT ${KJ_CAPI_SOURCES})
+target_include_directories(kj_capi PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(kj_capi PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json tinyxml2::tinyxml2 kj::suitesparse)
+target_compile_definitions(kj_capi PRIVATE KJ_BUILDING_LIBRARY)
+target_compile_options(kj_capi PRIVATE ${KJ_WARNINGS})
+set_target_properties(kj_capi PROPERTIES POSITION_INDEPENDENT_CODE ON
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+
 # The shared library engines load: only kj_* is exported.
-add_library(kinematic_joints SHARED ${KJ_CAPI_SOURCES} $<TARGET_OBJECTS:kj_core>)
+add_library(kinematic_joints SHARED $<TARGET_OBJECTS:kj_capi> $<TARGET_OBJECTS:kj_core>)
 add_library(kinematic_joints::kinematic_joints ALIAS kinematic_joints)
 target_include_directories(kinematic_joints PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
@@ -118,7 +127,7 @@ set_target_properties(kinematic_joints PROPERTIES
   LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/capi/kinematic_joints.map)
 
 # The static variant (links CHOLMOD dynamically: Debian's CHOLMOD archives are not PIC).
-add_library(kinematic_joints_static STATIC ${KJ_CAPI_SOURCES} $<TARGET_OBJECTS:kj_core>)
+add_library(kinematic_joints_static STATIC $<TARGET_OBJECTS:kj_capi> $<TARGET_OBJECTS:kj_core>)
 add_library(kinematic_joints::kinematic_joints_static ALIAS kinematic_joints_static)
 target_include_directories(kinematic_joints_static PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
