@@ -1,6 +1,6 @@
 // kj_bench: per-step cost of the reference cases. A readable table by default, or with --json one
-// JSON object per line. --quick runs short trajectories (CI); --large adds scissor_3000; --crossover
-// repeats the mechanism cases on the dense backend. The peers
+// JSON object per line. --quick runs short trajectories (CI); --large adds scissor_3000; --backends
+// repeats the mechanism cases on CHOLMOD's and the dense backend, beside the default block Cholesky. The peers
 // (MuJoCo, Simbody; bench/peers/) run on the same delta19 trajectory when they were built in.
 #include "kinematic_joints/kj.h"
 #include "peers/peer_result.hpp"
@@ -48,26 +48,29 @@ void print_peer_ratios(const std::vector<CaseResult>& results) {
     }
 }
 
-#define BENCH_CHECK(call)                                                              \
-    do {                                                                               \
-        if ((call) != KJ_OK) {                                                         \
+#define BENCH_CHECK(call)                                                            \
+    do {                                                                             \
+        if ((call) != KJ_OK) {                                                       \
             std::fprintf(stderr, "%s failed: %s\n", #call, kj_last_error_message()); \
-            std::exit(1);                                                              \
-        }                                                                              \
+            std::exit(1);                                                            \
+        }                                                                            \
     } while (0)
 
-// --crossover: every mechanism case again on the dense Eigen backend, to find where the sparse one wins.
-bool g_dense_backend = false;
+// --backends: every mechanism case again on each linear backend (KJ_LINEAR_BACKEND_*).
+int32_t g_backend = KJ_LINEAR_BACKEND_BLOCK_CHOLESKY;
 
 void apply_backend(kj_mechanism_id m) {
-    if (!g_dense_backend) return;
+    if (g_backend == KJ_LINEAR_BACKEND_BLOCK_CHOLESKY) return;  // the default, as every other case runs
     kj_solver_settings s;
+    kj_solver_settings_init(&s, sizeof s);
     BENCH_CHECK(kj_mechanism_get_solver_settings(m, &s));
-    s.use_dense_backend = 1;
+    s.linear_backend = g_backend;
     BENCH_CHECK(kj_mechanism_set_solver_settings(m, &s));
 }
 
-std::string backend_suffix() { return g_dense_backend ? "_dense" : ""; }
+std::string backend_suffix() {
+    return g_backend == KJ_LINEAR_BACKEND_CHOLMOD ? "_cholmod" : g_backend == KJ_LINEAR_BACKEND_DENSE ? "_dense" : "";
+}
 
 // Times `step(k)` (which sets the inputs and solves) over `steps` steps after `warmup` untimed ones.
 CaseResult run_case(const std::string& name, kj_mechanism_id m, int warmup, int steps, const std::function<void(int)>& step) {
@@ -142,31 +145,40 @@ CaseResult mechanism_case(const std::string& name, int warmup, int steps, const 
 }
 
 CaseResult fourbar_case(int warmup, int steps) {
-    return mechanism_case("fourbar", warmup, steps, [](kj_mechanism_id m) {
-        kjref_fourbar f;
-        BENCH_CHECK(kjref_build_fourbar(m, 1, &f));
-        return f.ground_crank;
-    }, [](kj_mechanism_id m, int32_t crank, int k) { kj_joint_set_drive(m, crank, 60.0 + 1.8 * k); });  // one turn per 200 steps
+    return mechanism_case(
+        "fourbar", warmup, steps,
+        [](kj_mechanism_id m) {
+            kjref_fourbar f;
+            BENCH_CHECK(kjref_build_fourbar(m, 1, &f));
+            return f.ground_crank;
+        },
+        [](kj_mechanism_id m, int32_t crank, int k) { kj_joint_set_drive(m, crank, 60.0 + 1.8 * k); });  // one turn per 200 steps
 }
 
 CaseResult gripper_case(int warmup, int steps) {
-    return mechanism_case("gripper", warmup, steps, [](kj_mechanism_id m) {
-        kjref_gripper g;
-        BENCH_CHECK(kjref_build_gripper(m, &g));
-        return g.plunger_slide;
-    }, [](kj_mechanism_id m, int32_t plunger, int k) { kj_joint_set_drive(m, plunger, 25.0 + 15.0 * std::sin(2 * M_PI * k / 200)); });
+    return mechanism_case(
+        "gripper", warmup, steps,
+        [](kj_mechanism_id m) {
+            kjref_gripper g;
+            BENCH_CHECK(kjref_build_gripper(m, &g));
+            return g.plunger_slide;
+        },
+        [](kj_mechanism_id m, int32_t plunger, int k) { kj_joint_set_drive(m, plunger, 25.0 + 15.0 * std::sin(2 * M_PI * k / 200)); });
 }
 
 // scissor_N: the bottom span swings the bar angle between 25 and 35 deg, one cycle per 200 steps.
 CaseResult scissor_case(int stages, int warmup, int steps) {
-    return mechanism_case("scissor_" + std::to_string(stages), warmup, steps, [stages](kj_mechanism_id m) {
-        kjref_scissor sc;
-        BENCH_CHECK(kjref_build_scissor(m, stages, &sc));
-        return sc.span_drive;
-    }, [](kj_mechanism_id m, int32_t span, int k) {
-        const double angle = (30.0 + 5.0 * std::sin(2 * M_PI * k / 200)) * M_PI / 180.0;
-        kj_joint_set_drive(m, span, KJREF_SCISSOR_BAR * std::cos(angle));
-    });
+    return mechanism_case(
+        "scissor_" + std::to_string(stages), warmup, steps,
+        [stages](kj_mechanism_id m) {
+            kjref_scissor sc;
+            BENCH_CHECK(kjref_build_scissor(m, stages, &sc));
+            return sc.span_drive;
+        },
+        [](kj_mechanism_id m, int32_t span, int k) {
+            const double angle = (30.0 + 5.0 * std::sin(2 * M_PI * k / 200)) * M_PI / 180.0;
+            kj_joint_set_drive(m, span, KJREF_SCISSOR_BAR * std::cos(angle));
+        });
 }
 
 // 100 delta19 copies, copy j's trajectory phase-shifted by 2 pi j / 100, solved by one kj_solve_batch
@@ -216,37 +228,49 @@ CaseResult batch100(int warmup, int steps, int threads) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    bool json = false, quick = false, large = false, crossover = false;
+    bool json = false, quick = false, large = false, backends = false;
     for (int i = 1; i < argc; ++i) {
-        if (std::strcmp(argv[i], "--json") == 0) json = true;
-        else if (std::strcmp(argv[i], "--quick") == 0) quick = true;
-        else if (std::strcmp(argv[i], "--large") == 0) large = true;
-        else if (std::strcmp(argv[i], "--crossover") == 0) crossover = true;
+        if (std::strcmp(argv[i], "--json") == 0)
+            json = true;
+        else if (std::strcmp(argv[i], "--quick") == 0)
+            quick = true;
+        else if (std::strcmp(argv[i], "--large") == 0)
+            large = true;
+        else if (std::strcmp(argv[i], "--backends") == 0)
+            backends = true;
         else {
-            std::fprintf(stderr, "usage: kj_bench [--json] [--quick] [--large] [--crossover]\n");
+            std::fprintf(stderr, "usage: kj_bench [--json] [--quick] [--large] [--backends]\n");
             return 2;
         }
     }
     const int warmup = quick ? 20 : 200, steps = quick ? 200 : 2000;
     std::vector<CaseResult> results = {delta19_case("delta19_forward", warmup, steps, forward_step),
-                                             delta19_case("delta19_inverse", warmup, steps, inverse_step),
-                                             fourbar_case(warmup, steps), gripper_case(warmup, steps),
-                                             scissor_case(1, warmup, steps), scissor_case(10, warmup, steps),
-                                             scissor_case(100, warmup / 4, steps / 4),
-                                             batch100(warmup / 4, steps / 4, 1), batch100(warmup / 4, steps / 4, 2)};
+                                       delta19_case("delta19_inverse", warmup, steps, inverse_step),
+                                       fourbar_case(warmup, steps),
+                                       gripper_case(warmup, steps),
+                                       scissor_case(1, warmup, steps),
+                                       scissor_case(10, warmup, steps),
+                                       scissor_case(100, warmup / 4, steps / 4),
+                                       batch100(warmup / 4, steps / 4, 1),
+                                       batch100(warmup / 4, steps / 4, 2)};
     results.push_back(scissor_case(1000, quick ? 2 : 10, quick ? 8 : 100));
     if (large) results.push_back(scissor_case(3000, 2, quick ? 3 : 20));
-    if (crossover) {
-        g_dense_backend = true;
-        results.push_back(delta19_case("delta19_forward", warmup, steps, forward_step));
-        results.push_back(fourbar_case(warmup, steps));
-        results.push_back(gripper_case(warmup, steps));
-        results.push_back(scissor_case(1, warmup, steps));
-        results.push_back(scissor_case(10, warmup, steps));
+    if (backends) {
         results.push_back(scissor_case(30, warmup / 4, steps / 4));
-        results.push_back(scissor_case(100, 2, quick ? 3 : 20));
-        g_dense_backend = false;
-        results.push_back(scissor_case(30, warmup / 4, steps / 4));
+        for (int32_t backend : {KJ_LINEAR_BACKEND_CHOLMOD, KJ_LINEAR_BACKEND_DENSE}) {
+            g_backend = backend;
+            results.push_back(delta19_case("delta19_forward", warmup, steps, forward_step));
+            results.push_back(delta19_case("delta19_inverse", warmup, steps, inverse_step));
+            results.push_back(fourbar_case(warmup, steps));
+            results.push_back(gripper_case(warmup, steps));
+            results.push_back(scissor_case(1, warmup, steps));
+            results.push_back(scissor_case(10, warmup, steps));
+            results.push_back(scissor_case(30, warmup / 4, steps / 4));
+            const bool dense = backend == KJ_LINEAR_BACKEND_DENSE;  // n^3: 34 ms a step at scissor_100
+            results.push_back(scissor_case(100, 2, dense ? (quick ? 3 : 20) : steps / 4));
+            if (!dense) results.push_back(scissor_case(1000, quick ? 2 : 10, quick ? 8 : 100));
+        }
+        g_backend = KJ_LINEAR_BACKEND_BLOCK_CHOLESKY;
     }
 #ifdef KJ_BENCH_MUJOCO
     results.push_back(from_peer(kjbench::mujoco_delta19(warmup, steps)));
@@ -255,12 +279,14 @@ int main(int argc, char** argv) {
     results.push_back(from_peer(kjbench::simbody_delta19_project(warmup, steps)));
     results.push_back(from_peer(kjbench::simbody_delta19_assembler(warmup / 4, steps / 4)));
 #endif
-    if (!json) std::printf("%-18s %10s %10s %8s %8s %16s %8s\n", "case", "median_us", "p99_us", "iters", "factors", "max_residual_mm", "threads");
+    if (!json)
+        std::printf("%-18s %10s %10s %8s %8s %16s %8s\n", "case", "median_us", "p99_us", "iters", "factors", "max_residual_mm", "threads");
     for (const CaseResult& r : results) {
         if (json) {
-            std::printf("{\"case\":\"%s\",\"median_us\":%.3f,\"p99_us\":%.3f,\"iterations_mean\":%.3f,\"factorizations_mean\":%.3f,"
-                        "\"max_residual_mm\":%.3e,\"threads\":%d",
-                        r.name.c_str(), r.median_us, r.p99_us, r.iterations_mean, r.factorizations_mean, r.max_residual_mm, r.threads);
+            std::printf(
+                "{\"case\":\"%s\",\"median_us\":%.3f,\"p99_us\":%.3f,\"iterations_mean\":%.3f,\"factorizations_mean\":%.3f,"
+                "\"max_residual_mm\":%.3e,\"threads\":%d",
+                r.name.c_str(), r.median_us, r.p99_us, r.iterations_mean, r.factorizations_mean, r.max_residual_mm, r.threads);
             if (r.peer) {
                 const CaseResult& ours = results.front();
                 std::printf(",\"motor_error_deg\":%.3e,\"time_ratio_to_ours\":%.2f", r.motor_error_deg, r.median_us / ours.median_us);

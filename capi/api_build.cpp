@@ -8,6 +8,10 @@ using namespace kj::api;
 
 static_assert(kMaxBodies == KJ_MAX_BODIES && kMaxJoints == KJ_MAX_JOINTS && kMaxNameBytes == KJ_MAX_NAME_BYTES,
               "kj.h states the core's limits");
+static_assert(static_cast<int>(LinearBackend::BlockCholesky) == KJ_LINEAR_BACKEND_BLOCK_CHOLESKY &&
+                  static_cast<int>(LinearBackend::Cholmod) == KJ_LINEAR_BACKEND_CHOLMOD &&
+                  static_cast<int>(LinearBackend::Dense) == KJ_LINEAR_BACKEND_DENSE && kLinearBackendCount == 3,
+              "kj.h's backend values are the core's");
 
 namespace {
 
@@ -29,6 +33,15 @@ JointSpec joint_spec_from(const kj_joint_def& def) {
     spec.upper_limit = def.upper_limit;
     spec.value_at_assembly = def.value_at_assembly;
     return spec;
+}
+
+// use_dense_backend (ABI 1's switch) and linear_backend name one backend, or disagree.
+LinearBackend linear_backend_of(const kj_solver_settings& s) {
+    if (s.use_dense_backend != 0 && s.linear_backend != KJ_LINEAR_BACKEND_BLOCK_CHOLESKY && s.linear_backend != KJ_LINEAR_BACKEND_DENSE) {
+        throw ApiError(KJ_ERROR_INVALID_ARGUMENT, "use_dense_backend = 1 asks for the dense backend, linear_backend = " +
+                                                      std::to_string(s.linear_backend) + " for another");
+    }
+    return static_cast<LinearBackend>(s.use_dense_backend != 0 ? KJ_LINEAR_BACKEND_DENSE : s.linear_backend);
 }
 
 }  // namespace
@@ -173,7 +186,7 @@ KJ_API kj_status kj_solver_settings_init(kj_solver_settings* settings, uint32_t 
         settings->length_scale_mm = d.length_scale_mm;
         settings->max_drive_step_deg = d.max_drive_step_deg;
         settings->max_drive_step_mm = d.max_drive_step_mm;
-        settings->use_dense_backend = d.use_dense_backend ? 1 : 0;
+        settings->linear_backend = static_cast<int32_t>(d.linear_backend);
     });
 }
 
@@ -188,7 +201,7 @@ KJ_API kj_status kj_mechanism_set_solver_settings(kj_mechanism_id mechanism, con
         s.length_scale_mm = settings->length_scale_mm;
         s.max_drive_step_deg = settings->max_drive_step_deg;
         s.max_drive_step_mm = settings->max_drive_step_mm;
-        s.use_dense_backend = settings->use_dense_backend != 0;
+        s.linear_backend = linear_backend_of(*settings);
         lookup(mechanism).mechanism.set_settings(s);
     });
 }
@@ -206,7 +219,8 @@ KJ_API kj_status kj_mechanism_get_solver_settings(kj_mechanism_id mechanism, kj_
         out.length_scale_mm = s.length_scale_mm;
         out.max_drive_step_deg = s.max_drive_step_deg;
         out.max_drive_step_mm = s.max_drive_step_mm;
-        out.use_dense_backend = s.use_dense_backend ? 1 : 0;
+        out.use_dense_backend = s.linear_backend == LinearBackend::Dense ? 1 : 0;
+        out.linear_backend = static_cast<int32_t>(s.linear_backend);
         *out_settings = out;
     });
 }

@@ -31,6 +31,16 @@ void call(kj_status status, const std::string& where) {
 
 ordered vec(const kj_vec3& v) { return ordered::array({v.x, v.y, v.z}); }
 
+// The file's names of KJ_LINEAR_BACKEND_*, in value order.
+constexpr const char* kLinearBackendNames[] = {"block_cholesky", "cholmod", "dense"};
+
+int32_t linear_backend_from(const std::string& name, const std::string& where) {
+    for (int32_t k = 0; k < 3; ++k) {
+        if (name == kLinearBackendNames[k]) return k;
+    }
+    fail(where, "linear backend '" + name + "' is not one of \"block_cholesky\", \"cholmod\" or \"dense\"");
+}
+
 // Objects one key per line, arrays of numbers on one line: a file a person can read and diff.
 void write(const ordered& value, int indent, std::string& out) {
     const std::string pad(indent + 2, ' ');
@@ -171,7 +181,7 @@ void read_settings(const json& root, kj_mechanism_id m, double mm, double deg) {
     if (!root.contains("solver")) return;
     const Reader r(root.at("solver"), "/solver", mm, deg);
     r.allow_only({"max_iterations", "max_substeps", "damping", "tolerance_mm", "length_scale_mm", "max_drive_step_deg", "max_drive_step_mm",
-                  "use_dense_backend"});
+                  "use_dense_backend", "linear_backend"});
     kj_solver_settings s;
     kj_solver_settings_init(&s, sizeof s);
     s.max_iterations = r.integer("max_iterations", s.max_iterations);
@@ -182,7 +192,8 @@ void read_settings(const json& root, kj_mechanism_id m, double mm, double deg) {
     s.length_scale_mm = r.number("length_scale_mm", s.length_scale_mm);
     s.max_drive_step_deg = r.number("max_drive_step_deg", s.max_drive_step_deg);
     s.max_drive_step_mm = r.number("max_drive_step_mm", s.max_drive_step_mm);
-    s.use_dense_backend = r.boolean("use_dense_backend", false) ? 1 : 0;
+    s.use_dense_backend = r.boolean("use_dense_backend", false) ? 1 : 0;  // files of format 1 before linear_backend
+    if (r.has("linear_backend")) s.linear_backend = linear_backend_from(r.text("linear_backend", ""), r.at("linear_backend"));
     call(kj_mechanism_set_solver_settings(m, &s), "/solver");
 }
 
@@ -310,7 +321,7 @@ ordered saved_settings(kj_mechanism_id m) {
             {"length_scale_mm", s.length_scale_mm},
             {"max_drive_step_deg", s.max_drive_step_deg},
             {"max_drive_step_mm", s.max_drive_step_mm},
-            {"use_dense_backend", s.use_dense_backend != 0}};
+            {"linear_backend", kLinearBackendNames[s.linear_backend]}};
 }
 
 // Bodies are referred to by name where they have one, else by index.

@@ -135,9 +135,15 @@ typedef struct kj_solver_settings {
     double length_scale_mm;    /* converts angular rows to mm; 0 (default) = the mechanism's size */
     double max_drive_step_deg; /* largest revolute drive change per sub-step; default 5 */
     double max_drive_step_mm;  /* largest prismatic drive change per sub-step; 0 (default) = 5 % of the length scale */
-    int32_t use_dense_backend; /* 1: dense Cholesky instead of the block-sparse one; default 0 */
-    int32_t _reserved;
+    int32_t use_dense_backend; /* 1: the dense backend (as linear_backend = KJ_LINEAR_BACKEND_DENSE); default 0 */
+    int32_t linear_backend;    /* KJ_LINEAR_BACKEND_*; default block Cholesky */
 } kj_solver_settings;
+
+/* The linear solver behind every Newton step (docs/c-api.md, "Linear backends"). All three give
+   the same poses to within the tolerance; they differ in speed. */
+#define KJ_LINEAR_BACKEND_BLOCK_CHOLESKY 0 /* sparse, on the bodies' 6x6 blocks: the fastest at every size measured */
+#define KJ_LINEAR_BACKEND_CHOLMOD 1        /* SuiteSparse CHOLMOD's sparse LDL', refactored on its captured pattern */
+#define KJ_LINEAR_BACKEND_DENSE 2          /* Eigen's dense Cholesky: for cross-checks on small mechanisms */
 
 #define KJ_TERMINATION_CONVERGED 0   /* every joint and drive met within tolerance */
 #define KJ_TERMINATION_UNREACHABLE 1 /* drives cannot all be met: closest achievable pose, chain intact */

@@ -279,7 +279,11 @@ void Mechanism::set_settings(const SolverSettings& s) {
     }
     if (s.max_substeps < 1 || s.max_substeps > kMaxSubstepsSetting) fail(ErrorCode::InvalidArgument, "max_substeps must be in 1 .. 10000");
     // The workspace caches the backend and the length scale: rebuild it only when they change.
-    const bool workspace_changed = s.use_dense_backend != settings_.use_dense_backend || s.length_scale_mm != settings_.length_scale_mm;
+    const int backend = static_cast<int>(s.linear_backend);
+    if (backend < 0 || backend >= kLinearBackendCount) {
+        fail(ErrorCode::InvalidArgument, "linear_backend = " + std::to_string(backend) + " is not a KJ_LINEAR_BACKEND_* value (0 .. 2)");
+    }
+    const bool workspace_changed = s.linear_backend != settings_.linear_backend || s.length_scale_mm != settings_.length_scale_mm;
     settings_ = s;
     if (workspace_changed) ++topology_version_;
     ++rows_version_;

@@ -5,6 +5,10 @@
 
 namespace kj {
 
+// The linear solver behind every Newton step; the values are kj.h's KJ_LINEAR_BACKEND_*.
+enum class LinearBackend : int { BlockCholesky = 0, Cholmod = 1, Dense = 2 };
+constexpr int kLinearBackendCount = 3;
+
 struct SolverSettings {
     int max_iterations = 50;          // per phase of one sub-step
     double damping = 1e-16;           // smallest Levenberg-Marquardt damping, in scaled units
@@ -13,7 +17,7 @@ struct SolverSettings {
     double max_drive_step_deg = 5.0;  // largest revolute drive change per sub-step
     double max_drive_step_mm = 0.0;   // largest prismatic drive change per sub-step; 0 = 5 % of the length scale
     int max_substeps = 1000;
-    bool use_dense_backend = false;  // dense Cholesky instead of the block-sparse one (cross-checks)
+    LinearBackend linear_backend = LinearBackend::BlockCholesky;
 
     double max_drive_step_rad() const { return max_drive_step_deg / kDegPerRad; }
 };

@@ -38,7 +38,17 @@ SolverWorkspace::SolverWorkspace(Mechanism& m) : driven_chains(m), topology_vers
         joint_off_transposed[j] = a > b;
     }
     if (pattern.block_count > 0) {
-        system = m.settings().use_dense_backend ? make_dense_system(pattern) : make_block_cholesky_system(pattern);
+        switch (m.settings().linear_backend) {
+            case LinearBackend::Cholmod:
+                system = make_cholmod_system(pattern);
+                break;
+            case LinearBackend::Dense:
+                system = make_dense_system(pattern);
+                break;
+            case LinearBackend::BlockCholesky:
+                system = make_block_cholesky_system(pattern);
+                break;
+        }
     }
 
     frames.resize(body_count);

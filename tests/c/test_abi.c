@@ -28,6 +28,7 @@ STATIC_ASSERT(sizeof(void*) != 8 || offsetof(kj_joint_def, lower_limit) == 128, 
 STATIC_ASSERT(sizeof(kj_solver_settings) == 64, settings_size);
 STATIC_ASSERT(offsetof(kj_solver_settings, damping) == 16, settings_damping);
 STATIC_ASSERT(offsetof(kj_solver_settings, use_dense_backend) == 56, settings_dense);
+STATIC_ASSERT(offsetof(kj_solver_settings, linear_backend) == 60, settings_backend);
 STATIC_ASSERT(sizeof(kj_solve_report) == 96, report_size);
 STATIC_ASSERT(offsetof(kj_solve_report, target_distance_mm) == 88, report_target_distance);
 STATIC_ASSERT(offsetof(kj_solve_report, residual_mm) == 40, report_residual);
@@ -40,11 +41,11 @@ STATIC_ASSERT(sizeof(kj_message) == 280, message_size);
 STATIC_ASSERT(offsetof(kj_message, text) == 24, message_text);
 
 /* A failed call returns `status`, leaves a message naming the call, and changes nothing. */
-#define CHECK_FAILS(call, status)                                                                 \
-    do {                                                                                          \
-        kj_status got_ = (call);                                                                  \
-        CHECK(got_ == (status));                                                                  \
-        CHECK(strstr(kj_last_error_message(), "kj_") == kj_last_error_message());                 \
+#define CHECK_FAILS(call, status)                                                 \
+    do {                                                                          \
+        kj_status got_ = (call);                                                  \
+        CHECK(got_ == (status));                                                  \
+        CHECK(strstr(kj_last_error_message(), "kj_") == kj_last_error_message()); \
     } while (0)
 
 static int32_t counts(kj_mechanism_id m) {
@@ -75,11 +76,21 @@ static void test_reference_mechanisms_build_and_solve(void) {
     for (which = 0; which < 5; ++which) {
         CHECK(kj_mechanism_create(&m) == KJ_OK);
         switch (which) {
-            case 0: CHECK(kjref_build_delta19(m, &delta) == KJ_OK); break;
-            case 1: CHECK(kjref_build_fourbar(m, 1, &fourbar) == KJ_OK); break;
-            case 2: CHECK(kjref_build_slidercrank(m, &slider) == KJ_OK); break;
-            case 3: CHECK(kjref_build_gripper(m, &gripper) == KJ_OK); break;
-            default: CHECK(kjref_build_scissor(m, 10, &scissor) == KJ_OK); break;
+            case 0:
+                CHECK(kjref_build_delta19(m, &delta) == KJ_OK);
+                break;
+            case 1:
+                CHECK(kjref_build_fourbar(m, 1, &fourbar) == KJ_OK);
+                break;
+            case 2:
+                CHECK(kjref_build_slidercrank(m, &slider) == KJ_OK);
+                break;
+            case 3:
+                CHECK(kjref_build_gripper(m, &gripper) == KJ_OK);
+                break;
+            default:
+                CHECK(kjref_build_scissor(m, 10, &scissor) == KJ_OK);
+                break;
         }
         CHECK(kj_mechanism_solve(m, &report) == KJ_OK);
         CHECK(report.converged == 1);

@@ -273,7 +273,13 @@ private:
                 if (in_.byte() < 64) settings.length_scale_mm = in_.number();
                 if (in_.byte() < 64) settings.max_drive_step_deg = in_.number();
                 if (in_.byte() < 64) settings.max_drive_step_mm = in_.number();
-                settings.use_dense_backend = in_.small(3);
+                // One byte picks both switches: 0-3 the backends and one unknown value, then ABI 1's
+                // dense switch alone and the dense switch against CHOLMOD (refused).
+                const int32_t backend = in_.small(6);
+                settings.linear_backend = backend < 4    ? backend
+                                          : backend == 4 ? KJ_LINEAR_BACKEND_BLOCK_CHOLESKY
+                                                         : KJ_LINEAR_BACKEND_CHOLMOD;
+                settings.use_dense_backend = backend >= 4 ? 1 : 0;
                 checked(m, "kj_mechanism_set_solver_settings", Changes::Definition,
                         [&] { return kj_mechanism_set_solver_settings(m, &settings); });
                 return;

@@ -77,7 +77,7 @@ namespace KinematicJoints
         [FieldOffset(40)] public double MaxDriveStepDeg;
         [FieldOffset(48)] public double MaxDriveStepMm;
         [FieldOffset(56)] public int UseDenseBackend;
-        [FieldOffset(60)] public int Reserved;
+        [FieldOffset(60)] public int LinearBackend; // KJ_LINEAR_BACKEND_*
     }
 
     [StructLayout(LayoutKind.Explicit, Size = 96)]

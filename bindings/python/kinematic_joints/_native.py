@@ -44,7 +44,7 @@ class SolverSettings(Structure):
     _fields_ = [("struct_size", c_uint32), ("internal_cookie", c_uint32), ("max_iterations", c_int32),
                 ("max_substeps", c_int32), ("damping", c_double), ("tolerance_mm", c_double), ("length_scale_mm", c_double),
                 ("max_drive_step_deg", c_double), ("max_drive_step_mm", c_double), ("use_dense_backend", c_int32),
-                ("_reserved", c_int32)]
+                ("linear_backend", c_int32)]
 
 
 class SolveReport(Structure):
