@@ -1,4 +1,4 @@
-// Row builders shared by the joint types (solver-design.md, "Rows per joint").
+// Row builders shared by the joint types (docs/solver-design.md, "Rows per joint").
 #pragma once
 
 #include "joint_type.hpp"

@@ -2,7 +2,7 @@
 // graph once per topology; the symbolic factorization (L's blocks with their fill, and the list of
 // block updates each column makes) is computed once too. A numeric factorization is then dense 6x6
 // arithmetic with no index search: the scalar LDL' on the same pattern spends most of its time on
-// indices (shared/linear-algebra.md: a 6x6 block Cholesky is 2.1-2.5x faster than CHOLMOD).
+// indices (docs/performance.md, the three backends side by side).
 #include "block_system.hpp"
 
 #include "../model/error.hpp"

@@ -1,5 +1,4 @@
-// CHOLMOD behind BlockSystem. Measured on our patterns (shared/linear-algebra.md): simplicial beats
-// supernodal, and building the matrix already permuted, then factoring with the natural ordering,
+// CHOLMOD behind BlockSystem. On our patterns simplicial beats supernodal, and building the matrix already permuted, then factoring with the natural ordering,
 // avoids CHOLMOD's two permuted copies and their allocations on every factorization. CHOLMOD orders,
 // analyses and factors first; later numeric factorizations reuse its factor's fixed pattern.
 #include "block_system.hpp"

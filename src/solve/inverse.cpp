@@ -18,9 +18,8 @@ namespace {
 
 constexpr int kProximalRounds = 4;
 // The first round takes one step and re-anchors its holds, rather than converge onto its biased
-// minimum only to re-anchor there. With the fresh factorization at a predicted start (solver.cpp),
-// delta19's tracked step went from 5.3 to 2.6 iterations and from 1.43 to 1 factorization. The later
-// rounds run to convergence, so a hard target still gets every iteration it needs.
+// minimum only to re-anchor there (docs/performance.md, the tracked step). The later rounds run to
+// convergence, so a hard target still gets every iteration it needs.
 constexpr int kFirstRoundIterations = 1;
 
 class InverseSolver {

@@ -1,5 +1,5 @@
-// Every KinematicMechanism of the scene, solved together once per FixedUpdate through SceneSolver
-// (one batch call once kj_solve_batch exists, issue 4).
+// Every KinematicMechanism of the scene, solved together once per FixedUpdate through SceneSolver:
+// one kj_solve_batch call over the library's worker pool.
 using System.Collections.Generic;
 using UnityEngine;
 
