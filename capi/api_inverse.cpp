@@ -79,8 +79,7 @@ KJ_API kj_status kj_mechanism_drive_to_position(kj_mechanism_id mechanism, int32
             const SolveReport& report = solve(m, e.workspaces);
             if (out_reachable) *out_reachable = report.reachable ? 1 : 0;
         } catch (...) {
-            m.swap_targets(targets);
-            m.restore_state(before);
+            m.restore_state(before);  // the tracked targets too
             throw;
         }
         m.swap_targets(targets);

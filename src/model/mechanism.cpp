@@ -248,7 +248,7 @@ void Mechanism::set_body_fixed(int body, bool fixed) {
     require_body(body, "body");
     if (bodies_[body].fixed == fixed) return;
     // A target's rows live on a moving body's block: a pinned body would have none to write.
-    if (fixed && std::any_of(targets_.begin(), targets_.end(), [&](const Target& t) { return t.body == body; })) {
+    if (fixed && std::any_of(state_.targets.begin(), state_.targets.end(), [&](const Target& t) { return t.body == body; })) {
         fail(ErrorCode::InvalidState, "body '" + bodies_[body].name + "' (" + std::to_string(body) +
                                           ") has a target; clear it with kj_mechanism_clear_target before fixing the body");
     }
@@ -312,7 +312,16 @@ void Mechanism::restore_state(const State& saved) {
         fail(ErrorCode::InvalidState, "a saved state of another topology (" + std::to_string(saved.poses.size()) + " bodies, " +
                                           std::to_string(saved.joints.size()) + " joints) cannot be restored");
     }
+    const auto same_rows = [](const Target& a, const Target& b) {
+        return a.body == b.body && a.has_orientation == b.has_orientation && a.local_point == b.local_point;
+    };
+    const bool targets_changed = saved.targets.size() != state_.targets.size() ||
+                                 !std::equal(saved.targets.begin(), saved.targets.end(), state_.targets.begin(), same_rows);
+    bool drives_changed = false;
+    for (size_t j = 0; j < joints_.size(); ++j) drives_changed = drives_changed || saved.joints[j].driven != state_.joints[j].driven;
     state_ = saved;
+    if (targets_changed) ++targets_version_;
+    if (drives_changed) ++rows_version_;
 }
 
 double Mechanism::length_scale() const {
@@ -339,7 +348,7 @@ void Mechanism::set_target(const Target& target) {
     check_target(target);
     Target t = target;
     if (t.has_orientation) t.world_rotation.normalize();
-    for (Target& existing : targets_) {
+    for (Target& existing : state_.targets) {
         if (existing.body == t.body) {
             // A moved goal keeps the rows (like a new drive target); other changes make new ones.
             const bool same_rows = existing.has_orientation == t.has_orientation && existing.local_point == t.local_point;
@@ -348,19 +357,20 @@ void Mechanism::set_target(const Target& target) {
             return;
         }
     }
-    targets_.push_back(t);
+    state_.targets.push_back(t);
     ++targets_version_;
 }
 
 void Mechanism::clear_target(int body) {
     require_body(body, "link");
-    const auto before = targets_.size();
-    targets_.erase(std::remove_if(targets_.begin(), targets_.end(), [&](const Target& t) { return t.body == body; }), targets_.end());
-    if (targets_.size() != before) ++targets_version_;
+    const auto before = state_.targets.size();
+    state_.targets.erase(std::remove_if(state_.targets.begin(), state_.targets.end(), [&](const Target& t) { return t.body == body; }),
+                         state_.targets.end());
+    if (state_.targets.size() != before) ++targets_version_;
 }
 
 void Mechanism::swap_targets(std::vector<Target>& targets) {
-    targets_.swap(targets);
+    state_.targets.swap(targets);
     ++targets_version_;
 }
 

@@ -18,16 +18,6 @@ struct Body {
     Pose assembled_pose;  // as the caller gave it when adding the body (the rotation's length too)
 };
 
-// A Cartesian goal for inverse mode: `local_point` of `body` at `world_point`, optionally with the
-// body frame at `world_rotation` too.
-struct Target {
-    int body = 0;
-    Vec3 local_point = Vec3::Zero();
-    Vec3 world_point = Vec3::Zero();
-    bool has_orientation = false;
-    Quat world_rotation = Quat::Identity();
-};
-
 // The model takes and keeps numbers in the caller's units (mm, degrees) and converts them once into
 // the core's (mm, radians). Every number that comes in (positions, anchors, targets, drive values,
 // limits) lies within +-kMaxMagnitude: far beyond any mechanism (1000 km, or 160 million turns), and far enough
@@ -73,7 +63,7 @@ public:
     void set_target(const Target& target);
     void clear_target(int body);
     void swap_targets(std::vector<Target>& targets);  // exchanges the whole list (inverse queries)
-    const std::vector<Target>& targets() const { return targets_; }
+    const std::vector<Target>& targets() const { return state_.targets; }
     void check_target(const Target& target) const;
 
     // The model: what the caller defined.
@@ -103,8 +93,9 @@ public:
     // Bumped whenever the targets change (they only enter inverse solves).
     unsigned targets_version() const { return targets_version_; }
 
-    // Copies the live state into `out` (reusing its storage); restore_state puts such a copy back.
-    // The bodies and joints must be the ones it was saved with.
+    // Copies the live state into `out` (reusing its storage); restore_state puts such a copy back,
+    // moving the rows and targets versions when the drives or the targets' rows differ. The bodies
+    // and joints must be the ones it was saved with.
     void save_state(State& out) const { out = state_; }
     void restore_state(const State& saved);
 
@@ -112,7 +103,6 @@ private:
     std::vector<Body> bodies_;
     std::vector<Joint> joints_;
     std::unordered_map<std::string, int> body_names_, joint_names_;  // named ones: lookups in constant time
-    std::vector<Target> targets_;
     SolverSettings settings_;
     State state_;
     unsigned topology_version_ = 0;

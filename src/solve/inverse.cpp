@@ -167,7 +167,7 @@ InverseOutcome query_inverse(Mechanism& m, Workspaces& workspaces, const Target&
     if (!has_active_joint(m)) {
         throw Error(ErrorCode::InvalidState, "the mechanism has no active (driven) joint for inverse mode to move; set a drive first");
     }
-    // Everything an inverse solve touches, saved and put back: the state and the targets.
+    // Everything an inverse solve touches is the State (the targets too): saved, and put back.
     State saved;
     m.save_state(saved);
     std::vector<Target> targets{target};
@@ -180,11 +180,9 @@ InverseOutcome query_inverse(Mechanism& m, Workspaces& workspaces, const Target&
         values.clear();
         for (int j : active_joints(m)) values.push_back(m.joint_states()[j].value);
     } catch (...) {
-        m.swap_targets(targets);
         m.restore_state(saved);
         throw;
     }
-    m.swap_targets(targets);
     m.restore_state(saved);
     return outcome;
 }

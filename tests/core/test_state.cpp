@@ -1,0 +1,123 @@
+// The State is the mechanism's whole live state: a restored copy solves exactly as the state it was,
+// even when the drives and the targets changed in between (the solver caches keyed to the rows and
+// targets see the change).
+#include "model/error.hpp"
+#include "model/mechanism.hpp"
+#include "solve/solver.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+
+namespace kj {
+namespace {
+
+// A slider crank: crank 50 about z at the origin, assembled at 90 deg; rod 150; slider on x.
+struct SliderCrank {
+    Mechanism m;
+    Workspaces workspaces;
+    int crank_pivot = -1;
+    int crank = -1;
+
+    SliderCrank() {
+        const double x = std::sqrt(150.0 * 150.0 - 50.0 * 50.0);
+        crank = m.add_body("crank", Pose{}, false);
+        const int rod = m.add_body("rod", Pose{Vec3(0, 50, 0), Quat::Identity()}, false);
+        const int slider = m.add_body("slider", Pose{Vec3(x, 0, 0), Quat::Identity()}, false);
+        JointSpec pivot;
+        pivot.body_b = crank;
+        pivot.value_at_assembly = 90.0;  // degrees, as the caller gives it
+        crank_pivot = m.add_joint(pivot);
+        JointSpec crank_rod;
+        crank_rod.body_a = crank;
+        crank_rod.body_b = rod;
+        crank_rod.anchor_a = Vec3(0, 50, 0);
+        m.add_joint(crank_rod);
+        JointSpec rod_slider;
+        rod_slider.body_a = rod;
+        rod_slider.body_b = slider;
+        rod_slider.anchor_a = Vec3(x, -50, 0);
+        m.add_joint(rod_slider);
+        JointSpec track;
+        track.type = JointType::Prismatic;
+        track.body_b = slider;
+        track.anchor_a = Vec3(x, 0, 0);
+        track.axis_a = Vec3::UnitX();
+        m.add_joint(track);
+    }
+};
+
+bool same_poses(const State& a, const State& b) {
+    return a.poses.size() == b.poses.size() && std::memcmp(a.poses.data(), b.poses.data(), a.poses.size() * sizeof(Pose)) == 0;
+}
+
+TEST(State, ARestoredStateSolvesAsTheStateItWasAfterTheDrivesChanged) {
+    SliderCrank s;
+    s.m.set_drive(s.crank_pivot, 120.0);
+    ASSERT_TRUE(solve(s.m, s.workspaces).converged);
+    State driven;
+    s.m.save_state(driven);
+
+    // In between: the drive cleared and the crank moved by hand, solved without it.
+    s.m.clear_drive(s.crank_pivot);
+    Pose turned = s.m.poses()[s.crank];
+    turned.rotation = Quat(Eigen::AngleAxisd(0.3, Vec3::UnitZ())) * turned.rotation;
+    s.m.set_body_pose(s.crank, turned);
+    solve(s.m, s.workspaces);
+
+    s.m.restore_state(driven);
+    EXPECT_TRUE(same_poses(s.m.state(), driven));
+    EXPECT_TRUE(s.m.joint_states()[s.crank_pivot].driven);
+    s.m.set_drive(s.crank_pivot, 150.0);
+    ASSERT_TRUE(solve(s.m, s.workspaces).converged);
+
+    // The same drive change on a mechanism that never left the driven state.
+    SliderCrank reference;
+    reference.m.set_drive(reference.crank_pivot, 120.0);
+    ASSERT_TRUE(solve(reference.m, reference.workspaces).converged);
+    reference.m.set_drive(reference.crank_pivot, 150.0);
+    ASSERT_TRUE(solve(reference.m, reference.workspaces).converged);
+    const double expected = reference.m.joint_value(reference.crank_pivot);
+    EXPECT_NEAR(s.m.joint_value(s.crank_pivot) * kDegPerRad, 150.0, 1e-9);
+    EXPECT_NEAR(s.m.joint_value(s.crank_pivot), expected, 1e-12);
+    for (size_t b = 0; b < reference.m.poses().size(); ++b) {
+        EXPECT_LT((s.m.poses()[b].position - reference.m.poses()[b].position).norm(), 1e-9) << "body " << b;
+    }
+}
+
+TEST(State, RestoringMovesTheVersionsOnlyWhenDrivesOrTargetsDiffer) {
+    SliderCrank s;
+    s.m.set_drive(s.crank_pivot, 100.0);
+    State saved;
+    s.m.save_state(saved);
+    const unsigned rows = s.m.rows_version(), targets = s.m.targets_version();
+    s.m.restore_state(saved);
+    EXPECT_EQ(s.m.rows_version(), rows) << "nothing changed: the caches stay valid";
+    EXPECT_EQ(s.m.targets_version(), targets);
+
+    s.m.clear_drive(s.crank_pivot);
+    Target target;
+    target.body = s.crank;
+    target.local_point = Vec3(0, 50, 0);
+    target.world_point = Vec3(-10, 40, 0);
+    s.m.set_target(target);
+    const unsigned rows_after = s.m.rows_version(), targets_after = s.m.targets_version();
+    s.m.restore_state(saved);
+    EXPECT_GT(s.m.rows_version(), rows_after);
+    EXPECT_GT(s.m.targets_version(), targets_after);
+    EXPECT_TRUE(s.m.targets().empty());
+    EXPECT_TRUE(s.m.joint_states()[s.crank_pivot].driven);
+}
+
+TEST(State, AStateOfAnotherTopologyIsRefused) {
+    SliderCrank s;
+    State saved;
+    s.m.save_state(saved);
+    s.m.add_body("extra", Pose{}, false);
+    EXPECT_THROW(s.m.restore_state(saved), Error);
+    EXPECT_EQ(s.m.poses().size(), 4u);
+}
+
+}  // namespace
+}  // namespace kj
