@@ -79,6 +79,7 @@ public:
     std::vector<Pose>& mutable_poses() { return state_.poses; }
     std::vector<JointState>& mutable_joint_states() { return state_.joints; }
     SolveReport& mutable_report() { return state_.report; }
+    MotionHistory& mutable_history() { return state_.history; }
 
     Frame frame(int body) const { return body == kGround ? Frame{} : frame_of(state_.poses[body]); }
     // Free coordinates of a joint at the current pose (core units: rad or mm); returns how many.

@@ -14,6 +14,11 @@ namespace {
 constexpr double kMinCosine = 0.9;
 constexpr double kMaxRatio = 2.0;
 
+constexpr int kDepth = MotionHistory::kDepth;
+
+// The closed solve `age` solves back (0: the last one).
+const MotionHistory::Closed& back(const MotionHistory& h, int age) { return h.closed[(h.newest + kDepth - age) % kDepth]; }
+
 struct DriveMotion {
     double dot = 0.0, a_sq = 0.0, b_sq = 0.0;
     bool continues() const { return a_sq > 0.0 && b_sq > 0.0 && dot >= kMinCosine * std::sqrt(a_sq * b_sq); }
@@ -21,13 +26,15 @@ struct DriveMotion {
 
 }  // namespace
 
-void MotionPredictor::resize(size_t body_count, size_t joint_count) {
-    for (Closed& c : history_) {
-        c.poses.assign(body_count, Pose{});
-        c.inputs.reserve(std::max<size_t>(joint_count, 6));
+void MotionPredictor::reset(Mechanism& m) {
+    const size_t inputs = std::max<size_t>(m.joints().size(), 6);
+    MotionHistory& h = m.mutable_history();
+    for (MotionHistory::Closed& c : h.closed) {
+        c.poses.assign(m.bodies().size(), Pose{});
+        c.inputs.reserve(inputs);
     }
-    now_.reserve(std::max<size_t>(joint_count, 6));
-    count_ = 0;
+    now_.reserve(inputs);
+    h.count = 0;
 }
 
 void MotionPredictor::motion_coordinates(const Mechanism& m, bool requested, std::vector<double>& out) {
@@ -43,10 +50,11 @@ void MotionPredictor::motion_coordinates(const Mechanism& m, bool requested, std
     }
 }
 
-bool MotionPredictor::history_matches(const Mechanism& m) const {
-    if (count_ < 2 || m.rows_version() != rows_version_ || tracking_ != !m.targets().empty()) return false;
+bool MotionPredictor::history_matches(const Mechanism& m) {
+    const MotionHistory& h = m.state().history;
+    if (h.count < 2 || m.rows_version() != h.rows_version || h.tracking != !m.targets().empty()) return false;
     // Anything that moved the bodies since the last solve (a pose set by the caller) voids the history.
-    const std::vector<Pose>& last = back(0).poses;
+    const std::vector<Pose>& last = back(h, 0).poses;
     for (size_t b = 0; b < last.size(); ++b) {
         const Pose& pose = m.poses()[b];
         if (pose.position != last[b].position || pose.rotation.coeffs() != last[b].rotation.coeffs()) return false;
@@ -59,14 +67,15 @@ bool MotionPredictor::history_matches(const Mechanism& m) const {
 
 bool MotionPredictor::predict(Mechanism& m) const {
     if (!history_matches(m)) return false;
+    const MotionHistory& h = m.state().history;
     motion_coordinates(m, true, now_);
-    for (int age = 0; age < count_; ++age) {
-        if (back(age).inputs.size() != now_.size()) return false;
+    for (int age = 0; age < h.count; ++age) {
+        if (back(h, age).inputs.size() != now_.size()) return false;
     }
     // Each closed solve's place along the last motion d = v0 - v1: t = <v - v0, d> / |d|^2, so the
     // last solve sits at 0, the one before at -1, and this solve's inputs at u.
-    const std::vector<double>& v0 = back(0).inputs;
-    const std::vector<double>& v1 = back(1).inputs;
+    const std::vector<double>& v0 = back(h, 0).inputs;
+    const std::vector<double>& v1 = back(h, 1).inputs;
     DriveMotion now_vs_last;
     for (size_t i = 0; i < v0.size(); ++i) {
         const double d = v0[i] - v1[i], now = now_[i] - v0[i];
@@ -82,10 +91,10 @@ bool MotionPredictor::predict(Mechanism& m) const {
     int used = 2;
     // A tracked solve anchors the joints the targets leave free on their predicted values, so the
     // higher orders' larger weights would let those drift: it stops at the quadratic.
-    const int depth = std::min(count_, tracking_ ? 3 : kDepth);
+    const int depth = std::min(h.count, h.tracking ? 3 : kDepth);
     for (int age = 2; age < depth; ++age) {
-        const std::vector<double>& older = back(age).inputs;
-        const std::vector<double>& newer = back(age - 1).inputs;
+        const std::vector<double>& older = back(h, age).inputs;
+        const std::vector<double>& newer = back(h, age - 1).inputs;
         DriveMotion step;
         double along = 0.0;
         for (size_t i = 0; i < v0.size(); ++i) {
@@ -113,11 +122,11 @@ bool MotionPredictor::predict(Mechanism& m) const {
     std::vector<Pose>& poses = m.mutable_poses();
     for (size_t b = 0; b < bodies.size(); ++b) {
         if (bodies[b].fixed) continue;
-        const Pose& p0 = back(0).poses[b];
+        const Pose& p0 = back(h, 0).poses[b];
         Vec3 position = weight[0] * p0.position;
         Eigen::Vector4d rotation = weight[0] * p0.rotation.coeffs();
         for (int age = 1; age < used; ++age) {
-            const Pose& p = back(age).poses[b];
+            const Pose& p = back(h, age).poses[b];
             position += weight[age] * p.position;
             const double side = p.rotation.coeffs().dot(p0.rotation.coeffs()) < 0.0 ? -1.0 : 1.0;
             rotation += (side * weight[age]) * p.rotation.coeffs();
@@ -128,7 +137,7 @@ bool MotionPredictor::predict(Mechanism& m) const {
     }
     // Inverse mode holds the active joints at their values: they must be the predicted ones. (A forward
     // solve only uses them as the reference for revolute turns, which the last values serve as well.)
-    if (tracking_) {
+    if (h.tracking) {
         for (size_t j = 0; j < m.joints().size(); ++j) {
             if (joint_type_ops(m.joints()[j].spec.type).drivable) m.mutable_joint_states()[j].value = m.joint_value(static_cast<int>(j));
         }
@@ -136,17 +145,18 @@ bool MotionPredictor::predict(Mechanism& m) const {
     return true;
 }
 
-void MotionPredictor::record(const Mechanism& m, bool met) {
+void MotionPredictor::record(Mechanism& m, bool met) {
     const bool tracking = !m.targets().empty();
-    if (!met || (count_ > 0 && (m.rows_version() != rows_version_ || tracking != tracking_))) count_ = 0;
+    MotionHistory& h = m.mutable_history();
+    if (!met || (h.count > 0 && (m.rows_version() != h.rows_version || tracking != h.tracking))) h.count = 0;
     if (!met) return;
-    newest_ = (newest_ + 1) % kDepth;
-    Closed& slot = history_[newest_];
+    h.newest = (h.newest + 1) % kDepth;
+    MotionHistory::Closed& slot = h.closed[h.newest];
     for (size_t b = 0; b < slot.poses.size(); ++b) slot.poses[b] = m.poses()[b];
     motion_coordinates(m, false, slot.inputs);
-    rows_version_ = m.rows_version();
-    tracking_ = tracking;
-    count_ = std::min(count_ + 1, kDepth);
+    h.rows_version = m.rows_version();
+    h.tracking = tracking;
+    h.count = std::min(h.count + 1, kDepth);
 }
 
 }  // namespace kj

@@ -189,7 +189,7 @@ bool solve_predicted(Mechanism& m, SolverWorkspace& ws, SolveReport& report, Res
     }
     if (!clean) {
         phase.restore(ws.substep_start_poses, ws.substep_start_values);
-        ws.predictor.forget();
+        MotionPredictor::forget(m);
         return false;
     }
     ++report.substeps;
@@ -213,7 +213,7 @@ InverseOutcome solve_tracked_inverse(Mechanism& m, Workspaces& workspaces, Solve
         if (predicted.reachable && predicted.chain_closed) return predicted;
         phase.restore(ws.substep_start_poses, ws.substep_start_values);
         m.mutable_joint_states() = ws.start_states;
-        ws.predictor.forget();
+        MotionPredictor::forget(m);
     }
     return solve_inverse_in_place(m, workspaces, report);
 }
@@ -308,7 +308,7 @@ const SolveReport& solve_forward(Mechanism& m, Workspaces& workspaces) {
     } else {
         report.termination = ws.last_tracking_rcond < kSingularRcond ? Termination::Singular : Termination::Unreachable;
     }
-    ws.predictor.record(m, report.converged);
+    MotionPredictor::record(m, report.converged);
     report.solve_time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     m.mutable_report() = report;
     return m.mutable_report();
@@ -330,7 +330,7 @@ const SolveReport& solve(Mechanism& m, Workspaces& workspaces) {
     adopt_active_values_as_drives(m);
     solve_forward(m, workspaces);
     SolveReport& report = m.mutable_report();
-    if (!(outcome.reachable && report.converged)) workspaces.forward(m).predictor.forget();  // only met targets make history
+    if (!(outcome.reachable && report.converged)) MotionPredictor::forget(m);  // only met targets make history
     report.iterations += inverse_report.iterations;
     report.factorizations += inverse_report.factorizations;
     report.reachable = outcome.reachable && report.converged;

@@ -72,7 +72,6 @@ SolverWorkspace::SolverWorkspace(Mechanism& m) : driven_chains(m), topology_vers
     pass_start_states.resize(joint_count);
     active_joint_list.reserve(joint_count);
     base_increment = Eigen::VectorXd::Zero(6 * pattern.block_count);
-    predictor.resize(body_count, joint_count);
     lambda = m.settings().damping;
 }
 

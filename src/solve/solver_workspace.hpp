@@ -2,10 +2,10 @@
 // row buffers and saved poses. Rebuilt only when bodies or joints are added.
 #pragma once
 
-#include "driven_chains.hpp"
 #include "../joints/joint_type.hpp"
 #include "../linear/block_system.hpp"
 #include "../model/mechanism.hpp"
+#include "driven_chains.hpp"
 #include "motion_predictor.hpp"
 #include "phases.hpp"
 
@@ -82,7 +82,7 @@ public:
     unsigned factor_targets_version = ~0u;
     double lambda = 0.0;
     double last_tracking_rcond = 1.0;
-    MotionPredictor predictor;  // forward solves only
+    MotionPredictor predictor;  // forward solves only (Workspaces::forward sizes its history)
 
 private:
     unsigned topology_version_;

@@ -6,9 +6,8 @@ namespace kj {
 
 namespace {
 
-SolverWorkspace& current(std::unique_ptr<SolverWorkspace>& slot, Mechanism& m) {
-    if (!slot || slot->topology_version() != m.topology_version()) slot = std::make_unique<SolverWorkspace>(m);
-    return *slot;
+bool stale(const std::unique_ptr<SolverWorkspace>& slot, const Mechanism& m) {
+    return !slot || slot->topology_version() != m.topology_version();
 }
 
 }  // namespace
@@ -16,7 +15,17 @@ SolverWorkspace& current(std::unique_ptr<SolverWorkspace>& slot, Mechanism& m) {
 Workspaces::Workspaces() = default;
 Workspaces::~Workspaces() = default;
 
-SolverWorkspace& Workspaces::forward(Mechanism& m) { return current(forward_, m); }
-SolverWorkspace& Workspaces::inverse(Mechanism& m) { return current(inverse_, m); }
+SolverWorkspace& Workspaces::forward(Mechanism& m) {
+    if (stale(forward_, m)) {
+        forward_ = std::make_unique<SolverWorkspace>(m);
+        forward_->predictor.reset(m);  // the history of another topology cannot be extrapolated
+    }
+    return *forward_;
+}
+
+SolverWorkspace& Workspaces::inverse(Mechanism& m) {
+    if (stale(inverse_, m)) inverse_ = std::make_unique<SolverWorkspace>(m);
+    return *inverse_;
+}
 
 }  // namespace kj

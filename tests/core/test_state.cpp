@@ -3,12 +3,14 @@
 // targets see the change).
 #include "model/error.hpp"
 #include "model/mechanism.hpp"
+#include "solve/motion_predictor.hpp"
 #include "solve/solver.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstring>
+#include <vector>
 
 namespace kj {
 namespace {
@@ -108,6 +110,44 @@ TEST(State, RestoringMovesTheVersionsOnlyWhenDrivesOrTargetsDiffer) {
     EXPECT_GT(s.m.targets_version(), targets_after);
     EXPECT_TRUE(s.m.targets().empty());
     EXPECT_TRUE(s.m.joint_states()[s.crank_pivot].driven);
+}
+
+// The predictor's history is part of the State: a trajectory continued from a restored State takes
+// the steps it took from where it was saved. (Not bit for bit: a step may reuse the factorization of
+// an earlier one, which lives in the solver's workspace, not in the State.)
+TEST(State, ATrajectoryContinuedFromARestoredStateTakesTheSameSteps) {
+    SliderCrank s;
+    auto step = [&](int k) {
+        s.m.set_drive(s.crank_pivot, 90.0 + 4.0 * k);
+        ASSERT_TRUE(solve(s.m, s.workspaces).converged) << "step " << k;
+    };
+    for (int k = 1; k <= 10; ++k) step(k);
+    State saved;
+    s.m.save_state(saved);
+    std::vector<State> first;
+    for (int k = 11; k <= 20; ++k) {
+        step(k);
+        first.emplace_back();
+        s.m.save_state(first.back());
+    }
+    s.m.restore_state(saved);
+    for (int k = 11; k <= 20; ++k) {
+        step(k);
+        for (size_t b = 0; b < s.m.poses().size(); ++b) {
+            EXPECT_LT((s.m.poses()[b].position - first[k - 11].poses[b].position).norm(), 1e-10) << "step " << k;
+        }
+        EXPECT_EQ(s.m.report().iterations, first[k - 11].report.iterations) << "step " << k;
+    }
+    // Without the history the same steps start from the last pose alone: more iterations.
+    s.m.restore_state(saved);
+    MotionPredictor::forget(s.m);
+    int without = 0, with = 0;
+    for (int k = 11; k <= 20; ++k) {
+        step(k);
+        without += s.m.report().iterations;
+        with += first[k - 11].report.iterations;
+    }
+    EXPECT_GT(without, with) << "the history did nothing: the test above could not fail";
 }
 
 TEST(State, AStateOfAnotherTopologyIsRefused) {
