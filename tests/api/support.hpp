@@ -4,8 +4,8 @@
 #include "kinematic_joints/kj.h"
 #include "reference_mechanisms.h"
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include <cmath>
 #include <cstring>
@@ -77,7 +77,6 @@ inline bool has_message(kj_mechanism_id m, int32_t code, int32_t body = -2) {
     return false;
 }
 
-// Rotation angle about z of a body whose rotation stays about z, in degrees.
 // Every body's pose, in one bulk read.
 inline std::vector<kj_pose> all_poses(kj_mechanism_id m) {
     int32_t n = 0;
@@ -91,6 +90,7 @@ inline bool same_bits(const std::vector<kj_pose>& a, const std::vector<kj_pose>&
     return a.size() == b.size() && std::memcmp(a.data(), b.data(), sizeof(kj_pose) * a.size()) == 0;
 }
 
+// Rotation angle about z of a body whose rotation stays about z, in degrees.
 inline double planar_angle_deg(const BodyPose& p) {
     const Vec3 x = p.rotation * Vec3::UnitX();
     return std::atan2(x.y(), x.x()) / kDeg;

@@ -20,14 +20,6 @@ void use_backend(kj_mechanism_id m, int32_t backend) {
     KJ_ASSERT_OK(kj_mechanism_set_solver_settings(m, &s));
 }
 
-std::vector<kj_pose> poses(kj_mechanism_id m) {
-    int32_t count = 0;
-    kj_mechanism_body_count(m, &count);
-    std::vector<kj_pose> out(count);
-    EXPECT_EQ(kj_mechanism_get_body_poses(m, out.data(), count, &count), KJ_OK);
-    return out;
-}
-
 double largest_gap_mm(const std::vector<kj_pose>& a, const std::vector<kj_pose>& b) {
     double gap = 0.0;
     for (size_t k = 0; k < a.size(); ++k) {
@@ -106,13 +98,14 @@ TEST(Backends, EveryReferenceMechanismFollowsTheSameTrajectoryOnAllThree) {
                 t.step(m, drives, k);
                 ASSERT_TRUE(solve(m).converged) << t.name << " step " << k;
             }
-            gap = std::max({gap, largest_gap_mm(poses(reference), poses(other_a)), largest_gap_mm(poses(reference), poses(other_b))});
+            gap = std::max(
+                {gap, largest_gap_mm(all_poses(reference), all_poses(other_a)), largest_gap_mm(all_poses(reference), all_poses(other_b))});
         }
         EXPECT_LT(gap, 1e-8) << t.name << ": the backends' poses differ by " << gap << " mm";
         // The trajectory really moved: a drive that did nothing would agree trivially.
         MechanismHandle start;
         t.build(start);
-        EXPECT_GT(largest_gap_mm(poses(start), poses(reference)), 1.0) << t.name;
+        EXPECT_GT(largest_gap_mm(all_poses(start), all_poses(reference)), 1.0) << t.name;
     }
 }
 

@@ -10,19 +10,7 @@
 namespace kjtest {
 namespace {
 
-std::vector<kj_pose> poses(kj_mechanism_id m) {
-    int32_t count = 0;
-    kj_mechanism_body_count(m, &count);
-    std::vector<kj_pose> out(count);
-    EXPECT_EQ(kj_mechanism_get_body_poses(m, out.data(), count, &count), KJ_OK);
-    return out;
-}
-
-bool same_bits(const std::vector<kj_pose>& a, const std::vector<kj_pose>& b) {
-    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(kj_pose)) == 0;
-}
-
-bool same_bits(const kj_vec3& a, const kj_vec3& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+bool same_vector_bits(const kj_vec3& a, const kj_vec3& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 // A second mechanism built only from what the first one's read-back calls give.
 void copy_through_definitions(kj_mechanism_id from, kj_mechanism_id to) {
@@ -101,10 +89,10 @@ TEST(Definitions, ReadBackIsWhatTheCallerGaveAfterSolving) {
     EXPECT_EQ(joint_back.type, KJ_JOINT_REVOLUTE);
     EXPECT_EQ(joint_back.body_a, KJ_WORLD);
     EXPECT_EQ(joint_back.body_b, crank);
-    EXPECT_TRUE(same_bits(joint_back.anchor_a, joint.anchor_a));
-    EXPECT_TRUE(same_bits(joint_back.anchor_b, joint.anchor_b));
-    EXPECT_TRUE(same_bits(joint_back.axis_a, joint.axis_a));
-    EXPECT_TRUE(same_bits(joint_back.axis_b, joint.axis_b));
+    EXPECT_TRUE(same_vector_bits(joint_back.anchor_a, joint.anchor_a));
+    EXPECT_TRUE(same_vector_bits(joint_back.anchor_b, joint.anchor_b));
+    EXPECT_TRUE(same_vector_bits(joint_back.axis_a, joint.axis_a));
+    EXPECT_TRUE(same_vector_bits(joint_back.axis_b, joint.axis_b));
     EXPECT_EQ(joint_back.use_limits, 1);
     EXPECT_EQ(joint_back.lower_limit, -lost);
     EXPECT_EQ(joint_back.upper_limit, 170.0 + lost);
@@ -150,7 +138,7 @@ TEST(Definitions, AMechanismRebuiltFromThemSolvesBitIdentically) {
     KJ_ASSERT_OK(kjref_build_delta19(fresh, &d));
     KJ_ASSERT_OK(kj_mechanism_set_solver_settings(fresh, &s));
     KJ_ASSERT_OK(kj_joint_set_limits(fresh, d.motor[1], 1, -44.4, 71.7));
-    ASSERT_TRUE(same_bits(poses(fresh), poses(copy)));
+    ASSERT_TRUE(same_bits(all_poses(fresh), all_poses(copy)));
     for (int k = 0; k < 60; ++k) {
         double q[3], tcp;
         kjref_delta19_forward_step(k, 0.0, q, &tcp);
@@ -159,7 +147,7 @@ TEST(Definitions, AMechanismRebuiltFromThemSolvesBitIdentically) {
             KJ_ASSERT_OK(kj_joint_set_drive(m, d.tcp_rot, tcp));
             ASSERT_TRUE(solve(m).converged);
         }
-        ASSERT_TRUE(same_bits(poses(fresh), poses(copy))) << "step " << k;
+        ASSERT_TRUE(same_bits(all_poses(fresh), all_poses(copy))) << "step " << k;
     }
 }
 

@@ -35,18 +35,6 @@ std::string load_error(const std::string& text) {
     return error;
 }
 
-std::vector<kj_pose> poses(kj_mechanism_id m) {
-    int32_t count = 0;
-    kj_mechanism_body_count(m, &count);
-    std::vector<kj_pose> out(count);
-    EXPECT_EQ(kj_mechanism_get_body_poses(m, out.data(), count, &count), KJ_OK);
-    return out;
-}
-
-bool bit_identical(const std::vector<kj_pose>& a, const std::vector<kj_pose>& b) {
-    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(kj_pose)) == 0;
-}
-
 TEST(Json, Delta19RoundTripSolvesBitIdentically) {
     MechanismHandle original;
     kjref_delta19 d;
@@ -70,7 +58,7 @@ TEST(Json, Delta19RoundTripSolvesBitIdentically) {
             KJ_ASSERT_OK(kj_joint_set_drive(m, d.tcp_rot, tcp));
             ASSERT_TRUE(solve(m).converged);
         }
-        ASSERT_TRUE(bit_identical(poses(original), poses(loaded))) << "step " << k;
+        ASSERT_TRUE(same_bits(all_poses(original), all_poses(loaded))) << "step " << k;
     }
     kj_mechanism_destroy(loaded);
 }
@@ -89,7 +77,7 @@ TEST(Json, DrivesAndLimitsSurviveTheFile) {
     EXPECT_EQ(a.drive_request, b.drive_request);
     solve(original);
     solve(loaded);
-    EXPECT_TRUE(bit_identical(poses(original), poses(loaded)));
+    EXPECT_TRUE(same_bits(all_poses(original), all_poses(loaded)));
     kj_mechanism_destroy(loaded);
 }
 
