@@ -177,7 +177,7 @@ private:
         if (norms.structural > m_.settings().tolerance_mm && norms.worst_joint >= 0) {
             say(MessageCode::NotAssembled, Severity::Warning, -1, norms.worst_joint,
                 "the current pose does not satisfy the joints (largest error " + std::to_string(norms.structural) + " mm at joint " +
-                    joint_name(norms.worst_joint) + "); a solve closes a small gap, kj_mechanism_assemble a large one");
+                    joint_name(norms.worst_joint) + "); a solve closes a small gap, assembly a large one");
         }
     }
 
