@@ -208,8 +208,8 @@ typedef struct kj_joint_state {
 #define KJ_MESSAGE_UNIVERSAL_NOT_PERPENDICULAR 2
 #define KJ_MESSAGE_UNCONNECTED_BODY 3 /* no joint reaches the body */
 #define KJ_MESSAGE_MULTIPLE_STATIC_BASES 4
-#define KJ_MESSAGE_JOINT_TO_ITSELF 5
-#define KJ_MESSAGE_DEGENERATE_GEOMETRY 6
+#define KJ_MESSAGE_JOINT_TO_ITSELF 5     /* never given: kj_mechanism_add_joint refuses such a joint */
+#define KJ_MESSAGE_DEGENERATE_GEOMETRY 6 /* never given: kj_mechanism_add_joint refuses zero or non-finite axes */
 #define KJ_MESSAGE_UNDRIVEN_FREEDOM 7
 #define KJ_MESSAGE_CONFLICTING_DRIVES 8
 #define KJ_MESSAGE_REDUNDANT_CONSTRAINTS 9

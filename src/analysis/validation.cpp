@@ -57,15 +57,7 @@ private:
     void check_geometry() {
         for (int j = 0; j < report_.joint_count; ++j) {
             const Joint& joint = m_.joints()[j];
-            if (joint.spec.body_a == joint.spec.body_b) {
-                say(MessageCode::JointToItself, Severity::Error, joint.spec.body_a, j,
-                    "joint " + joint_name(j) + " connects a body to itself");
-            }
             const JointGeometry& g = joint.geometry;
-            if (!all_finite(g.anchor_a) || !all_finite(g.anchor_b) || !all_finite(g.axis_a) || !all_finite(g.axis_b)) {
-                say(MessageCode::DegenerateGeometry, Severity::Error, -1, j,
-                    "joint " + joint_name(j) + " has a non-finite or zero axis or anchor");
-            }
             if (joint.spec.type == JointType::Universal) {
                 const Vec3 n = m_.frame(joint.spec.body_a).rotation * g.axis_a;
                 const Vec3 s = m_.frame(joint.spec.body_b).rotation * g.axis_b;

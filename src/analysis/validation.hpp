@@ -16,8 +16,7 @@ enum class MessageCode : int {
     UniversalNotPerpendicular = 2,
     UnconnectedBody = 3,  // no joint reaches the body
     MultipleStaticBases = 4,
-    JointToItself = 5,
-    DegenerateGeometry = 6,  // zero or non-finite axis or anchor
+    // 5 and 6 (a joint to itself, degenerate geometry) are refused when the joint is added.
     UndrivenFreedom = 7,
     ConflictingDrives = 8,
     RedundantConstraints = 9,
