@@ -1,6 +1,8 @@
 // Validation warnings for the structural faults a user can build.
 #include "support.hpp"
 
+#include <string>
+
 using namespace kjtest;
 
 namespace {
@@ -111,3 +113,26 @@ TEST(Validation, PoseOffTheJointsIsFlaggedAndSolved) {
 }
 
 }  // namespace
+
+// KJ_MESSAGE_JOINT_TO_ITSELF and KJ_MESSAGE_DEGENERATE_GEOMETRY are never given: such joints are
+// refused when added, so no mechanism can hold one.
+TEST(Validation, JointsNoMechanismMayHoldAreRefusedWhenAdded) {
+    MechanismHandle m;
+    const int32_t b = add_body(m, "lonely", Vec3(0, 0, 0));
+    kj_joint_def def;
+    kj_joint_def_init(&def, sizeof def);
+    def.body_a = b;
+    def.body_b = b;
+    EXPECT_EQ(kj_mechanism_add_joint(m, &def, nullptr), KJ_ERROR_INVALID_ARGUMENT);
+    EXPECT_NE(std::string(kj_last_error_message()).find("two different bodies"), std::string::npos) << kj_last_error_message();
+    def.body_a = KJ_WORLD;
+    def.axis_a = kj_vec3{0, 0, 0};
+    EXPECT_EQ(kj_mechanism_add_joint(m, &def, nullptr), KJ_ERROR_INVALID_ARGUMENT);
+    EXPECT_NE(std::string(kj_last_error_message()).find("zero vector"), std::string::npos) << kj_last_error_message();
+    def.axis_a = kj_vec3{0, 0, 1};
+    def.anchor_a = kj_vec3{NAN, 0, 0};
+    EXPECT_EQ(kj_mechanism_add_joint(m, &def, nullptr), KJ_ERROR_INVALID_ARGUMENT);
+    int32_t joints = -1;
+    KJ_ASSERT_OK(kj_mechanism_joint_count(m, &joints));
+    EXPECT_EQ(joints, 0);
+}
