@@ -17,6 +17,7 @@ namespace {
 struct BatchJob {
     Entry** entries;
     kj_solve_report* out;
+    uint32_t out_stride;  // the caller's size of one report
     std::exception_ptr* errors;
 };
 
@@ -37,7 +38,7 @@ void solve_one(void* context, int32_t i) {
     try {
         Entry& entry = *job.entries[i];
         const SolveReport& report = kj::solve(entry.mechanism, entry.workspaces);
-        if (job.out) job.out[i] = to_abi_report(report);
+        if (job.out) write_output(output_element(job.out, job.out_stride, i), to_abi_report(report));
     } catch (...) {
         job.errors[i] = std::current_exception();
     }
@@ -65,7 +66,9 @@ KJ_API kj_status kj_solve_batch(const kj_mechanism_id* mechanisms, int32_t count
         for (int32_t i = 0; i < count; ++i) b.entries[i] = &lookup(mechanisms[i]);  // every id checked first
         b.errors.assign(count, nullptr);
         const int32_t hardware = static_cast<int32_t>(std::max(1u, std::thread::hardware_concurrency()));
-        BatchJob job{b.entries.data(), out, b.errors.data()};
+        // The caller's size of the first report is the array's stride, read before any report is written.
+        const uint32_t stride = out ? output_size<kj_solve_report>(out[0].struct_size) : 0;
+        BatchJob job{b.entries.data(), out, stride, b.errors.data()};
         // Each worker is an OS thread kept until kj_shutdown: the pool never grows past the cap.
         const int32_t workers = std::min<int32_t>(threads == 0 ? hardware : threads, KJ_MAX_BATCH_THREADS);
         WorkerPool::instance().run(count, workers, solve_one, &job);

@@ -59,7 +59,7 @@ KJ_API kj_status kj_mechanism_solve(kj_mechanism_id mechanism, kj_solve_report* 
     return guarded(__func__, [&] {
         Entry& e = lookup(mechanism);
         const SolveReport& report = kj::solve(e.mechanism, e.workspaces);
-        if (out_report) *out_report = to_abi_report(report);
+        if (out_report) write_output(out_report, to_abi_report(report));
     });
 }
 
@@ -68,22 +68,22 @@ KJ_API kj_status kj_mechanism_assemble(kj_mechanism_id mechanism, kj_assembly_re
         Entry& e = lookup(mechanism);
         const AssemblyReport report = kj::assemble(e.mechanism, e.workspaces);
         if (!out_report) return;
-        *out_report = kj_assembly_report{};
-        out_report->struct_size = sizeof *out_report;
-        out_report->closed = report.closed ? 1 : 0;
-        out_report->group_count = report.group_count;
-        out_report->open_group_count = report.open_group_count;
-        out_report->starts = report.starts;
-        out_report->iterations = report.iterations;
-        out_report->unsearched_group_count = report.unsearched_group_count;
-        out_report->residual_mm = report.residual_mm;
+        kj_assembly_report out{};
+        out.closed = report.closed ? 1 : 0;
+        out.group_count = report.group_count;
+        out.open_group_count = report.open_group_count;
+        out.starts = report.starts;
+        out.iterations = report.iterations;
+        out.unsearched_group_count = report.unsearched_group_count;
+        out.residual_mm = report.residual_mm;
+        write_output(out_report, out);
     });
 }
 
 KJ_API kj_status kj_mechanism_get_solve_report(kj_mechanism_id mechanism, kj_solve_report* out_report) {
     return guarded(__func__, [&] {
         require_pointer(out_report, "out_report");
-        *out_report = to_abi_report(lookup(mechanism).mechanism.report());
+        write_output(out_report, to_abi_report(lookup(mechanism).mechanism.report()));
     });
 }
 
@@ -183,7 +183,6 @@ KJ_API kj_status kj_joint_get_state(kj_mechanism_id mechanism, int32_t joint, kj
         const Joint& j = m.joints()[joint];
         const double unit = value_unit(j.spec.type);
         kj_joint_state s{};
-        s.struct_size = sizeof s;
         s.type = static_cast<int32_t>(j.spec.type);
         const JointState& state = m.joint_states()[joint];
         s.driven = state.driven ? 1 : 0;
@@ -193,7 +192,7 @@ KJ_API kj_status kj_joint_get_state(kj_mechanism_id mechanism, int32_t joint, kj
         s.drive_request = state.drive_request_as_given;
         s.drive_target = state.drive_target * unit;
         s.coordinate_count = coordinates_in_abi_units(m, joint, s.coordinates);
-        *out_state = s;
+        write_output(out_state, s);
     });
 }
 
@@ -202,7 +201,6 @@ KJ_API kj_status kj_mechanism_validate(kj_mechanism_id mechanism, kj_validation_
         Entry& e = lookup(mechanism);
         ValidationReport r = validate(e.mechanism, e.workspaces);
         kj_validation_report out{};
-        out.struct_size = sizeof out;
         out.body_count = r.body_count;
         out.moving_body_count = r.moving_body_count;
         out.joint_count = r.joint_count;
@@ -216,7 +214,7 @@ KJ_API kj_status kj_mechanism_validate(kj_mechanism_id mechanism, kj_validation_
         out.error_count = r.error_count;
         out.warning_count = r.warning_count;
         e.messages = std::move(r.messages);
-        if (out_report) *out_report = out;
+        if (out_report) write_output(out_report, out);
     });
 }
 
@@ -230,7 +228,6 @@ KJ_API kj_status kj_mechanism_get_message(kj_mechanism_id mechanism, int32_t ind
         }
         const ValidationMessage& msg = e.messages[index];
         kj_message out{};
-        out.struct_size = sizeof out;
         out.code = static_cast<int32_t>(msg.code);
         out.severity = static_cast<int32_t>(msg.severity);
         out.body = msg.body;
@@ -238,7 +235,7 @@ KJ_API kj_status kj_mechanism_get_message(kj_mechanism_id mechanism, int32_t ind
         const size_t n = std::min(msg.text.size(), sizeof out.text - 1);
         std::memcpy(out.text, msg.text.data(), n);
         out.text[n] = '\0';
-        *out_message = out;
+        write_output(out_message, out);
     });
 }
 

@@ -4,6 +4,7 @@
 
 #include "../src/joints/joint_type.hpp"
 #include "guard.hpp"
+#include "output.hpp"
 #include "registry.hpp"
 
 #include <cmath>
@@ -56,7 +57,6 @@ inline std::string name_of(const char* text) { return text == nullptr ? std::str
 
 inline kj_solve_report to_abi_report(const SolveReport& r) {
     kj_solve_report out{};
-    out.struct_size = sizeof out;
     out.converged = r.converged ? 1 : 0;
     out.termination = static_cast<int32_t>(r.termination);
     out.iterations = r.iterations;

@@ -12,12 +12,18 @@ namespace {
 
 kj_status status_of(ErrorCode code) {
     switch (code) {
-        case ErrorCode::InvalidArgument: return KJ_ERROR_INVALID_ARGUMENT;
-        case ErrorCode::OutOfRange: return KJ_ERROR_OUT_OF_RANGE;
-        case ErrorCode::NotFound: return KJ_ERROR_NOT_FOUND;
-        case ErrorCode::DuplicateName: return KJ_ERROR_DUPLICATE_NAME;
-        case ErrorCode::InvalidState: return KJ_ERROR_INVALID_STATE;
-        case ErrorCode::NumericFailure: return KJ_ERROR_NUMERIC;
+        case ErrorCode::InvalidArgument:
+            return KJ_ERROR_INVALID_ARGUMENT;
+        case ErrorCode::OutOfRange:
+            return KJ_ERROR_OUT_OF_RANGE;
+        case ErrorCode::NotFound:
+            return KJ_ERROR_NOT_FOUND;
+        case ErrorCode::DuplicateName:
+            return KJ_ERROR_DUPLICATE_NAME;
+        case ErrorCode::InvalidState:
+            return KJ_ERROR_INVALID_STATE;
+        case ErrorCode::NumericFailure:
+            return KJ_ERROR_NUMERIC;
     }
     return KJ_ERROR_INTERNAL;
 }

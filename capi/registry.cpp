@@ -92,8 +92,9 @@ std::unique_ptr<Entry> unregister_entry(uint64_t id) {
     Entry& entry = r.table.at(id);
     const auto own = std::count(held.begin(), held.end(), &entry);
     if (entry.users.load(std::memory_order_acquire) > own) {
-        throw ApiError(KJ_ERROR_INVALID_STATE, "mechanism id " + std::to_string(id) +
-                                                   " is in use by a call on another thread (a solve or a batch); destroy it after that call returns");
+        throw ApiError(KJ_ERROR_INVALID_STATE,
+                       "mechanism id " + std::to_string(id) +
+                           " is in use by a call on another thread (a solve or a batch); destroy it after that call returns");
     }
     for (auto it = held.begin(); it != held.end();) {
         if (*it == &entry) {

@@ -9,6 +9,7 @@ add_executable(kj_api_tests
   api/test_validation.cpp
   api/test_inverse.cpp
   api/test_batch.cpp
+  api/test_abi_outputs.cpp
   api/test_backends.cpp
   api/test_definitions.cpp
   api/test_json.cpp

@@ -14,6 +14,9 @@
  *   one thread at a time. kj_mechanism_destroy refuses (KJ_ERROR_INVALID_STATE) while another
  *   thread's call is using the mechanism.
  * - Input structs begin with struct_size and must be filled by their kj_<type>_init() first.
+ * - Output structs begin with struct_size too: set it to sizeof before the call; the library writes
+ *   only as many bytes as a struct of that size holds (0 or an unknown value: the struct's first
+ *   release) and sets it to the bytes written.
  */
 #ifndef KINEMATIC_JOINTS_KJ_H
 #define KINEMATIC_JOINTS_KJ_H
@@ -152,7 +155,7 @@ typedef struct kj_solver_settings {
 #define KJ_TERMINATION_NO_SOLVE 4    /* no solve has run yet */
 
 typedef struct kj_solve_report {
-    uint32_t struct_size;        /* written by the library */
+    uint32_t struct_size;        /* caller: sizeof, or 0; library: the bytes it wrote */
     int32_t converged;           /* 1 when termination is KJ_TERMINATION_CONVERGED */
     int32_t termination;         /* KJ_TERMINATION_* */
     int32_t iterations;          /* Gauss-Newton iterations over all sub-steps and phases */
@@ -174,7 +177,7 @@ typedef struct kj_solve_report {
 
 /* ---- Assembly ------------------------------------------------------------------------------ */
 typedef struct kj_assembly_report {
-    uint32_t struct_size;           /* written by the library */
+    uint32_t struct_size;           /* caller: sizeof, or 0; library: the bytes it wrote */
     int32_t closed;                 /* 1: every loop closed within the limits, and the solve that followed converged */
     int32_t group_count;            /* independent groups of moving bodies (each leg of a walker, each finger) */
     int32_t open_group_count;       /* groups no start could close: left exactly where they were */
@@ -187,7 +190,7 @@ typedef struct kj_assembly_report {
 
 /* ---- Joint state --------------------------------------------------------------------------- */
 typedef struct kj_joint_state {
-    uint32_t struct_size;     /* written by the library */
+    uint32_t struct_size;     /* caller: sizeof, or 0; library: the bytes it wrote */
     int32_t type;             /* KJ_JOINT_* */
     int32_t driven;           /* 1: active joint, its drive target is a boundary condition */
     int32_t drive_clamped;    /* 1: the drive request lay beyond the limits and was clamped */
@@ -219,7 +222,7 @@ typedef struct kj_joint_state {
 #define KJ_MESSAGE_TEXT_CAPACITY 256
 
 typedef struct kj_validation_report {
-    uint32_t struct_size; /* written by the library */
+    uint32_t struct_size; /* caller: sizeof, or 0; library: the bytes it wrote */
     int32_t body_count;
     int32_t moving_body_count;
     int32_t joint_count;
@@ -236,7 +239,7 @@ typedef struct kj_validation_report {
 } kj_validation_report;
 
 typedef struct kj_message {
-    uint32_t struct_size; /* written by the library */
+    uint32_t struct_size; /* caller: sizeof, or 0; library: the bytes it wrote */
     int32_t code;         /* KJ_MESSAGE_* */
     int32_t severity;     /* KJ_SEVERITY_* */
     int32_t body;         /* the body concerned, or -1 */

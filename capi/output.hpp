@@ -1,0 +1,51 @@
+// Output structs and their caller-set size (docs/c-api.md, "ABI rules"): a struct written for a
+// caller holds only as many bytes as the caller's own header gave it, so that a library with fields
+// appended since never writes past an older caller's struct.
+#pragma once
+
+#include "kinematic_joints/kj.h"
+
+#include <cstdint>
+#include <cstring>
+
+namespace kj::api {
+
+// The size each output struct had in its first release (KJ_ABI_VERSION 1): the least any caller's
+// struct holds. When fields are appended, the sizes of the releases in between join output_size.
+template <class T>
+constexpr uint32_t kFirstReleaseSize = 0;
+template <>
+constexpr uint32_t kFirstReleaseSize<kj_solve_report> = 96;
+template <>
+constexpr uint32_t kFirstReleaseSize<kj_assembly_report> = 40;
+template <>
+constexpr uint32_t kFirstReleaseSize<kj_joint_state> = 72;
+template <>
+constexpr uint32_t kFirstReleaseSize<kj_validation_report> = 56;
+template <>
+constexpr uint32_t kFirstReleaseSize<kj_message> = 280;
+
+// The bytes to write into a caller's struct whose struct_size field says `asked`: that size when it
+// is one the struct has had in a release (today only its first), else (0, or a value an older
+// caller left unset) the first release's size.
+template <class T>
+constexpr uint32_t output_size(uint32_t asked) {
+    static_assert(kFirstReleaseSize<T> > 0 && sizeof(T) >= kFirstReleaseSize<T>, "an output struct needs its first release's size");
+    return asked == sizeof(T) ? static_cast<uint32_t>(sizeof(T)) : kFirstReleaseSize<T>;
+}
+
+// Writes `value` into `out` as the caller's size allows; struct_size then says how much was written.
+template <class T>
+void write_output(T* out, T value) {
+    const uint32_t size = output_size<T>(out->struct_size);
+    value.struct_size = size;
+    std::memcpy(static_cast<void*>(out), &value, size);
+}
+
+// Arrays of output structs (kj_solve_batch): the caller's size of the first element is the stride.
+template <class T>
+T* output_element(T* first, uint32_t stride, int32_t index) {
+    return reinterpret_cast<T*>(reinterpret_cast<unsigned char*>(first) + static_cast<size_t>(stride) * static_cast<size_t>(index));
+}
+
+}  // namespace kj::api

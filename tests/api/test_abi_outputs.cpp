@@ -1,0 +1,87 @@
+// Output structs carry a caller-set size (docs/c-api.md, "Output structs"): the library writes only
+// as many bytes as the caller's struct holds, never past it, and says how many it wrote.
+#include "support.hpp"
+
+#include <cstring>
+#include <vector>
+
+namespace kjtest {
+namespace {
+
+constexpr unsigned char kCanary = 0xAB;
+constexpr size_t kSlack = 64;  // bytes after the struct a larger, newer caller's struct would hold
+
+// A caller's struct followed by canary bytes: `call` fills it. Returns how many of the bytes from
+// `from` on the library left untouched.
+template <class T, class Call>
+size_t untouched_from(uint32_t asked, size_t from, Call call, uint32_t* written) {
+    std::vector<unsigned char> buffer(sizeof(T) + kSlack, kCanary);
+    std::memcpy(buffer.data(), &asked, sizeof asked);  // struct_size is the first field
+    EXPECT_EQ(call(reinterpret_cast<T*>(buffer.data())), KJ_OK) << kj_last_error_message();
+    std::memcpy(written, buffer.data(), sizeof *written);
+    size_t untouched = 0;
+    for (size_t k = from; k < buffer.size(); ++k) untouched += buffer[k] == kCanary ? 1 : 0;
+    return untouched;
+}
+
+// `first_release` is the struct's size in ABI 1 (the layouts recorded in tests/c/test_abi.c): what
+// every caller's struct holds, and all a caller that asks for 0 or an unknown size gets, whatever
+// fields later releases append.
+template <class T, class Call>
+void expect_written_within_the_callers_size(const char* what, uint32_t first_release, Call call) {
+    const size_t beyond = sizeof(T) + kSlack - first_release;
+    for (uint32_t asked : {0u, static_cast<uint32_t>(sizeof(T) + kSlack), 7u, 0xFFFFFFFFu}) {
+        uint32_t written = 0;
+        EXPECT_EQ(untouched_from<T>(asked, first_release, call, &written), beyond)
+            << what << ": wrote past the struct (asked " << asked << ")";
+        EXPECT_EQ(written, first_release) << what << " (asked " << asked << ")";
+    }
+    uint32_t written = 0;
+    EXPECT_EQ(untouched_from<T>(sizeof(T), sizeof(T), call, &written), kSlack) << what;
+    EXPECT_EQ(written, sizeof(T)) << what;
+}
+
+TEST(AbiOutputs, EveryOutputIsWrittenWithinTheCallersSizeAndSaysWhatItWrote) {
+    MechanismHandle m;
+    kjref_fourbar f;
+    KJ_ASSERT_OK(kjref_build_fourbar(m, 1, &f));
+    const kj_mechanism_id id = m;
+    expect_written_within_the_callers_size<kj_solve_report>("kj_mechanism_solve", 96,
+                                                            [&](kj_solve_report* r) { return kj_mechanism_solve(id, r); });
+    expect_written_within_the_callers_size<kj_solve_report>("kj_mechanism_get_solve_report", 96,
+                                                            [&](kj_solve_report* r) { return kj_mechanism_get_solve_report(id, r); });
+    expect_written_within_the_callers_size<kj_joint_state>("kj_joint_get_state", 72,
+                                                           [&](kj_joint_state* s) { return kj_joint_get_state(id, f.ground_crank, s); });
+    expect_written_within_the_callers_size<kj_validation_report>("kj_mechanism_validate", 56,
+                                                                 [&](kj_validation_report* r) { return kj_mechanism_validate(id, r); });
+    kj_joint_set_drive(m, f.ground_crank, 0.0);
+    kj_joint_set_drive(m, f.rocker_ground, 0.0);  // conflicting drives: validation has a message
+    validate(m);
+    expect_written_within_the_callers_size<kj_message>("kj_mechanism_get_message", 280,
+                                                       [&](kj_message* msg) { return kj_mechanism_get_message(id, 0, msg); });
+    kj_joint_clear_drive(m, f.rocker_ground);
+    expect_written_within_the_callers_size<kj_assembly_report>("kj_mechanism_assemble", 40,
+                                                               [&](kj_assembly_report* r) { return kj_mechanism_assemble(id, r); });
+}
+
+TEST(AbiOutputs, ABatchsStrideIsTheFirstReportsSize) {
+    MechanismHandle a, b, c;
+    kjref_fourbar f;
+    for (kj_mechanism_id m : {static_cast<kj_mechanism_id>(a), static_cast<kj_mechanism_id>(b), static_cast<kj_mechanism_id>(c)}) {
+        KJ_ASSERT_OK(kjref_build_fourbar(m, 1, &f));
+    }
+    const kj_mechanism_id ids[] = {a, b, c};
+    std::vector<kj_solve_report> reports(4);
+    std::memset(reports.data(), kCanary, reports.size() * sizeof(kj_solve_report));
+    reports[0].struct_size = 0;  // an older caller's zeroed array
+    KJ_ASSERT_OK(kj_solve_batch(ids, 3, 2, reports.data()));
+    for (int i = 0; i < 3; ++i) {
+        EXPECT_EQ(reports[i].struct_size, sizeof(kj_solve_report)) << i;
+        EXPECT_EQ(reports[i].converged, 1) << i;
+    }
+    const auto* after = reinterpret_cast<const unsigned char*>(&reports[3]);
+    for (size_t k = 0; k < sizeof(kj_solve_report); ++k) ASSERT_EQ(after[k], kCanary) << "written past the third report";
+}
+
+}  // namespace
+}  // namespace kjtest
