@@ -63,7 +63,8 @@ add_library(kj_core OBJECT
   src/linear/fixed_pattern_ldl.cpp
   src/linear/block_cholesky.cpp
   src/linear/dense_system.cpp)
-target_include_directories(kj_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+# src/ is the core's own: nothing outside the library includes its headers by their short names.
+target_include_directories(kj_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(kj_core PUBLIC Eigen3::Eigen kj::suitesparse)
 target_compile_options(kj_core PRIVATE ${KJ_WARNINGS})
 if(KJ_BUILD_FUZZERS)

@@ -58,13 +58,14 @@ private:
         for (int j = 0; j < report_.joint_count; ++j) {
             const Joint& joint = m_.joints()[j];
             const JointGeometry& g = joint.geometry;
-            if (joint.spec.type == JointType::Universal) {
+            if (joint_type_ops(joint.spec.type).axes_perpendicular) {
                 const Vec3 n = m_.frame(joint.spec.body_a).rotation * g.axis_a;
                 const Vec3 s = m_.frame(joint.spec.body_b).rotation * g.axis_b;
                 if (std::abs(n.dot(s)) > 1e-6) {
                     say(MessageCode::UniversalNotPerpendicular, Severity::Warning, -1, j,
-                        "universal joint " + joint_name(j) + ": its axes are not perpendicular at the current pose (cos = " +
-                            std::to_string(n.dot(s)) + "); the solver will force them perpendicular");
+                        std::string(joint_type_ops(joint.spec.type).name) + " joint " + joint_name(j) +
+                            ": its axes are not perpendicular at the current pose (cos = " + std::to_string(n.dot(s)) +
+                            "); the solver will force them perpendicular");
                 }
             }
         }

@@ -52,6 +52,7 @@ struct JointTypeOps {
     bool value_wraps;         // the primary value is an angle kept continuous across turns
     bool uses_axis_a;
     const char* axis_b_role;  // non-null: axis_b is required, and this names it in messages
+    bool axes_perpendicular;  // the rows hold axis_a (on A) perpendicular to axis_b (on B)
     // Freeze the assembly references from the current world frames of A and B.
     void (*freeze)(const JointSpec& spec, const Frame& a, const Frame& b, JointGeometry& out);
     // Append the structural rows.

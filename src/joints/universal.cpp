@@ -63,6 +63,7 @@ extern const JointTypeOps kUniversalOps{
     .value_wraps = false,
     .uses_axis_a = true,
     .axis_b_role = "axis_b (the universal joint's secondary axis)",
+    .axes_perpendicular = true,
     .freeze = freeze,
     .structure = structure,
     .value_row = nullptr,
