@@ -33,7 +33,7 @@ private:
     std::condition_variable wake_, done_;
     std::vector<std::thread> workers_;
     bool stopping_ = false;
-    uint64_t generation_ = 0;  // one per batch
+    uint64_t generation_ = 0;     // one per batch
     int32_t active_workers_ = 0;  // workers taking part in the current batch
     int32_t busy_ = 0;            // workers not yet finished with it
 

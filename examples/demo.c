@@ -4,13 +4,13 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-#define CHECK(call)                                                                  \
-    do {                                                                             \
-        kj_status status_ = (call);                                                  \
-        if (status_ != KJ_OK) {                                                      \
-            fprintf(stderr, "%s failed: %s\n", #call, kj_last_error_message());      \
-            exit(1);                                                                 \
-        }                                                                            \
+#define CHECK(call)                                                             \
+    do {                                                                        \
+        kj_status status_ = (call);                                             \
+        if (status_ != KJ_OK) {                                                 \
+            fprintf(stderr, "%s failed: %s\n", #call, kj_last_error_message()); \
+            exit(1);                                                            \
+        }                                                                       \
     } while (0)
 
 static const char* severity_name(int32_t severity) {
@@ -19,11 +19,16 @@ static const char* severity_name(int32_t severity) {
 
 static const char* termination_name(int32_t termination) {
     switch (termination) {
-        case KJ_TERMINATION_CONVERGED: return "converged";
-        case KJ_TERMINATION_UNREACHABLE: return "unreachable";
-        case KJ_TERMINATION_SINGULAR: return "singular";
-        case KJ_TERMINATION_FAILED: return "failed";
-        default: return "no solve";
+        case KJ_TERMINATION_CONVERGED:
+            return "converged";
+        case KJ_TERMINATION_UNREACHABLE:
+            return "unreachable";
+        case KJ_TERMINATION_SINGULAR:
+            return "singular";
+        case KJ_TERMINATION_FAILED:
+            return "failed";
+        default:
+            return "no solve";
     }
 }
 
@@ -43,10 +48,10 @@ int main(int argc, char** argv) {
     CHECK(kjref_build_delta19(m, &delta));
     CHECK(kj_mechanism_validate(m, &validation));
     printf("Validation\n");
-    printf("  bodies %d (moving %d), joints %d, drives %d, independent loops %d\n", validation.body_count,
-           validation.moving_body_count, validation.joint_count, validation.drive_count, validation.loop_count);
-    printf("  Grubler-Kutzbach DOF %d, true mobility %d, redundant constraints %d, undriven DOF %d\n",
-           validation.grubler_dof, validation.mobility, validation.redundant_constraints, validation.undriven_dof);
+    printf("  bodies %d (moving %d), joints %d, drives %d, independent loops %d\n", validation.body_count, validation.moving_body_count,
+           validation.joint_count, validation.drive_count, validation.loop_count);
+    printf("  Grubler-Kutzbach DOF %d, true mobility %d, redundant constraints %d, undriven DOF %d\n", validation.grubler_dof,
+           validation.mobility, validation.redundant_constraints, validation.undriven_dof);
     for (i = 0; i < validation.message_count; ++i) {
         kj_message msg;
         CHECK(kj_mechanism_get_message(m, i, &msg));
@@ -73,9 +78,10 @@ int main(int argc, char** argv) {
                    platform.position.z, report.iterations, report.factorizations, report.solve_time_ms);
         }
     }
-    printf("\n%d of %d steps converged; largest residual %.3e mm; mean %.2f iterations; "
-           "solve time mean %.4f ms, max %.4f ms\n",
-           converged, steps, worst_residual, steps ? (double)total_iterations / steps : 0.0, steps ? total_ms / steps : 0.0, max_ms);
+    printf(
+        "\n%d of %d steps converged; largest residual %.3e mm; mean %.2f iterations; "
+        "solve time mean %.4f ms, max %.4f ms\n",
+        converged, steps, worst_residual, steps ? (double)total_iterations / steps : 0.0, steps ? total_ms / steps : 0.0, max_ms);
     CHECK(kj_mechanism_destroy(m));
     return converged == steps ? 0 : 2;
 }

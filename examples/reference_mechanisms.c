@@ -21,9 +21,9 @@ static kj_vec3 scale(kj_vec3 a, double s) { return v3(a.x * s, a.y * s, a.z * s)
 static kj_vec3 cross(kj_vec3 a, kj_vec3 b) { return v3(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x); }
 static kj_vec3 normalize(kj_vec3 a) { return scale(a, 1.0 / sqrt(a.x * a.x + a.y * a.y + a.z * a.z)); }
 
-#define TRY(call)                          \
-    do {                                   \
-        kj_status status_ = (call);        \
+#define TRY(call)                             \
+    do {                                      \
+        kj_status status_ = (call);           \
         if (status_ != KJ_OK) return status_; \
     } while (0)
 
@@ -65,8 +65,8 @@ static kj_status joint(kj_mechanism_id m, const joint_args* j, int32_t* out) {
 }
 
 /* A revolute or prismatic joint whose anchors are given as one world point at the assembled pose. */
-static kj_status joint_at(kj_mechanism_id m, const char* name, int32_t type, int32_t a, kj_vec3 origin_a, int32_t b,
-                          kj_vec3 origin_b, kj_vec3 world_anchor, kj_vec3 axis, double value_at_assembly, int32_t* out) {
+static kj_status joint_at(kj_mechanism_id m, const char* name, int32_t type, int32_t a, kj_vec3 origin_a, int32_t b, kj_vec3 origin_b,
+                          kj_vec3 world_anchor, kj_vec3 axis, double value_at_assembly, int32_t* out) {
     joint_args j = {0};
     j.name = name;
     j.type = type;

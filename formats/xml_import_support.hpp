@@ -4,8 +4,8 @@
 
 #include "../capi/guard.hpp"
 
-#include <Eigen/Geometry>
 #include <tinyxml2.h>
+#include <Eigen/Geometry>
 
 #include <string>
 #include <string_view>
@@ -45,7 +45,8 @@ inline const Element* parse(tinyxml2::XMLDocument& doc, std::string_view text, c
         throw ApiError(KJ_ERROR_PARSE, "malformed XML at line " + std::to_string(doc.ErrorLineNum()) + ": " + doc.ErrorStr());
     }
     const Element* root = doc.RootElement();
-    if (!root || std::string(root->Name()) != root_name) fail(root, std::string("a ") + format + " file has <" + root_name + "> at its root");
+    if (!root || std::string(root->Name()) != root_name)
+        fail(root, std::string("a ") + format + " file has <" + root_name + "> at its root");
     return root;
 }
 

@@ -144,6 +144,13 @@ gtest_discover_tests(kj_capi_tests DISCOVERY_TIMEOUT 60)
 # Fuzz targets: the kept corpus and every input that once failed, replayed (tests/fuzz, scripts/fuzz.sh).
 add_subdirectory(fuzz)
 
+# The tree stays in the repository's style (.clang-format); needs git and clang-format.
+find_program(KJ_CLANG_FORMAT NAMES clang-format-14 clang-format)
+find_program(KJ_GIT git)
+if(KJ_CLANG_FORMAT AND KJ_GIT AND EXISTS ${PROJECT_SOURCE_DIR}/.git)
+  add_test(NAME source_format COMMAND ${CMAKE_COMMAND} -E env CLANG_FORMAT=${KJ_CLANG_FORMAT} bash ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)
+endif()
+
 # The ABI gate (scripts/check-abi.sh): abidiff against the last release's dump in tests/abi. It needs
 # the debug information of the sanitizer build (RelWithDebInfo), where the test command runs it.
 find_program(KJ_ABIDIFF abidiff)

@@ -36,7 +36,9 @@ std::string model_xml(const Geometry& g) {
     std::ostringstream x;
     x.precision(17);
     x << "<mujoco model='delta19'><compiler angle='radian' autolimits='true'/>"
-         "<option timestep='" << kTimestep << "' gravity='0 0 0' integrator='Euler'><flag contact='disable'/></option>"
+         "<option timestep='"
+      << kTimestep
+      << "' gravity='0 0 0' integrator='Euler'><flag contact='disable'/></option>"
          "<default><geom contype='0' conaffinity='0' size='0.01'/>"
          "<equality solref='0.004 1' solimp='0.99 0.999 0.001'/></default><worldbody>";
     for (int i = 0; i < 3; ++i) {
@@ -54,15 +56,18 @@ std::string model_xml(const Geometry& g) {
     }
     x << "<body name='tele_outer'><joint type='hinge' axis='1 0 0'/><joint type='hinge' axis='0 1 0'/>"
          "<geom type='capsule' fromto='0 0 0 0 0 -0.4' mass='0.4'/>"
-         "<body name='tele_inner' pos='0 0 " << g.platform_z << "'><joint type='slide' axis='0 0 -1'/>"
+         "<body name='tele_inner' pos='0 0 "
+      << g.platform_z
+      << "'><joint type='slide' axis='0 0 -1'/>"
          "<geom type='capsule' fromto='0 0 0 0 0 0.4' mass='0.3'/>"
          "<body name='platform'><joint type='ball'/><geom type='cylinder' size='0.06 0.01' mass='0.5'/>"
-         "<body name='tcp'><joint name='tcp_rot' type='hinge' axis='0 0 1'/><geom type='cylinder' size='0.03 0.01' pos='0 0 -0.02' mass='0.2'/>"
+         "<body name='tcp'><joint name='tcp_rot' type='hinge' axis='0 0 1'/><geom type='cylinder' size='0.03 0.01' pos='0 0 -0.02' "
+         "mass='0.2'/>"
          "</body></body></body></body></worldbody><equality>";
     for (int i = 0; i < 3; ++i) {
         for (int s = 0; s < 2; ++s) {
-            x << "<connect body1='rod" << i << s << "' body2='platform' anchor='"
-              << v(g.arms[i].rod_bottom[s] - g.arms[i].rod_top[s]) << "'/>";
+            x << "<connect body1='rod" << i << s << "' body2='platform' anchor='" << v(g.arms[i].rod_bottom[s] - g.arms[i].rod_top[s])
+              << "'/>";
         }
     }
     x << "</equality><actuator>";

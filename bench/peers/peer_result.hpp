@@ -8,7 +8,7 @@ namespace kjbench {
 struct PeerResult {
     std::string name;
     double median_us = 0, p99_us = 0;
-    double max_residual_mm = 0;     // largest loop-closure error over the trajectory
+    double max_residual_mm = 0;      // largest loop-closure error over the trajectory
     double max_motor_error_deg = 0;  // largest |driven joint - its target|
     int steps = 0;
 };

@@ -41,8 +41,8 @@ SimTK::Body::Rigid rod_body(double mass, V3 from, V3 to) {
     // A slender rod's inertia about its centre, as SimTK's helpers build it.
     const V3 mid = 0.5 * (from + to);
     const double length = norm(to - from);
-    const SimTK::Inertia central = SimTK::Inertia(SimTK::UnitInertia::cylinderAlongZ(0.01, 0.5 * length) * mass)
-                                       .reexpress(~frame_z(normalized(to - from)));
+    const SimTK::Inertia central =
+        SimTK::Inertia(SimTK::UnitInertia::cylinderAlongZ(0.01, 0.5 * length) * mass).reexpress(~frame_z(normalized(to - from)));
     return SimTK::Body::Rigid(SimTK::MassProperties(mass, s(mid), central.shiftFromMassCenter(-s(mid), mass)));
 }
 
@@ -74,15 +74,19 @@ struct Model {
         }
         MobilizedBody::Universal outer(ground, Transform(), rod_body(0.4, {0, 0, 0}, {0, 0, -0.4}), Transform());
         const Rotation down = frame_xy(V3{0, 0, -1}, V3{0, 1, 0});  // the slide axis (x) along -z
-        MobilizedBody::Slider inner(outer, Transform(down, Vec3(0, 0, g.platform_z)), rod_body(0.3, {0, 0, 0}, {0, 0, 0.4}), Transform(down));
-        platform = MobilizedBody::Ball(inner, Transform(), SimTK::Body::Rigid(SimTK::MassProperties(0.5, Vec3(0), SimTK::Inertia(0.001))), Transform());
-        MobilizedBody::Pin tcp(platform, Transform(), SimTK::Body::Rigid(SimTK::MassProperties(0.2, Vec3(0), SimTK::Inertia(0.0001))), Transform());
+        MobilizedBody::Slider inner(outer, Transform(down, Vec3(0, 0, g.platform_z)), rod_body(0.3, {0, 0, 0}, {0, 0, 0.4}),
+                                    Transform(down));
+        platform = MobilizedBody::Ball(inner, Transform(), SimTK::Body::Rigid(SimTK::MassProperties(0.5, Vec3(0), SimTK::Inertia(0.001))),
+                                       Transform());
+        MobilizedBody::Pin tcp(platform, Transform(), SimTK::Body::Rigid(SimTK::MassProperties(0.2, Vec3(0), SimTK::Inertia(0.0001))),
+                               Transform());
         driven.push_back(tcp);
         for (size_t k = 0; k < rods.size(); ++k) SimTK::Constraint::Ball(rods[k], rod_points[k], platform, platform_points[k]);
         if (prescribed) {
             // The reference trajectory is sinusoidal in time (one step = 20 ms): prescribe it exactly.
             const double motor_rate = 2 * M_PI / (200 * kFixedUpdate), tcp_rate = 2 * M_PI / (400 * kFixedUpdate);
-            for (int i = 0; i < 3; ++i) SimTK::Motion::Sinusoid(driven[i], SimTK::Motion::Position, 20.0 * M_PI / 180.0, motor_rate, 2 * M_PI * i / 3.0);
+            for (int i = 0; i < 3; ++i)
+                SimTK::Motion::Sinusoid(driven[i], SimTK::Motion::Position, 20.0 * M_PI / 180.0, motor_rate, 2 * M_PI * i / 3.0);
             SimTK::Motion::Sinusoid(driven[3], SimTK::Motion::Position, M_PI / 2, tcp_rate, 0.0);
         }
         system.realizeTopology();
@@ -119,7 +123,8 @@ PeerResult run(const char* name, bool prescribed, int warmup, int steps, Place p
         model.system.realize(state, SimTK::Stage::Position);
         r.max_residual_mm = std::fmax(r.max_residual_mm, model.closure_residual_mm(state));
         for (int j = 0; j < 4; ++j) {
-            r.max_motor_error_deg = std::fmax(r.max_motor_error_deg, std::abs(model.driven[j].getOneQ(state, 0) - target[j]) * 180.0 / M_PI);
+            r.max_motor_error_deg =
+                std::fmax(r.max_motor_error_deg, std::abs(model.driven[j].getOneQ(state, 0) - target[j]) * 180.0 / M_PI);
         }
     }
     percentiles(times, r.median_us, r.p99_us);

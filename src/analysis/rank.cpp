@@ -51,7 +51,8 @@ int sparse_rank(int rows, int cols, const std::vector<Eigen::Triplet<double>>& e
         if (a != nullptr) {
             cholmod_sparse *q = nullptr, *r = nullptr;
             SuiteSparse_long* e = nullptr;
-            rank = SuiteSparseQR_C_QR(SPQR_ORDERING_DEFAULT, kRelativeRankTolerance * largest * std::max(rows, cols), 0, a, &q, &r, &e, &common);
+            rank = SuiteSparseQR_C_QR(SPQR_ORDERING_DEFAULT, kRelativeRankTolerance * largest * std::max(rows, cols), 0, a, &q, &r, &e,
+                                      &common);
             if (q) cholmod_l_free_sparse(&q, &common);
             if (r) cholmod_l_free_sparse(&r, &common);
             if (e) cholmod_l_free(cols, sizeof(SuiteSparse_long), e, &common);

@@ -137,8 +137,10 @@ public:
         for (size_t s = n_; s < blocks_.size(); ++s) blocks_[s].setZero();
         for (size_t e = 0; e < off_diagonal.size(); ++e) {
             const Placement& p = placement_[e];
-            if (p.transposed) blocks_[p.slot] = off_diagonal[e].transpose();
-            else blocks_[p.slot] = off_diagonal[e];
+            if (p.transposed)
+                blocks_[p.slot] = off_diagonal[e].transpose();
+            else
+                blocks_[p.slot] = off_diagonal[e];
         }
         double smallest = HUGE_VAL, largest = 0.0;
         for (int k = 0; k < n_; ++k) {
@@ -146,7 +148,8 @@ public:
             if (!cholesky_with_inverse(blocks_[k], inverse)) return false;
             smallest = std::min(smallest, blocks_[k].diagonal().minCoeff());
             largest = std::max(largest, blocks_[k].diagonal().maxCoeff());
-            for (int s = column_start_[k]; s < column_start_[k + 1]; ++s) blocks_[s] = product_transposed(blocks_[s], inverse);  // L_ik = S_ik L_kk^-T
+            for (int s = column_start_[k]; s < column_start_[k + 1]; ++s)
+                blocks_[s] = product_transposed(blocks_[s], inverse);  // L_ik = S_ik L_kk^-T
             for (int u = update_start_[k]; u < update_start_[k + 1]; ++u) {
                 const Update& up = updates_[u];
                 subtract_product_transposed(blocks_[up.target], blocks_[up.left], blocks_[up.right]);
@@ -166,7 +169,8 @@ public:
         }
         for (int k = n_ - 1; k >= 0; --k) {  // L^T x = y
             Vec6 y = work_.segment<6>(6 * k);
-            for (int s = column_start_[k]; s < column_start_[k + 1]; ++s) y.noalias() -= blocks_[s].transpose() * work_.segment<6>(6 * row_[s]);
+            for (int s = column_start_[k]; s < column_start_[k + 1]; ++s)
+                y.noalias() -= blocks_[s].transpose() * work_.segment<6>(6 * row_[s]);
             work_.segment<6>(6 * k).noalias() = inverse_diagonal_[k].transpose() * y;
         }
         for (int k = 0; k < n_; ++k) x.segment<6>(6 * order_[k]) = work_.segment<6>(6 * k);

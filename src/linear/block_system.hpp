@@ -13,7 +13,7 @@ namespace kj {
 using Mat6 = Eigen::Matrix<double, 6, 6>;
 
 struct BlockPattern {
-    int block_count = 0;                           // moving bodies
+    int block_count = 0;                            // moving bodies
     std::vector<std::pair<int, int>> off_diagonal;  // (i, j), i < j, each once
 };
 

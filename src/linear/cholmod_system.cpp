@@ -1,6 +1,6 @@
-// CHOLMOD behind BlockSystem. On our patterns simplicial beats supernodal, and building the matrix already permuted, then factoring with the natural ordering,
-// avoids CHOLMOD's two permuted copies and their allocations on every factorization. CHOLMOD orders,
-// analyses and factors first; later numeric factorizations reuse its factor's fixed pattern.
+// CHOLMOD behind BlockSystem. On our patterns simplicial beats supernodal, and building the matrix already permuted, then factoring with
+// the natural ordering, avoids CHOLMOD's two permuted copies and their allocations on every factorization. CHOLMOD orders, analyses and
+// factors first; later numeric factorizations reuse its factor's fixed pattern.
 #include "block_system.hpp"
 #include "fixed_pattern_ldl.hpp"
 
@@ -78,7 +78,7 @@ public:
             for (int p = start + 1; p < end; ++p) b[row[p]] -= value[p] * b[j];
         }
         for (int j = 0; j < n_; ++j) b[j] /= value[column_start[j]];  // D z = y
-        for (int j = n_ - 1; j >= 0; --j) {  // L^T x = z
+        for (int j = n_ - 1; j >= 0; --j) {                           // L^T x = z
             const int start = column_start[j], end = start + column_count[j];
             double sum = b[j];
             for (int p = start + 1; p < end; ++p) sum -= value[p] * b[row[p]];
@@ -87,9 +87,7 @@ public:
         for (int k = 0; k < n_; ++k) x[permutation_[k]] = b[k];
     }
 
-    double reciprocal_condition() const override {
-        return cholmod_rcond(factor_, const_cast<cholmod_common*>(&common_));
-    }
+    double reciprocal_condition() const override { return cholmod_rcond(factor_, const_cast<cholmod_common*>(&common_)); }
 
 private:
     // Pattern of the upper triangle in original numbering, analysed once for a fill-reducing order;
@@ -181,7 +179,8 @@ private:
     }
 
     void check(bool ok, const char* call) {
-        if (!ok) throw Error(ErrorCode::NumericFailure, std::string(call) + " failed with CHOLMOD status " + std::to_string(common_.status));
+        if (!ok)
+            throw Error(ErrorCode::NumericFailure, std::string(call) + " failed with CHOLMOD status " + std::to_string(common_.status));
     }
 
     void release() {
@@ -195,7 +194,7 @@ private:
     cholmod_common common_{};
     cholmod_sparse* matrix_ = nullptr;
     cholmod_factor* factor_ = nullptr;
-    std::vector<double> work_;  // the right-hand side, solved in place
+    std::vector<double> work_;      // the right-hand side, solved in place
     std::vector<int> permutation_;  // permuted index k holds original unknown permutation_[k]
     std::vector<int> diagonal_slots_;
     std::vector<int> off_diagonal_slots_;

@@ -20,8 +20,8 @@ public:
 private:
     int n_ = 0;
     std::vector<int> l_start_, l_end_, l_row_;
-    std::vector<int> row_start_, row_entry_;      // per row j: positions in L of the entries L(j, k), k < j
-    std::vector<int> row_column_;                 // and their columns k
+    std::vector<int> row_start_, row_entry_;                  // per row j: positions in L of the entries L(j, k), k < j
+    std::vector<int> row_column_;                             // and their columns k
     std::vector<int> lower_start_, lower_row_, lower_value_;  // column j of A's lower triangle: (row, position in A)
     std::vector<double> work_;
 };

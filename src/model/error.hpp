@@ -8,8 +8,8 @@ namespace kj {
 
 enum class ErrorCode : int {
     InvalidArgument = 1,
-    OutOfRange,      // unknown body or joint index
-    NotFound,        // unknown name
+    OutOfRange,  // unknown body or joint index
+    NotFound,    // unknown name
     DuplicateName,
     InvalidState,    // the call does not apply to this mechanism or joint
     NumericFailure,  // the linear algebra backend failed

@@ -249,8 +249,8 @@ void Mechanism::set_body_fixed(int body, bool fixed) {
     if (bodies_[body].fixed == fixed) return;
     // A target's rows live on a moving body's block: a pinned body would have none to write.
     if (fixed && std::any_of(state_.targets.begin(), state_.targets.end(), [&](const Target& t) { return t.body == body; })) {
-        fail(ErrorCode::InvalidState, "body '" + bodies_[body].name + "' (" + std::to_string(body) +
-                                          ") has a target; clear the target before fixing the body");
+        fail(ErrorCode::InvalidState,
+             "body '" + bodies_[body].name + "' (" + std::to_string(body) + ") has a target; clear the target before fixing the body");
     }
     bodies_[body].fixed = fixed;
     ++topology_version_;  // the moving bodies, and so the pattern, change

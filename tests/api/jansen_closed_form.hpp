@@ -15,11 +15,11 @@ using Point = std::complex<double>;
 
 struct JansenLeg {
     Point crank_centre{0.0, 78.0};
-    Point pivot{-380.0, 0.0};       // on the frame bar (leg 1; leg 2 is its mirror image)
-    double crank = 150.0;           // m
-    double crank_to_top = 500.0;    // bar j: crank pin to the triangle's top joint
-    double crank_to_knee = 619.0;   // bar k: crank pin to the knee
-    double knee_to_pivot = 393.0;   // bar c
+    Point pivot{-380.0, 0.0};      // on the frame bar (leg 1; leg 2 is its mirror image)
+    double crank = 150.0;          // m
+    double crank_to_top = 500.0;   // bar j: crank pin to the triangle's top joint
+    double crank_to_knee = 619.0;  // bar k: crank pin to the knee
+    double knee_to_pivot = 393.0;  // bar c
     double bar_f = 394.0;
     // Rigid triangles, in their links' own (x, z): top joint at 0, pivot and lower corner.
     Point triangle_pivot{-297.8, 289.2};

@@ -35,7 +35,6 @@ kj_assembly_report assemble(kj_mechanism_id m) {
     return r;
 }
 
-
 // Freudenstein's rocker angle (deg from +x) for crank angle t2; `sign` picks one of the two branches.
 double freudenstein_rocker_deg(double crank_deg, double sign) {
     const double a = KJREF_FOURBAR_CRANK, b = KJREF_FOURBAR_COUPLER, c = KJREF_FOURBAR_ROCKER, d = KJREF_FOURBAR_GROUND;
@@ -119,7 +118,8 @@ TEST(Assembly, AFloatingGroupIsHeldByItsFirstBody) {
     EXPECT_NEAR(joint_value(m, fb.ground_crank), 100.0, 1e-9);
     const double rocker = joint_value(m, fb.rocker_ground);  // no limit: either root closes the loop
     EXPECT_LT(std::min(std::abs(wrap_deg(rocker - freudenstein_rocker_deg(100.0, 1.0))),
-                       std::abs(wrap_deg(rocker - freudenstein_rocker_deg(100.0, -1.0)))), 1e-7);
+                       std::abs(wrap_deg(rocker - freudenstein_rocker_deg(100.0, -1.0)))),
+              1e-7);
 }
 
 // delta19 (universal, spherical, prismatic and revolute joints in one tree) scrambled by 150 mm and
@@ -144,8 +144,10 @@ TEST(Assembly, DeltaFromAScrambledPoseMeetsForwardKinematics) {
         EXPECT_LT(Eigen::AngleAxisd(platform.rotation).angle(), 1e-9);
         for (int i = 0; i < 3; ++i) EXPECT_NEAR(joint_value(m, d.motor[i]), motors[i], 1e-9);
         EXPECT_NEAR(joint_value(m, d.tcp_rot), 30.0, 1e-9);
-        if (run == 0) first = all_poses(m);
-        else EXPECT_TRUE(same_bits(first, all_poses(m))) << "the same inputs must assemble bit for bit alike";
+        if (run == 0)
+            first = all_poses(m);
+        else
+            EXPECT_TRUE(same_bits(first, all_poses(m))) << "the same inputs must assemble bit for bit alike";
     }
 }
 

@@ -43,12 +43,30 @@ void check_file(const std::string& name, const std::function<kj_status(kj_mechan
 }
 
 TEST(ExampleFiles, MatchTheReferenceBuilders) {
-    check_file("delta19", [](kj_mechanism_id m) { kjref_delta19 d; return kjref_build_delta19(m, &d); });
-    check_file("fourbar", [](kj_mechanism_id m) { kjref_fourbar f; return kjref_build_fourbar(m, 1, &f); });
-    check_file("slidercrank", [](kj_mechanism_id m) { kjref_slidercrank s; return kjref_build_slidercrank(m, &s); });
-    check_file("gripper", [](kj_mechanism_id m) { kjref_gripper g; return kjref_build_gripper(m, &g); });
-    check_file("scissor_1", [](kj_mechanism_id m) { kjref_scissor s; return kjref_build_scissor(m, 1, &s); });
-    check_file("scissor_10", [](kj_mechanism_id m) { kjref_scissor s; return kjref_build_scissor(m, 10, &s); });
+    check_file("delta19", [](kj_mechanism_id m) {
+        kjref_delta19 d;
+        return kjref_build_delta19(m, &d);
+    });
+    check_file("fourbar", [](kj_mechanism_id m) {
+        kjref_fourbar f;
+        return kjref_build_fourbar(m, 1, &f);
+    });
+    check_file("slidercrank", [](kj_mechanism_id m) {
+        kjref_slidercrank s;
+        return kjref_build_slidercrank(m, &s);
+    });
+    check_file("gripper", [](kj_mechanism_id m) {
+        kjref_gripper g;
+        return kjref_build_gripper(m, &g);
+    });
+    check_file("scissor_1", [](kj_mechanism_id m) {
+        kjref_scissor s;
+        return kjref_build_scissor(m, 1, &s);
+    });
+    check_file("scissor_10", [](kj_mechanism_id m) {
+        kjref_scissor s;
+        return kjref_build_scissor(m, 10, &s);
+    });
 }
 
 }  // namespace

@@ -167,7 +167,8 @@ TEST(Mjcf, CassieKneeDriveMeetsTheReadmeFromQpos0) {
     const kj_mechanism_id free = import_cassie(nullptr);
     for (int32_t j = 0; j < joints; ++j) KJ_ASSERT_OK(kj_joint_set_limits(free, j, 0, 0.0, 0.0));
     hold_cassie(free);
-    for (const char* side : {"left", "right"}) KJ_ASSERT_OK(kj_joint_set_drive(free, joint_named(free, std::string(side) + "-knee"), -1.0 / kDeg));
+    for (const char* side : {"left", "right"})
+        KJ_ASSERT_OK(kj_joint_set_drive(free, joint_named(free, std::string(side) + "-knee"), -1.0 / kDeg));
     const kj_solve_report r = solve(free);
     ASSERT_TRUE(r.converged) << r.residual_mm;
     for (const char* side : {"left", "right"}) {
@@ -193,7 +194,8 @@ TEST(Mjcf, BadFilesNameTheLine) {
     EXPECT_NE(import_error("<robot/>").find("<mujoco>"), std::string::npos);
     EXPECT_NE(import_error("<mujoco><worldbody>\n<body name='a'><joint type='screw'/></body></worldbody></mujoco>").find("line 2"),
               std::string::npos);
-    EXPECT_NE(import_error("<mujoco><worldbody><body name='a'><joint/></body></worldbody>\n<equality><connect body1='b' anchor='0 0 0'/></equality></mujoco>")
+    EXPECT_NE(import_error("<mujoco><worldbody><body name='a'><joint/></body></worldbody>\n<equality><connect body1='b' anchor='0 0 "
+                           "0'/></equality></mujoco>")
                   .find("no body is named 'b'"),
               std::string::npos);
     EXPECT_NE(import_error("<mujoco><worldbody><body pos='1 2'/></worldbody></mujoco>").find("pos"), std::string::npos);
@@ -211,9 +213,11 @@ TEST(Mjcf, BadFilesNameTheLine) {
 
 // Degrees are MJCF's default angle unit, and euler follows <compiler eulerseq>.
 TEST(Mjcf, AnglesFollowTheCompiler) {
-    const kj_mechanism_id deg = import("<mujoco><worldbody><body name='a' euler='90 0 0'><joint name='j' range='-30 60' ref='10'/></body></worldbody></mujoco>");
+    const kj_mechanism_id deg =
+        import("<mujoco><worldbody><body name='a' euler='90 0 0'><joint name='j' range='-30 60' ref='10'/></body></worldbody></mujoco>");
     const kj_mechanism_id rad = import(
-        "<mujoco><compiler angle='radian' eulerseq='XYZ'/><worldbody><body name='a' euler='1.5707963267948966 0 0'><joint name='j' range='-0.5235987755982988 1.0471975511965976' ref='0.17453292519943295'/></body></worldbody></mujoco>");
+        "<mujoco><compiler angle='radian' eulerseq='XYZ'/><worldbody><body name='a' euler='1.5707963267948966 0 0'><joint name='j' "
+        "range='-0.5235987755982988 1.0471975511965976' ref='0.17453292519943295'/></body></worldbody></mujoco>");
     for (kj_mechanism_id m : {deg, rad}) {
         const BodyPose a = pose_of(m, body_named(m, "a"));
         EXPECT_LT(a.rotation.angularDistance(Quat(Eigen::AngleAxisd(M_PI / 2, Vec3::UnitX()))), 1e-12);

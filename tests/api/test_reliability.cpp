@@ -496,8 +496,8 @@ std::string sdformat_chain(int links) {
       << R"(<joint name="j0" type="fixed"><parent>world</parent><child>l0</child></joint>)";
     for (int k = 1; k < links; ++k) {
         s << "<link name=\"l" << k << "\"><pose relative_to=\"l" << k - 1 << "\">0.1 0 0 0 0 0</pose></link>"
-          << "<joint name=\"j" << k << "\" type=\"revolute\"><pose relative_to=\"l" << k << "\"/><parent>l" << k - 1
-          << "</parent><child>l" << k << "</child><axis><xyz>0 0 1</xyz></axis></joint>";
+          << "<joint name=\"j" << k << "\" type=\"revolute\"><pose relative_to=\"l" << k << "\"/><parent>l" << k - 1 << "</parent><child>l"
+          << k << "</child><axis><xyz>0 0 1</xyz></axis></joint>";
     }
     s << "</model></sdf>";
     return s.str();

@@ -63,7 +63,9 @@ TEST(Sdformat, DrakeFourBarMeetsItsClosedForm) {
         for (double side : {1.0, -1.0}) {
             const Eigen::Vector2d end = mid + side * h * normal;
             const double qc = std::atan2(-end.y(), end.x() - o.x());
-            best = std::min(best, std::abs(std::remainder(qc - previous_qc, 2 * M_PI)) < 0.5 ? std::abs(std::remainder(qc - joint_value(m, wc) * kDeg, 2 * M_PI)) : best);
+            best = std::min(best, std::abs(std::remainder(qc - previous_qc, 2 * M_PI)) < 0.5
+                                      ? std::abs(std::remainder(qc - joint_value(m, wc) * kDeg, 2 * M_PI))
+                                      : best);
         }
         EXPECT_LT(best, 1e-9) << "crank at " << q;
         previous_qc = joint_value(m, wc) * kDeg;
@@ -92,7 +94,9 @@ TEST(Sdformat, CassieJointGraphIsClosedAtItsDeclaredPoses) {
 }
 
 TEST(Sdformat, BadFilesGiveLibsdformatsReason) {
-    const std::string bad = "<sdf version='1.7'><model name='m'><link name='a'/><joint name='j' type='revolute'><parent>a</parent><child>zz</child><axis><xyz>0 0 1</xyz></axis></joint></model></sdf>";
+    const std::string bad =
+        "<sdf version='1.7'><model name='m'><link name='a'/><joint name='j' "
+        "type='revolute'><parent>a</parent><child>zz</child><axis><xyz>0 0 1</xyz></axis></joint></model></sdf>";
     kj_mechanism_id m = 9;
     char buffer[1024];
     EXPECT_EQ(kj_mechanism_import_sdformat(bad.data(), bad.size(), &m, buffer, sizeof buffer), KJ_ERROR_PARSE);

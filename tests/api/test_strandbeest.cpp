@@ -25,17 +25,17 @@ std::string leg_prefix(int pair, int leg) {
 
 std::string with_exact_pi(std::string text) {
     // The file writes pi and its fractions to 12 digits; these are the same angles in full.
-    const std::pair<const char*, double> constants[] = {{"3.14159265359", M_PI},          {"1.57079632679", M_PI / 2},
-                                                        {"2.09439510239", 2 * M_PI / 3},  {"4.18879020479", 4 * M_PI / 3},
-                                                        {"1.0471975512", M_PI / 3},       {"5.23598775598", 5 * M_PI / 3}};
+    const std::pair<const char*, double> constants[] = {{"3.14159265359", M_PI},         {"1.57079632679", M_PI / 2},
+                                                        {"2.09439510239", 2 * M_PI / 3}, {"4.18879020479", 4 * M_PI / 3},
+                                                        {"1.0471975512", M_PI / 3},      {"5.23598775598", 5 * M_PI / 3}};
     for (const auto& [written, exact] : constants) {
         char full[32];
         std::snprintf(full, sizeof full, "%.17g", exact);
-        for (size_t at = text.find(written); at != std::string::npos; at = text.find(written, at + 1)) text.replace(at, std::strlen(written), full);
+        for (size_t at = text.find(written); at != std::string::npos; at = text.find(written, at + 1))
+            text.replace(at, std::strlen(written), full);
     }
     return text;
 }
-
 
 void set_tolerance(kj_mechanism_id m, double tolerance_mm) {
     kj_solver_settings s;
@@ -147,7 +147,8 @@ TEST_F(Strandbeest, EveryFootFollowsJansensLinkageThroughTwoCrankTurns) {
         if (step == 180 || step == 360) {
             // A whole turn brings every joint back: the walk stayed on one branch.
             const std::vector<double> now = joint_values();
-            for (size_t j = 0; j < now.size(); ++j) ASSERT_NEAR(wrap_deg(now[j] - at_start[j]), 0.0, 1e-6) << "joint " << j << " crank " << crank;
+            for (size_t j = 0; j < now.size(); ++j)
+                ASSERT_NEAR(wrap_deg(now[j] - at_start[j]), 0.0, 1e-6) << "joint " << j << " crank " << crank;
         }
     }
     EXPECT_LT(worst, 1e-6);

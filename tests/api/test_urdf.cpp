@@ -10,7 +10,6 @@ namespace {
 
 std::string model(const char* file) { return read_model(std::string("drake/legacy_loop_joint/") + file); }
 
-
 double wrapped_gap(double a_rad, double b_rad) { return std::abs(std::remainder(a_rad - b_rad, 2 * M_PI)); }
 
 // Straight at the zero configuration, the loop is open by 10 m along the links and the Jacobian has
@@ -61,11 +60,14 @@ TEST(Urdf, BadFilesNameTheLine) {
         EXPECT_EQ(m, 55u);
         return std::string(buffer);
     };
-    EXPECT_NE(error("<robot><link name='a'/>\n<joint name='j' type='revolute'><parent link='a'/><child link='b'/></joint></robot>").find("line 2"),
+    EXPECT_NE(error("<robot><link name='a'/>\n<joint name='j' type='revolute'><parent link='a'/><child link='b'/></joint></robot>")
+                  .find("line 2"),
               std::string::npos);
-    EXPECT_NE(error("<robot><link name='a'/><link name='b'/>\n<joint type='screw'><parent link='a'/><child link='b'/></joint></robot>").find("screw"),
+    EXPECT_NE(error("<robot><link name='a'/><link name='b'/>\n<joint type='screw'><parent link='a'/><child link='b'/></joint></robot>")
+                  .find("screw"),
               std::string::npos);
-    EXPECT_NE(error("<robot><link name='a'/>\n<loop_joint type='continuous'><link1 link='a'/><link2 link='zz'/></loop_joint></robot>").find("'zz'"),
+    EXPECT_NE(error("<robot><link name='a'/>\n<loop_joint type='continuous'><link1 link='a'/><link2 link='zz'/></loop_joint></robot>")
+                  .find("'zz'"),
               std::string::npos);
     EXPECT_NE(error("<mujoco/>").find("<robot>"), std::string::npos);
     EXPECT_NE(error("<robot><link name='a'>").find("malformed"), std::string::npos);

@@ -11,14 +11,14 @@
 
 static int passed = 0, failed = 0;
 
-#define CHECK(cond)                                                                                    \
-    do {                                                                                               \
-        if (cond) {                                                                                    \
-            ++passed;                                                                                  \
-        } else {                                                                                       \
-            ++failed;                                                                                  \
+#define CHECK(cond)                                                                                      \
+    do {                                                                                                 \
+        if (cond) {                                                                                      \
+            ++passed;                                                                                    \
+        } else {                                                                                         \
+            ++failed;                                                                                    \
             fprintf(stderr, "%s:%d: check failed: %s %s\n", __FILE__, __LINE__, #cond, CHECK_CONTEXT()); \
-        }                                                                                              \
+        }                                                                                                \
     } while (0)
 
 #endif

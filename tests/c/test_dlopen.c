@@ -18,12 +18,12 @@
 static void* library;
 
 /* Resolve a symbol; an object pointer to function pointer cast goes through memcpy (ISO C). */
-#define RESOLVE(type, name, var)                    \
-    type var;                                       \
-    do {                                            \
-        void* symbol_ = dlsym(library, name);       \
-        CHECK(symbol_ != NULL);                     \
-        memcpy(&var, &symbol_, sizeof var);         \
+#define RESOLVE(type, name, var)              \
+    type var;                                 \
+    do {                                      \
+        void* symbol_ = dlsym(library, name); \
+        CHECK(symbol_ != NULL);               \
+        memcpy(&var, &symbol_, sizeof var);   \
     } while (0)
 
 /* Every "KJ_API ... kj_name(" in the header must resolve. */
@@ -41,7 +41,8 @@ static int resolve_every_declared_function(const char* header_path) {
         if (strncmp(line, "KJ_API", 6) != 0 || paren == NULL) continue;
         /* The function name is the identifier right before the opening parenthesis. */
         start = paren;
-        while (start > line && (start[-1] == '_' || (start[-1] >= 'a' && start[-1] <= 'z') || (start[-1] >= '0' && start[-1] <= '9'))) --start;
+        while (start > line && (start[-1] == '_' || (start[-1] >= 'a' && start[-1] <= 'z') || (start[-1] >= '0' && start[-1] <= '9')))
+            --start;
         n = (size_t)(paren - start);
         if (n == 0 || n >= sizeof name) continue;
         memcpy(name, start, n);

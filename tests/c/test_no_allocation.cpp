@@ -76,7 +76,8 @@ int main() {
     }
     const kj_vec3 origin{0, 0, 0};
     auto target_at = [&](int k) {
-        return kj_vec3{150 * std::cos(2 * M_PI * k / 200), 150 * std::sin(2 * M_PI * k / 200), di.platform_z + 100 * std::sin(2 * M_PI * k / 100)};
+        return kj_vec3{150 * std::cos(2 * M_PI * k / 200), 150 * std::sin(2 * M_PI * k / 200),
+                       di.platform_z + 100 * std::sin(2 * M_PI * k / 100)};
     };
     kj_solve_report report;
     int unconverged = 0;
@@ -114,7 +115,12 @@ int main() {
         for (int j = 0; j < 8; ++j) unconverged += reports[j].converged ? 0 : 1;
     }
     expect_none("100 batches of 8 on 2 threads", allocations.load());
-    if (unconverged == 0) ++passed; else { ++failed; std::fprintf(stderr, "%d solves did not converge\n", unconverged); }
+    if (unconverged == 0)
+        ++passed;
+    else {
+        ++failed;
+        std::fprintf(stderr, "%d solves did not converge\n", unconverged);
+    }
 
     std::printf("%d passed, %d failed\n", passed, failed);
     return failed == 0 ? 0 : 1;

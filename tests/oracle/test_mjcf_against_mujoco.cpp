@@ -4,10 +4,10 @@
 // implicitfast), so the oracle gets a copy without geoms, assets, actuators and integrator.
 #include "kinematic_joints/kj.h"
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 #include <tinyxml2.h>
+#include <Eigen/Geometry>
 
 #include <cstring>
 #include <fstream>

@@ -8,8 +8,8 @@ namespace kjcli {
 
 // How the first solve of `solve` and `sweep` starts.
 struct StartOptions {
-    bool assemble = false;     // assemble before the first solve (a file whose loops are open)
-    double tolerance_mm = 0.0; // > 0: the solver's tolerance instead of the file's
+    bool assemble = false;      // assemble before the first solve (a file whose loops are open)
+    double tolerance_mm = 0.0;  // > 0: the solver's tolerance instead of the file's
 };
 
 // keyframe: for MJCF files, the <key> to start from ("" for the model's initial configuration).

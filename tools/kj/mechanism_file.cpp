@@ -16,11 +16,17 @@ LoadedMechanism::LoadedMechanism(const std::string& path, const std::string& key
     if (!keyframe.empty() && !mjcf) throw Failure(kUsage, "--keyframe applies to MJCF files only");
     char message[4096];
     kj_status status = KJ_OK;
-    if (extension == ".json") status = kj_mechanism_load_json(content.data(), content.size(), &id_, message, sizeof message);
-    else if (mjcf) status = kj_mechanism_import_mjcf(content.data(), content.size(), keyframe.empty() ? nullptr : keyframe.c_str(), &id_, message, sizeof message);
-    else if (extension == ".urdf") status = kj_mechanism_import_urdf(content.data(), content.size(), &id_, message, sizeof message);
-    else if (extension == ".sdf") status = kj_mechanism_import_sdformat(content.data(), content.size(), &id_, message, sizeof message);
-    else throw Failure(kBadFile, path + ": unknown format (.json, .xml or .mjcf for MJCF, .urdf, .sdf)");
+    if (extension == ".json")
+        status = kj_mechanism_load_json(content.data(), content.size(), &id_, message, sizeof message);
+    else if (mjcf)
+        status = kj_mechanism_import_mjcf(content.data(), content.size(), keyframe.empty() ? nullptr : keyframe.c_str(), &id_, message,
+                                          sizeof message);
+    else if (extension == ".urdf")
+        status = kj_mechanism_import_urdf(content.data(), content.size(), &id_, message, sizeof message);
+    else if (extension == ".sdf")
+        status = kj_mechanism_import_sdformat(content.data(), content.size(), &id_, message, sizeof message);
+    else
+        throw Failure(kBadFile, path + ": unknown format (.json, .xml or .mjcf for MJCF, .urdf, .sdf)");
     if (status != KJ_OK) throw Failure(kBadFile, path + ": " + message);
     notes_ = message;
 }
