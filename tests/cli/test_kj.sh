@@ -87,4 +87,20 @@ expect_exit 2 "$kj" solve "$examples/fourbar.json" --drive no_such_joint=3
 expect_exit 2 "$kj" sweep "$examples/fourbar.json" --drive ground_crank=1:2:0
 # The gripper pushed past its toggle (z = 0 at most 50 below the start): closest pose, exit 4.
 expect_exit 4 "$kj" solve "$examples/gripper.json" --drive plunger_slide=90
+# First contact: the version, a misspelt command, option or joint name, and kj info.
+"$kj" --version | grep -Eq '^kj [0-9]+\.[0-9]+\.[0-9]+ \(kinematic-joints library [0-9.]+, ABI [0-9]+\)$'
+expect_exit 2 "$kj" solv "$examples/fourbar.json"
+grep -q "'solv' is not a kj command; did you mean 'solve'?" "$work/err"
+expect_exit 2 "$kj" solve "$examples/fourbar.json" --drve ground_crank=3
+grep -q "no option '--drve'; did you mean '--drive'?" "$work/err"
+expect_exit 2 "$kj" sweep "$examples/fourbar.json" --drive ground_crank=0:10:5 --tolerence=1e-8
+grep -q "no option '--tolerence'; did you mean '--tolerance'?" "$work/err"
+expect_exit 2 "$kj" solve "$examples/fourbar.json" --drive grond_crank=3
+grep -q "no joint is named 'grond_crank'; did you mean 'ground_crank'? (the joints: ground_crank, crank_coupler, coupler_rocker and rocker_ground)" "$work/err"
+"$kj" info "$examples/fourbar.json" >"$work/info.txt"
+grep -q "4 bodies, 4 joints" "$work/info.txt"
+grep -Eq "^ +0  ground_crank +revolute +frame -> crank: 1 coordinate, driven at 60 deg$" "$work/info.txt"
+"$kj" info "$examples/delta19.json" >"$work/info.txt"
+grep -Eq "motor_1 +revolute +base -> arm_1: 1 coordinate, limits -45 \.\. 75 deg, driven at 0 deg$" "$work/info.txt"
+grep -Eq "lower_0_a +spherical +rod_0_a -> platform: 3 coordinates$" "$work/info.txt"
 echo "kj: all checks passed"

@@ -1,6 +1,7 @@
 #include "commands.hpp"
 
 #include "mechanism_file.hpp"
+#include "suggest.hpp"
 
 #include <unistd.h>
 
@@ -45,10 +46,13 @@ std::string quoted(const std::string& text) {
     return out + "\"";
 }
 
+std::vector<std::string> joint_names(kj_mechanism_id m);
+
 int32_t joint_named(kj_mechanism_id m, const std::string& name) {
     int32_t joint = -1;
-    if (kj_mechanism_find_joint(m, name.c_str(), &joint) != KJ_OK) throw Failure(kUsage, "no joint is named '" + name + "'");
-    return joint;
+    if (kj_mechanism_find_joint(m, name.c_str(), &joint) == KJ_OK) return joint;
+    const std::vector<std::string> names = joint_names(m);
+    throw Failure(kUsage, "no joint is named '" + name + "'" + did_you_mean(name, names) + " (the joints: " + listed(names) + ")");
 }
 
 double number(const std::string& text, const std::string& what) {
@@ -82,6 +86,12 @@ int32_t count_of(kj_mechanism_id m, bool joints) {
     int32_t n = 0;
     check(joints ? kj_mechanism_joint_count(m, &n) : kj_mechanism_body_count(m, &n), "count");
     return n;
+}
+
+std::vector<std::string> joint_names(kj_mechanism_id m) {
+    std::vector<std::string> names;
+    for (int32_t j = 0; j < count_of(m, true); ++j) names.push_back(name_of(m, j, true));
+    return names;
 }
 
 std::string report_json(const kj_solve_report& r) {
@@ -128,6 +138,44 @@ kj_solve_report first_solve(kj_mechanism_id m, const StartOptions& start) {
 }
 
 }  // namespace
+
+int info(const std::string& path, const std::string& keyframe) {
+    LoadedMechanism loaded(path, keyframe);
+    if (!loaded.notes().empty()) std::fprintf(stderr, "%s", loaded.notes().c_str());
+    const kj_mechanism_id m = loaded.id();
+    const int32_t bodies = count_of(m, false), joints = count_of(m, true);
+    std::printf("%s: %d bodies, %d joints\n\nbodies\n", path.c_str(), bodies, joints);
+    for (int32_t b = 0; b < bodies; ++b) {
+        kj_body_def def;
+        kj_body_def_init(&def, sizeof def);
+        check(kj_mechanism_get_body_def(m, b, &def), "body");
+        std::printf("  %3d  %-24s %-6s at (%g, %g, %g) mm\n", b, name_of(m, b, false).c_str(), def.fixed ? "fixed" : "",
+                    def.pose.position.x, def.pose.position.y, def.pose.position.z);
+    }
+    std::printf("\njoints\n");
+    const auto body = [&](int32_t index) { return index == KJ_WORLD ? std::string("world") : name_of(m, index, false); };
+    for (int32_t j = 0; j < joints; ++j) {
+        kj_joint_def def;
+        kj_joint_def_init(&def, sizeof def);
+        check(kj_mechanism_get_joint_def(m, j, &def), "joint");
+        kj_joint_state state{};
+        check(kj_joint_get_state(m, j, &state), "joint state");
+        const char* unit = def.type == KJ_JOINT_PRISMATIC ? "mm" : "deg";
+        std::string details = std::to_string(state.coordinate_count) + (state.coordinate_count == 1 ? " coordinate" : " coordinates");
+        char text[160];
+        if (def.use_limits) {
+            std::snprintf(text, sizeof text, ", limits %g .. %g %s", def.lower_limit, def.upper_limit, unit);
+            details += text;
+        }
+        if (state.driven) {
+            std::snprintf(text, sizeof text, ", driven at %g %s", state.drive_request, unit);
+            details += text;
+        }
+        std::printf("  %3d  %-24s %-10s %s -> %s: %s\n", j, name_of(m, j, true).c_str(), joint_type_name(def.type),
+                    body(def.body_a).c_str(), body(def.body_b).c_str(), details.c_str());
+    }
+    return kOk;
+}
 
 int validate(const std::string& path, const std::string& keyframe, bool json) {
     LoadedMechanism loaded(path, keyframe);

@@ -21,5 +21,7 @@ int solve(const std::string& path, const std::string& keyframe, const std::vecto
 int sweep(const std::string& path, const std::string& keyframe, const std::string& drive, const StartOptions& start,
           const std::string& format);
 int convert(const std::string& in, const std::string& out);
+// Bodies and joints with their names, types, coordinates, limits and drives.
+int info(const std::string& path, const std::string& keyframe);
 
 }  // namespace kjcli

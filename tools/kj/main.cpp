@@ -2,18 +2,58 @@
 // 2 usage error, 3 bad file, 4 a solve that did not converge.
 #include "commands.hpp"
 #include "mechanism_file.hpp"
+#include "suggest.hpp"
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cstdio>
+#include <cstring>
 
 namespace {
+
 const char* const kFileHelp = "mechanism file: .json, MJCF (.xml, .mjcf), .urdf or .sdf";
+
+// A first word that is no command: said with the closest command, before CLI11's generic message.
+bool refuse_unknown_command(const CLI::App& app, int argc, char** argv) {
+    if (argc < 2 || argv[1][0] == '-') return false;
+    std::vector<std::string> commands;
+    for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) commands.push_back(sub->get_name());
+    if (std::find(commands.begin(), commands.end(), argv[1]) != commands.end()) return false;
+    std::fprintf(stderr, "kj: '%s' is not a kj command%s (the commands: %s)\n", argv[1], kjcli::did_you_mean(argv[1], commands).c_str(),
+                 kjcli::listed(commands).c_str());
+    return true;
+}
+
+// Options the chosen command does not have, each with the closest one it does.
+bool refuse_unknown_options(const CLI::App& app, int argc, char** argv) {
+    const CLI::App* command = nullptr;
+    for (const CLI::App* sub : app.get_subcommands()) command = sub;
+    if (command == nullptr) return false;
+    std::vector<std::string> known;
+    for (const CLI::App* scope : {&app, command}) {
+        for (const CLI::Option* option : scope->get_options()) {
+            for (const std::string& name : option->get_lnames()) known.push_back("--" + name);
+        }
+    }
+    bool refused = false;
+    for (int k = 2; k < argc; ++k) {
+        const std::string word(argv[k], std::strcspn(argv[k], "="));
+        if (word.rfind("--", 0) != 0 || std::find(known.begin(), known.end(), word) != known.end()) continue;
+        std::fprintf(stderr, "kj %s: no option '%s'%s (see kj %s --help)\n", command->get_name().c_str(), word.c_str(),
+                     kjcli::did_you_mean(word, known).c_str(), command->get_name().c_str());
+        refused = true;
+    }
+    return refused;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
     CLI::App app{"kj: closed kinematic chains from a shell (kinematic-joints " + std::string(kj_version_string()) + ")"};
     app.require_subcommand(1);
+    app.set_version_flag("--version", "kj " + std::string(kj_version_string()) + " (kinematic-joints library " + kj_version_string() +
+                                          ", ABI " + std::to_string(KJ_ABI_VERSION) + ")");
     std::string file, output, drive, keyframe;
     std::vector<std::string> drives;
     bool json = false, csv = false;
@@ -46,12 +86,21 @@ int main(int argc, char** argv) {
     sweep->add_option("--keyframe", keyframe, "MJCF: start from this <key>");
     start_options(sweep);
 
+    CLI::App* info = app.add_subcommand("info", "List the bodies and joints: names, types, coordinates, limits, drives");
+    info->add_option("FILE", file, kFileHelp)->required();
+    info->add_option("--keyframe", keyframe, "MJCF: start from this <key>");
+
     CLI::App* convert = app.add_subcommand("convert", "Write any supported mechanism file as kinematic-joints JSON");
     convert->add_option("IN", file, "mechanism file")->required();
     convert->add_option("OUT", output, "JSON file to write")->required();
 
+    if (refuse_unknown_command(app, argc, argv)) return kjcli::kUsage;
     try {
         app.parse(argc, argv);
+    } catch (const CLI::ExtrasError& e) {
+        if (refuse_unknown_options(app, argc, argv)) return kjcli::kUsage;
+        app.exit(e);
+        return kjcli::kUsage;
     } catch (const CLI::ParseError& e) {
         const int code = app.exit(e);
         return code == 0 ? kjcli::kOk : kjcli::kUsage;
@@ -60,6 +109,7 @@ int main(int argc, char** argv) {
         if (*validate) return kjcli::validate(file, keyframe, json);
         if (*solve) return kjcli::solve(file, keyframe, drives, start, json);
         if (*sweep) return kjcli::sweep(file, keyframe, drive, start, csv ? "csv" : json ? "json" : "table");
+        if (*info) return kjcli::info(file, keyframe);
         return kjcli::convert(file, output);
     } catch (const kjcli::Failure& f) {
         std::fprintf(stderr, "kj: %s\n", f.what());
