@@ -33,7 +33,7 @@ for line in sys.stdin:
 # Third-party models: each validates, converts to JSON that validates the same, and sweeps its driver.
 sweep_model() {  # FILE DRIVE
   "$kj" validate --json "$1" 2>/dev/null >"$work/direct.json"
-  "$kj" convert "$1" "$work/converted.json" 2>/dev/null
+  "$kj" convert --lossy "$1" "$work/converted.json" 2>/dev/null
   "$kj" validate --json "$work/converted.json" >"$work/converted_report.json"
   /usr/bin/python3 - "$work/direct.json" "$work/converted_report.json" <<'PY'
 import json, sys
@@ -87,6 +87,17 @@ expect_exit 2 "$kj" solve "$examples/fourbar.json" --drive no_such_joint=3
 expect_exit 2 "$kj" sweep "$examples/fourbar.json" --drive ground_crank=1:2:0
 # The gripper pushed past its toggle (z = 0 at most 50 below the start): closest pose, exit 4.
 expect_exit 4 "$kj" solve "$examples/gripper.json" --drive plunger_slide=90
+# convert writes JSON only, and drops nothing silently: the 2F-85's coupling is named, and only
+# --lossy writes the file without it.
+expect_exit 2 "$kj" convert "$examples/fourbar.json" "$work/fourbar.urdf"
+grep -q "OUT must end in .json, not .urdf" "$work/err"
+test ! -e "$work/fourbar.urdf"
+expect_exit 3 "$kj" convert "$models/mujoco_menagerie/robotiq_2f85/2f85.xml" "$work/2f85.json"
+grep -q "coupling" "$work/err" && grep -q -- "--lossy writes it anyway" "$work/err"
+test ! -e "$work/2f85.json"
+expect_exit 0 "$kj" convert --lossy "$models/mujoco_menagerie/robotiq_2f85/2f85.xml" "$work/2f85.json"
+grep -q "written without it (--lossy)" "$work/err"
+
 # First contact: the version, a misspelt command, option or joint name, and kj info.
 "$kj" --version | grep -Eq '^kj [0-9]+\.[0-9]+\.[0-9]+ \(kinematic-joints library [0-9.]+, ABI [0-9]+\)$'
 expect_exit 2 "$kj" solv "$examples/fourbar.json"

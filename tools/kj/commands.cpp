@@ -331,8 +331,19 @@ int sweep(const std::string& path, const std::string& keyframe, const std::strin
     return unconverged > 0 ? kNotConverged : kOk;
 }
 
-int convert(const std::string& in, const std::string& out) {
+int convert(const std::string& in, const std::string& out, bool lossy) {
+    const size_t dot = out.find_last_of('.');
+    const std::string extension = dot == std::string::npos ? "" : out.substr(dot);
+    if (extension != ".json") {
+        throw Failure(kUsage, "convert writes kinematic-joints JSON only: OUT must end in .json" +
+                                  (extension.empty() ? std::string() : ", not " + extension));
+    }
     LoadedMechanism loaded(in);
+    if (!loaded.notes().empty()) {
+        std::fprintf(stderr, "%s: the importer could not carry everything:\n%s", in.c_str(), loaded.notes().c_str());
+        if (!lossy) throw Failure(kBadFile, "nothing written: the JSON would drop the above; --lossy writes it anyway");
+        std::fprintf(stderr, "kj: %s written without it (--lossy)\n", out.c_str());
+    }
     size_t needed = 0;
     kj_mechanism_save_json(loaded.id(), nullptr, 0, &needed);
     std::string text(needed, '\0');

@@ -20,7 +20,8 @@ int solve(const std::string& path, const std::string& keyframe, const std::vecto
 // drive: NAME=FROM:TO:STEP; format: "table", "csv" or "json"
 int sweep(const std::string& path, const std::string& keyframe, const std::string& drive, const StartOptions& start,
           const std::string& format);
-int convert(const std::string& in, const std::string& out);
+// OUT must be .json; what the importer could not carry fails the conversion unless `lossy`.
+int convert(const std::string& in, const std::string& out, bool lossy);
 // Bodies and joints with their names, types, coordinates, limits and drives.
 int info(const std::string& path, const std::string& keyframe);
 

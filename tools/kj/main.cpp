@@ -90,9 +90,13 @@ int main(int argc, char** argv) {
     info->add_option("FILE", file, kFileHelp)->required();
     info->add_option("--keyframe", keyframe, "MJCF: start from this <key>");
 
-    CLI::App* convert = app.add_subcommand("convert", "Write any supported mechanism file as kinematic-joints JSON");
+    CLI::App* convert = app.add_subcommand("convert",
+                                           "Write any supported mechanism file as kinematic-joints JSON, refusing to drop "
+                                           "what it cannot carry unless --lossy");
     convert->add_option("IN", file, "mechanism file")->required();
-    convert->add_option("OUT", output, "JSON file to write")->required();
+    convert->add_option("OUT", output, "JSON file to write (.json)")->required();
+    bool lossy = false;
+    convert->add_flag("--lossy", lossy, "write the file even when the importer could not carry everything (its notes are printed)");
 
     if (refuse_unknown_command(app, argc, argv)) return kjcli::kUsage;
     try {
@@ -110,7 +114,7 @@ int main(int argc, char** argv) {
         if (*solve) return kjcli::solve(file, keyframe, drives, start, json);
         if (*sweep) return kjcli::sweep(file, keyframe, drive, start, csv ? "csv" : json ? "json" : "table");
         if (*info) return kjcli::info(file, keyframe);
-        return kjcli::convert(file, output);
+        return kjcli::convert(file, output, lossy);
     } catch (const kjcli::Failure& f) {
         std::fprintf(stderr, "kj: %s\n", f.what());
         return f.code;
