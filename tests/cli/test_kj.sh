@@ -69,7 +69,7 @@ grep -q "assembly closed the loops: 12 of 12 groups" "$work/strandbeest.err"
 import csv, math, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
 assert len(rows) == 241 and all(r["converged"] == "1" for r in rows), [r["step"] for r in rows if r["converged"] != "1"]
-names = [k for k in rows[0] if k not in ("step", "drive", "converged", "residual_mm", "iterations")]
+names = [k for k in rows[0] if k not in ("step", "drive", "clamped_to", "converged", "residual_mm", "iterations")]
 for turn in (120, 240):
     for n in names:
         gap = math.remainder(float(rows[turn][n]) - float(rows[0][n]), 360.0)
@@ -97,6 +97,25 @@ grep -q "coupling" "$work/err" && grep -q -- "--lossy writes it anyway" "$work/e
 test ! -e "$work/2f85.json"
 expect_exit 0 "$kj" convert --lossy "$models/mujoco_menagerie/robotiq_2f85/2f85.xml" "$work/2f85.json"
 grep -q "written without it (--lossy)" "$work/err"
+
+# A drive beyond its limits is marked as clamped in every output, never shown as met.
+"$kj" solve "$examples/delta19.json" --drive motor_0=90 >"$work/clamped.txt"
+grep -Eq "^motor_0 +revolute +75\.0+  driven, clamped to 75 \(asked 90\)" "$work/clamped.txt"
+"$kj" solve "$examples/delta19.json" --drive motor_0=90 --json | /usr/bin/python3 -c '
+import json, sys
+j = {x["name"]: x for x in json.load(sys.stdin)["joints"]}
+assert j["motor_0"]["clamped_to"] == 75 and j["motor_0"]["drive_request"] == 90, j["motor_0"]
+assert "clamped_to" not in j["motor_1"], j["motor_1"]
+'
+"$kj" sweep "$examples/delta19.json" --drive motor_0=65:85:5 --csv >"$work/clamped.csv" 2>"$work/clamped.err"
+/usr/bin/python3 - "$work/clamped.csv" <<'PY'
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+assert [r["clamped_to"] for r in rows] == ["", "", "", "75", "75"], [r["clamped_to"] for r in rows]
+assert all(abs(float(r["motor_0"]) - min(float(r["drive"]), 75.0)) < 1e-9 for r in rows), rows
+PY
+grep -q "in 2 of 5 steps the drive lay beyond the joint's limits and was clamped" "$work/clamped.err"
+"$kj" sweep "$examples/delta19.json" --drive motor_0=70:80:10 2>/dev/null | grep -q "clamped to 75"
 
 # First contact: the version, a misspelt command, option or joint name, and kj info.
 "$kj" --version | grep -Eq '^kj [0-9]+\.[0-9]+\.[0-9]+ \(kinematic-joints library [0-9.]+, ABI [0-9]+\)$'

@@ -55,6 +55,12 @@ int32_t joint_named(kj_mechanism_id m, const std::string& name) {
     throw Failure(kUsage, "no joint is named '" + name + "'" + did_you_mean(name, names) + " (the joints: " + listed(names) + ")");
 }
 
+std::string number_text(double value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", value);
+    return text;
+}
+
 double number(const std::string& text, const std::string& what) {
     size_t used = 0;
     double value = NAN;
@@ -86,6 +92,13 @@ int32_t count_of(kj_mechanism_id m, bool joints) {
     int32_t n = 0;
     check(joints ? kj_mechanism_joint_count(m, &n) : kj_mechanism_body_count(m, &n), "count");
     return n;
+}
+
+// A drive beyond the limits is never shown as met: "driven, clamped to 75 (asked 90)".
+std::string clamp_note(const kj_joint_state& s) {
+    char text[128];
+    std::snprintf(text, sizeof text, "driven, clamped to %g (asked %g)", s.drive_target, s.drive_request);
+    return text;
 }
 
 std::vector<std::string> joint_names(kj_mechanism_id m) {
@@ -255,11 +268,14 @@ int solve(const std::string& path, const std::string& keyframe, const std::vecto
         kj_joint_state s;
         check(kj_joint_get_state(m, j, &s), "joint state");
         if (json) {
-            std::printf("%s{\"name\": %s, \"type\": \"%s\", \"value\": %.17g, \"driven\": %s}", j ? ", " : "",
+            std::printf("%s{\"name\": %s, \"type\": \"%s\", \"value\": %.17g, \"driven\": %s", j ? ", " : "",
                         quoted(name_of(m, j, true)).c_str(), joint_type_name(s.type), s.value, s.driven ? "true" : "false");
+            if (s.driven && s.drive_clamped)
+                std::printf(", \"drive_request\": %.17g, \"clamped_to\": %.17g", s.drive_request, s.drive_target);
+            std::printf("}");
         } else {
             std::printf("%-20s %-10s %16.9f  %s%s\n", name_of(m, j, true).c_str(), joint_type_name(s.type), s.value,
-                        s.driven ? "driven" : "", s.limit_active ? "at limit" : "");
+                        s.driven ? (s.drive_clamped ? clamp_note(s).c_str() : "driven") : "", s.limit_active ? "at limit" : "");
         }
     }
     if (json) {
@@ -291,14 +307,14 @@ int sweep(const std::string& path, const std::string& keyframe, const std::strin
     const bool progress = isatty(STDERR_FILENO) && steps > 200;
 
     if (format == "csv") {
-        std::printf("step,drive,converged,residual_mm,iterations");
+        std::printf("step,drive,clamped_to,converged,residual_mm,iterations");
         for (int32_t j = 0; j < joints; ++j) std::printf(",%s", name_of(m, j, true).c_str());
         std::printf("\n");
     } else if (format == "table") {
         std::printf("%8s %14s %12s %14s %6s\n", "step", "drive", "result", "residual_mm", "iters");
     }
     std::vector<double> values(joints);
-    long unconverged = 0;
+    long unconverged = 0, clamped_steps = 0;
     for (long k = 0; k < steps; ++k) {
         const double value = from + direction * step * static_cast<double>(k);
         check(kj_joint_set_drive(m, joint, value), "drive");
@@ -308,18 +324,27 @@ int sweep(const std::string& path, const std::string& keyframe, const std::strin
         else
             check(kj_mechanism_solve(m, &r), "solve");
         unconverged += r.converged ? 0 : 1;
+        kj_joint_state driven{};
+        check(kj_joint_get_state(m, joint, &driven), "joint state");
+        const bool clamped = driven.drive_clamped != 0;
+        clamped_steps += clamped ? 1 : 0;
         int32_t n = 0;
         check(kj_mechanism_get_joint_values(m, values.data(), joints, &n), "joint values");
         if (format == "csv") {
-            std::printf("%ld,%.17g,%d,%.6e,%d", k, value, r.converged, r.residual_mm, r.iterations);
+            std::printf("%ld,%.17g,", k, value);
+            if (clamped) std::printf("%.17g", driven.drive_target);
+            std::printf(",%d,%.6e,%d", r.converged, r.residual_mm, r.iterations);
             for (double v : values) std::printf(",%.17g", v);
             std::printf("\n");
         } else if (format == "json") {
-            std::printf("{\"step\": %ld, \"drive\": %.17g, \"report\": %s, \"joint_values\": [", k, value, report_json(r).c_str());
+            std::printf("{\"step\": %ld, \"drive\": %.17g, ", k, value);
+            if (clamped) std::printf("\"clamped_to\": %.17g, ", driven.drive_target);
+            std::printf("\"report\": %s, \"joint_values\": [", report_json(r).c_str());
             for (int32_t j = 0; j < joints; ++j) std::printf("%s%.17g", j ? ", " : "", values[j]);
             std::printf("]}\n");
         } else {
-            std::printf("%8ld %14.6f %12s %14.3e %6d\n", k, value, termination_name(r.termination), r.residual_mm, r.iterations);
+            std::printf("%8ld %14.6f %12s %14.3e %6d%s\n", k, value, termination_name(r.termination), r.residual_mm, r.iterations,
+                        clamped ? ("  clamped to " + number_text(driven.drive_target)).c_str() : "");
         }
         if (progress && (k % 50 == 0 || k + 1 == steps)) {
             const int width = 40, done = static_cast<int>(width * (k + 1) / steps);
@@ -328,6 +353,10 @@ int sweep(const std::string& path, const std::string& keyframe, const std::strin
         }
     }
     if (unconverged > 0) std::fprintf(stderr, "kj: %ld of %ld steps did not converge\n", unconverged, steps);
+    if (clamped_steps > 0) {
+        std::fprintf(stderr, "kj: in %ld of %ld steps the drive lay beyond the joint's limits and was clamped to them\n", clamped_steps,
+                     steps);
+    }
     return unconverged > 0 ? kNotConverged : kOk;
 }
 
