@@ -163,9 +163,15 @@ private:
         }
         const int effective_drives = report_.mobility - report_.undriven_dof;
         if (report_.drive_count > effective_drives) {
+            std::string driven;
+            for (int j = 0, listed = 0; j < report_.joint_count; ++j) {
+                if (!m_.joint_states()[j].driven) continue;
+                driven += (listed == 0 ? "" : listed + 1 == report_.drive_count ? " and " : ", ") + joint_name(j);
+                ++listed;
+            }
             say(MessageCode::ConflictingDrives, Severity::Warning, -1, -1,
-                std::to_string(report_.drive_count) + " drives act on " + std::to_string(effective_drives) +
-                    " degrees of freedom; conflicting targets end in the closest achievable pose");
+                std::to_string(report_.drive_count) + " drives on a mechanism of mobility " + std::to_string(effective_drives) + ": " +
+                    driven + "; they conflict, and a solve ends in the closest achievable pose");
         }
         if (norms.structural > m_.settings().tolerance_mm && norms.worst_joint >= 0) {
             say(MessageCode::NotAssembled, Severity::Warning, -1, norms.worst_joint,

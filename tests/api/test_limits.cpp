@@ -1,6 +1,8 @@
 // Passive limits, unreachable and conflicting drives: the chain is never torn.
 #include "support.hpp"
 
+#include <string>
+
 using namespace kjtest;
 
 namespace {
@@ -88,6 +90,16 @@ TEST(Limits, ConflictingDrivesKeepTheChainClosed) {
     KJ_ASSERT_OK(kj_joint_set_drive(m, fb.ground_crank, 80.0));
     KJ_ASSERT_OK(kj_joint_set_drive(m, fb.rocker_ground, fb.rocker_angle_deg - 30.0));  // not where crank 80 puts it
     EXPECT_TRUE(has_message(m, KJ_MESSAGE_CONFLICTING_DRIVES));
+    bool named = false;  // the message names the drives that conflict
+    for (int32_t i = 0; i < validate(m).message_count; ++i) {
+        kj_message msg{};
+        KJ_ASSERT_OK(kj_mechanism_get_message(m, i, &msg));
+        named = named || (msg.code == KJ_MESSAGE_CONFLICTING_DRIVES &&
+                          std::string(msg.text) ==
+                              "2 drives on a mechanism of mobility 1: 'ground_crank' and 'rocker_ground'; they "
+                              "conflict, and a solve ends in the closest achievable pose");
+    }
+    EXPECT_TRUE(named);
     const kj_solve_report r = solve(m);
     EXPECT_FALSE(r.converged);
     EXPECT_EQ(r.termination, KJ_TERMINATION_UNREACHABLE);

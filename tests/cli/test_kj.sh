@@ -117,6 +117,11 @@ PY
 grep -q "in 2 of 5 steps the drive lay beyond the joint's limits and was clamped" "$work/clamped.err"
 "$kj" sweep "$examples/delta19.json" --drive motor_0=70:80:10 2>/dev/null | grep -q "clamped to 75"
 
+# Conflicting drives are named as such, and lead into no assembly search.
+expect_exit 4 "$kj" solve "$examples/fourbar.json" --drive rocker_ground=60
+grep -q "kj: 2 drives on a mechanism of mobility 1: 'ground_crank' and 'rocker_ground'; they conflict" "$work/err"
+! grep -q "assembl" "$work/err"
+
 # First contact: the version, a misspelt command, option or joint name, and kj info.
 "$kj" --version | grep -Eq '^kj [0-9]+\.[0-9]+\.[0-9]+ \(kinematic-joints library [0-9.]+, ABI [0-9]+\)$'
 expect_exit 2 "$kj" solv "$examples/fourbar.json"

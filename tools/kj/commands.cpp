@@ -132,6 +132,17 @@ void assemble(kj_mechanism_id m) {
                  a.closed ? "closed the loops" : "incomplete", a.group_count - a.open_group_count, a.group_count, a.starts, a.residual_mm);
 }
 
+// Unmet drives on a closed chain: when there are more than the mechanism can take, validation names them.
+void say_conflicting_drives(kj_mechanism_id m) {
+    kj_validation_report r;
+    check(kj_mechanism_validate(m, &r), "validate");
+    for (int32_t i = 0; i < r.message_count; ++i) {
+        kj_message msg;
+        check(kj_mechanism_get_message(m, i, &msg), "message");
+        if (msg.code == KJ_MESSAGE_CONFLICTING_DRIVES) std::fprintf(stderr, "kj: %s\n", msg.text);
+    }
+}
+
 // The first solve. A file whose pose does not close (an imported tree with open loop joints) cannot
 // be solved from where it is: then it is assembled, its branch chosen by the limits, and solved again.
 kj_solve_report first_solve(kj_mechanism_id m, const StartOptions& start) {
@@ -142,7 +153,11 @@ kj_solve_report first_solve(kj_mechanism_id m, const StartOptions& start) {
         return report;
     }
     check(kj_mechanism_solve(m, &report), "solve");
-    if (report.converged) return report;
+    // Assembly closes a chain; it cannot meet drives that a closed chain cannot meet.
+    if (report.converged || report.termination != KJ_TERMINATION_FAILED) {
+        if (!report.converged) say_conflicting_drives(m);
+        return report;
+    }
     std::fprintf(stderr, "kj: the first solve did not close the chain from the file's pose (residual %.3e mm); assembling\n",
                  report.residual_mm);
     assemble(m);
