@@ -23,6 +23,23 @@ KJ_API kj_status kj_check_abi(int32_t header_abi_version) {
     });
 }
 
+KJ_API const char* kj_termination_string(int32_t termination) {
+    switch (termination) {
+        case KJ_TERMINATION_CONVERGED:
+            return "converged";
+        case KJ_TERMINATION_UNREACHABLE:
+            return "unreachable";
+        case KJ_TERMINATION_SINGULAR:
+            return "singular";
+        case KJ_TERMINATION_FAILED:
+            return "failed";
+        case KJ_TERMINATION_NO_SOLVE:
+            return "no solve";
+        default:
+            return "unknown termination";
+    }
+}
+
 KJ_API const char* kj_status_string(kj_status status) {
     switch (status) {
         case KJ_OK:

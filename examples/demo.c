@@ -17,21 +17,6 @@ static const char* severity_name(int32_t severity) {
     return severity == KJ_SEVERITY_ERROR ? "error" : severity == KJ_SEVERITY_WARNING ? "warning" : "info";
 }
 
-static const char* termination_name(int32_t termination) {
-    switch (termination) {
-        case KJ_TERMINATION_CONVERGED:
-            return "converged";
-        case KJ_TERMINATION_UNREACHABLE:
-            return "unreachable";
-        case KJ_TERMINATION_SINGULAR:
-            return "singular";
-        case KJ_TERMINATION_FAILED:
-            return "failed";
-        default:
-            return "no solve";
-    }
-}
-
 int main(int argc, char** argv) {
     const int steps = argc > 1 ? atoi(argv[1]) : 1000;
     kj_mechanism_id m;
@@ -74,7 +59,7 @@ int main(int argc, char** argv) {
         if (report.solve_time_ms > max_ms) max_ms = report.solve_time_ms;
         if (report.residual_mm > worst_residual) worst_residual = report.residual_mm;
         if (k % 50 == 0 || k == steps - 1 || !report.converged) {
-            printf("%6d %10s %12.3e %12.6f %10d %8d %10.4f\n", k, termination_name(report.termination), report.residual_mm,
+            printf("%6d %10s %12.3e %12.6f %10d %8d %10.4f\n", k, kj_termination_string(report.termination), report.residual_mm,
                    platform.position.z, report.iterations, report.factorizations, report.solve_time_ms);
         }
     }

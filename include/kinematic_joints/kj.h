@@ -407,6 +407,11 @@ KJ_API kj_status kj_joint_type_name(int32_t type, const char** out_name);
 KJ_API kj_status kj_mechanism_get_body_def(kj_mechanism_id mechanism, int32_t body, kj_body_def* out_def);
 KJ_API kj_status kj_mechanism_get_joint_def(kj_mechanism_id mechanism, int32_t joint, kj_joint_def* out_def);
 
+/* ---- Names --------------------------------------------------------------------------------- */
+/* "converged", "unreachable", "singular", "failed", "no solve" for a KJ_TERMINATION_*; static text,
+   "unknown termination" for other values. */
+KJ_API const char* kj_termination_string(int32_t termination);
+
 #ifdef __cplusplus
 }
 #endif

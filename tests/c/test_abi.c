@@ -62,6 +62,12 @@ static void test_versions(void) {
     CHECK(strcmp(kj_status_string(KJ_OK), "ok") == 0);
     CHECK(strlen(kj_status_string(KJ_ERROR_CAPACITY)) > 0);
     CHECK(strcmp(kj_status_string(12345), "unknown status") == 0);
+    CHECK(strcmp(kj_termination_string(KJ_TERMINATION_CONVERGED), "converged") == 0);
+    CHECK(strcmp(kj_termination_string(KJ_TERMINATION_UNREACHABLE), "unreachable") == 0);
+    CHECK(strcmp(kj_termination_string(KJ_TERMINATION_SINGULAR), "singular") == 0);
+    CHECK(strcmp(kj_termination_string(KJ_TERMINATION_FAILED), "failed") == 0);
+    CHECK(strcmp(kj_termination_string(KJ_TERMINATION_NO_SOLVE), "no solve") == 0);
+    CHECK(strcmp(kj_termination_string(-1), "unknown termination") == 0);
 }
 
 static void test_reference_mechanisms_build_and_solve(void) {

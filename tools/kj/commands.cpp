@@ -73,21 +73,6 @@ double number(const std::string& text, const std::string& what) {
     return value;
 }
 
-const char* termination_name(int32_t t) {
-    switch (t) {
-        case KJ_TERMINATION_CONVERGED:
-            return "converged";
-        case KJ_TERMINATION_UNREACHABLE:
-            return "unreachable";
-        case KJ_TERMINATION_SINGULAR:
-            return "singular";
-        case KJ_TERMINATION_FAILED:
-            return "failed";
-        default:
-            return "no solve";
-    }
-}
-
 int32_t count_of(kj_mechanism_id m, bool joints) {
     int32_t n = 0;
     check(joints ? kj_mechanism_joint_count(m, &n) : kj_mechanism_body_count(m, &n), "count");
@@ -112,7 +97,7 @@ std::string report_json(const kj_solve_report& r) {
     std::snprintf(text, sizeof text,
                   "{\"converged\": %s, \"termination\": \"%s\", \"residual_mm\": %.6e, \"iterations\": %d, \"factorizations\": %d, "
                   "\"substeps\": %d, \"active_limits\": %d, \"clamped_drives\": %d, \"solve_time_ms\": %.6f}",
-                  r.converged ? "true" : "false", termination_name(r.termination), r.residual_mm, r.iterations, r.factorizations,
+                  r.converged ? "true" : "false", kj_termination_string(r.termination), r.residual_mm, r.iterations, r.factorizations,
                   r.substeps, r.active_limit_count, r.clamped_drive_count, r.solve_time_ms);
     return text;
 }
@@ -297,8 +282,8 @@ int solve(const std::string& path, const std::string& keyframe, const std::vecto
         std::printf("]}\n");
     } else {
         std::printf("\n%s: residual %.3e mm, %d iterations, %d factorizations, %d sub-steps, %.3f ms\n",
-                    termination_name(report.termination), report.residual_mm, report.iterations, report.factorizations, report.substeps,
-                    report.solve_time_ms);
+                    kj_termination_string(report.termination), report.residual_mm, report.iterations, report.factorizations,
+                    report.substeps, report.solve_time_ms);
     }
     return report.converged ? kOk : kNotConverged;
 }
@@ -358,7 +343,7 @@ int sweep(const std::string& path, const std::string& keyframe, const std::strin
             for (int32_t j = 0; j < joints; ++j) std::printf("%s%.17g", j ? ", " : "", values[j]);
             std::printf("]}\n");
         } else {
-            std::printf("%8ld %14.6f %12s %14.3e %6d%s\n", k, value, termination_name(r.termination), r.residual_mm, r.iterations,
+            std::printf("%8ld %14.6f %12s %14.3e %6d%s\n", k, value, kj_termination_string(r.termination), r.residual_mm, r.iterations,
                         clamped ? ("  clamped to " + number_text(driven.drive_target)).c_str() : "");
         }
         if (progress && (k % 50 == 0 || k + 1 == steps)) {
