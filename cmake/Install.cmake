@@ -18,6 +18,8 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/kinematic_jointsConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/kinematic_jointsConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/kinematic_joints)
 
+# Relocatable: the prefix is found from the .pc file's own place, so `cmake --install --prefix` works.
+file(RELATIVE_PATH KJ_PC_TO_PREFIX ${CMAKE_INSTALL_FULL_LIBDIR}/pkgconfig ${CMAKE_INSTALL_PREFIX})
 configure_file(cmake/kinematic_joints.pc.in ${CMAKE_CURRENT_BINARY_DIR}/kinematic_joints.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/kinematic_joints.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/kinematic_joints)

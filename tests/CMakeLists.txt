@@ -144,6 +144,29 @@ gtest_discover_tests(kj_capi_tests DISCOVERY_TIMEOUT 60)
 # Fuzz targets: the kept corpus and every input that once failed, replayed (tests/fuzz, scripts/fuzz.sh).
 add_subdirectory(fuzz)
 
+# The README's first C program, compiled from the README's own text, and built against an installed
+# copy of the library with pkg-config and with find_package (tests/install/).
+file(READ ${PROJECT_SOURCE_DIR}/README.md KJ_README)
+string(REGEX MATCH "## A first mechanism \\(C\\).*```c\n(.*)\n```\n\nIt prints `([^`]*)`" KJ_README_MATCH "${KJ_README}")
+if(NOT KJ_README_MATCH)
+  message(FATAL_ERROR "README.md: the first C program or the line it prints was not found")
+endif()
+set(KJ_README_PROGRAM "${CMAKE_MATCH_1}")
+set(KJ_README_OUTPUT "${CMAKE_MATCH_2}")
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/readme_first.c "${KJ_README_PROGRAM}\n")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/README.md)
+add_executable(kj_readme_first ${CMAKE_CURRENT_BINARY_DIR}/readme_first.c)
+target_link_libraries(kj_readme_first PRIVATE kinematic_joints)
+set_target_properties(kj_readme_first PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON)
+target_compile_options(kj_readme_first PRIVATE -Wall -Werror)
+add_test(NAME readme_first_program COMMAND bash -c "out=$($0) && [ \"$out\" = \"$1\" ] || { echo \"printed: $out\"; exit 1; }"
+  $<TARGET_FILE:kj_readme_first> "${KJ_README_OUTPUT}")
+if(NOT KJ_SANITIZE AND NOT KJ_SANITIZE_THREAD)
+  add_test(NAME readme_first_program_installed
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/readme_first.c
+      "${KJ_README_OUTPUT}")
+endif()
+
 # The tree stays in the repository's style (.clang-format); needs git and clang-format.
 find_program(KJ_CLANG_FORMAT NAMES clang-format-14 clang-format)
 find_program(KJ_GIT git)
