@@ -1,0 +1,149 @@
+#include "cli_support.hpp"
+
+#include "suggest.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace kjcli {
+
+const char* joint_type_name(int32_t type) {
+    const char* name = "unknown";
+    kj_joint_type_name(type, &name);
+    return name;
+}
+
+std::string name_of(kj_mechanism_id m, int32_t index, bool joint) {
+    char buffer[256];
+    size_t needed = 0;
+    const kj_status s =
+        joint ? kj_joint_get_name(m, index, buffer, sizeof buffer, &needed) : kj_body_get_name(m, index, buffer, sizeof buffer, &needed);
+    std::string name = s == KJ_OK ? buffer : "";
+    return name.empty() ? (joint ? "joint_" : "body_") + std::to_string(index) : name;
+}
+
+// JSON string literal for a name (names are UTF-8; only quotes, backslashes and controls need escapes).
+std::string quoted(const std::string& text) {
+    std::string out = "\"";
+    for (const char c : text) {
+        if (c == '"' || c == '\\') out += '\\';
+        if (static_cast<unsigned char>(c) < 0x20) {
+            char hex[8];
+            std::snprintf(hex, sizeof hex, "\\u%04x", c);
+            out += hex;
+        } else {
+            out += c;
+        }
+    }
+    return out + "\"";
+}
+
+int32_t joint_named(kj_mechanism_id m, const std::string& name) {
+    int32_t joint = -1;
+    if (kj_mechanism_find_joint(m, name.c_str(), &joint) == KJ_OK) return joint;
+    const std::vector<std::string> names = joint_names(m);
+    throw Failure(kUsage, "no joint is named '" + name + "'" + did_you_mean(name, names) + " (the joints: " + listed(names) + ")");
+}
+
+std::string number_text(double value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", value);
+    return text;
+}
+
+double number(const std::string& text, const std::string& what) {
+    size_t used = 0;
+    double value = NAN;
+    try {
+        value = std::stod(text, &used);
+    } catch (...) {
+        used = 0;
+    }
+    if (used != text.size() || !std::isfinite(value)) throw Failure(kUsage, what + ": '" + text + "' is not a number");
+    return value;
+}
+
+int32_t count_of(kj_mechanism_id m, bool joints) {
+    int32_t n = 0;
+    check(joints ? kj_mechanism_joint_count(m, &n) : kj_mechanism_body_count(m, &n), "count");
+    return n;
+}
+
+// A drive beyond the limits is never shown as met: "driven, clamped to 75 (asked 90)".
+std::string clamp_note(const kj_joint_state& s) {
+    char text[128];
+    std::snprintf(text, sizeof text, "driven, clamped to %g (asked %g)", s.drive_target, s.drive_request);
+    return text;
+}
+
+std::vector<std::string> joint_names(kj_mechanism_id m) {
+    std::vector<std::string> names;
+    for (int32_t j = 0; j < count_of(m, true); ++j) names.push_back(name_of(m, j, true));
+    return names;
+}
+
+std::string report_json(const kj_solve_report& r) {
+    char text[512];
+    std::snprintf(text, sizeof text,
+                  "{\"converged\": %s, \"termination\": \"%s\", \"residual_mm\": %.6e, \"iterations\": %d, \"factorizations\": %d, "
+                  "\"substeps\": %d, \"active_limits\": %d, \"clamped_drives\": %d, \"solve_time_ms\": %.6f}",
+                  r.converged ? "true" : "false", kj_termination_string(r.termination), r.residual_mm, r.iterations, r.factorizations,
+                  r.substeps, r.active_limit_count, r.clamped_drive_count, r.solve_time_ms);
+    return text;
+}
+
+void apply_tolerance(kj_mechanism_id m, const StartOptions& start) {
+    if (start.tolerance_mm <= 0.0) return;
+    kj_solver_settings settings;
+    check(kj_mechanism_get_solver_settings(m, &settings), "settings");
+    settings.tolerance_mm = start.tolerance_mm;
+    check(kj_mechanism_set_solver_settings(m, &settings), "--tolerance");
+}
+
+namespace {
+
+void assemble(kj_mechanism_id m) {
+    kj_assembly_report a;
+    check(kj_mechanism_assemble(m, &a), "assemble");
+    std::fprintf(stderr, "kj: assembly %s: %d of %d groups closed, %d starts, loop error %.3e mm\n",
+                 a.closed ? "closed the loops" : "incomplete", a.group_count - a.open_group_count, a.group_count, a.starts, a.residual_mm);
+}
+
+// Unmet drives on a closed chain: when there are more than the mechanism can take, validation names them.
+void say_conflicting_drives(kj_mechanism_id m) {
+    kj_validation_report r;
+    check(kj_mechanism_validate(m, &r), "validate");
+    for (int32_t i = 0; i < r.message_count; ++i) {
+        kj_message msg;
+        check(kj_mechanism_get_message(m, i, &msg), "message");
+        if (msg.code == KJ_MESSAGE_CONFLICTING_DRIVES) std::fprintf(stderr, "kj: %s\n", msg.text);
+    }
+}
+
+}  // namespace
+
+// The first solve. A file whose pose does not close (an imported tree with open loop joints) cannot
+// be solved from where it is: then it is assembled, its branch chosen by the limits, and solved again.
+kj_solve_report first_solve(kj_mechanism_id m, const StartOptions& start) {
+    kj_solve_report report;
+    if (start.assemble) {
+        assemble(m);
+        check(kj_mechanism_solve(m, &report), "solve");
+        return report;
+    }
+    check(kj_mechanism_solve(m, &report), "solve");
+    // Assembly closes a chain; it cannot meet drives that a closed chain cannot meet.
+    if (report.converged || report.termination != KJ_TERMINATION_FAILED) {
+        if (!report.converged) say_conflicting_drives(m);
+        return report;
+    }
+    std::fprintf(stderr, "kj: the first solve did not close the chain from the file's pose (residual %.3e mm); assembling\n",
+                 report.residual_mm);
+    assemble(m);
+    check(kj_mechanism_solve(m, &report), "solve");
+    return report;
+}
+
+}  // namespace kjcli

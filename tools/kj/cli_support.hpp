@@ -1,0 +1,32 @@
+// What the kj subcommands share: names, numbers, the report as JSON, and the first solve.
+#pragma once
+
+#include "commands.hpp"
+#include "mechanism_file.hpp"
+
+#include <string>
+#include <vector>
+
+namespace kjcli {
+
+const char* joint_type_name(int32_t type);
+// A body's or joint's name, or body_N / joint_N for an unnamed one.
+std::string name_of(kj_mechanism_id m, int32_t index, bool joint);
+std::vector<std::string> joint_names(kj_mechanism_id m);
+// The joint so named; else Failure(kUsage) with the closest name and the list.
+int32_t joint_named(kj_mechanism_id m, const std::string& name);
+// JSON string literal for a name (UTF-8; quotes, backslashes and controls escaped).
+std::string quoted(const std::string& text);
+std::string number_text(double value);  // %g
+// A finite number, or Failure(kUsage) naming `what`.
+double number(const std::string& text, const std::string& what);
+int32_t count_of(kj_mechanism_id m, bool joints);
+// A drive beyond the limits is never shown as met: "driven, clamped to 75 (asked 90)".
+std::string clamp_note(const kj_joint_state& s);
+std::string report_json(const kj_solve_report& r);
+void apply_tolerance(kj_mechanism_id m, const StartOptions& start);
+// The first solve. A file whose pose does not close (an imported tree with open loop joints) cannot
+// be solved from where it is: then it is assembled, its branch chosen by the limits, and solved again.
+kj_solve_report first_solve(kj_mechanism_id m, const StartOptions& start);
+
+}  // namespace kjcli
