@@ -111,11 +111,41 @@ assert "clamped_to" not in j["motor_1"], j["motor_1"]
 /usr/bin/python3 - "$work/clamped.csv" <<'PY'
 import csv, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
-assert [r["clamped_to"] for r in rows] == ["", "", "", "75", "75"], [r["clamped_to"] for r in rows]
+assert [r["clamped_to"] for r in rows] == ["", "", "", "motor_0=75", "motor_0=75"], [r["clamped_to"] for r in rows]
 assert all(abs(float(r["motor_0"]) - min(float(r["drive"]), 75.0)) < 1e-9 for r in rows), rows
 PY
-grep -q "in 2 of 5 steps the drive lay beyond the joint's limits and was clamped" "$work/clamped.err"
-"$kj" sweep "$examples/delta19.json" --drive motor_0=70:80:10 2>/dev/null | grep -q "clamped to 75"
+grep -q "in 2 of 5 steps a drive lay beyond its joint's limits and was clamped" "$work/clamped.err"
+"$kj" sweep "$examples/delta19.json" --drive motor_0=70:80:10 2>/dev/null | grep -q "clamped: motor_0=75"
+
+# Several drives swept together (and one held), a file drive cleared, poses and one JSON document.
+"$kj" sweep "$examples/delta19.json" --drive motor_0=0:20:5 --drive motor_1=0:-20:5 --drive tcp_rot=10 --csv >"$work/two.csv"
+/usr/bin/python3 - "$work/two.csv" <<'PY'
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+assert len(rows) == 5 and all(r["converged"] == "1" for r in rows), rows
+for r in rows:
+    assert abs(float(r["motor_0"]) - float(r["drive"])) < 1e-9 and abs(float(r["motor_1"]) - float(r["drive:motor_1"])) < 1e-9, r
+    assert abs(float(r["tcp_rot"]) - 10.0) < 1e-9, r
+assert [float(r["drive:motor_1"]) for r in rows] == [0, -5, -10, -15, -20]
+PY
+expect_exit 2 "$kj" sweep "$examples/delta19.json" --drive motor_0=0:20:5 --drive motor_1=0:10:5
+grep -q "takes 5 steps and --drive motor_1 3; drives swept together need the same number" "$work/err"
+expect_exit 4 "$kj" sweep "$examples/fourbar.json" --drive rocker_ground=92:100:2
+"$kj" sweep "$examples/fourbar.json" --undrive ground_crank --drive rocker_ground=92:100:2 --bodies --json >"$work/undriven.jsonl"
+/usr/bin/python3 - "$work/undriven.jsonl" <<'PY'
+import json, sys
+steps = [json.loads(line) for line in open(sys.argv[1])]
+assert len(steps) == 5 and all(s["report"]["converged"] for s in steps), steps
+assert [round(s["joint_values"][3], 9) for s in steps] == [92, 94, 96, 98, 100], [s["joint_values"][3] for s in steps]
+assert len({round(s["joint_values"][0], 6) for s in steps}) == 5, "the crank, no longer driven, follows the rocker"
+assert [b["name"] for b in steps[0]["bodies"]] == ["frame", "crank", "coupler", "rocker"], steps[0]["bodies"]
+PY
+"$kj" sweep "$examples/fourbar.json" --drive ground_crank=60:80:10 --json-document | /usr/bin/python3 -c '
+import json, sys
+doc = json.load(sys.stdin)
+assert [s["drive"] for s in doc["steps"]] == [60, 70, 80] and all(s["report"]["converged"] for s in doc["steps"]), doc
+'
+"$kj" sweep "$examples/fourbar.json" --drive ground_crank=60:80:10 --joints --bodies | grep -Eq "^ +rocker_ground +[0-9.]+$"
 
 # Conflicting drives are named as such, and lead into no assembly search.
 expect_exit 4 "$kj" solve "$examples/fourbar.json" --drive rocker_ground=60

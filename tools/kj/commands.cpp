@@ -3,8 +3,6 @@
 #include "cli_support.hpp"
 #include "mechanism_file.hpp"
 
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdio>
 #include <fstream>

@@ -17,9 +17,17 @@ int validate(const std::string& path, const std::string& keyframe, bool json);
 // drives: NAME=VALUE (deg or mm)
 int solve(const std::string& path, const std::string& keyframe, const std::vector<std::string>& drives, const StartOptions& start,
           bool json);
-// drive: NAME=FROM:TO:STEP; format: "table", "csv" or "json"
-int sweep(const std::string& path, const std::string& keyframe, const std::string& drive, const StartOptions& start,
-          const std::string& format);
+// What a sweep prints for each step.
+struct SweepOutput {
+    std::string format = "table";  // "table", "csv", "json" (JSON Lines: one object per step) or "document" (one JSON document)
+    bool joints = false;           // joint values (always in csv and JSON)
+    bool bodies = false;           // body poses
+};
+
+// drives: NAME=FROM:TO:STEP (swept together, the same number of steps each) or NAME=VALUE (held);
+// undrive: joints whose file drive is cleared first.
+int sweep(const std::string& path, const std::string& keyframe, const std::vector<std::string>& drives,
+          const std::vector<std::string>& undrive, const StartOptions& start, const SweepOutput& what);
 // OUT must be .json; what the importer could not carry fails the conversion unless `lossy`.
 int convert(const std::string& in, const std::string& out, bool lossy);
 // Bodies and joints with their names, types, coordinates, limits and drives.

@@ -54,7 +54,7 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
     app.set_version_flag("--version", "kj " + std::string(kj_version_string()) + " (kinematic-joints library " + kj_version_string() +
                                           ", ABI " + std::to_string(KJ_ABI_VERSION) + ")");
-    std::string file, output, drive, keyframe;
+    std::string file, output, keyframe;
     std::vector<std::string> drives;
     bool json = false, csv = false;
     kjcli::StartOptions start;
@@ -78,11 +78,19 @@ int main(int argc, char** argv) {
     solve->add_option("--keyframe", keyframe, "MJCF: start from this <key>");
     start_options(solve);
 
-    CLI::App* sweep = app.add_subcommand("sweep", "Drive one joint along FROM:TO:STEP, solving every step");
+    CLI::App* sweep = app.add_subcommand("sweep", "Drive joints along FROM:TO:STEP together, solving every step");
+    std::vector<std::string> sweep_drives, undrive;
+    bool json_document = false;
+    kjcli::SweepOutput what;
     sweep->add_option("FILE", file, kFileHelp)->required();
-    sweep->add_option("--drive", drive, "NAME=FROM:TO:STEP, degrees or mm")->required();
+    sweep->add_option("--drive", sweep_drives, "NAME=FROM:TO:STEP (swept) or NAME=VALUE (held), degrees or mm; repeatable")->required();
+    sweep->add_option("--undrive", undrive, "NAME: clear the drive the file sets on this joint; repeatable");
+    sweep->add_flag("--joints", what.joints, "print the joint values of each step (csv and JSON always do)");
+    sweep->add_flag("--bodies", what.bodies, "print the body poses of each step");
     auto* csv_flag = sweep->add_flag("--csv", csv, "comma-separated values, one row per step");
-    sweep->add_flag("--json", json, "one JSON object per step")->excludes(csv_flag);
+    auto* json_flag = sweep->add_flag("--json", json, "JSON Lines: one JSON object per line and step (--json-document for one document)");
+    json_flag->excludes(csv_flag);
+    sweep->add_flag("--json-document", json_document, "one JSON document: {\"steps\": [...]}")->excludes(csv_flag)->excludes(json_flag);
     sweep->add_option("--keyframe", keyframe, "MJCF: start from this <key>");
     start_options(sweep);
 
@@ -112,7 +120,11 @@ int main(int argc, char** argv) {
     try {
         if (*validate) return kjcli::validate(file, keyframe, json);
         if (*solve) return kjcli::solve(file, keyframe, drives, start, json);
-        if (*sweep) return kjcli::sweep(file, keyframe, drive, start, csv ? "csv" : json ? "json" : "table");
+        if (*sweep) {
+            what.format = csv ? "csv" : json ? "json" : json_document ? "document" : "table";
+            what.joints = what.joints || what.format != "table";
+            return kjcli::sweep(file, keyframe, sweep_drives, undrive, start, what);
+        }
         if (*info) return kjcli::info(file, keyframe);
         return kjcli::convert(file, output, lossy);
     } catch (const kjcli::Failure& f) {

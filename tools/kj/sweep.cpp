@@ -11,73 +11,211 @@
 
 namespace kjcli {
 
-int sweep(const std::string& path, const std::string& keyframe, const std::string& drive, const StartOptions& start,
-          const std::string& format) {
+namespace {
+
+// One --drive: NAME=FROM:TO:STEP moves the joint each step; NAME=VALUE holds it there.
+struct SweptDrive {
+    std::string name;
+    int32_t joint = -1;
+    double from = 0.0, step = 0.0, direction = 1.0;
+    long steps = 1;
+    bool ranged = false;
+    double at(long k) const { return ranged ? from + direction * step * static_cast<double>(k) : from; }
+};
+
+SweptDrive parse_drive(kj_mechanism_id m, const std::string& text) {
+    const size_t eq = text.find('=');
+    if (eq == std::string::npos) throw Failure(kUsage, "--drive " + text + ": expected NAME=FROM:TO:STEP or NAME=VALUE");
+    SweptDrive d;
+    d.name = text.substr(0, eq);
+    d.joint = joint_named(m, d.name);
+    const size_t c1 = text.find(':', eq), c2 = c1 == std::string::npos ? c1 : text.find(':', c1 + 1);
+    if (c1 == std::string::npos) {
+        d.from = number(text.substr(eq + 1), "--drive " + text);
+        return d;
+    }
+    if (c2 == std::string::npos) throw Failure(kUsage, "--drive " + text + ": expected NAME=FROM:TO:STEP or NAME=VALUE");
+    d.ranged = true;
+    d.from = number(text.substr(eq + 1, c1 - eq - 1), "FROM");
+    const double to = number(text.substr(c1 + 1, c2 - c1 - 1), "TO");
+    d.step = std::abs(number(text.substr(c2 + 1), "STEP"));
+    if (d.step == 0.0) throw Failure(kUsage, "--drive " + text + ": STEP must not be 0");
+    const double count = std::floor(std::abs(to - d.from) / d.step + 1e-9) + 1.0;
+    if (count > 1e8) throw Failure(kUsage, "--drive " + text + ": more than 1e8 steps");
+    d.steps = static_cast<long>(count);
+    d.direction = to >= d.from ? 1.0 : -1.0;
+    return d;
+}
+
+// The ranged drives move together, so they must agree on the number of steps.
+long common_steps(const std::vector<SweptDrive>& drives) {
+    const SweptDrive* first = nullptr;
+    for (const SweptDrive& d : drives) {
+        if (!d.ranged) continue;
+        if (first && d.steps != first->steps) {
+            throw Failure(kUsage, "--drive " + first->name + " takes " + std::to_string(first->steps) + " steps and --drive " + d.name +
+                                      " " + std::to_string(d.steps) + "; drives swept together need the same number");
+        }
+        if (!first) first = &d;
+    }
+    if (!first) throw Failure(kUsage, "sweep needs one --drive NAME=FROM:TO:STEP (NAME=VALUE only holds a joint)");
+    return first->steps;
+}
+
+struct StepOutput {
+    std::vector<double> joint_values;
+    std::vector<kj_pose> poses;
+    std::vector<std::string> clamps;  // "NAME=TARGET" of each drive clamped to its limits
+};
+
+void print_header(kj_mechanism_id m, const std::vector<SweptDrive>& drives, const SweepOutput& what) {
+    const int32_t joints = count_of(m, true), bodies = count_of(m, false);
+    if (what.format == "csv") {
+        std::printf("step");
+        for (const SweptDrive& d : drives) {
+            if (d.ranged) std::printf(",%s", &d == &drives.front() || drives.size() == 1 ? "drive" : ("drive:" + d.name).c_str());
+        }
+        std::printf(",clamped_to,converged,residual_mm,iterations");
+        if (what.joints) {
+            for (int32_t j = 0; j < joints; ++j) std::printf(",%s", name_of(m, j, true).c_str());
+        }
+        if (what.bodies) {
+            for (int32_t b = 0; b < bodies; ++b) {
+                const std::string n = name_of(m, b, false);
+                for (const char* c : {"x", "y", "z", "qx", "qy", "qz", "qw"}) std::printf(",%s.%s", n.c_str(), c);
+            }
+        }
+        std::printf("\n");
+    } else if (what.format == "table") {
+        std::printf("%8s %14s %12s %14s %6s\n", "step", "drive", "result", "residual_mm", "iters");
+    } else if (what.format == "document") {
+        std::printf("{\"steps\": [\n");
+    }
+}
+
+void print_step(kj_mechanism_id m, const std::vector<SweptDrive>& drives, const SweepOutput& what, long k, const kj_solve_report& r,
+                const StepOutput& out) {
+    const int32_t joints = count_of(m, true);
+    std::string clamp_list;
+    for (const std::string& c : out.clamps) clamp_list += (clamp_list.empty() ? "" : ";") + c;
+    if (what.format == "csv") {
+        std::printf("%ld", k);
+        for (const SweptDrive& d : drives) {
+            if (d.ranged) std::printf(",%.17g", d.at(k));
+        }
+        std::printf(",%s,%d,%.6e,%d", clamp_list.c_str(), r.converged, r.residual_mm, r.iterations);
+        if (what.joints) {
+            for (double v : out.joint_values) std::printf(",%.17g", v);
+        }
+        if (what.bodies) {
+            for (const kj_pose& p : out.poses) {
+                std::printf(",%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g", p.position.x, p.position.y, p.position.z, p.rotation.x,
+                            p.rotation.y, p.rotation.z, p.rotation.w);
+            }
+        }
+        std::printf("\n");
+        return;
+    }
+    if (what.format == "table") {
+        std::printf("%8ld %14.6f %12s %14.3e %6d%s\n", k, drives.front().at(k), kj_termination_string(r.termination), r.residual_mm,
+                    r.iterations, out.clamps.empty() ? "" : ("  clamped: " + clamp_list).c_str());
+        if (what.joints) {
+            for (int32_t j = 0; j < joints; ++j) std::printf("%10s %-24s %.9f\n", "", name_of(m, j, true).c_str(), out.joint_values[j]);
+        }
+        if (what.bodies) {
+            for (size_t b = 0; b < out.poses.size(); ++b) {
+                const kj_pose& p = out.poses[b];
+                std::printf("%10s %-24s (%.6f, %.6f, %.6f) mm\n", "", name_of(m, static_cast<int32_t>(b), false).c_str(), p.position.x,
+                            p.position.y, p.position.z);
+            }
+        }
+        return;
+    }
+    // JSON: one object per line, or the elements of one document.
+    std::printf("%s{\"step\": %ld, \"drive\": %.17g, \"drives\": {", what.format == "document" && k > 0 ? ",\n" : "", k,
+                drives.front().at(k));
+    for (size_t i = 0; i < drives.size(); ++i) std::printf("%s%s: %.17g", i ? ", " : "", quoted(drives[i].name).c_str(), drives[i].at(k));
+    std::printf("}, ");
+    if (!out.clamps.empty()) {
+        std::printf("\"clamped_to\": {");
+        for (size_t i = 0; i < out.clamps.size(); ++i) {
+            const size_t eq = out.clamps[i].find('=');
+            std::printf("%s%s: %s", i ? ", " : "", quoted(out.clamps[i].substr(0, eq)).c_str(), out.clamps[i].substr(eq + 1).c_str());
+        }
+        std::printf("}, ");
+    }
+    std::printf("\"report\": %s", report_json(r).c_str());
+    if (what.joints) {
+        std::printf(", \"joint_values\": [");
+        for (int32_t j = 0; j < joints; ++j) std::printf("%s%.17g", j ? ", " : "", out.joint_values[j]);
+        std::printf("]");
+    }
+    if (what.bodies) {
+        std::printf(", \"bodies\": [");
+        for (size_t b = 0; b < out.poses.size(); ++b) {
+            const kj_pose& p = out.poses[b];
+            std::printf("%s{\"name\": %s, \"position\": [%.17g, %.17g, %.17g], \"rotation\": [%.17g, %.17g, %.17g, %.17g]}", b ? ", " : "",
+                        quoted(name_of(m, static_cast<int32_t>(b), false)).c_str(), p.position.x, p.position.y, p.position.z, p.rotation.x,
+                        p.rotation.y, p.rotation.z, p.rotation.w);
+        }
+        std::printf("]");
+    }
+    std::printf(what.format == "document" ? "}" : "}\n");
+}
+
+}  // namespace
+
+int sweep(const std::string& path, const std::string& keyframe, const std::vector<std::string>& drive_texts,
+          const std::vector<std::string>& undrive, const StartOptions& start, const SweepOutput& what) {
     LoadedMechanism loaded(path, keyframe);
     const kj_mechanism_id m = loaded.id();
     apply_tolerance(m, start);
-    const size_t eq = drive.find('=');
-    const size_t c1 = drive.find(':', eq), c2 = c1 == std::string::npos ? c1 : drive.find(':', c1 + 1);
-    if (eq == std::string::npos || c2 == std::string::npos) throw Failure(kUsage, "--drive " + drive + ": expected NAME=FROM:TO:STEP");
-    const int32_t joint = joint_named(m, drive.substr(0, eq));
-    const double from = number(drive.substr(eq + 1, c1 - eq - 1), "FROM"), to = number(drive.substr(c1 + 1, c2 - c1 - 1), "TO");
-    const double step = std::abs(number(drive.substr(c2 + 1), "STEP"));
-    if (step == 0.0) throw Failure(kUsage, "--drive " + drive + ": STEP must not be 0");
-    const long steps = static_cast<long>(std::floor(std::abs(to - from) / step + 1e-9)) + 1;
-    if (steps > 100000000) throw Failure(kUsage, "--drive " + drive + ": more than 1e8 steps");
-    const double direction = to >= from ? 1.0 : -1.0;
-    const int32_t joints = count_of(m, true);
-    const bool progress = isatty(STDERR_FILENO) && steps > 200;
-
-    if (format == "csv") {
-        std::printf("step,drive,clamped_to,converged,residual_mm,iterations");
-        for (int32_t j = 0; j < joints; ++j) std::printf(",%s", name_of(m, j, true).c_str());
-        std::printf("\n");
-    } else if (format == "table") {
-        std::printf("%8s %14s %12s %14s %6s\n", "step", "drive", "result", "residual_mm", "iters");
+    for (const std::string& name : undrive) check(kj_joint_clear_drive(m, joint_named(m, name)), "--undrive " + name);
+    std::vector<SweptDrive> drives;
+    for (const std::string& text : drive_texts) drives.push_back(parse_drive(m, text));
+    const long steps = common_steps(drives);
+    // The first ranged drive leads the table and the "drive" column.
+    for (size_t i = 0; i < drives.size(); ++i) {
+        if (drives[i].ranged) {
+            std::swap(drives[0], drives[i]);
+            break;
+        }
     }
-    std::vector<double> values(joints);
+    const bool progress = isatty(STDERR_FILENO) && steps > 200;
+    StepOutput out;
+    out.joint_values.resize(count_of(m, true));
+    out.poses.resize(count_of(m, false));
+    print_header(m, drives, what);
     long unconverged = 0, clamped_steps = 0;
     for (long k = 0; k < steps; ++k) {
-        const double value = from + direction * step * static_cast<double>(k);
-        check(kj_joint_set_drive(m, joint, value), "drive");
+        for (const SweptDrive& d : drives) check(kj_joint_set_drive(m, d.joint, d.at(k)), "--drive " + d.name);
         kj_solve_report r;
         if (k == 0)
             r = first_solve(m, start);
         else
             check(kj_mechanism_solve(m, &r), "solve");
         unconverged += r.converged ? 0 : 1;
-        kj_joint_state driven{};
-        check(kj_joint_get_state(m, joint, &driven), "joint state");
-        const bool clamped = driven.drive_clamped != 0;
-        clamped_steps += clamped ? 1 : 0;
-        int32_t n = 0;
-        check(kj_mechanism_get_joint_values(m, values.data(), joints, &n), "joint values");
-        if (format == "csv") {
-            std::printf("%ld,%.17g,", k, value);
-            if (clamped) std::printf("%.17g", driven.drive_target);
-            std::printf(",%d,%.6e,%d", r.converged, r.residual_mm, r.iterations);
-            for (double v : values) std::printf(",%.17g", v);
-            std::printf("\n");
-        } else if (format == "json") {
-            std::printf("{\"step\": %ld, \"drive\": %.17g, ", k, value);
-            if (clamped) std::printf("\"clamped_to\": %.17g, ", driven.drive_target);
-            std::printf("\"report\": %s, \"joint_values\": [", report_json(r).c_str());
-            for (int32_t j = 0; j < joints; ++j) std::printf("%s%.17g", j ? ", " : "", values[j]);
-            std::printf("]}\n");
-        } else {
-            std::printf("%8ld %14.6f %12s %14.3e %6d%s\n", k, value, kj_termination_string(r.termination), r.residual_mm, r.iterations,
-                        clamped ? ("  clamped to " + number_text(driven.drive_target)).c_str() : "");
+        out.clamps.clear();
+        for (const SweptDrive& d : drives) {
+            kj_joint_state state{};
+            check(kj_joint_get_state(m, d.joint, &state), "joint state");
+            if (state.drive_clamped) out.clamps.push_back(d.name + "=" + number_text(state.drive_target));
         }
+        clamped_steps += out.clamps.empty() ? 0 : 1;
+        int32_t n = 0;
+        check(kj_mechanism_get_joint_values(m, out.joint_values.data(), static_cast<int32_t>(out.joint_values.size()), &n), "joint values");
+        check(kj_mechanism_get_body_poses(m, out.poses.data(), static_cast<int32_t>(out.poses.size()), &n), "body poses");
+        print_step(m, drives, what, k, r, out);
         if (progress && (k % 50 == 0 || k + 1 == steps)) {
             const int width = 40, done = static_cast<int>(width * (k + 1) / steps);
             std::fprintf(stderr, "\r[%s%s] %ld/%ld", std::string(done, '#').c_str(), std::string(width - done, ' ').c_str(), k + 1, steps);
             if (k + 1 == steps) std::fprintf(stderr, "\n");
         }
     }
+    if (what.format == "document") std::printf("\n]}\n");
     if (unconverged > 0) std::fprintf(stderr, "kj: %ld of %ld steps did not converge\n", unconverged, steps);
     if (clamped_steps > 0) {
-        std::fprintf(stderr, "kj: in %ld of %ld steps the drive lay beyond the joint's limits and was clamped to them\n", clamped_steps,
+        std::fprintf(stderr, "kj: in %ld of %ld steps a drive lay beyond its joint's limits and was clamped to them\n", clamped_steps,
                      steps);
     }
     return unconverged > 0 ? kNotConverged : kOk;
