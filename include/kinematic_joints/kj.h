@@ -218,6 +218,7 @@ typedef struct kj_joint_state {
 #define KJ_MESSAGE_REDUNDANT_CONSTRAINTS 9
 #define KJ_MESSAGE_NOT_ASSEMBLED 10  /* the current pose does not satisfy the joints */
 #define KJ_MESSAGE_FLOATING_GROUP 11 /* a group of bodies not connected to the world or a fixed body (one message per group) */
+#define KJ_MESSAGE_OUTSIDE_LIMITS 12 /* a limited joint's value at the current pose lies outside its limits */
 
 #define KJ_MESSAGE_TEXT_CAPACITY 256
 

@@ -2,6 +2,7 @@
 
 #include "../solve/evaluation.hpp"
 
+#include <cstdio>
 #include <map>
 #include <numeric>
 #include <set>
@@ -17,6 +18,7 @@ public:
     ValidationReport run() {
         count();
         check_geometry();
+        check_limits();
         check_connectivity();
         check_rank();
         check_idle_spin();
@@ -52,6 +54,31 @@ private:
         for (const JointState& s : m_.joint_states()) report_.drive_count += s.driven ? 1 : 0;
         report_.structural_rows = rows;
         report_.grubler_dof = 6 * report_.moving_body_count - rows;
+    }
+
+    // A pose (an import's start, a caller's set pose) can put a limited joint outside its range; a
+    // solve then moves it to the nearer limit, which may be far from where the file meant it.
+    void check_limits() {
+        for (int j = 0; j < report_.joint_count; ++j) {
+            const Joint& joint = m_.joints()[j];
+            if (!joint.spec.use_limits) continue;
+            const double value = m_.joint_value(j);
+            const double slack = 1e-9 * std::max(1.0, std::abs(value));
+            if (value >= joint.limits.lower - slack && value <= joint.limits.upper + slack) continue;
+            const double unit = value_unit(joint.spec.type);
+            const char* unit_name = joint_type_ops(joint.spec.type).value_quantity == Quantity::Angle ? " deg" : " mm";
+            say(MessageCode::OutsideLimits, Severity::Warning, -1, j,
+                "joint " + joint_name(j) + " is at " + shortest(value * unit) + unit_name + " at the current pose, outside its limits " +
+                    shortest(joint.spec.lower_limit) + " .. " + shortest(joint.spec.upper_limit) + unit_name +
+                    "; a solve moves it to the nearer limit");
+        }
+    }
+
+    // Six digits, and rounding noise about zero shown as 0.
+    static std::string shortest(double x) {
+        char text[32];
+        std::snprintf(text, sizeof text, "%.6g", std::abs(x) < 1e-9 ? 0.0 : x);
+        return text;
     }
 
     void check_geometry() {

@@ -22,6 +22,7 @@ enum class MessageCode : int {
     RedundantConstraints = 9,
     NotAssembled = 10,   // the current pose does not satisfy the joints
     FloatingGroup = 11,  // bodies joined to each other but not to the world or a fixed body
+    OutsideLimits = 12,  // a limited joint's value at the current pose lies outside its limits
 };
 
 enum class Severity : int { Info = 0, Warning = 1, Error = 2 };

@@ -136,3 +136,39 @@ TEST(Validation, JointsNoMechanismMayHoldAreRefusedWhenAdded) {
     KJ_ASSERT_OK(kj_mechanism_joint_count(m, &joints));
     EXPECT_EQ(joints, 0);
 }
+
+// A pose that puts a limited joint outside its range is reported, with the value and the limits as
+// the caller gave them; inside the range it is not.
+TEST(Validation, AJointOutsideItsLimitsAtThePoseIsReported) {
+    MechanismHandle m;
+    const int32_t crank = add_body(m, "crank", Vec3(0, 0, 0));
+    kj_joint_def def;
+    kj_joint_def_init(&def, sizeof def);
+    def.name = "pivot";
+    def.body_b = crank;
+    def.value_at_assembly = 90.0;  // the assembled pose stands for 90 deg
+    def.use_limits = 1;
+    def.lower_limit = -30.0;
+    def.upper_limit = 45.0;
+    int32_t pivot = -1;
+    KJ_ASSERT_OK(kj_mechanism_add_joint(m, &def, &pivot));
+    const kj_validation_report r = validate(m);
+    bool found = false;
+    for (int32_t i = 0; i < r.message_count; ++i) {
+        kj_message msg{};
+        KJ_ASSERT_OK(kj_mechanism_get_message(m, i, &msg));
+        if (msg.code != KJ_MESSAGE_OUTSIDE_LIMITS) continue;
+        found = true;
+        EXPECT_EQ(msg.joint, pivot);
+        EXPECT_EQ(msg.severity, KJ_SEVERITY_WARNING);
+        EXPECT_STREQ(msg.text,
+                     "joint 'pivot' is at 90 deg at the current pose, outside its limits -30 .. 45 deg; a solve moves it to "
+                     "the nearer limit");
+    }
+    EXPECT_TRUE(found);
+    // Driven to the middle of its range and solved, it is inside and the warning is gone.
+    KJ_ASSERT_OK(kj_joint_set_drive(m, pivot, 10.0));
+    EXPECT_TRUE(solve(m).converged);
+    EXPECT_FALSE(has_message(m, KJ_MESSAGE_OUTSIDE_LIMITS));
+    EXPECT_NEAR(joint_value(m, pivot), 10.0, 1e-9);
+}

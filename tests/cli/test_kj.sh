@@ -56,7 +56,9 @@ expect_exit 2 "$kj" validate "$examples/fourbar.json" --keyframe home
 sweep_model "$models/drake/legacy_loop_joint/FourBar.urdf" joint_0=17:150:5
 if "$kj" validate "$models/drake/four_bar/four_bar.sdf" >/dev/null 2>&1; then
   sweep_model "$models/drake/four_bar/four_bar.sdf" joint_WA=0:0:1 || true  # open loop at zero: validate and convert only
-  "$kj" validate "$models/example_robot_data/cassie_description/cassie_v2.sdf" >/dev/null
+  "$kj" validate "$models/example_robot_data/cassie_description/cassie_v2.sdf" >"$work/cassie_v2.txt"
+  # The file's zero pose puts its four tarsus and foot joints outside their limits: said, not silent.
+  test "$(grep -c "outside its limits -140.002 .. -35.002 deg" "$work/cassie_v2.txt")" -eq 4
 fi
 "$kj" validate "$models/drake/legacy_loop_joint/Strandbeest.urdf" >/dev/null
 # The Strandbeest is open at zero: the first solve fails, kj assembles it on the branch inside the
