@@ -64,6 +64,10 @@ fi
 # The Strandbeest is open at zero: the first solve fails, kj assembles it on the branch inside the
 # limits and walks two crank turns (the file's 12-digit pi allows 1e-8 mm, not 1e-10). Every step
 # converges and each full turn brings every joint back, so it stayed on one branch.
+# At the default tolerance the message says why it does not converge, and what to pass.
+expect_exit 4 "$kj" sweep "$models/drake/legacy_loop_joint/Strandbeest.urdf" --drive joint_crossbar_crank=0:6:3 --csv
+grep -q "closed every group, but not within the tolerance: 12 of 12 groups closed" "$work/err"
+grep -Eq "the file's loops close only to [0-9.]+e-10 mm, above the tolerance of 1e-10 mm: .*; --tolerance 1e-09 accepts it" "$work/err"
 "$kj" sweep "$models/drake/legacy_loop_joint/Strandbeest.urdf" --drive joint_crossbar_crank=0:720:3 --tolerance 1e-8 --csv \
   >"$work/strandbeest.csv" 2>"$work/strandbeest.err"
 grep -q "assembly closed the loops: 12 of 12 groups" "$work/strandbeest.err"

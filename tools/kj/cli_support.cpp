@@ -107,8 +107,21 @@ namespace {
 void assemble(kj_mechanism_id m) {
     kj_assembly_report a;
     check(kj_mechanism_assemble(m, &a), "assemble");
+    const bool near_miss = !a.closed && a.open_group_count == 0;  // every group closed, the tolerance not met
     std::fprintf(stderr, "kj: assembly %s: %d of %d groups closed, %d starts, loop error %.3e mm\n",
-                 a.closed ? "closed the loops" : "incomplete", a.group_count - a.open_group_count, a.group_count, a.starts, a.residual_mm);
+                 a.closed    ? "closed the loops"
+                 : near_miss ? "closed every group, but not within the tolerance"
+                             : "incomplete",
+                 a.group_count - a.open_group_count, a.group_count, a.starts, a.residual_mm);
+    kj_solver_settings settings;
+    check(kj_mechanism_get_solver_settings(m, &settings), "settings");
+    if (near_miss && a.residual_mm > settings.tolerance_mm && a.residual_mm < 1e-3) {
+        // The geometry itself closes no tighter: rounded constants in the file (a 12-digit pi) leave this much.
+        std::fprintf(stderr,
+                     "kj: the file's loops close only to %.1e mm, above the tolerance of %.0e mm: its numbers are likely rounded "
+                     "(a 12-digit pi leaves about this much); --tolerance %.0e accepts it\n",
+                     a.residual_mm, settings.tolerance_mm, std::pow(10.0, std::ceil(std::log10(a.residual_mm))));
+    }
 }
 
 // Unmet drives on a closed chain: when there are more than the mechanism can take, validation names them.
