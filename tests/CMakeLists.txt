@@ -57,6 +57,29 @@ add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/abi_layout.txt
   COMMAND kj_print_layout > ${CMAKE_CURRENT_BINARY_DIR}/abi_layout.txt DEPENDS kj_print_layout)
 add_custom_target(kj_abi_layout ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/abi_layout.txt)
 
+# The README's first C program, compiled from the README's own text, and built against an installed
+# copy of the library with pkg-config and with find_package (tests/install/).
+file(READ ${PROJECT_SOURCE_DIR}/README.md KJ_README)
+string(REGEX MATCH "## A first mechanism \\(C\\).*```c\n(.*)\n```\n\nIt prints `([^`]*)`" KJ_README_MATCH "${KJ_README}")
+if(NOT KJ_README_MATCH)
+  message(FATAL_ERROR "README.md: the first C program or the line it prints was not found")
+endif()
+set(KJ_README_PROGRAM "${CMAKE_MATCH_1}")
+set(KJ_README_OUTPUT "${CMAKE_MATCH_2}")
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/readme_first.c "${KJ_README_PROGRAM}\n")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/README.md)
+add_executable(kj_readme_first ${CMAKE_CURRENT_BINARY_DIR}/readme_first.c)
+target_link_libraries(kj_readme_first PRIVATE kinematic_joints)
+set_target_properties(kj_readme_first PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON)
+target_compile_options(kj_readme_first PRIVATE -Wall -Werror)
+add_test(NAME readme_first_program COMMAND bash -c "out=$($0) && [ \"$out\" = \"$1\" ] || { echo \"printed: $out\"; exit 1; }"
+  $<TARGET_FILE:kj_readme_first> "${KJ_README_OUTPUT}")
+if(NOT KJ_SANITIZE AND NOT KJ_SANITIZE_THREAD)
+  add_test(NAME readme_first_program_installed
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/readme_first.c
+      "${KJ_README_OUTPUT}")
+endif()
+
 # Bindings, against the real shared library. Not in sanitizer builds: the interpreters are not instrumented.
 if(NOT KJ_SANITIZE)
   find_program(KJ_DEBIAN_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
@@ -64,6 +87,11 @@ if(NOT KJ_SANITIZE)
     add_test(NAME python_binding COMMAND ${KJ_DEBIAN_PYTHON} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/bindings/python/tests)
     set_tests_properties(python_binding PROPERTIES ENVIRONMENT
       "KINEMATIC_JOINTS_LIBRARY=$<TARGET_FILE:kinematic_joints>;KJ_LAYOUT_FILE=${CMAKE_CURRENT_BINARY_DIR}/abi_layout.txt;MPLBACKEND=Agg")
+    # The first example in Python; it prints what the C program does.
+    add_test(NAME first_example_python COMMAND bash -c "out=$($0 $1) && [ \"$out\" = \"$2\" ] || { echo \"printed: $out\"; exit 1; }"
+      ${KJ_DEBIAN_PYTHON} ${PROJECT_SOURCE_DIR}/examples/python/first.py "${KJ_README_OUTPUT}")
+    set_tests_properties(first_example_python PROPERTIES ENVIRONMENT
+      "KINEMATIC_JOINTS_LIBRARY=$<TARGET_FILE:kinematic_joints>;PYTHONPATH=${PROJECT_SOURCE_DIR}/bindings/python")
   endif()
 endif()
 
@@ -83,6 +111,16 @@ if(NOT KJ_SANITIZE)
     add_custom_target(kj_csharp ALL DEPENDS ${KJ_CSHARP_DIR}/KinematicJointsTests.exe)
     add_test(NAME csharp_binding COMMAND ${KJ_MONO} ${KJ_CSHARP_DIR}/KinematicJointsTests.exe ${CMAKE_CURRENT_BINARY_DIR}/abi_layout.txt)
     set_tests_properties(csharp_binding PROPERTIES ENVIRONMENT
+      "LD_LIBRARY_PATH=$<TARGET_FILE_DIR:kinematic_joints>;MONO_PATH=${KJ_CSHARP_DIR}")
+    # The first example in C#, compiled and run as the README says; it prints what the C program does.
+    add_custom_command(OUTPUT ${KJ_CSHARP_DIR}/First.exe
+      COMMAND ${KJ_MCS} -langversion:7 -warnaserror -nologo -r:${KJ_CSHARP_DIR}/KinematicJoints.dll -out:${KJ_CSHARP_DIR}/First.exe
+              ${PROJECT_SOURCE_DIR}/examples/csharp/First.cs
+      DEPENDS ${KJ_CSHARP_DIR}/KinematicJoints.dll ${PROJECT_SOURCE_DIR}/examples/csharp/First.cs)
+    add_custom_target(kj_csharp_first ALL DEPENDS ${KJ_CSHARP_DIR}/First.exe)
+    add_test(NAME first_example_csharp COMMAND bash -c "out=$($0 $1) && [ \"$out\" = \"$2\" ] || { echo \"printed: $out\"; exit 1; }"
+      ${KJ_MONO} ${KJ_CSHARP_DIR}/First.exe "${KJ_README_OUTPUT}")
+    set_tests_properties(first_example_csharp PROPERTIES ENVIRONMENT
       "LD_LIBRARY_PATH=$<TARGET_FILE_DIR:kinematic_joints>;MONO_PATH=${KJ_CSHARP_DIR}")
   endif()
 endif()
@@ -143,29 +181,6 @@ gtest_discover_tests(kj_capi_tests DISCOVERY_TIMEOUT 60)
 
 # Fuzz targets: the kept corpus and every input that once failed, replayed (tests/fuzz, scripts/fuzz.sh).
 add_subdirectory(fuzz)
-
-# The README's first C program, compiled from the README's own text, and built against an installed
-# copy of the library with pkg-config and with find_package (tests/install/).
-file(READ ${PROJECT_SOURCE_DIR}/README.md KJ_README)
-string(REGEX MATCH "## A first mechanism \\(C\\).*```c\n(.*)\n```\n\nIt prints `([^`]*)`" KJ_README_MATCH "${KJ_README}")
-if(NOT KJ_README_MATCH)
-  message(FATAL_ERROR "README.md: the first C program or the line it prints was not found")
-endif()
-set(KJ_README_PROGRAM "${CMAKE_MATCH_1}")
-set(KJ_README_OUTPUT "${CMAKE_MATCH_2}")
-file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/readme_first.c "${KJ_README_PROGRAM}\n")
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/README.md)
-add_executable(kj_readme_first ${CMAKE_CURRENT_BINARY_DIR}/readme_first.c)
-target_link_libraries(kj_readme_first PRIVATE kinematic_joints)
-set_target_properties(kj_readme_first PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON)
-target_compile_options(kj_readme_first PRIVATE -Wall -Werror)
-add_test(NAME readme_first_program COMMAND bash -c "out=$($0) && [ \"$out\" = \"$1\" ] || { echo \"printed: $out\"; exit 1; }"
-  $<TARGET_FILE:kj_readme_first> "${KJ_README_OUTPUT}")
-if(NOT KJ_SANITIZE AND NOT KJ_SANITIZE_THREAD)
-  add_test(NAME readme_first_program_installed
-    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/readme_first.c
-      "${KJ_README_OUTPUT}")
-endif()
 
 # The tree stays in the repository's style (.clang-format); needs git and clang-format.
 find_program(KJ_CLANG_FORMAT NAMES clang-format-14 clang-format)

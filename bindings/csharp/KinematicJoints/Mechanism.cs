@@ -238,6 +238,9 @@ namespace KinematicJoints
         }
 
         // ---- solving and state
+        // "converged", "unreachable", "singular", "failed" or "no solve" for SolveReport.Termination.
+        public static string TerminationName(int termination) { return Marshal.PtrToStringAnsi(Native.kj_termination_string(termination)); }
+
         public SolveReport Solve()
         {
             SolveReport report;

@@ -192,6 +192,7 @@ namespace KinematicJoints
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_version_number();
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern IntPtr kj_version_string();
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_check_abi(int headerAbiVersion);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern IntPtr kj_termination_string(int termination);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern IntPtr kj_status_string(int status);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern IntPtr kj_last_error_message();
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_create(out ulong mechanism);
