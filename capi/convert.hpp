@@ -73,6 +73,10 @@ inline kj_solve_report to_abi_report(const SolveReport& r) {
     out.reachable = r.reachable ? 1 : 0;
     out.target_count = r.target_count;
     out.target_distance_mm = r.target_distance_mm;
+    out.structural_position_mm = r.structural_position_mm;
+    out.structural_angle_deg = r.structural_angle_deg;
+    out.drive_position_mm = r.drive_position_mm;
+    out.drive_angle_deg = r.drive_angle_deg;
     return out;
 }
 

@@ -26,8 +26,9 @@ template <>
 constexpr uint32_t kFirstReleaseSize<kj_message> = 280;
 
 // The bytes to write into a caller's struct whose struct_size field says `asked`: that size when it
-// is one the struct has had in a release (today only its first), else (0, or a value an older
-// caller left unset) the first release's size.
+// is one the struct has had in a release (its first and today's: kj_solve_report grew in 0.2.0 and
+// no struct had a size in between), else (0, or a value an older caller left unset) the first
+// release's size.
 template <class T>
 constexpr uint32_t output_size(uint32_t asked) {
     static_assert(kFirstReleaseSize<T> > 0 && sizeof(T) >= kFirstReleaseSize<T>, "an output struct needs its first release's size");
@@ -36,10 +37,13 @@ constexpr uint32_t output_size(uint32_t asked) {
 
 // Writes `value` into `out` as the caller's size allows; struct_size then says how much was written.
 template <class T>
-void write_output(T* out, T value) {
-    const uint32_t size = output_size<T>(out->struct_size);
+void write_output(T* out, T value, uint32_t size) {
     value.struct_size = size;
     std::memcpy(static_cast<void*>(out), &value, size);
+}
+template <class T>
+void write_output(T* out, T value) {
+    write_output(out, value, output_size<T>(out->struct_size));
 }
 
 // Arrays of output structs (kj_solve_batch): the caller's size of the first element is the stride.

@@ -6,6 +6,7 @@ add_executable(kj_api_tests
   api/test_delta19.cpp
   api/test_mechanisms.cpp
   api/test_limits.cpp
+  api/test_residual_units.cpp
   api/test_validation.cpp
   api/test_inverse.cpp
   api/test_batch.cpp

@@ -173,6 +173,11 @@ typedef struct kj_solve_report {
     int32_t reachable;          /* with targets: all met and no active joint at a limit; else = converged */
     int32_t target_count;       /* targets tracked in this solve */
     double target_distance_mm;  /* largest remaining target error, mm */
+    /* Since 0.2.0 (struct_size 128): the residuals apart by unit, where residual_mm mixes them. */
+    double structural_position_mm; /* largest joint-constraint error in position, mm */
+    double structural_angle_deg;   /* largest joint-constraint error in orientation (axes), deg */
+    double drive_position_mm;      /* largest prismatic drive error, mm */
+    double drive_angle_deg;        /* largest revolute drive error, deg */
 } kj_solve_report;
 
 /* ---- Assembly ------------------------------------------------------------------------------ */
@@ -387,10 +392,11 @@ KJ_API kj_status kj_mechanism_save_json(kj_mechanism_id mechanism, char* buffer,
 /* ---- Batch --------------------------------------------------------------------------------- */
 /* Solves every mechanism once, across a persistent worker pool: threads = 0 uses the hardware's
    concurrency, 1 solves in the calling thread. Results are bit-identical to kj_mechanism_solve on each
-   mechanism alone, for any thread count and order. out (count reports) may be NULL. Each id at most
-   once. Engines with their own job system may instead call kj_mechanism_solve on distinct mechanisms
-   from their own threads. On failure the first failing mechanism's status and message are returned;
-   the others were still solved. */
+   mechanism alone, for any thread count and order. out (count reports) may be NULL; its first report's
+   struct_size is the array's stride: set out[0].struct_size = sizeof *out (0 or an unset value writes
+   0.1.0's 96-byte reports, packed). Each id at most once. Engines with their own job system may instead call kj_mechanism_solve on distinct
+   mechanisms from their own threads. On failure the first failing mechanism's status and message are returned; the others were still
+   solved. */
 #define KJ_MAX_BATCH_THREADS 64 /* a larger threads argument uses this many */
 KJ_API kj_status kj_solve_batch(const kj_mechanism_id* mechanisms, int32_t count, int32_t threads, kj_solve_report* out);
 /* Joins the pool's threads (an engine plugin about to be unloaded); the next batch starts them again. */

@@ -33,6 +33,7 @@ inline void direction_dot(const Vec3& n_a, const Vec3& w_b, double length_scale,
     out.residual(k) = length_scale * n_a.dot(w_b);
     out.jac_a.row(k) << 0.0, 0.0, 0.0, n_a.cross(w_b).transpose();
     out.jac_b.row(k) << 0.0, 0.0, 0.0, w_b.cross(n_a).transpose();
+    out.angular |= 1u << k;
     out.count += 1;
 }
 

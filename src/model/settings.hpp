@@ -49,6 +49,12 @@ struct SolveReport {
     bool reachable = false;
     int target_count = 0;
     double target_distance_mm = 0.0;  // largest remaining target error
+    // The residuals apart by unit: joint constraints in position and orientation, drives in length
+    // (prismatic) and angle (revolute).
+    double structural_position_mm = 0.0;
+    double structural_angle_deg = 0.0;
+    double drive_position_mm = 0.0;
+    double drive_angle_deg = 0.0;
 };
 
 }  // namespace kj

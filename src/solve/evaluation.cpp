@@ -57,6 +57,7 @@ ResidualNorms evaluate_rows(const Mechanism& m, SolverWorkspace& ws, Phase phase
         JointRows& out = ws.rows[j];
         RowBlock& block = out.block;
         block.count = 0;
+        block.angular = 0;
         block.residual.setZero();
         block.jac_a.setZero();
         block.jac_b.setZero();
@@ -85,21 +86,34 @@ ResidualNorms evaluate_rows(const Mechanism& m, SolverWorkspace& ws, Phase phase
                 block.jac_a.row(k) = value_row.jac_a;
                 block.jac_b.row(k) = value_row.jac_b;
                 out.weight(k) = out.extra == ExtraRow::Drive ? drive_weight : 1.0;
+                if (ops.value_quantity == Quantity::Angle) block.angular |= 1u << k;
             }
         }
 
         double joint_worst = 0.0;
+        double joint_misalignment_sq = 0.0;  // a joint's angular rows together: L^2 sin^2 of its tilt
         for (int k = 0; k < block.count; ++k) {
             const double r = std::abs(block.residual(k));
             const bool is_drive = k >= out.structural && out.extra == ExtraRow::Drive;
+            const bool angular = (block.angular >> k) & 1u;
             if (is_drive) {
                 norms.drive = std::max(norms.drive, r);
+                double& by_unit = angular ? norms.drive_angle : norms.drive_position;
+                by_unit = std::max(by_unit, r);
             } else {
                 norms.structural = std::max(norms.structural, r);
+                if (angular && k < out.structural) {
+                    joint_misalignment_sq += r * r;
+                } else if (angular) {
+                    norms.limit_angle = std::max(norms.limit_angle, r);
+                } else {
+                    norms.structural_position = std::max(norms.structural_position, r);
+                }
             }
             joint_worst = std::max(joint_worst, r);
             norms.cost += out.weight(k) * r * r;
         }
+        norms.structural_misalignment_sq = std::max(norms.structural_misalignment_sq, joint_misalignment_sq);
         if (joint_worst > worst) {
             worst = joint_worst;
             norms.worst_joint = static_cast<int>(j);

@@ -14,6 +14,16 @@ namespace kj {
 
 namespace {
 
+// Angular rows hold L times an angle (drive and limit rows) or L times the sine of an axis
+// misalignment (a joint's axis rows together); the report gives both in degrees.
+void fill_residuals_by_unit(const ResidualNorms& norms, double length_scale, SolveReport& report) {
+    report.structural_position_mm = norms.structural_position;
+    const double misalignment = std::asin(std::min(1.0, std::sqrt(norms.structural_misalignment_sq) / length_scale));
+    report.structural_angle_deg = std::max(misalignment, norms.limit_angle / length_scale) * kDegPerRad;
+    report.drive_position_mm = norms.drive_position;
+    report.drive_angle_deg = norms.drive_angle / length_scale * kDegPerRad;
+}
+
 constexpr double kSingularRcond = 1e-14;
 // A predicted step is kept when Newton's total correction is at most this share of the predicted motion.
 constexpr double kPredictionTrust = 0.5;
@@ -296,6 +306,7 @@ const SolveReport& solve_forward(Mechanism& m, Workspaces& workspaces) {
     report.structural_residual_mm = norms.structural;
     report.drive_residual_mm = norms.drive;
     report.residual_mm = std::max(norms.structural, norms.drive);
+    fill_residuals_by_unit(norms, ws.length_scale, report);
     report.worst_joint = norms.worst_joint;
     report.singularity_measure = std::sqrt(std::max(0.0, ws.last_tracking_rcond));
     for (const JointState& state : m.joint_states()) report.active_limit_count += state.limit_active ? 1 : 0;

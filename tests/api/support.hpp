@@ -55,6 +55,7 @@ inline double joint_value(kj_mechanism_id m, int32_t joint) {
 
 inline kj_solve_report solve(kj_mechanism_id m) {
     kj_solve_report r{};
+    r.struct_size = sizeof r;
     EXPECT_EQ(kj_mechanism_solve(m, &r), KJ_OK) << kj_last_error_message();
     return r;
 }

@@ -71,16 +71,21 @@ TEST(AbiOutputs, ABatchsStrideIsTheFirstReportsSize) {
         KJ_ASSERT_OK(kjref_build_fourbar(m, 1, &f));
     }
     const kj_mechanism_id ids[] = {a, b, c};
-    std::vector<kj_solve_report> reports(4);
-    std::memset(reports.data(), kCanary, reports.size() * sizeof(kj_solve_report));
-    reports[0].struct_size = 0;  // an older caller's zeroed array
-    KJ_ASSERT_OK(kj_solve_batch(ids, 3, 2, reports.data()));
-    for (int i = 0; i < 3; ++i) {
-        EXPECT_EQ(reports[i].struct_size, sizeof(kj_solve_report)) << i;
-        EXPECT_EQ(reports[i].converged, 1) << i;
+    // An older caller's zeroed array of first-release reports (96 bytes each), then today's.
+    for (const uint32_t asked : {0u, static_cast<uint32_t>(sizeof(kj_solve_report))}) {
+        const size_t stride = asked == 0 ? 96 : sizeof(kj_solve_report);
+        std::vector<unsigned char> buffer(4 * stride + kSlack, kCanary);
+        std::memcpy(buffer.data(), &asked, sizeof asked);
+        KJ_ASSERT_OK(kj_solve_batch(ids, 3, 2, reinterpret_cast<kj_solve_report*>(buffer.data())));
+        for (int i = 0; i < 3; ++i) {
+            kj_solve_report written{};
+            std::memcpy(&written, buffer.data() + i * stride, stride);
+            EXPECT_EQ(written.struct_size, stride) << i;
+            EXPECT_EQ(written.converged, 1) << i;
+        }
+        for (size_t k = 3 * stride; k < buffer.size(); ++k)
+            ASSERT_EQ(buffer[k], kCanary) << "written past the third report, stride " << stride;
     }
-    const auto* after = reinterpret_cast<const unsigned char*>(&reports[3]);
-    for (size_t k = 0; k < sizeof(kj_solve_report); ++k) ASSERT_EQ(after[k], kCanary) << "written past the third report";
 }
 
 }  // namespace

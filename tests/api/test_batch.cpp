@@ -51,6 +51,7 @@ TEST_P(Batch, BitIdenticalToSolvingEachAlone) {
     const int count = 24, threads = GetParam();
     DeltaFleet alone(count), batched(count);
     std::vector<kj_solve_report> reports(count);
+    reports[0].struct_size = sizeof(kj_solve_report);
     std::vector<int> order(count);
     for (int j = 0; j < count; ++j) order[j] = j;
     for (int k = 0; k < 40; ++k) {
@@ -97,6 +98,7 @@ TEST(BatchInput, ShutdownThenBatchAgain) {
     KJ_ASSERT_OK(kj_shutdown());
     fleet.drive(10);
     std::vector<kj_solve_report> reports(4);
+    reports[0].struct_size = sizeof(kj_solve_report);
     KJ_ASSERT_OK(kj_solve_batch(fleet.ids.data(), 4, 4, reports.data()));
     for (const kj_solve_report& r : reports) EXPECT_TRUE(r.converged);
 }

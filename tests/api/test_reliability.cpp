@@ -309,6 +309,7 @@ TEST(Reliability, BatchThreadsAreCappedAtTheDocumentedMaximum) {
         ids.push_back(fleet.back()->m);
     }
     std::vector<kj_solve_report> reports(ids.size());
+    reports[0].struct_size = sizeof(kj_solve_report);
     KJ_ASSERT_OK(kj_solve_batch(ids.data(), static_cast<int32_t>(ids.size()), 30000, reports.data()));
     EXPECT_LE(thread_count() - before, KJ_MAX_BATCH_THREADS);
     for (const kj_solve_report& r : reports) EXPECT_TRUE(r.converged);

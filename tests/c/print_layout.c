@@ -72,6 +72,10 @@ int main(void) {
     FIELD(kj_solve_report, reachable);
     FIELD(kj_solve_report, target_count);
     FIELD(kj_solve_report, target_distance_mm);
+    FIELD(kj_solve_report, structural_position_mm);
+    FIELD(kj_solve_report, structural_angle_deg);
+    FIELD(kj_solve_report, drive_position_mm);
+    FIELD(kj_solve_report, drive_angle_deg);
     SIZE(kj_assembly_report);
     FIELD(kj_assembly_report, struct_size);
     FIELD(kj_assembly_report, closed);

@@ -29,8 +29,11 @@ STATIC_ASSERT(sizeof(kj_solver_settings) == 64, settings_size);
 STATIC_ASSERT(offsetof(kj_solver_settings, damping) == 16, settings_damping);
 STATIC_ASSERT(offsetof(kj_solver_settings, use_dense_backend) == 56, settings_dense);
 STATIC_ASSERT(offsetof(kj_solver_settings, linear_backend) == 60, settings_backend);
-STATIC_ASSERT(sizeof(kj_solve_report) == 96, report_size);
+/* kj_solve_report was 96 bytes in 0.1.0 and grew by appended fields (the residuals by unit). */
+STATIC_ASSERT(sizeof(kj_solve_report) == 128, report_size);
 STATIC_ASSERT(offsetof(kj_solve_report, target_distance_mm) == 88, report_target_distance);
+STATIC_ASSERT(offsetof(kj_solve_report, structural_position_mm) == 96, report_structural_position);
+STATIC_ASSERT(offsetof(kj_solve_report, drive_angle_deg) == 120, report_drive_angle);
 STATIC_ASSERT(offsetof(kj_solve_report, residual_mm) == 40, report_residual);
 STATIC_ASSERT(sizeof(kj_assembly_report) == 40, assembly_report_size);
 STATIC_ASSERT(offsetof(kj_assembly_report, residual_mm) == 32, assembly_report_residual);
@@ -98,9 +101,11 @@ static void test_reference_mechanisms_build_and_solve(void) {
                 CHECK(kjref_build_scissor(m, 10, &scissor) == KJ_OK);
                 break;
         }
+        report.struct_size = sizeof report;
         CHECK(kj_mechanism_solve(m, &report) == KJ_OK);
         CHECK(report.converged == 1);
         CHECK(report.struct_size == sizeof report);
+        CHECK(report.structural_position_mm < 1e-9 && report.structural_angle_deg < 1e-9);
         CHECK(report.residual_mm < 1e-9);
         {
             /* Assembling an assembled mechanism keeps it where it is: one start, closed. */

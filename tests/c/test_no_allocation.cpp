@@ -109,6 +109,7 @@ int main() {
 
     allocations = 0;
     kj_solve_report reports[8];
+    reports[0].struct_size = sizeof reports[0];
     for (int k = 50; k < 150; ++k) {
         for (int j = 0; j < 8; ++j) drive_forward(fleet[j], dfleet[j], k);
         kj_solve_batch(fleet, 8, 2, reports);

@@ -75,7 +75,7 @@ grep -q "assembly closed the loops: 12 of 12 groups" "$work/strandbeest.err"
 import csv, math, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
 assert len(rows) == 241 and all(r["converged"] == "1" for r in rows), [r["step"] for r in rows if r["converged"] != "1"]
-names = [k for k in rows[0] if k not in ("step", "drive", "clamped_to", "converged", "residual_mm", "iterations")]
+names = [k for k in rows[0] if k not in ("step", "drive", "clamped_to", "converged", "iterations") and "_error_" not in k]
 for turn in (120, 240):
     for n in names:
         gap = math.remainder(float(rows[turn][n]) - float(rows[0][n]), 360.0)
@@ -93,6 +93,10 @@ expect_exit 2 "$kj" solve "$examples/fourbar.json" --drive no_such_joint=3
 expect_exit 2 "$kj" sweep "$examples/fourbar.json" --drive ground_crank=1:2:0
 # The gripper pushed past its toggle (z = 0 at most 50 below the start): closest pose, exit 4.
 expect_exit 4 "$kj" solve "$examples/gripper.json" --drive plunger_slide=90
+# Residuals in their own units: the four-bar's rocker driven past its folded extreme (146.44 deg by
+# the law of cosines) misses by degrees while its joints hold; no angle is printed as millimetres.
+expect_exit 4 "$kj" solve "$examples/fourbar.json" --undrive ground_crank --drive rocker_ground=160
+grep -Eq "^unreachable: largest errors: joints [0-9.e-]+ mm, [0-9.e-]+ deg; drives 0 mm, 13.6 deg;" "$work/out"
 # convert writes JSON only, and drops nothing silently: the 2F-85's coupling is named, and only
 # --lossy writes the file without it.
 expect_exit 2 "$kj" convert "$examples/fourbar.json" "$work/fourbar.urdf"

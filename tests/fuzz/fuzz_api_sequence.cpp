@@ -461,6 +461,7 @@ private:
             ids[static_cast<size_t>(i)] = choice < 230 || dead_.empty() ? pick_live() : dead_.front();
         }
         std::array<kj_solve_report, 6> reports{};
+        reports[0].struct_size = count % 2 == 0 ? 0u : static_cast<uint32_t>(sizeof(kj_solve_report));  // either stride
         const int32_t threads = static_cast<int32_t>(in_.small(4)) - (in_.byte() == 0 ? 100 : 0);
         const kj_status s = kj_solve_batch(ids.data(), count, threads, in_.byte() == 0 ? nullptr : reports.data());
         snapshots_.clear();

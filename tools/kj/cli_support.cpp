@@ -85,13 +85,33 @@ std::vector<std::string> joint_names(kj_mechanism_id m) {
 }
 
 std::string report_json(const kj_solve_report& r) {
-    char text[512];
+    char text[768];
     std::snprintf(text, sizeof text,
-                  "{\"converged\": %s, \"termination\": \"%s\", \"residual_mm\": %.6e, \"iterations\": %d, \"factorizations\": %d, "
-                  "\"substeps\": %d, \"active_limits\": %d, \"clamped_drives\": %d, \"solve_time_ms\": %.6f}",
-                  r.converged ? "true" : "false", kj_termination_string(r.termination), r.residual_mm, r.iterations, r.factorizations,
-                  r.substeps, r.active_limit_count, r.clamped_drive_count, r.solve_time_ms);
+                  "{\"converged\": %s, \"termination\": \"%s\", \"joint_error_mm\": %.6e, \"joint_error_deg\": %.6e, "
+                  "\"drive_error_mm\": %.6e, \"drive_error_deg\": %.6e, \"residual_mm\": %.6e, \"iterations\": %d, "
+                  "\"factorizations\": %d, \"substeps\": %d, \"active_limits\": %d, \"clamped_drives\": %d, \"solve_time_ms\": %.6f}",
+                  r.converged ? "true" : "false", kj_termination_string(r.termination), r.structural_position_mm, r.structural_angle_deg,
+                  r.drive_position_mm, r.drive_angle_deg, r.residual_mm, r.iterations, r.factorizations, r.substeps, r.active_limit_count,
+                  r.clamped_drive_count, r.solve_time_ms);
     return text;
+}
+
+std::string residuals_text(const kj_solve_report& r) {
+    char text[256];
+    std::snprintf(text, sizeof text, "largest errors: joints %.3g mm, %.3g deg; drives %.3g mm, %.3g deg", r.structural_position_mm,
+                  r.structural_angle_deg, r.drive_position_mm, r.drive_angle_deg);
+    return text;
+}
+
+void clear_drives(kj_mechanism_id m, const std::vector<std::string>& names) {
+    for (const std::string& name : names) check(kj_joint_clear_drive(m, joint_named(m, name)), "--undrive " + name);
+}
+
+kj_solve_report solve(kj_mechanism_id m) {
+    kj_solve_report report{};
+    report.struct_size = sizeof report;
+    check(kj_mechanism_solve(m, &report), "solve");
+    return report;
 }
 
 void apply_tolerance(kj_mechanism_id m, const StartOptions& start) {
@@ -140,23 +160,21 @@ void say_conflicting_drives(kj_mechanism_id m) {
 // The first solve. A file whose pose does not close (an imported tree with open loop joints) cannot
 // be solved from where it is: then it is assembled, its branch chosen by the limits, and solved again.
 kj_solve_report first_solve(kj_mechanism_id m, const StartOptions& start) {
-    kj_solve_report report;
     if (start.assemble) {
         assemble(m);
-        check(kj_mechanism_solve(m, &report), "solve");
-        return report;
+        return solve(m);
     }
-    check(kj_mechanism_solve(m, &report), "solve");
+    const kj_solve_report report = solve(m);
     // Assembly closes a chain; it cannot meet drives that a closed chain cannot meet.
     if (report.converged || report.termination != KJ_TERMINATION_FAILED) {
         if (!report.converged) say_conflicting_drives(m);
         return report;
     }
-    std::fprintf(stderr, "kj: the first solve did not close the chain from the file's pose (residual %.3e mm); assembling\n",
-                 report.residual_mm);
+    std::fprintf(stderr,
+                 "kj: the first solve did not close the chain from the file's pose (joints off by %.3g mm and %.3g deg); assembling\n",
+                 report.structural_position_mm, report.structural_angle_deg);
     assemble(m);
-    check(kj_mechanism_solve(m, &report), "solve");
-    return report;
+    return solve(m);
 }
 
 }  // namespace kjcli

@@ -24,6 +24,12 @@ int32_t count_of(kj_mechanism_id m, bool joints);
 // A drive beyond the limits is never shown as met: "driven, clamped to 75 (asked 90)".
 std::string clamp_note(const kj_joint_state& s);
 std::string report_json(const kj_solve_report& r);
+// "largest errors: joints 1.1e-14 mm, 0 deg; drives 0 mm, 13 deg": each residual in its own unit.
+std::string residuals_text(const kj_solve_report& r);
+// --undrive: each named joint's drive cleared.
+void clear_drives(kj_mechanism_id m, const std::vector<std::string>& names);
+// One solve, its report at today's size.
+kj_solve_report solve(kj_mechanism_id m);
 void apply_tolerance(kj_mechanism_id m, const StartOptions& start);
 // The first solve. A file whose pose does not close (an imported tree with open loop joints) cannot
 // be solved from where it is: then it is assembled, its branch chosen by the limits, and solved again.

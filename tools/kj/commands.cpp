@@ -91,11 +91,12 @@ int validate(const std::string& path, const std::string& keyframe, bool json) {
     return r.error_count > 0 ? kBadFile : kOk;
 }
 
-int solve(const std::string& path, const std::string& keyframe, const std::vector<std::string>& drives, const StartOptions& start,
-          bool json) {
+int solve(const std::string& path, const std::string& keyframe, const std::vector<std::string>& drives,
+          const std::vector<std::string>& undrive, const StartOptions& start, bool json) {
     LoadedMechanism loaded(path, keyframe);
     const kj_mechanism_id m = loaded.id();
     apply_tolerance(m, start);
+    clear_drives(m, undrive);
     for (const std::string& d : drives) {
         const size_t eq = d.find('=');
         if (eq == std::string::npos) throw Failure(kUsage, "--drive " + d + ": expected NAME=VALUE");
@@ -140,9 +141,8 @@ int solve(const std::string& path, const std::string& keyframe, const std::vecto
     if (json) {
         std::printf("]}\n");
     } else {
-        std::printf("\n%s: residual %.3e mm, %d iterations, %d factorizations, %d sub-steps, %.3f ms\n",
-                    kj_termination_string(report.termination), report.residual_mm, report.iterations, report.factorizations,
-                    report.substeps, report.solve_time_ms);
+        std::printf("\n%s: %s; %d iterations, %d factorizations, %d sub-steps, %.3f ms\n", kj_termination_string(report.termination),
+                    residuals_text(report).c_str(), report.iterations, report.factorizations, report.substeps, report.solve_time_ms);
     }
     return report.converged ? kOk : kNotConverged;
 }

@@ -14,9 +14,9 @@ struct StartOptions {
 
 // keyframe: for MJCF files, the <key> to start from ("" for the model's initial configuration).
 int validate(const std::string& path, const std::string& keyframe, bool json);
-// drives: NAME=VALUE (deg or mm)
-int solve(const std::string& path, const std::string& keyframe, const std::vector<std::string>& drives, const StartOptions& start,
-          bool json);
+// drives: NAME=VALUE (deg or mm); undrive: joints whose file drive is cleared first.
+int solve(const std::string& path, const std::string& keyframe, const std::vector<std::string>& drives,
+          const std::vector<std::string>& undrive, const StartOptions& start, bool json);
 // What a sweep prints for each step.
 struct SweepOutput {
     std::string format = "table";  // "table", "csv", "json" (JSON Lines: one object per step) or "document" (one JSON document)

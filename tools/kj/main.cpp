@@ -74,12 +74,14 @@ int main(int argc, char** argv) {
     CLI::App* solve = app.add_subcommand("solve", "Set drives, solve once, print poses, joint values and the report");
     solve->add_option("FILE", file, kFileHelp)->required();
     solve->add_option("--drive", drives, "NAME=VALUE, degrees or mm; repeatable");
+    std::vector<std::string> undrive;
+    solve->add_option("--undrive", undrive, "NAME: clear the drive the file sets on this joint; repeatable");
     solve->add_flag("--json", json, "one JSON object instead of tables");
     solve->add_option("--keyframe", keyframe, "MJCF: start from this <key>");
     start_options(solve);
 
     CLI::App* sweep = app.add_subcommand("sweep", "Drive joints along FROM:TO:STEP together, solving every step");
-    std::vector<std::string> sweep_drives, undrive;
+    std::vector<std::string> sweep_drives;
     bool json_document = false;
     kjcli::SweepOutput what;
     sweep->add_option("FILE", file, kFileHelp)->required();
@@ -119,7 +121,7 @@ int main(int argc, char** argv) {
     }
     try {
         if (*validate) return kjcli::validate(file, keyframe, json);
-        if (*solve) return kjcli::solve(file, keyframe, drives, start, json);
+        if (*solve) return kjcli::solve(file, keyframe, drives, undrive, start, json);
         if (*sweep) {
             what.format = csv ? "csv" : json ? "json" : json_document ? "document" : "table";
             what.joints = what.joints || what.format != "table";

@@ -75,7 +75,7 @@ void print_header(kj_mechanism_id m, const std::vector<SweptDrive>& drives, cons
         for (const SweptDrive& d : drives) {
             if (d.ranged) std::printf(",%s", &d == &drives.front() || drives.size() == 1 ? "drive" : ("drive:" + d.name).c_str());
         }
-        std::printf(",clamped_to,converged,residual_mm,iterations");
+        std::printf(",clamped_to,converged,joint_error_mm,joint_error_deg,drive_error_mm,drive_error_deg,iterations");
         if (what.joints) {
             for (int32_t j = 0; j < joints; ++j) std::printf(",%s", name_of(m, j, true).c_str());
         }
@@ -87,7 +87,8 @@ void print_header(kj_mechanism_id m, const std::vector<SweptDrive>& drives, cons
         }
         std::printf("\n");
     } else if (what.format == "table") {
-        std::printf("%8s %14s %12s %14s %6s\n", "step", "drive", "result", "residual_mm", "iters");
+        std::printf("%8s %14s %12s %10s %10s %10s %10s %6s\n", "step", "drive", "result", "joints_mm", "joints_deg", "drive_mm",
+                    "drive_deg", "iters");
     } else if (what.format == "document") {
         std::printf("{\"steps\": [\n");
     }
@@ -103,7 +104,8 @@ void print_step(kj_mechanism_id m, const std::vector<SweptDrive>& drives, const 
         for (const SweptDrive& d : drives) {
             if (d.ranged) std::printf(",%.17g", d.at(k));
         }
-        std::printf(",%s,%d,%.6e,%d", clamp_list.c_str(), r.converged, r.residual_mm, r.iterations);
+        std::printf(",%s,%d,%.6e,%.6e,%.6e,%.6e,%d", clamp_list.c_str(), r.converged, r.structural_position_mm, r.structural_angle_deg,
+                    r.drive_position_mm, r.drive_angle_deg, r.iterations);
         if (what.joints) {
             for (double v : out.joint_values) std::printf(",%.17g", v);
         }
@@ -117,8 +119,9 @@ void print_step(kj_mechanism_id m, const std::vector<SweptDrive>& drives, const 
         return;
     }
     if (what.format == "table") {
-        std::printf("%8ld %14.6f %12s %14.3e %6d%s\n", k, drives.front().at(k), kj_termination_string(r.termination), r.residual_mm,
-                    r.iterations, out.clamps.empty() ? "" : ("  clamped: " + clamp_list).c_str());
+        std::printf("%8ld %14.6f %12s %10.2e %10.2e %10.2e %10.2e %6d%s\n", k, drives.front().at(k), kj_termination_string(r.termination),
+                    r.structural_position_mm, r.structural_angle_deg, r.drive_position_mm, r.drive_angle_deg, r.iterations,
+                    out.clamps.empty() ? "" : ("  clamped: " + clamp_list).c_str());
         if (what.joints) {
             for (int32_t j = 0; j < joints; ++j) std::printf("%10s %-24s %.9f\n", "", name_of(m, j, true).c_str(), out.joint_values[j]);
         }
@@ -170,7 +173,7 @@ int sweep(const std::string& path, const std::string& keyframe, const std::vecto
     LoadedMechanism loaded(path, keyframe);
     const kj_mechanism_id m = loaded.id();
     apply_tolerance(m, start);
-    for (const std::string& name : undrive) check(kj_joint_clear_drive(m, joint_named(m, name)), "--undrive " + name);
+    clear_drives(m, undrive);
     std::vector<SweptDrive> drives;
     for (const std::string& text : drive_texts) drives.push_back(parse_drive(m, text));
     const long steps = common_steps(drives);
@@ -189,11 +192,7 @@ int sweep(const std::string& path, const std::string& keyframe, const std::vecto
     long unconverged = 0, clamped_steps = 0;
     for (long k = 0; k < steps; ++k) {
         for (const SweptDrive& d : drives) check(kj_joint_set_drive(m, d.joint, d.at(k)), "--drive " + d.name);
-        kj_solve_report r;
-        if (k == 0)
-            r = first_solve(m, start);
-        else
-            check(kj_mechanism_solve(m, &r), "solve");
+        const kj_solve_report r = k == 0 ? first_solve(m, start) : solve(m);
         unconverged += r.converged ? 0 : 1;
         out.clamps.clear();
         for (const SweptDrive& d : drives) {

@@ -241,10 +241,12 @@ namespace KinematicJoints
         // "converged", "unreachable", "singular", "failed" or "no solve" for SolveReport.Termination.
         public static string TerminationName(int termination) { return Marshal.PtrToStringAnsi(Native.kj_termination_string(termination)); }
 
+        private static readonly uint SolveReportSize = (uint)Marshal.SizeOf(typeof(SolveReport));
+
         public SolveReport Solve()
         {
-            SolveReport report;
-            KjException.Check(Native.kj_mechanism_solve(Id, out report));
+            var report = new SolveReport { StructSize = SolveReportSize };
+            KjException.Check(Native.kj_mechanism_solve(Id, ref report));
             return report;
         }
 
@@ -261,8 +263,8 @@ namespace KinematicJoints
         {
             get
             {
-                SolveReport report;
-                KjException.Check(Native.kj_mechanism_get_solve_report(Id, out report));
+                var report = new SolveReport { StructSize = SolveReportSize };
+                KjException.Check(Native.kj_mechanism_get_solve_report(Id, ref report));
                 return report;
             }
         }
@@ -381,6 +383,7 @@ namespace KinematicJoints
                 throw new ArgumentException("ids and reports need room for every mechanism");
             }
             for (int i = 0; i < mechanisms.Count; ++i) ids[i] = mechanisms[i].Id;
+            if (reports != null && reports.Length > 0) reports[0].StructSize = SolveReportSize;  // the array's stride
             KjException.Check(Native.kj_solve_batch(ids, mechanisms.Count, threads, reports));
         }
 

@@ -80,7 +80,7 @@ namespace KinematicJoints
         [FieldOffset(60)] public int LinearBackend; // KJ_LINEAR_BACKEND_*
     }
 
-    [StructLayout(LayoutKind.Explicit, Size = 96)]
+    [StructLayout(LayoutKind.Explicit, Size = 128)]
     public struct SolveReport
     {
         [FieldOffset(0)] public uint StructSize;
@@ -101,6 +101,11 @@ namespace KinematicJoints
         [FieldOffset(80)] public int Reachable;
         [FieldOffset(84)] public int TargetCount;
         [FieldOffset(88)] public double TargetDistanceMm;
+        // The residuals apart by unit (library 0.2.0 on; StructSize says whether they were written).
+        [FieldOffset(96)] public double StructuralPositionMm;
+        [FieldOffset(104)] public double StructuralAngleDeg;
+        [FieldOffset(112)] public double DrivePositionMm;
+        [FieldOffset(120)] public double DriveAngleDeg;
         public bool IsConverged { get { return Converged != 0; } }
         public bool IsReachable { get { return Reachable != 0; } }
     }
@@ -210,8 +215,8 @@ namespace KinematicJoints
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_solver_settings_init(ref SolverSettings settings, uint size);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_set_solver_settings(ulong m, ref SolverSettings settings);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_get_solver_settings(ulong m, out SolverSettings settings);
-        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_solve(ulong m, out SolveReport report);
-        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_get_solve_report(ulong m, out SolveReport report);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_solve(ulong m, ref SolveReport report);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_get_solve_report(ulong m, ref SolveReport report);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_assemble(ulong m, out AssemblyReport report);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_body_count(ulong m, out int count);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_joint_count(ulong m, out int count);
@@ -231,7 +236,7 @@ namespace KinematicJoints
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_set_target(ulong m, int link, Vec3 localPoint, Vec3 worldTarget);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_set_target_pose(ulong m, int link, Vec3 localPoint, ref Pose worldPose);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_clear_target(ulong m, int link);
-        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_solve_batch(ulong[] mechanisms, int count, int threads, [Out] SolveReport[] reports);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_solve_batch(ulong[] mechanisms, int count, int threads, [In, Out] SolveReport[] reports);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_shutdown();
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_body_get_name(ulong m, int body, byte[] buffer, UIntPtr capacity, out UIntPtr needed);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_joint_get_name(ulong m, int joint, byte[] buffer, UIntPtr capacity, out UIntPtr needed);

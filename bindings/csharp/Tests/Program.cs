@@ -31,6 +31,7 @@ static class Program
         Run("Unity frames convert consistently", UnityFramesAreConsistent);
         Run("a fourbar built from Unity component data follows Freudenstein", UnityBuiltFourbar);
         Run("a batch is bit-identical to solving each alone", BatchMatchesSolvingAlone);
+        Run("a pinned slider misses its drive in millimetres, a pinned crank in degrees", ResidualsByUnit);
         Run("JSON round trip solves bit-identically; bad files raise with the position", JsonRoundTrip);
         Run("assembly closes a slider-crank thrown far off onto its closed form", AssemblyClosesSliderCrank);
         Console.WriteLine(passed + " passed, " + failed + " failed");
@@ -284,6 +285,31 @@ static class Program
         using (Mechanism fresh = new Mechanism()) Check(fresh.BodyCount == 0, "library usable after finalizers ran");
     }
 
+    // A body on a driven joint that a spherical joint also pins to the world cannot move: the whole
+    // drive is missed, in the drive's own unit, with the chain whole.
+    static void ResidualsByUnit()
+    {
+        foreach (int type in new[] { JointType.Prismatic, JointType.Revolute })
+        {
+            using (var m = new Mechanism())
+            {
+                BodyId body = m.AddBody("pinned", new Vec3());
+                JointId driven = m.AddJoint("driven", type, BodyId.World, body, new Vec3(), new Vec3(), new Vec3(1, 0, 0));
+                m.AddJoint("pin", JointType.Spherical, BodyId.World, body, new Vec3(0, 30, 0), new Vec3(0, 30, 0), new Vec3());
+                m.SetDrive(driven, 25);
+                SolveReport r = m.Solve();
+                double missed = 25 - m.GetValue(driven);
+                bool prismatic = type == JointType.Prismatic;
+                Check(!r.IsConverged && r.StructSize == 128, "solve report of today's size, not converged");
+                Check(missed > 24, "the pinned body stays put: " + missed);
+                Check(Math.Abs((prismatic ? r.DrivePositionMm : r.DriveAngleDeg) - missed) < 1e-9, "the miss in the drive's unit");
+                Check((prismatic ? r.DriveAngleDeg : r.DrivePositionMm) == 0, "nothing in the other unit");
+                Check(r.StructuralPositionMm < 1e-9 && r.StructuralAngleDeg < 1e-9, "the chain whole");
+                Check(m.LastReport.DrivePositionMm == r.DrivePositionMm, "LastReport carries the split too");
+            }
+        }
+    }
+
     static void BatchMatchesSolvingAlone()
     {
         var alone = new List<Delta>();
@@ -308,7 +334,7 @@ static class Program
             Mechanism.SolveBatch(list, ids, 2, reports);
             for (int j = 0; j < 5; ++j)
             {
-                Check(reports[j].IsConverged, "batched delta converged");
+                Check(reports[j].IsConverged && reports[j].StructSize == 128, "batched delta converged, reports at today's stride");
                 alone[j].M.GetBodyPoses(a);
                 batched[j].M.GetBodyPoses(b);
                 for (int p = 0; p < a.Length; ++p)

@@ -1,12 +1,18 @@
-"""kinematic-joints: exact kinematic solver for closed chains, over its C ABI (ctypes, standard library only).
+"""kinematic-joints: an exact, purely kinematic solver for closed kinematic chains, over its C ABI.
 
-The shared library is found through KINEMATIC_JOINTS_LIBRARY, then beside this package, then the
-system loader. Lengths in mm, angles in degrees, quaternions (x, y, z, w).
+Build a Mechanism (or read one with Mechanism.from_file), drive its joints, solve, and read the
+poses. Lengths in mm, angles in degrees, quaternions (x, y, z, w). Bulk results are NumPy arrays.
+
+The native library is found in this package (a wheel carries it), then where `cmake --install` put
+it, then on the system loader's path; KINEMATIC_JOINTS_LIBRARY, when set, names it instead.
 """
-from ._native import (JOINT_PRISMATIC, JOINT_REVOLUTE, JOINT_SPHERICAL, JOINT_UNIVERSAL, WORLD, KjError, lib)
-from .mechanism import AssemblyReport, BodyPose, Mechanism, SolveReport, ValidationMessage, ValidationReport, solve_batch
+from ._native import JOINT_PRISMATIC, JOINT_REVOLUTE, JOINT_SPHERICAL, JOINT_UNIVERSAL, WORLD, KjError, lib
+from .definitions import BodyDefinition, JointDefinition
+from .mechanism import JointState, Mechanism, solve_batch
+from .reports import AssemblyReport, BodyPose, SolveReport, ValidationMessage, ValidationReport
 
 __version__ = lib.kj_version_string().decode()
 
-__all__ = ["Mechanism", "KjError", "SolveReport", "AssemblyReport", "ValidationReport", "ValidationMessage", "BodyPose", "WORLD",
-           "JOINT_REVOLUTE", "JOINT_PRISMATIC", "JOINT_SPHERICAL", "JOINT_UNIVERSAL", "solve_batch", "__version__"]
+__all__ = ["Mechanism", "KjError", "SolveReport", "AssemblyReport", "ValidationReport", "ValidationMessage", "BodyPose",
+           "JointState", "BodyDefinition", "JointDefinition", "WORLD", "JOINT_REVOLUTE", "JOINT_PRISMATIC", "JOINT_SPHERICAL",
+           "JOINT_UNIVERSAL", "solve_batch", "__version__"]

@@ -12,7 +12,6 @@ WORLD = -1
 MESSAGE_TEXT_CAPACITY = 256
 
 JOINT_REVOLUTE, JOINT_PRISMATIC, JOINT_SPHERICAL, JOINT_UNIVERSAL = 0, 1, 2, 3
-TERMINATIONS = {0: "converged", 1: "unreachable", 2: "singular", 3: "failed", 4: "no solve"}
 SEVERITIES = {0: "info", 1: "warning", 2: "error"}
 
 
@@ -53,7 +52,8 @@ class SolveReport(Structure):
                 ("clamped_drive_count", c_int32), ("worst_joint", c_int32), ("_reserved", c_int32), ("residual_mm", c_double),
                 ("structural_residual_mm", c_double), ("drive_residual_mm", c_double), ("solve_time_ms", c_double),
                 ("singularity_measure", c_double), ("reachable", c_int32), ("target_count", c_int32),
-                ("target_distance_mm", c_double)]
+                ("target_distance_mm", c_double), ("structural_position_mm", c_double), ("structural_angle_deg", c_double),
+                ("drive_position_mm", c_double), ("drive_angle_deg", c_double)]
 
 
 class AssemblyReport(Structure):
@@ -138,6 +138,10 @@ _PROTOTYPES = {
     "kj_mechanism_import_mjcf": (c_int32, [c_char_p, c_size_t, c_char_p, POINTER(_id), c_char_p, c_size_t]),
     "kj_mechanism_import_urdf": (c_int32, [c_char_p, c_size_t, POINTER(_id), c_char_p, c_size_t]),
     "kj_mechanism_import_sdformat": (c_int32, [c_char_p, c_size_t, POINTER(_id), c_char_p, c_size_t]),
+    "kj_joint_type_name": (c_int32, [c_int32, POINTER(c_char_p)]),
+    "kj_mechanism_get_body_def": (c_int32, [_id, c_int32, POINTER(BodyDef)]),
+    "kj_mechanism_get_joint_def": (c_int32, [_id, c_int32, POINTER(JointDef)]),
+    "kj_termination_string": (c_char_p, [c_int32]),
 }
 
 
@@ -149,17 +153,32 @@ class KjError(RuntimeError):
         self.status = status
 
 
+_LIBRARY_FILES = ("libkinematic_joints.so.0", "libkinematic_joints.so", "libkinematic_joints.dylib", "kinematic_joints.dll")
+
+
 def _candidates():
+    """Where the library may be, in order: KINEMATIC_JOINTS_LIBRARY, inside this package (a wheel
+    carries it there), the directory `cmake --install` put it in, then the system loader's path."""
     env = os.environ.get("KINEMATIC_JOINTS_LIBRARY")
     if env:
         yield env
     here = os.path.dirname(os.path.abspath(__file__))
-    for name in ("libkinematic_joints.so", "libkinematic_joints.so.0", "libkinematic_joints.dylib", "kinematic_joints.dll"):
-        path = os.path.join(here, name)
-        if os.path.exists(path):
-            yield path
+    directories = [here]
+    try:
+        from ._install_location import LIBRARY_DIRECTORY  # written by cmake --install
+
+        directories.append(os.path.normpath(os.path.join(here, LIBRARY_DIRECTORY)))
+    except ImportError:
+        pass
+    for directory in directories:
+        for name in _LIBRARY_FILES:
+            path = os.path.join(directory, name)
+            if os.path.exists(path):
+                yield path
     found = ctypes.util.find_library("kinematic_joints")
-    yield found or "libkinematic_joints.so.0"
+    if found:
+        yield found
+    yield "libkinematic_joints.so.0"
 
 
 def _load():
@@ -168,7 +187,7 @@ def _load():
         try:
             lib = ctypes.CDLL(candidate)
         except OSError as error:
-            errors.append(f"{candidate}: {error}")
+            errors.append(str(error))
             continue
         for name, (restype, argtypes) in _PROTOTYPES.items():
             function = getattr(lib, name)
@@ -177,7 +196,9 @@ def _load():
         if lib.kj_check_abi(ABI_VERSION) != OK:
             raise ImportError(f"{candidate}: {lib.kj_last_error_message().decode()}")
         return lib
-    raise ImportError("kinematic-joints library not found; set KINEMATIC_JOINTS_LIBRARY. Tried: " + "; ".join(errors))
+    raise ImportError("kinematic_joints: the native library (libkinematic_joints) is neither inside the package nor "
+                      "installed: install the wheel the build makes (cmake --build BUILD --target python_wheel), or "
+                      "cmake --install the library, or set KINEMATIC_JOINTS_LIBRARY to its path. Tried: " + "; ".join(errors))
 
 
 lib = _load()

@@ -1,11 +1,15 @@
-"""The Pythonic face of the C API: a Mechanism owns its id; failed calls raise KjError."""
+"""The Pythonic face of the C API: a Mechanism owns its id; a failed call raises KjError."""
 import ctypes
 import os
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import List, Optional, Sequence, Tuple
+
+import numpy
 
 from . import _native as n
 from ._native import check, lib
+from .definitions import BodyDefinition, JointDefinition
+from .reports import AssemblyReport, BodyPose, SolveReport, ValidationMessage, ValidationReport, native_solve_report
 
 Vector = Sequence[float]
 
@@ -13,6 +17,10 @@ Vector = Sequence[float]
 def _vec3(v: Vector) -> n.Vec3:
     x, y, z = (float(c) for c in v)
     return n.Vec3(x, y, z)
+
+
+def _tuple3(v: n.Vec3) -> Tuple[float, float, float]:
+    return (v.x, v.y, v.z)
 
 
 def _pose(position: Vector, rotation: Sequence[float] = (0.0, 0.0, 0.0, 1.0)) -> n.Pose:
@@ -24,84 +32,43 @@ def _encode(name: Optional[str]):
     return None if name is None else name.encode("utf-8")
 
 
-@dataclass
-class BodyPose:
-    position: Tuple[float, float, float]  # mm
-    rotation: Tuple[float, float, float, float]  # quaternion x, y, z, w
+def _decode(text: Optional[bytes]) -> str:
+    return "" if text is None else text.decode("utf-8", "replace")
 
 
 @dataclass
-class SolveReport:
-    converged: bool
-    termination: str
-    iterations: int
-    factorizations: int
-    substeps: int
-    active_limit_count: int
-    clamped_drive_count: int
-    worst_joint: int
-    residual_mm: float
-    structural_residual_mm: float
-    drive_residual_mm: float
-    solve_time_ms: float
-    singularity_measure: float
-    reachable: bool
-    target_count: int
-    target_distance_mm: float
+class JointState:
+    """A joint's state after the last solve (kj_joint_state)."""
 
-    @classmethod
-    def from_native(cls, r: n.SolveReport) -> "SolveReport":
-        return cls(bool(r.converged), n.TERMINATIONS.get(r.termination, str(r.termination)), r.iterations, r.factorizations,
-                   r.substeps, r.active_limit_count, r.clamped_drive_count, r.worst_joint, r.residual_mm,
-                   r.structural_residual_mm, r.drive_residual_mm, r.solve_time_ms, r.singularity_measure, bool(r.reachable),
-                   r.target_count, r.target_distance_mm)
-
-
-@dataclass
-class AssemblyReport:
-    closed: bool
-    group_count: int
-    open_group_count: int
-    starts: int
-    iterations: int
-    unsearched_group_count: int
-    residual_mm: float
-
-    @classmethod
-    def from_native(cls, r: n.AssemblyReport) -> "AssemblyReport":
-        return cls(bool(r.closed), r.group_count, r.open_group_count, r.starts, r.iterations, r.unsearched_group_count,
-                   r.residual_mm)
-
-
-@dataclass
-class ValidationMessage:
-    code: int
-    severity: str
-    body: int
-    joint: int
-    text: str
-
-
-@dataclass
-class ValidationReport:
-    body_count: int
-    moving_body_count: int
-    joint_count: int
-    drive_count: int
-    loop_count: int
-    grubler_dof: int
-    mobility: int
-    redundant_constraints: int
-    undriven_dof: int
-    error_count: int
-    warning_count: int
-    messages: List[ValidationMessage] = field(default_factory=list)
+    type: int
+    driven: bool
+    """An active joint: its drive is a boundary condition of the solve."""
+    drive_clamped: bool
+    """The drive request lay beyond the joint's limits and was clamped to them."""
+    limit_active: bool
+    """A passive joint held at one of its limits."""
+    value: float
+    """deg or mm: the primary coordinate."""
+    drive_request: float
+    """deg or mm, as set."""
+    drive_target: float
+    """deg or mm: the request after clamping."""
+    coordinates: numpy.ndarray
+    """Every free coordinate (1 revolute/prismatic, 2 universal, 3 spherical)."""
 
 
 class Mechanism:
-    """A closed-chain mechanism. Lengths in mm, angles in degrees, quaternions (x, y, z, w)."""
+    """A closed-chain mechanism: rigid bodies and the joints between them, solved exactly.
+
+    Lengths are in mm, angles in degrees, quaternions (x, y, z, w). Bodies and joints are integer
+    indices in the order they were added; WORLD (-1) is the world frame. A Mechanism owns its native
+    mechanism: close it (or use a with-block) to release it at once, else the garbage collector does.
+    Every failed call raises KjError with the library's message and leaves the mechanism unchanged.
+    """
 
     def __init__(self, _adopt: int = 0):
+        """An empty mechanism (`_adopt` is for the file readers: the id of one already made)."""
+        self.import_notes = ""
         if _adopt:
             self._id = _adopt
             return
@@ -127,41 +94,44 @@ class Mechanism:
 
     @classmethod
     def from_mjcf(cls, text, keyframe: Optional[str] = None) -> "Mechanism":
-        """A mechanism from MJCF text; `import_notes` lists what could not be represented."""
+        """A mechanism from MJCF text, posed at `keyframe` when given; `import_notes` lists what the
+        importer could not represent."""
         return cls._from_text(lib.kj_mechanism_import_mjcf, text, _encode(keyframe))
 
     @classmethod
     def from_urdf(cls, text) -> "Mechanism":
+        """A mechanism from URDF text (Drake's <loop_joint> closes loops); see `import_notes`."""
         return cls._from_text(lib.kj_mechanism_import_urdf, text)
 
     @classmethod
     def from_sdformat(cls, text) -> "Mechanism":
+        """A mechanism from SDFormat text, through libsdformat where this build has it; see `import_notes`."""
         return cls._from_text(lib.kj_mechanism_import_sdformat, text)
 
     @classmethod
     def from_file(cls, path: str, keyframe: Optional[str] = None) -> "Mechanism":
-        """Reads .json, MJCF (.xml, .mjcf), .urdf or .sdf by its extension."""
-        text = open(path, "rb").read()
+        """Reads a .json, MJCF (.xml, .mjcf), .urdf or .sdf file, the format chosen by its extension."""
         extension = os.path.splitext(path)[1].lower()
-        if extension == ".json":
-            return cls.from_json(text)
-        if extension in (".xml", ".mjcf"):
+        readers = {".json": cls.from_json, ".xml": None, ".mjcf": None, ".urdf": cls.from_urdf, ".sdf": cls.from_sdformat}
+        if extension not in readers:
+            raise ValueError(f"{path}: unknown format {extension or '(no extension)'}; reads .json, .xml, .mjcf, .urdf, .sdf")
+        with open(path, "rb") as f:
+            text = f.read()
+        if readers[extension] is None:
             return cls.from_mjcf(text, keyframe)
-        if extension == ".urdf":
-            return cls.from_urdf(text)
-        if extension == ".sdf":
-            return cls.from_sdformat(text)
-        raise ValueError(f"{path}: unknown format (.json, .xml, .mjcf, .urdf, .sdf)")
+        return readers[extension](text)
 
     def to_json(self) -> str:
+        """The mechanism as kinematic-joints JSON: loading it back solves bit-identically."""
         needed = ctypes.c_size_t(0)
         lib.kj_mechanism_save_json(self._id, None, 0, ctypes.byref(needed))
         buffer = ctypes.create_string_buffer(needed.value)
         check(lib.kj_mechanism_save_json(self._id, buffer, needed, ctypes.byref(needed)))
         return buffer.value.decode("utf-8")
 
-    # Lifetime: explicit close(), a with-block, or the garbage collector.
+    # ---- lifetime
     def close(self):
+        """Releases the native mechanism now; later calls raise KjError (invalid handle)."""
         if self._id:
             lib.kj_mechanism_destroy(self._id)
             self._id = 0
@@ -180,11 +150,14 @@ class Mechanism:
 
     @property
     def id(self) -> int:
+        """The native kj_mechanism_id (for solve_batch and C interop)."""
         return self._id
 
     # ---- building
     def add_body(self, name: Optional[str] = None, position: Vector = (0, 0, 0), rotation: Sequence[float] = (0, 0, 0, 1),
                  fixed: bool = False) -> int:
+        """Adds a body at the given pose (mm, quaternion x, y, z, w); a fixed body is a base that never
+        moves. Returns its index."""
         d = n.BodyDef()
         check(lib.kj_body_def_init(ctypes.byref(d), ctypes.sizeof(d)))
         d.name = _encode(name)
@@ -197,6 +170,11 @@ class Mechanism:
     def add_joint(self, type: int, body_a: int, body_b: int, anchor_a: Vector = (0, 0, 0), anchor_b: Vector = (0, 0, 0),
                   axis_a: Vector = (0, 0, 1), axis_b: Vector = (0, 0, 0), name: Optional[str] = None,
                   limits: Optional[Tuple[float, float]] = None, value_at_assembly: float = 0.0) -> int:
+        """Adds a joint of `type` (JOINT_REVOLUTE, JOINT_PRISMATIC, JOINT_SPHERICAL, JOINT_UNIVERSAL)
+        between body_a (or WORLD) and body_b. Anchors and axes are in each body's local frame; axis_b
+        (0, 0, 0) takes axis_a as the bodies are posed now, except for a universal joint, whose
+        second axis it is. The pose the joint is added in reads `value_at_assembly` (deg or mm);
+        `limits` is (lower, upper) in the same unit. Returns its index."""
         d = n.JointDef()
         check(lib.kj_joint_def_init(ctypes.byref(d), ctypes.sizeof(d)))
         d.name = _encode(name)
@@ -210,14 +188,23 @@ class Mechanism:
         return out.value
 
     def find_body(self, name: str) -> int:
+        """The index of the body named `name`; KjError when there is none."""
         out = ctypes.c_int32(-1)
         check(lib.kj_mechanism_find_body(self._id, _encode(name), ctypes.byref(out)))
         return out.value
 
+    def find_joint(self, name: str) -> int:
+        """The index of the joint named `name`; KjError when there is none."""
+        out = ctypes.c_int32(-1)
+        check(lib.kj_mechanism_find_joint(self._id, _encode(name), ctypes.byref(out)))
+        return out.value
+
     def body_name(self, body: int) -> str:
+        """The body's name ("" when it has none)."""
         return self._name(lib.kj_body_get_name, body)
 
     def joint_name(self, joint: int) -> str:
+        """The joint's name ("" when it has none)."""
         return self._name(lib.kj_joint_get_name, joint)
 
     def _name(self, getter, index: int) -> str:
@@ -227,34 +214,56 @@ class Mechanism:
         check(getter(self._id, index, buffer, len(buffer), ctypes.byref(needed)))
         return buffer.value.decode("utf-8")
 
-    def set_body_fixed(self, body: int, fixed: bool = True):
-        check(lib.kj_body_set_fixed(self._id, body, 1 if fixed else 0))
+    def body_definition(self, body: int) -> BodyDefinition:
+        """The body as it was defined: name, the pose it was added in, fixed."""
+        d = n.BodyDef()
+        check(lib.kj_body_def_init(ctypes.byref(d), ctypes.sizeof(d)))
+        check(lib.kj_mechanism_get_body_def(self._id, body, ctypes.byref(d)))
+        q = d.pose.rotation
+        return BodyDefinition(_decode(d.name), _tuple3(d.pose.position), (q.x, q.y, q.z, q.w), bool(d.fixed))
 
-    def find_joint(self, name: str) -> int:
-        out = ctypes.c_int32(-1)
-        check(lib.kj_mechanism_find_joint(self._id, _encode(name), ctypes.byref(out)))
-        return out.value
+    def joint_definition(self, joint: int) -> JointDefinition:
+        """The joint as it was defined: type, bodies, local anchors and axes, limits, value at assembly."""
+        d = n.JointDef()
+        check(lib.kj_joint_def_init(ctypes.byref(d), ctypes.sizeof(d)))
+        check(lib.kj_mechanism_get_joint_def(self._id, joint, ctypes.byref(d)))
+        type_name = ctypes.c_char_p()
+        check(lib.kj_joint_type_name(d.type, ctypes.byref(type_name)))
+        limits = (d.lower_limit, d.upper_limit) if d.use_limits else None
+        return JointDefinition(_decode(d.name), _decode(type_name.value), d.type, d.body_a, d.body_b, _tuple3(d.anchor_a),
+                               _tuple3(d.anchor_b), _tuple3(d.axis_a), _tuple3(d.axis_b), limits, d.value_at_assembly)
+
+    def set_body_fixed(self, body: int, fixed: bool = True):
+        """Makes a body a fixed base (or a moving body again)."""
+        check(lib.kj_body_set_fixed(self._id, body, 1 if fixed else 0))
 
     # ---- drives, limits, settings
     def set_drive(self, joint: int, value: float):
+        """Drives a revolute (deg) or prismatic (mm) joint to `value` at the next solve."""
         check(lib.kj_joint_set_drive(self._id, joint, float(value)))
 
     def clear_drive(self, joint: int):
+        """Makes a driven joint passive again."""
         check(lib.kj_joint_clear_drive(self._id, joint))
 
     def set_drive_values(self, joints: Sequence[int], values: Sequence[float]):
+        """Sets several drives in one call (all or none: a bad joint leaves every drive as it was)."""
         if len(joints) != len(values):
-            raise ValueError("joints and values differ in length")
+            raise ValueError(f"joints and values differ in length ({len(joints)} and {len(values)})")
         count = len(joints)
-        check(lib.kj_mechanism_set_drive_values(self._id, (ctypes.c_int32 * count)(*joints), (ctypes.c_double * count)(*values), count))
+        check(lib.kj_mechanism_set_drive_values(self._id, (ctypes.c_int32 * count)(*joints),
+                                                (ctypes.c_double * count)(*[float(v) for v in values]), count))
 
     def set_limits(self, joint: int, limits: Optional[Tuple[float, float]]):
+        """Limits a revolute (deg) or prismatic (mm) joint to (lower, upper); None removes the limits."""
         lower, upper = limits if limits is not None else (0.0, 0.0)
         check(lib.kj_joint_set_limits(self._id, joint, 1 if limits is not None else 0, float(lower), float(upper)))
 
     @property
     def settings(self) -> n.SolverSettings:
+        """The solver settings (a kj_solver_settings struct); assign one back to change them."""
         s = n.SolverSettings()
+        check(lib.kj_solver_settings_init(ctypes.byref(s), ctypes.sizeof(s)))
         check(lib.kj_mechanism_get_solver_settings(self._id, ctypes.byref(s)))
         return s
 
@@ -263,97 +272,113 @@ class Mechanism:
         check(lib.kj_mechanism_set_solver_settings(self._id, ctypes.byref(s)))
 
     def configure(self, **fields):
-        """Change solver settings by name, e.g. configure(tolerance_mm=1e-9, max_iterations=20)."""
+        """Changes solver settings by name, e.g. configure(tolerance_mm=1e-9, max_iterations=20)."""
         s = self.settings
+        names = [name for name, _ in n.SolverSettings._fields_ if not name.startswith("_") and name not in ("struct_size", "internal_cookie")]
         for key, value in fields.items():
-            if not hasattr(s, key) or key.startswith("_") or key in ("struct_size", "internal_cookie"):
-                raise AttributeError(f"no solver setting named {key!r}")
+            if key not in names:
+                raise AttributeError(f"no solver setting named {key!r}; the settings are {', '.join(names)}")
             setattr(s, key, value)
         self.settings = s
 
     # ---- solving
     def solve(self) -> SolveReport:
-        r = n.SolveReport()
+        """Moves every passive body so that every joint and drive holds, from the current pose, on its
+        assembly branch. Not converging is a result (see SolveReport), not an error."""
+        r = native_solve_report()
         check(lib.kj_mechanism_solve(self._id, ctypes.byref(r)))
         return SolveReport.from_native(r)
 
     def assemble(self) -> AssemblyReport:
-        """Closes the loops from a pose far from closed, on the branch the limits allow (set drives first)."""
+        """Closes the loops from a pose far from closed (an imported tree with open loop joints), on
+        the branch the limits allow; set the drives first. A one-off call, not one per step."""
         r = n.AssemblyReport()
+        r.struct_size = ctypes.sizeof(r)
         check(lib.kj_mechanism_assemble(self._id, ctypes.byref(r)))
         return AssemblyReport.from_native(r)
 
     def last_report(self) -> SolveReport:
-        r = n.SolveReport()
+        """The report of the last solve."""
+        r = native_solve_report()
         check(lib.kj_mechanism_get_solve_report(self._id, ctypes.byref(r)))
         return SolveReport.from_native(r)
 
     # ---- state
     @property
     def body_count(self) -> int:
+        """Bodies in the mechanism (the world not counted)."""
         out = ctypes.c_int32()
         check(lib.kj_mechanism_body_count(self._id, ctypes.byref(out)))
         return out.value
 
     @property
     def joint_count(self) -> int:
+        """Joints in the mechanism."""
         out = ctypes.c_int32()
         check(lib.kj_mechanism_joint_count(self._id, ctypes.byref(out)))
         return out.value
 
     def body_pose(self, body: int) -> BodyPose:
+        """One body's current pose."""
         p = n.Pose()
         check(lib.kj_body_get_pose(self._id, body, ctypes.byref(p)))
-        return BodyPose((p.position.x, p.position.y, p.position.z), (p.rotation.x, p.rotation.y, p.rotation.z, p.rotation.w))
+        return BodyPose(_tuple3(p.position), (p.rotation.x, p.rotation.y, p.rotation.z, p.rotation.w))
 
     def set_body_pose(self, body: int, position: Vector, rotation: Sequence[float] = (0, 0, 0, 1)):
+        """Places a body (a starting guess for a solve, or a pose to assemble from)."""
         p = _pose(position, rotation)
         check(lib.kj_body_set_pose(self._id, body, ctypes.byref(p)))
 
-    def body_poses(self):
-        """All poses in one call: a numpy (count, 7) array [x y z qx qy qz qw] when numpy is there, else a list of BodyPose."""
+    def body_poses(self) -> numpy.ndarray:
+        """Every body's pose in one call: a (body_count, 7) float64 array of rows [x, y, z, qx, qy, qz, qw]."""
         count = self.body_count
-        buffer = (n.Pose * count)()
+        poses = numpy.zeros((count, 7))
         out = ctypes.c_int32()
-        check(lib.kj_mechanism_get_body_poses(self._id, buffer, count, ctypes.byref(out)))
-        try:
-            import numpy
-        except ImportError:
-            return [BodyPose((p.position.x, p.position.y, p.position.z), (p.rotation.x, p.rotation.y, p.rotation.z, p.rotation.w))
-                    for p in buffer]
-        return numpy.ctypeslib.as_array(ctypes.cast(buffer, ctypes.POINTER(ctypes.c_double)), shape=(count, 7)).copy()
+        check(lib.kj_mechanism_get_body_poses(self._id, poses.ctypes.data_as(ctypes.c_void_p), count, ctypes.byref(out)))
+        return poses
 
     def joint_value(self, joint: int) -> float:
+        """A joint's primary coordinate: deg (revolute, continuous across turns) or mm (prismatic)."""
         out = ctypes.c_double()
         check(lib.kj_joint_get_value(self._id, joint, ctypes.byref(out)))
         return out.value
 
-    def joint_values(self) -> List[float]:
+    def joint_values(self) -> numpy.ndarray:
+        """Every joint's primary coordinate in one call: a (joint_count,) float64 array, deg or mm."""
         count = self.joint_count
-        buffer = (ctypes.c_double * count)()
+        values = numpy.zeros(count)
         out = ctypes.c_int32()
-        check(lib.kj_mechanism_get_joint_values(self._id, buffer, count, ctypes.byref(out)))
-        return list(buffer)
+        check(lib.kj_mechanism_get_joint_values(self._id, values.ctypes.data_as(ctypes.c_void_p), count, ctypes.byref(out)))
+        return values
 
-    def joint_coordinates(self, joint: int) -> List[float]:
+    def joint_coordinates(self, joint: int) -> numpy.ndarray:
+        """Every free coordinate of a joint as a float64 array: 1 (revolute deg, prismatic mm),
+        2 (universal, deg) or 3 (spherical: a rotation vector, deg)."""
         buffer = (ctypes.c_double * 3)()
         out = ctypes.c_int32()
         check(lib.kj_joint_get_coordinates(self._id, joint, buffer, 3, ctypes.byref(out)))
-        return list(buffer[: out.value])
+        return numpy.array(buffer[: out.value])
 
-    def joint_state(self, joint: int) -> n.JointState:
+    def joint_state(self, joint: int) -> JointState:
+        """A joint's state: driven, clamped, at a limit, its value and coordinates."""
         s = n.JointState()
+        s.struct_size = ctypes.sizeof(s)
         check(lib.kj_joint_get_state(self._id, joint, ctypes.byref(s)))
-        return s
+        return JointState(s.type, bool(s.driven), bool(s.drive_clamped), bool(s.limit_active), s.value, s.drive_request,
+                          s.drive_target, numpy.array(s.coordinates[: s.coordinate_count]))
 
     # ---- validation
     def validate(self) -> ValidationReport:
+        """Counts, loops, the Grubler estimate, the true mobility and redundancy, and messages
+        (warnings and errors with the bodies and joints they concern)."""
         r = n.ValidationReport()
+        r.struct_size = ctypes.sizeof(r)
         check(lib.kj_mechanism_validate(self._id, ctypes.byref(r)))
         report = ValidationReport(r.body_count, r.moving_body_count, r.joint_count, r.drive_count, r.loop_count, r.grubler_dof,
                                   r.mobility, r.redundant_constraints, r.undriven_dof, r.error_count, r.warning_count)
         for i in range(r.message_count):
             m = n.Message()
+            m.struct_size = ctypes.sizeof(m)
             check(lib.kj_mechanism_get_message(self._id, i, ctypes.byref(m)))
             report.messages.append(ValidationMessage(m.code, n.SEVERITIES.get(m.severity, str(m.severity)), m.body, m.joint,
                                                      m.text.decode("utf-8", "replace")))
@@ -361,27 +386,33 @@ class Mechanism:
 
     # ---- inverse mode
     def active_joints(self) -> List[int]:
+        """The driven joints, in index order: the unknowns of the inverse queries."""
         count = ctypes.c_int32()
         check(lib.kj_mechanism_active_joint_count(self._id, ctypes.byref(count)))
         buffer = (ctypes.c_int32 * max(1, count.value))()
         check(lib.kj_mechanism_get_active_joints(self._id, buffer, count.value, ctypes.byref(count)))
         return list(buffer[: count.value])
 
-    def solve_inverse(self, link: int, local_point: Vector, world_target: Vector) -> Tuple[List[float], bool]:
-        """The active joints' values for the target, and whether it is reachable; the mechanism is left as it was."""
+    def solve_inverse(self, link: int, local_point: Vector, world_target: Vector) -> Tuple[numpy.ndarray, bool]:
+        """The active joints' values (a float64 array, in active_joints() order) that bring the point
+        `local_point` of `link` to `world_target`, and whether it is reachable (else the closest
+        pose's values). The mechanism is left as it was."""
         count = len(self.active_joints())
-        buffer = (ctypes.c_double * max(1, count))()
+        values = numpy.zeros(max(1, count))
         reachable = ctypes.c_int32()
-        check(lib.kj_mechanism_solve_inverse(self._id, link, _vec3(local_point), _vec3(world_target), buffer, count,
-                                             ctypes.byref(reachable)))
-        return list(buffer[:count]), bool(reachable.value)
+        check(lib.kj_mechanism_solve_inverse(self._id, link, _vec3(local_point), _vec3(world_target),
+                                             values.ctypes.data_as(ctypes.POINTER(ctypes.c_double)), count, ctypes.byref(reachable)))
+        return values[:count], bool(reachable.value)
 
     def drive_to_position(self, link: int, local_point: Vector, world_target: Vector) -> bool:
+        """Like solve_inverse, then sets the drives and solves there; returns whether it was reachable."""
         reachable = ctypes.c_int32()
         check(lib.kj_mechanism_drive_to_position(self._id, link, _vec3(local_point), _vec3(world_target), ctypes.byref(reachable)))
         return bool(reachable.value)
 
     def set_target(self, link: int, local_point: Vector, world_target: Vector, rotation: Optional[Sequence[float]] = None):
+        """Tracks a target at every solve: the point of `link` to `world_target` (and the link's
+        orientation to `rotation`, a quaternion, when given); the drives become outputs."""
         if rotation is None:
             check(lib.kj_mechanism_set_target(self._id, link, _vec3(local_point), _vec3(world_target)))
         else:
@@ -389,14 +420,16 @@ class Mechanism:
             check(lib.kj_mechanism_set_target_pose(self._id, link, _vec3(local_point), ctypes.byref(pose)))
 
     def clear_target(self, link: int):
+        """Stops tracking the link's target."""
         check(lib.kj_mechanism_clear_target(self._id, link))
 
 
 def solve_batch(mechanisms: Sequence[Mechanism], threads: int = 0) -> List[SolveReport]:
-    """Solves every mechanism once across the library's worker pool (threads=0: all cores);
-    bit-identical to solving each alone."""
+    """Solves every mechanism once across the library's worker pool (threads=0: all cores),
+    bit-identical to solving each alone; each mechanism at most once."""
     count = len(mechanisms)
     ids = (ctypes.c_uint64 * max(1, count))(*[m.id for m in mechanisms])
     reports = (n.SolveReport * max(1, count))()
+    reports[0].struct_size = ctypes.sizeof(n.SolveReport)  # the array's stride
     check(lib.kj_solve_batch(ids, count, int(threads), reports))
     return [SolveReport.from_native(reports[i]) for i in range(count)]

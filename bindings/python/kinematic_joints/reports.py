@@ -1,0 +1,122 @@
+"""What solving, assembling and validating report: plain dataclasses copied from the C structs."""
+import ctypes
+from dataclasses import dataclass, field
+from typing import List, Tuple
+
+from . import _native as n
+from ._native import lib
+
+
+@dataclass
+class BodyPose:
+    """A body's pose in the world."""
+
+    position: Tuple[float, float, float]
+    """Origin of the body's frame, mm."""
+    rotation: Tuple[float, float, float, float]
+    """Unit quaternion (x, y, z, w) from the body's frame to the world's."""
+
+
+@dataclass
+class SolveReport:
+    """The outcome of one solve (kj_solve_report).
+
+    `converged` is the one flag to check: every joint and drive met within the tolerance. Otherwise
+    `termination` says why ("unreachable": drives that cannot all be met, the closest pose held with the
+    chain intact; "singular"; "failed"). Residuals come by unit: `structural_position_mm` and
+    `structural_angle_deg` measure how far the joints are from holding, `drive_position_mm` and
+    `drive_angle_deg` how far the drives are from their targets; `residual_mm` is the largest of all
+    with angles scaled by the length scale, the solver's own measure.
+    """
+
+    converged: bool
+    termination: str
+    iterations: int
+    factorizations: int
+    substeps: int
+    active_limit_count: int
+    clamped_drive_count: int
+    worst_joint: int
+    residual_mm: float
+    structural_residual_mm: float
+    drive_residual_mm: float
+    solve_time_ms: float
+    singularity_measure: float
+    reachable: bool
+    target_count: int
+    target_distance_mm: float
+    structural_position_mm: float
+    structural_angle_deg: float
+    drive_position_mm: float
+    drive_angle_deg: float
+
+    @classmethod
+    def from_native(cls, r: n.SolveReport) -> "SolveReport":
+        """Copies a ctypes kj_solve_report (written at today's size) into a SolveReport."""
+        return cls(bool(r.converged), lib.kj_termination_string(r.termination).decode(), r.iterations, r.factorizations,
+                   r.substeps, r.active_limit_count, r.clamped_drive_count, r.worst_joint, r.residual_mm,
+                   r.structural_residual_mm, r.drive_residual_mm, r.solve_time_ms, r.singularity_measure, bool(r.reachable),
+                   r.target_count, r.target_distance_mm, r.structural_position_mm, r.structural_angle_deg, r.drive_position_mm,
+                   r.drive_angle_deg)
+
+
+def native_solve_report() -> n.SolveReport:
+    """An empty kj_solve_report that asks the library for every field this binding knows."""
+    report = n.SolveReport()
+    report.struct_size = ctypes.sizeof(report)
+    return report
+
+
+@dataclass
+class AssemblyReport:
+    """The outcome of Mechanism.assemble() (kj_assembly_report)."""
+
+    closed: bool
+    """Every loop closed within the limits, and the solve that followed converged."""
+    group_count: int
+    """Independent groups of moving bodies (each leg of a walker, each finger)."""
+    open_group_count: int
+    """Groups no start could close: left where they were."""
+    starts: int
+    iterations: int
+    unsearched_group_count: int
+    residual_mm: float
+    """Largest loop error after assembly, before the finishing solve."""
+
+    @classmethod
+    def from_native(cls, r: n.AssemblyReport) -> "AssemblyReport":
+        """Copies a ctypes kj_assembly_report."""
+        return cls(bool(r.closed), r.group_count, r.open_group_count, r.starts, r.iterations, r.unsearched_group_count,
+                   r.residual_mm)
+
+
+@dataclass
+class ValidationMessage:
+    """One finding of validation: its KJ_MESSAGE_* code, "info"/"warning"/"error", the body and joint
+    it concerns (-1: none) and the sentence."""
+
+    code: int
+    severity: str
+    body: int
+    joint: int
+    text: str
+
+
+@dataclass
+class ValidationReport:
+    """Counts, mobility and messages of Mechanism.validate() (kj_validation_report)."""
+
+    body_count: int
+    moving_body_count: int
+    joint_count: int
+    drive_count: int
+    loop_count: int
+    grubler_dof: int
+    """The Grubler-Kutzbach estimate of the degrees of freedom."""
+    mobility: int
+    """The true mobility, from the rank of the constraint Jacobian."""
+    redundant_constraints: int
+    undriven_dof: int
+    error_count: int
+    warning_count: int
+    messages: List[ValidationMessage] = field(default_factory=list)
