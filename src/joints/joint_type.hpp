@@ -15,7 +15,7 @@ constexpr int kMaxJointRows = 6;  // five structural rows plus one drive or limi
 // so that every row, angular rows scaled by the length scale L, is measured in mm.
 struct RowBlock {
     int count = 0;
-    unsigned angular = 0;  // bit k: row k measures an orientation error (L times a sine), not a distance
+    unsigned angular = 0;  // bit k: structural row k measures an orientation error (L times a sine), not a distance
     Eigen::Matrix<double, kMaxJointRows, 1> residual;
     Eigen::Matrix<double, kMaxJointRows, 6> jac_a;
     Eigen::Matrix<double, kMaxJointRows, 6> jac_b;

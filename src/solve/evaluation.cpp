@@ -86,29 +86,33 @@ ResidualNorms evaluate_rows(const Mechanism& m, SolverWorkspace& ws, Phase phase
                 block.jac_a.row(k) = value_row.jac_a;
                 block.jac_b.row(k) = value_row.jac_b;
                 out.weight(k) = out.extra == ExtraRow::Drive ? drive_weight : 1.0;
-                if (ops.value_quantity == Quantity::Angle) block.angular |= 1u << k;
             }
         }
 
         double joint_worst = 0.0;
-        double joint_misalignment_sq = 0.0;  // a joint's angular rows together: L^2 sin^2 of its tilt
-        for (int k = 0; k < block.count; ++k) {
+        double joint_misalignment_sq = 0.0;  // a joint's axis rows together: L^2 sin^2 of its tilt
+        for (int k = 0; k < out.structural; ++k) {
             const double r = std::abs(block.residual(k));
-            const bool is_drive = k >= out.structural && out.extra == ExtraRow::Drive;
-            const bool angular = (block.angular >> k) & 1u;
-            if (is_drive) {
+            if ((block.angular >> k) & 1u)
+                joint_misalignment_sq += r * r;
+            else
+                norms.structural_position = std::max(norms.structural_position, r);
+            joint_worst = std::max(joint_worst, r);
+            norms.cost += out.weight(k) * r * r;
+        }
+        norms.structural = std::max(norms.structural, joint_worst);
+        if (out.extra != ExtraRow::None) {
+            const int k = out.structural;
+            const double r = std::abs(block.residual(k));
+            const bool angle = ops.value_quantity == Quantity::Angle;
+            if (out.extra == ExtraRow::Drive) {
                 norms.drive = std::max(norms.drive, r);
-                double& by_unit = angular ? norms.drive_angle : norms.drive_position;
+                double& by_unit = angle ? norms.drive_angle : norms.drive_position;
                 by_unit = std::max(by_unit, r);
             } else {
                 norms.structural = std::max(norms.structural, r);
-                if (angular && k < out.structural) {
-                    joint_misalignment_sq += r * r;
-                } else if (angular) {
-                    norms.limit_angle = std::max(norms.limit_angle, r);
-                } else {
-                    norms.structural_position = std::max(norms.structural_position, r);
-                }
+                double& by_unit = angle ? norms.limit_angle : norms.structural_position;
+                by_unit = std::max(by_unit, r);
             }
             joint_worst = std::max(joint_worst, r);
             norms.cost += out.weight(k) * r * r;
