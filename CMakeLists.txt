@@ -160,3 +160,4 @@ if(KJ_BUILD_TESTS)
 endif()
 
 include(cmake/Install.cmake)
+include(cmake/Python.cmake)

@@ -93,6 +93,9 @@ if(NOT KJ_SANITIZE)
       ${KJ_DEBIAN_PYTHON} ${PROJECT_SOURCE_DIR}/examples/python/first.py "${KJ_README_OUTPUT}")
     set_tests_properties(first_example_python PROPERTIES ENVIRONMENT
       "KINEMATIC_JOINTS_LIBRARY=$<TARGET_FILE:kinematic_joints>;PYTHONPATH=${PROJECT_SOURCE_DIR}/bindings/python")
+    # The package as pip and cmake --install deliver it (tests/python/test_package.sh).
+    add_test(NAME python_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/test_package.sh ${PROJECT_BINARY_DIR}
+      ${PROJECT_SOURCE_DIR} "${KJ_README_OUTPUT}")
   endif()
 endif()
 

@@ -123,3 +123,22 @@ def test_batch_matches_solving_each_alone():
             assert (a.mechanism.body_poses() == b.mechanism.body_poses()).all()
     with pytest.raises(kj.KjError, match="twice"):
         kj.solve_batch([batched[0].mechanism, batched[0].mechanism])
+
+
+@pytest.mark.parametrize("joint_type", [kj.JOINT_PRISMATIC, kj.JOINT_REVOLUTE])
+def test_a_pinned_body_misses_its_whole_drive_in_the_drives_unit(joint_type):
+    # A spherical joint pins the driven body to the world: nothing moves, the chain stays whole and
+    # the report gives the miss in mm for a slide, in degrees for a turn.
+    with kj.Mechanism() as m:
+        body = m.add_body("pinned")
+        driven = m.add_joint(joint_type, kj.WORLD, body, axis_a=(1, 0, 0))
+        m.add_joint(kj.JOINT_SPHERICAL, kj.WORLD, body, anchor_a=(0, 30, 0), anchor_b=(0, 30, 0))
+        m.set_drive(driven, 25.0)
+        report = m.solve()
+        missed = 25.0 - m.joint_value(driven)
+        assert not report.converged and missed > 24.0
+        by_unit = report.drive_position_mm if joint_type == kj.JOINT_PRISMATIC else report.drive_angle_deg
+        other = report.drive_angle_deg if joint_type == kj.JOINT_PRISMATIC else report.drive_position_mm
+        assert by_unit == pytest.approx(missed, abs=1e-9) and other == 0.0
+        assert report.structural_position_mm < 1e-9 and report.structural_angle_deg < 1e-9
+        assert m.last_report().drive_residual_mm == report.drive_residual_mm
