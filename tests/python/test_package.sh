@@ -51,6 +51,9 @@ assert isinstance(m.joint_coordinates(0), numpy.ndarray)
 print("ok: wheel", kj.__version__)
 PY
 
+"$venv_python" -m kinematic_joints plot "$source/examples/mechanisms/slidercrank.json" --drive ground_crank=0:360:30 >"$work/plot.txt"
+grep -q "wrote slidercrank.png: 13 solved poses (0 not converged), views xy" "$work/plot.txt" || fail "plot said: $(cat "$work/plot.txt")"
+
 # A source install carries no library: importing it says where the library would come from.
 $python -m venv --system-site-packages "$work/source-venv"
 "$work/source-venv/bin/python" -m pip install --quiet --no-index --no-build-isolation "$source/bindings/python"

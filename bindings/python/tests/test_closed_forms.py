@@ -1,4 +1,4 @@
-"""The binding drives the real library: closed forms on fourbar and delta19, inverse mode, plotting."""
+"""The binding drives the real library: closed forms on fourbar and delta19, inverse mode, batches."""
 import math
 
 import pytest
@@ -94,17 +94,6 @@ def test_delta19_inverse_round_trip():
     assert m.drive_to_position(b["platform"], (0, 0, 0), target)
     assert math.dist(m.body_pose(b["platform"]).position, target) < 1e-6
     assert not m.drive_to_position(b["platform"], (0, 0, 0), (0, 0, -3000))  # out of reach
-
-
-def test_plot_writes_a_png(tmp_path):
-    from kinematic_joints.__main__ import main
-
-    output = tmp_path / "fourbar.png"
-    assert main(["plot", "fourbar", "--output", str(output), "--steps", "36"]) == 0
-    assert output.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
-    path, _, _ = __import__("kinematic_joints.plot", fromlist=["sweep"]).sweep("fourbar", 36)
-    # The coupler curve of a crank-rocker is closed: a full crank turn comes back to its start.
-    assert math.dist(path[0], path[-1]) < 1e-6
 
 
 def test_batch_matches_solving_each_alone():
