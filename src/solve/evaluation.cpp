@@ -177,6 +177,10 @@ void assemble_normal_equations(const Mechanism& m, SolverWorkspace& ws) {
         kAddNormalBlocks[rows.block.count](rows, a >= 0 ? &ws.diagonal[a] : nullptr, b >= 0 ? &ws.diagonal[b] : nullptr,
                                            off >= 0 ? &ws.off_diagonal[off] : nullptr, ws.joint_off_transposed[j] != 0);
     }
+    // A zero-residual row per coordinate of each floating group's first body: the group's rigid motion
+    // changes no other row, so the step that meets the rows with that body still exists and is the one
+    // taken, whatever this weight.
+    for (int block : ws.floating_root_blocks) ws.diagonal[block].diagonal().array() += 1.0;
 }
 
 void assemble_gradient(const Mechanism& m, SolverWorkspace& ws) {

@@ -48,6 +48,11 @@ public:
     std::vector<int> moving_bodies;                                  // per block: the body
     std::vector<int> joint_block_a, joint_block_b, joint_off_block;  // -1 where absent
     std::vector<char> joint_off_transposed;                          // the off-diagonal block is stored (B, A)
+    // Per group of moving bodies that no joint ties to the world or a fixed body: its first body's
+    // block. Moving such a group rigidly changes no row, so the normal matrix is singular along six
+    // directions per group, where roundoff in the gradient becomes motion; holding the first body
+    // (docs/solver-design.md, "Floating groups") picks one of the equal solutions.
+    std::vector<int> floating_root_blocks;
     BlockPattern pattern;
     std::unique_ptr<BlockSystem> system;
     DrivenChains driven_chains;

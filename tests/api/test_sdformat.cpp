@@ -93,6 +93,42 @@ TEST(Sdformat, CassieJointGraphIsClosedAtItsDeclaredPoses) {
     kj_mechanism_destroy(m);
 }
 
+// Cassie floats (no joint to the world) and each foot's plantar loop is a four-bar with one redundant
+// row. Driving the left foot crank must follow that loop on the floating robot as it does on the
+// same robot with its pelvis held (a grounded mechanism, where the loop's shape is the same), step
+// by step, and leave the floating pelvis where it was: it is undriven freedom.
+TEST(Sdformat, CassiesFootCrankFollowsItsLoopWhetherThePelvisFloatsOrIsHeld) {
+    const std::string text = read_model("example_robot_data/cassie_description/cassie_v2.sdf");
+    const kj_mechanism_id floating = import(text), held = import(text);
+    KJ_ASSERT_OK(kj_body_set_fixed(held, body_named(held, "pelvis"), 1));
+    for (kj_mechanism_id m : {floating, held}) {
+        for (const char* side : {"left", "right"}) {  // the file's zero pose is outside these limits
+            KJ_ASSERT_OK(kj_joint_set_limits(m, joint_named(m, std::string(side) + "-foot-op"), 0, 0, 0));
+            KJ_ASSERT_OK(kj_joint_set_limits(m, joint_named(m, std::string(side) + "-tarsus-crank-joint"), 0, 0, 0));
+        }
+        ASSERT_TRUE(solve(m).converged);
+    }
+    const BodyPose pelvis_before = pose_of(floating, body_named(floating, "pelvis"));
+    const char* followers[] = {"left-foot-op", "left-crank-rod-joint"};
+    for (int angle = 0; angle >= -60; angle -= 2) {
+        for (kj_mechanism_id m : {floating, held}) {
+            KJ_ASSERT_OK(kj_joint_set_drive(m, joint_named(m, "left-tarsus-crank-joint"), angle));
+            const kj_solve_report r = solve(m);
+            ASSERT_TRUE(r.converged) << (m == floating ? "floating" : "held") << " at " << angle
+                                     << " deg: " << kj_termination_string(r.termination);
+        }
+        for (const char* name : followers) {
+            EXPECT_NEAR(joint_value(floating, joint_named(floating, name)), joint_value(held, joint_named(held, name)), 1e-6)
+                << name << " at " << angle << " deg";
+        }
+    }
+    const BodyPose pelvis_after = pose_of(floating, body_named(floating, "pelvis"));
+    EXPECT_LT((pelvis_after.position - pelvis_before.position).norm(), 1e-6);  // mm, after 31 solves
+    EXPECT_LT(pelvis_after.rotation.angularDistance(pelvis_before.rotation), 1e-9);
+    kj_mechanism_destroy(floating);
+    kj_mechanism_destroy(held);
+}
+
 TEST(Sdformat, BadFilesGiveLibsdformatsReason) {
     const std::string bad =
         "<sdf version='1.7'><model name='m'><link name='a'/><joint name='j' "
