@@ -59,6 +59,13 @@ if "$kj" validate "$models/drake/four_bar/four_bar.sdf" >/dev/null 2>&1; then
   "$kj" validate "$models/example_robot_data/cassie_description/cassie_v2.sdf" >"$work/cassie_v2.txt"
   # The file's zero pose puts its four tarsus and foot joints outside their limits: said, not silent.
   test "$(grep -c "outside its limits -140.002 .. -35.002 deg" "$work/cassie_v2.txt")" -eq 4
+  # Solving it says why the first solve fails and which of the four assembly brought inside their
+  # limits, each alone, and which it found no pose for (its right plantar loop starts at a dead point).
+  expect_exit 4 "$kj" solve "$models/example_robot_data/cassie_description/cassie_v2.sdf"
+  grep -q "the first solve could not hold the file's pose: 4 joints start outside their limits; assembling" "$work/err"
+  grep -q "(the loops close where they are, with joints outside their limits)" "$work/err"
+  grep -q "found no closed pose with these inside their limits, each tried alone (256 starts): right-tarsus-crank-joint (at 0 deg, limits -140.002 .. -35.002 deg), right-foot-op" "$work/err"
+  grep -q "with each of these alone inside its limits, the loops close: left-tarsus-crank-joint, left-foot-op" "$work/err"
 fi
 "$kj" validate "$models/drake/legacy_loop_joint/Strandbeest.urdf" >/dev/null
 # The Strandbeest is open at zero: the first solve fails, kj assembles it on the branch inside the

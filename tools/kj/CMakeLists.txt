@@ -1,6 +1,6 @@
 # kj: the command-line tool, on the C ABI alone, installed with the library.
 find_package(CLI11 REQUIRED CONFIG)
-add_executable(kj main.cpp commands.cpp cli_support.cpp sweep.cpp mechanism_file.cpp suggest.cpp)
+add_executable(kj main.cpp commands.cpp cli_support.cpp sweep.cpp limits_diagnosis.cpp mechanism_file.cpp suggest.cpp)
 target_link_libraries(kj PRIVATE kinematic_joints CLI11::CLI11)
 target_compile_options(kj PRIVATE ${KJ_WARNINGS})
 set_target_properties(kj PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")

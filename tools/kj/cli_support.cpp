@@ -1,11 +1,14 @@
 #include "cli_support.hpp"
 
+#include "limits_diagnosis.hpp"
 #include "suggest.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
+
+#include <unistd.h>
 
 namespace kjcli {
 
@@ -125,16 +128,22 @@ void apply_tolerance(kj_mechanism_id m, const StartOptions& start) {
 namespace {
 
 void assemble(kj_mechanism_id m) {
+    const std::vector<JointOutsideLimits> outside = joints_outside_limits(m);
+    if (isatty(STDERR_FILENO)) std::fprintf(stderr, "kj: assembling ...\n");
     kj_assembly_report a;
+    a.struct_size = sizeof a;
     check(kj_mechanism_assemble(m, &a), "assemble");
     const bool near_miss = !a.closed && a.open_group_count == 0;  // every group closed, the tolerance not met
-    std::fprintf(stderr, "kj: assembly %s: %d of %d groups closed, %d starts, loop error %.3e mm\n",
+    kj_solver_settings settings;
+    check(kj_mechanism_get_solver_settings(m, &settings), "settings");
+    // An open group left where it was: its loops may well close there, only not inside the limits.
+    const bool limits_unmet = a.open_group_count > 0 && a.residual_mm <= settings.tolerance_mm && !outside.empty();
+    std::fprintf(stderr, "kj: assembly %s: %d of %d groups closed, %d starts, loop error %.3e mm%s\n",
                  a.closed    ? "closed the loops"
                  : near_miss ? "closed every group, but not within the tolerance"
                              : "incomplete",
-                 a.group_count - a.open_group_count, a.group_count, a.starts, a.residual_mm);
-    kj_solver_settings settings;
-    check(kj_mechanism_get_solver_settings(m, &settings), "settings");
+                 a.group_count - a.open_group_count, a.group_count, a.starts, a.residual_mm,
+                 limits_unmet ? " (the loops close where they are, with joints outside their limits)" : "");
     if (near_miss && a.residual_mm > settings.tolerance_mm && a.residual_mm < 1e-3) {
         // The geometry itself closes no tighter: rounded constants in the file (a 12-digit pi) leave this much.
         std::fprintf(stderr,
@@ -142,6 +151,7 @@ void assemble(kj_mechanism_id m) {
                      "(a 12-digit pi leaves about this much); --tolerance %.0e accepts it\n",
                      a.residual_mm, settings.tolerance_mm, std::pow(10.0, std::ceil(std::log10(a.residual_mm))));
     }
+    if (a.open_group_count > 0) explain_limits_assembly_cannot_meet(m, outside);
 }
 
 // Unmet drives on a closed chain: when there are more than the mechanism can take, validation names them.
@@ -170,9 +180,15 @@ kj_solve_report first_solve(kj_mechanism_id m, const StartOptions& start) {
         if (!report.converged) say_conflicting_drives(m);
         return report;
     }
-    std::fprintf(stderr,
-                 "kj: the first solve did not close the chain from the file's pose (joints off by %.3g mm and %.3g deg); assembling\n",
-                 report.structural_position_mm, report.structural_angle_deg);
+    const size_t outside = joints_outside_limits(m).size();
+    if (outside > 0) {
+        std::fprintf(stderr, "kj: the first solve could not hold the file's pose: %zu joints start outside their limits; assembling\n",
+                     outside);
+    } else {
+        std::fprintf(stderr,
+                     "kj: the first solve did not close the chain from the file's pose (joints off by %.3g mm and %.3g deg); assembling\n",
+                     report.structural_position_mm, report.structural_angle_deg);
+    }
     assemble(m);
     return solve(m);
 }
