@@ -175,7 +175,8 @@ typedef struct kj_solve_report {
     double target_distance_mm;  /* largest remaining target error, mm */
     /* Since 0.2.0 (struct_size 128): the residuals apart by unit, where residual_mm mixes them. */
     double structural_position_mm; /* largest joint-constraint error in position, mm */
-    double structural_angle_deg;   /* largest joint-constraint error in orientation (axes), deg */
+    double structural_angle_deg;   /* largest joint-constraint error in orientation, deg: a joint's axes off
+                                      their alignment, or a held joint's angle past its limit */
     double drive_position_mm;      /* largest prismatic drive error, mm */
     double drive_angle_deg;        /* largest revolute drive error, deg */
 } kj_solve_report;
