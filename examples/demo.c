@@ -21,8 +21,8 @@ int main(int argc, char** argv) {
     const int steps = argc > 1 ? atoi(argv[1]) : 1000;
     kj_mechanism_id m;
     kjref_delta19 delta;
-    kj_validation_report validation;
-    kj_solve_report report;
+    kj_validation_report validation = {sizeof validation};
+    kj_solve_report report = {sizeof report};
     int32_t i, k, converged = 0;
     double worst_residual = 0.0, total_ms = 0.0, max_ms = 0.0;
     long total_iterations = 0;
