@@ -21,13 +21,15 @@ int main(int argc, char** argv) {
     const int steps = argc > 1 ? atoi(argv[1]) : 1000;
     kj_mechanism_id m;
     kjref_delta19 delta;
-    kj_validation_report validation = {sizeof validation};
-    kj_solve_report report = {sizeof report};
+    kj_validation_report validation;
+    kj_solve_report report;
     int32_t i, k, converged = 0;
     double worst_residual = 0.0, total_ms = 0.0, max_ms = 0.0;
     long total_iterations = 0;
 
     CHECK(kj_check_abi(KJ_ABI_VERSION));
+    validation.struct_size = sizeof validation; /* every field this header knows */
+    report.struct_size = sizeof report;
     printf("kinematic-joints %s — delta19 demo\n\n", kj_version_string());
     CHECK(kj_mechanism_create(&m));
     CHECK(kjref_build_delta19(m, &delta));
