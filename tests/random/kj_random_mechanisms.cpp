@@ -37,12 +37,13 @@ struct Figures {
     int relaxed_steps = 0, left_scale = 0, singular_refusals = 0;
     int mobility_mismatches = 0, pose_disagreements = 0, branch_changes = 0, converged_mismatches = 0;
     int broken_chains = 0, inverse_unreachable = 0, inverse_value_disagreements = 0, nondeterministic = 0;
+    int floating_disagreements = 0;
     long iterations = 0, substeps = 0;
     std::vector<int> step_iterations;
     double worst_position = 0, worst_rotation = 0, worst_inverse = 0, solve_ms = 0;
     int disagreements() const {
         return mobility_mismatches + pose_disagreements + branch_changes + converged_mismatches + broken_chains + inverse_unreachable +
-               inverse_value_disagreements + nondeterministic;
+               inverse_value_disagreements + nondeterministic + floating_disagreements;
     }
 };
 
@@ -75,7 +76,8 @@ void read_known(const char* path) {
 
 kj_vec3 v3(const Vec3& v) { return kj_vec3{v.x(), v.y(), v.z()}; }
 
-kj_mechanism_id build(const Chain& c) {
+// floating: the ground body moves too, so the whole chain floats with nothing tying it to the world.
+kj_mechanism_id build(const Chain& c, bool floating = false) {
     kj_mechanism_id m = KJ_NULL_MECHANISM;
     if (kj_mechanism_create(&m) != KJ_OK) return KJ_NULL_MECHANISM;
     for (size_t b = 0; b < c.assembly.size(); ++b) {
@@ -84,7 +86,7 @@ kj_mechanism_id build(const Chain& c) {
         const Quat q(c.assembly[b].linear());
         def.pose.position = v3(c.assembly[b].translation());
         def.pose.rotation = kj_quat{q.x(), q.y(), q.z(), q.w()};
-        def.fixed = b == 0;
+        def.fixed = b == 0 && !floating;
         int32_t id = -1;
         if (kj_mechanism_add_body(m, &def, &id) != KJ_OK) return KJ_NULL_MECHANISM;
     }
@@ -116,6 +118,24 @@ std::vector<kj_pose> poses_of(kj_mechanism_id m) {
     kj_mechanism_get_body_poses(m, nullptr, 0, &n);
     std::vector<kj_pose> out(n);
     kj_mechanism_get_body_poses(m, out.data(), n, &n);
+    return out;
+}
+
+// Every pose in the frame of the first body (the floating chain's base).
+std::vector<kj_pose> relative_to_first(const std::vector<kj_pose>& poses) {
+    const auto isometry = [](const kj_pose& p) {
+        Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+        t.linear() = Quat(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z).normalized().toRotationMatrix();
+        t.translation() = Vec3(p.position.x, p.position.y, p.position.z);
+        return t;
+    };
+    const Eigen::Isometry3d base_inverse = isometry(poses.front()).inverse();
+    std::vector<kj_pose> out(poses.size());
+    for (size_t b = 0; b < poses.size(); ++b) {
+        const Eigen::Isometry3d t = base_inverse * isometry(poses[b]);
+        const Quat q(t.linear());
+        out[b] = kj_pose{v3(t.translation()), kj_quat{q.x(), q.y(), q.z(), q.w()}};
+    }
     return out;
 }
 
@@ -175,8 +195,10 @@ double smallest_point_speed(const Reference& ref, const Eigen::VectorXd& q, cons
 }
 
 void run_mechanism(const Chain& c, int steps, Figures& f) {
-    const kj_mechanism_id m = build(c), twin = build(c);
-    if (m == KJ_NULL_MECHANISM || twin == KJ_NULL_MECHANISM) {
+    // The floating copy must follow the same path relative to its base: nothing but the choice of
+    // frame differs, since no row of a chain that floats depends on where it is.
+    const kj_mechanism_id m = build(c), twin = build(c), floating = build(c, true);
+    if (m == KJ_NULL_MECHANISM || twin == KJ_NULL_MECHANISM || floating == KJ_NULL_MECHANISM) {
         ++f.broken_chains;
         return;
     }
@@ -240,12 +262,13 @@ void run_mechanism(const Chain& c, int steps, Figures& f) {
             }
         }
 
-        for (kj_mechanism_id id : {m, twin}) {
+        for (kj_mechanism_id id : {m, twin, floating}) {
             for (size_t d = 0; d < drives.size(); ++d) kj_joint_set_drive(id, c.drives[d], drives[d]);
         }
-        kj_solve_report r{}, r_twin{};
+        kj_solve_report r{}, r_twin{}, r_floating{};
         kj_mechanism_solve(m, &r);
         kj_mechanism_solve(twin, &r_twin);
+        kj_mechanism_solve(floating, &r_floating);
         ++f.steps;
         f.iterations += r.iterations;
         f.step_iterations.push_back(r.iterations);
@@ -298,11 +321,19 @@ void run_mechanism(const Chain& c, int steps, Figures& f) {
             ++f.pose_disagreements;
             say(c, k, "pose differs from the reference, mm", position);
         }
+        const auto [floating_position, floating_rotation] = pose_gap(relative_to_first(poses_of(floating)), ref_poses);
+        if (!r_floating.converged || floating_position > allowed || floating_rotation > allowed) {
+            ++f.floating_disagreements;
+            say(c, k, r_floating.converged ? "floating: pose relative to its base differs, mm" : "floating: not converged",
+                floating_position);
+            break;
+        }
 
         previous = drives;
     }
     kj_mechanism_destroy(m);
     kj_mechanism_destroy(twin);
+    kj_mechanism_destroy(floating);
 }
 
 }  // namespace
@@ -344,9 +375,9 @@ int main(int argc, char** argv) {
         f.relaxed_steps, kMaxGrowth, f.left_scale, f.singular_refusals);
     std::printf(
         "disagreements: %d (mobility %d, pose %d, branch %d, converged %d, open chain %d, inverse unreachable %d, inverse values %d, "
-        "nondeterministic %d)\n",
+        "nondeterministic %d, floating %d)\n",
         f.disagreements(), f.mobility_mismatches, f.pose_disagreements, f.branch_changes, f.converged_mismatches, f.broken_chains,
-        f.inverse_unreachable, f.inverse_value_disagreements, f.nondeterministic);
+        f.inverse_unreachable, f.inverse_value_disagreements, f.nondeterministic, f.floating_disagreements);
     std::printf(
         "worst gaps: pose %.2e mm, %.2e deg; inverse %.2e; library per step: %.2f iterations, %.2f sub-steps, %.1f us; %.1f s in all\n",
         f.worst_position, f.worst_rotation, f.worst_inverse, f.steps ? double(f.iterations) / f.steps : 0.0,
