@@ -174,7 +174,7 @@ typedef struct kj_solve_report {
     int32_t target_count;       /* targets tracked in this solve */
     double target_distance_mm;  /* largest remaining target error, mm */
     /* Since 0.2.0 (struct_size 128): the residuals apart by unit, where residual_mm mixes them. */
-    double structural_position_mm; /* largest joint-constraint error in position, mm */
+    double structural_position_mm; /* largest distance a joint's anchors (a slider: its line) miss by, mm */
     double structural_angle_deg;   /* largest joint-constraint error in orientation, deg: a joint's axes off
                                       their alignment, or a held joint's angle past its limit */
     double drive_position_mm;      /* largest prismatic drive error, mm */

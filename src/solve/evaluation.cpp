@@ -90,17 +90,18 @@ ResidualNorms evaluate_rows(const Mechanism& m, SolverWorkspace& ws, Phase phase
         }
 
         double joint_worst = 0.0;
-        double joint_misalignment_sq = 0.0;  // a joint's axis rows together: L^2 sin^2 of its tilt
+        // The joint's positional rows together (the distance its anchors miss by) and its axis rows
+        // together (L times the sine of its misalignment), as squares; indexed, not branched on.
+        double squares[2] = {0.0, 0.0};
         for (int k = 0; k < out.structural; ++k) {
             const double r = std::abs(block.residual(k));
-            if ((block.angular >> k) & 1u)
-                joint_misalignment_sq += r * r;
-            else
-                norms.structural_position = std::max(norms.structural_position, r);
+            squares[(block.angular >> k) & 1u] += r * r;
             joint_worst = std::max(joint_worst, r);
             norms.cost += out.weight(k) * r * r;
         }
         norms.structural = std::max(norms.structural, joint_worst);
+        norms.structural_position_sq = std::max(norms.structural_position_sq, squares[0]);
+        norms.structural_misalignment_sq = std::max(norms.structural_misalignment_sq, squares[1]);
         if (out.extra != ExtraRow::None) {
             const int k = out.structural;
             const double r = std::abs(block.residual(k));
@@ -111,13 +112,14 @@ ResidualNorms evaluate_rows(const Mechanism& m, SolverWorkspace& ws, Phase phase
                 by_unit = std::max(by_unit, r);
             } else {
                 norms.structural = std::max(norms.structural, r);
-                double& by_unit = angle ? norms.limit_angle : norms.structural_position;
-                by_unit = std::max(by_unit, r);
+                if (angle)
+                    norms.limit_angle = std::max(norms.limit_angle, r);
+                else
+                    norms.limit_position = std::max(norms.limit_position, r);
             }
             joint_worst = std::max(joint_worst, r);
             norms.cost += out.weight(k) * r * r;
         }
-        norms.structural_misalignment_sq = std::max(norms.structural_misalignment_sq, joint_misalignment_sq);
         if (joint_worst > worst) {
             worst = joint_worst;
             norms.worst_joint = static_cast<int>(j);

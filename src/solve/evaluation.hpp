@@ -10,11 +10,13 @@ struct ResidualNorms {
     double structural = 0.0;  // largest structural or limit row, mm
     double drive = 0.0;       // largest drive row, mm
     double target = 0.0;      // largest distance of a target point (or orientation row), mm
-    // The structural and drive maxima apart by unit, for reports (which convert to degrees): rows in
-    // mm, a joint's axis rows together as the square of L times the sine of its misalignment, and
-    // passive limit and drive rows on angles as L times the angle.
-    double structural_position = 0.0;
+    // The structural and drive maxima apart by unit, for reports (which convert): per joint, its
+    // positional rows together (the square of the distance its anchors miss by, mm^2) and its axis rows
+    // together (the square of L times the sine of its misalignment); limit and drive rows in mm, an
+    // angle's as L times the angle.
+    double structural_position_sq = 0.0;
     double structural_misalignment_sq = 0.0;
+    double limit_position = 0.0;
     double limit_angle = 0.0;
     double drive_position = 0.0;
     double drive_angle = 0.0;
