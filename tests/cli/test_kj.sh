@@ -66,6 +66,10 @@ if "$kj" validate "$models/drake/four_bar/four_bar.sdf" >/dev/null 2>&1; then
   grep -q "(the loops close where they are, with joints outside their limits)" "$work/err"
   grep -q "found no closed pose with these inside their limits, each tried alone (256 starts): right-tarsus-crank-joint (at 0 deg, limits -140.002 .. -35.002 deg), right-foot-op" "$work/err"
   grep -q "with each of these alone inside its limits, the loops close: left-tarsus-crank-joint, left-foot-op" "$work/err"
+  # On a terminal (script gives the command one) the four trial assemblies are announced first.
+  script -qec "$kj solve $models/example_robot_data/cassie_description/cassie_v2.sdf" /dev/null >"$work/tty.txt" || true
+  grep -q "4 joints start outside their limits; assembling once for each of them alone ..." "$work/tty.txt"
+  ! grep -q "assembling once for each" "$work/err"  # not when stderr is a file
 fi
 "$kj" validate "$models/drake/legacy_loop_joint/Strandbeest.urdf" >/dev/null
 # The Strandbeest is open at zero: the first solve fails, kj assembles it on the branch inside the
@@ -100,6 +104,13 @@ expect_exit 2 "$kj" solve "$examples/fourbar.json" --drive no_such_joint=3
 expect_exit 2 "$kj" sweep "$examples/fourbar.json" --drive ground_crank=1:2:0
 # The gripper pushed past its toggle (z = 0 at most 50 below the start): closest pose, exit 4.
 expect_exit 4 "$kj" solve "$examples/gripper.json" --drive plunger_slide=90
+# Long commands show progress on a terminal only: a sweep's bar, an explicit assembly's notice.
+script -qec "$kj sweep $examples/fourbar.json --drive ground_crank=0:360:1 --csv" /dev/null | tr '\r' '\n' >"$work/tty.txt"
+grep -q "\] 361/361" "$work/tty.txt"
+script -qec "$kj solve $examples/fourbar.json --assemble" /dev/null >"$work/tty.txt"
+grep -q "^kj: assembling ..." "$work/tty.txt"
+"$kj" sweep "$examples/fourbar.json" --drive ground_crank=0:360:1 --csv 2>"$work/err" >/dev/null
+test ! -s "$work/err"
 # Residuals in their own units: the four-bar's rocker driven past its folded extreme (146.44 deg by
 # the law of cosines) misses by degrees while its joints hold; no angle is printed as millimetres.
 expect_exit 4 "$kj" solve "$examples/fourbar.json" --undrive ground_crank --drive rocker_ground=160

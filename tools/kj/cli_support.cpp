@@ -129,7 +129,6 @@ namespace {
 
 void assemble(kj_mechanism_id m) {
     const std::vector<JointOutsideLimits> outside = joints_outside_limits(m);
-    if (isatty(STDERR_FILENO)) std::fprintf(stderr, "kj: assembling ...\n");
     kj_assembly_report a;
     a.struct_size = sizeof a;
     check(kj_mechanism_assemble(m, &a), "assemble");
@@ -171,6 +170,7 @@ void say_conflicting_drives(kj_mechanism_id m) {
 // be solved from where it is: then it is assembled, its branch chosen by the limits, and solved again.
 kj_solve_report first_solve(kj_mechanism_id m, const StartOptions& start) {
     if (start.assemble) {
+        if (isatty(STDERR_FILENO)) std::fprintf(stderr, "kj: assembling ...\n");  // seconds on a large file
         assemble(m);
         return solve(m);
     }
