@@ -121,6 +121,40 @@ void place_child_at(Mechanism& m, const TreeEdge& edge, double value) {
     m.mutable_joint_states()[edge.joint].value = value;
 }
 
+namespace {
+
+// Moving bodies attached to nothing placed (no joint to the world, a fixed body or a driven-to-fixed
+// one) can sit anywhere as a whole, so their first body is held where it is, as the solver holds it
+// (docs/solver-design.md, "Floating groups"): the rest then splits into independent groups, such as
+// the two legs of a robot with a free pelvis, and each closes or fails on its own.
+template <class OtherSide>
+void hold_floating_roots(std::vector<char>& placed, const std::vector<std::vector<int>>& joints_of, const OtherSide& other_side) {
+    const int body_count = static_cast<int>(placed.size());
+    std::vector<char> seen(body_count, 0);
+    for (int first = 0; first < body_count; ++first) {
+        if (placed[first] || seen[first]) continue;
+        bool attached = false;
+        std::vector<int> stack{first};
+        seen[first] = 1;
+        while (!stack.empty()) {
+            const int body = stack.back();
+            stack.pop_back();
+            for (int j : joints_of[body]) {
+                const int other = other_side(j, body);
+                if (other == kGround || placed[other]) {
+                    attached = true;
+                } else if (!seen[other]) {
+                    seen[other] = 1;
+                    stack.push_back(other);
+                }
+            }
+        }
+        if (!attached) placed[first] = 1;
+    }
+}
+
+}  // namespace
+
 Topology build_topology(Mechanism& m) {
     const auto& joints = m.joints();
     const int body_count = static_cast<int>(m.bodies().size());
@@ -156,6 +190,7 @@ Topology build_topology(Mechanism& m) {
         }
     }
     const auto other_side = [&](int j, int body) { return joints[j].spec.body_a == body ? joints[j].spec.body_b : joints[j].spec.body_a; };
+    hold_floating_roots(placed, joints_of, other_side);
 
     const double length_scale = m.length_scale();
     for (int first = 0; first < body_count; ++first) {

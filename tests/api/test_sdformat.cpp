@@ -129,6 +129,39 @@ TEST(Sdformat, CassiesFootCrankFollowsItsLoopWhetherThePelvisFloatsOrIsHeld) {
     kj_mechanism_destroy(held);
 }
 
+// Cassie's zero pose has both feet's crank and foot joints outside their limits. Its pelvis floats, so
+// assembly holds it and each leg is a group: the left leg's plantar loop closes with its joints inside
+// their limits, the right one (whose loop starts at a dead point) is left exactly where it was.
+TEST(Sdformat, AssemblyBringsCassiesLeftFootInsideItsLimitsLegByLeg) {
+    const kj_mechanism_id m = import(read_model("example_robot_data/cassie_description/cassie_v2.sdf"));
+    const std::vector<kj_pose> before = all_poses(m);
+    kj_assembly_report a{};
+    a.struct_size = sizeof a;
+    KJ_ASSERT_OK(kj_mechanism_assemble(m, &a));
+    EXPECT_EQ(a.group_count, 2);
+    EXPECT_EQ(a.open_group_count, 1);
+    for (const char* name : {"left-tarsus-crank-joint", "left-foot-op"}) {
+        kj_joint_def def;
+        KJ_ASSERT_OK(kj_joint_def_init(&def, sizeof def));
+        KJ_ASSERT_OK(kj_mechanism_get_joint_def(m, joint_named(m, name), &def));
+        const double value = joint_value(m, joint_named(m, name));
+        EXPECT_GE(value, def.lower_limit - 1e-6) << name;
+        EXPECT_LE(value, def.upper_limit + 1e-6) << name;
+    }
+    // The left plantar rod's ball joint, measured on the poses: its two anchors meet.
+    kj_joint_def ball;
+    KJ_ASSERT_OK(kj_joint_def_init(&ball, sizeof ball));
+    KJ_ASSERT_OK(kj_mechanism_get_joint_def(m, joint_named(m, "left-plantar-foot-joint"), &ball));
+    const Vec3 on_a = pose_of(m, ball.body_a).world(to_eigen(ball.anchor_a)), on_b = pose_of(m, ball.body_b).world(to_eigen(ball.anchor_b));
+    EXPECT_LT((on_a - on_b).norm(), 1e-6);
+    const std::vector<kj_pose> after = all_poses(m);
+    for (const char* body : {"pelvis", "right-foot", "right-foot-crank", "right-plantar-rod"}) {
+        const int32_t b = body_named(m, body);
+        EXPECT_EQ(std::memcmp(&before[b], &after[b], sizeof(kj_pose)), 0) << body << " moved";
+    }
+    kj_mechanism_destroy(m);
+}
+
 TEST(Sdformat, BadFilesGiveLibsdformatsReason) {
     const std::string bad =
         "<sdf version='1.7'><model name='m'><link name='a'/><joint name='j' "

@@ -64,7 +64,8 @@ if "$kj" validate "$models/drake/four_bar/four_bar.sdf" >/dev/null 2>&1; then
   expect_exit 4 "$kj" solve "$models/example_robot_data/cassie_description/cassie_v2.sdf"
   grep -q "the first solve could not hold the file's pose: 4 joints start outside their limits; assembling" "$work/err"
   grep -q "(the loops close where they are, with joints outside their limits)" "$work/err"
-  grep -q "found no closed pose with these inside their limits, each tried alone (256 starts): right-tarsus-crank-joint (at 0 deg, limits -140.002 .. -35.002 deg), right-foot-op" "$work/err"
+  grep -q "assembly incomplete: 1 of 2 groups closed" "$work/err"  # the pelvis floats: each leg is a group
+  grep -Eq "found no closed pose with these inside their limits, each tried alone \([0-9]+ starts\): right-tarsus-crank-joint \(at 0 deg, limits -140.002 .. -35.002 deg\), right-foot-op" "$work/err"
   grep -q "with each of these alone inside its limits, the loops close: left-tarsus-crank-joint, left-foot-op" "$work/err"
   # On a terminal (script gives the command one) the four trial assemblies are announced first.
   script -qec "$kj solve $models/example_robot_data/cassie_description/cassie_v2.sdf" /dev/null >"$work/tty.txt" || true
