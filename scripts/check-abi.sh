@@ -23,7 +23,7 @@ fi
 # addition (abi_changes_are_additions.py) counts as incompatible here. Returns 0, 4 (additions) or 8.
 compare() {
   set +e
-  abidiff --fail-no-debug-info "$1" "$2" > "$3" 2>&1
+  abidiff --no-show-locs --fail-no-debug-info "$1" "$2" > "$3" 2>&1
   local status=$?
   set -e
   if (( status & 3 )); then echo "abidiff failed:"; cat "$3"; exit 1; fi
