@@ -187,7 +187,7 @@ AssemblyReport assemble_from_snapshot(Mechanism& m, Workspaces& workspaces, cons
             residual = r.size() > 0 ? r.lpNorm<Eigen::Infinity>() : 0.0;
         } else {
             for (const assembly::TreeEdge& e : group.edges) {
-                if (e.joint < 0 || e.coordinate_count != 1) continue;
+                if (e.coordinate_count != 1) continue;
                 const Joint& joint = joints[e.joint];
                 double value = group.coordinates[e.first_coordinate].value;
                 // A start may have been drawn a turn away: an unlimited revolute keeps the turn it was on.

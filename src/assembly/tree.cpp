@@ -37,7 +37,6 @@ void apply(const Motion& motion, Pose& pose) {
 bool is_placed(const Topology& t, int body) { return body == kGround || t.group_of_body[body] < 0; }
 
 int generators(const Mechanism& m, const TreeEdge& e, Generator out[3]) {
-    if (e.joint < 0) return 0;
     const Joint& joint = m.joints()[e.joint];
     const JointGeometry& g = joint.geometry;
     const Frame a = m.frame(joint.spec.body_a);
@@ -212,11 +211,11 @@ Topology build_topology(Mechanism& m) {
         Group group;
         std::vector<char> reached(body_count, 0);
         const auto add_edge = [&](int joint, int parent, int child) {
-            const bool child_is_b = joint >= 0 && joints[joint].spec.body_b == child;
+            const bool child_is_b = joints[joint].spec.body_b == child;
             t.edge_of_body[child] = static_cast<int>(group.edges.size());
             group.edges.push_back(TreeEdge{joint, parent, child, child_is_b, 0, 0});
             reached[child] = 1;
-            if (joint >= 0) is_edge[joint] = 1;
+            is_edge[joint] = 1;
         };
         // Breadth first from the placed bodies, joints in index order, so the tree is deterministic.
         for (size_t j = 0; j < joints.size(); ++j) {
@@ -227,7 +226,7 @@ Topology build_topology(Mechanism& m) {
             else if (placed_side(b) && !placed_side(a) && t.group_of_body[a] == group_index && !reached[a])
                 add_edge(static_cast<int>(j), b, a);
         }
-        if (group.edges.empty()) add_edge(-1, kGround, first);  // attached to nothing: its first body is held
+        // Never empty: a group attached to nothing had its first body placed (hold_floating_roots).
         for (size_t next = 0; next < group.edges.size(); ++next) {
             const int body = group.edges[next].child;
             for (int j : joints_of[body]) {
@@ -237,7 +236,6 @@ Topology build_topology(Mechanism& m) {
             }
         }
         for (TreeEdge& e : group.edges) {
-            if (e.joint < 0) continue;
             snap_child(m, e);
             const Joint& joint = joints[e.joint];
             const JointTypeOps& ops = joint_type_ops(joint.spec.type);
@@ -268,11 +266,8 @@ void move_group(Mechanism& m, const Topology& t, Group& group, const Eigen::Vect
     std::vector<Motion> motions(count);
     for (size_t k = 0; k < count; ++k) {
         const TreeEdge& e = group.edges[k];
-        Motion own;
-        if (e.joint >= 0) {
-            const bool rotation_vector = joint_type_ops(m.joints()[e.joint].spec.type).rotation_vector_coordinates;
-            own = edge_motion(&gens[3 * k], e.coordinate_count, delta.data() + e.first_coordinate, rotation_vector);
-        }
+        const bool rotation_vector = joint_type_ops(m.joints()[e.joint].spec.type).rotation_vector_coordinates;
+        const Motion own = edge_motion(&gens[3 * k], e.coordinate_count, delta.data() + e.first_coordinate, rotation_vector);
         // The child moves with its parent, then turns about the joint as it stood before the move.
         motions[k] = is_placed(t, e.parent) ? own : compose(motions[t.edge_of_body[e.parent]], own);
         apply(motions[k], m.mutable_poses()[e.child]);
@@ -325,7 +320,6 @@ void evaluate_group(const Mechanism& m, const Topology& t, const Group& group, d
                 for (int b = body; !is_placed(t, b);) {
                     const int edge_index = t.edge_of_body[b];
                     const TreeEdge& e = group.edges[edge_index];
-                    if (e.joint < 0) break;
                     for (int k = 0; k < e.coordinate_count; ++k) {
                         const Generator& g = gens[3 * edge_index + k];
                         Eigen::Matrix<double, 6, 1> twist;

@@ -13,7 +13,7 @@ namespace kj::assembly {
 
 // A tree joint: `child` is placed from `parent` (a body placed before it, a fixed body or the world).
 struct TreeEdge {
-    int joint = -1;  // -1: the group's root, held where it is (a group attached to nothing)
+    int joint = -1;
     int parent = kGround;
     int child = 0;
     bool child_is_b = true;  // the joint's body B is the child: its value moves with the child
