@@ -3,7 +3,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 find_path(SUITESPARSE_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
-option(KJ_WITH_SPQR "Use SuiteSparseQR (GPL) for the rank of large mechanisms in validation" ON)
+option(KJ_WITH_SPQR "Use SuiteSparseQR (GPL) instead of Eigen's SparseQR for the rank of large mechanisms in validation" OFF)
 if(KJ_WITH_SPQR)
   find_library(SPQR_LIBRARY spqr REQUIRED)
 else()

@@ -53,7 +53,10 @@ struct ValidationReport {
 
 ValidationReport validate(Mechanism& mechanism, Workspaces& workspaces);
 
-// Numerical rank of a sparse matrix given by triplets (dense QR when small, SuiteSparseQR when large).
+// Numerical rank of a sparse matrix given by triplets (dense QR when small, a sparse QR when large).
 int numerical_rank(int rows, int cols, const std::vector<Eigen::Triplet<double>>& entries);
+// The two paths numerical_rank chooses between by size, apart for the tests that compare them.
+int dense_rank(int rows, int cols, const std::vector<Eigen::Triplet<double>>& entries);
+int sparse_rank(int rows, int cols, const std::vector<Eigen::Triplet<double>>& entries);
 
 }  // namespace kj

@@ -61,16 +61,26 @@ TEST_P(Scissor, PlatformHeightFollowsStageCount) {
 
 INSTANTIATE_TEST_SUITE_P(StageCounts, Scissor, ::testing::Values(1, 10, 100));
 
-TEST(Scissor, ValidationFindsMobilityOne) {
+// Past 250 moving bodies validation's rank comes from the sparse QR instead of the dense one: the
+// counts follow the stage count in closed form on both sides of that size. A scissor lift of N stages
+// has 2N + 3 moving bodies and 3N + 4 five-row joints; it moves one way (mobility 1), so the rank is
+// 6 (2N + 3) - 1 and 5 (3N + 4) minus that, 3N + 3 rows, are redundant (each planar loop's).
+class ScissorValidation : public ::testing::TestWithParam<int> {};
+
+TEST_P(ScissorValidation, FindsMobilityOneAndTheRedundantRowsOfEachLoop) {
+    const int stages = GetParam();
     MechanismHandle m;
     kjref_scissor sc{};
-    KJ_ASSERT_OK(kjref_build_scissor(m, 10, &sc));
+    KJ_ASSERT_OK(kjref_build_scissor(m, stages, &sc));
     const kj_validation_report r = validate(m);
-    EXPECT_EQ(r.moving_body_count, 2 * 10 + 3);
-    EXPECT_EQ(r.joint_count, 3 * 10 + 4);
-    EXPECT_EQ(r.grubler_dof, -3 * 10 - 2);
+    EXPECT_EQ(r.moving_body_count, 2 * stages + 3);
+    EXPECT_EQ(r.joint_count, 3 * stages + 4);
+    EXPECT_EQ(r.grubler_dof, -3 * stages - 2);
     EXPECT_EQ(r.mobility, 1);
+    EXPECT_EQ(r.redundant_constraints, 3 * stages + 3);
     EXPECT_EQ(r.undriven_dof, 0);
 }
+
+INSTANTIATE_TEST_SUITE_P(DenseAndSparseRank, ScissorValidation, ::testing::Values(10, 130));
 
 }  // namespace

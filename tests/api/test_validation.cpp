@@ -34,6 +34,25 @@ int32_t add_joint(kj_mechanism_id m, int32_t type, int32_t a, int32_t b, Vec3 an
     return joint;
 }
 
+// A wide Jacobian (fewer rows than 6 per body) past the dense rank's size: 260 pendulums, each on a
+// revolute joint to the world, the last on two coaxial ones 30 mm apart. Each swings (mobility 260)
+// and the second joint's five rows depend on the first's.
+TEST(Validation, RedundantRowsOfAWideLargeMechanismAreCounted) {
+    MechanismHandle m;
+    constexpr int kPendulums = 260;  // 1560 columns: the sparse rank's side of 1500
+    for (int k = 0; k < kPendulums; ++k) {
+        const Vec3 pivot(100.0 * k, 0, 0);
+        const int32_t body = add_body(m, nullptr, pivot + Vec3(0, -50, 0));
+        add_joint(m, KJ_JOINT_REVOLUTE, KJ_WORLD, body, pivot, Vec3(0, 50, 0));
+        if (k == kPendulums - 1) add_joint(m, KJ_JOINT_REVOLUTE, KJ_WORLD, body, pivot + Vec3(0, 0, 30), Vec3(0, 50, 30));
+    }
+    const kj_validation_report r = validate(m);
+    EXPECT_EQ(r.moving_body_count, kPendulums);
+    EXPECT_EQ(r.mobility, kPendulums);
+    EXPECT_EQ(r.redundant_constraints, 5);
+    EXPECT_EQ(r.grubler_dof, kPendulums - 5);
+}
+
 // Revolute crank, a rod between two spherical joints, a prismatic slider: the rod's spin is idle.
 TEST(Validation, RodBetweenTwoSphericalJointsIsFlaggedAsIdleSpin) {
     MechanismHandle m;
