@@ -35,6 +35,29 @@ void copy_name(const std::string& name, char* buffer, size_t capacity, size_t* o
     std::memcpy(buffer, name.c_str(), name.size() + 1);
 }
 
+const ValidationMessage& message_at(const Entry& e, int32_t index) {
+    if (index < 0 || static_cast<size_t>(index) >= e.messages.size()) {
+        throw ApiError(KJ_ERROR_OUT_OF_RANGE, "index = " + std::to_string(index) + " but the last validation left " +
+                                                  std::to_string(e.messages.size()) + " messages");
+    }
+    return e.messages[static_cast<size_t>(index)];
+}
+
+// A sentence into a fixed array: whole when it fits, else cut before a UTF-8 character (never inside
+// one) and marked "...", so that a cut is never silent.
+void copy_cut(const std::string& text, char* out, size_t capacity) {
+    size_t n = text.size();
+    if (n + 1 > capacity) {
+        n = capacity - 4;                                                           // room for "..." and the NUL
+        while (n > 0 && (static_cast<unsigned char>(text[n]) & 0xC0) == 0x80) --n;  // text[n] starts a character
+        std::memcpy(out, text.data(), n);
+        std::memcpy(out + n, "...", 4);
+        return;
+    }
+    std::memcpy(out, text.data(), n);
+    out[n] = '\0';
+}
+
 }  // namespace
 
 extern "C" {
@@ -222,21 +245,20 @@ KJ_API kj_status kj_mechanism_get_message(kj_mechanism_id mechanism, int32_t ind
     return guarded(__func__, [&] {
         require_pointer(out_message, "out_message");
         const Entry& e = lookup(mechanism);
-        if (index < 0 || static_cast<size_t>(index) >= e.messages.size()) {
-            throw ApiError(KJ_ERROR_OUT_OF_RANGE, "index = " + std::to_string(index) + " but the last validation left " +
-                                                      std::to_string(e.messages.size()) + " messages");
-        }
-        const ValidationMessage& msg = e.messages[index];
+        const ValidationMessage& msg = message_at(e, index);
         kj_message out{};
         out.code = static_cast<int32_t>(msg.code);
         out.severity = static_cast<int32_t>(msg.severity);
         out.body = msg.body;
         out.joint = msg.joint;
-        const size_t n = std::min(msg.text.size(), sizeof out.text - 1);
-        std::memcpy(out.text, msg.text.data(), n);
-        out.text[n] = '\0';
+        copy_cut(msg.text, out.text, sizeof out.text);
         write_output(out_message, out);
     });
+}
+
+KJ_API kj_status kj_mechanism_get_message_text(kj_mechanism_id mechanism, int32_t index, char* buffer, size_t capacity,
+                                               size_t* out_needed) {
+    return guarded(__func__, [&] { copy_name(message_at(lookup(mechanism), index).text, buffer, capacity, out_needed); });
 }
 
 }  // extern "C"

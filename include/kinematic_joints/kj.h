@@ -325,8 +325,12 @@ KJ_API kj_status kj_joint_get_state(kj_mechanism_id mechanism, int32_t joint, kj
 
 /* ---- Validation ---------------------------------------------------------------------------- */
 KJ_API kj_status kj_mechanism_validate(kj_mechanism_id mechanism, kj_validation_report* out_report);
-/* Messages of the last validation, index 0 .. message_count - 1. */
+/* Messages of the last validation, index 0 .. message_count - 1. A sentence longer than text holds is
+   cut at a UTF-8 character and ends in "..."; kj_mechanism_get_message_text gives it whole. */
 KJ_API kj_status kj_mechanism_get_message(kj_mechanism_id mechanism, int32_t index, kj_message* out_message);
+/* The whole sentence of a message, as kj_joint_get_name gives a name: NUL-terminated into buffer,
+ *out_needed the bytes needed (NUL included), KJ_ERROR_CAPACITY and nothing written when it is short. */
+KJ_API kj_status kj_mechanism_get_message_text(kj_mechanism_id mechanism, int32_t index, char* buffer, size_t capacity, size_t* out_needed);
 
 /* ---- Inverse mode -------------------------------------------------------------------------- */
 /* Active joints are the driven ones; inverse mode finds their values. */

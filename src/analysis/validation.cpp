@@ -57,7 +57,7 @@ private:
     }
 
     // A pose (an import's start, a caller's set pose) can put a limited joint outside its range; a
-    // solve then moves it to the nearer limit, which may be far from where the file meant it.
+    // solve then pulls it to the nearer limit, which the joint's loops may not reach (Cassie's feet).
     void check_limits() {
         for (int j = 0; j < report_.joint_count; ++j) {
             const Joint& joint = m_.joints()[j];
@@ -70,7 +70,7 @@ private:
             say(MessageCode::OutsideLimits, Severity::Warning, -1, j,
                 "joint " + joint_name(j) + " is at " + shortest(value * unit) + unit_name + " at the current pose, outside its limits " +
                     shortest(joint.spec.lower_limit) + " .. " + shortest(joint.spec.upper_limit) + unit_name +
-                    "; a solve moves it to the nearer limit");
+                    "; a solve pulls it to the nearer limit, where its loops may not close");
         }
     }
 

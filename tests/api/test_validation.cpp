@@ -34,6 +34,50 @@ int32_t add_joint(kj_mechanism_id m, int32_t type, int32_t a, int32_t b, Vec3 an
     return joint;
 }
 
+// A message longer than kj_message's text (a joint named with 300 bytes of UTF-8) is cut at a
+// character boundary and marked "...", and kj_mechanism_get_message_text gives the whole sentence.
+TEST(Validation, ALongMessageIsCutAtACharacterAndMarkedAndReadsWholeByItsOwnCall) {
+    MechanismHandle m;
+    const int32_t body = add_body(m, "arm", Vec3::Zero());
+    std::string name;
+    while (name.size() < 300) name += "\xC3\xA9";  // e acute, two bytes each
+    kj_joint_def def;
+    kj_joint_def_init(&def, sizeof def);
+    def.type = KJ_JOINT_REVOLUTE;
+    def.body_a = KJ_WORLD;
+    def.body_b = body;
+    def.name = name.c_str();
+    def.use_limits = 1;
+    def.lower_limit = 10.0;
+    def.upper_limit = 20.0;
+    int32_t joint = -1;
+    KJ_ASSERT_OK(kj_mechanism_add_joint(m, &def, &joint));
+    const kj_validation_report r = validate(m);
+    int32_t index = -1;
+    for (int32_t i = 0; i < r.message_count; ++i) {
+        kj_message msg{};
+        KJ_ASSERT_OK(kj_mechanism_get_message(m, i, &msg));
+        if (msg.code == KJ_MESSAGE_OUTSIDE_LIMITS) index = i;
+    }
+    ASSERT_GE(index, 0);
+    kj_message msg{};
+    KJ_ASSERT_OK(kj_mechanism_get_message(m, index, &msg));
+    const std::string cut = msg.text;
+    ASSERT_LT(cut.size(), sizeof msg.text);
+    EXPECT_EQ(cut.substr(cut.size() - 3), "...");
+    const std::string kept = cut.substr(0, cut.size() - 3);
+    EXPECT_EQ((kept.size() - std::string("joint '").size()) % 2, 0u) << "cut inside a two-byte character";
+    size_t needed = 0;
+    EXPECT_EQ(kj_mechanism_get_message_text(m, index, nullptr, 0, &needed), KJ_ERROR_CAPACITY);
+    std::string whole(needed, '\0');
+    KJ_ASSERT_OK(kj_mechanism_get_message_text(m, index, whole.data(), whole.size(), &needed));
+    whole.resize(needed - 1);
+    EXPECT_EQ(whole.rfind("joint '" + name + "' is at 0 deg", 0), 0u);
+    EXPECT_EQ(whole.substr(0, kept.size()), kept);
+    EXPECT_GT(whole.size(), sizeof msg.text);
+    EXPECT_EQ(kj_mechanism_get_message_text(m, r.message_count, whole.data(), whole.size(), &needed), KJ_ERROR_OUT_OF_RANGE);
+}
+
 // A wide Jacobian (fewer rows than 6 per body) past the dense rank's size: 260 pendulums, each on a
 // revolute joint to the world, the last on two coaxial ones 30 mm apart. Each swings (mobility 260)
 // and the second joint's five rows depend on the first's.
@@ -181,8 +225,8 @@ TEST(Validation, AJointOutsideItsLimitsAtThePoseIsReported) {
         EXPECT_EQ(msg.joint, pivot);
         EXPECT_EQ(msg.severity, KJ_SEVERITY_WARNING);
         EXPECT_STREQ(msg.text,
-                     "joint 'pivot' is at 90 deg at the current pose, outside its limits -30 .. 45 deg; a solve moves it to "
-                     "the nearer limit");
+                     "joint 'pivot' is at 90 deg at the current pose, outside its limits -30 .. 45 deg; a solve pulls it to "
+                     "the nearer limit, where its loops may not close");
     }
     EXPECT_TRUE(found);
     // Driven to the middle of its range and solved, it is inside and the warning is gone.

@@ -106,6 +106,15 @@ std::string residuals_text(const kj_solve_report& r) {
     return text;
 }
 
+std::string message_text(kj_mechanism_id m, int32_t index) {
+    size_t needed = 0;
+    kj_mechanism_get_message_text(m, index, nullptr, 0, &needed);
+    std::string text(needed, '\0');
+    check(kj_mechanism_get_message_text(m, index, text.data(), text.size(), &needed), "message");
+    text.resize(needed - 1);
+    return text;
+}
+
 void clear_drives(kj_mechanism_id m, const std::vector<std::string>& names) {
     for (const std::string& name : names) check(kj_joint_clear_drive(m, joint_named(m, name)), "--undrive " + name);
 }
@@ -160,7 +169,7 @@ void say_conflicting_drives(kj_mechanism_id m) {
     for (int32_t i = 0; i < r.message_count; ++i) {
         kj_message msg;
         check(kj_mechanism_get_message(m, i, &msg), "message");
-        if (msg.code == KJ_MESSAGE_CONFLICTING_DRIVES) std::fprintf(stderr, "kj: %s\n", msg.text);
+        if (msg.code == KJ_MESSAGE_CONFLICTING_DRIVES) std::fprintf(stderr, "kj: %s\n", message_text(m, i).c_str());
     }
 }
 

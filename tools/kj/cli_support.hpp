@@ -26,6 +26,8 @@ std::string clamp_note(const kj_joint_state& s);
 std::string report_json(const kj_solve_report& r);
 // "largest errors: joints 1.1e-14 mm, 0 deg; drives 0 mm, 13 deg": each residual in its own unit.
 std::string residuals_text(const kj_solve_report& r);
+// A validation message's whole sentence (kj_message's text is cut at 255 bytes).
+std::string message_text(kj_mechanism_id m, int32_t index);
 // --undrive: each named joint's drive cleared.
 void clear_drives(kj_mechanism_id m, const std::vector<std::string>& names);
 // One solve, its report at today's size.

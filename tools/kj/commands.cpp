@@ -56,7 +56,11 @@ int validate(const std::string& path, const std::string& keyframe, bool json) {
     kj_validation_report r;
     check(kj_mechanism_validate(m, &r), "validate");
     std::vector<kj_message> messages(r.message_count);
-    for (int32_t i = 0; i < r.message_count; ++i) check(kj_mechanism_get_message(m, i, &messages[i]), "message");
+    std::vector<std::string> texts;
+    for (int32_t i = 0; i < r.message_count; ++i) {
+        check(kj_mechanism_get_message(m, i, &messages[i]), "message");
+        texts.push_back(message_text(m, i));
+    }
     if (json) {
         std::printf(
             "{\"file\": %s, \"bodies\": %d, \"moving_bodies\": %d, \"joints\": %d, \"drives\": %d, \"loops\": %d, "
@@ -70,7 +74,7 @@ int validate(const std::string& path, const std::string& keyframe, bool json) {
                         msg.severity == KJ_SEVERITY_ERROR     ? "error"
                         : msg.severity == KJ_SEVERITY_WARNING ? "warning"
                                                               : "info",
-                        msg.code, msg.body, msg.joint, quoted(msg.text).c_str());
+                        msg.code, msg.body, msg.joint, quoted(texts[i]).c_str());
         }
         std::printf("]}\n");
     } else {
@@ -80,12 +84,12 @@ int validate(const std::string& path, const std::string& keyframe, bool json) {
                     r.loop_count);
         std::printf("  %-24s %6d\n  %-24s %6d\n  %-24s %6d\n  %-24s %6d\n", "Grubler-Kutzbach DOF", r.grubler_dof, "true mobility",
                     r.mobility, "redundant constraints", r.redundant_constraints, "undriven DOF", r.undriven_dof);
-        for (const kj_message& msg : messages) {
+        for (size_t i = 0; i < messages.size(); ++i) {
             std::printf("  %-8s %s\n",
-                        msg.severity == KJ_SEVERITY_ERROR     ? "error"
-                        : msg.severity == KJ_SEVERITY_WARNING ? "warning"
-                                                              : "info",
-                        msg.text);
+                        messages[i].severity == KJ_SEVERITY_ERROR     ? "error"
+                        : messages[i].severity == KJ_SEVERITY_WARNING ? "warning"
+                                                                      : "info",
+                        texts[i].c_str());
         }
     }
     return r.error_count > 0 ? kBadFile : kOk;

@@ -96,6 +96,16 @@ namespace KinematicJoints
         public string BodyName(BodyId body) { return Name(body.Index, true); }
         public string JointName(JointId joint) { return Name(joint.Index, false); }
 
+        // The whole sentence (kj_message's text is cut at 255 bytes).
+        private string MessageText(int index)
+        {
+            UIntPtr needed;
+            Native.kj_mechanism_get_message_text(Id, index, null, UIntPtr.Zero, out needed);
+            byte[] buffer = new byte[Math.Max(1, (int)needed)];
+            KjException.Check(Native.kj_mechanism_get_message_text(Id, index, buffer, (UIntPtr)buffer.Length, out needed));
+            return Native.FromUtf8Z(buffer);
+        }
+
         private string Name(int index, bool body)
         {
             UIntPtr needed;
@@ -325,11 +335,7 @@ namespace KinematicJoints
                 {
                     KjException.Check(Native.kj_mechanism_get_message(Id, i, buffer));
                     NativeMessage m = (NativeMessage)Marshal.PtrToStructure(buffer, typeof(NativeMessage));
-                    messages[i] = new ValidationMessage
-                    {
-                        Code = m.Code, Severity = m.Severity, Body = m.Body, Joint = m.Joint,
-                        Text = Native.Utf8(IntPtr.Add(buffer, (int)Marshal.OffsetOf(typeof(NativeMessage), "Text0")))
-                    };
+                    messages[i] = new ValidationMessage { Code = m.Code, Severity = m.Severity, Body = m.Body, Joint = m.Joint, Text = MessageText(i) };
                 }
             }
             finally { Marshal.FreeHGlobal(buffer); }

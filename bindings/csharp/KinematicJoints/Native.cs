@@ -240,6 +240,7 @@ namespace KinematicJoints
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_shutdown();
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_body_get_name(ulong m, int body, byte[] buffer, UIntPtr capacity, out UIntPtr needed);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_joint_get_name(ulong m, int joint, byte[] buffer, UIntPtr capacity, out UIntPtr needed);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_get_message_text(ulong m, int index, byte[] buffer, UIntPtr capacity, out UIntPtr needed);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_body_set_fixed(ulong m, int body, int fixedInPlace);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_load_json(byte[] text, UIntPtr length, out ulong m, byte[] message, UIntPtr capacity);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_save_json(ulong m, byte[] buffer, UIntPtr capacity, out UIntPtr needed);

@@ -142,6 +142,7 @@ _PROTOTYPES = {
     "kj_mechanism_get_body_def": (c_int32, [_id, c_int32, POINTER(BodyDef)]),
     "kj_mechanism_get_joint_def": (c_int32, [_id, c_int32, POINTER(JointDef)]),
     "kj_termination_string": (c_char_p, [c_int32]),
+    "kj_mechanism_get_message_text": (c_int32, [_id, c_int32, c_char_p, c_size_t, POINTER(c_size_t)]),
 }
 
 

@@ -380,8 +380,8 @@ class Mechanism:
             m = n.Message()
             m.struct_size = ctypes.sizeof(m)
             check(lib.kj_mechanism_get_message(self._id, i, ctypes.byref(m)))
-            report.messages.append(ValidationMessage(m.code, n.SEVERITIES.get(m.severity, str(m.severity)), m.body, m.joint,
-                                                     m.text.decode("utf-8", "replace")))
+            text = self._name(lib.kj_mechanism_get_message_text, i)  # the whole sentence; m.text is cut at 255 bytes
+            report.messages.append(ValidationMessage(m.code, n.SEVERITIES.get(m.severity, str(m.severity)), m.body, m.joint, text))
         return report
 
     # ---- inverse mode
