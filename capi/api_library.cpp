@@ -16,9 +16,12 @@ KJ_API const char* kj_version_string(void) {
 
 KJ_API kj_status kj_check_abi(int32_t header_abi_version) {
     return guarded(__func__, [&] {
-        if (header_abi_version != KJ_ABI_VERSION) {
+        // Layouts only grow by appended fields, so a caller built for an older ABI is served (its output
+        // structs say their size); a caller built for a newer one expects fields this library lacks.
+        if (header_abi_version < KJ_ABI_OLDEST_SERVED || header_abi_version > KJ_ABI_VERSION) {
             throw ApiError(KJ_ERROR_ABI_MISMATCH, "the caller was built for ABI " + std::to_string(header_abi_version) +
-                                                      ", this library has ABI " + std::to_string(KJ_ABI_VERSION));
+                                                      ", this library has ABI " + std::to_string(KJ_ABI_VERSION) + " and serves ABI " +
+                                                      std::to_string(KJ_ABI_OLDEST_SERVED) + " to " + std::to_string(KJ_ABI_VERSION));
         }
     });
 }

@@ -9,12 +9,16 @@ library=${1:?usage: scripts/check-abi.sh LIBRARY [--record | --self-test]}
 mode=${2:-}
 headers=$here/include/kinematic_joints
 version=$(awk '$1 == "#define" && $2 == "KJ_ABI_VERSION" { print $3 }' "$headers/kj.h")
-baseline=$here/tests/abi/abi-$version.xml
+# The last release's dump: the newest abi-N.xml recorded (N may be below KJ_ABI_VERSION until the next
+# release records its own).
+recorded=$(ls "$here"/tests/abi/abi-*.xml 2>/dev/null | sed 's/.*abi-\([0-9]*\)\.xml/\1/' | sort -n | tail -1)
+baseline_version=${recorded:-$version}
+baseline=$here/tests/abi/abi-$baseline_version.xml
 dump() { abidw --exported-interfaces-only --headers-dir "$headers" --drop-private-types --no-show-locs --no-corpus-path --no-comp-dir-path "$1"; }
 
 if [ "$mode" = --record ]; then
-  dump "$library" > "$baseline"
-  echo "recorded the ABI of KJ_ABI_VERSION $version in ${baseline#$here/}"
+  dump "$library" > "$here/tests/abi/abi-$version.xml"
+  echo "recorded the ABI of KJ_ABI_VERSION $version in tests/abi/abi-$version.xml"
   exit 0
 fi
 
@@ -30,6 +34,11 @@ compare() {
   if (( status & 8 )); then return 8; fi
   if (( status & 4 )); then
     python3 "$here/scripts/abi_changes_are_additions.py" < "$3" >> "$3" || return 8
+    # A struct that grew is a new layout: compatible, but it moves KJ_ABI_VERSION.
+    if grep -q "type size changed" "$3" && [ "${4:-$version}" -le "$baseline_version" ]; then
+      echo "a struct grew but KJ_ABI_VERSION is still $baseline_version: bump it" >> "$3"
+      return 8
+    fi
     return 4
   fi
   return 0
@@ -70,12 +79,16 @@ report=$(mktemp)
 trap 'rm -f "$report" "$report.xml"' EXIT
 
 if [ "$mode" = --self-test ]; then
-  # The gate must refuse a removed call and two swapped fields, and let an appended field pass.
-  for edit in remove-call:8 swap-fields:8 append-field:4; do
-    edited_dump "$report.xml" "${edit%%:*}"
-    status=0; compare "$baseline" "$report.xml" "$report" || status=$?
-    if [ "$status" -ne "${edit##*:}" ]; then echo "the ABI gate judged '${edit%%:*}' wrongly ($status):"; cat "$report"; exit 1; fi
-    echo "ok: ${edit%%:*} is judged $([ "$status" = 8 ] && echo incompatible || echo compatible)"
+  # The gate must refuse a removed call and two swapped fields, and let an appended field pass, but
+  # only with KJ_ABI_VERSION moved past the dump's.
+  for edit in remove-call:8 swap-fields:8 append-field:4 append-field-unbumped:8; do
+    name=${edit%%:*} want=${edit##*:}
+    edited_dump "$report.xml" "${name%-unbumped}"
+    header_version=$((baseline_version + 1))
+    [ "$name" = "${name%-unbumped}" ] || header_version=$baseline_version
+    status=0; compare "$baseline" "$report.xml" "$report" "$header_version" || status=$?
+    if [ "$status" -ne "$want" ]; then echo "the ABI gate judged '$name' wrongly ($status):"; cat "$report"; exit 1; fi
+    echo "ok: $name is judged $([ "$status" = 8 ] && echo incompatible || echo compatible)"
   done
   exit 0
 fi

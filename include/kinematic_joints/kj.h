@@ -46,7 +46,8 @@ extern "C" {
 #define KJ_VERSION_PATCH 0
 #define KJ_VERSION_NUMBER (KJ_VERSION_MAJOR * 10000 + KJ_VERSION_MINOR * 100 + KJ_VERSION_PATCH)
 /* Bumped whenever a struct layout or a call's meaning changes. */
-#define KJ_ABI_VERSION 1
+#define KJ_ABI_VERSION 2
+#define KJ_ABI_OLDEST_SERVED 1 /* callers built for ABI 1 .. KJ_ABI_VERSION run unchanged (docs/c-api.md) */
 
 /* ---- Statuses ------------------------------------------------------------------------------ */
 typedef int32_t kj_status;
@@ -258,7 +259,7 @@ typedef struct kj_message {
 /* ---- Library ------------------------------------------------------------------------------- */
 KJ_API int32_t kj_version_number(void);                    /* KJ_VERSION_NUMBER of the library */
 KJ_API const char* kj_version_string(void);                /* "major.minor.patch", static */
-KJ_API kj_status kj_check_abi(int32_t header_abi_version); /* pass KJ_ABI_VERSION */
+KJ_API kj_status kj_check_abi(int32_t header_abi_version); /* pass KJ_ABI_VERSION; KJ_ABI_OLDEST_SERVED .. KJ_ABI_VERSION pass */
 KJ_API const char* kj_status_string(kj_status status);     /* static text */
 KJ_API const char* kj_last_error_message(void);            /* this thread's last failure; "" if none; valid until the next failing call */
 

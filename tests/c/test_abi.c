@@ -29,7 +29,9 @@ STATIC_ASSERT(sizeof(kj_solver_settings) == 64, settings_size);
 STATIC_ASSERT(offsetof(kj_solver_settings, damping) == 16, settings_damping);
 STATIC_ASSERT(offsetof(kj_solver_settings, use_dense_backend) == 56, settings_dense);
 STATIC_ASSERT(offsetof(kj_solver_settings, linear_backend) == 60, settings_backend);
-/* kj_solve_report was 96 bytes in 0.1.0 and grew by appended fields (the residuals by unit). */
+/* The layouts of ABI 2. kj_solve_report was 96 bytes in ABI 1 (0.1.0) and grew by appended fields
+   (the residuals by unit): any size or offset change here moves KJ_ABI_VERSION. */
+STATIC_ASSERT(KJ_ABI_VERSION == 2, layouts_below_are_abi_2);
 STATIC_ASSERT(sizeof(kj_solve_report) == 128, report_size);
 STATIC_ASSERT(offsetof(kj_solve_report, target_distance_mm) == 88, report_target_distance);
 STATIC_ASSERT(offsetof(kj_solve_report, structural_position_mm) == 96, report_structural_position);
@@ -62,6 +64,8 @@ static void test_versions(void) {
     CHECK(kj_version_number() == KJ_VERSION_NUMBER);
     CHECK(kj_check_abi(KJ_ABI_VERSION) == KJ_OK);
     CHECK_FAILS(kj_check_abi(KJ_ABI_VERSION + 1), KJ_ERROR_ABI_MISMATCH);
+    CHECK(kj_check_abi(1) == KJ_OK); /* ABI 1 (0.1.0) callers: their reports are 96 bytes, served as such */
+    CHECK_FAILS(kj_check_abi(KJ_ABI_OLDEST_SERVED - 1), KJ_ERROR_ABI_MISMATCH);
     CHECK(strcmp(kj_status_string(KJ_OK), "ok") == 0);
     CHECK(strlen(kj_status_string(KJ_ERROR_CAPACITY)) > 0);
     CHECK(strcmp(kj_status_string(12345), "unknown status") == 0);

@@ -56,7 +56,8 @@ grep -q "wrote slidercrank.png: 13 solved poses (0 not converged), views xy" "$w
 
 # A source install carries no library: importing it says where the library would come from.
 $python -m venv --system-site-packages "$work/source-venv"
-"$work/source-venv/bin/python" -m pip install --quiet --no-index --no-build-isolation "$source/bindings/python"
+cp -r "$source/bindings/python" "$work/source"  # pip builds in the directory it is given: not in the tree
+"$work/source-venv/bin/python" -m pip install --quiet --no-index --no-build-isolation "$work/source"
 set +e
 message=$(cd "$work" && "$work/source-venv/bin/python" -c "import kinematic_joints" 2>&1)
 set -e

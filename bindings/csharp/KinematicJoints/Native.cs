@@ -189,7 +189,7 @@ namespace KinematicJoints
     public static class Native
     {
         public const string Library = "kinematic_joints";
-        public const int AbiVersion = 1;
+        public const int AbiVersion = 2;
         public const int VersionNumber = 100;
         public const int World = -1;
         public const int MessageTextCapacity = 256;
