@@ -5,6 +5,7 @@ option(KJ_BUILD_TESTS "Build the test suite" ON)
 option(KJ_BUILD_EXAMPLES "Build the demo" ON)
 option(KJ_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(KJ_SANITIZE_THREAD "Build with ThreadSanitizer" OFF)
+option(KJ_PLUGIN "A self-contained library: SuiteSparse and tinyxml2 compiled in, libstdc++ linked statically (docs/platforms.md)" OFF)
 option(KJ_BUILD_FUZZERS "Build the libFuzzer programs of tests/fuzz (clang; implies KJ_SANITIZE)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
@@ -21,6 +22,9 @@ include(GNUInstallDirs)
 include(cmake/Dependencies.cmake)
 
 set(KJ_WARNINGS -Wall -Wextra -Wpedantic -Werror)
+# The same bits on every platform (docs/platforms.md): no fused multiply-adds the source does not write
+# (arm64's compiler fuses by default) and no value-changing optimisation.
+add_compile_options(-ffp-contract=off -fno-fast-math)
 if(KJ_BUILD_FUZZERS)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "KJ_BUILD_FUZZERS needs clang (CXX=clang++ CC=clang), whose libFuzzer it links")
@@ -40,6 +44,7 @@ endif()
 # The solver core: C++, no knowledge of the C ABI.
 add_library(kj_core OBJECT
   src/model/mechanism.cpp
+  src/model/portable_math.cpp
   src/solve/solver_workspace.cpp
   src/solve/workspaces.cpp
   src/solve/evaluation.cpp
@@ -77,7 +82,6 @@ set_target_properties(kj_core PROPERTIES POSITION_INDEPENDENT_CODE ON
 set(KJ_CAPI_SOURCES capi/guard.cpp capi/registry.cpp capi/api_library.cpp capi/api_build.cpp capi/api_state.cpp
   capi/api_inverse.cpp capi/api_batch.cpp capi/worker_pool.cpp capi/api_files.cpp formats/file_limits.cpp formats/json_format.cpp formats/mjcf_import.cpp formats/urdf_import.cpp)
 find_package(nlohmann_json 3 REQUIRED)
-find_package(tinyxml2 REQUIRED CONFIG)
 # SDFormat import through libsdformat (libsdformat-dev), in a plugin the library loads on first use.
 find_package(sdformat12 QUIET CONFIG)
 option(KJ_WITH_SDFORMAT "Build the SDFormat import plugin (libsdformat)" ${sdformat12_FOUND})
@@ -117,15 +121,31 @@ if(KJ_WITH_SDFORMAT)
   install(TARGETS kinematic_joints_sdformat LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 endif()
 target_compile_options(kinematic_joints PRIVATE ${KJ_WARNINGS})
-target_link_options(kinematic_joints PRIVATE "-Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/capi/kinematic_joints.map")
+# Only kj_* leaves the library: a version script for GNU ld on ELF, an exported-symbols list for
+# Apple's ld64, and on Windows the KJ_API dllexport marks alone (a DLL exports nothing else).
+if(APPLE)
+  set(KJ_EXPORTS_FILE ${CMAKE_CURRENT_SOURCE_DIR}/capi/kinematic_joints.exports)
+  target_link_options(kinematic_joints PRIVATE "LINKER:-exported_symbols_list,${KJ_EXPORTS_FILE}")
+elseif(NOT WIN32)
+  set(KJ_EXPORTS_FILE ${CMAKE_CURRENT_SOURCE_DIR}/capi/kinematic_joints.map)
+  target_link_options(kinematic_joints PRIVATE "LINKER:--version-script=${KJ_EXPORTS_FILE}")
+endif()
 # clang's sanitizer runtimes live in the executable, so a sanitized clang library has undefined symbols.
-if(NOT (KJ_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang"))
-  target_link_options(kinematic_joints PRIVATE -Wl,--no-undefined)
+if(NOT APPLE AND NOT (KJ_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang"))
+  target_link_options(kinematic_joints PRIVATE LINKER:--no-undefined)
+endif()
+if(KJ_PLUGIN)
+  # The C++ runtime inside: a player's or an editor's machine has only the system's C runtime.
+  if(WIN32)
+    target_link_options(kinematic_joints PRIVATE -static)  # libstdc++, libgcc and winpthread
+  elseif(NOT APPLE)
+    target_link_options(kinematic_joints PRIVATE -static-libstdc++ -static-libgcc)
+  endif()
 endif()
 set_target_properties(kinematic_joints PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
-  LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/capi/kinematic_joints.map)
+  LINK_DEPENDS "${KJ_EXPORTS_FILE}")
 
 # The static variant (links CHOLMOD dynamically: Debian's CHOLMOD archives are not PIC).
 add_library(kinematic_joints_static STATIC $<TARGET_OBJECTS:kj_capi> $<TARGET_OBJECTS:kj_core>)

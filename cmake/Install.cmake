@@ -1,7 +1,14 @@
 # Install rules, the CMake package (find_package(kinematic_joints)) and the pkg-config file.
 include(CMakePackageConfigHelpers)
 
-install(TARGETS kinematic_joints kinematic_joints_static EXPORT kinematic_joints-targets
+# A plugin build (KJ_PLUGIN) installs the self-contained shared library alone: its static archive would
+# need the bundled SuiteSparse archives beside it.
+if(KJ_PLUGIN)
+  set(KJ_INSTALLED_LIBRARIES kinematic_joints)
+else()
+  set(KJ_INSTALLED_LIBRARIES kinematic_joints kinematic_joints_static)
+endif()
+install(TARGETS ${KJ_INSTALLED_LIBRARIES} EXPORT kinematic_joints-targets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -140,7 +140,7 @@ private:
             const auto v = numbers(e, "axisangle", t, 4);
             const Vec3 axis(v[0], v[1], v[2]);
             if (axis.norm() == 0) fail(e, "axisangle has a zero axis");
-            q = Quat(Eigen::AngleAxisd(angle(v[3]), axis.normalized()));
+            q = axis_angle(angle(v[3]), axis.normalized());
             ++given;
         }
         if (const char* t = e->Attribute("euler")) {
@@ -149,7 +149,7 @@ private:
             for (int k = 0; k < 3; ++k) {
                 const char c = euler_sequence_[k];
                 const int index = std::tolower(c) - 'x';
-                const Quat r(Eigen::AngleAxisd(angle(v[k]), Vec3::Unit(index)));
+                const Quat r = axis_angle(angle(v[k]), Vec3::Unit(index));
                 q = std::islower(c) ? Quat(q * r) : Quat(r * q);  // lower case: rotating axes; upper: fixed
             }
             ++given;
@@ -345,7 +345,7 @@ private:
                 } else {
                     Quat turn;
                     if (j.motion == Motion::Hinge) {
-                        turn = Quat(Eigen::AngleAxisd(take(1, {j.ref})[0] - j.ref, j.axis));
+                        turn = axis_angle(take(1, {j.ref})[0] - j.ref, j.axis);
                     } else {
                         const auto v = take(4, {1, 0, 0, 0});
                         turn = Quat(v[0], v[1], v[2], v[3]).normalized();

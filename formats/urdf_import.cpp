@@ -30,8 +30,7 @@ Vec3 triple(const Element* e, const char* attribute, const Vec3& fallback) {
 
 // URDF's rpy: fixed-axis roll, pitch, yaw, so R = Rz(yaw) Ry(pitch) Rx(roll).
 Quat from_rpy(const Vec3& rpy) {
-    return Quat(Eigen::AngleAxisd(rpy.z(), Vec3::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Vec3::UnitY()) *
-                Eigen::AngleAxisd(rpy.x(), Vec3::UnitX()));
+    return axis_angle(rpy.z(), Vec3::UnitZ()) * axis_angle(rpy.y(), Vec3::UnitY()) * axis_angle(rpy.x(), Vec3::UnitX());
 }
 
 Frame origin_of(const Element* e) {
@@ -182,7 +181,7 @@ private:
             start = 0.5 * (lower + upper);
         }
         Frame motion;
-        if (kind == KJ_JOINT_REVOLUTE) motion.rotation = Quat(Eigen::AngleAxisd(start, axis));
+        if (kind == KJ_JOINT_REVOLUTE) motion.rotation = axis_angle(start, axis);
         if (kind == KJ_JOINT_PRISMATIC) motion.position = start * axis;
         const Frame child_world = joint_frame * motion;
         const char* child_name = links_.at(child)->Attribute("name");

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "../capi/guard.hpp"
+#include "../src/model/math.hpp"
 
 #include <tinyxml2.h>
 #include <Eigen/Geometry>

@@ -58,7 +58,7 @@ Motion edge_motion(const Generator* gens, int count, const double* delta, bool r
     Motion motion;
     for (int k = 0; k < count; ++k) {
         const double amount = gens[k].sign * delta[k];
-        const Motion step = gens[k].rotation ? rotation_about(gens[k].point, Quat(Eigen::AngleAxisd(amount, gens[k].axis)))
+        const Motion step = gens[k].rotation ? rotation_about(gens[k].point, axis_angle(amount, gens[k].axis))
                                              : Motion{Quat::Identity(), amount * gens[k].axis};
         motion = compose(motion, step);
     }

@@ -59,7 +59,7 @@ inline void point_on_line(const Vec3& u_a, const Anchor& a, const Anchor& b, dou
 inline Quat aligning(const Vec3& from, const Vec3& to) { return Quat::FromTwoVectors(from, to); }
 
 // Signed angle from u to v about unit axis n.
-inline double angle_about(const Vec3& n, const Vec3& u, const Vec3& v) { return std::atan2(u.cross(v).dot(n), u.dot(v)); }
+inline double angle_about(const Vec3& n, const Vec3& u, const Vec3& v) { return portable::atan2(u.cross(v).dot(n), u.dot(v)); }
 
 // B-local copies of A's perpendicular pair at assembly, made exactly perpendicular to B's axis.
 inline void freeze_axis_pair(const Frame& a, const Frame& b, JointGeometry& g) {

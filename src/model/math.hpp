@@ -4,6 +4,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "portable_math.hpp"
+
 #include <cmath>
 #include <numbers>
 
@@ -32,13 +34,20 @@ inline Mat3 skew(const Vec3& v) {
     return m;
 }
 
+// Rotation by `angle` (rad) about the unit vector `axis`, as a quaternion; the portable sin and cos keep
+// it the same on every platform (Eigen's AngleAxis would use the C runtime's).
+inline Quat axis_angle(double angle, const Vec3& axis) {
+    const portable::SinCos half = portable::sin_cos(0.5 * angle);
+    return Quat(half.cos, half.sin * axis.x(), half.sin * axis.y(), half.sin * axis.z());
+}
+
 // Rotation by a world-frame rotation vector, as a quaternion (exact exponential map).
 inline Quat quat_exp(const Vec3& rotation_vector) {
     const double angle = rotation_vector.norm();
     if (angle < 1e-12) {
         return Quat(1.0, 0.5 * rotation_vector.x(), 0.5 * rotation_vector.y(), 0.5 * rotation_vector.z()).normalized();
     }
-    return Quat(Eigen::AngleAxisd(angle, rotation_vector / angle));
+    return axis_angle(angle, rotation_vector / angle);
 }
 
 // Rotation vector of a unit quaternion (inverse of quat_exp), angle in [0, pi].
@@ -46,7 +55,7 @@ inline Vec3 quat_log(Quat q) {
     if (q.w() < 0.0) q.coeffs() = -q.coeffs();
     const double s = q.vec().norm();
     if (s < 1e-12) return 2.0 * q.vec();
-    return (2.0 * std::atan2(s, q.w()) / s) * q.vec();
+    return (2.0 * portable::atan2(s, q.w()) / s) * q.vec();
 }
 
 // Two unit vectors completing `axis` to a right-handed orthonormal basis, chosen deterministically.

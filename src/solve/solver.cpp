@@ -18,7 +18,7 @@ namespace {
 // misalignment (a joint's axis rows together); the report gives both in degrees.
 void fill_residuals_by_unit(const ResidualNorms& norms, double length_scale, SolveReport& report) {
     report.structural_position_mm = std::max(std::sqrt(norms.structural_position_sq), norms.limit_position);
-    const double misalignment = std::asin(std::min(1.0, std::sqrt(norms.structural_misalignment_sq) / length_scale));
+    const double misalignment = portable::asin(std::min(1.0, std::sqrt(norms.structural_misalignment_sq) / length_scale));
     report.structural_angle_deg = std::max(misalignment, norms.limit_angle / length_scale) * kDegPerRad;
     report.drive_position_mm = norms.drive_position;
     report.drive_angle_deg = norms.drive_angle / length_scale * kDegPerRad;
