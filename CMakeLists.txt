@@ -14,6 +14,11 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_C_STANDARD 99)
 set(CMAKE_C_STANDARD_REQUIRED ON)
 set(CMAKE_C_EXTENSIONS OFF)
+if(WIN32)
+  # Programs find the DLL beside them; all link MinGW's C++ runtime statically, as the DLL does.
+  set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+  add_link_options($<$<STREQUAL:$<TARGET_PROPERTY:TYPE>,EXECUTABLE>:-static>)
+endif()
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
@@ -81,9 +86,23 @@ set_target_properties(kj_core PROPERTIES POSITION_INDEPENDENT_CODE ON
 
 set(KJ_CAPI_SOURCES capi/guard.cpp capi/registry.cpp capi/api_library.cpp capi/api_build.cpp capi/api_state.cpp
   capi/api_inverse.cpp capi/api_batch.cpp capi/worker_pool.cpp capi/api_files.cpp formats/file_limits.cpp formats/json_format.cpp formats/mjcf_import.cpp formats/urdf_import.cpp)
-find_package(nlohmann_json 3 REQUIRED)
+if(CMAKE_CROSSCOMPILING)
+  # Header-only, from the host's package; its CMake package would put the host's /usr/include on the
+  # target's include path, so only its own directory is given.
+  find_path(KJ_NLOHMANN_JSON_HEADER nlohmann/json.hpp PATHS /usr/include NO_CMAKE_FIND_ROOT_PATH REQUIRED)
+  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/host_headers)
+  file(CREATE_LINK ${KJ_NLOHMANN_JSON_HEADER}/nlohmann ${CMAKE_CURRENT_BINARY_DIR}/host_headers/nlohmann SYMBOLIC)
+  add_library(nlohmann_json::nlohmann_json INTERFACE IMPORTED)
+  target_include_directories(nlohmann_json::nlohmann_json SYSTEM INTERFACE ${CMAKE_CURRENT_BINARY_DIR}/host_headers)
+else()
+  find_package(nlohmann_json 3 REQUIRED)
+endif()
 # SDFormat import through libsdformat (libsdformat-dev), in a plugin the library loads on first use.
-find_package(sdformat12 QUIET CONFIG)
+# Linux only: libsdformat is not built for Windows or cross targets here, and those builds say that
+# SDFormat import is not in them.
+if(NOT CMAKE_CROSSCOMPILING AND NOT WIN32)
+  find_package(sdformat12 QUIET CONFIG)
+endif()
 option(KJ_WITH_SDFORMAT "Build the SDFormat import plugin (libsdformat)" ${sdformat12_FOUND})
 list(APPEND KJ_CAPI_SOURCES formats/sdformat_plugin.cpp)
 
@@ -160,8 +179,14 @@ target_link_libraries(kinematic_joints_static PUBLIC ${CMAKE_DL_LIBS})
 set_target_properties(kinematic_joints_static PROPERTIES OUTPUT_NAME kinematic_joints
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
-option(KJ_BUILD_BENCH "Build the benchmark program kj_bench" ON)
-option(KJ_BUILD_TOOLS "Build the kj command" ON)
+# A cross build (cmake/toolchains) builds the library and the tests that run under Wine or qemu.
+if(CMAKE_CROSSCOMPILING)
+  set(KJ_HOST_PROGRAMS OFF)
+else()
+  set(KJ_HOST_PROGRAMS ON)
+endif()
+option(KJ_BUILD_BENCH "Build the benchmark program kj_bench" ${KJ_HOST_PROGRAMS})
+option(KJ_BUILD_TOOLS "Build the kj command" ${KJ_HOST_PROGRAMS})
 if(KJ_BUILD_TOOLS)
   add_subdirectory(tools/kj)
 endif()
@@ -180,4 +205,6 @@ if(KJ_BUILD_TESTS)
 endif()
 
 include(cmake/Install.cmake)
-include(cmake/Python.cmake)
+if(NOT CMAKE_CROSSCOMPILING)
+  include(cmake/Python.cmake)
+endif()

@@ -4,10 +4,26 @@
 
 #include "../capi/guard.hpp"
 
-#include <dlfcn.h>
-
 #include <mutex>
 #include <string>
+
+#if defined(_WIN32)
+
+namespace kj::api {
+
+// libsdformat is built for Linux only; a Windows user converts the file there (kj convert).
+std::string import_sdformat(std::string_view text, kj_mechanism_id) {
+    check_sdformat_text(text);
+    throw ApiError(KJ_ERROR_INVALID_STATE,
+                   "SDFormat import is not in this build (it needs libsdformat, which the Linux builds load as a plugin): "
+                   "convert the file to kinematic-joints JSON with 'kj convert' on Linux");
+}
+
+}  // namespace kj::api
+
+#else
+
+#include <dlfcn.h>
 
 namespace kj::api {
 
@@ -61,3 +77,5 @@ std::string import_sdformat(std::string_view text, kj_mechanism_id mechanism) {
 }
 
 }  // namespace kj::api
+
+#endif

@@ -1,5 +1,26 @@
-find_package(GTest REQUIRED)
+if(CMAKE_CROSSCOMPILING)
+  # GoogleTest built for the target from Debian's own sources (the googletest package).
+  set(INSTALL_GTEST OFF CACHE BOOL "" FORCE)
+  set(BUILD_GMOCK OFF CACHE BOOL "" FORCE)
+  add_subdirectory(/usr/src/googletest ${CMAKE_CURRENT_BINARY_DIR}/googletest EXCLUDE_FROM_ALL)
+  add_library(GTest::gtest_main ALIAS gtest_main)
+else()
+  find_package(GTest REQUIRED)
+endif()
 include(GoogleTest)
+
+# A GoogleTest program: one ctest per test case natively, one per program under an emulator (Wine,
+# qemu), which starts slowly.
+function(kj_gtest_program target)
+  if(CMAKE_CROSSCOMPILING)
+    add_test(NAME ${target} COMMAND ${target})
+  else()
+    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60)
+  endif()
+endfunction()
+
+# The tests down to the cross-platform trajectories run on every platform, natively or under Wine or
+# qemu (docs/platforms.md); the rest need the host's tools (bash, Python, Mono, MuJoCo).
 
 add_executable(kj_api_tests
   api/test_fourbar.cpp
@@ -29,7 +50,7 @@ target_link_libraries(kj_api_tests PRIVATE kj_reference_mechanisms Eigen3::Eigen
 target_compile_options(kj_api_tests PRIVATE ${KJ_WARNINGS})
 target_compile_definitions(kj_api_tests PRIVATE KJ_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/mechanisms"
   KJ_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models" KJ_REGRESSIONS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/regressions")
-gtest_discover_tests(kj_api_tests DISCOVERY_TIMEOUT 60)
+kj_gtest_program(kj_api_tests)
 
 # Plain C99 over the ABI; strict flags also prove kj.h is clean C99.
 add_executable(kj_abi_test c/test_abi.c)
@@ -42,14 +63,26 @@ add_executable(kj_core_tests core/test_joint_jacobians.cpp core/test_assembly_bu
 target_link_libraries(kj_core_tests PRIVATE kj_core GTest::gtest_main)
 target_include_directories(kj_core_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)  # the core's own headers, under test
 target_compile_options(kj_core_tests PRIVATE ${KJ_WARNINGS})
-gtest_discover_tests(kj_core_tests DISCOVERY_TIMEOUT 60)
+kj_gtest_program(kj_core_tests)
 
-# An engine's view: dlopen the shared library, linking nothing of ours.
+# An engine's view: load the shared library at run time (dlopen; LoadLibrary on Windows), linking nothing of ours.
 add_executable(kj_dlopen_test c/test_dlopen.c)
 target_include_directories(kj_dlopen_test PRIVATE ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(kj_dlopen_test PRIVATE ${CMAKE_DL_LIBS} m)
 target_compile_options(kj_dlopen_test PRIVATE -Wall -Wextra -pedantic -Werror)
 add_test(NAME dlopen_harness COMMAND kj_dlopen_test $<TARGET_FILE:kinematic_joints> ${PROJECT_SOURCE_DIR}/include/kinematic_joints/kj.h)
+
+# The same trajectories give the same bits on every platform: each build prints the hashes, and
+# scripts/test.sh compares the three platforms' (tests/platforms/compare_trajectories.sh).
+add_executable(kj_trajectory_hashes platforms/trajectory_hashes.cpp random/random_chain.cpp random/chain_mechanism.cpp)
+target_include_directories(kj_trajectory_hashes PRIVATE ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(kj_trajectory_hashes PRIVATE kj_reference_mechanisms Eigen3::Eigen)
+target_compile_options(kj_trajectory_hashes PRIVATE ${KJ_WARNINGS})
+add_test(NAME trajectory_hashes COMMAND kj_trajectory_hashes)
+
+if(CMAKE_CROSSCOMPILING)
+  return()
+endif()
 
 # The C side of every ABI struct, for the bindings' layout tests.
 add_executable(kj_print_layout c/print_layout.c)
@@ -170,7 +203,7 @@ endif()
 
 # Random closed chains against an independent minimal-coordinate reference (scripts/random-mechanisms.sh
 # runs longer seed ranges).
-add_executable(kj_random_mechanisms random/kj_random_mechanisms.cpp random/random_chain.cpp)
+add_executable(kj_random_mechanisms random/kj_random_mechanisms.cpp random/random_chain.cpp random/chain_mechanism.cpp)
 target_include_directories(kj_random_mechanisms PRIVATE ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(kj_random_mechanisms PRIVATE kinematic_joints Eigen3::Eigen)
 target_compile_options(kj_random_mechanisms PRIVATE ${KJ_WARNINGS})
@@ -181,7 +214,7 @@ add_executable(kj_capi_tests capi/test_registry.cpp)
 target_include_directories(kj_capi_tests PRIVATE ${PROJECT_SOURCE_DIR}/capi ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(kj_capi_tests PRIVATE kinematic_joints_static Eigen3::Eigen GTest::gtest_main)
 target_compile_options(kj_capi_tests PRIVATE ${KJ_WARNINGS})
-gtest_discover_tests(kj_capi_tests DISCOVERY_TIMEOUT 60)
+kj_gtest_program(kj_capi_tests)
 
 # Fuzz targets: the kept corpus and every input that once failed, replayed (tests/fuzz, scripts/fuzz.sh).
 add_subdirectory(fuzz)

@@ -1,12 +1,13 @@
-/* The engine-loader view: dlopen the shared library, resolve every KJ_API function of kj.h with dlsym,
- * check the version and ABI against the header, and run a four-bar, linking nothing of ours.
+/* The engine-loader view: load the shared library at run time (dlopen, or LoadLibrary on Windows),
+ * resolve every KJ_API function of kj.h by name, check the version and ABI against the header, and run
+ * a four-bar, linking nothing of ours.
  * Usage: kj_dlopen_test LIBRARY_PATH KJ_H_PATH */
 #define _POSIX_C_SOURCE 200809L
 #include "kinematic_joints/kj.h"
 
 #include "check.h"
+#include "dynamic_library.h"
 
-#include <dlfcn.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -15,13 +16,13 @@
 #define M_PI 3.14159265358979323846
 #endif
 
-static void* library;
+static library_handle library;
 
 /* Resolve a symbol; an object pointer to function pointer cast goes through memcpy (ISO C). */
 #define RESOLVE(type, name, var)              \
     type var;                                 \
     do {                                      \
-        void* symbol_ = dlsym(library, name); \
+        void* symbol_ = library_symbol(library, name); \
         CHECK(symbol_ != NULL);               \
         memcpy(&var, &symbol_, sizeof var);   \
     } while (0)
@@ -48,9 +49,9 @@ static int resolve_every_declared_function(const char* header_path) {
         memcpy(name, start, n);
         name[n] = '\0';
         ++declared;
-        if (dlsym(library, name) == NULL) {
+        if (library_symbol(library, name) == NULL) {
             ++failed;
-            fprintf(stderr, "dlsym(%s) failed: %s\n", name, dlerror());
+            fprintf(stderr, "%s did not resolve: %s\n", name, library_error());
         } else {
             ++passed;
         }
@@ -158,9 +159,9 @@ int main(int argc, char** argv) {
         fprintf(stderr, "usage: %s LIBRARY_PATH KJ_H_PATH\n", argv[0]);
         return 2;
     }
-    library = dlopen(argv[1], RTLD_NOW | RTLD_LOCAL);
+    library = library_open(argv[1]);
     if (library == NULL) {
-        fprintf(stderr, "dlopen failed: %s\n0 passed, 1 failed\n", dlerror());
+        fprintf(stderr, "loading %s failed: %s\n0 passed, 1 failed\n", argv[1], library_error());
         return 1;
     }
     {
@@ -175,7 +176,7 @@ int main(int argc, char** argv) {
     declared = resolve_every_declared_function(argv[2]);
     CHECK(declared >= 40);
     run_fourbar();
-    dlclose(library);
+    library_close(library);
     printf("%d passed, %d failed\n", passed, failed);
     return failed == 0 ? 0 : 1;
 }
