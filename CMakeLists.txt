@@ -18,6 +18,7 @@ if(WIN32)
   # Programs find the DLL beside them; all link MinGW's C++ runtime statically, as the DLL does.
   set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
   add_link_options($<$<STREQUAL:$<TARGET_PROPERTY:TYPE>,EXECUTABLE>:-static>)
+  add_compile_definitions(_USE_MATH_DEFINES)  # M_PI in <math.h>, which the examples and tests use
 endif()
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -160,6 +161,10 @@ if(KJ_PLUGIN)
   elseif(NOT APPLE)
     target_link_options(kinematic_joints PRIVATE -static-libstdc++ -static-libgcc)
   endif()
+endif()
+if(WIN32)
+  # kinematic_joints.dll, the name C#'s DllImport("kinematic_joints") looks for; import library beside it.
+  set_target_properties(kinematic_joints PROPERTIES PREFIX "" IMPORT_PREFIX "")
 endif()
 set_target_properties(kinematic_joints PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}

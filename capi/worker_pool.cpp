@@ -5,7 +5,14 @@
 namespace kj::api {
 
 WorkerPool& WorkerPool::instance() {
+#if defined(_WIN32)
+    // Windows ends every other thread before it destroys a DLL's statics, and destroys them under the
+    // loader lock, where joining a thread waits forever: the pool is never destroyed, and kj_shutdown
+    // (which a host calls before FreeLibrary) joins its threads.
+    static WorkerPool& pool = *new WorkerPool;
+#else
     static WorkerPool pool;  // destroyed, and its threads joined, when the library is unloaded
+#endif
     return pool;
 }
 

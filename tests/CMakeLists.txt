@@ -2,8 +2,7 @@ if(CMAKE_CROSSCOMPILING)
   # GoogleTest built for the target from Debian's own sources (the googletest package).
   set(INSTALL_GTEST OFF CACHE BOOL "" FORCE)
   set(BUILD_GMOCK OFF CACHE BOOL "" FORCE)
-  add_subdirectory(/usr/src/googletest ${CMAKE_CURRENT_BINARY_DIR}/googletest EXCLUDE_FROM_ALL)
-  add_library(GTest::gtest_main ALIAS gtest_main)
+  add_subdirectory(/usr/src/googletest ${CMAKE_CURRENT_BINARY_DIR}/googletest EXCLUDE_FROM_ALL)  # GTest::gtest_main
 else()
   find_package(GTest REQUIRED)
 endif()
@@ -49,7 +48,8 @@ endif()
 target_link_libraries(kj_api_tests PRIVATE kj_reference_mechanisms Eigen3::Eigen GTest::gtest_main)
 target_compile_options(kj_api_tests PRIVATE ${KJ_WARNINGS})
 target_compile_definitions(kj_api_tests PRIVATE KJ_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/mechanisms"
-  KJ_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models" KJ_REGRESSIONS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/regressions")
+  KJ_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models" KJ_REGRESSIONS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/regressions"
+  KJ_TEST_WITH_SDFORMAT=$<BOOL:${KJ_WITH_SDFORMAT}>)
 kj_gtest_program(kj_api_tests)
 
 # Plain C99 over the ABI; strict flags also prove kj.h is clean C99.
@@ -74,8 +74,9 @@ add_test(NAME dlopen_harness COMMAND kj_dlopen_test $<TARGET_FILE:kinematic_join
 
 # The same trajectories give the same bits on every platform: each build prints the hashes, and
 # scripts/test.sh compares the three platforms' (tests/platforms/compare_trajectories.sh).
-add_executable(kj_trajectory_hashes platforms/trajectory_hashes.cpp random/random_chain.cpp random/chain_mechanism.cpp)
-target_include_directories(kj_trajectory_hashes PRIVATE ${PROJECT_SOURCE_DIR}/include)
+add_executable(kj_trajectory_hashes platforms/trajectory_hashes.cpp random/random_chain.cpp random/chain_mechanism.cpp
+  ${PROJECT_SOURCE_DIR}/src/model/portable_math.cpp)  # the portable sine for delta19's drive values
+target_include_directories(kj_trajectory_hashes PRIVATE ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(kj_trajectory_hashes PRIVATE kj_reference_mechanisms Eigen3::Eigen)
 target_compile_options(kj_trajectory_hashes PRIVATE ${KJ_WARNINGS})
 add_test(NAME trajectory_hashes COMMAND kj_trajectory_hashes)

@@ -405,7 +405,9 @@ KJ_API kj_status kj_mechanism_save_json(kj_mechanism_id mechanism, char* buffer,
    solved. */
 #define KJ_MAX_BATCH_THREADS 64 /* a larger threads argument uses this many */
 KJ_API kj_status kj_solve_batch(const kj_mechanism_id* mechanisms, int32_t count, int32_t threads, kj_solve_report* out);
-/* Joins the pool's threads (an engine plugin about to be unloaded); the next batch starts them again. */
+/* Joins the pool's threads (an engine plugin about to be unloaded); the next batch starts them again.
+   On Windows call it before FreeLibrary once kj_solve_batch has used threads: a DLL cannot join threads
+   while it is unloaded, so there the pool's threads are left to the process's exit. */
 KJ_API kj_status kj_shutdown(void);
 
 /* ---- Joint types --------------------------------------------------------------------------- */

@@ -509,13 +509,17 @@ TEST(InputLimits, SdformatFilesPastTheLinkLimitAreRefusedBeforeLibsdformat) {
     const std::string text = sdformat_chain(KJ_MAX_SDFORMAT_LINKS + 1);
     kj_mechanism_id m = KJ_NULL_MECHANISM;
     char message[512] = "";
-    const kj_status status = kj_mechanism_import_sdformat(text.data(), text.size(), &m, message, sizeof message);
-    if (status == KJ_ERROR_INVALID_STATE) GTEST_SKIP() << "no SDFormat plugin in this build";
-    EXPECT_EQ(status, KJ_ERROR_PARSE);
+    EXPECT_EQ(kj_mechanism_import_sdformat(text.data(), text.size(), &m, message, sizeof message), KJ_ERROR_PARSE);
     EXPECT_NE(std::string(message).find(std::to_string(KJ_MAX_SDFORMAT_LINKS)), std::string::npos) << message;
-    // Below the limit the same chain imports.
+    // Below the limit the same chain imports, or, in a build without libsdformat, is refused for that.
     const std::string small = sdformat_chain(8);
-    ASSERT_EQ(kj_mechanism_import_sdformat(small.data(), small.size(), &m, message, sizeof message), KJ_OK) << message;
+    const kj_status status = kj_mechanism_import_sdformat(small.data(), small.size(), &m, message, sizeof message);
+    if (!KJ_TEST_WITH_SDFORMAT) {
+        EXPECT_EQ(status, KJ_ERROR_INVALID_STATE);
+        EXPECT_NE(std::string(message).find("SDFormat import"), std::string::npos) << message;
+        return;
+    }
+    ASSERT_EQ(status, KJ_OK) << message;
     kj_mechanism_destroy(m);
 }
 

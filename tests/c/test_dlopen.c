@@ -19,12 +19,12 @@
 static library_handle library;
 
 /* Resolve a symbol; an object pointer to function pointer cast goes through memcpy (ISO C). */
-#define RESOLVE(type, name, var)              \
-    type var;                                 \
-    do {                                      \
+#define RESOLVE(type, name, var)                       \
+    type var;                                          \
+    do {                                               \
         void* symbol_ = library_symbol(library, name); \
-        CHECK(symbol_ != NULL);               \
-        memcpy(&var, &symbol_, sizeof var);   \
+        CHECK(symbol_ != NULL);                        \
+        memcpy(&var, &symbol_, sizeof var);            \
     } while (0)
 
 /* Every "KJ_API ... kj_name(" in the header must resolve. */

@@ -50,8 +50,16 @@ struct SliderCrank {
     }
 };
 
+// Bit for bit, coordinate by coordinate: a Pose has padding between its position and its rotation.
 bool same_poses(const State& a, const State& b) {
-    return a.poses.size() == b.poses.size() && std::memcmp(a.poses.data(), b.poses.data(), a.poses.size() * sizeof(Pose)) == 0;
+    if (a.poses.size() != b.poses.size()) return false;
+    for (size_t i = 0; i < a.poses.size(); ++i) {
+        const Pose &p = a.poses[i], &q = b.poses[i];
+        if (std::memcmp(p.position.data(), q.position.data(), 3 * sizeof(double)) != 0 ||
+            std::memcmp(p.rotation.coeffs().data(), q.rotation.coeffs().data(), 4 * sizeof(double)) != 0)
+            return false;
+    }
+    return true;
 }
 
 TEST(State, ARestoredStateSolvesAsTheStateItWasAfterTheDrivesChanged) {

@@ -1,7 +1,7 @@
 // Hashes of trajectories that must give the same bits on every platform (docs/platforms.md): delta19's
 // 1000 forward steps, the 100-stage scissor and random closed chains. One line per case: the hash of
-// its inputs (initial poses and drive values, so that a difference in the test's own arithmetic is told
-// apart from the library's), the hash of every pose after every step, and the last pose in hexadecimal.
+// its inputs (the assembled poses and the drive values, so that a difference in the test's own
+// arithmetic is told apart from the library's), the hash of every pose after every step, and the last pose in hexadecimal.
 // scripts/test.sh runs it on Linux x86_64, under Wine and under qemu, and compares the lines.
 // Exit 1 if a step fails outright (an error status); a solve that does not converge is hashed as it is.
 #include "kinematic_joints/kj.h"
@@ -9,12 +9,14 @@
 
 #include "../random/chain_mechanism.hpp"
 #include "../random/random_chain.hpp"
+#include "model/portable_math.hpp"
 
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <functional>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -52,8 +54,8 @@ std::vector<kj_pose> poses(kj_mechanism_id m) {
 
 // set_drives(k, inputs) sets step k's drive values and adds them to the input hash.
 void run_case(const std::string& name, kj_mechanism_id m, int steps, const std::function<void(int, Hash&)>& set_drives) {
-    Hash inputs, trajectory;
-    for (const kj_pose& p : poses(m)) inputs.add(p);
+    Hash geometry, inputs, trajectory;
+    for (const kj_pose& p : poses(m)) geometry.add(p);
     int converged = 0;
     std::vector<kj_pose> last;
     for (int k = 0; k < steps; ++k) {
@@ -66,9 +68,10 @@ void run_case(const std::string& name, kj_mechanism_id m, int steps, const std::
         for (const kj_pose& p : last) trajectory.add(p);
     }
     const kj_pose& end = last.back();
-    std::printf("%-18s steps %4d converged %4d inputs %016llx poses %016llx last body %a %a %a %a %a %a %a\n", name.c_str(), steps,
-                converged, static_cast<unsigned long long>(inputs.value), static_cast<unsigned long long>(trajectory.value),
-                end.position.x, end.position.y, end.position.z, end.rotation.x, end.rotation.y, end.rotation.z, end.rotation.w);
+    std::printf("%-16s steps %4d converged %4d geometry %016llx drives %016llx poses %016llx last body %a %a %a %a %a %a %a\n",
+                name.c_str(), steps, converged, static_cast<unsigned long long>(geometry.value),
+                static_cast<unsigned long long>(inputs.value), static_cast<unsigned long long>(trajectory.value), end.position.x,
+                end.position.y, end.position.z, end.rotation.x, end.rotation.y, end.rotation.z, end.rotation.w);
     check(kj_mechanism_destroy(m), "destroy");
 }
 
@@ -83,8 +86,11 @@ void delta19() {
     kjref_delta19 d;
     check(kjref_build_delta19(m, &d), "build delta19");
     run_case("delta19_forward", m, 1000, [&](int k, Hash& inputs) {
-        double motors[3], tcp = 0.0;
-        kjref_delta19_forward_step(k, 0.0, motors, &tcp);
+        // kjref_delta19_forward_step's trajectory, with the portable sine instead of the C runtime's.
+        const double two_pi = 2.0 * std::numbers::pi;
+        double motors[3];
+        for (int i = 0; i < 3; ++i) motors[i] = 20.0 * kj::portable::sin_cos(two_pi * k / 200.0 + two_pi * i / 3.0).sin;
+        const double tcp = 90.0 * kj::portable::sin_cos(two_pi * k / 400.0).sin;
         for (int i = 0; i < 3; ++i) {
             check(kj_joint_set_drive(m, d.motor[i], motors[i]), "set_drive");
             inputs.add(motors[i]);
