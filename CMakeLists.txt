@@ -31,6 +31,11 @@ set(KJ_WARNINGS -Wall -Wextra -Wpedantic -Werror)
 # The same bits on every platform (docs/platforms.md): no fused multiply-adds the source does not write
 # (arm64's compiler fuses by default) and no value-changing optimisation.
 add_compile_options(-ffp-contract=off -fno-fast-math)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64|ARM64)$")
+  # Eigen's NEON multiply-add is the fused instruction wherever the target has FMA (every arm64 does);
+  # without the feature macro it multiplies and adds, as SSE2 does on x86_64.
+  add_compile_options(-U__ARM_FEATURE_FMA)
+endif()
 if(KJ_BUILD_FUZZERS)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "KJ_BUILD_FUZZERS needs clang (CXX=clang++ CC=clang), whose libFuzzer it links")

@@ -13,16 +13,31 @@ uint64_t Random::next() {  // splitmix64
     return z ^ (z >> 31);
 }
 
+// Coordinates are drawn one statement each, last first: the order in which a call's arguments are
+// evaluated is unspecified and differs between targets (GCC: last first on x86_64, first first on
+// arm64), and the draws must not. The order is x86_64's, so the seeds keep the chains they had.
+Vec3 Random::vector3(double lo, double hi) {
+    const double z = uniform(lo, hi);
+    const double y = uniform(lo, hi);
+    const double x = uniform(lo, hi);
+    return Vec3(x, y, z);
+}
+
 Vec3 Random::direction() {
     for (;;) {
-        const Vec3 v(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1));
+        const Vec3 v = vector3(-1, 1);
         if (v.norm() > 0.2 && v.norm() <= 1.0) return v.normalized();
     }
 }
 
 Quat Random::rotation() {
-    Eigen::Vector4d c(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1), uniform(-1, 1));
-    while (c.norm() < 0.2 || c.norm() > 1.0) c = Eigen::Vector4d(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1), uniform(-1, 1));
+    const auto draw4 = [this] {
+        const double w = uniform(-1, 1);
+        const Vec3 xyz = vector3(-1, 1);
+        return Eigen::Vector4d(xyz.x(), xyz.y(), xyz.z(), w);
+    };
+    Eigen::Vector4d c = draw4();
+    while (c.norm() < 0.2 || c.norm() > 1.0) c = draw4();
     c.normalize();
     return Quat(c(3), c(0), c(1), c(2));
 }
@@ -74,8 +89,10 @@ Chain draw(Random& rng, uint64_t seed) {
     const Quat frame = rng.rotation();
     const Vec3 normal = frame * Vec3::UnitZ();
     auto point = [&] {
-        return c.planar ? Vec3(frame * Vec3(rng.uniform(-250, 250), rng.uniform(-250, 250), 0.0))
-                        : Vec3(rng.uniform(-250, 250), rng.uniform(-250, 250), rng.uniform(-250, 250));
+        if (!c.planar) return rng.vector3(-250, 250);
+        const double y = rng.uniform(-250, 250);
+        const double x = rng.uniform(-250, 250);
+        return Vec3(frame * Vec3(x, y, 0.0));
     };
     c.assembly.push_back(Eigen::Isometry3d::Identity());
     for (int b = 1; b <= moving; ++b) {

@@ -49,6 +49,7 @@ public:
     uint64_t next();
     double uniform(double lo, double hi) { return lo + (hi - lo) * ((next() >> 11) * 0x1.0p-53); }
     int below(int n) { return static_cast<int>(next() % static_cast<uint64_t>(n)); }
+    Vec3 vector3(double lo, double hi);  // each coordinate uniform in [lo, hi)
     Vec3 direction();
     Quat rotation();
 
