@@ -1,13 +1,36 @@
 #!/usr/bin/env bash
-# Makes bindings/unity a complete UPM package: the C# binding sources into Runtime/Binding and the
-# native library of this machine into Plugins/<platform>. Run after a build (scripts/demo.sh or test.sh).
+# Makes bindings/unity a complete UPM package: the C# binding sources into Runtime/Binding, the three
+# self-contained native plugins (scripts/build-plugins.sh; built here if absent) into
+#   Plugins/Windows/x86_64/kinematic_joints.dll
+#   Plugins/Linux/x86_64/libkinematic_joints.so
+#   Plugins/Linux/arm64/libkinematic_joints.so
+# and a .meta file beside every file and folder, the plugins' setting their platform and CPU.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 package="$here/bindings/unity"
-library=$(ls "$here"/build/libkinematic_joints.so.*.*.* 2>/dev/null | head -n 1 || true)
-[ -n "$library" ] || { echo "build the library first (scripts/test.sh or scripts/demo.sh)"; exit 1; }
-rm -rf "$package/Runtime/Binding"
-mkdir -p "$package/Runtime/Binding" "$package/Plugins/Linux/x86_64"
+plugins="$here/build-plugin"
+declare -A built=(
+  [Windows/x86_64/kinematic_joints.dll]="$plugins/windows-x86_64/bin/kinematic_joints.dll"
+  [Linux/x86_64/libkinematic_joints.so]="$plugins/linux-x86_64/libkinematic_joints.so"
+  [Linux/arm64/libkinematic_joints.so]="$plugins/linux-arm64/libkinematic_joints.so"
+)
+for library in "${built[@]}"; do
+  [ -f "$library" ] || { "$here/scripts/build-plugins.sh" --no-tests; break; }
+done
+rm -rf "$package/Runtime/Binding" "$package/Plugins/Windows" "$package/Plugins/Linux"
+find "$package" -name '*.meta' -delete
+mkdir -p "$package/Runtime/Binding"
 (cd "$here/bindings/csharp/KinematicJoints" && find . -name '*.cs' -exec cp --parents {} "$package/Runtime/Binding/" \;)
-cp "$library" "$package/Plugins/Linux/x86_64/libkinematic_joints.so"
-echo "packed $package: $(find "$package/Runtime/Binding" -name '*.cs' | wc -l) binding sources, $(basename "$library")"
+for target in "${!built[@]}"; do
+  mkdir -p "$package/Plugins/$(dirname "$target")"
+  cp -L "${built[$target]}" "$package/Plugins/$target"
+done
+python3 "$here/scripts/unity_meta.py" "$package" >/dev/null
+echo "packed $package: $(find "$package/Runtime/Binding" -name '*.cs' | wc -l) binding sources, 3 plugins, $(find "$package" -name '*.meta' | wc -l) .meta files"
+
+# The tarball Unity's Package Manager installs ("Add package from tarball"): the package under package/.
+version=$(python3 -c "import json, sys; print(json.load(open(sys.argv[1]))['version'])" "$package/package.json")
+mkdir -p "$here/build-plugin"
+tarball="$here/build-plugin/com.kinematicjoints.solver-$version.tgz"
+tar -czf "$tarball" -C "$here/bindings" --exclude='Tests~' --transform 's,^unity,package,' unity
+echo "tarball: $tarball ($(stat -c %s "$tarball") bytes)"

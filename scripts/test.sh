@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Builds everything and runs the whole test suite twice: a release build, then ASan + UBSan.
+# Builds everything and runs the whole test suite twice, a release build and ASan + UBSan, between
+# them the native plugins for three platforms with their tests (scripts/build-plugins.sh).
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 "$here/scripts/install-deps.sh"
@@ -14,6 +15,12 @@ echo "== the shared library exports only kj_*"
 extra=$(nm -D --defined-only "$here/build/libkinematic_joints.so" | awk '{print $NF}' | grep -vE '^(kj_|KJ_0$)' || true)
 if [ -n "$extra" ]; then echo "unexpected exports: $extra"; exit 1; fi
 echo "ok"
+
+echo "== the self-contained native plugins: Linux x86_64, Windows x64 (under Wine), Linux arm64 (under qemu)"
+"$here/scripts/build-plugins.sh"
+echo "== the Unity package with the three plugins"
+"$here/scripts/pack-unity.sh"
+python3 "$here/tests/unity/check_package.py" "$here/bindings/unity"
 
 echo "== sanitizer build (ASan + UBSan) and tests"
 cmake -S "$here" -B "$here/build-asan" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DKJ_SANITIZE=ON -DKJ_BUILD_TESTS=ON >/dev/null

@@ -3,6 +3,7 @@ if(CMAKE_CROSSCOMPILING)
   set(INSTALL_GTEST OFF CACHE BOOL "" FORCE)
   set(BUILD_GMOCK OFF CACHE BOOL "" FORCE)
   add_subdirectory(/usr/src/googletest ${CMAKE_CURRENT_BINARY_DIR}/googletest EXCLUDE_FROM_ALL)  # GTest::gtest_main
+  target_compile_options(gtest PRIVATE -w)  # its own warnings are not ours to fix
 else()
   find_package(GTest REQUIRED)
 endif()
@@ -10,16 +11,19 @@ include(GoogleTest)
 
 # A GoogleTest program: one ctest per test case natively, one per program under an emulator (Wine,
 # qemu), which starts slowly.
-function(kj_gtest_program target)
+# Label "platform": the tests that run on every platform (below, down to the trajectory hashes).
+function(kj_gtest_program target label)
   if(CMAKE_CROSSCOMPILING)
     add_test(NAME ${target} COMMAND ${target})
+    set_tests_properties(${target} PROPERTIES LABELS "${label}")
   else()
-    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60)
+    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${label}")
   endif()
 endfunction()
 
 # The tests down to the cross-platform trajectories run on every platform, natively or under Wine or
-# qemu (docs/platforms.md); the rest need the host's tools (bash, Python, Mono, MuJoCo).
+# qemu (docs/platforms.md; scripts/build-plugins.sh runs them with ctest -L platform); the rest need
+# the host's tools (bash, Python, Mono, MuJoCo).
 
 add_executable(kj_api_tests
   api/test_fourbar.cpp
@@ -50,7 +54,7 @@ target_compile_options(kj_api_tests PRIVATE ${KJ_WARNINGS})
 target_compile_definitions(kj_api_tests PRIVATE KJ_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/mechanisms"
   KJ_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models" KJ_REGRESSIONS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/regressions"
   KJ_TEST_WITH_SDFORMAT=$<BOOL:${KJ_WITH_SDFORMAT}>)
-kj_gtest_program(kj_api_tests)
+kj_gtest_program(kj_api_tests platform)
 
 # Plain C99 over the ABI; strict flags also prove kj.h is clean C99.
 add_executable(kj_abi_test c/test_abi.c)
@@ -63,7 +67,7 @@ add_executable(kj_core_tests core/test_joint_jacobians.cpp core/test_assembly_bu
 target_link_libraries(kj_core_tests PRIVATE kj_core GTest::gtest_main)
 target_include_directories(kj_core_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)  # the core's own headers, under test
 target_compile_options(kj_core_tests PRIVATE ${KJ_WARNINGS})
-kj_gtest_program(kj_core_tests)
+kj_gtest_program(kj_core_tests platform)
 
 # An engine's view: load the shared library at run time (dlopen; LoadLibrary on Windows), linking nothing of ours.
 add_executable(kj_dlopen_test c/test_dlopen.c)
@@ -80,6 +84,7 @@ target_include_directories(kj_trajectory_hashes PRIVATE ${PROJECT_SOURCE_DIR}/in
 target_link_libraries(kj_trajectory_hashes PRIVATE kj_reference_mechanisms Eigen3::Eigen)
 target_compile_options(kj_trajectory_hashes PRIVATE ${KJ_WARNINGS})
 add_test(NAME trajectory_hashes COMMAND kj_trajectory_hashes)
+set_tests_properties(c_abi dlopen_harness trajectory_hashes PROPERTIES LABELS platform)
 
 if(CMAKE_CROSSCOMPILING)
   return()
@@ -215,7 +220,7 @@ add_executable(kj_capi_tests capi/test_registry.cpp)
 target_include_directories(kj_capi_tests PRIVATE ${PROJECT_SOURCE_DIR}/capi ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(kj_capi_tests PRIVATE kinematic_joints_static Eigen3::Eigen GTest::gtest_main)
 target_compile_options(kj_capi_tests PRIVATE ${KJ_WARNINGS})
-kj_gtest_program(kj_capi_tests)
+kj_gtest_program(kj_capi_tests host)
 
 # Fuzz targets: the kept corpus and every input that once failed, replayed (tests/fuzz, scripts/fuzz.sh).
 add_subdirectory(fuzz)

@@ -1,0 +1,78 @@
+#!/usr/bin/env bash
+# Builds the self-contained native plugins and tests each where it runs (docs/platforms.md):
+#   build-plugin/linux-x86_64   natively
+#   build-plugin/windows-x86_64 MinGW-w64, tests under Wine
+#   build-plugin/linux-arm64    aarch64-linux-gnu, tests under qemu-user
+# then checks what each library needs at run time and exports, and that the three give the same
+# trajectories bit for bit. Usage: build-plugins.sh [--no-tests] [PLATFORM ...] (default: all three).
+set -euo pipefail
+here=$(cd "$(dirname "$0")/.." && pwd)
+run_tests=1
+platforms=()
+for arg in "$@"; do
+  case "$arg" in
+    --no-tests) run_tests=0 ;;
+    linux-x86_64 | windows-x86_64 | linux-arm64) platforms+=("$arg") ;;
+    *) echo "build-plugins.sh: unknown argument '$arg' (platforms: linux-x86_64, windows-x86_64, linux-arm64)" >&2; exit 2 ;;
+  esac
+done
+[ ${#platforms[@]} -gt 0 ] || platforms=(linux-x86_64 windows-x86_64 linux-arm64)
+jobs=$(nproc)
+cache=${KJ_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/kinematic-joints}
+"$here/scripts/fetch-sources.sh" "$cache/sources" >/dev/null
+export WINEPREFIX="$cache/wine" WINEDEBUG=-all WINEDLLOVERRIDES="mscoree,mshtml="
+
+library_of() {
+  case "$1" in
+    windows-x86_64) echo "$here/build-plugin/$1/bin/kinematic_joints.dll" ;;
+    *) echo "$here/build-plugin/$1/libkinematic_joints.so" ;;
+  esac
+}
+
+# Run-time dependencies: the C runtime and the system's own libraries only.
+check_dependencies() {
+  local platform=$1 library
+  library=$(library_of "$platform")
+  case "$platform" in
+    windows-x86_64)
+      needed=$(x86_64-w64-mingw32-objdump -p "$library" | awk '/DLL Name:/ {print $3}')
+      extra=$(echo "$needed" | grep -viE '^(kernel32|msvcrt|user32|advapi32|ws2_32|ntdll|bcrypt)\.dll$' || true)
+      exports=$(x86_64-w64-mingw32-objdump -p "$library" | sed -n '/\[Ordinal\/Name Pointer\] Table/,/^$/p' | awk 'NR > 1 && NF {print $NF}')
+      ;;
+    *)
+      needed=$(readelf -d "$library" | awk '/NEEDED/ {gsub(/[\[\]]/, "", $5); print $5}')
+      extra=$(echo "$needed" | grep -vE '^(libc\.so\.6|libm\.so\.6|libpthread\.so\.0|libdl\.so\.2|ld-linux-[a-z0-9-]+\.so\.[0-9]+)$' || true)
+      exports=$(readelf --dyn-syms -W "$library" | awk '$5 == "GLOBAL" && $7 != "UND" {print $8}' | sed 's/@.*//')
+      ;;
+  esac
+  local stray
+  stray=$(echo "$exports" | grep -vE '^(kj_|KJ_0$)' || true)
+  echo "$platform: $(stat -L -c %s "$library") bytes, needs: $(echo $needed), exports: $(echo "$exports" | grep -c '^kj_') kj_* calls"
+  if [ -n "$extra" ]; then echo "$platform: needs libraries a user's machine lacks: $extra" >&2; exit 1; fi
+  if [ -n "$stray" ]; then echo "$platform: exports more than kj_*: $stray" >&2; exit 1; fi
+}
+
+for platform in "${platforms[@]}"; do
+  echo "== plugin $platform"
+  toolchain=()
+  case "$platform" in
+    windows-x86_64) toolchain=(-DCMAKE_TOOLCHAIN_FILE="$here/cmake/toolchains/windows-x86_64-mingw.cmake") ;;
+    linux-arm64) toolchain=(-DCMAKE_TOOLCHAIN_FILE="$here/cmake/toolchains/linux-arm64-gnu.cmake") ;;
+  esac
+  build="$here/build-plugin/$platform"
+  cmake -S "$here" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DKJ_PLUGIN=ON -DKJ_SOURCE_CACHE="$cache/sources" \
+    -DKJ_BUILD_TESTS=$([ $run_tests = 1 ] && echo ON || echo OFF) -DKJ_BUILD_TOOLS=OFF -DKJ_BUILD_BENCH=OFF "${toolchain[@]}" >/dev/null
+  if [ $run_tests = 1 ]; then
+    # The plugin's own test set: the tests that run on every platform (tests/CMakeLists.txt).
+    cmake --build "$build" -j "$jobs" --target kinematic_joints kj_api_tests kj_core_tests kj_abi_test kj_dlopen_test kj_trajectory_hashes
+    ctest --test-dir "$build" --output-on-failure -j "$jobs" -L platform
+  else
+    cmake --build "$build" -j "$jobs" --target kinematic_joints
+  fi
+  check_dependencies "$platform"
+done
+
+if [ $run_tests = 1 ] && [ ${#platforms[@]} -eq 3 ]; then
+  echo "== the same trajectories on the three platforms"
+  bash "$here/tests/platforms/compare_trajectories.sh" "$here/build-plugin"
+fi
