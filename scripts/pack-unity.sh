@@ -4,7 +4,8 @@
 #   Plugins/Windows/x86_64/kinematic_joints.dll
 #   Plugins/Linux/x86_64/libkinematic_joints.so
 #   Plugins/Linux/arm64/libkinematic_joints.so
-# and a .meta file beside every file and folder, the plugins' setting their platform and CPU.
+# the notices of what is compiled into them (Third Party Notices.md), and a .meta file beside every
+# file and folder, the plugins' setting their platform and CPU.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 package="$here/bindings/unity"
@@ -17,7 +18,7 @@ declare -A built=(
 for library in "${built[@]}"; do
   [ -f "$library" ] || { "$here/scripts/build-plugins.sh" --no-tests; break; }
 done
-rm -rf "$package/Runtime/Binding" "$package/Plugins/Windows" "$package/Plugins/Linux"
+rm -rf "$package/Runtime/Binding" "$package/Plugins/Windows" "$package/Plugins/Linux" "$package/Third Party Notices.md"
 find "$package" -name '*.meta' -delete
 mkdir -p "$package/Runtime/Binding"
 (cd "$here/bindings/csharp/KinematicJoints" && find . -name '*.cs' -exec cp --parents {} "$package/Runtime/Binding/" \;)
@@ -25,6 +26,8 @@ for target in "${!built[@]}"; do
   mkdir -p "$package/Plugins/$(dirname "$target")"
   cp -L "${built[$target]}" "$package/Plugins/$target"
 done
+cache=${KJ_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/kinematic-joints}
+"$here/scripts/third-party-notices.sh" "$cache/sources" >"$package/Third Party Notices.md"
 python3 "$here/scripts/unity_meta.py" "$package" >/dev/null
 echo "packed $package: $(find "$package/Runtime/Binding" -name '*.cs' | wc -l) binding sources, 3 plugins, $(find "$package" -name '*.meta' | wc -l) .meta files"
 
