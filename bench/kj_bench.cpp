@@ -188,6 +188,8 @@ CaseResult batch100(int warmup, int steps, int threads) {
     std::vector<kj_mechanism_id> ids(kCopies);
     std::vector<kjref_delta19> d(kCopies);
     std::vector<kj_solve_report> reports(kCopies);
+    // The first report's size is the array's stride; 0 would mean 0.1.0's shorter reports, packed.
+    for (kj_solve_report& rep : reports) rep.struct_size = sizeof rep;
     for (int j = 0; j < kCopies; ++j) {
         BENCH_CHECK(kj_mechanism_create(&ids[j]));
         BENCH_CHECK(kjref_build_delta19(ids[j], &d[j]));
