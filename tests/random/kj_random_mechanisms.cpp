@@ -6,8 +6,8 @@
 //
 // Usage: kj_random_mechanisms [--seeds FIRST:END] [--steps N] [--known FILE] [--verbose]. Exit 1 on any
 // disagreement not listed in the known-findings file (seed and step per line).
-#include "kinematic_joints/kj.h"
 #include "chain_mechanism.hpp"
+#include "kinematic_joints/kj.h"
 #include "random_chain.hpp"
 
 #include <algorithm>
