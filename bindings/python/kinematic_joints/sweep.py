@@ -126,7 +126,10 @@ def sweep(m: Mechanism, drive: str, values: Sequence[float], trace: Optional[Tup
     """Drives the joint named `drive` through `values`, solving at each, from the mechanism's pose
     (assembling it first when the first solve cannot close the chain). `trace`: (body, local point),
     else the body farthest from the ground at the centre of its joints."""
-    joint = m.find_joint(drive)
+    names = [m.joint_name(j) for j in range(m.joint_count)]
+    if drive not in names:
+        raise ValueError(f"no joint is named '{drive}' (the joints: {', '.join(n or f'joint {j}' for j, n in enumerate(names))})")
+    joint = names.index(drive)
     definition = m.joint_definition(joint)
     unit = "mm" if definition.type_code == JOINT_PRISMATIC else "deg"
     result = Sweep(drive, unit, numpy.zeros(0), [], [], "", 0, [m.body_name(b) or f"body {b}" for b in range(m.body_count)])

@@ -72,7 +72,8 @@ def test_plot_traces_a_chosen_point_and_names_unknown_bodies_and_joints(tmp_path
     output = str(tmp_path / "crank.png")
     assert main(["plot", example("fourbar"), "--drive", "ground_crank=0:90:30", "--trace", "crank:60,0,0", "--output", output]) == 0
     assert main(["plot", example("fourbar"), "--drive", "no_such_joint=0:90:30", "--output", output]) == 2
-    assert "no_such_joint" in capsys.readouterr().err
+    said = capsys.readouterr().err
+    assert "no_such_joint" in said and "the joints: ground_crank, crank_coupler, coupler_rocker, rocker_ground" in said
     assert main(["plot", example("fourbar"), "--drive", "ground_crank=0:90:30", "--trace", "crank:1,2", "--output", output]) == 2
     assert "BODY:X,Y,Z" in capsys.readouterr().err
     assert main(["plot", example("fourbar"), "--output", output]) == 2
