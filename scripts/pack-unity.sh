@@ -22,9 +22,12 @@ rm -rf "$package/Runtime/Binding" "$package/Plugins/Windows" "$package/Plugins/L
 find "$package" -name '*.meta' -delete
 mkdir -p "$package/Runtime/Binding"
 (cd "$here/bindings/csharp/KinematicJoints" && find . -name '*.cs' -exec cp --parents {} "$package/Runtime/Binding/" \;)
+# Shipped without the static symbol table (the exported kj_* calls stay): about a fifth of the Linux
+# libraries and half of the DLL. The builds keep theirs, for debugging.
+declare -A strip_tool=([Windows/x86_64]=x86_64-w64-mingw32-strip [Linux/x86_64]=strip [Linux/arm64]=aarch64-linux-gnu-strip)
 for target in "${!built[@]}"; do
   mkdir -p "$package/Plugins/$(dirname "$target")"
-  cp -L "${built[$target]}" "$package/Plugins/$target"
+  "${strip_tool[$(dirname "$target")]}" --strip-unneeded -o "$package/Plugins/$target" "${built[$target]}"
 done
 cache=${KJ_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/kinematic-joints}
 "$here/scripts/third-party-notices.sh" "$cache/sources" >"$package/Third Party Notices.md"

@@ -21,6 +21,7 @@ echo "== the self-contained native plugins: Linux x86_64, Windows x64 (under Win
 echo "== the Unity package with the three plugins"
 "$here/scripts/pack-unity.sh"
 python3 "$here/tests/unity/check_package.py" "$here/bindings/unity"
+bash "$here/tests/unity/load_packed_plugins.sh" "$here"
 
 echo "== sanitizer build (ASan + UBSan) and tests"
 cmake -S "$here" -B "$here/build-asan" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DKJ_SANITIZE=ON -DKJ_BUILD_TESTS=ON >/dev/null
