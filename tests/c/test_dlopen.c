@@ -72,6 +72,50 @@ typedef kj_status (*set_drive_fn)(kj_mechanism_id, int32_t, double);
 typedef kj_status (*solve_fn)(kj_mechanism_id, kj_solve_report*);
 typedef kj_status (*get_pose_fn)(kj_mechanism_id, int32_t, kj_pose*);
 typedef const char* (*message_fn)(void);
+typedef kj_status (*batch_fn)(const kj_mechanism_id*, int32_t, int32_t, kj_solve_report*);
+typedef kj_status (*shutdown_fn)(void);
+
+/* A batch on two threads, then kj_shutdown, as a host does before it unloads the library (on Windows
+ * a DLL cannot join its threads while it is unloaded). Each mechanism: one body on a driven revolute. */
+static void run_threaded_batch_and_shut_down(void) {
+    RESOLVE(create_fn, "kj_mechanism_create", create);
+    RESOLVE(destroy_fn, "kj_mechanism_destroy", destroy);
+    RESOLVE(body_init_fn, "kj_body_def_init", body_init);
+    RESOLVE(add_body_fn, "kj_mechanism_add_body", add_body);
+    RESOLVE(joint_init_fn, "kj_joint_def_init", joint_init);
+    RESOLVE(add_joint_fn, "kj_mechanism_add_joint", add_joint);
+    RESOLVE(set_drive_fn, "kj_joint_set_drive", set_drive);
+    RESOLVE(batch_fn, "kj_solve_batch", batch);
+    RESOLVE(shutdown_fn, "kj_shutdown", shutdown);
+    RESOLVE(get_pose_fn, "kj_body_get_pose", get_pose);
+    kj_mechanism_id ids[8];
+    kj_solve_report reports[8];
+    kj_body_def body;
+    kj_joint_def joint;
+    kj_pose pose;
+    int32_t i, b, j;
+    if (failed) return;
+    for (i = 0; i < 8; ++i) {
+        CHECK(create(&ids[i]) == KJ_OK);
+        body_init(&body, sizeof body);
+        CHECK(add_body(ids[i], &body, &b) == KJ_OK);
+        joint_init(&joint, sizeof joint);
+        joint.body_b = b;
+        CHECK(add_joint(ids[i], &joint, &j) == KJ_OK);
+        CHECK(set_drive(ids[i], j, 10.0 * i) == KJ_OK);
+    }
+    memset(reports, 0, sizeof reports);
+    reports[0].struct_size = sizeof reports[0];
+    CHECK(batch(ids, 8, 2, reports) == KJ_OK);
+    for (i = 0; i < 8; ++i) {
+        CHECK(reports[i].converged == 1);
+        CHECK(get_pose(ids[i], 0, &pose) == KJ_OK);
+        /* A rotation of 10 i deg about z: (0, 0, sin(5 i deg), cos(5 i deg)). */
+        CHECK(fabs(pose.rotation.z - sin(5.0 * i * M_PI / 180)) < 1e-12);
+    }
+    CHECK(shutdown() == KJ_OK);
+    for (i = 0; i < 8; ++i) CHECK(destroy(ids[i]) == KJ_OK);
+}
 
 static void run_fourbar(void) {
     RESOLVE(create_fn, "kj_mechanism_create", create);
@@ -176,6 +220,7 @@ int main(int argc, char** argv) {
     declared = resolve_every_declared_function(argv[2]);
     CHECK(declared >= 40);
     run_fourbar();
+    run_threaded_batch_and_shut_down();
     library_close(library);
     printf("%d passed, %d failed\n", passed, failed);
     return failed == 0 ? 0 : 1;
