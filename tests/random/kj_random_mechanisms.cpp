@@ -198,7 +198,7 @@ void run_mechanism(const Chain& c, int steps, Figures& f) {
         // Inverse query from the last step's pose for a point of this step's pose.
         if (closes && !near_singular && k % 3 == 0) {
             const int body = 1 + rng.below(static_cast<int>(c.assembly.size()) - 1);
-            const Vec3 local(rng.uniform(-100, 100), rng.uniform(-100, 100), rng.uniform(-100, 100));
+            const Vec3 local = rng.vector3(-100, 100);
             const Vec3 target = ref_poses[body] * local;
             std::vector<double> values(drives.size());
             int32_t reachable = 0;
