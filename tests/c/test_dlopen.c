@@ -18,13 +18,18 @@
 
 static library_handle library;
 
-/* Resolve a symbol; an object pointer to function pointer cast goes through memcpy (ISO C). */
-#define RESOLVE(type, name, var)                       \
-    type var;                                          \
-    do {                                               \
-        void* symbol_ = library_symbol(library, name); \
-        CHECK(symbol_ != NULL);                        \
-        memcpy(&var, &symbol_, sizeof var);            \
+static void* resolve(const char* name) {
+    void* symbol = library_symbol(library, name);
+    CHECK(symbol != NULL);
+    return symbol;
+}
+
+/* Resolve a symbol into a function pointer; the object pointer to function pointer cast goes
+ * through memcpy (ISO C). */
+#define RESOLVE_INTO(function, name)                    \
+    do {                                                \
+        void* symbol_ = resolve(name);                  \
+        memcpy(&(function), &symbol_, sizeof function); \
     } while (0)
 
 /* Every "KJ_API ... kj_name(" in the header must resolve. */
@@ -75,19 +80,40 @@ typedef const char* (*message_fn)(void);
 typedef kj_status (*batch_fn)(const kj_mechanism_id*, int32_t, int32_t, kj_solve_report*);
 typedef kj_status (*shutdown_fn)(void);
 
+/* The calls the runs below make, each resolved by name once. */
+static struct {
+    create_fn create;
+    destroy_fn destroy;
+    body_init_fn body_init;
+    add_body_fn add_body;
+    joint_init_fn joint_init;
+    add_joint_fn add_joint;
+    set_drive_fn set_drive;
+    solve_fn solve;
+    get_pose_fn get_pose;
+    message_fn last_error;
+    batch_fn batch;
+    shutdown_fn shutdown;
+} api;
+
+static void resolve_calls(void) {
+    RESOLVE_INTO(api.create, "kj_mechanism_create");
+    RESOLVE_INTO(api.destroy, "kj_mechanism_destroy");
+    RESOLVE_INTO(api.body_init, "kj_body_def_init");
+    RESOLVE_INTO(api.add_body, "kj_mechanism_add_body");
+    RESOLVE_INTO(api.joint_init, "kj_joint_def_init");
+    RESOLVE_INTO(api.add_joint, "kj_mechanism_add_joint");
+    RESOLVE_INTO(api.set_drive, "kj_joint_set_drive");
+    RESOLVE_INTO(api.solve, "kj_mechanism_solve");
+    RESOLVE_INTO(api.get_pose, "kj_body_get_pose");
+    RESOLVE_INTO(api.last_error, "kj_last_error_message");
+    RESOLVE_INTO(api.batch, "kj_solve_batch");
+    RESOLVE_INTO(api.shutdown, "kj_shutdown");
+}
+
 /* A batch on two threads, then kj_shutdown, as a host does before it unloads the library (on Windows
  * a DLL cannot join its threads while it is unloaded). Each mechanism: one body on a driven revolute. */
 static void run_threaded_batch_and_shut_down(void) {
-    RESOLVE(create_fn, "kj_mechanism_create", create);
-    RESOLVE(destroy_fn, "kj_mechanism_destroy", destroy);
-    RESOLVE(body_init_fn, "kj_body_def_init", body_init);
-    RESOLVE(add_body_fn, "kj_mechanism_add_body", add_body);
-    RESOLVE(joint_init_fn, "kj_joint_def_init", joint_init);
-    RESOLVE(add_joint_fn, "kj_mechanism_add_joint", add_joint);
-    RESOLVE(set_drive_fn, "kj_joint_set_drive", set_drive);
-    RESOLVE(batch_fn, "kj_solve_batch", batch);
-    RESOLVE(shutdown_fn, "kj_shutdown", shutdown);
-    RESOLVE(get_pose_fn, "kj_body_get_pose", get_pose);
     kj_mechanism_id ids[8];
     kj_solve_report reports[8];
     kj_body_def body;
@@ -96,38 +122,28 @@ static void run_threaded_batch_and_shut_down(void) {
     int32_t i, b, j;
     if (failed) return;
     for (i = 0; i < 8; ++i) {
-        CHECK(create(&ids[i]) == KJ_OK);
-        body_init(&body, sizeof body);
-        CHECK(add_body(ids[i], &body, &b) == KJ_OK);
-        joint_init(&joint, sizeof joint);
+        CHECK(api.create(&ids[i]) == KJ_OK);
+        api.body_init(&body, sizeof body);
+        CHECK(api.add_body(ids[i], &body, &b) == KJ_OK);
+        api.joint_init(&joint, sizeof joint);
         joint.body_b = b;
-        CHECK(add_joint(ids[i], &joint, &j) == KJ_OK);
-        CHECK(set_drive(ids[i], j, 10.0 * i) == KJ_OK);
+        CHECK(api.add_joint(ids[i], &joint, &j) == KJ_OK);
+        CHECK(api.set_drive(ids[i], j, 10.0 * i) == KJ_OK);
     }
     memset(reports, 0, sizeof reports);
     reports[0].struct_size = sizeof reports[0];
-    CHECK(batch(ids, 8, 2, reports) == KJ_OK);
+    CHECK(api.batch(ids, 8, 2, reports) == KJ_OK);
     for (i = 0; i < 8; ++i) {
         CHECK(reports[i].converged == 1);
-        CHECK(get_pose(ids[i], 0, &pose) == KJ_OK);
+        CHECK(api.get_pose(ids[i], 0, &pose) == KJ_OK);
         /* A rotation of 10 i deg about z: (0, 0, sin(5 i deg), cos(5 i deg)). */
         CHECK(fabs(pose.rotation.z - sin(5.0 * i * M_PI / 180)) < 1e-12);
     }
-    CHECK(shutdown() == KJ_OK);
-    for (i = 0; i < 8; ++i) CHECK(destroy(ids[i]) == KJ_OK);
+    CHECK(api.shutdown() == KJ_OK);
+    for (i = 0; i < 8; ++i) CHECK(api.destroy(ids[i]) == KJ_OK);
 }
 
 static void run_fourbar(void) {
-    RESOLVE(create_fn, "kj_mechanism_create", create);
-    RESOLVE(destroy_fn, "kj_mechanism_destroy", destroy);
-    RESOLVE(body_init_fn, "kj_body_def_init", body_init);
-    RESOLVE(add_body_fn, "kj_mechanism_add_body", add_body);
-    RESOLVE(joint_init_fn, "kj_joint_def_init", joint_init);
-    RESOLVE(add_joint_fn, "kj_mechanism_add_joint", add_joint);
-    RESOLVE(set_drive_fn, "kj_joint_set_drive", set_drive);
-    RESOLVE(solve_fn, "kj_mechanism_solve", solve);
-    RESOLVE(get_pose_fn, "kj_body_get_pose", get_pose);
-    RESOLVE(message_fn, "kj_last_error_message", last_error);
     const double a = 60, b = 180, c = 120, d = 200;
     const double ax = a * cos(M_PI / 3), ay = a * sin(M_PI / 3);
     /* B on the upper branch: |B - A| = b, |B - O4| = c. */
@@ -141,38 +157,38 @@ static void run_fourbar(void) {
     int32_t crank, coupler, rocker, motor, k, sign = 1;
     double worst = 0;
     if (failed) return;
-    CHECK(create(&m) == KJ_OK);
-    body_init(&body, sizeof body);
-    CHECK(add_body(m, &body, &crank) == KJ_OK);
+    CHECK(api.create(&m) == KJ_OK);
+    api.body_init(&body, sizeof body);
+    CHECK(api.add_body(m, &body, &crank) == KJ_OK);
     body.pose.position.x = ax;
     body.pose.position.y = ay;
-    CHECK(add_body(m, &body, &coupler) == KJ_OK);
+    CHECK(api.add_body(m, &body, &coupler) == KJ_OK);
     body.pose.position.x = d;
     body.pose.position.y = 0;
-    CHECK(add_body(m, &body, &rocker) == KJ_OK);
-    joint_init(&joint, sizeof joint);
+    CHECK(api.add_body(m, &body, &rocker) == KJ_OK);
+    api.joint_init(&joint, sizeof joint);
     joint.body_b = crank;
     joint.value_at_assembly = 60;
-    CHECK(add_joint(m, &joint, &motor) == KJ_OK);
+    CHECK(api.add_joint(m, &joint, &motor) == KJ_OK);
     joint.value_at_assembly = 0;
     joint.body_a = crank;
     joint.body_b = coupler;
     joint.anchor_a.x = ax;
     joint.anchor_a.y = ay;
-    CHECK(add_joint(m, &joint, NULL) == KJ_OK);
+    CHECK(api.add_joint(m, &joint, NULL) == KJ_OK);
     joint.body_a = coupler;
     joint.body_b = rocker;
     joint.anchor_a.x = bx - ax;
     joint.anchor_a.y = by - ay;
     joint.anchor_b.x = bx - d;
     joint.anchor_b.y = by;
-    CHECK(add_joint(m, &joint, NULL) == KJ_OK);
+    CHECK(api.add_joint(m, &joint, NULL) == KJ_OK);
     joint.body_a = KJ_WORLD;
     joint.anchor_a.x = d;
     joint.anchor_a.y = 0;
     joint.anchor_b.x = 0;
     joint.anchor_b.y = 0;
-    CHECK(add_joint(m, &joint, NULL) == KJ_OK);
+    CHECK(api.add_joint(m, &joint, NULL) == KJ_OK);
     for (k = 0; k <= 360; k += 10) {
         /* Freudenstein's equation for the rocker angle, on the branch of the assembled pose. */
         const double t2 = (60.0 + k) * M_PI / 180;
@@ -182,9 +198,9 @@ static void run_fourbar(void) {
         kj_solve_report report;
         kj_pose pose;
         double angle, expected;
-        CHECK(set_drive(m, motor, 60.0 + k) == KJ_OK);
-        CHECK(solve(m, &report) == KJ_OK && report.converged == 1);
-        CHECK(get_pose(m, rocker, &pose) == KJ_OK);
+        CHECK(api.set_drive(m, motor, 60.0 + k) == KJ_OK);
+        CHECK(api.solve(m, &report) == KJ_OK && report.converged == 1);
+        CHECK(api.get_pose(m, rocker, &pose) == KJ_OK);
         angle = rocker0 + 2 * atan2(pose.rotation.z, pose.rotation.w);
         /* The root the assembled pose is on, chosen once and kept: the solve must stay on it. */
         if (k == 0) sign = fabs(remainder(rocker0 - plus, 2 * M_PI)) < fabs(remainder(rocker0 - minus, 2 * M_PI)) ? 1 : -1;
@@ -192,9 +208,9 @@ static void run_fourbar(void) {
         worst = fmax(worst, fabs(remainder(angle - expected, 2 * M_PI)));
     }
     CHECK(worst < 1e-8);
-    CHECK(destroy(m) == KJ_OK);
-    CHECK(destroy(m) == KJ_ERROR_INVALID_HANDLE);
-    CHECK(strlen(last_error()) > 0);
+    CHECK(api.destroy(m) == KJ_OK);
+    CHECK(api.destroy(m) == KJ_ERROR_INVALID_HANDLE);
+    CHECK(strlen(api.last_error()) > 0);
 }
 
 int main(int argc, char** argv) {
@@ -209,8 +225,10 @@ int main(int argc, char** argv) {
         return 1;
     }
     {
-        RESOLVE(version_fn, "kj_version_number", version);
-        RESOLVE(check_abi_fn, "kj_check_abi", check_abi);
+        version_fn version;
+        check_abi_fn check_abi;
+        RESOLVE_INTO(version, "kj_version_number");
+        RESOLVE_INTO(check_abi, "kj_check_abi");
         if (version && check_abi) {
             CHECK(version() == KJ_VERSION_NUMBER);
             CHECK(check_abi(KJ_ABI_VERSION) == KJ_OK);
@@ -219,6 +237,7 @@ int main(int argc, char** argv) {
     }
     declared = resolve_every_declared_function(argv[2]);
     CHECK(declared >= 40);
+    resolve_calls();
     run_fourbar();
     run_threaded_batch_and_shut_down();
     library_close(library);
