@@ -55,10 +55,13 @@ endif()
 # The solver core: C++, no knowledge of the C ABI.
 add_library(kj_core OBJECT
   src/model/mechanism.cpp
+  src/model/input_checks.cpp
+  src/model/coupling.cpp
   src/model/portable_math.cpp
   src/solve/solver_workspace.cpp
   src/solve/workspaces.cpp
   src/solve/evaluation.cpp
+  src/solve/coupling_rows.cpp
   src/solve/solver.cpp
   src/solve/driven_chains.cpp
   src/solve/motion_predictor.cpp
@@ -75,6 +78,12 @@ add_library(kj_core OBJECT
   src/joints/prismatic.cpp
   src/joints/spherical.cpp
   src/joints/universal.cpp
+  src/joints/cylindrical.cpp
+  src/joints/planar.cpp
+  src/joints/screw.cpp
+  src/joints/point_on_line.cpp
+  src/joints/point_in_plane.cpp
+  src/joints/distance.cpp
   src/linear/cholmod_system.cpp
   src/linear/fixed_pattern_ldl.cpp
   src/linear/block_cholesky.cpp
@@ -90,7 +99,7 @@ endif()
 set_target_properties(kj_core PROPERTIES POSITION_INDEPENDENT_CODE ON
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
-set(KJ_CAPI_SOURCES capi/guard.cpp capi/registry.cpp capi/api_library.cpp capi/api_build.cpp capi/api_state.cpp
+set(KJ_CAPI_SOURCES capi/guard.cpp capi/registry.cpp capi/api_library.cpp capi/api_build.cpp capi/api_couplings.cpp capi/api_coordinates.cpp capi/api_state.cpp
   capi/api_inverse.cpp capi/api_batch.cpp capi/worker_pool.cpp capi/api_files.cpp formats/file_limits.cpp formats/json_format.cpp formats/mjcf_import.cpp formats/urdf_import.cpp)
 if(CMAKE_CROSSCOMPILING)
   # Header-only, from the host's package; its CMake package would put the host's /usr/include on the

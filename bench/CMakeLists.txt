@@ -1,6 +1,7 @@
-add_executable(kj_bench kj_bench.cpp)
+add_executable(kj_bench kj_bench.cpp coupled_mechanisms.cpp)
 target_link_libraries(kj_bench PRIVATE kj_reference_mechanisms)
 target_compile_options(kj_bench PRIVATE ${KJ_WARNINGS})
+target_compile_definitions(kj_bench PRIVATE KJ_MODELS_DIR="${PROJECT_SOURCE_DIR}/tests/models")
 
 # The peers run in the same program, each on when its Debian package is installed.
 find_path(KJ_MUJOCO_INCLUDE mujoco/mujoco.h)

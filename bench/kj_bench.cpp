@@ -2,6 +2,7 @@
 // JSON object per line. --quick runs short trajectories (CI); --large adds scissor_3000; --backends
 // repeats the mechanism cases on CHOLMOD's and the dense backend, beside the default block Cholesky. The peers
 // (MuJoCo, Simbody; bench/peers/) run on the same delta19 trajectory when they were built in.
+#include "coupled_mechanisms.hpp"
 #include "kinematic_joints/kj.h"
 #include "peers/peer_result.hpp"
 #include "reference_mechanisms.h"
@@ -181,6 +182,25 @@ CaseResult scissor_case(int stages, int warmup, int steps) {
         });
 }
 
+// The new joint types and couplings: a screw jack cranked one turn per 200 steps, a gear train's
+// motor likewise, and the 2F-85's right driver closing and opening (0 .. 40 deg) with the left one
+// coupled to it.
+CaseResult screw_jack_case(int warmup, int steps) {
+    return mechanism_case("screw_jack", warmup, steps, kjbench::build_screw_jack,
+                          [](kj_mechanism_id m, int32_t crank, int k) { kj_joint_set_drive(m, crank, 1.8 * k); });
+}
+
+CaseResult gear_train_case(int warmup, int steps) {
+    return mechanism_case("gear_train", warmup, steps, kjbench::build_gear_train,
+                          [](kj_mechanism_id m, int32_t motor, int k) { kj_joint_set_drive(m, motor, 1.8 * k); });
+}
+
+CaseResult robotiq_2f85_case(int warmup, int steps) {
+    return mechanism_case(
+        "robotiq_2f85", warmup, steps, [](kj_mechanism_id m) { return kjbench::build_robotiq_2f85(m, KJ_MODELS_DIR); },
+        [](kj_mechanism_id m, int32_t driver, int k) { kj_joint_set_drive(m, driver, 20.0 - 20.0 * std::cos(2 * M_PI * k / 200)); });
+}
+
 // 100 delta19 copies, copy j's trajectory phase-shifted by 2 pi j / 100, solved by one kj_solve_batch
 // per step. Reports are per batch: iterations and factorizations summed over the copies.
 CaseResult batch100(int warmup, int steps, int threads) {
@@ -256,6 +276,9 @@ int main(int argc, char** argv) {
                                        batch100(warmup / 4, steps / 4, 1),
                                        batch100(warmup / 4, steps / 4, 2)};
     results.push_back(scissor_case(1000, quick ? 2 : 10, quick ? 8 : 100));
+    results.push_back(screw_jack_case(warmup, steps));
+    results.push_back(gear_train_case(warmup, steps));
+    results.push_back(robotiq_2f85_case(warmup, steps));
     if (large) results.push_back(scissor_case(3000, 2, quick ? 3 : 20));
     if (backends) {
         results.push_back(scissor_case(30, warmup / 4, steps / 4));

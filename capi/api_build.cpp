@@ -12,11 +12,17 @@ static_assert(static_cast<int>(LinearBackend::BlockCholesky) == KJ_LINEAR_BACKEN
                   static_cast<int>(LinearBackend::Cholmod) == KJ_LINEAR_BACKEND_CHOLMOD &&
                   static_cast<int>(LinearBackend::Dense) == KJ_LINEAR_BACKEND_DENSE && kLinearBackendCount == 3,
               "kj.h's backend values are the core's");
+static_assert(static_cast<int>(JointType::Distance) == KJ_JOINT_DISTANCE && kJointTypeCount == KJ_JOINT_DISTANCE + 1 &&
+                  static_cast<int>(JointType::Cylindrical) == KJ_JOINT_CYLINDRICAL &&
+                  static_cast<int>(JointType::Planar) == KJ_JOINT_PLANAR && static_cast<int>(JointType::Screw) == KJ_JOINT_SCREW &&
+                  static_cast<int>(JointType::PointOnLine) == KJ_JOINT_POINT_ON_LINE &&
+                  static_cast<int>(JointType::PointInPlane) == KJ_JOINT_POINT_IN_PLANE,
+              "kj.h's joint types are the core's");
 
 namespace {
 
 JointSpec joint_spec_from(const kj_joint_def& def) {
-    if (def.type < KJ_JOINT_REVOLUTE || def.type > KJ_JOINT_UNIVERSAL) {
+    if (def.type < KJ_JOINT_REVOLUTE || def.type > KJ_JOINT_DISTANCE) {
         throw ApiError(KJ_ERROR_INVALID_ARGUMENT, "type = " + std::to_string(def.type) + " is not a KJ_JOINT_* type");
     }
     JointSpec spec;
@@ -32,6 +38,10 @@ JointSpec joint_spec_from(const kj_joint_def& def) {
     spec.lower_limit = def.lower_limit;
     spec.upper_limit = def.upper_limit;
     spec.value_at_assembly = def.value_at_assembly;
+    if (def.struct_size > KJ_JOINT_DEF_SIZE_ABI_2) {
+        spec.lead = def.lead;
+        spec.distance = def.distance;
+    }
     return spec;
 }
 
@@ -79,8 +89,8 @@ KJ_API kj_status kj_mechanism_find_body(kj_mechanism_id mechanism, const char* n
 KJ_API kj_status kj_joint_def_init(kj_joint_def* def, uint32_t struct_size) {
     return guarded(__func__, [&] {
         require_struct_size(def, struct_size, "def");
-        std::memset(def, 0, sizeof *def);
-        def->struct_size = sizeof *def;
+        std::memset(def, 0, struct_size);  // an ABI 2 caller's def ends before lead
+        def->struct_size = struct_size;
         def->internal_cookie = kJointDefCookie;
         def->type = KJ_JOINT_REVOLUTE;
         def->body_a = KJ_WORLD;
@@ -128,6 +138,10 @@ KJ_API kj_status kj_mechanism_get_joint_def(kj_mechanism_id mechanism, int32_t j
         out_def->lower_limit = spec.lower_limit;
         out_def->upper_limit = spec.upper_limit;
         out_def->value_at_assembly = spec.value_at_assembly;
+        if (out_def->struct_size > KJ_JOINT_DEF_SIZE_ABI_2) {
+            out_def->lead = spec.lead;
+            out_def->distance = spec.distance;
+        }
     });
 }
 
@@ -142,11 +156,17 @@ KJ_API kj_status kj_mechanism_find_joint(kj_mechanism_id mechanism, const char* 
 }
 
 KJ_API kj_status kj_joint_set_drive(kj_mechanism_id mechanism, int32_t joint, double value) {
-    return guarded(__func__, [&] { lookup(mechanism).mechanism.set_drive(joint, value); });
+    return guarded(__func__, [&] {
+        Mechanism& m = lookup(mechanism).mechanism;
+        m.set_drive(m.value_slot(joint, "kj_joint_set_coordinate_drive"), value);
+    });
 }
 
 KJ_API kj_status kj_joint_clear_drive(kj_mechanism_id mechanism, int32_t joint) {
-    return guarded(__func__, [&] { lookup(mechanism).mechanism.clear_drive(joint); });
+    return guarded(__func__, [&] {
+        Mechanism& m = lookup(mechanism).mechanism;
+        m.clear_drive(m.value_slot(joint, "kj_joint_clear_coordinate_drive"));
+    });
 }
 
 KJ_API kj_status kj_mechanism_set_drive_values(kj_mechanism_id mechanism, const int32_t* joints, const double* values, int32_t count) {
@@ -159,17 +179,20 @@ KJ_API kj_status kj_mechanism_set_drive_values(kj_mechanism_id mechanism, const 
         // Check every entry before changing any: the checks set_drive makes, the entry named.
         for (int32_t k = 0; k < count; ++k) {
             try {
-                m.check_drive(joints[k], values[k]);
+                m.check_drive(m.value_slot(joints[k], "kj_joint_set_coordinate_drive"), values[k]);
             } catch (const Error& error) {
                 throw Error(error.code(), "entry " + std::to_string(k) + ": " + error.what());
             }
         }
-        for (int32_t k = 0; k < count; ++k) m.set_drive(joints[k], values[k]);
+        for (int32_t k = 0; k < count; ++k) m.set_drive(joints[k], values[k]);  // slot j is joint j's value
     });
 }
 
 KJ_API kj_status kj_joint_set_limits(kj_mechanism_id mechanism, int32_t joint, int32_t use_limits, double lower, double upper) {
-    return guarded(__func__, [&] { lookup(mechanism).mechanism.set_limits(joint, use_limits != 0, lower, upper); });
+    return guarded(__func__, [&] {
+        Mechanism& m = lookup(mechanism).mechanism;
+        m.set_limits(m.value_slot(joint, "kj_joint_set_coordinate_limits"), use_limits != 0, lower, upper);
+    });
 }
 
 KJ_API kj_status kj_solver_settings_init(kj_solver_settings* settings, uint32_t struct_size) {

@@ -17,8 +17,22 @@ Target target_from(int32_t link, const kj_vec3& local_point, const kj_vec3& worl
     return t;
 }
 
-// Active joint values in ABI units.
-double abi_value(const Mechanism& m, int joint, double value) { return value * value_unit(m.joints()[joint].spec.type); }
+// An active slot's value in ABI units.
+double abi_value(const Mechanism& m, int slot, double value) { return value * caller_unit(m.coordinate_slots()[slot].quantity); }
+
+// Each active slot's joint, or its coordinate, into `out` (the caller's buffer of `capacity`).
+template <typename Field>
+void list_active(kj_mechanism_id mechanism, int32_t* out, int32_t capacity, int32_t* out_count, const char* what, Field field) {
+    const Mechanism& m = lookup(mechanism).mechanism;
+    const std::vector<int> active = active_slots(m);
+    if (out_count) *out_count = static_cast<int32_t>(active.size());
+    if (out == nullptr) {
+        require_pointer(out_count, (std::string("out_count (") + what + " is NULL, so only the count can be returned)").c_str());
+        return;
+    }
+    require_capacity(capacity, active.size(), what);
+    for (size_t k = 0; k < active.size(); ++k) out[k] = field(m.coordinate_slots()[active[k]]);
+}
 
 }  // namespace
 
@@ -27,20 +41,19 @@ extern "C" {
 KJ_API kj_status kj_mechanism_active_joint_count(kj_mechanism_id mechanism, int32_t* out_count) {
     return guarded(__func__, [&] {
         require_pointer(out_count, "out_count");
-        *out_count = static_cast<int32_t>(active_joints(lookup(mechanism).mechanism).size());
+        *out_count = static_cast<int32_t>(active_slots(lookup(mechanism).mechanism).size());
     });
 }
 
 KJ_API kj_status kj_mechanism_get_active_joints(kj_mechanism_id mechanism, int32_t* joints, int32_t capacity, int32_t* out_count) {
+    return guarded(__func__,
+                   [&] { list_active(mechanism, joints, capacity, out_count, "joints", [](const CoordinateSlot& s) { return s.joint; }); });
+}
+
+KJ_API kj_status kj_mechanism_get_active_coordinates(kj_mechanism_id mechanism, int32_t* coordinates, int32_t capacity,
+                                                     int32_t* out_count) {
     return guarded(__func__, [&] {
-        const std::vector<int> active = active_joints(lookup(mechanism).mechanism);
-        if (out_count) *out_count = static_cast<int32_t>(active.size());
-        if (joints == nullptr) {
-            require_pointer(out_count, "out_count (joints is NULL, so only the count can be returned)");
-            return;
-        }
-        require_capacity(capacity, active.size(), "joints");
-        std::copy(active.begin(), active.end(), joints);
+        list_active(mechanism, coordinates, capacity, out_count, "coordinates", [](const CoordinateSlot& s) { return s.coordinate; });
     });
 }
 
@@ -52,7 +65,7 @@ KJ_API kj_status kj_mechanism_solve_inverse(kj_mechanism_id mechanism, int32_t l
         Mechanism& m = e.mechanism;
         const Target target = target_from(link, local_point, world_target);
         m.check_target(target);
-        const std::vector<int> active = active_joints(m);
+        const std::vector<int> active = active_slots(m);
         if (active.empty()) throw ApiError(KJ_ERROR_INVALID_STATE, "the mechanism has no active (driven) joint; set a drive first");
         require_capacity(capacity, active.size(), "out_values");
         std::vector<double> values;

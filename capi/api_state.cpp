@@ -12,7 +12,7 @@ using namespace kj::api;
 namespace {
 
 // Coordinates in ABI units: angles in degrees, lengths in mm.
-int coordinates_in_abi_units(const Mechanism& m, int joint, double out[3]) {
+int coordinates_in_abi_units(const Mechanism& m, int joint, double out[kMaxJointCoordinates]) {
     const int count = m.joint_coordinates(joint, out);
     const JointTypeOps& ops = joint_type_ops(m.joints()[joint].spec.type);
     for (int k = 0; k < count; ++k) out[k] *= caller_unit(ops.coordinate[k].quantity);
@@ -162,7 +162,7 @@ KJ_API kj_status kj_joint_get_value(kj_mechanism_id mechanism, int32_t joint, do
     return guarded(__func__, [&] {
         require_pointer(out_value, "out_value");
         const Mechanism& m = lookup(mechanism).mechanism;
-        require_joint_index(m, joint);
+        m.value_slot(joint, "kj_joint_get_coordinate_state");
         *out_value = value_in_abi_units(m, joint);
     });
 }
@@ -172,7 +172,7 @@ KJ_API kj_status kj_joint_get_coordinates(kj_mechanism_id mechanism, int32_t joi
     return guarded(__func__, [&] {
         const Mechanism& m = lookup(mechanism).mechanism;
         require_joint_index(m, joint);
-        double c[3];
+        double c[kMaxJointCoordinates];
         const int count = coordinates_in_abi_units(m, joint, c);
         if (out_count) *out_count = count;
         if (out_values == nullptr) {
@@ -214,7 +214,10 @@ KJ_API kj_status kj_joint_get_state(kj_mechanism_id mechanism, int32_t joint, kj
         s.value = value_in_abi_units(m, joint);
         s.drive_request = state.drive_request_as_given;
         s.drive_target = state.drive_target * unit;
-        s.coordinate_count = coordinates_in_abi_units(m, joint, s.coordinates);
+        // The struct holds the first three (point-on-line, point-in-plane and distance joints have more).
+        double c[kMaxJointCoordinates];
+        s.coordinate_count = coordinates_in_abi_units(m, joint, c);
+        std::copy(c, c + std::min(s.coordinate_count, 3), s.coordinates);
         write_output(out_state, s);
     });
 }

@@ -8,14 +8,27 @@
 #include "registry.hpp"
 
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <numbers>
 
 namespace kj::api {
 
-constexpr uint32_t kBodyDefCookie = 0x4b4a4244u;   // "KJBD"
-constexpr uint32_t kJointDefCookie = 0x4b4a4a44u;  // "KJJD"
-constexpr uint32_t kSettingsCookie = 0x4b4a5353u;  // "KJSS"
+constexpr uint32_t kBodyDefCookie = 0x4b4a4244u;      // "KJBD"
+constexpr uint32_t kJointDefCookie = 0x4b4a4a44u;     // "KJJD"
+constexpr uint32_t kSettingsCookie = 0x4b4a5353u;     // "KJSS"
+constexpr uint32_t kCouplingDefCookie = 0x4b4a4344u;  // "KJCD"
+
+// The sizes an input struct has had in a release: today's, and for kj_joint_def ABI 1 and 2's (its
+// fields since then read as their defaults from such a def).
+template <class Def>
+constexpr bool is_served_size(uint32_t size) {
+    return size == sizeof(Def);
+}
+template <>
+constexpr bool is_served_size<kj_joint_def>(uint32_t size) {
+    return size == sizeof(kj_joint_def) || size == KJ_JOINT_DEF_SIZE_ABI_2;
+}
 
 inline Vec3 to_core(const kj_vec3& v) { return Vec3(v.x, v.y, v.z); }
 inline kj_vec3 to_abi(const Vec3& v) { return kj_vec3{v.x(), v.y(), v.z()}; }
@@ -27,7 +40,7 @@ inline kj_pose to_abi(const Pose& p) {
 template <class Def>
 void require_initialised(const Def* def, uint32_t cookie, const char* name) {
     require_pointer(def, name);
-    if (def->struct_size != sizeof(Def) || def->internal_cookie != cookie) {
+    if (!is_served_size<Def>(def->struct_size) || def->internal_cookie != cookie) {
         throw ApiError(KJ_ERROR_STRUCT_SIZE, std::string(name) + " was not prepared by its _init function (struct_size " +
                                                  std::to_string(def->struct_size) + ", expected " + std::to_string(sizeof(Def)) + ")");
     }
@@ -36,7 +49,7 @@ void require_initialised(const Def* def, uint32_t cookie, const char* name) {
 template <class Def>
 void require_struct_size(Def* def, uint32_t struct_size, const char* name) {
     require_pointer(def, name);
-    if (struct_size != sizeof(Def)) {
+    if (!is_served_size<Def>(struct_size)) {
         throw ApiError(KJ_ERROR_STRUCT_SIZE, std::string(name) + ": struct_size " + std::to_string(struct_size) +
                                                  " is not sizeof = " + std::to_string(sizeof(Def)) + " (header and library disagree)");
     }

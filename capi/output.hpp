@@ -13,17 +13,19 @@ namespace kj::api {
 // The size each output struct had in its first release (KJ_ABI_VERSION 1): the least any caller's
 // struct holds. When fields are appended, the sizes of the releases in between join output_size.
 template <class T>
-constexpr uint32_t kFirstReleaseSize = 0;
+inline constexpr uint32_t kFirstReleaseSize = 0;
 template <>
-constexpr uint32_t kFirstReleaseSize<kj_solve_report> = 96;
+inline constexpr uint32_t kFirstReleaseSize<kj_solve_report> = 96;
 template <>
-constexpr uint32_t kFirstReleaseSize<kj_assembly_report> = 40;
+inline constexpr uint32_t kFirstReleaseSize<kj_assembly_report> = 40;
 template <>
-constexpr uint32_t kFirstReleaseSize<kj_joint_state> = 72;
+inline constexpr uint32_t kFirstReleaseSize<kj_joint_state> = 72;
 template <>
-constexpr uint32_t kFirstReleaseSize<kj_validation_report> = 56;
+inline constexpr uint32_t kFirstReleaseSize<kj_validation_report> = 56;
 template <>
-constexpr uint32_t kFirstReleaseSize<kj_message> = 280;
+inline constexpr uint32_t kFirstReleaseSize<kj_message> = 280;
+template <>
+inline constexpr uint32_t kFirstReleaseSize<kj_coordinate_state> = 64;  // since ABI 3
 
 // The bytes to write into a caller's struct whose struct_size field says `asked`: that size when it
 // is one the struct has had in a release (its first and today's: kj_solve_report grew in 0.2.0 and

@@ -2,6 +2,7 @@
 
 #include "../capi/guard.hpp"
 #include "../src/joints/joint_type.hpp"
+#include "../src/model/coupling.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -216,6 +217,31 @@ void read_bodies(const json& root, kj_mechanism_id m, double mm) {
     }
 }
 
+// A joint with several scalar coordinates gives its drives and limits per coordinate, by name:
+// "drive": {"slide": 12}, "limits": {"x": [-10, 10]}. `apply` gets each named one with its unit.
+// The index of the scalar coordinate (one drives and limits take) that `name` names; else a failure at `where`.
+int scalar_coordinate_named(const JointTypeOps& ops, const std::string& name, const std::string& where) {
+    const int count = ops.drivable ? ops.scalar_coordinates : 0;
+    std::string names;
+    for (int c = 0; c < count; ++c) {
+        if (name == ops.coordinate[c].name) return c;
+        names += std::string(c ? ", " : "") + ops.coordinate[c].name;
+    }
+    fail(where, "a " + std::string(ops.name) + " joint has no coordinate '" + name + "' (" + (names.empty() ? "none" : names) + ")");
+}
+
+template <typename Apply>
+void read_coordinate_values(const Reader& joint, const char* key, const JointTypeOps& ops, Apply apply) {
+    if (!joint.has(key)) return;
+    if (!joint.raw(key).is_object())
+        fail(joint.at(key), std::string("a ") + ops.name + " joint's \"" + key + "\" is an object keyed by coordinate name");
+    const Reader values(joint.raw(key), joint.at(key), joint.mm(), joint.deg());
+    for (auto it = joint.raw(key).begin(); it != joint.raw(key).end(); ++it) {
+        const int c = scalar_coordinate_named(ops, it.key(), values.at(it.key().c_str()));
+        apply(c, values, ops.coordinate[c].name, ops.coordinate[c].quantity == Quantity::Angle ? joint.deg() : joint.mm());
+    }
+}
+
 void read_joints(const json& root, kj_mechanism_id m, double mm, double deg) {
     if (!root.contains("joints")) return;
     const json& joints = root.at("joints");
@@ -225,8 +251,8 @@ void read_joints(const json& root, kj_mechanism_id m, double mm, double deg) {
     for (size_t j = 0; j < joints.size(); ++j) {
         const std::string where = "/joints/" + std::to_string(j);
         const Reader r(joints[j], where, mm, deg);
-        r.allow_only(
-            {"name", "type", "body_a", "body_b", "anchor_a", "anchor_b", "axis_a", "axis_b", "limits", "value_at_assembly", "drive"});
+        r.allow_only({"name", "type", "body_a", "body_b", "anchor_a", "anchor_b", "axis_a", "axis_b", "limits", "value_at_assembly",
+                      "drive", "lead", "distance"});
         if (!r.has("type")) fail(where, "a joint needs a \"type\"");
         kj_joint_def def;
         kj_joint_def_init(&def, sizeof def);
@@ -241,7 +267,9 @@ void read_joints(const json& root, kj_mechanism_id m, double mm, double deg) {
         r.numbers("axis_b", &def.axis_b.x, 3, 1.0);
         const bool angle = joint_type_ops(static_cast<JointType>(def.type)).value_quantity == Quantity::Angle;
         const double file_unit = angle ? deg : mm;  // file unit to the ABI's
-        if (r.has("limits")) {
+        const JointTypeOps& ops = joint_type_ops(static_cast<JointType>(def.type));
+        const bool per_coordinate = ops.drivable && ops.scalar_coordinates > 1;  // cylindrical, planar
+        if (r.has("limits") && !per_coordinate) {
             double limits[2] = {0, 0};
             r.numbers("limits", limits, 2, file_unit);
             def.use_limits = 1;
@@ -249,9 +277,92 @@ void read_joints(const json& root, kj_mechanism_id m, double mm, double deg) {
             def.upper_limit = limits[1];
         }
         def.value_at_assembly = r.number("value_at_assembly", 0.0, file_unit);
+        def.lead = r.number("lead", 0.0, mm);  // per turn, whatever the angle unit
+        def.distance = r.number("distance", 0.0, mm);
         int32_t joint = -1;
         call(kj_mechanism_add_joint(m, &def, &joint), where);
-        if (r.has("drive")) call(kj_joint_set_drive(m, joint, r.number("drive", 0.0, file_unit)), r.at("drive"));
+        if (per_coordinate) {
+            read_coordinate_values(r, "limits", ops, [&](int c, const Reader& values, const char* name, double unit) {
+                double limits[2] = {0, 0};
+                values.numbers(name, limits, 2, unit);
+                call(kj_joint_set_coordinate_limits(m, joint, c, 1, limits[0], limits[1]), values.at(name));
+            });
+            read_coordinate_values(r, "drive", ops, [&](int c, const Reader& values, const char* name, double unit) {
+                call(kj_joint_set_coordinate_drive(m, joint, c, values.number(name, 0.0, unit)), values.at(name));
+            });
+        } else if (r.has("drive")) {
+            call(kj_joint_set_drive(m, joint, r.number("drive", 0.0, file_unit)), r.at("drive"));
+        }
+    }
+}
+
+// A joint reference: a name or an index.
+int32_t joint_from(const Reader& r, const char* key, kj_mechanism_id m) {
+    if (!r.has(key)) fail(r.at(key), std::string("a coupling needs \"") + key + "\"");
+    const json& v = r.raw(key);
+    int32_t count = 0;
+    kj_mechanism_joint_count(m, &count);
+    if (v.is_number_integer()) {
+        const int32_t index = checked_int32(v, r.at(key));
+        if (index < 0 || index >= count) fail(r.at(key), "no joint has index " + std::to_string(index));
+        return index;
+    }
+    if (!v.is_string()) fail(r.at(key), "expected a joint name or a joint index");
+    int32_t joint = -1;
+    if (kj_mechanism_find_joint(m, v.get<std::string>().c_str(), &joint) != KJ_OK)
+        fail(r.at(key), "no joint is named '" + v.get<std::string>() + "'");
+    return joint;
+}
+
+// The file's units per ABI unit of a joint's value (deg or mm).
+const JointTypeOps& type_of(kj_mechanism_id m, int32_t joint) {
+    kj_joint_def def;
+    kj_joint_def_init(&def, sizeof def);
+    kj_mechanism_get_joint_def(m, joint, &def);
+    return joint_type_ops(static_cast<JointType>(def.type));
+}
+
+// The file unit of a joint's value, or of its coordinate `coordinate` (-1: the value).
+double value_file_unit(kj_mechanism_id m, int32_t joint, int32_t coordinate, double mm, double deg) {
+    const JointTypeOps& ops = type_of(m, joint);
+    const Quantity q = coordinate < 0 ? ops.value_quantity : ops.coordinate[coordinate].quantity;
+    return q == Quantity::Angle ? deg : mm;
+}
+
+// "coordinate_a": "slide" names a scalar coordinate of a cylindrical or planar joint; absent, the value.
+int32_t coordinate_from(const Reader& r, const char* key, kj_mechanism_id m, int32_t joint) {
+    if (!r.has(key)) return -1;
+    return scalar_coordinate_named(type_of(m, joint), r.text(key, ""), r.at(key));
+}
+
+void read_couplings(const json& root, kj_mechanism_id m, double mm, double deg) {
+    if (!root.contains("couplings")) return;
+    const json& couplings = root.at("couplings");
+    if (!couplings.is_array()) fail("/couplings", "expected an array of couplings");
+    for (size_t c = 0; c < couplings.size(); ++c) {
+        const std::string where = "/couplings/" + std::to_string(c);
+        const Reader r(couplings[c], where, mm, deg);
+        r.allow_only({"name", "type", "joint_a", "joint_b", "coordinate_a", "coordinate_b", "ratio", "offset"});
+        kj_coupling_def def;
+        kj_coupling_def_init(&def, sizeof def);
+        const std::string name = r.text("name", "");
+        def.name = name.c_str();
+        const std::string type = r.text("type", "linear");
+        CouplingType core_type = CouplingType::Linear;
+        if (!find_coupling_type(type, &core_type))
+            fail(r.at("type"), "unknown coupling type '" + type + "' (linear, gear or rack_and_pinion)");
+        def.type = static_cast<int32_t>(core_type);
+        def.joint_a = joint_from(r, "joint_a", m);
+        def.joint_b = joint_from(r, "joint_b", m);
+        def.coordinate_a = coordinate_from(r, "coordinate_a", m, def.joint_a);
+        def.coordinate_b = coordinate_from(r, "coordinate_b", m, def.joint_b);
+        const double unit_a = value_file_unit(m, def.joint_a, def.coordinate_a, mm, deg);
+        const double unit_b = value_file_unit(m, def.joint_b, def.coordinate_b, mm, deg);
+        // A linear ratio is b's file unit per a's; a gear's turns per turn; a rack's length per turn.
+        const double ratio_unit = core_type == CouplingType::Linear ? unit_b / unit_a : core_type == CouplingType::RackAndPinion ? mm : 1.0;
+        def.ratio = r.number("ratio", 1.0, ratio_unit);
+        def.offset = r.number("offset", 0.0, unit_b);
+        call(kj_mechanism_add_coupling(m, &def, nullptr), where);
     }
 }
 
@@ -292,7 +403,7 @@ void load_json(std::string_view text, kj_mechanism_id m) {
         throw ApiError(KJ_ERROR_PARSE, "malformed JSON at " + line_and_column(text, e.byte) + ": " + what);
     }
     const Reader file(root, "", 1.0, 1.0);
-    file.allow_only({"format", "version", "units", "bodies", "joints", "solver", "comment"});
+    file.allow_only({"format", "version", "units", "bodies", "joints", "couplings", "solver", "comment"});
     if (file.text("format", kFormatName) != kFormatName) fail("/format", "this is not a kinematic-joints file");
     const int32_t version = file.integer("version", kFormatVersion);
     if (version != kFormatVersion) fail("/version", "format version " + std::to_string(version) + " is not supported (1 is)");
@@ -301,6 +412,7 @@ void load_json(std::string_view text, kj_mechanism_id m) {
     read_settings(root, m, mm, deg);
     read_bodies(root, m, mm);
     read_joints(root, m, mm, deg);
+    read_couplings(root, m, mm, deg);
 }
 
 namespace {
@@ -369,10 +481,58 @@ ordered saved_joints(kj_mechanism_id m, const std::vector<ordered>& references) 
         if (def.axis_b.x != 0.0 || def.axis_b.y != 0.0 || def.axis_b.z != 0.0) out["axis_b"] = vec(def.axis_b);
         if (def.use_limits) out["limits"] = ordered::array({def.lower_limit, def.upper_limit});
         if (def.value_at_assembly != 0.0) out["value_at_assembly"] = def.value_at_assembly;
-        if (state.driven) out["drive"] = state.drive_request;
+        if (def.lead != 0.0) out["lead"] = def.lead;
+        if (def.distance != 0.0) out["distance"] = def.distance;
+        const JointTypeOps& ops = joint_type_ops(static_cast<JointType>(def.type));
+        if (ops.drivable && ops.scalar_coordinates > 1) {
+            ordered drives = ordered::object(), limits = ordered::object();
+            for (int c = 0; c < ops.scalar_coordinates; ++c) {
+                kj_coordinate_state coordinate;
+                coordinate.struct_size = sizeof coordinate;
+                require_ok(kj_joint_get_coordinate_state(m, j, c, &coordinate));
+                if (coordinate.driven) drives[ops.coordinate[c].name] = coordinate.drive_request;
+                if (coordinate.use_limits)
+                    limits[ops.coordinate[c].name] = ordered::array({coordinate.lower_limit, coordinate.upper_limit});
+            }
+            if (!limits.empty()) out["limits"] = limits;
+            if (!drives.empty()) out["drive"] = drives;
+        } else if (state.driven) {
+            out["drive"] = state.drive_request;
+        }
         joints.push_back(out);
     }
     return joints;
+}
+
+// Joints are referred to by name where they have one, else by index.
+ordered saved_couplings(kj_mechanism_id m) {
+    int32_t count = 0;
+    require_ok(kj_mechanism_coupling_count(m, &count));
+    ordered couplings = ordered::array();
+    const auto joint_ref = [&](int32_t joint) -> ordered {
+        kj_joint_def def;
+        kj_joint_def_init(&def, sizeof def);
+        require_ok(kj_mechanism_get_joint_def(m, joint, &def));
+        return def.name[0] != '\0' ? ordered(std::string(def.name)) : ordered(joint);
+    };
+    for (int32_t c = 0; c < count; ++c) {
+        kj_coupling_def def;
+        kj_coupling_def_init(&def, sizeof def);
+        require_ok(kj_mechanism_get_coupling_def(m, c, &def));
+        const char* type_name = "";
+        require_ok(kj_coupling_type_name(def.type, &type_name));
+        ordered out;
+        if (def.name[0] != '\0') out["name"] = def.name;
+        out["type"] = type_name;
+        out["joint_a"] = joint_ref(def.joint_a);
+        out["joint_b"] = joint_ref(def.joint_b);
+        if (def.coordinate_a >= 0) out["coordinate_a"] = type_of(m, def.joint_a).coordinate[def.coordinate_a].name;
+        if (def.coordinate_b >= 0) out["coordinate_b"] = type_of(m, def.joint_b).coordinate[def.coordinate_b].name;
+        out["ratio"] = def.ratio;
+        if (def.offset != 0.0) out["offset"] = def.offset;
+        couplings.push_back(out);
+    }
+    return couplings;
 }
 
 }  // namespace
@@ -386,6 +546,8 @@ std::string save_json(kj_mechanism_id m) {
     std::vector<ordered> references;
     root["bodies"] = saved_bodies(m, references);
     root["joints"] = saved_joints(m, references);
+    ordered couplings = saved_couplings(m);
+    if (!couplings.empty()) root["couplings"] = couplings;
     std::string text;
     write(root, 0, text);
     return text;

@@ -387,11 +387,29 @@ private:
             def.name = name.empty() ? nullptr : name.c_str();
             add_joint(def, e);
         } else if (kind == "joint") {
-            note(e, std::string("the coupling <joint joint1=\"") + (e->Attribute("joint1") ? e->Attribute("joint1") : "") + "\" joint2=\"" +
-                        (e->Attribute("joint2") ? e->Attribute("joint2") : "") + "\"> is not supported yet: drive both joints instead");
+            read_joint_equality(e);
         } else {
             note(e, "<" + kind + "> equality constraints are not supported yet: imported without it");
         }
+    }
+
+    // joint1 - qpos0 = a0 + a1 (joint2 - qpos0) + a2 (...)^2 + ...: a coupling when a2 .. a4 are zero.
+    void read_joint_equality(const Element* e) {
+        const char* follower = e->Attribute("joint1");
+        const char* leader = e->Attribute("joint2");
+        if (!follower) fail(e, "a joint equality needs joint1");
+        const char* text = e->Attribute("polycoef");
+        const std::vector<double> c = text ? numbers(e, "polycoef", text, 5) : std::vector<double>{0, 1, 0, 0, 0};
+        if (c[2] != 0.0 || c[3] != 0.0 || c[4] != 0.0) {
+            fail(e, std::string("polycoef=\"") + text +
+                        "\" couples the joints by a polynomial; kinematic-joints couples them linearly "
+                        "(only the first two coefficients may be non-zero)");
+        }
+        if (!leader) {
+            note(e, std::string("the joint equality holding ") + follower + " at a constant is not supported yet: drive the joint instead");
+            return;
+        }
+        add_si_coupling(m_, e, leader, follower, c[1], c[0], true);
     }
 
     const std::pair<Placed, Frame>& body_named(const Element* e, const char* name) const {

@@ -82,6 +82,14 @@ public:
             if (!places_.count(name)) fail(joint, "link '" + name + "' is not connected to a root: its parent joints form a cycle");
         }
         for (const Element* j = robot->FirstChildElement("loop_joint"); j; j = j->NextSiblingElement("loop_joint")) add_loop_joint(j);
+        // value = multiplier * leader + offset (rad or m), once every joint exists.
+        for (const Element* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+            const Element* mimic = j->FirstChildElement("mimic");
+            if (!mimic) continue;
+            if (!mimic->Attribute("joint")) fail(mimic, "needs joint=\"...\", the joint it follows");
+            add_si_coupling(m_, mimic, mimic->Attribute("joint"), j->Attribute("name"), mimic->DoubleAttribute("multiplier", 1.0),
+                            mimic->DoubleAttribute("offset", 0.0), false);
+        }
         if (robot->FirstChildElement("transmission")) notes_ << "transmissions carry no kinematics: drive their joints directly\n";
         return notes_.str();
     }
@@ -167,13 +175,16 @@ private:
         int32_t kind = KJ_JOINT_REVOLUTE;
         if (type == "prismatic")
             kind = KJ_JOINT_PRISMATIC;
+        else if (type == "planar")
+            kind = KJ_JOINT_PLANAR;  // the axis is the plane's normal
         else if (type == "floating")
             kind = -1;
         else if (type != "revolute" && type != "continuous")
-            fail(j, "type=\"" + type + "\" is not supported (revolute, continuous, prismatic, fixed, floating)");
+            fail(j, "type=\"" + type + "\" is not supported (revolute, continuous, prismatic, planar, fixed, floating)");
         double lower = 0, upper = 0, start = 0;
         const Element* limit = j->FirstChildElement("limit");
-        const bool limited = type != "continuous" && kind >= 0 && limit && limit->Attribute("lower") && limit->Attribute("upper");
+        const bool limited = (kind == KJ_JOINT_REVOLUTE || kind == KJ_JOINT_PRISMATIC) && type != "continuous" && limit &&
+                             limit->Attribute("lower") && limit->Attribute("upper");
         if (limited) {
             lower = limit->DoubleAttribute("lower");
             upper = limit->DoubleAttribute("upper");
@@ -191,7 +202,7 @@ private:
             kj_joint_def def = joint_def(kind, places_[parent.link], origin_of(j).position, origin_of(j).rotation * axis, places_[child],
                                          Vec3::Zero(), axis);
             def.name = j->Attribute("name");
-            const double unit = kind == KJ_JOINT_REVOLUTE ? kDegPerRad : kMmPerM;
+            const double unit = kind == KJ_JOINT_PRISMATIC ? kMmPerM : kDegPerRad;
             def.value_at_assembly = start * unit;
             def.use_limits = limited ? 1 : 0;
             def.lower_limit = lower * unit;

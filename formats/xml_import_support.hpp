@@ -1,5 +1,5 @@
-// What the MJCF and URDF importers share: frames in metres, errors that name the XML line, and
-// bodies in the ABI's mm.
+// What the MJCF and URDF importers share: frames in metres, errors that name the XML line, bodies in
+// the ABI's mm, and couplings between joints given in SI units.
 #pragma once
 
 #include "../capi/guard.hpp"
@@ -60,6 +60,45 @@ inline kj_body_def body_def(const char* name, const Frame& world, bool fixed) {
     def.pose.position = {kMmPerM * world.position.x(), kMmPerM * world.position.y(), kMmPerM * world.position.z()};
     def.pose.rotation = {world.rotation.x(), world.rotation.y(), world.rotation.z(), world.rotation.w()};
     return def;
+}
+
+// The ABI's units (deg or mm) per SI unit (rad or m) of a joint's value.
+inline double abi_units_per_si(kj_mechanism_id m, int32_t joint) {
+    kj_joint_def def;
+    kj_joint_def_init(&def, sizeof def);
+    kj_mechanism_get_joint_def(m, joint, &def);
+    const bool slides = def.type == KJ_JOINT_PRISMATIC || def.type == KJ_JOINT_POINT_ON_LINE;
+    return slides ? kMmPerM : 180.0 / 3.14159265358979323846;
+}
+
+// Couples joint `follower` to `leader` as the file says, in SI units: follower = ratio * leader +
+// offset, or, when `from_assembly`, follower - its value at assembly = ratio * (leader - its value
+// at assembly) + offset (MJCF's polycoef is about qpos0). Unknown joint names fail naming e's line.
+inline void add_si_coupling(kj_mechanism_id m, const Element* e, const char* leader, const char* follower, double ratio, double offset,
+                            bool from_assembly) {
+    int32_t joints[2] = {-1, -1};
+    const char* names[2] = {leader, follower};
+    for (int k = 0; k < 2; ++k) {
+        if (!names[k] || kj_mechanism_find_joint(m, names[k], &joints[k]) != KJ_OK)
+            fail(e, std::string("no joint is named '") + (names[k] ? names[k] : "") + "'");
+    }
+    kj_coupling_def def;
+    kj_coupling_def_init(&def, sizeof def);
+    def.type = KJ_COUPLING_LINEAR;
+    def.joint_a = joints[0];
+    def.joint_b = joints[1];
+    const double unit_a = abi_units_per_si(m, joints[0]), unit_b = abi_units_per_si(m, joints[1]);
+    def.ratio = ratio * unit_b / unit_a;
+    def.offset = offset * unit_b;
+    if (from_assembly) {
+        kj_joint_def a, b;
+        kj_joint_def_init(&a, sizeof a);
+        kj_joint_def_init(&b, sizeof b);
+        kj_mechanism_get_joint_def(m, joints[0], &a);
+        kj_mechanism_get_joint_def(m, joints[1], &b);
+        def.offset += b.value_at_assembly - def.ratio * a.value_at_assembly;
+    }
+    if (kj_mechanism_add_coupling(m, &def, nullptr) != KJ_OK) fail(e, kj_last_error_message());
 }
 
 }  // namespace kj::api::xml

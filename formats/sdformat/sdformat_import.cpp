@@ -93,6 +93,70 @@ sdf::Errors read_sdformat(const std::string& text, sdf::Root& root) {
     return errors;
 }
 
+// A revolute joint as added, for the gearboxes that couple two of them.
+struct TurningJoint {
+    int32_t index;
+    int32_t body_a, body_b;
+    Vector world_axis;  // unit, at the assembled pose
+    std::string name;
+};
+
+// theta, the turn from `reference` to `body` about `world_axis` (SDFormat's gearbox angle), as a
+// sign times the value of the revolute between them.
+struct GearboxAngle {
+    int32_t joint;
+    double sign;
+};
+
+GearboxAngle gearbox_angle(const std::string& gearbox, const std::vector<TurningJoint>& turning, int32_t reference, int32_t body,
+                           const std::string& reference_name, const std::string& body_name, const Vector& world_axis) {
+    for (const TurningJoint& t : turning) {
+        const bool forward = t.body_a == reference && t.body_b == body;
+        if (!forward && !(t.body_a == body && t.body_b == reference)) continue;
+        const double along = t.world_axis.Dot(world_axis);
+        if (std::abs(std::abs(along) - 1.0) > 1e-9)
+            fail("gearbox '" + gearbox + "': its axis for '" + body_name + "' is not along revolute '" + t.name + "''s axis");
+        return {t.index, (along > 0.0 ? 1.0 : -1.0) * (forward ? 1.0 : -1.0)};
+    }
+    fail("gearbox '" + gearbox + "': no revolute joint joins its gearbox_reference_body '" + reference_name + "' to '" + body_name +
+         "'; kinematic-joints holds a gearbox as a coupling of those two revolutes");
+}
+
+// SDFormat's gearbox: theta_2 = -gearbox_ratio * theta_1, theta_1 the parent's turn from the reference
+// body about <axis>, theta_2 the child's about <axis2>: a gear coupling of the two revolutes.
+template <typename BodyOf>
+void add_gearbox(const sdf::Joint& gearbox, const std::vector<TurningJoint>& turning, BodyOf body_of, kj_mechanism_id m) {
+    const std::string name = gearbox.Name();
+    const sdf::ElementPtr element = gearbox.Element();
+    const std::string reference = element->Get<std::string>("gearbox_reference_body");
+    const double ratio = element->Get<double>("gearbox_ratio");
+    if (!std::isfinite(ratio) || ratio == 0.0) fail("gearbox '" + name + "' has a gearbox_ratio of " + std::to_string(ratio));
+    const sdf::JointAxis* axis = gearbox.Axis(0);
+    const sdf::JointAxis* axis2 = gearbox.Axis(1);
+    if (!axis || !axis2) fail("gearbox '" + name + "' needs <axis> and <axis2>");
+    Vector xyz, xyz2;
+    check(axis->ResolveXyz(xyz, "__model__"), "gearbox '" + name + "' axis");
+    check(axis2->ResolveXyz(xyz2, "__model__"), "gearbox '" + name + "' axis2");
+    int32_t reference_body = KJ_WORLD;
+    try {
+        reference_body = body_of(reference);
+    } catch (const ImportError&) {
+        fail("gearbox '" + name + "': its gearbox_reference_body '" + reference + "' is no link of the model");
+    }
+    const GearboxAngle first = gearbox_angle(name, turning, reference_body, body_of(gearbox.ParentLinkName()), reference,
+                                             gearbox.ParentLinkName(), xyz.Normalized());
+    const GearboxAngle second = gearbox_angle(name, turning, reference_body, body_of(gearbox.ChildLinkName()), reference,
+                                              gearbox.ChildLinkName(), xyz2.Normalized());
+    kj_coupling_def def;
+    kj_coupling_def_init(&def, sizeof def);
+    def.name = name.c_str();
+    def.type = KJ_COUPLING_GEAR;
+    def.joint_a = first.joint;
+    def.joint_b = second.joint;
+    def.ratio = -ratio * first.sign * second.sign;
+    if (kj_mechanism_add_coupling(m, &def, nullptr) != KJ_OK) fail("gearbox '" + name + "': " + kj_last_error_message());
+}
+
 std::string import_sdformat(std::string_view text, kj_mechanism_id m) {
     // libsdformat (and urdfdom, which it tries when a file is not SDFormat) print errors to the host's
     // console; they reach the caller in the message instead.
@@ -154,10 +218,16 @@ std::string import_sdformat(std::string_view text, kj_mechanism_id m) {
         body_pose[l] = body_pose[g];
     }
 
+    std::vector<TurningJoint> turning;
+    std::vector<const sdf::Joint*> gearboxes;
     for (size_t j = 0; j < model->JointCount(); ++j) {
         const sdf::Joint* joint = model->JointByIndex(j);
         const sdf::JointType type = joint->Type();
         if (type == sdf::JointType::FIXED) continue;
+        if (type == sdf::JointType::GEARBOX) {  // a coupling of two revolutes, added once they are
+            gearboxes.push_back(joint);
+            continue;
+        }
         kj_joint_def def;
         kj_joint_def_init(&def, sizeof def);
         const std::string name = joint->Name();
@@ -174,10 +244,19 @@ std::string import_sdformat(std::string_view text, kj_mechanism_id m) {
                 def.type = KJ_JOINT_SPHERICAL;
                 break;
             case sdf::JointType::UNIVERSAL:
+            case sdf::JointType::REVOLUTE2:  // two turning axes: a universal joint when they are perpendicular
                 def.type = KJ_JOINT_UNIVERSAL;
                 break;
+            case sdf::JointType::SCREW:
+                // libsdformat 12 gives <thread_pitch> as Gazebo reads it: rad per m, positive for a
+                // left-handed thread. kinematic-joints' lead is mm per turn, positive right-handed.
+                if (joint->ThreadPitch() == 0.0) fail("screw joint '" + name + "' has a thread_pitch of 0");
+                def.type = KJ_JOINT_SCREW;
+                def.lead = -2.0 * std::numbers::pi / joint->ThreadPitch() * kMmPerM;
+                break;
             default:
-                fail("joint '" + name + "': its type is not supported (revolute, continuous, prismatic, ball, universal, fixed)");
+                fail("joint '" + name +
+                     "': its type is not supported (revolute, continuous, prismatic, ball, universal, revolute2, screw, gearbox, fixed)");
         }
         const long parent = link_of(joint->ParentLinkName(), joint), child = link_of(joint->ChildLinkName(), joint);
         if (child < 0) fail("joint '" + name + "' has the world as its child");
@@ -203,16 +282,29 @@ std::string import_sdformat(std::string_view text, kj_mechanism_id m) {
                 def.axis_b = unit(child_pose.Rot().Inverse() * xyz2);
             }
             const double lower = axis->Lower(), upper = axis->Upper();
-            if (type != sdf::JointType::CONTINUOUS && def.type != KJ_JOINT_UNIVERSAL && std::abs(lower) < kUnlimited &&
-                std::abs(upper) < kUnlimited) {
+            if (type != sdf::JointType::CONTINUOUS && def.type != KJ_JOINT_UNIVERSAL && def.type != KJ_JOINT_SCREW &&
+                std::abs(lower) < kUnlimited && std::abs(upper) < kUnlimited) {
                 const double scale = def.type == KJ_JOINT_REVOLUTE ? kDegPerRad : kMmPerM;
                 def.use_limits = 1;
                 def.lower_limit = lower * scale;
                 def.upper_limit = upper * scale;
             }
         }
-        if (kj_mechanism_add_joint(m, &def, nullptr) != KJ_OK) fail("joint '" + name + "': " + kj_last_error_message());
+        int32_t added = -1;
+        if (kj_mechanism_add_joint(m, &def, &added) != KJ_OK) fail("joint '" + name + "': " + kj_last_error_message());
+        if (def.type == KJ_JOINT_REVOLUTE) {
+            Vector xyz;
+            check(joint->Axis(0)->ResolveXyz(xyz, "__model__"), "joint '" + name + "' axis");
+            turning.push_back({added, def.body_a, def.body_b, xyz.Normalized(), name});
+        }
     }
+    for (const sdf::Joint* gearbox : gearboxes)
+        add_gearbox(
+            *gearbox, turning,
+            [&](const std::string& link) -> int32_t {
+                return link == "world" ? KJ_WORLD : body_of[static_cast<size_t>(link_of(link, gearbox))];
+            },
+            m);
     return notes.str();
 }
 

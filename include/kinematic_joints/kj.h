@@ -46,7 +46,7 @@ extern "C" {
 #define KJ_VERSION_PATCH 0
 #define KJ_VERSION_NUMBER (KJ_VERSION_MAJOR * 10000 + KJ_VERSION_MINOR * 100 + KJ_VERSION_PATCH)
 /* Bumped whenever a struct layout or a call's meaning changes. */
-#define KJ_ABI_VERSION 2
+#define KJ_ABI_VERSION 3
 #define KJ_ABI_OLDEST_SERVED 1 /* callers built for ABI 1 .. KJ_ABI_VERSION run unchanged (docs/c-api.md) */
 
 /* ---- Statuses ------------------------------------------------------------------------------ */
@@ -109,6 +109,13 @@ typedef struct kj_body_def {
 #define KJ_JOINT_PRISMATIC 1 /* 1 translational DOF along axis_a */
 #define KJ_JOINT_SPHERICAL 2 /* 3 rotational DOF about the anchor */
 #define KJ_JOINT_UNIVERSAL 3 /* 2 rotational DOF: axis_a on A, axis_b on B, perpendicular */
+/* Since ABI 3 (docs/joints.md): */
+#define KJ_JOINT_CYLINDRICAL 4    /* turn about and slide along axis_a; the value is the turn (deg) */
+#define KJ_JOINT_PLANAR 5         /* B's anchor slides in A's plane normal to axis_a and B turns about it; value: the turn (deg) */
+#define KJ_JOINT_SCREW 6          /* turn about axis_a, sliding `lead` mm per turn along it; value: the turn (deg) */
+#define KJ_JOINT_POINT_ON_LINE 7  /* B's anchor on A's line along axis_a, B turning freely; value: the slide (mm) */
+#define KJ_JOINT_POINT_IN_PLANE 8 /* B's anchor in A's plane normal to axis_a, B turning freely; no value */
+#define KJ_JOINT_DISTANCE 9       /* B's anchor at `distance` mm from A's (a rod with a ball at each end); no value */
 
 typedef struct kj_joint_def {
     uint32_t struct_size;
@@ -126,7 +133,36 @@ typedef struct kj_joint_def {
     double lower_limit;       /* deg (revolute) or mm (prismatic) */
     double upper_limit;       /* deg or mm */
     double value_at_assembly; /* deg or mm: the joint value the assembled pose stands for; default 0 */
+    /* Since ABI 3; a def of ABI 1 or 2's size (KJ_JOINT_DEF_SIZE_ABI_2) reads them as 0. */
+    double lead;     /* screw: mm of slide per turn, signed (positive: right-handed); not 0 */
+    double distance; /* distance: the rod's length, mm; 0 (default) takes it from the assembled pose */
 } kj_joint_def;
+#define KJ_JOINT_DEF_SIZE_ABI_2 ((uint32_t)offsetof(kj_joint_def, lead)) /* sizeof(kj_joint_def) in ABI 1 and 2: 152 */
+
+/* ---- Couplings (since ABI 3) --------------------------------------------------------------- */
+/* An exact equation between two joints' values, value_b = ratio * value_a + offset, held as a
+   constraint: gears, racks and pinions, joints that mimic another. Values in the joints' own units
+   (deg or mm; kj_joint_get_value), continuous across turns; or, with coordinate_a / coordinate_b,
+   any scalar coordinate of a joint (a rack on a cylindrical joint's slide). */
+#define KJ_COUPLING_LINEAR 0          /* any two joints with a value; ratio in b's unit per a's */
+#define KJ_COUPLING_GEAR 1            /* two turning joints; ratio = turns of b per turn of a, signed */
+#define KJ_COUPLING_RACK_AND_PINION 2 /* joint_a turns (the pinion), joint_b slides (the rack); ratio = mm per turn */
+
+typedef struct kj_coupling_def {
+    uint32_t struct_size;
+    uint32_t internal_cookie; /* set by kj_coupling_def_init */
+    const char* name;         /* UTF-8, copied; NULL or "" for none. Unique when given. */
+    int32_t type;             /* KJ_COUPLING_*; default linear */
+    int32_t joint_a;          /* joint index; its value drives the equation */
+    int32_t joint_b;          /* joint index, not joint_a */
+    int32_t _reserved;
+    double ratio;  /* not 0; default 1 */
+    double offset; /* b's unit (deg or mm): value_b when value_a is 0; default 0 */
+    /* Which coordinate of each joint (kj_joint_set_coordinate_drive's numbering): -1 (default) the
+       joint's value; a cylindrical joint's slide is 1, a planar joint's x and y 0 and 1. */
+    int32_t coordinate_a;
+    int32_t coordinate_b;
+} kj_coupling_def;
 
 /* ---- Solver settings and the solve report -------------------------------------------------- */
 typedef struct kj_solver_settings {
@@ -202,12 +238,30 @@ typedef struct kj_joint_state {
     int32_t driven;           /* 1: active joint, its drive target is a boundary condition */
     int32_t drive_clamped;    /* 1: the drive request lay beyond the limits and was clamped */
     int32_t limit_active;     /* 1: a passive joint held at one of its limits */
-    int32_t coordinate_count; /* 1 revolute/prismatic, 2 universal, 3 spherical */
+    int32_t coordinate_count; /* the joint's freedom: 1 revolute/prismatic/screw, 2 universal/cylindrical,
+                                 3 spherical/planar, 4 point-on-line, 5 point-in-plane/distance */
     double value;             /* deg or mm: the primary coordinate (see kj_joint_get_value) */
     double drive_request;     /* deg or mm, as set */
     double drive_target;      /* deg or mm, after clamping */
-    double coordinates[3];    /* deg or mm: see kj_joint_get_coordinates */
+    double coordinates[3];    /* deg or mm: the first three of kj_joint_get_coordinates (which has up to 5) */
 } kj_joint_state;
+
+/* One scalar coordinate of a joint (since ABI 3): every drivable joint's value, and the other
+   coordinates of a cylindrical joint (0 angle, 1 slide) or a planar one (0 x, 1 y, 2 angle), each
+   driven and limited on its own (kj_joint_set_coordinate_drive, kj_joint_set_coordinate_limits). */
+typedef struct kj_coordinate_state {
+    uint32_t struct_size;  /* caller: sizeof, or 0; library: the bytes it wrote */
+    int32_t is_angle;      /* 1: deg, 0: mm */
+    int32_t driven;        /* 1: active coordinate, its drive target is a boundary condition */
+    int32_t drive_clamped; /* 1: the drive request lay beyond the limits and was clamped */
+    int32_t limit_active;  /* 1: a passive coordinate held at one of its limits */
+    int32_t use_limits;    /* 1: lower_limit .. upper_limit apply */
+    double value;          /* deg or mm, continuous across turns */
+    double drive_request;  /* deg or mm, as set */
+    double drive_target;   /* deg or mm, after clamping */
+    double lower_limit;    /* deg or mm */
+    double upper_limit;
+} kj_coordinate_state;
 
 /* ---- Validation ---------------------------------------------------------------------------- */
 #define KJ_SEVERITY_INFO 0
@@ -274,12 +328,30 @@ KJ_API kj_status kj_mechanism_find_body(kj_mechanism_id mechanism, const char* n
 KJ_API kj_status kj_joint_def_init(kj_joint_def* def, uint32_t struct_size);
 KJ_API kj_status kj_mechanism_add_joint(kj_mechanism_id mechanism, const kj_joint_def* def, int32_t* out_joint);
 KJ_API kj_status kj_mechanism_find_joint(kj_mechanism_id mechanism, const char* name, int32_t* out_joint);
+/* Couplings (since ABI 3): added after their joints; an index is the mechanism's own. */
+KJ_API kj_status kj_coupling_def_init(kj_coupling_def* def, uint32_t struct_size);
+KJ_API kj_status kj_mechanism_add_coupling(kj_mechanism_id mechanism, const kj_coupling_def* def, int32_t* out_coupling);
+KJ_API kj_status kj_mechanism_coupling_count(kj_mechanism_id mechanism, int32_t* out_count);
+/* As given; `name` points into the mechanism (valid until it gains a coupling or is destroyed). */
+KJ_API kj_status kj_mechanism_get_coupling_def(kj_mechanism_id mechanism, int32_t coupling, kj_coupling_def* out_def);
+/* "linear", "gear" or "rack_and_pinion", static text; an unknown type gives KJ_ERROR_INVALID_ARGUMENT. */
+KJ_API kj_status kj_coupling_type_name(int32_t type, const char** out_name);
 
 /* Drives: deg or mm. Setting one makes the joint active; clearing makes it passive again. */
 KJ_API kj_status kj_joint_set_drive(kj_mechanism_id mechanism, int32_t joint, double value);
 KJ_API kj_status kj_joint_clear_drive(kj_mechanism_id mechanism, int32_t joint);
 KJ_API kj_status kj_mechanism_set_drive_values(kj_mechanism_id mechanism, const int32_t* joints, const double* values, int32_t count);
 KJ_API kj_status kj_joint_set_limits(kj_mechanism_id mechanism, int32_t joint, int32_t use_limits, double lower, double upper);
+/* The calls above, and kj_joint_get_value, act on a joint's one scalar coordinate: on a cylindrical or
+   planar joint, which has several, they are refused (KJ_ERROR_INVALID_STATE) for these (since ABI 3),
+   which name the coordinate (kj_coordinate_state). A coordinate out of range is KJ_ERROR_OUT_OF_RANGE. */
+KJ_API kj_status kj_joint_scalar_coordinate_count(kj_mechanism_id mechanism, int32_t joint, int32_t* out_count); /* 0 spherical ... */
+KJ_API kj_status kj_joint_set_coordinate_drive(kj_mechanism_id mechanism, int32_t joint, int32_t coordinate, double value);
+KJ_API kj_status kj_joint_clear_coordinate_drive(kj_mechanism_id mechanism, int32_t joint, int32_t coordinate);
+KJ_API kj_status kj_joint_set_coordinate_limits(kj_mechanism_id mechanism, int32_t joint, int32_t coordinate, int32_t use_limits,
+                                                double lower, double upper);
+KJ_API kj_status kj_joint_get_coordinate_state(kj_mechanism_id mechanism, int32_t joint, int32_t coordinate,
+                                               kj_coordinate_state* out_state);
 
 KJ_API kj_status kj_solver_settings_init(kj_solver_settings* settings, uint32_t struct_size);
 KJ_API kj_status kj_mechanism_set_solver_settings(kj_mechanism_id mechanism, const kj_solver_settings* settings);
@@ -334,9 +406,13 @@ KJ_API kj_status kj_mechanism_get_message(kj_mechanism_id mechanism, int32_t ind
 KJ_API kj_status kj_mechanism_get_message_text(kj_mechanism_id mechanism, int32_t index, char* buffer, size_t capacity, size_t* out_needed);
 
 /* ---- Inverse mode -------------------------------------------------------------------------- */
-/* Active joints are the driven ones; inverse mode finds their values. */
+/* Active joints are the driven ones; inverse mode finds their values. The list has one entry per
+   driven coordinate, the joints' values first (in joint order), then the other coordinates of
+   cylindrical and planar joints: a joint driven on two coordinates is listed twice, and
+   kj_mechanism_get_active_coordinates (since ABI 3) gives each entry's coordinate. */
 KJ_API kj_status kj_mechanism_active_joint_count(kj_mechanism_id mechanism, int32_t* out_count);
 KJ_API kj_status kj_mechanism_get_active_joints(kj_mechanism_id mechanism, int32_t* joints, int32_t capacity, int32_t* out_count);
+KJ_API kj_status kj_mechanism_get_active_coordinates(kj_mechanism_id mechanism, int32_t* coordinates, int32_t capacity, int32_t* out_count);
 /* Pure calculation: the active joints' values (deg or mm, in kj_mechanism_get_active_joints order)
    that bring local_point (mm, link's frame) of link to world_target (mm). The mechanism's poses, drives
    and report are left exactly as they were. out_reachable may be NULL. */
@@ -414,6 +490,9 @@ KJ_API kj_status kj_shutdown(void);
 /* The name of a KJ_JOINT_* type as the file formats spell it ("revolute"), static text; an unknown
    type gives KJ_ERROR_INVALID_ARGUMENT and leaves *out_name alone. */
 KJ_API kj_status kj_joint_type_name(int32_t type, const char** out_name);
+/* A joint type's coordinate's name, static text, in kj_joint_get_coordinates order: "angle", "slide",
+   "x", "y", "rotation_x", ... (since ABI 3). A coordinate the type does not have: KJ_ERROR_OUT_OF_RANGE. */
+KJ_API kj_status kj_joint_coordinate_name(int32_t type, int32_t coordinate, const char** out_name);
 
 /* ---- Definitions, read back ---------------------------------------------------------------- */
 /* A body's or a joint's definition as the caller gave it (limits and `fixed` as last set), written

@@ -45,12 +45,21 @@ private:
         return name.empty() ? "joint " + std::to_string(j) : "'" + name + "'";
     }
 
+    // A slot's joint, with the coordinate named when it is not the joint's value ("'table' (x)").
+    std::string slot_name(int s) const {
+        const CoordinateSlot& slot = m_.coordinate_slots()[s];
+        const std::string name = joint_name(slot.joint);
+        if (s == slot.joint) return name;
+        return name + " (" + joint_type_ops(m_.joints()[slot.joint].spec.type).coordinate[slot.coordinate].name + ")";
+    }
+
     void count() {
         report_.body_count = static_cast<int>(m_.bodies().size());
         report_.moving_body_count = static_cast<int>(ws_.moving_bodies.size());
         report_.joint_count = static_cast<int>(m_.joints().size());
         int rows = 0;
         for (const Joint& j : m_.joints()) rows += joint_type_ops(j.spec.type).structural_rows;
+        rows += static_cast<int>(m_.couplings().size());  // one row each
         for (const JointState& s : m_.joint_states()) report_.drive_count += s.driven ? 1 : 0;
         report_.structural_rows = rows;
         report_.grubler_dof = 6 * report_.moving_body_count - rows;
@@ -59,18 +68,18 @@ private:
     // A pose (an import's start, a caller's set pose) can put a limited joint outside its range; a
     // solve then pulls it to the nearer limit, which the joint's loops may not reach (Cassie's feet).
     void check_limits() {
-        for (int j = 0; j < report_.joint_count; ++j) {
-            const Joint& joint = m_.joints()[j];
-            if (!joint.spec.use_limits) continue;
-            const double value = m_.joint_value(j);
+        const auto& slots = m_.coordinate_slots();
+        for (size_t s = 0; s < slots.size(); ++s) {
+            const CoordinateSlot& slot = slots[s];
+            if (!slot.use_limits) continue;
+            const double value = m_.slot_value(static_cast<int>(s));
             const double slack = 1e-9 * std::max(1.0, std::abs(value));
-            if (value >= joint.limits.lower - slack && value <= joint.limits.upper + slack) continue;
-            const double unit = value_unit(joint.spec.type);
-            const char* unit_name = joint_type_ops(joint.spec.type).value_quantity == Quantity::Angle ? " deg" : " mm";
-            say(MessageCode::OutsideLimits, Severity::Warning, -1, j,
-                "joint " + joint_name(j) + " is at " + shortest(value * unit) + unit_name + " at the current pose, outside its limits " +
-                    shortest(joint.spec.lower_limit) + " .. " + shortest(joint.spec.upper_limit) + unit_name +
-                    "; a solve pulls it to the nearer limit, where its loops may not close");
+            if (value >= slot.lower - slack && value <= slot.upper + slack) continue;
+            const char* unit_name = slot.quantity == Quantity::Angle ? " deg" : " mm";
+            say(MessageCode::OutsideLimits, Severity::Warning, -1, slot.joint,
+                "joint " + slot_name(static_cast<int>(s)) + " is at " + shortest(value * caller_unit(slot.quantity)) + unit_name +
+                    " at the current pose, outside its limits " + shortest(slot.lower_as_given) + " .. " + shortest(slot.upper_as_given) +
+                    unit_name + "; a solve pulls it to the nearer limit, where its loops may not close");
         }
     }
 
@@ -159,7 +168,7 @@ private:
             const JointRows& rows = ws_.rows[j];
             for (int k = 0; k < rows.block.count; ++k) {
                 const bool is_structural = k < rows.structural;
-                if (!is_structural && rows.extra != ExtraRow::Drive) continue;
+                if (!is_structural && rows.extra[k - rows.structural] != ExtraRow::Drive) continue;
                 for (int side = 0; side < 2; ++side) {
                     const int block = side == 0 ? ws_.joint_block_a[j] : ws_.joint_block_b[j];
                     if (block < 0) continue;
@@ -173,6 +182,17 @@ private:
                 if (is_structural) ++structural_rows;
                 ++all_rows;
             }
+        }
+        for (const CouplingRow& row : ws_.coupling_rows) {
+            for (int k = 0; k < row.block_count; ++k) {
+                for (int c = 0; c < 6; ++c) {
+                    if (row.jacobian[k](c) == 0.0) continue;
+                    structure.emplace_back(structural_rows, 6 * row.block[k] + c, row.jacobian[k](c));
+                    with_drives.emplace_back(all_rows, 6 * row.block[k] + c, row.jacobian[k](c));
+                }
+            }
+            ++structural_rows;
+            ++all_rows;
         }
         const int cols = 6 * report_.moving_body_count;
         const int rank = numerical_rank(structural_rows, cols, structure);
@@ -191,9 +211,10 @@ private:
         const int effective_drives = report_.mobility - report_.undriven_dof;
         if (report_.drive_count > effective_drives) {
             std::string driven;
-            for (int j = 0, listed = 0; j < report_.joint_count; ++j) {
-                if (!m_.joint_states()[j].driven) continue;
-                driven += (listed == 0 ? "" : listed + 1 == report_.drive_count ? " and " : ", ") + joint_name(j);
+            const int slot_count = static_cast<int>(m_.joint_states().size());
+            for (int s = 0, listed = 0; s < slot_count; ++s) {
+                if (!m_.joint_states()[s].driven) continue;
+                driven += (listed == 0 ? "" : listed + 1 == report_.drive_count ? " and " : ", ") + slot_name(s);
                 ++listed;
             }
             say(MessageCode::ConflictingDrives, Severity::Warning, -1, -1,

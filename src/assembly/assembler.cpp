@@ -187,13 +187,19 @@ AssemblyReport assemble_from_snapshot(Mechanism& m, Workspaces& workspaces, cons
             residual = r.size() > 0 ? r.lpNorm<Eigen::Infinity>() : 0.0;
         } else {
             for (const assembly::TreeEdge& e : group.edges) {
-                if (e.coordinate_count != 1) continue;
                 const Joint& joint = joints[e.joint];
-                double value = group.coordinates[e.first_coordinate].value;
-                // A start may have been drawn a turn away: an unlimited revolute keeps the turn it was on.
-                const double before = original_values[e.first_coordinate];
-                if (joint_type_ops(joint.spec.type).value_wraps && !joint.spec.use_limits) value = before + wrap_angle(value - before);
-                m.mutable_joint_states()[e.joint].value = value;
+                const JointTypeOps& ops = joint_type_ops(joint.spec.type);
+                if (!ops.drivable) continue;
+                for (int c = 0; c < ops.scalar_coordinates; ++c) {
+                    const int slot = m.coordinate_slot(e.joint, c);
+                    const CoordinateSlot& model = m.coordinate_slots()[slot];
+                    const int index = e.first_coordinate + c;
+                    double value = group.coordinates[index].value;
+                    // A start may have been drawn a turn away: an unlimited angle keeps the turn it was on.
+                    const double before = original_values[index];
+                    if (model.wraps && !model.use_limits) value = before + wrap_angle(value - before);
+                    m.mutable_joint_states()[slot].value = value;
+                }
             }
         }
         report.residual_mm = std::max(report.residual_mm, residual);
@@ -203,10 +209,10 @@ AssemblyReport assemble_from_snapshot(Mechanism& m, Workspaces& workspaces, cons
         restore_initial(nullptr);  // nothing closed: leave the mechanism exactly as it was
         return report;
     }
-    for (size_t j = 0; j < joints.size(); ++j) {
-        JointState& state = m.mutable_joint_states()[j];
+    for (size_t s = 0; s < m.coordinate_slots().size(); ++s) {
+        JointState& state = m.mutable_joint_states()[s];
         state.limit_active = false;
-        if (joint_type_ops(joints[j].spec.type).drivable) state.value = m.joint_value(static_cast<int>(j));
+        if (m.coordinate_slots()[s].drivable) state.value = m.slot_value(static_cast<int>(s));
     }
     const SolveReport& solved = solve_forward(m, workspaces);
     report.closed = report.open_group_count == 0 && solved.converged;

@@ -14,6 +14,7 @@ struct Generator {
     bool rotation = true;
     Vec3 axis = Vec3::UnitZ();
     Vec3 point = Vec3::Zero();
+    double pitch = 0.0;  // mm along the axis per radian (a screw)
     double sign = 1.0;
 };
 
@@ -36,16 +37,20 @@ void apply(const Motion& motion, Pose& pose) {
 
 bool is_placed(const Topology& t, int body) { return body == kGround || t.group_of_body[body] < 0; }
 
-int generators(const Mechanism& m, const TreeEdge& e, Generator out[3]) {
+int generators(const Mechanism& m, const TreeEdge& e, Generator out[kMaxJointCoordinates]) {
     const Joint& joint = m.joints()[e.joint];
     const JointGeometry& g = joint.geometry;
     const Frame a = m.frame(joint.spec.body_a);
     const Frame b = m.frame(joint.spec.body_b);
     const double sign = e.child_is_b ? 1.0 : -1.0;
-    const Vec3 pivot = e.child_is_b ? Vec3(a.position + a.rotation * g.anchor_a) : Vec3(b.position + b.rotation * g.anchor_b);
-    MotionAxis axes[3];
+    const Vec3 anchor_a = a.position + a.rotation * g.anchor_a;
+    const Vec3 anchor_b = b.position + b.rotation * g.anchor_b;
+    // A's anchor as the child moves: B's when the child is A (they coincide where the joint holds them).
+    const Vec3 pivot = e.child_is_b ? anchor_a : anchor_b;
+    MotionAxis axes[kMaxJointCoordinates];
     const int count = joint_type_ops(joint.spec.type).motion_axes(g, a, b, axes);
-    for (int k = 0; k < count; ++k) out[k] = Generator{axes[k].rotation, axes[k].axis, pivot, sign};
+    for (int k = 0; k < count; ++k)
+        out[k] = Generator{axes[k].rotation, axes[k].axis, axes[k].about_anchor_b ? anchor_b : pivot, axes[k].pitch, sign};
     return count;
 }
 
@@ -55,12 +60,17 @@ Motion edge_motion(const Generator* gens, int count, const double* delta, bool r
         const Vec3 rotation_vector_delta = gens[0].sign * Vec3(delta[0], delta[1], delta[2]);
         return rotation_about(gens[0].point, quat_exp(rotation_vector_delta));
     }
+    // B's motion relative to A is the first coordinate's step after the second's, and so on; the child
+    // A takes its inverse, the steps reversed and undone, so that the joint holds exactly either way.
     Motion motion;
     for (int k = 0; k < count; ++k) {
         const double amount = gens[k].sign * delta[k];
-        const Motion step = gens[k].rotation ? rotation_about(gens[k].point, axis_angle(amount, gens[k].axis))
-                                             : Motion{Quat::Identity(), amount * gens[k].axis};
-        motion = compose(motion, step);
+        Motion step = Motion{Quat::Identity(), amount * gens[k].axis};
+        if (gens[k].rotation) {
+            step = rotation_about(gens[k].point, axis_angle(amount, gens[k].axis));
+            step.translation += gens[k].pitch * amount * gens[k].axis;
+        }
+        motion = gens[k].sign > 0.0 ? compose(motion, step) : compose(step, motion);
     }
     return motion;
 }
@@ -75,39 +85,59 @@ void snap_child(Mechanism& m, const TreeEdge& e) {
     const Frame a = m.frame(joint.spec.body_a);
     const Frame b = m.frame(joint.spec.body_b);
     Vec3 gap = (b.position + b.rotation * g.anchor_b) - (a.position + a.rotation * g.anchor_a);
-    MotionAxis axes[3];
-    const int count = ops.motion_axes(g, a, b, axes);
-    for (int k = 0; k < count; ++k) {
-        if (!axes[k].rotation) gap -= gap.dot(axes[k].axis) * axes[k].axis;  // a slide is the joint's value, kept
+    if (ops.kept_gap) {
+        gap -= ops.kept_gap(g, a, b, gap);
+    } else {
+        MotionAxis axes[kMaxJointCoordinates];
+        const int count = ops.motion_axes(g, a, b, axes);
+        for (int k = 0; k < count; ++k) {
+            if (!axes[k].rotation) gap -= gap.dot(axes[k].axis) * axes[k].axis;  // a slide is a coordinate, kept
+        }
     }
     child.position += e.child_is_b ? Vec3(-gap) : gap;
 }
 
+// The drive and limit rows a loop joint adds: one per scalar coordinate driven or limited.
+int held_slot_count(const Mechanism& m, int joint) {
+    const JointTypeOps& ops = joint_type_ops(m.joints()[joint].spec.type);
+    int count = 0;
+    for (int c = 0; ops.drivable && c < ops.scalar_coordinates; ++c) {
+        const int slot = m.coordinate_slot(joint, c);
+        count += m.joint_states()[slot].driven || m.coordinate_slots()[slot].use_limits ? 1 : 0;
+    }
+    return count;
+}
+
 // Moves the child of a tree joint (only it) by `delta` of that joint's coordinates.
 void move_child(Mechanism& m, const TreeEdge& e, const double* delta) {
-    Generator gens[3];
+    Generator gens[kMaxJointCoordinates];
     const int count = generators(m, e, gens);
     const bool rotation_vector = joint_type_ops(m.joints()[e.joint].spec.type).rotation_vector_coordinates;
     apply(edge_motion(gens, count, delta, rotation_vector), m.mutable_poses()[e.child]);
 }
 
-// Coordinate `k` of a tree joint. A drivable joint's coordinate is its value, within its limits and
-// held at its drive target when driven; the others are increments since the assembly began.
+// Coordinate `k` of a tree joint. A scalar coordinate (a drivable joint's value, a cylindrical joint's
+// slide, ...) is its slot's value, within its limits and held at its drive target when driven; the
+// others are increments since the assembly began.
 Coordinate make_coordinate(const Mechanism& m, const Joint& joint, int joint_index, int k, double length_scale) {
     const JointTypeOps& ops = joint_type_ops(joint.spec.type);
     const CoordinateInfo& info = ops.coordinate[k];
     Coordinate c;
-    if (ops.drivable) c.value = m.joint_value(joint_index);
+    const bool is_scalar = ops.drivable && k < ops.scalar_coordinates;
+    const int slot = is_scalar ? m.coordinate_slot(joint_index, k) : -1;
+    if (is_scalar) c.value = m.slot_value(slot);
     const double reach = info.sample_reach * (info.quantity == Quantity::Length ? length_scale : 1.0);
     c.sample_lower = c.value - reach;
     c.sample_upper = c.value + reach;
-    if (ops.drivable && joint.spec.use_limits) {
-        c.lower = c.sample_lower = joint.limits.lower;
-        c.upper = c.sample_upper = joint.limits.upper;
+    if (!is_scalar) return c;
+    const CoordinateSlot& model = m.coordinate_slots()[slot];
+    if (model.use_limits) {
+        c.lower = c.sample_lower = model.lower;
+        c.upper = c.sample_upper = model.upper;
     }
-    const JointState& state = m.joint_states()[joint_index];
-    c.locked = ops.drivable && state.driven;
-    if (c.locked) c.held_value = clamped_into_limits(joint, state.drive_request);
+    const JointState& state = m.joint_states()[slot];
+    c.locked = state.driven;
+    if (c.locked) c.held_value = clamped_into_limits(model, state.drive_request);
     return c;
 }
 
@@ -115,8 +145,10 @@ Coordinate make_coordinate(const Mechanism& m, const Joint& joint, int joint_ind
 
 void place_child_at(Mechanism& m, const TreeEdge& edge, double value) {
     snap_child(m, edge);
-    const double delta = value - m.joint_value(edge.joint);
-    move_child(m, edge, &delta);
+    // The value's coordinate moves; the joint's others stay as the snap left them.
+    double delta[kMaxJointCoordinates] = {};
+    delta[joint_type_ops(m.joints()[edge.joint].spec.type).value_coordinate] = value - m.joint_value(edge.joint);
+    move_child(m, edge, delta);
     m.mutable_joint_states()[edge.joint].value = value;
 }
 
@@ -165,17 +197,18 @@ Topology build_topology(Mechanism& m) {
     const auto placed_side = [&](int body) { return body == kGround || placed[body]; };
     std::vector<char> is_edge(joints.size(), 0);
 
-    // Driven joints from placed bodies place their other body, at the drive target.
+    // Driven joints of one coordinate from placed bodies place their other body, at the drive target
+    // (a driven joint with more coordinates leaves the others free: a tree edge like any other).
     for (bool changed = true; changed;) {
         changed = false;
         for (size_t j = 0; j < joints.size(); ++j) {
             const Joint& joint = joints[j];
             const JointState& state = m.joint_states()[j];
-            if (is_edge[j] || !state.driven) continue;
+            if (is_edge[j] || !state.driven || joint_type_ops(joint.spec.type).coordinate_count != 1) continue;
             const int a = joint.spec.body_a, b = joint.spec.body_b;
             if (placed_side(a) == placed_side(b)) continue;
             const TreeEdge e{static_cast<int>(j), placed_side(a) ? a : b, placed_side(a) ? b : a, placed_side(a), 0, 1};
-            place_child_at(m, e, clamped_into_limits(joint, state.drive_request));
+            place_child_at(m, e, clamped_into_limits(m.coordinate_slots()[j], state.drive_request));
             placed[e.child] = 1;
             is_edge[j] = 1;
             changed = true;
@@ -253,21 +286,21 @@ Topology build_topology(Mechanism& m) {
         if (group_index < 0) continue;  // between placed bodies: nothing can move it
         Group& group = t.groups[group_index];
         group.loop_joints.push_back(static_cast<int>(j));
-        const JointTypeOps& ops = joint_type_ops(joints[j].spec.type);
-        group.rows += ops.structural_rows + (ops.drivable && (m.joint_states()[j].driven || joints[j].spec.use_limits) ? 1 : 0);
+        group.rows += joint_type_ops(joints[j].spec.type).structural_rows + held_slot_count(m, static_cast<int>(j));
     }
     return t;
 }
 
 void move_group(Mechanism& m, const Topology& t, Group& group, const Eigen::VectorXd& delta) {
     const size_t count = group.edges.size();
-    std::vector<Generator> gens(3 * count);
-    for (size_t k = 0; k < count; ++k) generators(m, group.edges[k], &gens[3 * k]);
+    std::vector<Generator> gens(kMaxJointCoordinates * count);
+    for (size_t k = 0; k < count; ++k) generators(m, group.edges[k], &gens[kMaxJointCoordinates * k]);
     std::vector<Motion> motions(count);
     for (size_t k = 0; k < count; ++k) {
         const TreeEdge& e = group.edges[k];
         const bool rotation_vector = joint_type_ops(m.joints()[e.joint].spec.type).rotation_vector_coordinates;
-        const Motion own = edge_motion(&gens[3 * k], e.coordinate_count, delta.data() + e.first_coordinate, rotation_vector);
+        const Motion own =
+            edge_motion(&gens[kMaxJointCoordinates * k], e.coordinate_count, delta.data() + e.first_coordinate, rotation_vector);
         // The child moves with its parent, then turns about the joint as it stood before the move.
         motions[k] = is_placed(t, e.parent) ? own : compose(motions[t.edge_of_body[e.parent]], own);
         apply(motions[k], m.mutable_poses()[e.child]);
@@ -282,8 +315,8 @@ void evaluate_group(const Mechanism& m, const Topology& t, const Group& group, d
     std::vector<Generator> gens;
     if (jacobian) {
         jacobian->setZero(group.rows, static_cast<Eigen::Index>(group.coordinates.size()));
-        gens.resize(3 * group.edges.size());
-        for (size_t k = 0; k < group.edges.size(); ++k) generators(m, group.edges[k], &gens[3 * k]);
+        gens.resize(kMaxJointCoordinates * group.edges.size());
+        for (size_t k = 0; k < group.edges.size(); ++k) generators(m, group.edges[k], &gens[kMaxJointCoordinates * k]);
     }
     int row = 0;
     for (int j : group.loop_joints) {
@@ -296,15 +329,18 @@ void evaluate_group(const Mechanism& m, const Topology& t, const Group& group, d
         block.jac_a.setZero();
         block.jac_b.setZero();
         ops.structure(joint.geometry, fa, fb, length_scale, block);
-        const JointState& state = m.joint_states()[j];
-        if (ops.drivable && (state.driven || joint.spec.use_limits)) {
+        for (int c = 0; ops.drivable && c < ops.scalar_coordinates; ++c) {
+            const int slot = m.coordinate_slot(j, c);
+            const CoordinateSlot& model = m.coordinate_slots()[slot];
+            const JointState& state = m.joint_states()[slot];
+            if (!state.driven && !model.use_limits) continue;
             JointValueRow value_row;
-            ops.value_row(joint.geometry, fa, fb, length_scale, value_row);
-            const double value = m.joint_value(j);
-            const double goal = clamped_into_limits(joint, state.driven ? state.drive_request : value);
+            scalar_coordinate_row(ops, joint.geometry, fa, fb, length_scale, c, value_row);
+            const double value = m.slot_value(slot);
+            const double goal = clamped_into_limits(model, state.driven ? state.drive_request : value);
             const int k = block.count++;
             block.residual(k) = value_row.row_scale * (value - goal);
-            if (value != goal) {  // a limit row only pulls while the joint is outside its range
+            if (value != goal) {  // a limit row only pulls while the coordinate is outside its range
                 block.jac_a.row(k) = value_row.jac_a;
                 block.jac_b.row(k) = value_row.jac_b;
             }
@@ -321,10 +357,10 @@ void evaluate_group(const Mechanism& m, const Topology& t, const Group& group, d
                     const int edge_index = t.edge_of_body[b];
                     const TreeEdge& e = group.edges[edge_index];
                     for (int k = 0; k < e.coordinate_count; ++k) {
-                        const Generator& g = gens[3 * edge_index + k];
+                        const Generator& g = gens[kMaxJointCoordinates * edge_index + k];
                         Eigen::Matrix<double, 6, 1> twist;
                         if (g.rotation) {
-                            twist << g.sign * g.axis.cross(position - g.point), g.sign * length_scale * g.axis;
+                            twist << g.sign * (g.axis.cross(position - g.point) + g.pitch * g.axis), g.sign * length_scale * g.axis;
                         } else {
                             twist << g.sign * g.axis, Vec3::Zero();
                         }

@@ -60,8 +60,8 @@ void move_group(Mechanism& m, const Topology& t, Group& group, const Eigen::Vect
 void evaluate_group(const Mechanism& m, const Topology& t, const Group& group, double length_scale, Eigen::VectorXd& residual,
                     Eigen::MatrixXd* jacobian);
 
-// Places the child of a revolute or prismatic tree joint on its parent with the joint at `value`
-// (rad or mm) exactly, moving the child only.
+// Places the child of a drivable tree joint on its parent with the joint's value at `value` (rad or
+// mm) exactly, its other coordinates as they were, moving the child only.
 void place_child_at(Mechanism& m, const TreeEdge& edge, double value);
 
 }  // namespace kj::assembly

@@ -37,10 +37,13 @@ struct CoordinateInfo {
 };
 
 // One coordinate's instantaneous motion of B relative to A, in the world: a rotation about `axis`
-// (through the joint's anchor) or a translation along it.
+// through A's anchor (or B's, about_anchor_b), advancing `pitch` mm along it per radian (a screw), or
+// a translation along it.
 struct MotionAxis {
     bool rotation = true;
     Vec3 axis = Vec3::UnitZ();
+    double pitch = 0.0;
+    bool about_anchor_b = false;
 };
 
 struct JointTypeOps {
@@ -48,7 +51,7 @@ struct JointTypeOps {
     int structural_rows;   // rows that hold the joint together (also its Grubler count)
     int coordinate_count;  // DOF the joint leaves free
     bool drivable;         // has a scalar value that drives and limits act on
-    CoordinateInfo coordinate[3];
+    CoordinateInfo coordinate[kMaxJointCoordinates];
     Quantity value_quantity;  // of the primary value (joint_value)
     bool value_wraps;         // the primary value is an angle kept continuous across turns
     bool uses_axis_a;
@@ -61,23 +64,33 @@ struct JointTypeOps {
     // The scalar value and its Jacobian row (drivable types only).
     void (*value_row)(const JointGeometry& g, const Frame& a, const Frame& b, double length_scale, JointValueRow& out);
     // The free coordinates for reporting (rad or mm), relative to the assembled pose; returns how many.
-    int (*coordinates)(const JointGeometry& g, const Frame& a, const Frame& b, double out[3]);
+    int (*coordinates)(const JointGeometry& g, const Frame& a, const Frame& b, double out[kMaxJointCoordinates]);
     // The primary value from the coordinates, before value_at_assembly and turn counting.
-    double (*primary_value)(const double coordinates[3]);
+    double (*primary_value)(const double coordinates[kMaxJointCoordinates]);
     // The motion each coordinate gives B relative to A, at the current pose (assembly moves trees
     // of joints with these); returns coordinate_count.
-    int (*motion_axes)(const JointGeometry& g, const Frame& a, const Frame& b, MotionAxis out[3]);
+    int (*motion_axes)(const JointGeometry& g, const Frame& a, const Frame& b, MotionAxis out[kMaxJointCoordinates]);
     // Spherical: the coordinates are one rotation vector, not three turns in sequence.
     bool rotation_vector_coordinates;
     // The rotation of the moving body (B when moving_is_b, else A) that makes the joint's axes hold
     // with the other body where it is, nearest to `moving_rotation`.
     Quat (*aligned_rotation)(const JointGeometry& g, const Frame& a, const Frame& b, bool moving_is_b, const Quat& moving_rotation);
+    // The part of the anchors' separation `gap` (B's minus A's, world) that the joint holds as it is,
+    // once the axes are aligned; null: the components along the translation axes (motion_axes).
+    Vec3 (*kept_gap)(const JointGeometry& g, const Frame& a, const Frame& b, const Vec3& gap);
+    // Which coordinate is the primary value (drivable types: the one one-coordinate calls act on).
+    int value_coordinate;
+    // Drivable types: how many leading coordinates take drives and limits (cylindrical 2, planar 3, else 1).
+    int scalar_coordinates;
+    // A scalar coordinate's raw value (as `coordinates` gives it) and its Jacobian row; null for types
+    // whose only scalar coordinate is the value (value_row gives it).
+    void (*coordinate_row)(const JointGeometry& g, const Frame& a, const Frame& b, double length_scale, int coordinate, JointValueRow& out);
 };
 
 // The first coordinate: revolute, prismatic and universal joints report it as their value.
-double first_coordinate(const double coordinates[3]);
+double first_coordinate(const double coordinates[kMaxJointCoordinates]);
 
-constexpr int kJointTypeCount = 4;
+constexpr int kJointTypeCount = 10;
 
 // In JointType order: a type's number is its index here.
 extern const JointTypeOps* const kJointTypeTable[kJointTypeCount];
@@ -92,16 +105,29 @@ inline const JointTypeOps& joint_type_ops(JointType type) {
 inline double value_unit(JointType type) { return caller_unit(joint_type_ops(type).value_quantity); }
 // The type a file names, or null.
 const JointTypeOps* find_joint_type(std::string_view name, JointType* out_type);
-// "revolute, prismatic, spherical or universal": for messages that list the types.
-std::string joint_type_names();
+// "revolute, prismatic, ... or distance" (only those with a drivable value when asked): for messages
+// that list the types.
+std::string joint_type_names(bool drivable_only = false);
 
-// A drivable joint's value from its raw primary value: value_at_assembly added, and revolute angles
-// kept continuous across turns near the last accepted value. Inline: the rows' evaluation calls it
-// for every driven or limited joint at every iteration.
-inline double continuous_value(const Joint& joint, double last_value, double raw) {
-    const double value = raw + joint.geometry.value_at_assembly;
-    if (!joint_type_ops(joint.spec.type).value_wraps) return value;
+// A slot's value from its raw coordinate: the value at assembly added, and angles kept continuous
+// across turns near the last accepted value. Inline: the rows' evaluation calls it for every slot at
+// every iteration.
+inline double continuous_value(double offset, bool wraps, double last_value, double raw) {
+    const double value = raw + offset;
+    if (!wraps) return value;
     return last_value + wrap_angle(value - last_value);
+}
+inline double continuous_value(const CoordinateSlot& slot, double last_value, double raw) {
+    return continuous_value(slot.offset, slot.wraps, last_value, raw);
+}
+
+// A scalar coordinate's row at the current frames: the value's (value_row) or another's (coordinate_row).
+inline void scalar_coordinate_row(const JointTypeOps& ops, const JointGeometry& g, const Frame& a, const Frame& b, double length_scale,
+                                  int coordinate, JointValueRow& out) {
+    if (coordinate == ops.value_coordinate)
+        ops.value_row(g, a, b, length_scale, out);
+    else
+        ops.coordinate_row(g, a, b, length_scale, coordinate, out);
 }
 
 }  // namespace kj

@@ -34,13 +34,13 @@ void value_row(const JointGeometry& g, const Frame& a, const Frame& b, double le
     out.row_scale = 1.0;
 }
 
-int coordinates(const JointGeometry& g, const Frame& a, const Frame& b, double out[3]) {
+int coordinates(const JointGeometry& g, const Frame& a, const Frame& b, double out[kMaxJointCoordinates]) {
     const Vec3 d = rows::anchor(b, g.anchor_b).world - rows::anchor(a, g.anchor_a).world;
     out[0] = d.dot(a.rotation * g.axis_a) - g.offset_at_assembly;
     return 1;
 }
 
-int motion_axes(const JointGeometry& g, const Frame& a, const Frame&, MotionAxis out[3]) {
+int motion_axes(const JointGeometry& g, const Frame& a, const Frame&, MotionAxis out[kMaxJointCoordinates]) {
     out[0] = MotionAxis{false, a.rotation * g.axis_a};
     return 1;
 }
@@ -73,6 +73,10 @@ extern const JointTypeOps kPrismaticOps{.name = "prismatic",
                                         .primary_value = first_coordinate,
                                         .motion_axes = motion_axes,
                                         .rotation_vector_coordinates = false,
-                                        .aligned_rotation = aligned_rotation};
+                                        .aligned_rotation = aligned_rotation,
+                                        .kept_gap = nullptr,
+                                        .value_coordinate = 0,
+                                        .scalar_coordinates = 1,
+                                        .coordinate_row = nullptr};
 
 }  // namespace kj

@@ -13,35 +13,17 @@ void freeze(const JointSpec& spec, const Frame& a, const Frame& b, JointGeometry
 
 void structure(const JointGeometry& g, const Frame& a, const Frame& b, double length_scale, RowBlock& out) {
     rows::point_coincidence(rows::anchor(a, g.anchor_a), rows::anchor(b, g.anchor_b), length_scale, out);
-    const Vec3 n = a.rotation * g.axis_a;
-    rows::direction_dot(n, b.rotation * g.perp_b1, length_scale, out);
-    rows::direction_dot(n, b.rotation * g.perp_b2, length_scale, out);
+    rows::axis_alignment(g, a, b, length_scale, out);
 }
 
-void value_row(const JointGeometry& g, const Frame& a, const Frame& b, double length_scale, JointValueRow& out) {
-    const Vec3 n = a.rotation * g.axis_a;
-    out.value = rows::angle_about(n, a.rotation * g.perp_a1, b.rotation * g.perp_b1);
-    out.row_scale = length_scale;
-    // Exact while the axes are aligned, which the structural rows keep.
-    out.jac_a << 0.0, 0.0, 0.0, -n.transpose();
-    out.jac_b << 0.0, 0.0, 0.0, n.transpose();
-}
-
-int coordinates(const JointGeometry& g, const Frame& a, const Frame& b, double out[3]) {
-    out[0] = rows::angle_about(a.rotation * g.axis_a, a.rotation * g.perp_a1, b.rotation * g.perp_b1);
+int coordinates(const JointGeometry& g, const Frame& a, const Frame& b, double out[kMaxJointCoordinates]) {
+    out[0] = rows::turn_about_axis(g, a, b);
     return 1;
 }
 
-int motion_axes(const JointGeometry& g, const Frame& a, const Frame&, MotionAxis out[3]) {
+int motion_axes(const JointGeometry& g, const Frame& a, const Frame&, MotionAxis out[kMaxJointCoordinates]) {
     out[0] = MotionAxis{true, a.rotation * g.axis_a};
     return 1;
-}
-
-// The moving body turns so that B's axis lies on A's.
-Quat aligned_rotation(const JointGeometry& g, const Frame& a, const Frame& b, bool moving_is_b, const Quat& moving_rotation) {
-    const Vec3 na = a.rotation * g.axis_a;
-    const Vec3 nb = b.rotation * g.axis_b;
-    return ((moving_is_b ? rows::aligning(nb, na) : rows::aligning(na, nb)) * moving_rotation).normalized();
 }
 
 }  // namespace
@@ -58,11 +40,15 @@ extern const JointTypeOps kRevoluteOps{.name = "revolute",
                                        .axes_perpendicular = false,
                                        .freeze = freeze,
                                        .structure = structure,
-                                       .value_row = value_row,
+                                       .value_row = rows::turn_value_row,
                                        .coordinates = coordinates,
                                        .primary_value = first_coordinate,
                                        .motion_axes = motion_axes,
                                        .rotation_vector_coordinates = false,
-                                       .aligned_rotation = aligned_rotation};
+                                       .aligned_rotation = rows::axis_aligned_rotation,
+                                       .kept_gap = nullptr,
+                                       .value_coordinate = 0,
+                                       .scalar_coordinates = 1,
+                                       .coordinate_row = nullptr};
 
 }  // namespace kj

@@ -83,4 +83,83 @@ inline void freeze_axes(const JointSpec& spec, const Frame& a, const Frame& b, J
     g.relative_at_assembly = Quat(a.rotation.transpose() * b.rotation).normalized();
 }
 
+// L * (n_A . w_B) = 0 for B's two frozen perpendiculars: B's axis stays on A's (two rows).
+inline void axis_alignment(const JointGeometry& g, const Frame& a, const Frame& b, double length_scale, RowBlock& out) {
+    const Vec3 n = a.rotation * g.axis_a;
+    direction_dot(n, b.rotation * g.perp_b1, length_scale, out);
+    direction_dot(n, b.rotation * g.perp_b2, length_scale, out);
+}
+
+// The turn of B about A's axis since assembly (rad, wrapped), with the axes aligned.
+inline double turn_about_axis(const JointGeometry& g, const Frame& a, const Frame& b) {
+    return angle_about(a.rotation * g.axis_a, a.rotation * g.perp_a1, b.rotation * g.perp_b1);
+}
+
+// B's axis on A's line through A's anchor: axis alignment and B's anchor on the line (four rows).
+inline void axis_on_line(const JointGeometry& g, const Frame& a, const Frame& b, const Anchor& anchor_a, const Anchor& anchor_b,
+                         double length_scale, RowBlock& out) {
+    axis_alignment(g, a, b, length_scale, out);
+    point_on_line(a.rotation * g.perp_a1, anchor_a, anchor_b, length_scale, out);
+    point_on_line(a.rotation * g.perp_a2, anchor_a, anchor_b, length_scale, out);
+}
+
+// The gradients of turn_about_axis by A's and B's small rotations, exact at any pose (the value row's
+// n is exact only while the axes are aligned): with u, v, n as there, s = (u x v) . n, c = u . v.
+inline void turn_gradients(const JointGeometry& g, const Frame& a, const Frame& b, Vec3& by_a, Vec3& by_b) {
+    const Vec3 n = a.rotation * g.axis_a;
+    const Vec3 u = a.rotation * g.perp_a1;
+    const Vec3 v = b.rotation * g.perp_b1;
+    const Vec3 uv = u.cross(v);
+    const double s = uv.dot(n), c = u.dot(v);
+    const double inverse = 1.0 / (s * s + c * c);
+    by_b = inverse * (c * v.cross(n.cross(u)) + s * uv);
+    by_a = inverse * (c * (u.cross(v.cross(n)) + n.cross(uv)) - s * uv);
+}
+
+// The turn as a joint value and its row: exact while the axes are aligned, which the structural rows keep.
+inline void turn_value_row(const JointGeometry& g, const Frame& a, const Frame& b, double length_scale, JointValueRow& out) {
+    const Vec3 n = a.rotation * g.axis_a;
+    out.value = turn_about_axis(g, a, b);
+    out.row_scale = length_scale;
+    out.jac_a << 0.0, 0.0, 0.0, -n.transpose();
+    out.jac_b << 0.0, 0.0, 0.0, n.transpose();
+}
+
+// The separation of the anchors along an A-fixed direction (world), less its value at assembly.
+inline double slide_along(const Vec3& u_world, const JointGeometry& g, const Frame& a, const Frame& b, double at_assembly) {
+    return (anchor(b, g.anchor_b).world - anchor(a, g.anchor_a).world).dot(u_world) - at_assembly;
+}
+
+// The slide along an A-fixed direction as a coordinate and its row (mm, exact at any pose).
+inline void slide_row(const Vec3& u_world, const JointGeometry& g, const Frame& a, const Frame& b, double at_assembly, double length_scale,
+                      JointValueRow& out) {
+    out.value = separation_along(u_world, anchor(a, g.anchor_a), anchor(b, g.anchor_b), length_scale, out.jac_a, out.jac_b) - at_assembly;
+    out.row_scale = 1.0;
+}
+
+// The moving body turned so that B's axis lies on A's, the least turn.
+inline Quat axis_aligned_rotation(const JointGeometry& g, const Frame& a, const Frame& b, bool moving_is_b, const Quat& moving_rotation) {
+    const Vec3 na = a.rotation * g.axis_a;
+    const Vec3 nb = b.rotation * g.axis_b;
+    return ((moving_is_b ? aligning(nb, na) : aligning(na, nb)) * moving_rotation).normalized();
+}
+
+// B's rotation relative to A since assembly, as a rotation vector in A's frame (three coordinates).
+inline void rotation_since_assembly(const JointGeometry& g, const Frame& a, const Frame& b, double* out) {
+    const Vec3 v = quat_log(Quat(a.rotation.transpose() * b.rotation) * g.relative_at_assembly.conjugate());
+    out[0] = v.x();
+    out[1] = v.y();
+    out[2] = v.z();
+}
+
+// Any rotation of the moving body holds the joint: it keeps its own.
+inline Quat free_rotation(const JointGeometry&, const Frame&, const Frame&, bool, const Quat& moving_rotation) {
+    return moving_rotation.normalized();
+}
+
+// Three rotations of B about its own anchor: B turns freely where its point is held.
+inline void free_turns_about_anchor_b(MotionAxis* out) {
+    for (int k = 0; k < 3; ++k) out[k] = MotionAxis{true, Vec3::Unit(k), 0.0, true};
+}
+
 }  // namespace kj::rows

@@ -16,7 +16,7 @@ void structure(const JointGeometry& g, const Frame& a, const Frame& b, double le
     rows::point_coincidence(rows::anchor(a, g.anchor_a), rows::anchor(b, g.anchor_b), length_scale, out);
 }
 
-int coordinates(const JointGeometry& g, const Frame& a, const Frame& b, double out[3]) {
+int coordinates(const JointGeometry& g, const Frame& a, const Frame& b, double out[kMaxJointCoordinates]) {
     const Quat relative(a.rotation.transpose() * b.rotation);
     // Rotation since assembly, expressed in A's frame.
     const Vec3 v = quat_log(relative * g.relative_at_assembly.conjugate());
@@ -29,13 +29,9 @@ int coordinates(const JointGeometry& g, const Frame& a, const Frame& b, double o
 // The value: the rotation angle since assembly.
 double rotation_angle(const double c[3]) { return Vec3(c[0], c[1], c[2]).norm(); }
 
-int motion_axes(const JointGeometry&, const Frame&, const Frame&, MotionAxis out[3]) {
+int motion_axes(const JointGeometry&, const Frame&, const Frame&, MotionAxis out[kMaxJointCoordinates]) {
     for (int k = 0; k < 3; ++k) out[k] = MotionAxis{true, Vec3::Unit(k)};
     return 3;
-}
-
-Quat aligned_rotation(const JointGeometry&, const Frame&, const Frame&, bool, const Quat& moving_rotation) {
-    return moving_rotation.normalized();  // any rotation holds
 }
 
 }  // namespace
@@ -59,6 +55,10 @@ extern const JointTypeOps kSphericalOps{.name = "spherical",
                                         .primary_value = rotation_angle,
                                         .motion_axes = motion_axes,
                                         .rotation_vector_coordinates = true,
-                                        .aligned_rotation = aligned_rotation};
+                                        .aligned_rotation = rows::free_rotation,
+                                        .kept_gap = nullptr,
+                                        .value_coordinate = 0,
+                                        .scalar_coordinates = 0,
+                                        .coordinate_row = nullptr};
 
 }  // namespace kj

@@ -22,7 +22,7 @@ void structure(const JointGeometry& g, const Frame& a, const Frame& b, double le
 }
 
 // First angle: B's secondary axis turned about axis A; second: B turned about its secondary axis.
-int coordinates(const JointGeometry& g, const Frame& a, const Frame& b, double out[3]) {
+int coordinates(const JointGeometry& g, const Frame& a, const Frame& b, double out[kMaxJointCoordinates]) {
     const Vec3 n = a.rotation * g.axis_a;
     const Vec3 m = b.rotation * g.axis_b;
     out[0] = rows::angle_about(n, a.rotation * g.secondary_ref_a, m);
@@ -30,7 +30,7 @@ int coordinates(const JointGeometry& g, const Frame& a, const Frame& b, double o
     return 2;
 }
 
-int motion_axes(const JointGeometry& g, const Frame& a, const Frame& b, MotionAxis out[3]) {
+int motion_axes(const JointGeometry& g, const Frame& a, const Frame& b, MotionAxis out[kMaxJointCoordinates]) {
     out[0] = MotionAxis{true, a.rotation * g.axis_a};
     out[1] = MotionAxis{true, b.rotation * g.axis_b};
     return 2;
@@ -71,6 +71,10 @@ extern const JointTypeOps kUniversalOps{
     .primary_value = first_coordinate,
     .motion_axes = motion_axes,
     .rotation_vector_coordinates = false,
-    .aligned_rotation = aligned_rotation};
+    .aligned_rotation = aligned_rotation,
+    .kept_gap = nullptr,
+    .value_coordinate = 0,
+    .scalar_coordinates = 0,
+    .coordinate_row = nullptr};
 
 }  // namespace kj

@@ -2,6 +2,7 @@
 
 #include "../joints/joint_type.hpp"
 #include "error.hpp"
+#include "input_checks.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -11,76 +12,47 @@ namespace kj {
 
 namespace {
 
-[[noreturn]] void fail(ErrorCode code, const std::string& message) { throw Error(code, message); }
-
-void require_value(double x, const std::string& what) {
-    if (!std::isfinite(x)) fail(ErrorCode::InvalidArgument, what + " is not finite");
-    if (std::abs(x) > kMaxMagnitude) {
-        fail(ErrorCode::InvalidArgument,
-             what + " = " + std::to_string(x) + " is beyond the accepted range of +-1e+09 (mm, or deg for an angle)");
+// The numbers only some types read: a screw's lead, a distance joint's length.
+void check_type_parameters(const JointSpec& spec, const Frame& a, const Frame& b) {
+    if (spec.type == JointType::Screw) {
+        require_value(spec.lead, "lead");
+        if (spec.lead == 0.0)
+            fail(ErrorCode::InvalidArgument, "a screw joint needs a lead (mm per turn) other than 0; a revolute joint is one with none");
+        if (std::abs(spec.lead) < kMinScrewLeadMm)
+            fail(ErrorCode::InvalidArgument,
+                 "lead = " + std::to_string(spec.lead) + " mm per turn is finer than the 1e-06 mm per turn accepted");
+    }
+    if (spec.type == JointType::Distance) {
+        require_value(spec.distance, "distance");
+        if (spec.distance < 0.0) fail(ErrorCode::InvalidArgument, "distance = " + std::to_string(spec.distance) + " mm is negative");
+        const Vec3 separation = (b.position + b.rotation * spec.anchor_b) - (a.position + a.rotation * spec.anchor_a);
+        if (spec.distance == 0.0 && !(separation.norm() > 0.0))
+            fail(
+                ErrorCode::InvalidArgument,
+                "a distance joint's anchors coincide in the assembled pose and no distance is given: give the rod's length (distance, mm)");
     }
 }
 
-// Positions, anchors and points: finite and within +-kMaxMagnitude, so that no norm or product overflows.
-void require_finite(const Vec3& v, const std::string& what) {
-    if (!all_finite(v)) fail(ErrorCode::InvalidArgument, what + " has a non-finite component");
-    if (v.cwiseAbs().maxCoeff() > kMaxMagnitude) {
-        fail(ErrorCode::InvalidArgument, what + " has a component beyond the accepted range of +-1e+09 mm");
-    }
+CoordinateSlot make_slot(int joint, const JointTypeOps& ops, int coordinate) {
+    CoordinateSlot slot;
+    slot.joint = joint;
+    slot.coordinate = coordinate;
+    slot.drivable = ops.drivable;
+    slot.quantity = ops.coordinate[coordinate].quantity;
+    slot.wraps = slot.drivable && slot.quantity == Quantity::Angle;
+    return slot;
 }
 
-// Directions and quaternions may have any finite length: scaling by the largest component first
-// keeps their norm from overflowing (1e200) or underflowing.
-template <typename Vector>
-Vector unit_or_fail(const Vector& v, const std::string& what, const char* zero_message) {
-    if (!v.allFinite()) fail(ErrorCode::InvalidArgument, what + " has a non-finite component");
-    const double largest = v.cwiseAbs().maxCoeff();
-    const Vector scaled = largest > 0.0 ? Vector(v / largest) : v;
-    if (largest == 0.0 || scaled.norm() * largest < 1e-300) fail(ErrorCode::InvalidArgument, what + zero_message);
-    return scaled.normalized();
+// "joint 'lift'", or "joint 3" for one without a name.
+std::string joint_label(const Joint& joint, int index) {
+    return joint.spec.name.empty() ? "joint " + std::to_string(index) : "joint '" + joint.spec.name + "'";
 }
 
-Vec3 checked_direction(const Vec3& v, const std::string& what) {
-    return unit_or_fail(v, what, " is a zero vector; it must give a direction");
-}
-
-Quat checked_rotation(const Quat& q, const std::string& what) {
-    return Quat(unit_or_fail(Eigen::Vector4d(q.coeffs()), what, " is a zero quaternion"));
-}
-
-// Names are saved to JSON and handed to engines as UTF-8: well-formed sequences only (no overlong
-// forms, no surrogates, nothing above U+10FFFF).
-bool is_utf8(const std::string& text) {
-    const auto* p = reinterpret_cast<const unsigned char*>(text.data());
-    const auto* end = p + text.size();
-    while (p < end) {
-        const unsigned char c = *p;
-        int length = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
-        if (length == 0 || end - p < length) return false;
-        uint32_t code = length == 1 ? c : c & (0x7F >> length);
-        for (int k = 1; k < length; ++k) {
-            if ((p[k] & 0xC0) != 0x80) return false;
-            code = (code << 6) | (p[k] & 0x3F);
-        }
-        static constexpr uint32_t kSmallest[] = {0, 0, 0x80, 0x800, 0x10000};
-        if (code < kSmallest[length] || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) return false;
-        p += length;
-    }
-    return true;
-}
-
-void require_name(const std::string& name, const char* what) {
-    if (name.size() > kMaxNameBytes) {
-        fail(ErrorCode::InvalidArgument, std::string(what) + " is " + std::to_string(name.size()) + " bytes long, beyond the limit of " +
-                                             std::to_string(kMaxNameBytes));
-    }
-    if (!is_utf8(name)) fail(ErrorCode::InvalidArgument, std::string(what) + " is not valid UTF-8");
-}
-
-void require_limits(double lower, double upper) {
-    require_value(lower, "lower_limit");
-    require_value(upper, "upper_limit");
-    if (lower > upper) fail(ErrorCode::InvalidArgument, "lower_limit is above upper_limit");
+std::string coordinate_names(const JointTypeOps& ops) {
+    std::string names;
+    for (int c = 0; c < ops.scalar_coordinates; ++c)
+        names += (c == 0 ? "" : c + 1 == ops.scalar_coordinates ? " and " : ", ") + std::to_string(c) + " (" + ops.coordinate[c].name + ")";
+    return names;
 }
 
 }  // namespace
@@ -140,9 +112,15 @@ int Mechanism::add_joint(const JointSpec& spec) {
         unit_spec.axis_b = checked_direction(spec.axis_b, "axis_b");
     }
     require_value(spec.value_at_assembly, "value_at_assembly");
+    check_type_parameters(spec, frame(spec.body_a), frame(spec.body_b));
     require_limits(spec.lower_limit, spec.upper_limit);
     if (spec.use_limits && !ops.drivable) {
-        fail(ErrorCode::InvalidArgument, std::string("limits apply to revolute and prismatic joints, not ") + ops.name);
+        fail(ErrorCode::InvalidArgument, "limits apply to " + joint_type_names(true) + " joints, not " + ops.name);
+    }
+    if (spec.use_limits && ops.scalar_coordinates > 1) {
+        fail(ErrorCode::InvalidArgument,
+             std::string("a ") + ops.name +
+                 " joint's limits are set per coordinate (kj_joint_set_coordinate_limits), not in its definition");
     }
     if (!spec.name.empty() && find_joint(spec.name) != kNotFound)
         fail(ErrorCode::DuplicateName, "a joint named '" + spec.name + "' already exists");
@@ -152,15 +130,32 @@ int Mechanism::add_joint(const JointSpec& spec) {
     ops.freeze(unit_spec, frame(spec.body_a), frame(spec.body_b), joint.geometry);
     const double unit = value_unit(spec.type);
     joint.geometry.value_at_assembly = spec.value_at_assembly / unit;
-    joint.limits = JointLimits{spec.lower_limit / unit, spec.upper_limit / unit};
+    const int index = static_cast<int>(joints_.size());
+    // The value's slot goes in at the joint's index, before the other coordinates' slots, which move up one.
+    CoordinateSlot value_slot = make_slot(index, ops, ops.value_coordinate);
+    value_slot.offset = joint.geometry.value_at_assembly;
+    value_slot.use_limits = spec.use_limits;
+    value_slot.lower_as_given = spec.lower_limit;
+    value_slot.upper_as_given = spec.upper_limit;
+    value_slot.lower = spec.lower_limit / unit;
+    value_slot.upper = spec.upper_limit / unit;
+    slots_.insert(slots_.begin() + index, value_slot);
     JointState state;
     state.value = joint.geometry.value_at_assembly;
+    state_.joints.insert(state_.joints.begin() + index, state);
+    joint.first_other_slot = static_cast<int>(slots_.size()) - (index + 1);
+    for (int c = 0; c < ops.scalar_coordinates; ++c) {
+        if (c == ops.value_coordinate) continue;
+        slots_.push_back(make_slot(index, ops, c));
+        state_.joints.push_back(JointState{});
+        ++joint.other_slot_count;
+    }
     joints_.push_back(joint);
-    state_.joints.push_back(state);
-    if (!spec.name.empty()) joint_names_.emplace(spec.name, static_cast<int>(joints_.size()) - 1);
+    joint_coupling_counts_.push_back(0);
+    if (!spec.name.empty()) joint_names_.emplace(spec.name, index);
     ++topology_version_;
     ++rows_version_;
-    return static_cast<int>(joints_.size()) - 1;
+    return index;
 }
 
 int Mechanism::find_body(const std::string& name) const {
@@ -180,46 +175,79 @@ void Mechanism::require_joint(int joint) const {
     }
 }
 
-void Mechanism::check_drive(int joint, double value) const {
+int Mechanism::coordinate_slot(int joint, int coordinate) const {
     require_joint(joint);
-    require_value(value, "the drive value");
     const Joint& j = joints_[joint];
-    if (!joint_type_ops(j.spec.type).drivable) {
-        fail(ErrorCode::InvalidState, std::string("joint '") + j.spec.name + "' is " + joint_type_ops(j.spec.type).name +
-                                          "; only revolute and prismatic joints take a drive");
+    const JointTypeOps& ops = joint_type_ops(j.spec.type);
+    if (!ops.drivable) {
+        fail(ErrorCode::InvalidState, joint_label(j, joint) + " is " + ops.name + "; only " + joint_type_names(true) +
+                                          " joints have coordinates that take drives and limits");
+    }
+    if (coordinate < 0 || coordinate >= ops.scalar_coordinates) {
+        fail(ErrorCode::OutOfRange, "coordinate = " + std::to_string(coordinate) + " is not one of " + ops.name + " " +
+                                        joint_label(j, joint) + "'s coordinates: " + coordinate_names(ops));
+    }
+    if (coordinate == ops.value_coordinate) return joint;
+    const int other = coordinate < ops.value_coordinate ? coordinate : coordinate - 1;
+    return static_cast<int>(joints_.size()) + j.first_other_slot + other;
+}
+
+int Mechanism::value_slot(int joint, const char* per_coordinate_call) const {
+    require_joint(joint);
+    const Joint& j = joints_[joint];
+    const JointTypeOps& ops = joint_type_ops(j.spec.type);
+    if (ops.scalar_coordinates > 1) {
+        fail(ErrorCode::InvalidState, joint_label(j, joint) + " is " + ops.name + ", with coordinates " + coordinate_names(ops) +
+                                          "; give the coordinate (" + per_coordinate_call + ")");
+    }
+    return joint;
+}
+
+void Mechanism::check_drive(int slot, double value) const {
+    const Joint& j = joints_[slots_[slot].joint];
+    require_value(value, "the drive value");
+    if (!slots_[slot].drivable) {
+        fail(ErrorCode::InvalidState, joint_label(j, slots_[slot].joint) + " is " + joint_type_ops(j.spec.type).name + "; only " +
+                                          joint_type_names(true) + " joints take a drive");
     }
 }
 
-void Mechanism::set_drive(int joint, double value) {
-    check_drive(joint, value);
-    JointState& state = state_.joints[joint];
+void Mechanism::set_drive(int slot, double value) {
+    check_drive(slot, value);
+    JointState& state = state_.joints[slot];
     if (!state.driven) ++rows_version_;
     state.driven = true;
     state.limit_active = false;
-    state.drive_request = value / value_unit(joints_[joint].spec.type);
+    state.drive_request = value / caller_unit(slots_[slot].quantity);
     state.drive_request_as_given = value;
 }
 
-void Mechanism::clear_drive(int joint) {
-    require_joint(joint);
-    JointState& state = state_.joints[joint];
+void Mechanism::clear_drive(int slot) {
+    JointState& state = state_.joints[slot];
     if (state.driven) ++rows_version_;
     state.driven = false;
     state.drive_clamped = false;
 }
 
-void Mechanism::set_limits(int joint, bool enabled, double lower, double upper) {
-    require_joint(joint);
-    Joint& j = joints_[joint];
+void Mechanism::set_limits(int slot, bool enabled, double lower, double upper) {
+    CoordinateSlot& s = slots_[slot];
+    Joint& j = joints_[s.joint];
     require_limits(lower, upper);  // kept even when not in use, so checked even then
-    if (enabled && !joint_type_ops(j.spec.type).drivable)
-        fail(ErrorCode::InvalidState, "limits apply to revolute and prismatic joints only");
-    j.spec.use_limits = enabled;
-    j.spec.lower_limit = lower;
-    j.spec.upper_limit = upper;
-    const double unit = value_unit(j.spec.type);
-    j.limits = JointLimits{lower / unit, upper / unit};
-    state_.joints[joint].limit_active = false;
+    if (enabled && !s.drivable)
+        fail(ErrorCode::InvalidState,
+             std::string("limits apply to ") + joint_type_names(true) + " joints, not " + joint_type_ops(j.spec.type).name);
+    if (slot == s.joint) {  // the value's: the definition reads them back
+        j.spec.use_limits = enabled;
+        j.spec.lower_limit = lower;
+        j.spec.upper_limit = upper;
+    }
+    const double unit = caller_unit(s.quantity);
+    s.use_limits = enabled;
+    s.lower_as_given = lower;
+    s.upper_as_given = upper;
+    s.lower = lower / unit;
+    s.upper = upper / unit;
+    state_.joints[slot].limit_active = false;
     ++rows_version_;
 }
 
@@ -239,8 +267,8 @@ void Mechanism::set_body_pose(int body, const Pose& pose) {
         }
     }
     poses[body] = target;
-    for (size_t j = 0; j < joints_.size(); ++j) {
-        if (joint_type_ops(joints_[j].spec.type).drivable) state_.joints[j].value = joint_value(static_cast<int>(j));
+    for (size_t slot = 0; slot < slots_.size(); ++slot) {
+        if (slots_[slot].drivable) state_.joints[slot].value = slot_value(static_cast<int>(slot));
     }
 }
 
@@ -289,26 +317,37 @@ void Mechanism::set_settings(const SolverSettings& s) {
     ++rows_version_;
 }
 
-int Mechanism::joint_coordinates(int joint, double out[3]) const {
+int Mechanism::joint_coordinates(int joint, double out[kMaxJointCoordinates]) const {
     require_joint(joint);
     const Joint& j = joints_[joint];
     const int count = joint_type_ops(j.spec.type).coordinates(j.geometry, frame(j.spec.body_a), frame(j.spec.body_b), out);
-    if (joint_type_ops(j.spec.type).drivable) out[0] = joint_value(joint);
+    const JointTypeOps& ops = joint_type_ops(j.spec.type);
+    if (ops.drivable) {
+        for (int c = 0; c < ops.scalar_coordinates; ++c) out[c] = slot_value(coordinate_slot(joint, c));
+    }
     return count;
 }
 
 double Mechanism::joint_value(int joint) const {
     require_joint(joint);
     const Joint& j = joints_[joint];
-    double c[3] = {0.0, 0.0, 0.0};
+    double c[kMaxJointCoordinates] = {};
     const JointTypeOps& ops = joint_type_ops(j.spec.type);
     ops.coordinates(j.geometry, frame(j.spec.body_a), frame(j.spec.body_b), c);
     const double raw = ops.primary_value(c);
-    return ops.drivable ? continuous_value(j, state_.joints[joint].value, raw) : raw;
+    return ops.drivable ? continuous_value(slots_[joint], state_.joints[joint].value, raw) : raw;
+}
+
+double Mechanism::slot_value(int slot) const {
+    const CoordinateSlot& s = slots_[slot];
+    const Joint& j = joints_[s.joint];
+    double c[kMaxJointCoordinates] = {};
+    joint_type_ops(j.spec.type).coordinates(j.geometry, frame(j.spec.body_a), frame(j.spec.body_b), c);
+    return continuous_value(s, state_.joints[slot].value, c[s.coordinate]);
 }
 
 void Mechanism::restore_state(const State& saved) {
-    if (saved.poses.size() != bodies_.size() || saved.joints.size() != joints_.size()) {
+    if (saved.poses.size() != bodies_.size() || saved.joints.size() != slots_.size()) {
         fail(ErrorCode::InvalidState, "a saved state of another topology (" + std::to_string(saved.poses.size()) + " bodies, " +
                                           std::to_string(saved.joints.size()) + " joints) cannot be restored");
     }
@@ -318,7 +357,8 @@ void Mechanism::restore_state(const State& saved) {
     const bool targets_changed = saved.targets.size() != state_.targets.size() ||
                                  !std::equal(saved.targets.begin(), saved.targets.end(), state_.targets.begin(), same_rows);
     bool drives_changed = false;
-    for (size_t j = 0; j < joints_.size(); ++j) drives_changed = drives_changed || saved.joints[j].driven != state_.joints[j].driven;
+    for (size_t slot = 0; slot < slots_.size(); ++slot)
+        drives_changed = drives_changed || saved.joints[slot].driven != state_.joints[slot].driven;
     state_ = saved;
     if (targets_changed) ++targets_version_;
     if (drives_changed) ++rows_version_;

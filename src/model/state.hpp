@@ -38,7 +38,7 @@ struct MotionHistory {
 
 struct State {
     std::vector<Pose> poses;         // per body: where it is now (unit rotation)
-    std::vector<JointState> joints;  // per joint: drives, limits held, values with their turns
+    std::vector<JointState> joints;  // per coordinate slot: drives, limits held, values with their turns
     std::vector<Target> targets;     // inverse mode's goals, one per body at most
     SolveReport report;              // of the last solve
     MotionHistory history;           // the predictor's closed solves

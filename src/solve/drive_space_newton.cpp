@@ -56,8 +56,9 @@ public:
 
     void run() {
         active_.clear();
-        for (size_t j = 0; j < m_.joints().size(); ++j) {
-            if (m_.joint_states()[j].driven) active_.push_back(static_cast<int>(j));
+        const auto& states = m_.joint_states();
+        for (size_t s = 0; s < states.size(); ++s) {
+            if (states[s].driven) active_.push_back(static_cast<int>(s));
         }
         const double tolerance = phase_.tolerance();
         hold_active_joints_where_they_are();
@@ -142,13 +143,13 @@ private:
         return ws_.drive_step.allFinite();
     }
 
-    // Whether joint j sits at one of its limits and `descent` points beyond it.
-    bool pushed_against_limit(int j, double descent) const {
-        const Joint& joint = m_.joints()[j];
-        if (!joint.spec.use_limits) return false;
+    // Whether slot s sits at one of its limits and `descent` points beyond it.
+    bool pushed_against_limit(int s, double descent) const {
+        const CoordinateSlot& slot = m_.coordinate_slots()[s];
+        if (!slot.use_limits) return false;
         const double slack = phase_.limit_slack();
-        const double value = ws_.step_target[j];
-        return (descent > 0.0 && value >= joint.limits.upper - slack) || (descent < 0.0 && value <= joint.limits.lower + slack);
+        const double value = ws_.step_target[s];
+        return (descent > 0.0 && value >= slot.upper - slack) || (descent < 0.0 && value <= slot.lower + slack);
     }
 
     // Closes the chain at the new drive values; keeps the trial only if the
@@ -159,8 +160,8 @@ private:
         for (int halving = 0; halving <= kMaxStepHalvings; ++halving, fraction *= 0.5) {
             for (size_t i = 0; i < active_.size(); ++i) {
                 const int j = active_[i];
-                ws_.step_target[j] =
-                    clamped_into_limits(m_.joints()[j], ws_.pass_start_values[j] + fraction * ws_.drive_step(static_cast<Eigen::Index>(i)));
+                ws_.step_target[j] = clamped_into_limits(
+                    m_.coordinate_slots()[j], ws_.pass_start_values[j] + fraction * ws_.drive_step(static_cast<Eigen::Index>(i)));
             }
             const PhaseResult trial = phase_.run(Phase::InverseCorrector);
             if (trial.structure_met && trial.drives_met && trial.norms.target < norms.target) {

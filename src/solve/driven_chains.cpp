@@ -41,7 +41,8 @@ void DrivenChains::determine(const Mechanism& m, int source) {
     for (int k = first_joint_[slot]; k < first_joint_[slot + 1]; ++k) {
         const int j = joint_list_[k];
         const Joint& joint = m.joints()[j];
-        if (!m.joint_states()[j].driven || !joint_type_ops(joint.spec.type).drivable) continue;
+        // Only a joint of one coordinate determines its body; one with more leaves it free to move.
+        if (!m.joint_states()[j].driven || joint_type_ops(joint.spec.type).coordinate_count != 1) continue;
         const int other = joint.spec.body_a == source ? joint.spec.body_b : joint.spec.body_a;
         if (other == kGround || m.bodies()[other].fixed || determined_[other]) continue;
         determined_[other] = 1;
@@ -71,7 +72,8 @@ void DrivenChains::find_chains(const Mechanism& m) {
             const Joint& joint = m.joints()[j];
             const int other = joint.spec.body_a == b ? joint.spec.body_b : joint.spec.body_a;
             const bool tree_joint = j == parent_joint_[b] || (other != kGround && determined_[other] && parent_joint_[other] == j);
-            coupled_[b] = !tree_joint;
+            // A coupled joint's row ties its bodies to the other joint's.
+            coupled_[b] = !tree_joint || m.joint_coupling_counts()[j] > 0;
         }
     }
     for (auto it = order_.rbegin(); it != order_.rend(); ++it) {  // children before parents
@@ -90,7 +92,8 @@ void DrivenChains::place(Mechanism& m, const std::vector<double>& step_target) {
     }
     for (int b : chain_bodies_) {
         const int j = parent_joint_[b];
-        const assembly::TreeEdge edge{j, parent_body_[b], b, m.joints()[j].spec.body_b == b, 0, 1};
+        const assembly::TreeEdge edge{
+            j, parent_body_[b], b, m.joints()[j].spec.body_b == b, 0, joint_type_ops(m.joints()[j].spec.type).coordinate_count};
         assembly::place_child_at(m, edge, step_target[j]);
     }
 }

@@ -35,6 +35,30 @@ void evaluate_target_rows(const Mechanism& m, SolverWorkspace& ws, double weight
     }
 }
 
+// A slot's drive or limit row, after the joint's rows so far. A limit wins over a drive: in inverse
+// mode active joints are outputs held within their limits.
+void add_extra_row(size_t slot, bool angle, const JointValueRow& row, double value, const JointState& state, const SolverWorkspace& ws,
+                   double drive_weight, JointRows& out) {
+    ExtraRow kind = ExtraRow::None;
+    double target = 0.0;
+    if (state.limit_active) {
+        kind = ExtraRow::Limit;
+        target = state.limit_bound;
+    } else if (state.driven) {
+        kind = ExtraRow::Drive;
+        target = ws.step_target[slot];
+    }
+    if (kind == ExtraRow::None) return;
+    RowBlock& block = out.block;
+    const int k = block.count++;
+    block.residual(k) = row.row_scale * (value - target);
+    block.jac_a.row(k) = row.jac_a;
+    block.jac_b.row(k) = row.jac_b;
+    out.weight(k) = kind == ExtraRow::Drive ? drive_weight : 1.0;
+    out.extra_is_angle[out.extra_count] = angle;
+    out.extra[out.extra_count++] = kind;
+}
+
 }  // namespace
 
 ResidualNorms evaluate_rows(const Mechanism& m, SolverWorkspace& ws, Phase phase) {
@@ -48,9 +72,10 @@ ResidualNorms evaluate_rows(const Mechanism& m, SolverWorkspace& ws, Phase phase
     ResidualNorms norms;
     double worst = -1.0;
     const auto& joints = m.joints();
+    const auto& slots = m.coordinate_slots();
+    const auto& states = m.joint_states();
     for (size_t j = 0; j < joints.size(); ++j) {
         const Joint& joint = joints[j];
-        const JointState& state = m.joint_states()[j];
         const JointTypeOps& ops = joint_type_ops(joint.spec.type);
         const Frame& fa = joint.spec.body_a == kGround ? ground : ws.frames[joint.spec.body_a];
         const Frame& fb = joint.spec.body_b == kGround ? ground : ws.frames[joint.spec.body_b];
@@ -63,29 +88,24 @@ ResidualNorms evaluate_rows(const Mechanism& m, SolverWorkspace& ws, Phase phase
         block.jac_b.setZero();
         ops.structure(joint.geometry, fa, fb, L, block);
         out.structural = block.count;
-        out.extra = ExtraRow::None;
+        out.extra_count = 0;
         out.weight.setZero();
         out.weight.head(block.count).setOnes();
 
         if (ops.drivable) {
-            JointValueRow value_row;
-            ops.value_row(joint.geometry, fa, fb, L, value_row);
-            out.value = continuous_value(joint, state.value, value_row.value);
-            double target = 0.0;
-            // A limit wins over a drive: in inverse mode active joints are outputs held within their limits.
-            if (state.limit_active) {
-                out.extra = ExtraRow::Limit;
-                target = state.limit_bound;
-            } else if (state.driven) {
-                out.extra = ExtraRow::Drive;
-                target = ws.step_target[j];
-            }
-            if (out.extra != ExtraRow::None) {
-                const int k = block.count++;
-                block.residual(k) = value_row.row_scale * (out.value - target);
-                block.jac_a.row(k) = value_row.jac_a;
-                block.jac_b.row(k) = value_row.jac_b;
-                out.weight(k) = out.extra == ExtraRow::Drive ? drive_weight : 1.0;
+            // The value's slot from the joint and its type (what every joint reads anyway), the
+            // other coordinates' (cylindrical, planar) from their slots.
+            ops.value_row(joint.geometry, fa, fb, L, out.value_row);
+            const double value = continuous_value(joint.geometry.value_at_assembly, ops.value_wraps, states[j].value, out.value_row.value);
+            ws.slot_values[j] = value;
+            add_extra_row(j, ops.value_quantity == Quantity::Angle, out.value_row, value, states[j], ws, drive_weight, out);
+            for (int k = 0; ops.scalar_coordinates > 1 && k < joint.other_slot_count; ++k) {
+                const int slot = static_cast<int>(joints.size()) + joint.first_other_slot + k;
+                const CoordinateSlot& model = slots[slot];
+                JointValueRow& row = ws.other_slot_rows[slot - joints.size()];
+                ops.coordinate_row(joint.geometry, fa, fb, L, model.coordinate, row);
+                ws.slot_values[slot] = continuous_value(model, states[slot].value, row.value);
+                add_extra_row(slot, model.quantity == Quantity::Angle, row, ws.slot_values[slot], states[slot], ws, drive_weight, out);
             }
         }
 
@@ -102,11 +122,11 @@ ResidualNorms evaluate_rows(const Mechanism& m, SolverWorkspace& ws, Phase phase
         norms.structural = std::max(norms.structural, joint_worst);
         norms.structural_position_sq = std::max(norms.structural_position_sq, squares[0]);
         norms.structural_misalignment_sq = std::max(norms.structural_misalignment_sq, squares[1]);
-        if (out.extra != ExtraRow::None) {
-            const int k = out.structural;
+        for (int e = 0; e < out.extra_count; ++e) {
+            const int k = out.structural + e;
             const double r = std::abs(block.residual(k));
-            const bool angle = ops.value_quantity == Quantity::Angle;
-            if (out.extra == ExtraRow::Drive) {
+            const bool angle = out.extra_is_angle[e];
+            if (out.extra[e] == ExtraRow::Drive) {
                 norms.drive = std::max(norms.drive, r);
                 double& by_unit = angle ? norms.drive_angle : norms.drive_position;
                 by_unit = std::max(by_unit, r);
@@ -125,6 +145,7 @@ ResidualNorms evaluate_rows(const Mechanism& m, SolverWorkspace& ws, Phase phase
             norms.worst_joint = static_cast<int>(j);
         }
     }
+    evaluate_coupling_rows(m, ws, norms);
     ws.targets_evaluated = weights.include_targets && !m.targets().empty();
     if (ws.targets_evaluated) evaluate_target_rows(m, ws, weights.target, norms);
     return norms;
@@ -182,6 +203,7 @@ void assemble_normal_equations(const Mechanism& m, SolverWorkspace& ws) {
     // A zero-residual row per coordinate of each floating group's first body: the group's rigid motion
     // changes no other row, so the step that meets the rows with that body still exists and is the one
     // taken, whatever this weight.
+    add_coupling_normal_blocks(ws);
     for (int block : ws.floating_root_blocks) ws.diagonal[block].diagonal().array() += 1.0;
 }
 
@@ -200,6 +222,7 @@ void assemble_gradient(const Mechanism& m, SolverWorkspace& ws) {
         if (a >= 0) ws.gradient.segment<6>(6 * a).noalias() += rows.block.jac_a.transpose() * wr;
         if (b >= 0) ws.gradient.segment<6>(6 * b).noalias() += rows.block.jac_b.transpose() * wr;
     }
+    add_coupling_gradient(ws);
 }
 
 }  // namespace kj

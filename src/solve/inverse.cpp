@@ -100,8 +100,9 @@ private:
     }
 
     void hold_active_joints_where_they_are() {
-        for (size_t j = 0; j < m_.joints().size(); ++j) {
-            if (m_.joint_states()[j].driven) ws_.step_target[j] = m_.joint_states()[j].value;
+        const auto& states = m_.joint_states();
+        for (size_t s = 0; s < states.size(); ++s) {
+            if (states[s].driven) ws_.step_target[s] = states[s].value;
         }
     }
 
@@ -117,13 +118,14 @@ private:
     }
 
     bool active_joint_at_limit() const {
-        for (size_t j = 0; j < m_.joints().size(); ++j) {
-            const Joint& joint = m_.joints()[j];
-            const JointState& state = m_.joint_states()[j];
-            if (!state.driven || !joint.spec.use_limits) continue;
+        const auto& slots = m_.coordinate_slots();
+        for (size_t s = 0; s < slots.size(); ++s) {
+            const CoordinateSlot& slot = slots[s];
+            const JointState& state = m_.joint_states()[s];
+            if (!state.driven || !slot.use_limits) continue;
             if (state.limit_active) return true;
             const double slack = limit_slack();
-            if (state.value <= joint.limits.lower + slack || state.value >= joint.limits.upper - slack) return true;
+            if (state.value <= slot.lower + slack || state.value >= slot.upper - slack) return true;
         }
         return false;
     }
@@ -144,10 +146,11 @@ void require_inverse_inputs(const Mechanism& m) {
 
 }  // namespace
 
-std::vector<int> active_joints(const Mechanism& m) {
+std::vector<int> active_slots(const Mechanism& m) {
     std::vector<int> out;
-    for (size_t j = 0; j < m.joints().size(); ++j) {
-        if (m.joint_states()[j].driven) out.push_back(static_cast<int>(j));
+    const auto& states = m.joint_states();
+    for (size_t s = 0; s < states.size(); ++s) {
+        if (states[s].driven) out.push_back(static_cast<int>(s));
     }
     return out;
 }
@@ -178,7 +181,7 @@ InverseOutcome query_inverse(Mechanism& m, Workspaces& workspaces, const Target&
     try {
         outcome = InverseSolver(m, workspaces.inverse(m), scratch).run();
         values.clear();
-        for (int j : active_joints(m)) values.push_back(m.joint_states()[j].value);
+        for (int s : active_slots(m)) values.push_back(m.joint_states()[s].value);
     } catch (...) {
         m.restore_state(saved);
         throw;
@@ -188,11 +191,12 @@ InverseOutcome query_inverse(Mechanism& m, Workspaces& workspaces, const Target&
 }
 
 void adopt_active_values_as_drives(Mechanism& m) {
-    for (size_t j = 0; j < m.joints().size(); ++j) {
-        JointState& state = m.mutable_joint_states()[j];
+    const auto& slots = m.coordinate_slots();
+    for (size_t s = 0; s < slots.size(); ++s) {
+        JointState& state = m.mutable_joint_states()[s];
         if (!state.driven) continue;
         state.drive_request = state.value;
-        state.drive_request_as_given = state.value * value_unit(m.joints()[j].spec.type);
+        state.drive_request_as_given = state.value * caller_unit(slots[s].quantity);
     }
 }
 

@@ -18,14 +18,16 @@ struct InverseOutcome {
 // stay within their limits; their drives are left untouched. Needs a driven joint and a target.
 InverseOutcome solve_inverse_in_place(Mechanism& m, Workspaces& workspaces, SolveReport& report);
 
-// The same as a pure query for one target: the active joints' values (in joint order) into
+// The same as a pure query for one target: the active slots' values (in slot order) into
 // `values`; the mechanism is left exactly as it was.
 InverseOutcome query_inverse(Mechanism& m, Workspaces& workspaces, const Target& target, std::vector<double>& values);
 
 // Writes the active joints' current values into their drives.
 void adopt_active_values_as_drives(Mechanism& m);
 
-std::vector<int> active_joints(const Mechanism& m);
+// The driven coordinate slots, in slot order: the active joints' values, then the other coordinates
+// of cylindrical and planar joints (Mechanism::coordinate_slots).
+std::vector<int> active_slots(const Mechanism& m);
 bool has_active_joint(const Mechanism& m);  // without allocating: for the per-step path
 
 }  // namespace kj

@@ -27,7 +27,7 @@ struct DriveMotion {
 }  // namespace
 
 void MotionPredictor::reset(Mechanism& m) {
-    const size_t inputs = std::max<size_t>(m.joints().size(), 6);
+    const size_t inputs = std::max<size_t>(m.joint_states().size(), 6);  // a drive per slot at most
     MotionHistory& h = m.mutable_history();
     for (MotionHistory::Closed& c : h.closed) {
         c.poses.assign(m.bodies().size(), Pose{});
@@ -138,8 +138,8 @@ bool MotionPredictor::predict(Mechanism& m) const {
     // Inverse mode holds the active joints at their values: they must be the predicted ones. (A forward
     // solve only uses them as the reference for revolute turns, which the last values serve as well.)
     if (h.tracking) {
-        for (size_t j = 0; j < m.joints().size(); ++j) {
-            if (joint_type_ops(m.joints()[j].spec.type).drivable) m.mutable_joint_states()[j].value = m.joint_value(static_cast<int>(j));
+        for (size_t s = 0; s < m.coordinate_slots().size(); ++s) {
+            if (m.coordinate_slots()[s].drivable) m.mutable_joint_states()[s].value = m.slot_value(static_cast<int>(s));
         }
     }
     return true;

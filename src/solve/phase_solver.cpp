@@ -214,20 +214,22 @@ void PhaseSolver::restore_structure() {
 // Joint values follow the accepted pose, so revolutes stay continuous across turns.
 void PhaseSolver::commit_values() {
     std::vector<JointState>& states = m_.mutable_joint_states();
-    for (size_t j = 0; j < states.size(); ++j) {
-        if (joint_type_ops(m_.joints()[j].spec.type).drivable) states[j].value = ws_.rows[j].value;
+    const auto& slots = m_.coordinate_slots();
+    for (size_t slot = 0; slot < states.size(); ++slot) {
+        if (slots[slot].drivable) states[slot].value = ws_.slot_values[slot];
     }
 }
 
 bool activate_violated_limits(Mechanism& m, double slack, bool include_driven) {
     bool changed = false;
-    for (size_t j = 0; j < m.joints().size(); ++j) {
-        const Joint& joint = m.joints()[j];
-        JointState& state = m.mutable_joint_states()[j];
-        if (!joint.spec.use_limits || state.limit_active || (state.driven && !include_driven)) continue;
-        if (within_limits(joint, state.value, slack)) continue;
+    const auto& slots = m.coordinate_slots();
+    for (size_t s = 0; s < slots.size(); ++s) {
+        const CoordinateSlot& slot = slots[s];
+        JointState& state = m.mutable_joint_states()[s];
+        if (!slot.use_limits || state.limit_active || (state.driven && !include_driven)) continue;
+        if (within_limits(slot, state.value, slack)) continue;
         state.limit_active = true;
-        state.limit_bound = state.value > joint.limits.upper ? joint.limits.upper : joint.limits.lower;
+        state.limit_bound = state.value > slot.upper ? slot.upper : slot.lower;
         changed = true;
     }
     return changed;

@@ -55,7 +55,7 @@ public:
     template <class Pass>
     PhaseResult with_active_limits(bool include_driven, Pass&& pass) {
         PhaseResult result;
-        const int passes = 2 + static_cast<int>(m_.joints().size());
+        const int passes = 2 + static_cast<int>(m_.joint_states().size());  // each slot's limit taken at most once
         for (int p = 0; p < passes; ++p) {
             result = pass();
             if (result.off_branch) return result;

@@ -95,9 +95,10 @@ private:
     }
 
     bool violates_limits() const {
-        for (size_t j = 0; j < m_.joints().size(); ++j) {
-            const JointState& state = m_.joint_states()[j];
-            if (!state.driven && !within_limits(m_.joints()[j], state.value, limit_slack())) return true;
+        const auto& slots = m_.coordinate_slots();
+        for (size_t s = 0; s < slots.size(); ++s) {
+            const JointState& state = m_.joint_states()[s];
+            if (!state.driven && !within_limits(slots[s], state.value, limit_slack())) return true;
         }
         return false;
     }
@@ -112,14 +113,22 @@ private:
     bool monitor_ = false;
 };
 
+// Every driven slot's sub-step target at its final (clamped) drive target.
+void targets_at_drive_targets(const Mechanism& m, SolverWorkspace& ws) {
+    const auto& states = m.joint_states();
+    for (size_t s = 0; s < states.size(); ++s) {
+        if (states[s].driven) ws.step_target[s] = states[s].drive_target;
+    }
+}
+
 // Clamp each drive request into its limits and report how many were clamped.
 int clamp_drive_targets(Mechanism& m) {
     int clamped = 0;
-    for (size_t j = 0; j < m.joints().size(); ++j) {
-        const Joint& joint = m.joints()[j];
-        JointState& state = m.mutable_joint_states()[j];
+    const auto& slots = m.coordinate_slots();
+    for (size_t s = 0; s < slots.size(); ++s) {
+        JointState& state = m.mutable_joint_states()[s];
         if (!state.driven) continue;
-        const double target = clamped_into_limits(joint, state.drive_request);
+        const double target = clamped_into_limits(slots[s], state.drive_request);
         state.drive_clamped = target != state.drive_request;
         state.drive_target = target;
         clamped += state.drive_clamped ? 1 : 0;
@@ -144,12 +153,12 @@ int substep_count(const Mechanism& m, const SolverWorkspace& ws) {
     const SolverSettings& s = m.settings();
     const double step_mm = s.max_drive_step_mm > 0.0 ? s.max_drive_step_mm : 0.05 * ws.length_scale;
     double count = 1.0;
-    for (size_t j = 0; j < m.joints().size(); ++j) {
-        const Joint& joint = m.joints()[j];
-        const JointState& state = m.joint_states()[j];
+    const auto& slots = m.coordinate_slots();
+    for (size_t slot = 0; slot < slots.size(); ++slot) {
+        const JointState& state = m.joint_states()[slot];
         if (!state.driven) continue;
         const double change = std::abs(state.drive_target - state.value);
-        const double step = joint_type_ops(joint.spec.type).value_quantity == Quantity::Angle ? s.max_drive_step_rad() : step_mm;
+        const double step = slots[slot].quantity == Quantity::Angle ? s.max_drive_step_rad() : step_mm;
         count = std::max(count, std::ceil(change / step));
     }
     return static_cast<int>(std::min<double>(count, s.max_substeps));
@@ -161,9 +170,7 @@ int substep_count(const Mechanism& m, const SolverWorkspace& ws) {
 ResidualNorms closest_pose_towards_targets(Mechanism& m, SolverWorkspace& ws, StepSolver& step, bool continuing) {
     PhaseSolver phase(m, ws, m.mutable_report());
     phase.save_pass_start();
-    for (size_t j = 0; j < m.joints().size(); ++j) {
-        if (m.joint_states()[j].driven) ws.step_target[j] = m.joint_states()[j].drive_target;
-    }
+    targets_at_drive_targets(m, ws);
     const PhaseResult closest = step.run(false);
     if (!continuing || !(closest.structure_met && closest.drives_met)) return closest.norms;
     phase.restore_pass_start();
@@ -175,9 +182,7 @@ ResidualNorms closest_pose_towards_targets(Mechanism& m, SolverWorkspace& ws, St
 // closed pose, so the regular path (and its fallbacks) starts from where it always would.
 bool solve_predicted(Mechanism& m, SolverWorkspace& ws, SolveReport& report, ResidualNorms& norms) {
     if (!m.targets().empty()) return false;  // a tracked solve's forward pass starts where the inverse left it
-    for (size_t j = 0; j < m.joints().size(); ++j) {
-        if (m.joint_states()[j].driven) ws.step_target[j] = m.joint_states()[j].drive_target;
-    }
+    targets_at_drive_targets(m, ws);
     PhaseSolver phase(m, ws, report);
     phase.save(ws.substep_start_poses, ws.substep_start_values);
     if (!ws.predictor.predict(m)) return false;
@@ -193,9 +198,9 @@ bool solve_predicted(Mechanism& m, SolverWorkspace& ws, SolveReport& report, Res
     // the one the last closed pose continues to (a solve from there with small sub-steps reaches it).
     bool clean = !result.off_branch && result.travelled <= kPredictionTrust * predicted_move + kNegligibleMove * ws.length_scale;
     clean = clean && result.structure_met && result.drives_met;
-    for (size_t j = 0; j < m.joints().size(); ++j) {
-        const JointState& state = m.joint_states()[j];
-        clean = clean && (state.driven || within_limits(m.joints()[j], state.value, slack));
+    for (size_t s = 0; s < m.coordinate_slots().size(); ++s) {
+        const JointState& state = m.joint_states()[s];
+        clean = clean && (state.driven || within_limits(m.coordinate_slots()[s], state.value, slack));
     }
     if (!clean) {
         phase.restore(ws.substep_start_poses, ws.substep_start_values);
@@ -247,7 +252,7 @@ const SolveReport& solve_forward(Mechanism& m, Workspaces& workspaces) {
     } else {
         const int substeps = substep_count(m, ws);
         std::vector<double>& start_values = ws.solve_start_values;
-        for (size_t j = 0; j < m.joints().size(); ++j) start_values[j] = m.joint_states()[j].value;
+        for (size_t s = 0; s < start_values.size(); ++s) start_values[s] = m.joint_states()[s].value;
         StepSolver step(m, ws, report);
         bool final_rows_evaluated = false;
         if (substeps == 1 && solve_predicted(m, ws, report, norms)) {
@@ -261,10 +266,10 @@ const SolveReport& solve_forward(Mechanism& m, Workspaces& workspaces) {
         double t = 0.0, size = nominal;
         while (!final_rows_evaluated && t < 1.0) {
             const double t_next = 1.0 - t <= size * (1.0 + 1e-9) ? 1.0 : t + size;
-            for (size_t j = 0; j < m.joints().size(); ++j) {
-                const JointState& state = m.joint_states()[j];
+            for (size_t s = 0; s < start_values.size(); ++s) {
+                const JointState& state = m.joint_states()[s];
                 if (!state.driven) continue;
-                ws.step_target[j] = t_next == 1.0 ? state.drive_target : start_values[j] + t_next * (state.drive_target - start_values[j]);
+                ws.step_target[s] = t_next == 1.0 ? state.drive_target : start_values[s] + t_next * (state.drive_target - start_values[s]);
             }
             // At the floor the step is solved unmonitored, with the fallbacks for unreachable drives:
             // near a singular pose (a tangency, a toggle) Newton contracts only linearly, as the test
@@ -295,9 +300,7 @@ const SolveReport& solve_forward(Mechanism& m, Workspaces& workspaces) {
         }
         // The report measures the final targets, not a sub-step's.
         if (!final_rows_evaluated) {
-            for (size_t j = 0; j < m.joints().size(); ++j) {
-                if (m.joint_states()[j].driven) ws.step_target[j] = m.joint_states()[j].drive_target;
-            }
+            targets_at_drive_targets(m, ws);
             norms = evaluate_rows(m, ws, Phase::Tracking);
         }
     }

@@ -69,6 +69,7 @@ SolverWorkspace::SolverWorkspace(Mechanism& m) : driven_chains(m), topology_vers
         joint_off_block[j] = it->second;
         joint_off_transposed[j] = a > b;
     }
+    coupling_rows = coupling_pattern(m, moving_index, pattern, pair_slot);
     floating_root_blocks = floating_roots(m, moving_index, static_cast<int>(moving_bodies.size()));
     if (pattern.block_count > 0) {
         switch (m.settings().linear_backend) {
@@ -86,7 +87,10 @@ SolverWorkspace::SolverWorkspace(Mechanism& m) : driven_chains(m), topology_vers
 
     frames.resize(body_count);
     rows.resize(joint_count);
-    step_target.assign(joint_count, 0.0);
+    const size_t slot_count = m.coordinate_slots().size();
+    step_target.assign(slot_count, 0.0);
+    slot_values.assign(slot_count, 0.0);
+    other_slot_rows.resize(slot_count - static_cast<size_t>(joint_count));
     diagonal.assign(pattern.block_count, Mat6::Zero());
     off_diagonal.assign(pattern.off_diagonal.size(), Mat6::Zero());
     gradient = Eigen::VectorXd::Zero(6 * pattern.block_count);
@@ -94,16 +98,16 @@ SolverWorkspace::SolverWorkspace(Mechanism& m) : driven_chains(m), topology_vers
     saved_poses.resize(body_count);
     substep_start_poses.resize(body_count);
     solve_start_poses.resize(body_count);
-    saved_values.resize(joint_count);
-    substep_start_values.resize(joint_count);
-    solve_start_values.resize(joint_count);
-    held_limits.assign(joint_count, 0);
-    start_states.resize(joint_count);
-    substep_start_states.resize(joint_count);
+    saved_values.resize(slot_count);
+    substep_start_values.resize(slot_count);
+    solve_start_values.resize(slot_count);
+    held_limits.assign(slot_count, 0);
+    start_states.resize(slot_count);
+    substep_start_states.resize(slot_count);
     pass_start_poses.resize(body_count);
-    pass_start_values.resize(joint_count);
-    pass_start_states.resize(joint_count);
-    active_joint_list.reserve(joint_count);
+    pass_start_values.resize(slot_count);
+    pass_start_states.resize(slot_count);
+    active_joint_list.reserve(slot_count);
     base_increment = Eigen::VectorXd::Zero(6 * pattern.block_count);
     lambda = m.settings().damping;
 }

@@ -5,6 +5,7 @@
 #include "../joints/joint_type.hpp"
 #include "../linear/block_system.hpp"
 #include "../model/mechanism.hpp"
+#include "coupling_rows.hpp"
 #include "driven_chains.hpp"
 #include "motion_predictor.hpp"
 #include "phases.hpp"
@@ -21,8 +22,10 @@ struct JointRows {
     RowBlock block;
     Eigen::Matrix<double, kMaxJointRows, 1> weight = Eigen::Matrix<double, kMaxJointRows, 1>::Zero();
     int structural = 0;
-    ExtraRow extra = ExtraRow::None;
-    double value = 0.0;  // continuous primary value at the evaluated pose (drivable joints)
+    int extra_count = 0;  // drive and limit rows after the structural ones, one per slot that has one
+    ExtraRow extra[kMaxScalarCoordinates] = {};
+    bool extra_is_angle[kMaxScalarCoordinates] = {};  // the row is L times an angle (the report's units)
+    JointValueRow value_row;                          // the value's row at the evaluated pose (drivable joints): couplings read it
 };
 
 struct TargetRows {
@@ -58,19 +61,27 @@ public:
     DrivenChains driven_chains;
 
     // Per step, preallocated.
-    std::vector<Frame> frames;            // per body
-    std::vector<JointRows> rows;          // per joint
-    std::vector<TargetRows> target_rows;  // per target, while targets are evaluated
-    bool targets_evaluated = false;       // the last evaluation included target rows
+    std::vector<Frame> frames;               // per body
+    std::vector<JointRows> rows;             // per joint
+    std::vector<TargetRows> target_rows;     // per target, while targets are evaluated
+    std::vector<CouplingRow> coupling_rows;  // per coupling
+    bool targets_evaluated = false;          // the last evaluation included target rows
     size_t active_target_count(const Mechanism& m) const { return targets_evaluated ? m.targets().size() : 0; }
-    std::vector<double> step_target;  // per joint: the drive target of the current sub-step
+    std::vector<double> step_target;  // per slot: the drive target of the current sub-step
+    std::vector<double> slot_values;  // per slot: its continuous value at the evaluated pose (drivable slots)
+    // The rows of the slots after the joints' values (slot - joint count): couplings read them.
+    std::vector<JointValueRow> other_slot_rows;
+    const JointValueRow& slot_row(int slot) const {
+        const int joints = static_cast<int>(rows.size());
+        return slot < joints ? rows[slot].value_row : other_slot_rows[slot - joints];
+    }
     std::vector<Mat6> diagonal, off_diagonal;
     Eigen::VectorXd gradient, increment;
     std::vector<Pose> saved_poses, substep_start_poses, solve_start_poses;
     std::vector<double> saved_values, substep_start_values, solve_start_values;
-    std::vector<char> held_limits;                 // per joint: limits held before a release attempt
-    std::vector<JointState> start_states;          // per joint: states at the start of an inverse solve
-    std::vector<JointState> substep_start_states;  // per joint: states at the start of a forward sub-step
+    std::vector<char> held_limits;                 // per slot: limits held before a release attempt
+    std::vector<JointState> start_states;          // per slot: states at the start of an inverse solve
+    std::vector<JointState> substep_start_states;  // per slot: states at the start of a forward sub-step
     // The start of a pass that is kept only if it improves on where it began (inverse mode).
     std::vector<Pose> pass_start_poses;
     std::vector<double> pass_start_values;

@@ -99,4 +99,36 @@ inline double planar_angle_deg(const BodyPose& p) {
 
 inline double wrap_deg(double a) { return std::remainder(a, 360.0); }
 
+inline kj_vec3 to_abi(const Vec3& v) { return kj_vec3{v.x(), v.y(), v.z()}; }
+
+// A body at `position` (mm, unrotated); its index.
+inline int32_t add_body(kj_mechanism_id m, const char* name, const Vec3& position, bool fixed = false) {
+    kj_body_def def;
+    kj_body_def_init(&def, sizeof def);
+    def.name = name;
+    def.fixed = fixed ? 1 : 0;
+    def.pose.position = to_abi(position);
+    int32_t body = -1;
+    EXPECT_EQ(kj_mechanism_add_body(m, &def, &body), KJ_OK) << kj_last_error_message();
+    return body;
+}
+
+inline kj_joint_def joint_def(int32_t type, int32_t a, int32_t b, const Vec3& anchor_a, const Vec3& anchor_b, const Vec3& axis) {
+    kj_joint_def def;
+    kj_joint_def_init(&def, sizeof def);
+    def.type = type;
+    def.body_a = a;
+    def.body_b = b;
+    def.anchor_a = to_abi(anchor_a);
+    def.anchor_b = to_abi(anchor_b);
+    def.axis_a = to_abi(axis);
+    return def;
+}
+
+inline int32_t add_joint(kj_mechanism_id m, const kj_joint_def& def) {
+    int32_t joint = -1;
+    EXPECT_EQ(kj_mechanism_add_joint(m, &def, &joint), KJ_OK) << kj_last_error_message();
+    return joint;
+}
+
 }  // namespace kjtest

@@ -152,8 +152,7 @@ TEST(Json, ArgumentsAreChecked) {
 // Each joint type's name, as kj_joint_type_name gives it, is what a saved file says and what a file
 // is read by; the type comes back the same.
 TEST(Json, JointTypeNamesAreTheFilesSpelling) {
-    const int32_t types[] = {KJ_JOINT_REVOLUTE, KJ_JOINT_PRISMATIC, KJ_JOINT_SPHERICAL, KJ_JOINT_UNIVERSAL};
-    for (int32_t type : types) {
+    for (int32_t type = KJ_JOINT_REVOLUTE; type <= KJ_JOINT_DISTANCE; ++type) {
         const char* name = nullptr;
         KJ_ASSERT_OK(kj_joint_type_name(type, &name));
         ASSERT_NE(name, nullptr);
@@ -168,6 +167,8 @@ TEST(Json, JointTypeNamesAreTheFilesSpelling) {
         joint.body_a = KJ_WORLD;
         joint.body_b = b;
         joint.axis_b = type == KJ_JOINT_UNIVERSAL ? kj_vec3{1, 0, 0} : kj_vec3{0, 0, 0};
+        joint.lead = type == KJ_JOINT_SCREW ? 3.0 : 0.0;
+        joint.distance = type == KJ_JOINT_DISTANCE ? 5.0 : 0.0;
         int32_t j = -1;
         KJ_ASSERT_OK(kj_mechanism_add_joint(m, &joint, &j));
         const std::string text = save(m);
@@ -179,16 +180,17 @@ TEST(Json, JointTypeNamesAreTheFilesSpelling) {
         kj_mechanism_destroy(copy);
     }
     const char* untouched = "untouched";
-    for (int32_t unknown : {-1, 4, 1000}) {
+    const std::string all_types =
+        "revolute, prismatic, spherical, universal, cylindrical, planar, screw, point_on_line, point_in_plane or distance";
+    for (int32_t unknown : {-1, KJ_JOINT_DISTANCE + 1, 1000}) {
         EXPECT_EQ(kj_joint_type_name(unknown, &untouched), KJ_ERROR_INVALID_ARGUMENT);
-        EXPECT_NE(std::string(kj_last_error_message()).find("revolute, prismatic, spherical or universal"), std::string::npos)
-            << kj_last_error_message();
+        EXPECT_NE(std::string(kj_last_error_message()).find(all_types), std::string::npos) << kj_last_error_message();
     }
     EXPECT_STREQ(untouched, "untouched");
     EXPECT_EQ(kj_joint_type_name(KJ_JOINT_REVOLUTE, nullptr), KJ_ERROR_NULL_POINTER);
     EXPECT_NE(load_error(R"({"format": "kinematic-joints", "version": 1, "bodies": [{"name": "b"}],
                             "joints": [{"type": "hinge", "body_b": "b"}]})")
-                  .find("unknown joint type 'hinge' (revolute, prismatic, spherical or universal)"),
+                  .find("unknown joint type 'hinge' (" + all_types + ")"),
               std::string::npos);
 }
 

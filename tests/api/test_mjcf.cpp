@@ -16,17 +16,17 @@ kj_mechanism_id import(const std::string& text, std::string* notes = nullptr) {
     return m;
 }
 
-// Both parallelograms: with the drivers at theta, finger and inner knuckle follow at theta, the
-// finger never turns, and its origin moves on the closed-form circle (README of the model).
+// Both parallelograms: with the right driver at theta, the <equality><joint> coupling turns the left
+// one with it; finger and inner knuckle follow at theta, the finger never turns, and its origin
+// moves on the closed-form circle (README of the model).
 TEST(Mjcf, XarmHandParallelogramsFollowTheDriver) {
     std::string notes;
     const kj_mechanism_id m = import(read_model("mujoco_menagerie/ufactory_xarm7_hand/hand.xml"), &notes);
-    EXPECT_NE(notes.find("coupling"), std::string::npos) << "the <equality><joint> coupling must be reported, not dropped";
+    EXPECT_EQ(notes.find("coupling"), std::string::npos) << notes;  // imported, not noted as left out
     const kj_validation_report v = validate(m);
     EXPECT_EQ(v.loop_count, 2);
-    EXPECT_EQ(v.mobility, 2);  // one per side while the driver coupling is not imported
+    EXPECT_EQ(v.mobility, 1);  // the drivers coupled
     for (double theta_deg = 0.0; theta_deg <= 0.85 * 180.0 / M_PI; theta_deg += 4.0) {
-        KJ_ASSERT_OK(kj_joint_set_drive(m, joint_named(m, "left_driver_joint"), theta_deg));
         KJ_ASSERT_OK(kj_joint_set_drive(m, joint_named(m, "right_driver_joint"), theta_deg));
         ASSERT_TRUE(solve(m).converged) << theta_deg;
         const double theta = theta_deg * kDeg;
@@ -52,7 +52,7 @@ TEST(Mjcf, Robotiq2f85FiveBarsMatchTheirSolutions) {
     const kj_mechanism_id m = import(read_model("mujoco_menagerie/robotiq_2f85/2f85.xml"));
     const kj_validation_report v = validate(m);
     EXPECT_EQ(v.loop_count, 2);
-    EXPECT_EQ(v.mobility, 4);
+    EXPECT_EQ(v.mobility, 3);  // the drivers coupled; each finger's spring freedom
     // "base" has no joint: it is welded into base_mount, the fixed body. Its unnormalised
     // quat="1 0 0 -1" shows in the driver below it.
     EXPECT_LT((pose_of(m, body_named(m, "base_mount")).position - Vec3(0, 0, 7)).norm(), 1e-12);
@@ -202,6 +202,16 @@ TEST(Mjcf, BadFilesNameTheLine) {
     EXPECT_NE(import_error("<mujoco><worldbody><body quat='1 0 0 0' euler='0 0 1'/></worldbody></mujoco>").find("more than one"),
               std::string::npos);
     EXPECT_NE(import_error("<mujoco><worldbody><body><joint axis='0 0 0'/></body></worldbody></mujoco>").find("axis"), std::string::npos);
+    const std::string two_hinges =
+        "<mujoco><worldbody><body name='a'><joint name='p'/><body name='b'><joint name='q'/></body></body></worldbody>";
+    EXPECT_NE(import_error(two_hinges + "<equality>\n<joint joint1='p' joint2='q' polycoef='0 1 0.5 0 0'/></equality></mujoco>")
+                  .find("line 2: <joint> polycoef=\"0 1 0.5 0 0\" couples the joints by a polynomial"),
+              std::string::npos);
+    EXPECT_NE(import_error(two_hinges + "<equality>\n<joint joint1='p' joint2='r'/></equality></mujoco>")
+                  .find("line 2: <joint> no joint is named 'r'"),
+              std::string::npos);
+    EXPECT_NE(import_error(two_hinges + "<equality><joint joint1='p' joint2='p'/></equality></mujoco>").find("two different joints"),
+              std::string::npos);
     const std::string text = "<mujoco><worldbody><body><joint/></body></worldbody><keyframe><key name='k' qpos='1 2'/></keyframe></mujoco>";
     kj_mechanism_id m = 3;
     char buffer[512];

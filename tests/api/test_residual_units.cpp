@@ -23,12 +23,6 @@ int32_t add_body(kj_mechanism_id m) {
     return body;
 }
 
-int32_t add_joint(kj_mechanism_id m, const kj_joint_def& d) {
-    int32_t joint = -1;
-    EXPECT_EQ(kj_mechanism_add_joint(m, &d, &joint), KJ_OK) << kj_last_error_message();
-    return joint;
-}
-
 double angle_deg(const Vec3& u, const Vec3& v) { return std::atan2(u.cross(v).norm(), u.dot(v)) / kDeg; }
 
 // The four-bar's rocker (crank 60, coupler 180, rocker 120, ground 200) swings between the poses where

@@ -162,6 +162,77 @@ TEST(Sdformat, AssemblyBringsCassiesLeftFootInsideItsLimitsLegByLeg) {
     kj_mechanism_destroy(m);
 }
 
+// libsdformat 12's <thread_pitch> is Gazebo's: rad per m, positive for a left-handed thread. 100 rad/m
+// is a right-handed lead of 2 pi / 100 m, 62.8 mm per turn, with the sign turned.
+TEST(Sdformat, AScrewJointsThreadPitchBecomesItsLead) {
+    const std::string text = R"(<sdf version="1.7"><model name="jack">
+      <link name="nut"/>
+      <joint name="thread" type="screw"><parent>world</parent><child>nut</child><thread_pitch>100</thread_pitch>
+        <axis><xyz>0 0 1</xyz></axis></joint></model></sdf>)";
+    const kj_mechanism_id m = import(text);
+    kj_joint_def def;
+    kj_joint_def_init(&def, sizeof def);
+    KJ_ASSERT_OK(kj_mechanism_get_joint_def(m, 0, &def));
+    EXPECT_EQ(def.type, KJ_JOINT_SCREW);
+    EXPECT_NEAR(def.lead, -2.0 * M_PI / 100.0 * 1000.0, 1e-9);
+    KJ_ASSERT_OK(kj_joint_set_drive(m, 0, 180.0));
+    ASSERT_TRUE(solve(m).converged);
+    EXPECT_NEAR(pose_of(m, 0).position.z(), 0.5 * def.lead, 1e-9);
+    kj_mechanism_destroy(m);
+}
+
+// Two wheels on revolutes to a base, a <gearbox> between them: SDFormat defines theta_2 = -ratio *
+// theta_1, theta_1 the parent's turn from the reference body about <axis>, theta_2 the child's about
+// <axis2>. axis2_z turns the second angle's sense, and so the child's turn.
+std::string gearbox_model(double ratio, double axis2_z, const char* reference) {
+    return std::string(R"(<sdf version="1.7"><model name="gears">
+      <link name="base"/><link name="wheel_a"/><link name="wheel_b"><pose>0.1 0 0 0 0 0</pose></link>
+      <link name="stray"/>
+      <joint name="base_fixed" type="fixed"><parent>world</parent><child>base</child></joint>
+      <joint name="stray_pin" type="revolute"><parent>world</parent><child>stray</child><axis><xyz>1 0 0</xyz></axis></joint>
+      <joint name="axle_a" type="revolute"><parent>base</parent><child>wheel_a</child><axis><xyz>0 0 1</xyz></axis></joint>
+      <joint name="axle_b" type="revolute"><parent>base</parent><child>wheel_b</child><axis><xyz>0 0 1</xyz></axis></joint>
+      <joint name="mesh" type="gearbox"><parent>wheel_a</parent><child>wheel_b</child>
+        <gearbox_reference_body>)") +
+           reference + "</gearbox_reference_body><gearbox_ratio>" + std::to_string(ratio) +
+           "</gearbox_ratio><axis><xyz>0 0 1</xyz></axis><axis2><xyz>0 0 " + std::to_string(axis2_z) +
+           "</xyz></axis2></joint></model></sdf>";
+}
+
+double turn_about_z(const kj_pose& pose) { return 2.0 * std::atan2(pose.rotation.z, pose.rotation.w) * 180.0 / M_PI; }
+
+TEST(Sdformat, AGearboxCouplesItsTwoRevolutesAsSdformatDefinesIt) {
+    for (const double axis2_z : {1.0, -1.0}) {
+        const kj_mechanism_id m = import(gearbox_model(2.5, axis2_z, "base"));
+        int32_t couplings = 0, count = 0;
+        KJ_ASSERT_OK(kj_mechanism_coupling_count(m, &couplings));
+        ASSERT_EQ(couplings, 1);
+        KJ_ASSERT_OK(kj_mechanism_joint_count(m, &count));
+        EXPECT_EQ(count, 3) << "the gearbox is a coupling, not a joint";
+        int32_t axle_a = -1, wheel_b = -1;
+        KJ_ASSERT_OK(kj_mechanism_find_joint(m, "axle_a", &axle_a));
+        KJ_ASSERT_OK(kj_mechanism_find_body(m, "wheel_b", &wheel_b));
+        KJ_ASSERT_OK(kj_joint_set_drive(m, axle_a, 30.0));
+        ASSERT_TRUE(solve(m).converged);
+        kj_pose pose;
+        KJ_ASSERT_OK(kj_body_get_pose(m, wheel_b, &pose));
+        EXPECT_NEAR(turn_about_z(pose), -2.5 * 30.0 * axis2_z, 1e-9) << axis2_z;
+        kj_mechanism_destroy(m);
+    }
+}
+
+TEST(Sdformat, AGearboxWithoutRevolutesToItsReferenceBodyIsRefusedByName) {
+    for (const char* reference : {"stray", "nowhere"}) {
+        const std::string text = gearbox_model(2.0, 1.0, reference);
+        kj_mechanism_id m = KJ_NULL_MECHANISM;
+        char buffer[1024];
+        EXPECT_EQ(kj_mechanism_import_sdformat(text.data(), text.size(), &m, buffer, sizeof buffer), KJ_ERROR_PARSE) << reference;
+        EXPECT_NE(std::string(buffer).find("gearbox 'mesh'"), std::string::npos) << buffer;
+        EXPECT_NE(std::string(buffer).find(reference), std::string::npos) << buffer;
+        EXPECT_EQ(m, KJ_NULL_MECHANISM);
+    }
+}
+
 TEST(Sdformat, BadFilesGiveLibsdformatsReason) {
     const std::string bad =
         "<sdf version='1.7'><model name='m'><link name='a'/><joint name='j' "

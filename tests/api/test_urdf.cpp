@@ -52,6 +52,45 @@ TEST(Urdf, StrandbeestReadsEveryLoop) {
     kj_mechanism_destroy(m);
 }
 
+// A <mimic> joint follows its leader (multiplier, offset in rad); a planar joint slides and turns in
+// the plane normal to its axis.
+TEST(Urdf, MimicJointsFollowTheirLeaderAndPlanarJointsMoveInTheirPlane) {
+    const std::string text = R"(<robot name="r"><link name="base"/><link name="a"/><link name="b"/><link name="puck"/>
+      <joint name="lead" type="continuous"><parent link="base"/><child link="a"/><axis xyz="0 0 1"/></joint>
+      <joint name="follow" type="continuous"><parent link="base"/><child link="b"/><origin xyz="0.1 0 0"/><axis xyz="0 0 1"/>
+        <mimic joint="lead" multiplier="-2" offset="0.1"/></joint>
+      <joint name="table" type="planar"><parent link="base"/><child link="puck"/><origin xyz="0 0.2 0"/><axis xyz="0 0 1"/></joint>
+    </robot>)";
+    kj_mechanism_id m = KJ_NULL_MECHANISM;
+    char notes[512];
+    ASSERT_EQ(kj_mechanism_import_urdf(text.data(), text.size(), &m, notes, sizeof notes), KJ_OK) << notes;
+    int32_t count = 0;
+    kj_mechanism_coupling_count(m, &count);
+    EXPECT_EQ(count, 1);
+    for (double angle : {0.0, 20.0, -100.0}) {
+        KJ_ASSERT_OK(kj_joint_set_drive(m, joint_named(m, "lead"), angle));
+        ASSERT_TRUE(solve(m).converged);
+        EXPECT_NEAR(joint_value(m, joint_named(m, "follow")), -2.0 * angle + 0.1 / kDeg, 1e-9) << angle;
+    }
+    KJ_ASSERT_OK(kj_joint_set_coordinate_drive(m, joint_named(m, "table"), 2, 35.0));  // the angle
+    ASSERT_TRUE(solve(m).converged);
+    const BodyPose puck = pose_of(m, body_named(m, "puck"));
+    EXPECT_NEAR(planar_angle_deg(puck), 35.0, 1e-9);
+    EXPECT_NEAR(puck.position.z(), 0.0, 1e-12);
+    EXPECT_EQ(validate(m).mobility, 2 + 3 - 1);  // two turning joints coupled, the puck's three
+    kj_mechanism_destroy(m);
+    const auto error = [](const std::string& bad) {
+        kj_mechanism_id none = KJ_NULL_MECHANISM;
+        char buffer[512];
+        EXPECT_EQ(kj_mechanism_import_urdf(bad.data(), bad.size(), &none, buffer, sizeof buffer), KJ_ERROR_PARSE) << bad;
+        return std::string(buffer);
+    };
+    EXPECT_NE(error(R"(<robot><link name="a"/><link name="b"/><joint name="j" type="continuous"><parent link="a"/><child link="b"/>
+                      <mimic joint="ghost"/></joint></robot>)")
+                  .find("line 2: <mimic> no joint is named 'ghost'"),
+              std::string::npos);
+}
+
 TEST(Urdf, BadFilesNameTheLine) {
     const auto error = [](const std::string& text) {
         kj_mechanism_id m = 55;

@@ -7,17 +7,6 @@ using namespace kjtest;
 
 namespace {
 
-int32_t add_body(kj_mechanism_id m, const char* name, Vec3 origin, int fixed = 0) {
-    kj_body_def def;
-    kj_body_def_init(&def, sizeof def);
-    def.name = name;
-    def.pose.position = {origin.x(), origin.y(), origin.z()};
-    def.fixed = fixed;
-    int32_t body = -1;
-    EXPECT_EQ(kj_mechanism_add_body(m, &def, &body), KJ_OK) << kj_last_error_message();
-    return body;
-}
-
 int32_t add_joint(kj_mechanism_id m, int32_t type, int32_t a, int32_t b, Vec3 anchor_a, Vec3 anchor_b, Vec3 axis_a = Vec3::UnitZ(),
                   Vec3 axis_b = Vec3::Zero()) {
     kj_joint_def def;

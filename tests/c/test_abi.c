@@ -21,7 +21,17 @@ STATIC_ASSERT(offsetof(kj_pose, rotation) == 24, pose_rotation);
 STATIC_ASSERT(sizeof(void*) != 8 || sizeof(kj_body_def) == 80, body_def_size);
 STATIC_ASSERT(sizeof(void*) != 8 || offsetof(kj_body_def, pose) == 16, body_def_pose);
 STATIC_ASSERT(sizeof(void*) != 8 || offsetof(kj_body_def, fixed) == 72, body_def_fixed);
-STATIC_ASSERT(sizeof(void*) != 8 || sizeof(kj_joint_def) == 152, joint_def_size);
+STATIC_ASSERT(sizeof(void*) != 8 || sizeof(kj_joint_def) == 168, joint_def_size); /* 152 in ABI 1 and 2 */
+STATIC_ASSERT(sizeof(void*) != 8 || KJ_JOINT_DEF_SIZE_ABI_2 == 152, joint_def_size_abi_2);
+STATIC_ASSERT(sizeof(void*) != 8 || offsetof(kj_joint_def, lead) == 152, joint_def_lead);
+STATIC_ASSERT(sizeof(void*) != 8 || offsetof(kj_joint_def, distance) == 160, joint_def_distance);
+STATIC_ASSERT(sizeof(void*) != 8 || sizeof(kj_coupling_def) == 56, coupling_def_size);
+STATIC_ASSERT(sizeof(void*) != 8 || offsetof(kj_coupling_def, coordinate_b) == 52, coupling_def_coordinate_b);
+STATIC_ASSERT(sizeof(void*) != 8 || sizeof(kj_coordinate_state) == 64, coordinate_state_size);
+STATIC_ASSERT(offsetof(kj_coordinate_state, value) == 24, coordinate_state_value);
+STATIC_ASSERT(sizeof(void*) != 8 || offsetof(kj_coupling_def, joint_a) == 20, coupling_def_joint_a);
+STATIC_ASSERT(sizeof(void*) != 8 || offsetof(kj_coupling_def, ratio) == 32, coupling_def_ratio);
+STATIC_ASSERT(sizeof(void*) != 8 || offsetof(kj_coupling_def, offset) == 40, coupling_def_offset);
 STATIC_ASSERT(sizeof(void*) != 8 || offsetof(kj_joint_def, type) == 16, joint_def_type);
 STATIC_ASSERT(sizeof(void*) != 8 || offsetof(kj_joint_def, anchor_a) == 32, joint_def_anchor_a);
 STATIC_ASSERT(sizeof(void*) != 8 || offsetof(kj_joint_def, lower_limit) == 128, joint_def_lower);
@@ -29,9 +39,10 @@ STATIC_ASSERT(sizeof(kj_solver_settings) == 64, settings_size);
 STATIC_ASSERT(offsetof(kj_solver_settings, damping) == 16, settings_damping);
 STATIC_ASSERT(offsetof(kj_solver_settings, use_dense_backend) == 56, settings_dense);
 STATIC_ASSERT(offsetof(kj_solver_settings, linear_backend) == 60, settings_backend);
-/* The layouts of ABI 2. kj_solve_report was 96 bytes in ABI 1 (0.1.0) and grew by appended fields
-   (the residuals by unit): any size or offset change here moves KJ_ABI_VERSION. */
-STATIC_ASSERT(KJ_ABI_VERSION == 2, layouts_below_are_abi_2);
+/* The layouts of ABI 3. kj_solve_report was 96 bytes in ABI 1 (0.1.0) and grew by appended fields
+   (the residuals by unit) in ABI 2; kj_joint_def grew (lead, distance) and kj_coupling_def came in
+   ABI 3: any size or offset change here moves KJ_ABI_VERSION. */
+STATIC_ASSERT(KJ_ABI_VERSION == 3, layouts_below_are_abi_3);
 STATIC_ASSERT(sizeof(kj_solve_report) == 128, report_size);
 STATIC_ASSERT(offsetof(kj_solve_report, target_distance_mm) == 88, report_target_distance);
 STATIC_ASSERT(offsetof(kj_solve_report, structural_position_mm) == 96, report_structural_position);

@@ -116,15 +116,25 @@ test ! -s "$work/err"
 # the law of cosines) misses by degrees while its joints hold; no angle is printed as millimetres.
 expect_exit 4 "$kj" solve "$examples/fourbar.json" --undrive ground_crank --drive rocker_ground=160
 grep -Eq "^unreachable: largest errors: joints [0-9.e-]+ mm, [0-9.e-]+ deg; drives 0 mm, 13.6 deg;" "$work/out"
-# convert writes JSON only, and drops nothing silently: the 2F-85's coupling is named, and only
-# --lossy writes the file without it.
+# convert writes JSON only, and drops nothing silently: the 2F-85's driver coupling is carried, a
+# <weld> it cannot carry is named, and only --lossy writes the file without it.
 expect_exit 2 "$kj" convert "$examples/fourbar.json" "$work/fourbar.urdf"
 grep -q "OUT must end in .json, not .urdf" "$work/err"
 test ! -e "$work/fourbar.urdf"
-expect_exit 3 "$kj" convert "$models/mujoco_menagerie/robotiq_2f85/2f85.xml" "$work/2f85.json"
-grep -q "coupling" "$work/err" && grep -q -- "--lossy writes it anyway" "$work/err"
-test ! -e "$work/2f85.json"
-expect_exit 0 "$kj" convert --lossy "$models/mujoco_menagerie/robotiq_2f85/2f85.xml" "$work/2f85.json"
+expect_exit 0 "$kj" convert "$models/mujoco_menagerie/robotiq_2f85/2f85.xml" "$work/2f85.json"
+/usr/bin/python3 -c '
+import json, sys
+c = json.load(open(sys.argv[1]))["couplings"]
+assert c == [{"type": "linear", "joint_a": "left_driver_joint", "joint_b": "right_driver_joint", "ratio": 1.0}], c
+' "$work/2f85.json"
+cat >"$work/welded.xml" <<'XML'
+<mujoco><worldbody><body name="a"><joint name="p"/></body><body name="b"><joint name="q"/></body></worldbody>
+<equality><weld body1="a" body2="b"/></equality></mujoco>
+XML
+expect_exit 3 "$kj" convert "$work/welded.xml" "$work/welded.json"
+grep -q "weld" "$work/err" && grep -q -- "--lossy writes it anyway" "$work/err"
+test ! -e "$work/welded.json"
+expect_exit 0 "$kj" convert --lossy "$work/welded.xml" "$work/welded.json"
 grep -q "written without it (--lossy)" "$work/err"
 
 # A drive beyond its limits is marked as clamped in every output, never shown as met.
@@ -197,4 +207,24 @@ grep -Eq "^ +0  ground_crank +revolute +frame -> crank: 1 coordinate, driven at 
 "$kj" info "$examples/delta19.json" >"$work/info.txt"
 grep -Eq "motor_1 +revolute +base -> arm_1: 1 coordinate, limits -45 \.\. 75 deg, driven at 0 deg$" "$work/info.txt"
 grep -Eq "lower_0_a +spherical +rod_0_a -> platform: 3 coordinates$" "$work/info.txt"
+# A joint with several coordinates is driven by NAME.COORDINATE: a sleeve on a shaft, its slide
+# driven to 12 mm rises 12 mm; the joint named alone, or an unknown coordinate, lists its coordinates.
+cat >"$work/sleeve.json" <<'JSON'
+{"bodies": [{"name": "sleeve"}],
+ "joints": [{"name": "shaft", "type": "cylindrical", "body_b": "sleeve", "axis_a": [0, 0, 1], "limits": {"slide": [-20, 20]}}]}
+JSON
+"$kj" solve "$work/sleeve.json" --drive shaft.slide=12 --drive shaft.angle=30 --json | /usr/bin/python3 -c '
+import json, sys
+r = json.load(sys.stdin)
+assert r["report"]["converged"], r
+assert abs(r["bodies"][0]["position"][2] - 12.0) < 1e-9, r
+'
+expect_exit 2 "$kj" solve "$work/sleeve.json" --drive shaft=5
+grep -q "joint 'shaft' has several coordinates; name one: shaft.angle or shaft.slide" "$work/err"
+expect_exit 2 "$kj" solve "$work/sleeve.json" --drive shaft.spin=5
+grep -q "joint 'shaft' has no coordinate 'spin': shaft.angle or shaft.slide" "$work/err"
+"$kj" sweep "$work/sleeve.json" --drive shaft.slide=0:30:10 --csv >"$work/sleeve.csv"
+grep -q "shaft.slide=20" "$work/sleeve.csv"  # 30 mm is clamped to the slide's 20 mm limit
+"$kj" info "$work/sleeve.json" >"$work/info.txt"
+grep -Eq "shaft +cylindrical +world -> sleeve: 2 coordinates, slide limits -20 \.\. 20 mm$" "$work/info.txt"
 echo "kj: all checks passed"

@@ -39,6 +39,7 @@ TEST_P(JointJacobian, StructuralRowsMatchFiniteDifferences) {
         spec.anchor_b = Vec3(-5, 40, 25);
         spec.axis_a = Vec3(0.3, 0.5, 0.8);
         spec.axis_b = Vec3(1, -0.6, 0).normalized();
+        spec.lead = -7.0;  // screw: a left-handed thread
         JointGeometry g;
         const Frame a0 = random_frame(rng), b0 = random_frame(rng);
         ops.freeze(spec, a0, b0, g);
@@ -65,16 +66,20 @@ TEST_P(JointJacobian, StructuralRowsMatchFiniteDifferences) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllTypes, JointJacobian,
-                         ::testing::Values(JointType::Revolute, JointType::Prismatic, JointType::Spherical, JointType::Universal));
+                         ::testing::Values(JointType::Revolute, JointType::Prismatic, JointType::Spherical, JointType::Universal,
+                                           JointType::Cylindrical, JointType::Planar, JointType::Screw, JointType::PointOnLine,
+                                           JointType::PointInPlane, JointType::Distance));
 
 // The value row's Jacobian is exact while the axes are aligned: check it at an aligned pose.
-TEST(JointValue, RevoluteAndPrismaticValueRowsMatchFiniteDifferencesWhenAligned) {
-    for (JointType type : {JointType::Revolute, JointType::Prismatic}) {
+TEST(JointValue, ValueRowsMatchFiniteDifferencesWhenAligned) {
+    for (JointType type :
+         {JointType::Revolute, JointType::Prismatic, JointType::Cylindrical, JointType::Planar, JointType::Screw, JointType::PointOnLine}) {
         const JointTypeOps& ops = joint_type_ops(type);
         JointSpec spec;
         spec.type = type;
         spec.axis_a = Vec3(0, 0.6, 0.8);
         spec.anchor_a = Vec3(10, 0, 0);
+        spec.lead = 4.0;
         JointGeometry g;
         const Frame a0, b0;
         ops.freeze(spec, a0, b0, g);
@@ -92,6 +97,103 @@ TEST(JointValue, RevoluteAndPrismaticValueRowsMatchFiniteDifferencesWhenAligned)
             ops.value_row(g, a0, perturbed(b, -dx), kLength, minus);
             const double numeric = row.row_scale * (plus.value - minus.value) / (2 * h);
             EXPECT_NEAR(row.jac_b(c), numeric, 1e-6) << ops.name << " col " << c;
+        }
+    }
+}
+
+// The other scalar coordinates (a cylindrical joint's slide, a planar joint's x and y) are exact at
+// any pose: their rows against finite differences on both bodies away from the assembled pose, and
+// their values against the joint's reported coordinates.
+TEST(JointCoordinateRows, SlideRowsMatchFiniteDifferencesAnywhere) {
+    std::mt19937 rng(11);
+    for (JointType type : {JointType::Cylindrical, JointType::Planar}) {
+        const JointTypeOps& ops = joint_type_ops(type);
+        for (int trial = 0; trial < 10; ++trial) {
+            JointSpec spec;
+            spec.type = type;
+            spec.anchor_a = Vec3(30, -20, 10);
+            spec.anchor_b = Vec3(-5, 40, 25);
+            spec.axis_a = Vec3(0.3, 0.5, 0.8);
+            JointGeometry g;
+            ops.freeze(spec, random_frame(rng), random_frame(rng), g);
+            const Frame a = random_frame(rng), b = random_frame(rng);
+            double reported[kMaxJointCoordinates];
+            ops.coordinates(g, a, b, reported);
+            for (int coordinate = 0; coordinate < ops.scalar_coordinates; ++coordinate) {
+                if (coordinate == ops.value_coordinate) continue;
+                JointValueRow row;
+                ops.coordinate_row(g, a, b, kLength, coordinate, row);
+                EXPECT_NEAR(row.value, reported[coordinate], 1e-9) << ops.name << " " << coordinate;
+                const double h = 1e-5;
+                for (int side = 0; side < 2; ++side) {
+                    for (int c = 0; c < 6; ++c) {
+                        Eigen::Matrix<double, 6, 1> dx = Eigen::Matrix<double, 6, 1>::Zero();
+                        dx(c) = h;
+                        JointValueRow plus, minus;
+                        ops.coordinate_row(g, side == 0 ? perturbed(a, dx) : a, side == 1 ? perturbed(b, dx) : b, kLength, coordinate,
+                                           plus);
+                        ops.coordinate_row(g, side == 0 ? perturbed(a, -dx) : a, side == 1 ? perturbed(b, -dx) : b, kLength, coordinate,
+                                           minus);
+                        const double numeric = row.row_scale * (plus.value - minus.value) / (2 * h);
+                        const double analytic = side == 0 ? row.jac_a(c) : row.jac_b(c);
+                        EXPECT_NEAR(analytic, numeric, 1e-6 * std::max(1.0, std::abs(numeric)))
+                            << ops.name << " " << coordinate << " col " << c;
+                    }
+                }
+            }
+        }
+    }
+}
+
+// Assembly moves tree joints along their motion axes: a small step along any of them keeps the
+// joint's rows at zero, and a drivable joint's value moves with its own axis only, by the step.
+TEST(JointCoordinates, MotionAxesMoveTheirOwnCoordinateAndKeepTheJointClosed) {
+    for (int index = 0; index < kJointTypeCount; ++index) {
+        const JointType type = static_cast<JointType>(index);
+        const JointTypeOps& ops = joint_type_ops(type);
+        JointSpec spec;
+        spec.type = type;
+        spec.anchor_a = Vec3(30, -20, 10);
+        spec.anchor_b = type == JointType::Distance ? Vec3(-5, 40, 25) : Vec3::Zero();
+        spec.axis_a = Vec3(0.3, 0.5, 0.8);
+        spec.axis_b = type == JointType::Universal ? Vec3(0.8, 0, -0.3) : Vec3::Zero();
+        spec.lead = 6.0;
+        Frame a;
+        a.rotation = Eigen::AngleAxisd(0.4, Vec3(1, 2, 3).normalized()).toRotationMatrix();
+        a.position = Vec3(5, 6, 7);
+        Frame b;
+        b.rotation = Eigen::AngleAxisd(-0.3, Vec3(3, -1, 2).normalized()).toRotationMatrix();
+        b.position = a.position + a.rotation * spec.anchor_a - b.rotation * spec.anchor_b;  // anchors meet
+        if (type == JointType::Distance) b.position += Vec3(0, 0, 80);                      // a rod of 80 mm
+        if (type == JointType::Universal)
+            spec.axis_b = b.rotation.transpose() * (a.rotation * Vec3(0.8, 0, -0.3).cross(spec.axis_a)).normalized();
+        JointGeometry g;
+        ops.freeze(spec, a, b, g);
+        MotionAxis axes[kMaxJointCoordinates];
+        const int count = ops.motion_axes(g, a, b, axes);
+        ASSERT_EQ(count, ops.coordinate_count) << ops.name;
+        double before[kMaxJointCoordinates] = {};
+        ASSERT_EQ(ops.coordinates(g, a, b, before), count) << ops.name;
+        const double h = 1e-6;
+        for (int k = 0; k < count; ++k) {
+            Frame moved = b;
+            const Vec3 pivot =
+                axes[k].about_anchor_b ? Vec3(b.position + b.rotation * g.anchor_b) : Vec3(a.position + a.rotation * g.anchor_a);
+            if (axes[k].rotation) {
+                const Mat3 turn = Eigen::AngleAxisd(h, axes[k].axis).toRotationMatrix();
+                moved.rotation = turn * b.rotation;
+                moved.position = pivot + turn * (b.position - pivot) + axes[k].pitch * h * axes[k].axis;
+            } else {
+                moved.position += h * axes[k].axis;
+            }
+            RowBlock rows;
+            ops.structure(g, a, moved, kLength, rows);
+            for (int r = 0; r < rows.count; ++r) EXPECT_NEAR(rows.residual(r), 0.0, 1e-9) << ops.name << " axis " << k << " row " << r;
+            double after[kMaxJointCoordinates] = {};
+            ops.coordinates(g, a, moved, after);
+            if (!ops.drivable) continue;
+            const int c = ops.value_coordinate;
+            EXPECT_NEAR((after[c] - before[c]) / h, c == k ? 1.0 : 0.0, 1e-6) << ops.name << " axis " << k;
         }
     }
 }

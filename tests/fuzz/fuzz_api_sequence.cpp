@@ -129,6 +129,22 @@ private:
         return status;
     }
 
+    void add_coupling(kj_mechanism_id m, int32_t joints) {
+        if (built_parts_++ >= kMaxBuiltParts) return;
+        kj_coupling_def def;
+        kj_coupling_def_init(&def, sizeof def);
+        const std::string name = in_.name();
+        def.name = name.c_str();
+        def.type = in_.byte() < 250 ? in_.small(3) : in_.shifted_index(4, 3);
+        def.joint_a = in_.shifted_index(joints + 1, -1);
+        def.joint_b = in_.shifted_index(joints + 1, -1);
+        def.ratio = in_.byte() < 128 ? 2.0 : in_.number();
+        def.offset = in_.byte() < 160 ? 0.0 : in_.number();
+        if (in_.byte() == 255) def.internal_cookie ^= 1u;
+        int32_t coupling = -7;
+        checked(m, "kj_mechanism_add_coupling", Changes::Definition, [&] { return kj_mechanism_add_coupling(m, &def, &coupling); });
+    }
+
     void step() {
         const uint8_t op = in_.byte();
         switch (op % 32) {
@@ -211,7 +227,7 @@ private:
                 kj_joint_def_init(&def, sizeof def);
                 const std::string name = in_.name();
                 def.name = name.c_str();
-                def.type = in_.byte() < 250 ? in_.small(4) : in_.shifted_index(4, 4);
+                def.type = in_.byte() < 250 ? in_.small(KJ_JOINT_DISTANCE + 1) : in_.shifted_index(4, KJ_JOINT_DISTANCE + 1);
                 def.body_a = in_.shifted_index(bodies + 1, -1);
                 def.body_b = in_.shifted_index(bodies + 1, -1);
                 def.anchor_a = vec3();
@@ -222,6 +238,8 @@ private:
                 def.lower_limit = in_.number();
                 def.upper_limit = in_.number();
                 def.value_at_assembly = in_.byte() < 160 ? 0.0 : in_.number();
+                def.lead = in_.byte() < 128 ? 5.0 : in_.number();
+                def.distance = in_.byte() < 200 ? 0.0 : in_.number();
                 if (in_.byte() == 255) def.internal_cookie ^= 1u;
                 int32_t joint = -7;
                 checked(m, "kj_mechanism_add_joint", Changes::Definition, [&] { return kj_mechanism_add_joint(m, &def, &joint); });
@@ -392,7 +410,54 @@ private:
                 return;
             }
             default: {
-                if (in_.byte() == 0) kj_shutdown();
+                const uint8_t choice = in_.byte();
+                if (choice == 0) kj_shutdown();
+                if (choice >= 128) add_coupling(m, joints);
+                if (choice >= 64 && choice < 128) coordinate_call(m, joints);
+                return;
+            }
+        }
+    }
+
+    // One coordinate of a joint (cylindrical and planar joints have several): drives, limits, reads.
+    void coordinate_call(kj_mechanism_id m, int32_t joints) {
+        const int32_t j = in_.index(joints), coordinate = in_.shifted_index(5, -1);
+        switch (in_.small(5)) {
+            case 0: {
+                const double value = in_.number();
+                checked(m, "kj_joint_set_coordinate_drive", Changes::Definition,
+                        [&] { return kj_joint_set_coordinate_drive(m, j, coordinate, value); });
+                return;
+            }
+            case 1:
+                checked(m, "kj_joint_clear_coordinate_drive", Changes::Definition,
+                        [&] { return kj_joint_clear_coordinate_drive(m, j, coordinate); });
+                return;
+            case 2: {
+                const int32_t use = in_.small(3) - 1;
+                const double lower = in_.number(), upper = in_.number();
+                checked(m, "kj_joint_set_coordinate_limits", Changes::Definition,
+                        [&] { return kj_joint_set_coordinate_limits(m, j, coordinate, use, lower, upper); });
+                return;
+            }
+            case 3: {
+                kj_coordinate_state state;
+                state.struct_size = in_.byte() < 128 ? sizeof state : 0;
+                int32_t count = 0;
+                checked(m, "kj_joint_get_coordinate_state", Changes::Nothing,
+                        [&] { return kj_joint_get_coordinate_state(m, j, coordinate, in_.byte() == 0 ? nullptr : &state); });
+                checked(m, "kj_joint_scalar_coordinate_count", Changes::Nothing,
+                        [&] { return kj_joint_scalar_coordinate_count(m, j, &count); });
+                return;
+            }
+            default: {
+                std::array<int32_t, 4> list{};
+                int32_t count = 0;
+                const int32_t capacity = in_.index(5);
+                checked(m, "kj_mechanism_get_active_coordinates", Changes::Nothing, [&] {
+                    return kj_mechanism_get_active_coordinates(m, in_.byte() == 0 ? nullptr : list.data(), std::min<int32_t>(capacity, 4),
+                                                               &count);
+                });
                 return;
             }
         }

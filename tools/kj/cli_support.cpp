@@ -50,6 +50,79 @@ int32_t joint_named(kj_mechanism_id m, const std::string& name) {
     throw Failure(kUsage, "no joint is named '" + name + "'" + did_you_mean(name, names) + " (the joints: " + listed(names) + ")");
 }
 
+namespace {
+
+// A joint's scalar coordinates as NAME.COORDINATE, for the sentences that list them.
+std::string coordinate_choices(kj_mechanism_id m, int32_t joint, const std::string& joint_name) {
+    int32_t count = 0;
+    check(kj_joint_scalar_coordinate_count(m, joint, &count), "coordinates");
+    kj_joint_def def;
+    kj_joint_def_init(&def, sizeof def);
+    check(kj_mechanism_get_joint_def(m, joint, &def), "joint");
+    std::string out;
+    for (int32_t c = 0; c < count; ++c) {
+        const char* coordinate = "";
+        check(kj_joint_coordinate_name(def.type, c, &coordinate), "coordinate name");
+        out += (c == 0 ? "" : c + 1 == count ? " or " : ", ") + joint_name + "." + coordinate;
+    }
+    return out;
+}
+
+}  // namespace
+
+DriveTarget drive_target_named(kj_mechanism_id m, const std::string& name) {
+    DriveTarget target{name};
+    int32_t found = -1;
+    const size_t dot = name.rfind('.');
+    if (kj_mechanism_find_joint(m, name.c_str(), &found) == KJ_OK || dot == std::string::npos) {
+        target.joint = joint_named(m, name);
+        int32_t count = 0;
+        check(kj_joint_scalar_coordinate_count(m, target.joint, &count), "coordinates");
+        if (count > 1)
+            throw Failure(kUsage, "joint '" + name + "' has several coordinates; name one: " + coordinate_choices(m, target.joint, name));
+        return target;
+    }
+    const std::string joint_name = name.substr(0, dot), coordinate = name.substr(dot + 1);
+    target.joint = joint_named(m, joint_name);
+    int32_t count = 0;
+    check(kj_joint_scalar_coordinate_count(m, target.joint, &count), "coordinates");
+    kj_joint_def def;
+    kj_joint_def_init(&def, sizeof def);
+    check(kj_mechanism_get_joint_def(m, target.joint, &def), "joint");
+    for (int32_t c = 0; c < count && count > 1; ++c) {
+        const char* known = "";
+        check(kj_joint_coordinate_name(def.type, c, &known), "coordinate name");
+        if (coordinate == known) {
+            target.coordinate = c;
+            return target;
+        }
+    }
+    if (count <= 1) throw Failure(kUsage, "joint '" + joint_name + "' has one coordinate: name it alone, '" + joint_name + "'");
+    throw Failure(kUsage,
+                  "joint '" + joint_name + "' has no coordinate '" + coordinate + "': " + coordinate_choices(m, target.joint, joint_name));
+}
+
+void set_drive(kj_mechanism_id m, const DriveTarget& target, double value, const std::string& what) {
+    if (target.coordinate < 0)
+        check(kj_joint_set_drive(m, target.joint, value), what);
+    else
+        check(kj_joint_set_coordinate_drive(m, target.joint, target.coordinate, value), what);
+}
+
+bool drive_clamped(kj_mechanism_id m, const DriveTarget& target, double* clamped_to) {
+    if (target.coordinate < 0) {
+        kj_joint_state state{};
+        check(kj_joint_get_state(m, target.joint, &state), "joint state");
+        *clamped_to = state.drive_target;
+        return state.drive_clamped != 0;
+    }
+    kj_coordinate_state state{};
+    state.struct_size = sizeof state;
+    check(kj_joint_get_coordinate_state(m, target.joint, target.coordinate, &state), "coordinate state");
+    *clamped_to = state.drive_target;
+    return state.drive_clamped != 0;
+}
+
 std::string number_text(double value) {
     char text[32];
     std::snprintf(text, sizeof text, "%g", value);
@@ -116,7 +189,13 @@ std::string message_text(kj_mechanism_id m, int32_t index) {
 }
 
 void clear_drives(kj_mechanism_id m, const std::vector<std::string>& names) {
-    for (const std::string& name : names) check(kj_joint_clear_drive(m, joint_named(m, name)), "--undrive " + name);
+    for (const std::string& name : names) {
+        const DriveTarget target = drive_target_named(m, name);
+        if (target.coordinate < 0)
+            check(kj_joint_clear_drive(m, target.joint), "--undrive " + name);
+        else
+            check(kj_joint_clear_coordinate_drive(m, target.joint, target.coordinate), "--undrive " + name);
+    }
 }
 
 kj_solve_report solve(kj_mechanism_id m) {

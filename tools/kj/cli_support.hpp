@@ -15,6 +15,19 @@ std::string name_of(kj_mechanism_id m, int32_t index, bool joint);
 std::vector<std::string> joint_names(kj_mechanism_id m);
 // The joint so named; else Failure(kUsage) with the closest name and the list.
 int32_t joint_named(kj_mechanism_id m, const std::string& name);
+// What a --drive or --undrive names: a joint, or one coordinate of a cylindrical or planar joint as
+// NAME.COORDINATE (telescope.slide, table.x). coordinate -1: the joint's value.
+struct DriveTarget {
+    std::string name;
+    int32_t joint = -1;
+    int32_t coordinate = -1;
+};
+// Failure(kUsage) for an unknown joint or coordinate, and for a joint with several coordinates
+// named alone (the sentence lists them as NAME.COORDINATE).
+DriveTarget drive_target_named(kj_mechanism_id m, const std::string& name);
+void set_drive(kj_mechanism_id m, const DriveTarget& target, double value, const std::string& what);
+// The target's drive request and clamped target; true when it was clamped.
+bool drive_clamped(kj_mechanism_id m, const DriveTarget& target, double* clamped_to);
 // JSON string literal for a name (UTF-8; quotes, backslashes and controls escaped).
 std::string quoted(const std::string& text);
 std::string number_text(double value);  // %g

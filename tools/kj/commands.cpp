@@ -32,19 +32,58 @@ int info(const std::string& path, const std::string& keyframe) {
         check(kj_mechanism_get_joint_def(m, j, &def), "joint");
         kj_joint_state state{};
         check(kj_joint_get_state(m, j, &state), "joint state");
-        const char* unit = def.type == KJ_JOINT_PRISMATIC ? "mm" : "deg";
+        const char* unit = def.type == KJ_JOINT_PRISMATIC || def.type == KJ_JOINT_POINT_ON_LINE ? "mm" : "deg";
         std::string details = std::to_string(state.coordinate_count) + (state.coordinate_count == 1 ? " coordinate" : " coordinates");
         char text[160];
         if (def.use_limits) {
             std::snprintf(text, sizeof text, ", limits %g .. %g %s", def.lower_limit, def.upper_limit, unit);
             details += text;
         }
-        if (state.driven) {
+        int32_t scalar = 0;
+        check(kj_joint_scalar_coordinate_count(m, j, &scalar), "coordinates");
+        if (state.driven && scalar == 1) {
             std::snprintf(text, sizeof text, ", driven at %g %s", state.drive_request, unit);
+            details += text;
+        }
+        for (int32_t c = 0; c < scalar && scalar > 1; ++c) {  // cylindrical, planar: each coordinate's own
+            kj_coordinate_state coordinate{};
+            coordinate.struct_size = sizeof coordinate;
+            check(kj_joint_get_coordinate_state(m, j, c, &coordinate), "coordinate state");
+            const char* coordinate_name = "";
+            check(kj_joint_coordinate_name(def.type, c, &coordinate_name), "coordinate name");
+            const char* coordinate_unit = coordinate.is_angle ? "deg" : "mm";
+            if (coordinate.use_limits) {
+                std::snprintf(text, sizeof text, ", %s limits %g .. %g %s", coordinate_name, coordinate.lower_limit, coordinate.upper_limit,
+                              coordinate_unit);
+                details += text;
+            }
+            if (coordinate.driven) {
+                std::snprintf(text, sizeof text, ", %s driven at %g %s", coordinate_name, coordinate.drive_request, coordinate_unit);
+                details += text;
+            }
+        }
+        if (def.type == KJ_JOINT_SCREW) {
+            std::snprintf(text, sizeof text, ", lead %g mm per turn", def.lead);
             details += text;
         }
         std::printf("  %3d  %-24s %-10s %s -> %s: %s\n", j, name_of(m, j, true).c_str(), joint_type_name(def.type),
                     body(def.body_a).c_str(), body(def.body_b).c_str(), details.c_str());
+    }
+    int32_t couplings = 0;
+    check(kj_mechanism_coupling_count(m, &couplings), "couplings");
+    if (couplings > 0) std::printf("\ncouplings\n");
+    for (int32_t c = 0; c < couplings; ++c) {
+        kj_coupling_def def;
+        kj_coupling_def_init(&def, sizeof def);
+        check(kj_mechanism_get_coupling_def(m, c, &def), "coupling");
+        const char* type = "";
+        check(kj_coupling_type_name(def.type, &type), "coupling type");
+        const std::string a = name_of(m, def.joint_a, true), b = name_of(m, def.joint_b, true);
+        if (def.type == KJ_COUPLING_RACK_AND_PINION)
+            std::printf("  %3d  %-24s %-15s %s = %g mm per turn of %s + %g\n", c, def.name, type, b.c_str(), def.ratio, a.c_str(),
+                        def.offset);
+        else
+            std::printf("  %3d  %-24s %-15s %s = %g x %s + %g\n", c, def.name, type, b.c_str(), def.ratio, a.c_str(), def.offset);
     }
     return kOk;
 }
@@ -104,7 +143,7 @@ int solve(const std::string& path, const std::string& keyframe, const std::vecto
     for (const std::string& d : drives) {
         const size_t eq = d.find('=');
         if (eq == std::string::npos) throw Failure(kUsage, "--drive " + d + ": expected NAME=VALUE");
-        check(kj_joint_set_drive(m, joint_named(m, d.substr(0, eq)), number(d.substr(eq + 1), "--drive " + d)), "--drive " + d);
+        set_drive(m, drive_target_named(m, d.substr(0, eq)), number(d.substr(eq + 1), "--drive " + d), "--drive " + d);
     }
     const kj_solve_report report = first_solve(m, start);
     const int32_t bodies = count_of(m, false), joints = count_of(m, true);

@@ -16,7 +16,7 @@ namespace {
 // One --drive: NAME=FROM:TO:STEP moves the joint each step; NAME=VALUE holds it there.
 struct SweptDrive {
     std::string name;
-    int32_t joint = -1;
+    DriveTarget target;
     double from = 0.0, step = 0.0, direction = 1.0;
     long steps = 1;
     bool ranged = false;
@@ -28,7 +28,7 @@ SweptDrive parse_drive(kj_mechanism_id m, const std::string& text) {
     if (eq == std::string::npos) throw Failure(kUsage, "--drive " + text + ": expected NAME=FROM:TO:STEP or NAME=VALUE");
     SweptDrive d;
     d.name = text.substr(0, eq);
-    d.joint = joint_named(m, d.name);
+    d.target = drive_target_named(m, d.name);
     const size_t c1 = text.find(':', eq), c2 = c1 == std::string::npos ? c1 : text.find(':', c1 + 1);
     if (c1 == std::string::npos) {
         d.from = number(text.substr(eq + 1), "--drive " + text);
@@ -191,14 +191,13 @@ int sweep(const std::string& path, const std::string& keyframe, const std::vecto
     print_header(m, drives, what);
     long unconverged = 0, clamped_steps = 0;
     for (long k = 0; k < steps; ++k) {
-        for (const SweptDrive& d : drives) check(kj_joint_set_drive(m, d.joint, d.at(k)), "--drive " + d.name);
+        for (const SweptDrive& d : drives) set_drive(m, d.target, d.at(k), "--drive " + d.name);
         const kj_solve_report r = k == 0 ? first_solve(m, start) : solve(m);
         unconverged += r.converged ? 0 : 1;
         out.clamps.clear();
         for (const SweptDrive& d : drives) {
-            kj_joint_state state{};
-            check(kj_joint_get_state(m, d.joint, &state), "joint state");
-            if (state.drive_clamped) out.clamps.push_back(d.name + "=" + number_text(state.drive_target));
+            double clamped_to = 0.0;
+            if (drive_clamped(m, d.target, &clamped_to)) out.clamps.push_back(d.name + "=" + number_text(clamped_to));
         }
         clamped_steps += out.clamps.empty() ? 0 : 1;
         int32_t n = 0;

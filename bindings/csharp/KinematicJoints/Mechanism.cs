@@ -206,6 +206,42 @@ namespace KinematicJoints
             return AddJoint(name, def);
         }
 
+        // value_b = ratio * value_a + offset, in the joints' units (deg or mm); CouplingType.Gear's ratio is
+        // turns of b per turn of a, CouplingType.RackAndPinion's mm of rack per turn of pinion a.
+        // coordinateA / coordinateB: a cylindrical or planar joint's coordinate (-1: the joint's value).
+        public int AddCoupling(string name, int type, JointId a, JointId b, double ratio = 1, double offset = 0, int coordinateA = -1,
+                               int coordinateB = -1)
+        {
+            CouplingDef def = new CouplingDef();
+            KjException.Check(Native.kj_coupling_def_init(ref def, (uint)Marshal.SizeOf(typeof(CouplingDef))));
+            def.Type = type;
+            def.JointA = a.Index;
+            def.JointB = b.Index;
+            def.Ratio = ratio;
+            def.Offset = offset;
+            def.CoordinateA = coordinateA;
+            def.CoordinateB = coordinateB;
+            IntPtr utf8 = AllocUtf8(name);
+            try
+            {
+                def.Name = utf8;
+                int coupling;
+                KjException.Check(Native.kj_mechanism_add_coupling(Id, ref def, out coupling));
+                return coupling;
+            }
+            finally { Marshal.FreeHGlobal(utf8); }
+        }
+
+        public int CouplingCount
+        {
+            get
+            {
+                int count;
+                KjException.Check(Native.kj_mechanism_coupling_count(Id, out count));
+                return count;
+            }
+        }
+
         public BodyId FindBody(string name)
         {
             int body;
@@ -234,6 +270,39 @@ namespace KinematicJoints
         public void SetLimits(JointId joint, bool useLimits, double lower, double upper)
         {
             KjException.Check(Native.kj_joint_set_limits(Id, joint.Index, useLimits ? 1 : 0, lower, upper));
+        }
+
+        // ---- per coordinate: a cylindrical joint's 0 angle, 1 slide; a planar joint's 0 x, 1 y, 2 angle
+        // (the joint calls above refuse those joints; on others coordinate 0 is the joint's value)
+        public int ScalarCoordinateCount(JointId joint)
+        {
+            int count;
+            KjException.Check(Native.kj_joint_scalar_coordinate_count(Id, joint.Index, out count));
+            return count;
+        }
+
+        public void SetCoordinateDrive(JointId joint, int coordinate, double value)
+        {
+            KjException.Check(Native.kj_joint_set_coordinate_drive(Id, joint.Index, coordinate, value));
+        }
+
+        public void ClearCoordinateDrive(JointId joint, int coordinate)
+        {
+            KjException.Check(Native.kj_joint_clear_coordinate_drive(Id, joint.Index, coordinate));
+        }
+
+        public void SetCoordinateLimits(JointId joint, int coordinate, bool useLimits, double lower, double upper)
+        {
+            KjException.Check(Native.kj_joint_set_coordinate_limits(Id, joint.Index, coordinate, useLimits ? 1 : 0, lower, upper));
+        }
+
+        private static readonly uint CoordinateStateSize = (uint)Marshal.SizeOf(typeof(CoordinateState));
+
+        public CoordinateState GetCoordinateState(JointId joint, int coordinate)
+        {
+            var state = new CoordinateState { StructSize = CoordinateStateSize };
+            KjException.Check(Native.kj_joint_get_coordinate_state(Id, joint.Index, coordinate, ref state));
+            return state;
         }
 
         public SolverSettings Settings
@@ -350,6 +419,16 @@ namespace KinematicJoints
             int[] joints = new int[count];
             KjException.Check(Native.kj_mechanism_get_active_joints(Id, joints, count, out count));
             return joints;
+        }
+
+        // Each ActiveJoints entry's coordinate (a joint driven on two coordinates is listed twice).
+        public int[] ActiveCoordinates()
+        {
+            int count;
+            KjException.Check(Native.kj_mechanism_active_joint_count(Id, out count));
+            int[] coordinates = new int[count];
+            KjException.Check(Native.kj_mechanism_get_active_coordinates(Id, coordinates, count, out count));
+            return coordinates;
         }
 
         public bool SolveInverse(BodyId link, Vec3 localPoint, Vec3 worldTarget, double[] values)

@@ -26,6 +26,23 @@ namespace KinematicJoints
         public static Quat Identity { get { return new Quat(0, 0, 0, 1); } }
     }
 
+    // One scalar coordinate of a joint (kj_coordinate_state, since ABI 3): deg or mm.
+    [StructLayout(LayoutKind.Explicit, Size = 64)]
+    public struct CoordinateState
+    {
+        [FieldOffset(0)] public uint StructSize;
+        [FieldOffset(4)] public int IsAngle;
+        [FieldOffset(8)] public int Driven;
+        [FieldOffset(12)] public int DriveClamped;
+        [FieldOffset(16)] public int LimitActive;
+        [FieldOffset(20)] public int UseLimits;
+        [FieldOffset(24)] public double Value;
+        [FieldOffset(32)] public double DriveRequest;
+        [FieldOffset(40)] public double DriveTarget;
+        [FieldOffset(48)] public double LowerLimit;
+        [FieldOffset(56)] public double UpperLimit;
+    }
+
     [StructLayout(LayoutKind.Explicit, Size = 56)]
     public struct Pose
     {
@@ -45,7 +62,7 @@ namespace KinematicJoints
         [FieldOffset(76)] public int Reserved;
     }
 
-    [StructLayout(LayoutKind.Explicit, Size = 152)]
+    [StructLayout(LayoutKind.Explicit, Size = 168)]
     public struct JointDef
     {
         [FieldOffset(0)] public uint StructSize;
@@ -62,6 +79,24 @@ namespace KinematicJoints
         [FieldOffset(128)] public double LowerLimit;
         [FieldOffset(136)] public double UpperLimit;
         [FieldOffset(144)] public double ValueAtAssembly;
+        [FieldOffset(152)] public double Lead;      // screw: mm of slide per turn, signed
+        [FieldOffset(160)] public double Distance;  // distance joint: rod length in mm, 0 = as assembled
+    }
+
+    [StructLayout(LayoutKind.Explicit, Size = 56)]
+    public struct CouplingDef
+    {
+        [FieldOffset(0)] public uint StructSize;
+        [FieldOffset(4)] public uint InternalCookie;
+        [FieldOffset(8)] public IntPtr Name;
+        [FieldOffset(16)] public int Type;
+        [FieldOffset(20)] public int JointA;
+        [FieldOffset(24)] public int JointB;
+        [FieldOffset(28)] public int Reserved;
+        [FieldOffset(32)] public double Ratio;
+        [FieldOffset(40)] public double Offset;
+        [FieldOffset(48)] public int CoordinateA;  // -1 (default): joint A's value; else its coordinate
+        [FieldOffset(52)] public int CoordinateB;
     }
 
     [StructLayout(LayoutKind.Explicit, Size = 64)]
@@ -176,7 +211,13 @@ namespace KinematicJoints
 
     public static class JointType
     {
-        public const int Revolute = 0, Prismatic = 1, Spherical = 2, Universal = 3;
+        public const int Revolute = 0, Prismatic = 1, Spherical = 2, Universal = 3, Cylindrical = 4, Planar = 5, Screw = 6,
+            PointOnLine = 7, PointInPlane = 8, Distance = 9;
+    }
+
+    public static class CouplingType
+    {
+        public const int Linear = 0, Gear = 1, RackAndPinion = 2;
     }
 
     public static class Status
@@ -189,7 +230,7 @@ namespace KinematicJoints
     public static class Native
     {
         public const string Library = "kinematic_joints";
-        public const int AbiVersion = 2;
+        public const int AbiVersion = 3;
         public const int VersionNumber = 100;
         public const int World = -1;
         public const int MessageTextCapacity = 256;
@@ -208,10 +249,19 @@ namespace KinematicJoints
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_joint_def_init(ref JointDef def, uint size);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_add_joint(ulong m, ref JointDef def, out int joint);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_find_joint(ulong m, byte[] utf8Name, out int joint);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_coupling_def_init(ref CouplingDef def, uint size);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_add_coupling(ulong m, ref CouplingDef def, out int coupling);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_coupling_count(ulong m, out int count);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_joint_set_drive(ulong m, int joint, double value);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_joint_clear_drive(ulong m, int joint);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_set_drive_values(ulong m, int[] joints, double[] values, int count);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_joint_set_limits(ulong m, int joint, int useLimits, double lower, double upper);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_joint_scalar_coordinate_count(ulong m, int joint, out int count);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_joint_set_coordinate_drive(ulong m, int joint, int coordinate, double value);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_joint_clear_coordinate_drive(ulong m, int joint, int coordinate);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_joint_set_coordinate_limits(ulong m, int joint, int coordinate, int useLimits, double lower, double upper);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_joint_get_coordinate_state(ulong m, int joint, int coordinate, ref CoordinateState state);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_get_active_coordinates(ulong m, [Out] int[] coordinates, int capacity, out int count);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_solver_settings_init(ref SolverSettings settings, uint size);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_set_solver_settings(ulong m, ref SolverSettings settings);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_get_solver_settings(ulong m, out SolverSettings settings);

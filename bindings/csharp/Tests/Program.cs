@@ -30,6 +30,8 @@ static class Program
         Run("disposal and finalizers release mechanisms", DisposalIsSafe);
         Run("Unity frames convert consistently", UnityFramesAreConsistent);
         Run("a fourbar built from Unity component data follows Freudenstein", UnityBuiltFourbar);
+        Run("a rack and pinion and a screw built from Unity component data move by their ratio and lead", UnityBuiltRackAndScrew);
+        Run("a telescope's slide and a table's x driven per coordinate from Unity component data", UnityBuiltCoordinates);
         Run("a batch is bit-identical to solving each alone", BatchMatchesSolvingAlone);
         Run("a pinned slider misses its drive in millimetres, a pinned crank in degrees", ResidualsByUnit);
         Run("JSON round trip solves bit-identically; bad files raise with the position", JsonRoundTrip);
@@ -48,9 +50,9 @@ static class Program
     static readonly Dictionary<string, Type> Structs = new Dictionary<string, Type>
     {
         { "kj_vec3", typeof(Vec3) }, { "kj_quat", typeof(Quat) }, { "kj_pose", typeof(Pose) }, { "kj_body_def", typeof(BodyDef) },
-        { "kj_joint_def", typeof(JointDef) }, { "kj_solver_settings", typeof(SolverSettings) }, { "kj_solve_report", typeof(SolveReport) },
+        { "kj_joint_def", typeof(JointDef) }, { "kj_coupling_def", typeof(CouplingDef) }, { "kj_solver_settings", typeof(SolverSettings) }, { "kj_solve_report", typeof(SolveReport) },
         { "kj_assembly_report", typeof(AssemblyReport) },
-        { "kj_joint_state", typeof(JointState) }, { "kj_validation_report", typeof(ValidationReport) }, { "kj_message", typeof(NativeMessage) },
+        { "kj_joint_state", typeof(JointState) }, { "kj_coordinate_state", typeof(CoordinateState) }, { "kj_validation_report", typeof(ValidationReport) }, { "kj_message", typeof(NativeMessage) },
     };
 
     static string PascalCase(string field)
@@ -432,6 +434,100 @@ static class Program
             Check(false, "unknown body in component data raises");
         }
         catch (ArgumentException e) { Check(e.Message.Contains("missing"), e.Message); }
+    }
+
+    // In Unity's units: a pinion turning about Unity y drives a rack along x by 0.1 m per turn, and a nut
+    // on a screw of 0.004 m per turn climbs Unity y as its own joint turns.
+    static void UnityBuiltRackAndScrew()
+    {
+        UnityVector up = new UnityVector(0, 1, 0), along = new UnityVector(1, 0, 0);
+        var bodies = new List<BodyData>
+        {
+            new BodyData { Name = "frame", IsFixed = true }, new BodyData { Name = "pinion" },
+            new BodyData { Name = "rack", Position = new UnityVector(0, 0, 0.02) }, new BodyData { Name = "nut", Position = new UnityVector(0.5, 0, 0) },
+        };
+        var joints = new List<JointData>
+        {
+            new JointData { Name = "spin", BodyA = "frame", BodyB = "pinion", AxisA = up, Driven = true, DriveValue = 0 },
+            new JointData { Name = "track", BodyA = "frame", BodyB = "rack", AnchorA = new UnityVector(0, 0, 0.02), AxisA = along, Type = JointType.Prismatic },
+            new JointData { Name = "thread", BodyA = "frame", BodyB = "nut", AnchorA = new UnityVector(0.5, 0, 0), AxisA = up, Type = JointType.Screw,
+                            Lead = 0.004, Driven = true, DriveValue = 0 },
+        };
+        var couplings = new List<CouplingData>
+        {
+            new CouplingData { Name = "mesh", Type = CouplingType.RackAndPinion, JointA = "spin", JointB = "track", Ratio = 0.1 },
+        };
+        using (BuiltMechanism built = MechanismBuilder.Build(bodies, joints, couplings))
+        {
+            Check(built.Mechanism.CouplingCount == 1, "one coupling built");
+            var list = new List<BuiltMechanism> { built };
+            var reports = new SolveReport[1];
+            UnityVector[] positions = new UnityVector[4];
+            UnityRotation[] rotations = new UnityRotation[4];
+            foreach (double turn in new[] { 90.0, 450.0, -200.0 })
+            {
+                built.SetDrive("spin", turn);
+                built.SetDrive("thread", turn);
+                SceneSolver.SolveAll(list, reports);
+                Check(reports[0].IsConverged, "rack and screw converged at " + turn);
+                built.ReadPoses(positions, rotations);
+                Check(Math.Abs(built.JointValue("track") - 0.1 * turn / 360) < 1e-12, "the rack moves 0.1 m per turn in Unity's sense");
+                Check(Math.Abs(positions[2].x - 0.1 * turn / 360) < 1e-12, "the rack's position follows");
+                Check(Math.Abs(positions[3].y - 0.004 * turn / 360) < 1e-12, "the nut climbs 4 mm per turn in Unity's sense of turn");
+            }
+        }
+        try
+        {
+            MechanismBuilder.Build(bodies, joints, new List<CouplingData> { new CouplingData { Name = "loose", JointA = "spin", JointB = "nowhere" } });
+            Check(false, "unknown joint in coupling data raises");
+        }
+        catch (ArgumentException e) { Check(e.Message.Contains("nowhere"), e.Message); }
+    }
+
+    // A telescope (cylindrical, its slide driven, Coordinate 1) and a table (planar, its x driven and
+    // limited to 0 .. 0.3 m): each moves its body by the value in Unity's metres; the joint calls refuse
+    // them and name their coordinates.
+    static void UnityBuiltCoordinates()
+    {
+        UnityVector up = new UnityVector(0, 1, 0);
+        var bodies = new List<BodyData> { new BodyData { Name = "tube" }, new BodyData { Name = "table", Position = new UnityVector(1, 0, 0) } };
+        var joints = new List<JointData>
+        {
+            new JointData { Name = "telescope", BodyB = "tube", AxisA = up, Type = JointType.Cylindrical, Coordinate = 1, Driven = true, DriveValue = 0 },
+            new JointData { Name = "slideway", BodyB = "table", AnchorA = new UnityVector(1, 0, 0), AxisA = up, Type = JointType.Planar, Coordinate = 0,
+                            UseLimits = true, LowerLimit = 0, UpperLimit = 0.3, Driven = true, DriveValue = 0 },
+        };
+        using (BuiltMechanism built = MechanismBuilder.Build(bodies, joints))
+        {
+            JointId telescope = built.Joints["telescope"], slideway = built.Joints["slideway"];
+            Check(built.Mechanism.ScalarCoordinateCount(telescope) == 2 && built.Mechanism.ScalarCoordinateCount(slideway) == 3, "two and three coordinates");
+            UnityVector[] positions = new UnityVector[2];
+            UnityRotation[] rotations = new UnityRotation[2];
+            built.SetDrive("telescope", 0.25);
+            built.SetDrive("slideway", 0.2);
+            Check(built.Mechanism.Solve().IsConverged, "telescope and table converged");
+            built.ReadPoses(positions, rotations);
+            Check(Math.Abs(positions[0].y - 0.25) < 1e-12, "the tube rises by its slide: " + positions[0].y);
+            Check(Math.Abs(built.JointValue("telescope") - 0.25) < 1e-12, "the telescope reads its slide back");
+            double moved = Math.Sqrt(Math.Pow(positions[1].x - 1, 2) + Math.Pow(positions[1].z, 2));
+            Check(Math.Abs(moved - 0.2) < 1e-12 && Math.Abs(positions[1].y) < 1e-12, "the table moves 0.2 m in its plane: " + moved);
+            built.SetDrive("slideway", 0.5);
+            built.Mechanism.Solve();
+            CoordinateState x = built.Mechanism.GetCoordinateState(slideway, 0);
+            Check(x.DriveClamped == 1 && Math.Abs(x.Value - 300) < 1e-9 && x.UseLimits == 1 && x.IsAngle == 0, "x clamped at its 300 mm limit: " + x.Value);
+            try
+            {
+                built.Mechanism.SetDrive(telescope, 10);
+                Check(false, "the joint call on a cylindrical joint raises");
+            }
+            catch (KjException e) { Check(e.Status == Status.InvalidState && e.Message.Contains("1 (slide)"), e.Message); }
+            try
+            {
+                built.Mechanism.SetCoordinateDrive(slideway, 3, 1);
+                Check(false, "coordinate 3 of a planar joint raises");
+            }
+            catch (KjException e) { Check(e.Status == Status.OutOfRange && e.Message.Contains("2 (angle)"), e.Message); }
+        }
     }
 
     // A slider-crank (crank 50, rod 150) as a JSON file: the crank driven, the slider on x.

@@ -6,7 +6,9 @@ poses. Lengths in mm, angles in degrees, quaternions (x, y, z, w). Bulk results 
 The native library is found in this package (a wheel carries it), then where `cmake --install` put
 it, then on the system loader's path; KINEMATIC_JOINTS_LIBRARY, when set, names it instead.
 """
-from ._native import JOINT_PRISMATIC, JOINT_REVOLUTE, JOINT_SPHERICAL, JOINT_UNIVERSAL, WORLD, KjError, lib
+from ._native import (COUPLING_GEAR, COUPLING_LINEAR, COUPLING_RACK_AND_PINION, JOINT_CYLINDRICAL, JOINT_DISTANCE, JOINT_PLANAR,
+                      JOINT_POINT_IN_PLANE, JOINT_POINT_ON_LINE, JOINT_PRISMATIC, JOINT_REVOLUTE, JOINT_SCREW, JOINT_SPHERICAL,
+                      JOINT_UNIVERSAL, WORLD, KjError, lib)
 from .definitions import BodyDefinition, JointDefinition
 from .mechanism import JointState, Mechanism, solve_batch
 from .reports import AssemblyReport, BodyPose, SolveReport, ValidationMessage, ValidationReport
@@ -15,4 +17,5 @@ __version__ = lib.kj_version_string().decode()
 
 __all__ = ["Mechanism", "KjError", "SolveReport", "AssemblyReport", "ValidationReport", "ValidationMessage", "BodyPose",
            "JointState", "BodyDefinition", "JointDefinition", "WORLD", "JOINT_REVOLUTE", "JOINT_PRISMATIC", "JOINT_SPHERICAL",
-           "JOINT_UNIVERSAL", "solve_batch", "__version__"]
+           "JOINT_UNIVERSAL", "JOINT_CYLINDRICAL", "JOINT_PLANAR", "JOINT_SCREW", "JOINT_POINT_ON_LINE", "JOINT_POINT_IN_PLANE",
+           "JOINT_DISTANCE", "COUPLING_LINEAR", "COUPLING_GEAR", "COUPLING_RACK_AND_PINION", "solve_batch", "__version__"]

@@ -4,7 +4,7 @@ import ctypes.util
 import os
 from ctypes import POINTER, Structure, c_char, c_char_p, c_double, c_int32, c_size_t, c_uint32, c_uint64, c_void_p
 
-ABI_VERSION = 2
+ABI_VERSION = 3
 VERSION_NUMBER = 100  # 0.1.0
 
 OK = 0
@@ -12,6 +12,8 @@ WORLD = -1
 MESSAGE_TEXT_CAPACITY = 256
 
 JOINT_REVOLUTE, JOINT_PRISMATIC, JOINT_SPHERICAL, JOINT_UNIVERSAL = 0, 1, 2, 3
+JOINT_CYLINDRICAL, JOINT_PLANAR, JOINT_SCREW, JOINT_POINT_ON_LINE, JOINT_POINT_IN_PLANE, JOINT_DISTANCE = 4, 5, 6, 7, 8, 9
+COUPLING_LINEAR, COUPLING_GEAR, COUPLING_RACK_AND_PINION = 0, 1, 2
 SEVERITIES = {0: "info", 1: "warning", 2: "error"}
 
 
@@ -36,7 +38,13 @@ class JointDef(Structure):
     _fields_ = [("struct_size", c_uint32), ("internal_cookie", c_uint32), ("name", c_char_p), ("type", c_int32),
                 ("body_a", c_int32), ("body_b", c_int32), ("use_limits", c_int32), ("anchor_a", Vec3), ("anchor_b", Vec3),
                 ("axis_a", Vec3), ("axis_b", Vec3), ("lower_limit", c_double), ("upper_limit", c_double),
-                ("value_at_assembly", c_double)]
+                ("value_at_assembly", c_double), ("lead", c_double), ("distance", c_double)]
+
+
+class CouplingDef(Structure):
+    _fields_ = [("struct_size", c_uint32), ("internal_cookie", c_uint32), ("name", c_char_p), ("type", c_int32),
+                ("joint_a", c_int32), ("joint_b", c_int32), ("_reserved", c_int32), ("ratio", c_double), ("offset", c_double),
+                ("coordinate_a", c_int32), ("coordinate_b", c_int32)]
 
 
 class SolverSettings(Structure):
@@ -68,6 +76,12 @@ class JointState(Structure):
                 ("drive_target", c_double), ("coordinates", c_double * 3)]
 
 
+class CoordinateState(Structure):
+    _fields_ = [("struct_size", c_uint32), ("is_angle", c_int32), ("driven", c_int32), ("drive_clamped", c_int32),
+                ("limit_active", c_int32), ("use_limits", c_int32), ("value", c_double), ("drive_request", c_double),
+                ("drive_target", c_double), ("lower_limit", c_double), ("upper_limit", c_double)]
+
+
 class ValidationReport(Structure):
     _fields_ = [("struct_size", c_uint32), ("body_count", c_int32), ("moving_body_count", c_int32), ("joint_count", c_int32),
                 ("drive_count", c_int32), ("loop_count", c_int32), ("grubler_dof", c_int32), ("mobility", c_int32),
@@ -80,8 +94,8 @@ class Message(Structure):
                 ("_reserved", c_int32), ("text", c_char * MESSAGE_TEXT_CAPACITY)]
 
 
-STRUCTS = {"kj_vec3": Vec3, "kj_quat": Quat, "kj_pose": Pose, "kj_body_def": BodyDef, "kj_joint_def": JointDef,
-           "kj_solver_settings": SolverSettings, "kj_solve_report": SolveReport, "kj_assembly_report": AssemblyReport, "kj_joint_state": JointState,
+STRUCTS = {"kj_vec3": Vec3, "kj_quat": Quat, "kj_pose": Pose, "kj_body_def": BodyDef, "kj_joint_def": JointDef, "kj_coupling_def": CouplingDef,
+           "kj_solver_settings": SolverSettings, "kj_solve_report": SolveReport, "kj_assembly_report": AssemblyReport, "kj_joint_state": JointState, "kj_coordinate_state": CoordinateState,
            "kj_validation_report": ValidationReport, "kj_message": Message}
 
 _id = c_uint64
@@ -100,10 +114,21 @@ _PROTOTYPES = {
     "kj_joint_def_init": (c_int32, [POINTER(JointDef), c_uint32]),
     "kj_mechanism_add_joint": (c_int32, [_id, POINTER(JointDef), _i32p]),
     "kj_mechanism_find_joint": (c_int32, [_id, c_char_p, _i32p]),
+    "kj_coupling_def_init": (c_int32, [POINTER(CouplingDef), c_uint32]),
+    "kj_mechanism_add_coupling": (c_int32, [_id, POINTER(CouplingDef), _i32p]),
+    "kj_mechanism_coupling_count": (c_int32, [_id, _i32p]),
+    "kj_mechanism_get_coupling_def": (c_int32, [_id, c_int32, POINTER(CouplingDef)]),
+    "kj_coupling_type_name": (c_int32, [c_int32, POINTER(c_char_p)]),
     "kj_joint_set_drive": (c_int32, [_id, c_int32, c_double]),
     "kj_joint_clear_drive": (c_int32, [_id, c_int32]),
     "kj_mechanism_set_drive_values": (c_int32, [_id, _i32p, POINTER(c_double), c_int32]),
     "kj_joint_set_limits": (c_int32, [_id, c_int32, c_int32, c_double, c_double]),
+    "kj_joint_scalar_coordinate_count": (c_int32, [_id, c_int32, _i32p]),
+    "kj_joint_set_coordinate_drive": (c_int32, [_id, c_int32, c_int32, c_double]),
+    "kj_joint_clear_coordinate_drive": (c_int32, [_id, c_int32, c_int32]),
+    "kj_joint_set_coordinate_limits": (c_int32, [_id, c_int32, c_int32, c_int32, c_double, c_double]),
+    "kj_joint_get_coordinate_state": (c_int32, [_id, c_int32, c_int32, POINTER(CoordinateState)]),
+    "kj_mechanism_get_active_coordinates": (c_int32, [_id, _i32p, c_int32, _i32p]),
     "kj_solver_settings_init": (c_int32, [POINTER(SolverSettings), c_uint32]),
     "kj_mechanism_set_solver_settings": (c_int32, [_id, POINTER(SolverSettings)]),
     "kj_mechanism_get_solver_settings": (c_int32, [_id, POINTER(SolverSettings)]),

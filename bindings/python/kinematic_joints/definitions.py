@@ -24,7 +24,8 @@ class JointDefinition:
 
     name: str
     type: str
-    """"revolute", "prismatic", "spherical" or "universal"."""
+    """"revolute", "prismatic", "spherical", "universal", "cylindrical", "planar", "screw", "point_on_line",
+    "point_in_plane" or "distance"."""
     type_code: int
     """The JOINT_* constant."""
     body_a: int
@@ -35,3 +36,7 @@ class JointDefinition:
     axis_b: Vector3
     limits: Optional[Tuple[float, float]]
     value_at_assembly: float
+    lead: float = 0.0
+    """A screw's mm of slide per turn."""
+    distance: float = 0.0
+    """A distance joint's rod length (mm) as given; 0 took it from the assembled pose."""

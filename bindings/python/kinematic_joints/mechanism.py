@@ -169,9 +169,12 @@ class Mechanism:
 
     def add_joint(self, type: int, body_a: int, body_b: int, anchor_a: Vector = (0, 0, 0), anchor_b: Vector = (0, 0, 0),
                   axis_a: Vector = (0, 0, 1), axis_b: Vector = (0, 0, 0), name: Optional[str] = None,
-                  limits: Optional[Tuple[float, float]] = None, value_at_assembly: float = 0.0) -> int:
-        """Adds a joint of `type` (JOINT_REVOLUTE, JOINT_PRISMATIC, JOINT_SPHERICAL, JOINT_UNIVERSAL)
-        between body_a (or WORLD) and body_b. Anchors and axes are in each body's local frame; axis_b
+                  limits: Optional[Tuple[float, float]] = None, value_at_assembly: float = 0.0, lead: float = 0.0,
+                  distance: float = 0.0) -> int:
+        """Adds a joint of `type` (JOINT_REVOLUTE, JOINT_PRISMATIC, JOINT_SPHERICAL, JOINT_UNIVERSAL,
+        JOINT_CYLINDRICAL, JOINT_PLANAR, JOINT_SCREW, JOINT_POINT_ON_LINE, JOINT_POINT_IN_PLANE, JOINT_DISTANCE)
+        between body_a (or WORLD) and body_b. A screw's `lead` is mm of slide per turn (signed); a
+        distance joint's `distance` is its rod's length in mm (0: as the bodies are posed now). Anchors and axes are in each body's local frame; axis_b
         (0, 0, 0) takes axis_a as the bodies are posed now, except for a universal joint, whose
         second axis it is. The pose the joint is added in reads `value_at_assembly` (deg or mm);
         `limits` is (lower, upper) in the same unit. Returns its index."""
@@ -183,8 +186,33 @@ class Mechanism:
         if limits is not None:
             d.use_limits, d.lower_limit, d.upper_limit = 1, float(limits[0]), float(limits[1])
         d.value_at_assembly = float(value_at_assembly)
+        d.lead, d.distance = float(lead), float(distance)
         out = ctypes.c_int32(-1)
         check(lib.kj_mechanism_add_joint(self._id, ctypes.byref(d), ctypes.byref(out)))
+        return out.value
+
+    def add_coupling(self, type: int, joint_a: int, joint_b: int, ratio: float = 1.0, offset: float = 0.0,
+                     name: Optional[str] = None, coordinate_a: int = -1, coordinate_b: int = -1) -> int:
+        """Couples two joints' values exactly: value_b = ratio * value_a + offset, in the joints' units
+        (deg or mm). `type` is COUPLING_LINEAR, COUPLING_GEAR (ratio: turns of b per turn of a) or
+        COUPLING_RACK_AND_PINION (joint_a the pinion, joint_b the rack, ratio: mm per turn).
+        coordinate_a / coordinate_b pick a coordinate of a cylindrical or planar joint (-1: the
+        joint's value). Returns its index."""
+        d = n.CouplingDef()
+        check(lib.kj_coupling_def_init(ctypes.byref(d), ctypes.sizeof(d)))
+        d.name = _encode(name)
+        d.type, d.joint_a, d.joint_b = int(type), int(joint_a), int(joint_b)
+        d.ratio, d.offset = float(ratio), float(offset)
+        d.coordinate_a, d.coordinate_b = int(coordinate_a), int(coordinate_b)
+        out = ctypes.c_int32(-1)
+        check(lib.kj_mechanism_add_coupling(self._id, ctypes.byref(d), ctypes.byref(out)))
+        return out.value
+
+    @property
+    def coupling_count(self) -> int:
+        """How many couplings the mechanism has."""
+        out = ctypes.c_int32(0)
+        check(lib.kj_mechanism_coupling_count(self._id, ctypes.byref(out)))
         return out.value
 
     def find_body(self, name: str) -> int:
@@ -231,7 +259,8 @@ class Mechanism:
         check(lib.kj_joint_type_name(d.type, ctypes.byref(type_name)))
         limits = (d.lower_limit, d.upper_limit) if d.use_limits else None
         return JointDefinition(_decode(d.name), _decode(type_name.value), d.type, d.body_a, d.body_b, _tuple3(d.anchor_a),
-                               _tuple3(d.anchor_b), _tuple3(d.axis_a), _tuple3(d.axis_b), limits, d.value_at_assembly)
+                               _tuple3(d.anchor_b), _tuple3(d.axis_a), _tuple3(d.axis_b), limits, d.value_at_assembly,
+                               d.lead, d.distance)
 
     def set_body_fixed(self, body: int, fixed: bool = True):
         """Makes a body a fixed base (or a moving body again)."""
@@ -258,6 +287,35 @@ class Mechanism:
         """Limits a revolute (deg) or prismatic (mm) joint to (lower, upper); None removes the limits."""
         lower, upper = limits if limits is not None else (0.0, 0.0)
         check(lib.kj_joint_set_limits(self._id, joint, 1 if limits is not None else 0, float(lower), float(upper)))
+
+    # ---- per coordinate: a cylindrical joint's 0 angle, 1 slide; a planar joint's 0 x, 1 y, 2 angle
+    # (set_drive, set_limits and value refuse those joints; on the others coordinate 0 is the value)
+    def scalar_coordinate_count(self, joint: int) -> int:
+        """How many coordinates of the joint take drives and limits (0 for spherical, universal, ...)."""
+        count = ctypes.c_int32()
+        check(lib.kj_joint_scalar_coordinate_count(self._id, joint, ctypes.byref(count)))
+        return count.value
+
+    def set_coordinate_drive(self, joint: int, coordinate: int, value: float):
+        """Drives one coordinate of a joint (deg or mm) at the next solve."""
+        check(lib.kj_joint_set_coordinate_drive(self._id, joint, coordinate, float(value)))
+
+    def clear_coordinate_drive(self, joint: int, coordinate: int):
+        """Makes a driven coordinate passive again."""
+        check(lib.kj_joint_clear_coordinate_drive(self._id, joint, coordinate))
+
+    def set_coordinate_limits(self, joint: int, coordinate: int, limits: Optional[Tuple[float, float]]):
+        """Limits one coordinate of a joint to (lower, upper), deg or mm; None removes the limits."""
+        lower, upper = limits if limits is not None else (0.0, 0.0)
+        check(lib.kj_joint_set_coordinate_limits(self._id, joint, coordinate, 1 if limits is not None else 0, float(lower),
+                                                 float(upper)))
+
+    def coordinate_state(self, joint: int, coordinate: int) -> n.CoordinateState:
+        """One coordinate's value, drive and limits (a kj_coordinate_state struct)."""
+        s = n.CoordinateState()
+        s.struct_size = ctypes.sizeof(s)
+        check(lib.kj_joint_get_coordinate_state(self._id, joint, coordinate, ctypes.byref(s)))
+        return s
 
     @property
     def settings(self) -> n.SolverSettings:
@@ -386,11 +444,20 @@ class Mechanism:
 
     # ---- inverse mode
     def active_joints(self) -> List[int]:
-        """The driven joints, in index order: the unknowns of the inverse queries."""
+        """The driven joints, one entry per driven coordinate (values first, in index order): the unknowns of the
+        inverse queries."""
         count = ctypes.c_int32()
         check(lib.kj_mechanism_active_joint_count(self._id, ctypes.byref(count)))
         buffer = (ctypes.c_int32 * max(1, count.value))()
         check(lib.kj_mechanism_get_active_joints(self._id, buffer, count.value, ctypes.byref(count)))
+        return list(buffer[: count.value])
+
+    def active_coordinates(self) -> List[int]:
+        """The coordinate of each active_joints entry (a joint driven on two coordinates is listed twice)."""
+        count = ctypes.c_int32()
+        check(lib.kj_mechanism_active_joint_count(self._id, ctypes.byref(count)))
+        buffer = (ctypes.c_int32 * max(1, count.value))()
+        check(lib.kj_mechanism_get_active_coordinates(self._id, buffer, count.value, ctypes.byref(count)))
         return list(buffer[: count.value])
 
     def solve_inverse(self, link: int, local_point: Vector, world_target: Vector) -> Tuple[numpy.ndarray, bool]:

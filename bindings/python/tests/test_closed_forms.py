@@ -131,3 +131,52 @@ def test_a_pinned_body_misses_its_whole_drive_in_the_drives_unit(joint_type):
         assert by_unit == pytest.approx(missed, abs=1e-9) and other == 0.0
         assert report.structural_position_mm < 1e-9 and report.structural_angle_deg < 1e-9
         assert m.last_report().drive_residual_mm == report.drive_residual_mm
+
+
+def test_a_gear_train_and_a_screw_move_by_their_ratios_and_lead():
+    m = kj.Mechanism()
+    w1, w2, nut = m.add_body("w1"), m.add_body("w2", position=(30, 0, 0)), m.add_body("nut", position=(0, 80, 0))
+    motor = m.add_joint(kj.JOINT_REVOLUTE, kj.WORLD, w1)
+    idler = m.add_joint(kj.JOINT_REVOLUTE, kj.WORLD, w2, anchor_a=(30, 0, 0))
+    thread = m.add_joint(kj.JOINT_SCREW, kj.WORLD, nut, anchor_a=(0, 80, 0), lead=-4.0)
+    m.add_coupling(kj.COUPLING_GEAR, motor, idler, ratio=-0.5)
+    m.add_coupling(kj.COUPLING_LINEAR, motor, thread, ratio=2.0, offset=10.0)
+    assert m.coupling_count == 2
+    assert m.joint_definition(thread).lead == -4.0
+    for angle in (0.0, 100.0, 725.0):
+        m.set_drive(motor, angle)
+        assert m.solve().converged
+        assert abs(m.joint_value(idler) + 0.5 * angle) < 1e-9
+        turn = 2.0 * angle + 10.0
+        assert abs(m.joint_value(thread) - turn) < 1e-9
+        assert abs(m.body_poses()[nut][2] - (-4.0 * turn / 360.0)) < 1e-9  # a left-handed thread descends
+    with pytest.raises(kj.KjError) as error:
+        m.add_coupling(kj.COUPLING_GEAR, motor, motor)
+    assert "two different joints" in str(error.value)
+
+
+def test_a_cylindrical_joints_turn_and_slide_are_driven_each_on_its_own():
+    # A sleeve on a shaft along z: its point (30, 0, 0) at (30 cos a, 30 sin a, slide).
+    m = kj.Mechanism()
+    sleeve = m.add_body("sleeve")
+    shaft = m.add_joint(kj.JOINT_CYLINDRICAL, kj.WORLD, sleeve)
+    assert m.scalar_coordinate_count(shaft) == 2
+    m.set_coordinate_drive(shaft, 0, 40.0)
+    m.set_coordinate_drive(shaft, 1, 15.0)
+    m.set_coordinate_limits(shaft, 1, (-20.0, 20.0))
+    assert m.solve().converged
+    pose = m.body_pose(sleeve)
+    position, rotation = pose.position, pose.rotation
+    assert abs(position[2] - 15.0) < 1e-9
+    assert abs(rotation[2] - math.sin(math.radians(20.0))) < 1e-9 and abs(rotation[3] - math.cos(math.radians(20.0))) < 1e-9
+    turn = m.coordinate_state(shaft, 0)
+    assert turn.is_angle == 1 and turn.driven == 1 and abs(turn.value - 40.0) < 1e-9
+    slide = m.coordinate_state(shaft, 1)
+    assert slide.is_angle == 0 and slide.use_limits == 1 and (slide.lower_limit, slide.upper_limit) == (-20.0, 20.0)
+    assert m.active_joints() == [shaft, shaft] and m.active_coordinates() == [0, 1]
+    with pytest.raises(kj.KjError) as error:
+        m.set_drive(shaft, 1.0)
+    assert "0 (angle) and 1 (slide)" in str(error.value)
+    with pytest.raises(kj.KjError) as error:
+        m.set_coordinate_drive(shaft, 2, 1.0)
+    assert "coordinate = 2" in str(error.value)

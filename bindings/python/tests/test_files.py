@@ -27,10 +27,14 @@ def test_json_round_trip_solves_bit_identically():
         assert [list(map(float, row)) for row in a] == [list(map(float, row)) for row in b]  # bit for bit
 
 
-def test_mjcf_import_reports_what_it_cannot_represent():
+def test_mjcf_import_carries_the_drivers_coupling():
     hand = Mechanism.from_file(os.path.join(MODELS, "mujoco_menagerie", "ufactory_xarm7_hand", "hand.xml"))
-    assert "coupling" in hand.import_notes
-    assert hand.validate().mobility == 2
+    assert hand.coupling_count == 1
+    assert hand.validate().mobility == 1
+    right, left = hand.find_joint("right_driver_joint"), hand.find_joint("left_driver_joint")
+    hand.set_drive(right, 30.0)
+    assert hand.solve().converged
+    assert abs(hand.joint_value(left) - 30.0) < 1e-9
     assert hand.body_name(hand.find_body("left_finger")) == "left_finger"
 
 

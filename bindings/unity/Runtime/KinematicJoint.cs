@@ -4,7 +4,11 @@ using UnityEngine;
 
 namespace KinematicJoints.Unity
 {
-    public enum KinematicJointType { Revolute = 0, Prismatic = 1, Spherical = 2, Universal = 3 }
+    public enum KinematicJointType
+    {
+        Revolute = 0, Prismatic = 1, Spherical = 2, Universal = 3, Cylindrical = 4, Planar = 5, Screw = 6, PointOnLine = 7,
+        PointInPlane = 8, Distance = 9
+    }
 
     public class KinematicJoint : MonoBehaviour
     {
@@ -19,6 +23,10 @@ namespace KinematicJoints.Unity
         [Tooltip("Driven By: an active joint whose value is set from Drive Value")] public bool drivenBy;
         public float driveValue;
         [Tooltip("Read back after every solve")] public float currentValue;
+        [Tooltip("Screw: metres of slide per turn, signed")] public float lead;
+        [Tooltip("Distance: the rod's length in metres; 0 takes it from the placed links")] public float distance;
+        [Tooltip("Cylindrical: 0 angle, 1 slide; planar: 0 x, 1 y, 2 angle; -1: the joint's value. Drive, limits and Current Value act on it")]
+        public int coordinate = -1;
 
         // The plain data the builder reads (see MechanismBuilder, covered by the Mono tests).
         public JointData ToData(string bodyAName, string bodyBName)
@@ -28,6 +36,7 @@ namespace KinematicJoints.Unity
                 Name = name, Type = (int)type, BodyA = bodyAName, BodyB = bodyBName,
                 AnchorA = Frames.From(anchorA), AnchorB = Frames.From(anchorB), AxisA = Frames.From(axisA), AxisB = Frames.From(axisB),
                 UseLimits = useLimits, LowerLimit = lowerLimit, UpperLimit = upperLimit, Driven = drivenBy, DriveValue = driveValue,
+                Lead = lead, Distance = distance, Coordinate = coordinate,
             };
         }
     }

@@ -65,7 +65,9 @@ namespace KinematicJoints.Unity
                 }
                 data.Add(j.ToData(j.bodyA == null ? null : NameOf(j.bodyA), NameOf(j.bodyB)));
             }
-            built = MechanismBuilder.Build(bodies, data);
+            var couplings = new List<CouplingData>();
+            foreach (KinematicCoupling c in GetComponentsInChildren<KinematicCoupling>()) couplings.Add(c.ToData());
+            built = MechanismBuilder.Build(bodies, data, couplings);
             jointKeys = new string[joints.Length];
             for (int i = 0; i < joints.Length; ++i) jointKeys[i] = joints[i].name;
             linkIds.Clear();

@@ -25,6 +25,20 @@ namespace KinematicJoints.Unity
         public double LowerLimit, UpperLimit;        // degrees (revolute) or metres (prismatic), Unity's sense
         public bool Driven;                          // realvirtual's "Driven By": an active joint
         public double DriveValue;                    // degrees or metres
+        public double Lead;                          // screw: metres per turn, Unity's sense of turn
+        public double Distance;                      // distance joint: the rod's length, metres; 0: as placed
+        public int Coordinate = -1;                  // what Driven, DriveValue and the limits act on: cylindrical 0 angle,
+                                                     // 1 slide; planar 0 x, 1 y, 2 angle; -1 the joint's value
+    }
+
+    // value_b = Ratio * value_a + Offset in Unity's units (degrees, metres), Unity's sense of turn.
+    // Gear: turns of B per turn of A; rack and pinion: metres of rack per turn of pinion A.
+    public class CouplingData
+    {
+        public string Name;
+        public int Type = CouplingType.Linear;
+        public string JointA, JointB;
+        public double Ratio = 1, Offset;
     }
 
     public sealed class BuiltMechanism : IDisposable
@@ -41,16 +55,32 @@ namespace KinematicJoints.Unity
             poseBuffer = new Pose[bodyCount];
         }
 
-        internal void AddJointType(string name, int type) { jointTypes[name] = type; }
+        private readonly Dictionary<string, int> jointCoordinates = new Dictionary<string, int>();
 
+        internal void AddJointType(string name, int type, int coordinate)
+        {
+            jointTypes[name] = type;
+            jointCoordinates[name] = coordinate;
+        }
+        internal int JointType(string name) { return jointTypes[name]; }
+
+        // The drive of the joint's coordinate (JointData.Coordinate), in Unity's units.
         public void SetDrive(string joint, double unityValue)
         {
-            Mechanism.SetDrive(Joints[joint], UnityFrames.JointValue(jointTypes[joint], unityValue));
+            int type = jointTypes[joint], c = jointCoordinates[joint];
+            if (UnityFrames.HasSeveralCoordinates(type))
+                Mechanism.SetCoordinateDrive(Joints[joint], c, UnityFrames.CoordinateValue(type, c, unityValue));
+            else
+                Mechanism.SetDrive(Joints[joint], UnityFrames.JointValue(type, unityValue));
         }
 
+        // The value of the joint's coordinate (JointData.Coordinate), in Unity's units.
         public double JointValue(string joint)
         {
-            return UnityFrames.UnityJointValue(jointTypes[joint], Mechanism.GetValue(Joints[joint]));
+            int type = jointTypes[joint], c = jointCoordinates[joint];
+            if (UnityFrames.HasSeveralCoordinates(type))
+                return UnityFrames.UnityCoordinateValue(type, c, Mechanism.GetCoordinateState(Joints[joint], c).Value);
+            return UnityFrames.UnityJointValue(type, Mechanism.GetValue(Joints[joint]));
         }
 
         // All body poses in Unity's frame, in one library call per frame.
@@ -69,9 +99,12 @@ namespace KinematicJoints.Unity
 
     public static class MechanismBuilder
     {
-        public static BuiltMechanism Build(IList<BodyData> bodies, IList<JointData> joints)
+        public static BuiltMechanism Build(IList<BodyData> bodies, IList<JointData> joints) { return Build(bodies, joints, new CouplingData[0]); }
+
+        public static BuiltMechanism Build(IList<BodyData> bodies, IList<JointData> joints, IList<CouplingData> couplings)
         {
-            if (bodies == null || joints == null) throw new ArgumentNullException(bodies == null ? "bodies" : "joints");
+            if (bodies == null || joints == null || couplings == null)
+                throw new ArgumentNullException(bodies == null ? "bodies" : joints == null ? "joints" : "couplings");
             Mechanism mechanism = new Mechanism();
             BuiltMechanism built = new BuiltMechanism(mechanism, bodies.Count);
             try
@@ -90,14 +123,34 @@ namespace KinematicJoints.Unity
                     def.AnchorB = UnityFrames.Position(j.AnchorB);
                     def.AxisA = UnityFrames.Direction(j.AxisA);
                     def.AxisB = UnityFrames.Direction(j.AxisB);
-                    if (j.UseLimits)
+                    bool several = UnityFrames.HasSeveralCoordinates(j.Type);
+                    if (j.Coordinate > 0 && !several)
+                        throw new ArgumentException("joint '" + j.Name + "' has one coordinate, its value; Coordinate " + j.Coordinate + " is for cylindrical and planar joints");
+                    int coordinate = j.Coordinate < 0 ? UnityFrames.ValueCoordinate(j.Type) : j.Coordinate;
+                    if (j.UseLimits && !several)
                     {
                         def.UseLimits = 1;
                         UnityFrames.Limits(j.Type, j.LowerLimit, j.UpperLimit, out def.LowerLimit, out def.UpperLimit);
                     }
-                    built.Joints[j.Name] = mechanism.AddJoint(j.Name, def);
-                    built.AddJointType(j.Name, j.Type);
+                    def.Lead = UnityFrames.Lead(j.Lead);
+                    def.Distance = j.Distance * UnityFrames.MillimetresPerMetre;
+                    JointId added = mechanism.AddJoint(j.Name, def);
+                    built.Joints[j.Name] = added;
+                    built.AddJointType(j.Name, j.Type, coordinate);
+                    if (j.UseLimits && several)
+                    {
+                        double lower, upper;
+                        UnityFrames.CoordinateLimits(j.Type, coordinate, j.LowerLimit, j.UpperLimit, out lower, out upper);
+                        mechanism.SetCoordinateLimits(added, coordinate, true, lower, upper);
+                    }
                     if (j.Driven) built.SetDrive(j.Name, j.DriveValue);
+                }
+                foreach (CouplingData c in couplings)
+                {
+                    JointId a = LookupJoint(built, c.JointA, c.Name), b = LookupJoint(built, c.JointB, c.Name);
+                    double ratio, offset;
+                    UnityFrames.Coupling(built.JointType(c.JointA), built.JointType(c.JointB), c.Ratio, c.Offset, out ratio, out offset);
+                    mechanism.AddCoupling(c.Name, c.Type, a, b, ratio, offset);
                 }
             }
             catch
@@ -106,6 +159,16 @@ namespace KinematicJoints.Unity
                 throw;
             }
             return built;
+        }
+
+        private static JointId LookupJoint(BuiltMechanism built, string name, string coupling)
+        {
+            JointId id;
+            if (name == null || !built.Joints.TryGetValue(name, out id))
+            {
+                throw new ArgumentException("coupling '" + coupling + "' refers to joint '" + name + "', which is not in the mechanism");
+            }
+            return id;
         }
 
         private static BodyId Lookup(Dictionary<string, BodyId> bodies, string name, string joint)

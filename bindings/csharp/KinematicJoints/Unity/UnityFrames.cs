@@ -28,21 +28,62 @@ namespace KinematicJoints.Unity
         public static UnityRotation Rotation(Quat q) { return new UnityRotation(-q.X, -q.Z, -q.Y, q.W); }
         public static Pose Pose(UnityVector position, UnityRotation rotation) { return new Pose(Position(position), Rotation(rotation)); }
 
-        // Joint values: revolute angles change sign (degrees both sides); prismatic metres become millimetres.
+        // Joint values: angles change sign (degrees both sides); slides (prismatic, point-on-line) become millimetres.
+        public static bool Slides(int jointType) { return jointType == JointType.Prismatic || jointType == JointType.PointOnLine; }
+
         public static double JointValue(int jointType, double unityValue)
         {
-            return jointType == JointType.Prismatic ? unityValue * MillimetresPerMetre : -unityValue;
+            return Slides(jointType) ? unityValue * MillimetresPerMetre : -unityValue;
         }
 
         public static double UnityJointValue(int jointType, double libraryValue)
         {
-            return jointType == JointType.Prismatic ? libraryValue / MillimetresPerMetre : -libraryValue;
+            return Slides(jointType) ? libraryValue / MillimetresPerMetre : -libraryValue;
+        }
+
+        // The scalar coordinates of cylindrical (0 angle, 1 slide) and planar joints (0 x, 1 y, 2 angle),
+        // each driven and limited on its own; other joints have one, their value.
+        public static bool HasSeveralCoordinates(int jointType) { return jointType == JointType.Cylindrical || jointType == JointType.Planar; }
+        public static int ValueCoordinate(int jointType) { return jointType == JointType.Planar ? 2 : 0; }
+
+        public static bool CoordinateSlides(int jointType, int coordinate)
+        {
+            if (jointType == JointType.Cylindrical) return coordinate == 1;
+            if (jointType == JointType.Planar) return coordinate < 2;
+            return Slides(jointType);
+        }
+
+        public static double CoordinateValue(int jointType, int coordinate, double unityValue)
+        {
+            return CoordinateSlides(jointType, coordinate) ? unityValue * MillimetresPerMetre : -unityValue;
+        }
+
+        public static double UnityCoordinateValue(int jointType, int coordinate, double libraryValue)
+        {
+            return CoordinateSlides(jointType, coordinate) ? libraryValue / MillimetresPerMetre : -libraryValue;
+        }
+
+        // A screw's lead: a turn's sign changes with the frame, the slide's does not, so the hand does.
+        public static double Lead(double unityMetresPerTurn) { return -unityMetresPerTurn * MillimetresPerMetre; }
+
+        // value_b = ratio * value_a + offset in Unity's units, into the library's: each value scales by
+        // its own factor (JointValue), so the ratio by b's over a's and the offset by b's.
+        public static void Coupling(int typeA, int typeB, double unityRatio, double unityOffset, out double ratio, out double offset)
+        {
+            double a = JointValue(typeA, 1.0), b = JointValue(typeB, 1.0);
+            ratio = unityRatio * b / a;
+            offset = unityOffset * b;
         }
 
         // Limits keep lower <= upper after the sign change.
         public static void Limits(int jointType, double unityLower, double unityUpper, out double lower, out double upper)
         {
-            double a = JointValue(jointType, unityLower), b = JointValue(jointType, unityUpper);
+            CoordinateLimits(jointType, ValueCoordinate(jointType), unityLower, unityUpper, out lower, out upper);
+        }
+
+        public static void CoordinateLimits(int jointType, int coordinate, double unityLower, double unityUpper, out double lower, out double upper)
+        {
+            double a = CoordinateValue(jointType, coordinate, unityLower), b = CoordinateValue(jointType, coordinate, unityUpper);
             lower = a < b ? a : b;
             upper = a < b ? b : a;
         }

@@ -1,0 +1,65 @@
+// Cylindrical: B's axis on A's line (axis alignment, anchor on the line); coordinates = the turn about
+// the axis and the slide along it, each driven and limited on its own. The turn is the joint's value.
+#include "rows.hpp"
+
+#include <numbers>
+
+namespace kj {
+namespace {
+
+void freeze(const JointSpec& spec, const Frame& a, const Frame& b, JointGeometry& g) {
+    rows::freeze_axes(spec, a, b, g);
+    rows::freeze_axis_pair(a, b, g);
+    g.offset_at_assembly = rows::slide_along(a.rotation * g.axis_a, g, a, b, 0.0);
+}
+
+void structure(const JointGeometry& g, const Frame& a, const Frame& b, double length_scale, RowBlock& out) {
+    const rows::Anchor anchor_a = rows::anchor(a, g.anchor_a);
+    const rows::Anchor anchor_b = rows::anchor(b, g.anchor_b);
+    rows::axis_on_line(g, a, b, anchor_a, anchor_b, length_scale, out);
+}
+
+int coordinates(const JointGeometry& g, const Frame& a, const Frame& b, double out[kMaxJointCoordinates]) {
+    out[0] = rows::turn_about_axis(g, a, b);
+    out[1] = rows::slide_along(a.rotation * g.axis_a, g, a, b, g.offset_at_assembly);
+    return 2;
+}
+
+// The slide (coordinate 1); the turn is the value.
+void coordinate_row(const JointGeometry& g, const Frame& a, const Frame& b, double length_scale, int, JointValueRow& out) {
+    rows::slide_row(a.rotation * g.axis_a, g, a, b, g.offset_at_assembly, length_scale, out);
+}
+
+int motion_axes(const JointGeometry& g, const Frame& a, const Frame&, MotionAxis out[kMaxJointCoordinates]) {
+    const Vec3 n = a.rotation * g.axis_a;
+    out[0] = MotionAxis{true, n};
+    out[1] = MotionAxis{false, n};
+    return 2;
+}
+
+}  // namespace
+
+extern const JointTypeOps kCylindricalOps{.name = "cylindrical",
+                                          .structural_rows = 4,
+                                          .coordinate_count = 2,
+                                          .drivable = true,
+                                          .coordinate = {{"angle", Quantity::Angle, std::numbers::pi}, {"slide", Quantity::Length, 0.5}},
+                                          .value_quantity = Quantity::Angle,
+                                          .value_wraps = true,
+                                          .uses_axis_a = true,
+                                          .axis_b_role = nullptr,
+                                          .axes_perpendicular = false,
+                                          .freeze = freeze,
+                                          .structure = structure,
+                                          .value_row = rows::turn_value_row,
+                                          .coordinates = coordinates,
+                                          .primary_value = first_coordinate,
+                                          .motion_axes = motion_axes,
+                                          .rotation_vector_coordinates = false,
+                                          .aligned_rotation = rows::axis_aligned_rotation,
+                                          .kept_gap = nullptr,
+                                          .value_coordinate = 0,
+                                          .scalar_coordinates = 2,
+                                          .coordinate_row = coordinate_row};
+
+}  // namespace kj
