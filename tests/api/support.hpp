@@ -99,6 +99,22 @@ inline double planar_angle_deg(const BodyPose& p) {
 
 inline double wrap_deg(double a) { return std::remainder(a, 360.0); }
 
+// In the z = 0 plane: +1 if p lies left of the line from a to b, else -1.
+inline double side_of_line(const Vec3& a, const Vec3& b, const Vec3& p) {
+    const Vec3 u = b - a;
+    return u.x() * (p.y() - a.y()) - u.y() * (p.x() - a.x()) > 0.0 ? 1.0 : -1.0;
+}
+
+// In the z = 0 plane: where the circle about a of radius ra meets the one about b of radius rb, on the
+// `side` (side_of_line) of the line from a to b.
+inline Vec3 circles_intersection(const Vec3& a, double ra, const Vec3& b, double rb, double side) {
+    const double d = (b - a).norm();
+    const Vec3 u = (b - a) / d;
+    const Vec3 left(-u.y(), u.x(), 0.0);
+    const double foot = (ra * ra - rb * rb + d * d) / (2.0 * d);
+    return a + foot * u + side * std::sqrt(ra * ra - foot * foot) * left;
+}
+
 inline kj_vec3 to_abi(const Vec3& v) { return kj_vec3{v.x(), v.y(), v.z()}; }
 
 // A body at `position` (mm, unrotated); its index.

@@ -1,9 +1,11 @@
 // Couplings against closed forms: a gear train of three wheels and one motor, a rack and pinion, a
-// planetary train against Willis' formula; counted in validation, met in inverse mode, conflicting
-// ones ending at the closest pose unconverged; and every bad input refused, the mechanism unchanged.
+// rack-and-pinion steering linkage, a planetary train against Willis' formula; counted in
+// validation, met in inverse mode, conflicting ones ending at the closest pose unconverged; and every
+// bad input refused, the mechanism unchanged.
 #include "support.hpp"
 
 #include <string>
+#include <vector>
 
 using namespace kjtest;
 
@@ -115,6 +117,59 @@ TEST(Coupling, APlanetaryTrainMeetsWillisFormula) {
         }
         EXPECT_NEAR(wrap_deg(planar_angle_deg(pose_of(m, sun_body)) - turn * (1.0 + zr / zs)), 0.0, 1e-9) << turn;
     }
+}
+
+// Rack-and-pinion steering: the pinion turns the rack r x angle, the rack's ends pull the tie rods
+// (distance joints), the rods turn the two knuckles on their kingpins. Every knuckle's arm tip must sit
+// at the intersection of its arm's and its rod's circles, the rack at r x the pinion's turn.
+TEST(Coupling, ARackAndPinionSteeringLinkageTurnsEachKnuckleToItsCirclesIntersection) {
+    MechanismHandle m;
+    const double radius = 6.0;
+    const int32_t pinion = add_wheel(m, "pinion", Vec3(0, -40, 0), KJ_WORLD, Vec3(0, -40, 0));
+    const int32_t rack_track = add_slider(m, "rack", Vec3(0, -60, 0), Vec3::UnitX());
+    const int32_t rack = 1;
+    couple(m, KJ_COUPLING_RACK_AND_PINION, pinion, rack_track, 2.0 * M_PI * radius);
+    struct Knuckle {
+        int32_t body;
+        Vec3 kingpin, arm_local, rack_end_local;
+        double side;
+    };
+    std::vector<Knuckle> knuckles;
+    for (double mirror : {-1.0, 1.0}) {
+        Knuckle k;
+        k.kingpin = Vec3(mirror * 600, -150, 0);
+        const Vec3 tip(mirror * 560, -60, 0);
+        k.arm_local = tip - k.kingpin;
+        k.rack_end_local = Vec3(mirror * 400, 0, 0);
+        k.body = add_body(m, mirror < 0 ? "left_knuckle" : "right_knuckle", k.kingpin);
+        add_joint(m, joint_def(KJ_JOINT_REVOLUTE, KJ_WORLD, k.body, k.kingpin, Vec3::Zero(), Vec3::UnitZ()));
+        add_joint(m, joint_def(KJ_JOINT_DISTANCE, rack, k.body, k.rack_end_local, k.arm_local, Vec3::UnitZ()));  // the assembled length
+        k.side = side_of_line(k.kingpin, Vec3(0, -60, 0) + k.rack_end_local, tip);
+        knuckles.push_back(k);
+    }
+    EXPECT_EQ(validate(m).mobility, 1);  // pinion, rack, two knuckles; one coupling, two rods
+    const double rod = 160.0;            // |(560, -60) - (400, -60)|
+    std::vector<double> sweep;           // full lock one way, then the other: each knuckle stays on its branch
+    for (double angle = 0.0; angle <= 225.0; angle += 15.0) sweep.push_back(angle);
+    for (double angle = 210.0; angle >= -225.0; angle -= 15.0) sweep.push_back(angle);
+    double turned = 0.0;
+    for (double angle : sweep) {
+        KJ_ASSERT_OK(kj_joint_set_drive(m, pinion, angle));
+        const kj_solve_report r = solve(m);
+        ASSERT_TRUE(r.converged) << angle;
+        EXPECT_LT(r.structural_residual_mm, 1e-9);
+        const double slide = radius * angle * kDeg;
+        EXPECT_NEAR(pose_of(m, rack).position.x(), slide, 1e-9) << angle;
+        for (const Knuckle& k : knuckles) {
+            const Vec3 rack_end = Vec3(slide, -60, 0) + k.rack_end_local;
+            const Vec3 expected = circles_intersection(k.kingpin, k.arm_local.norm(), rack_end, rod, k.side);
+            const BodyPose knuckle = pose_of(m, k.body);
+            EXPECT_LT((knuckle.world(k.arm_local) - expected).norm(), 1e-9) << angle;
+            EXPECT_LT((knuckle.position - k.kingpin).norm(), 1e-9);
+            turned = std::max(turned, std::abs(planar_angle_deg(knuckle)));
+        }
+    }
+    EXPECT_GT(turned, 10.0);  // the wheels did steer
 }
 
 TEST(Coupling, ConflictingDrivesEndUnconvergedAtTheClosestPose) {

@@ -1,6 +1,7 @@
 // The joint types beyond the first four, each against a closed form: a screw jack, a Scotch yoke on a
 // point-on-line joint, a planar table held by two rods (distance joints) at their circles'
-// intersection, delta19 with its telescope as one cylindrical joint against the dummy-link version.
+// intersection, a planar five-bar's pin on a planar joint at its rods' circles' intersection,
+// delta19 with its telescope as one cylindrical joint against the dummy-link version.
 #include "support.hpp"
 
 #include <cstdio>
@@ -131,6 +132,55 @@ TEST(PlanarAndDistanceJoints, ATableHeldByTwoRodsSitsAtTheirCirclesIntersection)
         // x, y: the slides since assembly along the plane's two directions.
         EXPECT_NEAR(std::hypot(coordinates[0], coordinates[1]), std::hypot(x - pin.x(), y - pin.y()), 1e-9);
         EXPECT_NEAR(coordinates[2], alpha, 1e-9);  // the turn, continuous
+    }
+}
+
+// A planar five-bar: two cranks on revolute joints to the ground, driven, and two rods (distance joints)
+// from their tips to one pin, a body on a planar joint (its turn driven). The pin must be where the
+// rods' circles about the crank tips meet, on the side it was assembled on, as both cranks move.
+TEST(PlanarJoint, AFiveBarsPinSitsAtItsRodsCirclesIntersection) {
+    MechanismHandle m;
+    const Vec3 ground[2] = {Vec3(0, 0, 0), Vec3(120, 0, 0)};
+    const double crank = 40.0;
+    const Vec3 pin_start(60, 110, 0);
+    int32_t cranks[2];
+    for (int i = 0; i < 2; ++i) {
+        const int32_t body = add_body(m, i == 0 ? "crank_1" : "crank_2", ground[i]);
+        cranks[i] = add_joint(m, joint_def(KJ_JOINT_REVOLUTE, KJ_WORLD, body, ground[i], Vec3::Zero(), Vec3::UnitZ()));
+    }
+    const int32_t pin = add_body(m, "pin", pin_start);
+    const int32_t slide = add_joint(m, joint_def(KJ_JOINT_PLANAR, KJ_WORLD, pin, pin_start, Vec3::Zero(), Vec3::UnitZ()));
+    for (int i = 0; i < 2; ++i) {
+        add_joint(m, joint_def(KJ_JOINT_DISTANCE, i, pin, Vec3(0, crank, 0), Vec3::Zero(), Vec3::UnitZ()));  // assembled lengths
+    }
+    EXPECT_EQ(validate(m).mobility, 3);  // two cranks and the pin's turn
+    const Vec3 tip_start[2] = {ground[0] + Vec3(0, crank, 0), ground[1] + Vec3(0, crank, 0)};
+    const double rods[2] = {(pin_start - tip_start[0]).norm(), (pin_start - tip_start[1]).norm()};
+    const double side = side_of_line(tip_start[0], tip_start[1], pin_start);
+    KJ_ASSERT_OK(kj_joint_set_coordinate_drive(m, slide, 2, 0.0));
+    std::vector<std::pair<double, double>> path;  // the cranks' turns from where they were assembled
+    for (int k = 0; k <= 15; ++k) path.emplace_back(3.0 * k, -2.0 * k);
+    for (int k = 15; k >= -15; --k) path.emplace_back(2.0 * k, -3.0 * k);
+    for (const auto& [turn_1, turn_2] : path) {
+        KJ_ASSERT_OK(kj_joint_set_drive(m, cranks[0], turn_1));
+        KJ_ASSERT_OK(kj_joint_set_drive(m, cranks[1], turn_2));
+        const kj_solve_report r = solve(m);
+        ASSERT_TRUE(r.converged) << turn_1 << " " << turn_2;
+        EXPECT_LT(r.structural_residual_mm, 1e-9);
+        Vec3 tips[2];
+        const double turns[2] = {turn_1, turn_2};
+        for (int i = 0; i < 2; ++i) {
+            const double angle = (90.0 + turns[i]) * kDeg;
+            tips[i] = ground[i] + crank * Vec3(std::cos(angle), std::sin(angle), 0.0);
+        }
+        const Vec3 expected = circles_intersection(tips[0], rods[0], tips[1], rods[1], side);
+        const BodyPose p = pose_of(m, pin);
+        EXPECT_LT((p.position - expected).norm(), 1e-9) << turn_1 << " " << turn_2;
+        EXPECT_NEAR(wrap_deg(planar_angle_deg(p)), 0.0, 1e-9);
+        double coordinates[3];
+        int32_t count = 0;
+        KJ_ASSERT_OK(kj_joint_get_coordinates(m, slide, coordinates, 3, &count));
+        EXPECT_NEAR(std::hypot(coordinates[0], coordinates[1]), (expected - pin_start).norm(), 1e-9);
     }
 }
 
