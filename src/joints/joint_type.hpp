@@ -46,49 +46,51 @@ struct MotionAxis {
     bool about_anchor_b = false;
 };
 
+// The first coordinate: revolute, prismatic and universal joints report it as their value.
+double first_coordinate(const double coordinates[kMaxJointCoordinates]);
+
+// A joint type's rows and coordinates. Members with a default are what most types have.
 struct JointTypeOps {
     const char* name;      // as the file formats and the kj command spell it
     int structural_rows;   // rows that hold the joint together (also its Grubler count)
     int coordinate_count;  // DOF the joint leaves free
     bool drivable;         // has a scalar value that drives and limits act on
     CoordinateInfo coordinate[kMaxJointCoordinates];
-    Quantity value_quantity;  // of the primary value (joint_value)
-    bool value_wraps;         // the primary value is an angle kept continuous across turns
-    bool uses_axis_a;
-    const char* axis_b_role;  // non-null: axis_b is required, and this names it in messages
-    bool axes_perpendicular;  // the rows hold axis_a (on A) perpendicular to axis_b (on B)
+    Quantity value_quantity;   // of the primary value (joint_value)
+    bool value_wraps = false;  // the primary value is an angle kept continuous across turns
+    bool uses_axis_a = true;
+    const char* axis_b_role = nullptr;  // non-null: axis_b is required, and this names it in messages
+    bool axes_perpendicular = false;    // the rows hold axis_a (on A) perpendicular to axis_b (on B)
     // Freeze the assembly references from the current world frames of A and B.
     void (*freeze)(const JointSpec& spec, const Frame& a, const Frame& b, JointGeometry& out);
     // Append the structural rows.
     void (*structure)(const JointGeometry& g, const Frame& a, const Frame& b, double length_scale, RowBlock& out);
     // The scalar value and its Jacobian row (drivable types only).
-    void (*value_row)(const JointGeometry& g, const Frame& a, const Frame& b, double length_scale, JointValueRow& out);
+    void (*value_row)(const JointGeometry& g, const Frame& a, const Frame& b, double length_scale, JointValueRow& out) = nullptr;
     // The free coordinates for reporting (rad or mm), relative to the assembled pose; returns how many.
     int (*coordinates)(const JointGeometry& g, const Frame& a, const Frame& b, double out[kMaxJointCoordinates]);
     // The primary value from the coordinates, before value_at_assembly and turn counting.
-    double (*primary_value)(const double coordinates[kMaxJointCoordinates]);
+    double (*primary_value)(const double coordinates[kMaxJointCoordinates]) = first_coordinate;
     // The motion each coordinate gives B relative to A, at the current pose (assembly moves trees
     // of joints with these); returns coordinate_count.
     int (*motion_axes)(const JointGeometry& g, const Frame& a, const Frame& b, MotionAxis out[kMaxJointCoordinates]);
     // Spherical: the coordinates are one rotation vector, not three turns in sequence.
-    bool rotation_vector_coordinates;
+    bool rotation_vector_coordinates = false;
     // The rotation of the moving body (B when moving_is_b, else A) that makes the joint's axes hold
     // with the other body where it is, nearest to `moving_rotation`.
     Quat (*aligned_rotation)(const JointGeometry& g, const Frame& a, const Frame& b, bool moving_is_b, const Quat& moving_rotation);
     // The part of the anchors' separation `gap` (B's minus A's, world) that the joint holds as it is,
     // once the axes are aligned; null: the components along the translation axes (motion_axes).
-    Vec3 (*kept_gap)(const JointGeometry& g, const Frame& a, const Frame& b, const Vec3& gap);
+    Vec3 (*kept_gap)(const JointGeometry& g, const Frame& a, const Frame& b, const Vec3& gap) = nullptr;
     // Which coordinate is the primary value (drivable types: the one one-coordinate calls act on).
-    int value_coordinate;
+    int value_coordinate = 0;
     // Drivable types: how many leading coordinates take drives and limits (cylindrical 2, planar 3, else 1).
     int scalar_coordinates;
     // A scalar coordinate's raw value (as `coordinates` gives it) and its Jacobian row; null for types
     // whose only scalar coordinate is the value (value_row gives it).
-    void (*coordinate_row)(const JointGeometry& g, const Frame& a, const Frame& b, double length_scale, int coordinate, JointValueRow& out);
+    void (*coordinate_row)(const JointGeometry& g, const Frame& a, const Frame& b, double length_scale, int coordinate,
+                           JointValueRow& out) = nullptr;
 };
-
-// The first coordinate: revolute, prismatic and universal joints report it as their value.
-double first_coordinate(const double coordinates[kMaxJointCoordinates]);
 
 constexpr int kJointTypeCount = 10;
 

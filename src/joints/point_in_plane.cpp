@@ -44,21 +44,11 @@ extern const JointTypeOps kPointInPlaneOps{.name = "point_in_plane",
                                                           {"rotation_y", Quantity::Angle, 0.5 * std::numbers::pi},
                                                           {"rotation_z", Quantity::Angle, 0.5 * std::numbers::pi}},
                                            .value_quantity = Quantity::Length,
-                                           .value_wraps = false,
-                                           .uses_axis_a = true,
-                                           .axis_b_role = nullptr,
-                                           .axes_perpendicular = false,
                                            .freeze = freeze,
                                            .structure = structure,
-                                           .value_row = nullptr,
                                            .coordinates = coordinates,
-                                           .primary_value = first_coordinate,
                                            .motion_axes = motion_axes,
-                                           .rotation_vector_coordinates = false,
                                            .aligned_rotation = rows::free_rotation,
-                                           .kept_gap = nullptr,
-                                           .value_coordinate = 0,
-                                           .scalar_coordinates = 0,
-                                           .coordinate_row = nullptr};
+                                           .scalar_coordinates = 0};
 
 }  // namespace kj

@@ -50,21 +50,12 @@ extern const JointTypeOps kPointOnLineOps{.name = "point_on_line",
                                                          {"rotation_y", Quantity::Angle, 0.5 * std::numbers::pi},
                                                          {"rotation_z", Quantity::Angle, 0.5 * std::numbers::pi}},
                                           .value_quantity = Quantity::Length,
-                                          .value_wraps = false,
-                                          .uses_axis_a = true,
-                                          .axis_b_role = nullptr,
-                                          .axes_perpendicular = false,
                                           .freeze = freeze,
                                           .structure = structure,
                                           .value_row = value_row,
                                           .coordinates = coordinates,
-                                          .primary_value = first_coordinate,
                                           .motion_axes = motion_axes,
-                                          .rotation_vector_coordinates = false,
                                           .aligned_rotation = rows::free_rotation,
-                                          .kept_gap = nullptr,
-                                          .value_coordinate = 0,
-                                          .scalar_coordinates = 1,
-                                          .coordinate_row = nullptr};
+                                          .scalar_coordinates = 1};
 
 }  // namespace kj

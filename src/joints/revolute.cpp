@@ -35,20 +35,12 @@ extern const JointTypeOps kRevoluteOps{.name = "revolute",
                                        .coordinate = {{"angle", Quantity::Angle, std::numbers::pi}},
                                        .value_quantity = Quantity::Angle,
                                        .value_wraps = true,
-                                       .uses_axis_a = true,
-                                       .axis_b_role = nullptr,
-                                       .axes_perpendicular = false,
                                        .freeze = freeze,
                                        .structure = structure,
                                        .value_row = rows::turn_value_row,
                                        .coordinates = coordinates,
-                                       .primary_value = first_coordinate,
                                        .motion_axes = motion_axes,
-                                       .rotation_vector_coordinates = false,
                                        .aligned_rotation = rows::axis_aligned_rotation,
-                                       .kept_gap = nullptr,
-                                       .value_coordinate = 0,
-                                       .scalar_coordinates = 1,
-                                       .coordinate_row = nullptr};
+                                       .scalar_coordinates = 1};
 
 }  // namespace kj

@@ -44,21 +44,14 @@ extern const JointTypeOps kSphericalOps{.name = "spherical",
                                                        {"rotation_y", Quantity::Angle, 0.5 * std::numbers::pi},
                                                        {"rotation_z", Quantity::Angle, 0.5 * std::numbers::pi}},
                                         .value_quantity = Quantity::Angle,
-                                        .value_wraps = false,
                                         .uses_axis_a = false,
-                                        .axis_b_role = nullptr,
-                                        .axes_perpendicular = false,
                                         .freeze = freeze,
                                         .structure = structure,
-                                        .value_row = nullptr,
                                         .coordinates = coordinates,
                                         .primary_value = rotation_angle,
                                         .motion_axes = motion_axes,
                                         .rotation_vector_coordinates = true,
                                         .aligned_rotation = rows::free_rotation,
-                                        .kept_gap = nullptr,
-                                        .value_coordinate = 0,
-                                        .scalar_coordinates = 0,
-                                        .coordinate_row = nullptr};
+                                        .scalar_coordinates = 0};
 
 }  // namespace kj

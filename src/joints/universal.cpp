@@ -60,21 +60,13 @@ extern const JointTypeOps kUniversalOps{
     .drivable = false,
     .coordinate = {{"angle_a", Quantity::Angle, std::numbers::pi}, {"angle_b", Quantity::Angle, std::numbers::pi}},
     .value_quantity = Quantity::Angle,
-    .value_wraps = false,
-    .uses_axis_a = true,
     .axis_b_role = "axis_b (the universal joint's secondary axis)",
     .axes_perpendicular = true,
     .freeze = freeze,
     .structure = structure,
-    .value_row = nullptr,
     .coordinates = coordinates,
-    .primary_value = first_coordinate,
     .motion_axes = motion_axes,
-    .rotation_vector_coordinates = false,
     .aligned_rotation = aligned_rotation,
-    .kept_gap = nullptr,
-    .value_coordinate = 0,
-    .scalar_coordinates = 0,
-    .coordinate_row = nullptr};
+    .scalar_coordinates = 0};
 
 }  // namespace kj
