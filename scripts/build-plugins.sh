@@ -65,6 +65,12 @@ for platform in "${platforms[@]}"; do
   if [ $run_tests = 1 ]; then
     # The plugin's own test set: the tests that run on every platform (tests/CMakeLists.txt).
     cmake --build "$build" -j "$jobs" --target kinematic_joints kj_api_tests kj_core_tests kj_abi_test kj_dlopen_test kj_trajectory_hashes
+    # Wine makes its prefix on first use; tests started side by side into a missing prefix race its
+    # wineserver's startup (one saw "chdir to /tmp/wine-...: No such file" and failed). Made here once.
+    if [ "$platform" = windows-x86_64 ]; then
+      /usr/lib/wine/wine64 wineboot --init >/dev/null 2>&1
+      /usr/lib/wine/wineserver -w
+    fi
     ctest --test-dir "$build" --output-on-failure -j "$jobs" -L platform
   else
     cmake --build "$build" -j "$jobs" --target kinematic_joints
