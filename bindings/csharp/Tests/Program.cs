@@ -482,6 +482,12 @@ static class Program
             Check(false, "unknown joint in coupling data raises");
         }
         catch (ArgumentException e) { Check(e.Message.Contains("nowhere"), e.Message); }
+        try
+        {
+            MechanismBuilder.Build(bodies, joints, new List<CouplingData> { new CouplingData { Name = "half", JointA = "spin" } });
+            Check(false, "a coupling without its joint B raises");
+        }
+        catch (ArgumentException e) { Check(e.Message.Contains("'half' is missing one of its two joints"), e.Message); }
     }
 
     // A telescope (cylindrical, its slide driven, Coordinate 1) and a table (planar, its x driven and

@@ -66,7 +66,17 @@ namespace KinematicJoints.Unity
                 data.Add(j.ToData(j.bodyA == null ? null : NameOf(j.bodyA), NameOf(j.bodyB)));
             }
             var couplings = new List<CouplingData>();
-            foreach (KinematicCoupling c in GetComponentsInChildren<KinematicCoupling>()) couplings.Add(c.ToData());
+            foreach (KinematicCoupling c in GetComponentsInChildren<KinematicCoupling>())
+            {
+                // The builder finds joints by name: a joint of another mechanism could share a name with one of ours.
+                foreach (KinematicJoint j in new[] { c.jointA, c.jointB })
+                {
+                    if (j != null && System.Array.IndexOf(joints, j) < 0)
+                        throw new System.ArgumentException("coupling '" + c.name + "' refers to joint '" + j.name +
+                                                           "', which is not under mechanism '" + name + "'");
+                }
+                couplings.Add(c.ToData());
+            }
             built = MechanismBuilder.Build(bodies, data, couplings);
             jointKeys = new string[joints.Length];
             for (int i = 0; i < joints.Length; ++i) jointKeys[i] = joints[i].name;

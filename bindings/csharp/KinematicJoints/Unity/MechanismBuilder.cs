@@ -164,7 +164,8 @@ namespace KinematicJoints.Unity
         private static JointId LookupJoint(BuiltMechanism built, string name, string coupling)
         {
             JointId id;
-            if (name == null || !built.Joints.TryGetValue(name, out id))
+            if (name == null) throw new ArgumentException("coupling '" + coupling + "' is missing one of its two joints");
+            if (!built.Joints.TryGetValue(name, out id))
             {
                 throw new ArgumentException("coupling '" + coupling + "' refers to joint '" + name + "', which is not in the mechanism");
             }
