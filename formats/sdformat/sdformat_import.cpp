@@ -157,6 +157,60 @@ void add_gearbox(const sdf::Joint& gearbox, const std::vector<TurningJoint>& tur
     if (kj_mechanism_add_coupling(m, &def, nullptr) != KJ_OK) fail("gearbox '" + name + "': " + kj_last_error_message());
 }
 
+// A joint's limits from one SDFormat axis, unless libsdformat's defaults (none given); `scale` is
+// the joint's unit per SI unit.
+void take_limits(const sdf::JointAxis& axis, double scale, kj_joint_def& def) {
+    const double lower = axis.Lower(), upper = axis.Upper();
+    if (std::abs(lower) >= kUnlimited || std::abs(upper) >= kUnlimited) return;
+    def.use_limits = 1;
+    def.lower_limit = lower * scale;
+    def.upper_limit = upper * scale;
+}
+
+// The frame of `pose` seen from `in`: a point (mm) and a direction.
+kj_vec3 local_point(const Pose& in, const Vector& point) { return mm(in.Rot().Inverse() * (point - in.Pos())); }
+kj_vec3 local_direction(const Pose& in, const Vector& direction) { return unit(in.Rot().Inverse() * direction); }
+
+// SDFormat's revolute2 turns the child about <axis> (on the parent) and then about <axis2> (on the
+// child), whatever the angle between them (a steered wheel's hinge). A universal joint would hold
+// the axes perpendicular and take neither drives nor limits: here it is two revolute joints through
+// a body between them, NAME (about <axis>) and NAME_axis2, each driven and limited on its own.
+void add_revolute2(const sdf::Joint& joint, const Pose& frame, int32_t parent, const Pose& parent_pose, int32_t child,
+                   const Pose& child_pose, kj_mechanism_id m) {
+    const std::string name = joint.Name();
+    const sdf::JointAxis* axes[2] = {joint.Axis(0), joint.Axis(1)};
+    if (!axes[0] || !axes[1]) fail("revolute2 joint '" + name + "' needs <axis> and <axis2>");
+    Vector xyz[2];
+    check(axes[0]->ResolveXyz(xyz[0], "__model__"), "joint '" + name + "' axis");
+    check(axes[1]->ResolveXyz(xyz[1], "__model__"), "joint '" + name + "' axis2");
+    const std::string between_name = name + "_between";
+    kj_body_def body;
+    kj_body_def_init(&body, sizeof body);
+    body.name = between_name.c_str();
+    body.pose.position = mm(child_pose.Pos());
+    const auto& q = child_pose.Rot();
+    body.pose.rotation = {q.X(), q.Y(), q.Z(), q.W()};
+    int32_t between = -1;
+    if (kj_mechanism_add_body(m, &body, &between) != KJ_OK) fail("joint '" + name + "': " + kj_last_error_message());
+    const std::string names[2] = {name, name + "_axis2"};
+    const int32_t bodies[3] = {parent, between, child};
+    const Pose poses[3] = {parent_pose, child_pose, child_pose};
+    for (int k = 0; k < 2; ++k) {
+        kj_joint_def def;
+        kj_joint_def_init(&def, sizeof def);
+        def.name = names[k].c_str();
+        def.type = KJ_JOINT_REVOLUTE;
+        def.body_a = bodies[k];
+        def.body_b = bodies[k + 1];
+        def.anchor_a = local_point(poses[k], frame.Pos());
+        def.anchor_b = local_point(poses[k + 1], frame.Pos());
+        def.axis_a = local_direction(poses[k], xyz[k]);
+        def.axis_b = local_direction(poses[k + 1], xyz[k]);
+        take_limits(*axes[k], kDegPerRad, def);
+        if (kj_mechanism_add_joint(m, &def, nullptr) != KJ_OK) fail("joint '" + names[k] + "': " + kj_last_error_message());
+    }
+}
+
 std::string import_sdformat(std::string_view text, kj_mechanism_id m) {
     // libsdformat (and urdfdom, which it tries when a file is not SDFormat) print errors to the host's
     // console; they reach the caller in the message instead.
@@ -232,6 +286,17 @@ std::string import_sdformat(std::string_view text, kj_mechanism_id m) {
         kj_joint_def_init(&def, sizeof def);
         const std::string name = joint->Name();
         def.name = name.c_str();
+        const long parent = link_of(joint->ParentLinkName(), joint), child = link_of(joint->ChildLinkName(), joint);
+        if (child < 0) fail("joint '" + name + "' has the world as its child");
+        Pose frame;
+        check(joint->SemanticPose().Resolve(frame, "__model__"), "joint '" + name + "'");
+        const Pose parent_pose = parent < 0 ? Pose() : body_pose[parent], child_pose = body_pose[child];
+        def.body_a = parent < 0 ? KJ_WORLD : body_of[parent];
+        def.body_b = body_of[child];
+        if (type == sdf::JointType::REVOLUTE2) {
+            add_revolute2(*joint, frame, def.body_a, parent_pose, def.body_b, child_pose, m);
+            continue;
+        }
         switch (type) {
             case sdf::JointType::REVOLUTE:
             case sdf::JointType::CONTINUOUS:
@@ -244,7 +309,6 @@ std::string import_sdformat(std::string_view text, kj_mechanism_id m) {
                 def.type = KJ_JOINT_SPHERICAL;
                 break;
             case sdf::JointType::UNIVERSAL:
-            case sdf::JointType::REVOLUTE2:  // two turning axes: a universal joint when they are perpendicular
                 def.type = KJ_JOINT_UNIVERSAL;
                 break;
             case sdf::JointType::SCREW:
@@ -258,37 +322,30 @@ std::string import_sdformat(std::string_view text, kj_mechanism_id m) {
                 fail("joint '" + name +
                      "': its type is not supported (revolute, continuous, prismatic, ball, universal, revolute2, screw, gearbox, fixed)");
         }
-        const long parent = link_of(joint->ParentLinkName(), joint), child = link_of(joint->ChildLinkName(), joint);
-        if (child < 0) fail("joint '" + name + "' has the world as its child");
-        Pose frame;
-        check(joint->SemanticPose().Resolve(frame, "__model__"), "joint '" + name + "'");
-        const Pose parent_pose = parent < 0 ? Pose() : body_pose[parent], child_pose = body_pose[child];
-        def.body_a = parent < 0 ? KJ_WORLD : body_of[parent];
-        def.body_b = body_of[child];
-        def.anchor_a = mm(parent_pose.Rot().Inverse() * (frame.Pos() - parent_pose.Pos()));
-        def.anchor_b = mm(child_pose.Rot().Inverse() * (frame.Pos() - child_pose.Pos()));
+        def.anchor_a = local_point(parent_pose, frame.Pos());
+        def.anchor_b = local_point(child_pose, frame.Pos());
         if (def.type != KJ_JOINT_SPHERICAL) {  // a ball joint's <axis> means nothing
             const sdf::JointAxis* axis = joint->Axis(0);
             if (!axis) fail("joint '" + name + "' needs an <axis>");
             Vector xyz;
             check(axis->ResolveXyz(xyz, "__model__"), "joint '" + name + "' axis");
-            def.axis_a = unit(parent_pose.Rot().Inverse() * xyz);
-            def.axis_b = unit(child_pose.Rot().Inverse() * xyz);
+            def.axis_a = local_direction(parent_pose, xyz);
+            def.axis_b = local_direction(child_pose, xyz);
             if (def.type == KJ_JOINT_UNIVERSAL) {
                 const sdf::JointAxis* second = joint->Axis(1);
                 if (!second) fail("universal joint '" + name + "' needs <axis2>");
                 Vector xyz2;
                 check(second->ResolveXyz(xyz2, "__model__"), "joint '" + name + "' axis2");
-                def.axis_b = unit(child_pose.Rot().Inverse() * xyz2);
+                def.axis_b = local_direction(child_pose, xyz2);
+                kj_joint_def limited = def;
+                take_limits(*axis, 1.0, limited);
+                take_limits(*second, 1.0, limited);
+                if (limited.use_limits)
+                    notes << "universal joint '" << name << "': its axes' limits are left out (a universal joint takes none; "
+                          << "a revolute2 joint imports as two limited revolutes)\n";
             }
-            const double lower = axis->Lower(), upper = axis->Upper();
-            if (type != sdf::JointType::CONTINUOUS && def.type != KJ_JOINT_UNIVERSAL && def.type != KJ_JOINT_SCREW &&
-                std::abs(lower) < kUnlimited && std::abs(upper) < kUnlimited) {
-                const double scale = def.type == KJ_JOINT_REVOLUTE ? kDegPerRad : kMmPerM;
-                def.use_limits = 1;
-                def.lower_limit = lower * scale;
-                def.upper_limit = upper * scale;
-            }
+            if (type != sdf::JointType::CONTINUOUS && def.type != KJ_JOINT_UNIVERSAL && def.type != KJ_JOINT_SCREW)
+                take_limits(*axis, def.type == KJ_JOINT_REVOLUTE ? kDegPerRad : kMmPerM, def);
         }
         int32_t added = -1;
         if (kj_mechanism_add_joint(m, &def, &added) != KJ_OK) fail("joint '" + name + "': " + kj_last_error_message());

@@ -233,6 +233,59 @@ TEST(Sdformat, AGearboxWithoutRevolutesToItsReferenceBodyIsRefusedByName) {
     }
 }
 
+// A revolute2 joint with its axes 36.9 deg apart (cos 0.8): the hub turns about <axis> and then about
+// <axis2> as it stood, R = R(axis, a) R(axis2, b), about the joint's point; <axis>'s limits hold.
+// The joint's pose and axes are in the hub's frame (SDFormat 1.7), the hub turned 0.5 rad about z.
+TEST(Sdformat, ARevolute2TurnsAboutItsTwoAxesAtTheirAngleEachDrivenAndLimited) {
+    const kj_mechanism_id m = import(R"(<sdf version="1.7"><model name="hinge2">
+      <link name="hub"><pose>0.1 0.2 0.3 0 0 0.5</pose></link>
+      <joint name="steer" type="revolute2"><parent>world</parent><child>hub</child><pose>0.05 0 0 0 0 0</pose>
+        <axis><xyz>0 0 1</xyz><limit><lower>-0.5</lower><upper>0.5</upper></limit></axis>
+        <axis2><xyz>0.6 0 0.8</xyz></axis2></joint></model></sdf>)");
+    int32_t joints = 0, steer = -1, spin = -1;
+    KJ_ASSERT_OK(kj_mechanism_joint_count(m, &joints));
+    EXPECT_EQ(joints, 2);
+    KJ_ASSERT_OK(kj_mechanism_find_joint(m, "steer", &steer));
+    KJ_ASSERT_OK(kj_mechanism_find_joint(m, "steer_axis2", &spin));
+    const int32_t hub = body_named(m, "hub");
+    const Quat hub_rotation(Eigen::AngleAxisd(0.5, Vec3::UnitZ()));
+    const Vec3 hub_position(100, 200, 300);
+    const Vec3 pivot = hub_position + hub_rotation * Vec3(50, 0, 0);
+    const Vec3 first_axis = hub_rotation * Vec3::UnitZ(), second_axis = hub_rotation * Vec3(0.6, 0, 0.8);
+    EXPECT_EQ(validate(m).mobility, 2);
+    for (const auto& [a, b] : {std::pair{20.0, 70.0}, std::pair{-25.0, -200.0}, std::pair{0.0, 30.0}}) {
+        KJ_ASSERT_OK(kj_joint_set_drive(m, steer, a));
+        KJ_ASSERT_OK(kj_joint_set_drive(m, spin, b));
+        const kj_solve_report r = solve(m);
+        ASSERT_TRUE(r.converged) << a << " " << b;
+        const Quat turn = Quat(Eigen::AngleAxisd(a * kDeg, first_axis)) * Quat(Eigen::AngleAxisd(b * kDeg, second_axis));
+        const BodyPose p = pose_of(m, hub);
+        EXPECT_LT((p.position - (pivot + turn * (hub_position - pivot))).norm(), 1e-9) << a << " " << b;
+        EXPECT_LT(p.rotation.angularDistance(turn * hub_rotation), 1e-12) << a << " " << b;
+    }
+    kj_coordinate_state state{};
+    state.struct_size = sizeof state;
+    KJ_ASSERT_OK(kj_joint_get_coordinate_state(m, steer, 0, &state));
+    EXPECT_EQ(state.use_limits, 1);
+    EXPECT_NEAR(state.upper_limit, 0.5 / kDeg, 1e-9);
+    KJ_ASSERT_OK(kj_joint_set_drive(m, steer, 40.0));  // past <axis>'s limit: clamped to it
+    solve(m);
+    EXPECT_NEAR(joint_value(m, steer), 0.5 / kDeg, 1e-9);
+    kj_mechanism_destroy(m);
+}
+
+TEST(Sdformat, AUniversalJointsLimitsAreNotedAsLeftOut) {
+    const std::string text = R"(<sdf version="1.7"><model name="cross"><link name="yoke"/>
+      <joint name="cardan" type="universal"><parent>world</parent><child>yoke</child>
+        <axis><xyz>0 0 1</xyz><limit><lower>-0.5</lower><upper>0.5</upper></limit></axis><axis2><xyz>1 0 0</xyz></axis2>
+      </joint></model></sdf>)";
+    kj_mechanism_id m = KJ_NULL_MECHANISM;
+    char notes[2048];
+    KJ_ASSERT_OK(kj_mechanism_import_sdformat(text.data(), text.size(), &m, notes, sizeof notes));
+    EXPECT_NE(std::string(notes).find("universal joint 'cardan': its axes' limits are left out"), std::string::npos) << notes;
+    kj_mechanism_destroy(m);
+}
+
 TEST(Sdformat, BadFilesGiveLibsdformatsReason) {
     const std::string bad =
         "<sdf version='1.7'><model name='m'><link name='a'/><joint name='j' "
