@@ -72,6 +72,44 @@ TEST(CorrectnessRegressions, PredictedStepStaysOnTheBranchOfAStepWithoutHistory)
     EXPECT_LT(worst, 1e-6) << "the predicted step left the branch the history-free step follows";
 }
 
+// The second reproduction: one drive that sweeps out, turns back at 9.92 deg
+// and sweeps back; `nudge` voids the motion history before the solve just
+// after the turn. Both runs must end on the branch they started on.
+std::vector<kj_pose> run_turning_drive(bool nudge) {
+    const kj_mechanism_id m = load_regression("predictor_branch_jump_2.json");
+    int32_t t3 = -1;
+    EXPECT_EQ(kj_mechanism_find_joint(m, "t3", &t3), KJ_OK);
+    const double path[] = {0,           -1.3686595777, -1.7020382685, -0.7502250258, 1.5013928052, 4.8201485703, 7.291726408,
+                           9.0495392605, 9.9215201583,  9.8223135357,  8.7616304282,  6.8432978885, 4.2550956714, 1.250375043,
+                           -1.8767410065, -4.8201485703, -7.291726408, -9.0495392605, -9.9215201583, -9.8223135357};
+    for (double drive : path) {
+        if (nudge && drive == 6.8432978885) {
+            kj_pose p{};
+            EXPECT_EQ(kj_body_get_pose(m, 1, &p), KJ_OK);
+            p.position.x += 1e-9;
+            p.position.y += 1e-9;
+            p.position.z += 1e-9;
+            EXPECT_EQ(kj_body_set_pose(m, 1, &p), KJ_OK) << kj_last_error_message();
+        }
+        EXPECT_EQ(kj_joint_set_drive(m, t3, drive), KJ_OK);
+        EXPECT_TRUE(solve(m).converged) << "at " << drive;
+    }
+    std::vector<kj_pose> poses = all_poses(m);
+    kj_mechanism_destroy(m);
+    return poses;
+}
+
+TEST(CorrectnessRegressions, DriveThatTurnsBackKeepsTheBranchOfAStepWithoutHistory) {
+    const std::vector<kj_pose> predicted = run_turning_drive(false);
+    const std::vector<kj_pose> nudged = run_turning_drive(true);
+    ASSERT_EQ(predicted.size(), nudged.size());
+    double worst = 0;
+    for (size_t b = 0; b < predicted.size(); ++b) {
+        worst = std::max(worst, (to_eigen(predicted[b].position) - to_eigen(nudged[b].position)).norm());
+    }
+    EXPECT_LT(worst, 1e-6) << "the run with motion history left the branch the history-free run follows";
+}
+
 struct SliderCrank {
     MechanismHandle m;
     kjref_slidercrank s{};
