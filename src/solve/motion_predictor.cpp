@@ -22,6 +22,11 @@ const MotionHistory::Closed& back(const MotionHistory& h, int age) { return h.cl
 struct DriveMotion {
     double dot = 0.0, a_sq = 0.0, b_sq = 0.0;
     bool continues() const { return a_sq > 0.0 && b_sq > 0.0 && dot >= kMinCosine * std::sqrt(a_sq * b_sq); }
+    // Within kMaxRatio of each other in length. Two closed solves much closer together than the last
+    // step (the drive slowing to turn back) make the Lagrange weights through them large and opposite:
+    // the extrapolation then magnifies the tiny difference of two poses, curvature and all, into a
+    // start far from this branch (a 0.1 deg step before a 1.1 deg one gave weights of -56 and +50).
+    bool similar_size() const { return a_sq <= kMaxRatio * kMaxRatio * b_sq && b_sq <= kMaxRatio * kMaxRatio * a_sq; }
 };
 
 }  // namespace
@@ -104,7 +109,7 @@ bool MotionPredictor::predict(Mechanism& m) const {
             step.b_sq += d * d;
             along += (older[i] - v0[i]) * d;
         }
-        if (!step.continues()) break;
+        if (!step.continues() || !step.similar_size()) break;
         node[age] = along / now_vs_last.b_sq;  // about -age
         used = age + 1;
     }

@@ -1,0 +1,71 @@
+// Whatever the motion predictor proposes, a forward step keeps the branch its last closed pose is
+// on: a history doctored so that the extrapolation lands exactly on the slider crank's other branch
+// (the slider on the far side of the crank) must still end on this one.
+#include "slider_crank.hpp"
+#include "solve/solver.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace kj {
+namespace {
+
+constexpr double kCrank = 50.0, kRod = 150.0;
+
+double slider_x(double crank_deg, double side) {
+    const double a = crank_deg / kDegPerRad;
+    return kCrank * std::cos(a) + side * std::sqrt(kRod * kRod - std::pow(kCrank * std::sin(a), 2));
+}
+
+Quat about_z(double rad) { return Quat(Eigen::AngleAxisd(rad, Vec3::UnitZ())); }
+
+// Every body's pose with the slider on `side` (+1 the assembled branch, -1 the other one).
+std::vector<Pose> branch_poses(const SliderCrank& s, double crank_deg, double side) {
+    const double a = crank_deg / kDegPerRad;
+    const Vec3 pin(kCrank * std::cos(a), kCrank * std::sin(a), 0.0);
+    const Vec3 slider(slider_x(crank_deg, side), 0.0, 0.0);
+    const Vec3 rod_local(std::sqrt(kRod * kRod - kCrank * kCrank), -kCrank, 0.0);  // pin to slider, at assembly
+    const Vec3 rod_world = slider - pin;
+    std::vector<Pose> poses = s.m.poses();
+    poses[s.crank] = Pose{Vec3::Zero(), about_z(a - std::numbers::pi / 2)};
+    poses[s.crank + 1] = Pose{pin, about_z(std::atan2(rod_world.y(), rod_world.x()) - std::atan2(rod_local.y(), rod_local.x()))};
+    poses[s.crank + 2] = Pose{slider, Quat::Identity()};
+    return poses;
+}
+
+TEST(BranchCertificate, APredictionOnTheOtherBranchIsNotAccepted) {
+    SliderCrank s;
+    for (double drive : {94.0, 98.0}) {
+        s.m.set_drive(s.crank_pivot, drive);
+        ASSERT_TRUE(solve(s.m, s.workspaces).converged);
+        ASSERT_NEAR(s.m.poses()[s.crank + 2].position.x(), slider_x(drive, 1.0), 1e-9);
+    }
+    // The model of the test: our own closed form gives this branch's poses.
+    const std::vector<Pose> here = branch_poses(s, 98.0, 1.0);
+    for (size_t b = 0; b < here.size(); ++b) ASSERT_LT((here[b].position - s.m.poses()[b].position).norm(), 1e-9) << "body " << b;
+    ASSERT_LT(here[s.crank + 1].rotation.angularDistance(s.m.poses()[s.crank + 1].rotation), 1e-9);
+
+    // A linear extrapolation to 102 deg through the newest entry and a doctored older one, chosen so
+    // that it gives the other branch's pose at 102 deg exactly: 2 * (98 deg) - older = other(102).
+    const std::vector<Pose> other = branch_poses(s, 102.0, -1.0);
+    MotionHistory& h = s.m.mutable_history();
+    ASSERT_GE(h.count, 2);
+    h.count = 2;
+    MotionHistory::Closed& older = h.closed[(h.newest + MotionHistory::kDepth - 1) % MotionHistory::kDepth];
+    for (size_t b = 0; b < other.size(); ++b) {
+        const Pose& now = s.m.poses()[b];
+        const Quat& far = other[b].rotation;
+        const double side = now.rotation.coeffs().dot(far.coeffs()) < 0.0 ? -1.0 : 1.0;
+        older.poses[b].position = 2.0 * now.position - other[b].position;
+        older.poses[b].rotation.coeffs() = 2.0 * now.rotation.coeffs() - side * far.coeffs();
+    }
+    s.m.set_drive(s.crank_pivot, 102.0);
+    const SolveReport& report = solve(s.m, s.workspaces);
+    ASSERT_TRUE(report.converged);
+    EXPECT_NEAR(s.m.poses()[s.crank + 2].position.x(), slider_x(102.0, 1.0), 1e-9)
+        << "the step followed the prediction onto the other branch (slider at " << slider_x(102.0, -1.0) << ")";
+}
+
+}  // namespace
+}  // namespace kj
