@@ -30,6 +30,8 @@ constexpr double kPredictionTrust = 0.5;
 // ... or when it is below this share of the length scale: no two branches lie that close but at a
 // singular pose, and where the drives turn the predicted motion itself is that small.
 constexpr double kNegligibleMove = 1e-5;
+// A branch certificate's miss below this share of the length scale is roundoff, not a branch gap.
+constexpr double kJudgedMove = 1e-7;
 // A sub-step Newton cannot show to be on its branch is halved, at most this many times in a row.
 constexpr int kMaxSubstepHalvings = 6;
 
@@ -177,6 +179,40 @@ ResidualNorms closest_pose_towards_targets(Mechanism& m, SolverWorkspace& ws, St
     return evaluate_rows(m, ws, Phase::Tracking);
 }
 
+// The branch certificate of a step that did not start from its last closed pose: one Newton step
+// from the accepted pose back to the drive values the last pose met (the rows at the accepted pose,
+// the factorization Newton ended with) must land on that pose, within the share of the step that
+// Deuflhard's test allows a contracting Newton (kMaxContraction / (1 - kMaxContraction)): the last
+// pose is then the root Newton reaches from here, so the two lie on one branch. From another branch
+// the step lands on that branch's own pose at the old drive values, a branch gap away. It reads
+// only the rows and the last factorization, so a wrong prediction costs a retry, never a root.
+bool continues_from_step_start(Mechanism& m, SolverWorkspace& ws) {
+    if (!ws.factor_valid || ws.factor_phase != Phase::Tracking) return false;
+    const auto& states = m.joint_states();
+    for (size_t s = 0; s < states.size(); ++s) {
+        if (states[s].driven) ws.step_target[s] = ws.solve_start_values[s];
+    }
+    evaluate_rows(m, ws, Phase::Tracking);
+    assemble_gradient(m, ws);
+    ws.system->solve(ws.gradient, ws.increment);
+    targets_at_drive_targets(m, ws);
+    if (!ws.increment.allFinite()) return false;
+    const double L = ws.length_scale;
+    double back_sq = 0.0, miss_sq = 0.0;
+    for (size_t k = 0; k < ws.moving_bodies.size(); ++k) {
+        const int body = ws.moving_bodies[k];
+        const Pose& now = m.poses()[body];
+        const Pose& start = ws.substep_start_poses[body];
+        const auto step = ws.increment.segment<6>(6 * static_cast<Eigen::Index>(k));  // minus the Newton step
+        const Vec3 linear = start.position - now.position + step.head<3>();
+        const Vec3 angular = L * quat_log(start.rotation * now.rotation.conjugate()) + step.tail<3>();
+        back_sq += step.squaredNorm();
+        miss_sq += linear.squaredNorm() + angular.squaredNorm();
+    }
+    constexpr double kContractionBall = kMaxContraction / (1.0 - kMaxContraction);
+    return std::sqrt(miss_sq) <= kContractionBall * std::sqrt(back_sq) + kJudgedMove * L;
+}
+
 // A single-step solve started from the motion predictor's pose. Only a clean success is kept: the
 // drives met with the chain closed and no passive limit crossed. Anything else restores the last
 // closed pose, so the regular path (and its fallbacks) starts from where it always would.
@@ -197,7 +233,7 @@ bool solve_predicted(Mechanism& m, SolverWorkspace& ws, SolveReport& report, Res
     // prediction, and the correction must be small beside the predicted motion, so that the root is
     // the one the last closed pose continues to (a solve from there with small sub-steps reaches it).
     bool clean = !result.off_branch && result.travelled <= kPredictionTrust * predicted_move + kNegligibleMove * ws.length_scale;
-    clean = clean && result.structure_met && result.drives_met;
+    clean = clean && result.structure_met && result.drives_met && continues_from_step_start(m, ws);
     for (size_t s = 0; s < m.coordinate_slots().size(); ++s) {
         const JointState& state = m.joint_states()[s];
         clean = clean && (state.driven || within_limits(m.coordinate_slots()[s], state.value, slack));

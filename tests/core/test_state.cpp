@@ -1,9 +1,9 @@
 // The State is the mechanism's whole live state: a restored copy solves exactly as the state it was,
 // even when the drives and the targets changed in between (the solver caches keyed to the rows and
 // targets see the change).
-#include "slider_crank.hpp"
 #include "model/error.hpp"
 #include "model/mechanism.hpp"
+#include "slider_crank.hpp"
 #include "solve/motion_predictor.hpp"
 #include "solve/solver.hpp"
 

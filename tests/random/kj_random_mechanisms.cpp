@@ -4,7 +4,8 @@
 // intact), inverse queries for points of the path are reachable with the path's drive values, and
 // two fresh mechanisms give the same bits.
 //
-// Usage: kj_random_mechanisms [--seeds FIRST:END] [--steps N] [--known FILE] [--verbose]. Exit 1 on any
+// Usage: kj_random_mechanisms [--seeds FIRST:END] [--steps N] [--sweeps mixed|accelerating|swinging]
+// [--known FILE] [--verbose]. Exit 1 on any
 // disagreement not listed in the known-findings file (seed and step per line).
 #include "chain_mechanism.hpp"
 #include "kinematic_joints/kj.h"
@@ -34,8 +35,8 @@ constexpr double kRegularPointSpeed = 2.0;  // mm per deg (or per mm): the small
 constexpr double kReferenceSubstep = 0.05;  // deg or mm per reference sub-step
 
 struct Figures {
-    int mechanisms = 0, planar = 0, steps = 0, unreachable_steps = 0, inverse_queries = 0, inverse_regular = 0;
-    int relaxed_steps = 0, left_scale = 0, singular_refusals = 0;
+    int mechanisms = 0, planar = 0, swinging = 0, steps = 0, unreachable_steps = 0, inverse_queries = 0, inverse_regular = 0;
+    int relaxed_steps = 0, left_scale = 0, singular_refusals = 0, inverse_other_answers = 0;
     int mobility_mismatches = 0, pose_disagreements = 0, branch_changes = 0, converged_mismatches = 0;
     int broken_chains = 0, inverse_unreachable = 0, inverse_value_disagreements = 0, nondeterministic = 0;
     int floating_disagreements = 0;
@@ -49,6 +50,10 @@ struct Figures {
 };
 
 bool verbose = false, trace = false;
+// --sweeps: every sweep accelerating (the only kind before seed-for-seed), every one swinging, or
+// either, drawn per seed (the default).
+enum class SweepKind { Mixed, Accelerating, Swinging };
+SweepKind sweep_kind = SweepKind::Mixed;
 // Findings already filed (seed step), read from --known FILE: reported, but they do not fail the run.
 std::set<std::pair<uint64_t, int>> known;
 int new_findings = 0;
@@ -113,13 +118,24 @@ std::pair<double, double> pose_gap(const std::vector<kj_pose>& lib, const std::v
     return {position, rotation};
 }
 
-// The drive values of the sweep at step k: a smooth, accelerating motion per drive.
+// The drive values of the sweep at step k, per drive one of two motions at its own rate:
+// - smooth and accelerating: speed k + acceleration k^2;
+// - swinging: an offset sine that turns back and forth, so that the steps shrink towards each
+//   turning point, linger there and grow again after it (the drive path on which a prediction
+//   through two nearly coincident solves once carried a step to another branch).
 struct Sweep {
-    std::vector<double> speed, acceleration;
+    std::vector<double> speed, acceleration;          // accelerating drives
+    std::vector<double> amplitude, frequency, phase;  // swinging drives (amplitude 0: accelerating)
     std::vector<double> at(int k) const {
         std::vector<double> v(speed.size());
-        for (size_t d = 0; d < v.size(); ++d) v[d] = speed[d] * k + acceleration[d] * k * k;
+        for (size_t d = 0; d < v.size(); ++d) {
+            v[d] = amplitude[d] != 0.0 ? amplitude[d] * (std::sin(frequency[d] * k + phase[d]) - std::sin(phase[d]))
+                                       : speed[d] * k + acceleration[d] * k * k;
+        }
         return v;
+    }
+    bool swings() const {
+        return std::any_of(amplitude.begin(), amplitude.end(), [](double a) { return a != 0.0; });
     }
 };
 
@@ -129,6 +145,17 @@ Sweep draw_sweep(const Chain& c) {
     for (size_t d = 0; d < c.drives.size(); ++d) {
         s.speed.push_back((rng.below(2) ? 1 : -1) * rng.uniform(0.5, 3.0));
         s.acceleration.push_back(rng.uniform(-0.06, 0.06));
+    }
+    // Drawn from a stream of their own, so that an accelerating sweep keeps the draws it always had.
+    Random swing(c.seed ^ 0x5A1Dull);
+    const bool swinging = sweep_kind == SweepKind::Swinging || (sweep_kind == SweepKind::Mixed && swing.below(2) == 0);
+    for (size_t d = 0; d < c.drives.size(); ++d) {
+        const double amplitude = (swing.below(2) ? 1 : -1) * swing.uniform(2.0, 15.0);
+        const double period = swing.uniform(8.0, 30.0);  // steps per swing: each drive at its own rate
+        const double phase = swing.uniform(-M_PI, M_PI);
+        s.amplitude.push_back(swinging ? amplitude : 0.0);
+        s.frequency.push_back(2.0 * M_PI / period);
+        s.phase.push_back(phase);
     }
     return s;
 }
@@ -156,6 +183,17 @@ double smallest_point_speed(const Reference& ref, const Eigen::VectorXd& q, cons
     return svd.singularValues()(svd.singularValues().size() - 1);
 }
 
+// Whether the reference, continued from q along the straight drive path to `values`, puts the point
+// on the target: an inverse answer away from the path's drive values (a big step, a second
+// preimage of the point) is then exact all the same.
+bool reaches_target(const Reference& ref, Eigen::VectorXd q, const std::vector<double>& values, int body, const Vec3& local,
+                    const Vec3& target) {
+    if (!ref.continue_to(q, values, 400)) return false;
+    std::vector<Eigen::Isometry3d> poses;
+    ref.place(q, poses);
+    return (poses[body] * local - target).norm() < 1e-7;
+}
+
 void run_mechanism(const Chain& c, int steps, Figures& f) {
     // The floating copy must follow the same path relative to its base: nothing but the choice of
     // frame differs, since no row of a chain that floats depends on where it is.
@@ -175,15 +213,19 @@ void run_mechanism(const Chain& c, int steps, Figures& f) {
     const Reference ref(c);
     Eigen::VectorXd q = Eigen::VectorXd::Zero(ref.coordinate_count());
     const Sweep sweep = draw_sweep(c);
+    // A swinging sweep runs twice as long: through several turns, each drive at its own rate.
+    const int path_steps = sweep.swings() ? 2 * steps : steps;
+    f.swinging += sweep.swings() ? 1 : 0;
     Random rng(c.seed ^ 0x1A9Eull);
     std::vector<Eigen::Isometry3d> ref_poses, initial_poses;
     ref.place(q, initial_poses);
     std::vector<double> previous = sweep.at(0);
-    for (int k = 1; k <= steps; ++k) {
+    for (int k = 1; k <= path_steps; ++k) {
         const std::vector<double> drives = sweep.at(k);
         double change = 0;
         for (size_t d = 0; d < drives.size(); ++d) change = std::max(change, std::abs(drives[d] - previous[d]));
         const int substeps = std::max(8, static_cast<int>(std::ceil(change / kReferenceSubstep)));
+        const Eigen::VectorXd q_previous = q;
         const bool closes = ref.continue_to(q, drives, substeps);
         ref.place(q, ref_poses);
         sigma_now = ref.smallest_singular_value(q);
@@ -217,7 +259,9 @@ void run_mechanism(const Chain& c, int steps, Figures& f) {
                 // The point within tolerance of its target and the chain within tolerance of closed
                 // bound the drive error by about (1 + 1 / sigma_min) tolerances over the point's speed.
                 const double allowed = std::max(kDriveTolerance, 10.0 * 1e-10 * (1.0 + 1.0 / ref.smallest_singular_value(q)) / speed);
-                if (worst > allowed) {
+                if (worst > allowed && reaches_target(ref, q_previous, values, body, local, target)) {
+                    ++f.inverse_other_answers;  // another exact answer, continued to by the reference
+                } else if (worst > allowed) {
                     ++f.inverse_value_disagreements;
                     say(c, k, "inverse: drive values differ from the path's", worst);
                 }
@@ -314,12 +358,17 @@ int main(int argc, char** argv) {
             steps = std::atoi(argv[++i]);
         } else if (arg == "--known" && i + 1 < argc) {
             read_known(argv[++i]);
+        } else if (arg == "--sweeps" && i + 1 < argc) {
+            const std::string kind = argv[++i];
+            sweep_kind = kind == "accelerating" ? SweepKind::Accelerating : kind == "swinging" ? SweepKind::Swinging : SweepKind::Mixed;
         } else if (arg == "--trace") {
             trace = verbose = true;
         } else if (arg == "--verbose") {
             verbose = true;
         } else {
-            std::fprintf(stderr, "usage: kj_random_mechanisms [--seeds FIRST:END] [--steps N] [--known FILE] [--verbose]\n");
+            std::fprintf(stderr,
+                         "usage: kj_random_mechanisms [--seeds FIRST:END] [--steps N] [--sweeps mixed|accelerating|swinging] [--known "
+                         "FILE] [--verbose]\n");
             return 2;
         }
     }
@@ -328,9 +377,11 @@ int main(int argc, char** argv) {
     for (uint64_t seed = first; seed < end; ++seed) run_mechanism(generate_chain(seed), steps, f);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::printf(
-        "seeds %llu:%llu: %d mechanisms (%d planar), %d steps (%d where the branch cannot close), %d inverse queries (%d regular)\n",
-        static_cast<unsigned long long>(first), static_cast<unsigned long long>(end), f.mechanisms, f.planar, f.steps, f.unreachable_steps,
-        f.inverse_queries, f.inverse_regular);
+        "seeds %llu:%llu: %d mechanisms (%d planar, %d on swinging sweeps), %d steps (%d where the branch cannot close), %d inverse "
+        "queries (%d regular)\n",
+        static_cast<unsigned long long>(first), static_cast<unsigned long long>(end), f.mechanisms, f.planar, f.swinging, f.steps,
+        f.unreachable_steps, f.inverse_queries, f.inverse_regular);
+    std::printf("inverse answers away from the path's drive values that the reference confirms exact: %d\n", f.inverse_other_answers);
     std::printf(
         "steps compared at the conditioning's bound (above 1e-8): %d; sweeps ended where the chain outgrew %gx its size: %d, "
         "where the library stopped near a singular pose (chain intact): %d\n",
