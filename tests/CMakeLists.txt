@@ -216,7 +216,10 @@ add_executable(kj_random_mechanisms random/kj_random_mechanisms.cpp random/rando
 target_include_directories(kj_random_mechanisms PRIVATE ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(kj_random_mechanisms PRIVATE kinematic_joints Eigen3::Eigen)
 target_compile_options(kj_random_mechanisms PRIVATE ${KJ_WARNINGS})
-add_test(NAME random_mechanisms COMMAND kj_random_mechanisms --seeds 0:300 --known ${CMAKE_CURRENT_SOURCE_DIR}/random/known_findings.txt)
+add_test(NAME random_mechanisms COMMAND kj_random_mechanisms --seeds 0:1000 --known ${CMAKE_CURRENT_SOURCE_DIR}/random/known_findings.txt)
+# The seeds where the accelerating sweeps found the inverse's limits, on those sweeps.
+add_test(NAME random_mechanisms_accelerating COMMAND kj_random_mechanisms --sweeps accelerating --seeds 2500:3100
+         --known ${CMAKE_CURRENT_SOURCE_DIR}/random/known_findings.txt)
 
 # The C ABI's internals that no call can reach in a test's time (2^32 reuses of an id's slot).
 add_executable(kj_capi_tests capi/test_registry.cpp)

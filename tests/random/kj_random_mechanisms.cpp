@@ -36,7 +36,7 @@ constexpr double kReferenceSubstep = 0.05;  // deg or mm per reference sub-step
 
 struct Figures {
     int mechanisms = 0, planar = 0, swinging = 0, steps = 0, unreachable_steps = 0, inverse_queries = 0, inverse_regular = 0;
-    int relaxed_steps = 0, left_scale = 0, singular_refusals = 0, inverse_other_answers = 0;
+    int relaxed_steps = 0, left_scale = 0, singular_refusals = 0, inverse_other_answers = 0, inverse_local_minima = 0;
     int mobility_mismatches = 0, pose_disagreements = 0, branch_changes = 0, converged_mismatches = 0;
     int broken_chains = 0, inverse_unreachable = 0, inverse_value_disagreements = 0, nondeterministic = 0;
     int floating_disagreements = 0;
@@ -194,6 +194,40 @@ bool reaches_target(const Reference& ref, Eigen::VectorXd q, const std::vector<d
     return (poses[body] * local - target).norm() < 1e-7;
 }
 
+// Whether the reference shows an "unreachable" answer to be a strict local minimum of the point's
+// distance to its target over the drive values (continued from q to `values`, then every drive moved
+// by +-h alone and in pairs): a target reachable only across a rise of the distance is out of reach
+// of a local solver started from the last pose, and the answer is then the closest pose near it.
+bool is_local_minimum_of_distance(const Reference& ref, Eigen::VectorXd q, const std::vector<double>& values, int body, const Vec3& local,
+                                  const Vec3& target) {
+    constexpr double h = 1e-4;  // deg or mm: the curvature term (~h^2) far above the answer's own error (~1e-7 h)
+    if (!ref.continue_to(q, values, 400)) return false;
+    std::vector<Eigen::Isometry3d> poses;
+    const auto distance_at = [&](const std::vector<double>& v, double& out) {
+        Eigen::VectorXd p = q;
+        ref.set_drives(p, v);
+        if (!ref.close(p, ref.free(), 1e-12)) return false;
+        ref.place(p, poses);
+        out = (poses[body] * local - target).norm();
+        return true;
+    };
+    double at_answer = 0;
+    if (!distance_at(values, at_answer) || at_answer < 1e-7) return false;
+    const int n = static_cast<int>(values.size());
+    for (int i = 0; i < n; ++i) {
+        for (int j = i; j < n; ++j) {
+            for (int signs = 0; signs < (i == j ? 2 : 4); ++signs) {
+                std::vector<double> v = values;
+                v[i] += (signs & 1) ? -h : h;
+                if (j != i) v[j] += (signs & 2) ? -h : h;
+                double d = 0;
+                if (!distance_at(v, d) || d <= at_answer) return false;
+            }
+        }
+    }
+    return true;
+}
+
 void run_mechanism(const Chain& c, int steps, Figures& f) {
     // The floating copy must follow the same path relative to its base: nothing but the choice of
     // frame differs, since no row of a chain that floats depends on where it is.
@@ -246,7 +280,9 @@ void run_mechanism(const Chain& c, int steps, Figures& f) {
             int32_t reachable = 0;
             ++f.inverse_queries;
             kj_mechanism_solve_inverse(m, body, v3(local), v3(target), values.data(), static_cast<int32_t>(values.size()), &reachable);
-            if (!reachable) {
+            if (!reachable && is_local_minimum_of_distance(ref, q_previous, values, body, local, target)) {
+                ++f.inverse_local_minima;  // the inverse is a local method: a documented limit, checked here
+            } else if (!reachable) {
                 ++f.inverse_unreachable;
                 say(c, k, "inverse: a point of the path reported unreachable", 0);
             }
@@ -381,7 +417,10 @@ int main(int argc, char** argv) {
         "queries (%d regular)\n",
         static_cast<unsigned long long>(first), static_cast<unsigned long long>(end), f.mechanisms, f.planar, f.swinging, f.steps,
         f.unreachable_steps, f.inverse_queries, f.inverse_regular);
-    std::printf("inverse answers away from the path's drive values that the reference confirms exact: %d\n", f.inverse_other_answers);
+    std::printf(
+        "inverse answers away from the path's drive values that the reference confirms exact: %d; \"unreachable\" answers it "
+        "confirms a local minimum of the distance: %d\n",
+        f.inverse_other_answers, f.inverse_local_minima);
     std::printf(
         "steps compared at the conditioning's bound (above 1e-8): %d; sweeps ended where the chain outgrew %gx its size: %d, "
         "where the library stopped near a singular pose (chain intact): %d\n",
