@@ -26,6 +26,16 @@ kj_mechanism_id load_regression(const std::string& file) {
     return m;
 }
 
+// Moves body 1 by 1e-9 mm along each axis: a pose set by the caller voids the motion history.
+void void_motion_history(kj_mechanism_id m) {
+    kj_pose p{};
+    EXPECT_EQ(kj_body_get_pose(m, 1, &p), KJ_OK);
+    p.position.x += 1e-9;
+    p.position.y += 1e-9;
+    p.position.z += 1e-9;
+    EXPECT_EQ(kj_body_set_pose(m, 1, &p), KJ_OK) << kj_last_error_message();
+}
+
 struct BranchJumpRun {
     std::vector<kj_pose> poses;
     kj_solve_report last{};
@@ -42,12 +52,7 @@ BranchJumpRun run_branch_jump(bool nudge) {
     BranchJumpRun run;
     for (int k = 0; k < 4; ++k) {
         if (nudge && k == 3) {
-            kj_pose p{};
-            EXPECT_EQ(kj_body_get_pose(m, 1, &p), KJ_OK);
-            p.position.x += 1e-9;
-            p.position.y += 1e-9;
-            p.position.z += 1e-9;
-            EXPECT_EQ(kj_body_set_pose(m, 1, &p), KJ_OK) << kj_last_error_message();
+            void_motion_history(m);
         }
         EXPECT_EQ(kj_joint_set_drive(m, t2, schedule[k][0]), KJ_OK);
         EXPECT_EQ(kj_joint_set_drive(m, t3, schedule[k][1]), KJ_OK);
@@ -101,12 +106,7 @@ std::vector<kj_pose> run_turning_drive(bool nudge) {
                            -9.8223135357};
     for (double drive : path) {
         if (nudge && drive == 6.8432978885) {
-            kj_pose p{};
-            EXPECT_EQ(kj_body_get_pose(m, 1, &p), KJ_OK);
-            p.position.x += 1e-9;
-            p.position.y += 1e-9;
-            p.position.z += 1e-9;
-            EXPECT_EQ(kj_body_set_pose(m, 1, &p), KJ_OK) << kj_last_error_message();
+            void_motion_history(m);
         }
         EXPECT_EQ(kj_joint_set_drive(m, t3, drive), KJ_OK);
         EXPECT_TRUE(solve(m).converged) << "at " << drive;
