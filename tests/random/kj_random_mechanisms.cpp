@@ -29,6 +29,7 @@ namespace {
 
 constexpr double kPoseTolerance = 1e-8;     // mm, and deg for rotations, where the pose is well conditioned
 constexpr double kNearSingular = 0.03;      // the reference's smallest singular value (mm per mm) called near singular
+constexpr double kSingularPoint = 1e-3;     // ... and where two branches meet, so that either continues the path
 constexpr double kMaxGrowth = 20.0;         // a sweep ends where the chain spans this many times its size
 constexpr double kDriveTolerance = 1e-9;    // deg or mm, inverse answers where the point moves regularly
 constexpr double kRegularPointSpeed = 2.0;  // mm per deg (or per mm): the smallest singular value called regular
@@ -36,7 +37,8 @@ constexpr double kReferenceSubstep = 0.05;  // deg or mm per reference sub-step
 
 struct Figures {
     int mechanisms = 0, planar = 0, swinging = 0, steps = 0, unreachable_steps = 0, inverse_queries = 0, inverse_regular = 0;
-    int relaxed_steps = 0, left_scale = 0, singular_refusals = 0, inverse_other_answers = 0, inverse_local_minima = 0;
+    int relaxed_steps = 0, left_scale = 0, singular_refusals = 0, inverse_other_answers = 0, inverse_local_minima = 0,
+        singular_branch_choices = 0;
     int mobility_mismatches = 0, pose_disagreements = 0, branch_changes = 0, converged_mismatches = 0;
     int broken_chains = 0, inverse_unreachable = 0, inverse_value_disagreements = 0, nondeterministic = 0;
     int floating_disagreements = 0;
@@ -260,7 +262,8 @@ void run_mechanism(const Chain& c, int steps, Figures& f) {
         for (size_t d = 0; d < drives.size(); ++d) change = std::max(change, std::abs(drives[d] - previous[d]));
         const int substeps = std::max(8, static_cast<int>(std::ceil(change / kReferenceSubstep)));
         const Eigen::VectorXd q_previous = q;
-        const bool closes = ref.continue_to(q, drives, substeps);
+        double sigma_along = ref.smallest_singular_value(q);
+        const bool closes = ref.continue_to(q, drives, substeps, &sigma_along);
         ref.place(q, ref_poses);
         sigma_now = ref.smallest_singular_value(q);
         if (ref.extent(ref_poses) > kMaxGrowth * ref.extent(initial_poses)) {
@@ -268,9 +271,11 @@ void run_mechanism(const Chain& c, int steps, Figures& f) {
             break;
         }
 
-        // Near a singular pose the continuation itself is ill-posed: there the library may also say it
-        // cannot follow (chain intact), and inverse queries are not asked; a converged answer must still agree.
-        const bool near_singular = sigma_now < kNearSingular;
+        // Near a singular pose (at the step's start, end or any reference sub-step between) the
+        // continuation itself is ill-posed: there the library may also say it cannot follow (chain
+        // intact), and inverse queries are not asked; a converged answer must still agree, but where
+        // the branches meet (kSingularPoint) either one continues the path.
+        const bool near_singular = sigma_along < kNearSingular;
         // Inverse query from the last step's pose for a point of this step's pose.
         if (closes && !near_singular && k % 3 == 0) {
             const int body = 1 + rng.below(static_cast<int>(c.assembly.size()) - 1);
@@ -291,7 +296,6 @@ void run_mechanism(const Chain& c, int steps, Figures& f) {
                 ++f.inverse_regular;
                 double worst = 0;
                 for (size_t d = 0; d < drives.size(); ++d) worst = std::max(worst, std::abs(values[d] - drives[d]));
-                f.worst_inverse = std::max(f.worst_inverse, worst);
                 // The point within tolerance of its target and the chain within tolerance of closed
                 // bound the drive error by about (1 + 1 / sigma_min) tolerances over the point's speed.
                 const double allowed = std::max(kDriveTolerance, 10.0 * 1e-10 * (1.0 + 1.0 / ref.smallest_singular_value(q)) / speed);
@@ -300,6 +304,8 @@ void run_mechanism(const Chain& c, int steps, Figures& f) {
                 } else if (worst > allowed) {
                     ++f.inverse_value_disagreements;
                     say(c, k, "inverse: drive values differ from the path's", worst);
+                } else {
+                    f.worst_inverse = std::max(f.worst_inverse, worst);
                 }
             }
         }
@@ -317,8 +323,11 @@ void run_mechanism(const Chain& c, int steps, Figures& f) {
         f.substeps += r.substeps;
         f.solve_ms += r.solve_time_ms;
         if (trace) {
-            std::printf("seed %llu step %d: converged %d, %d iterations, %d factorizations, %d sub-steps, residual %.2e mm\n",
-                        static_cast<unsigned long long>(c.seed), k, r.converged, r.iterations, r.factorizations, r.substeps, r.residual_mm);
+            std::printf(
+                "seed %llu step %d: converged %d, %d iterations, %d factorizations, %d sub-steps, residual %.2e mm; reference sigma_min "
+                "%.2g along the step\n",
+                static_cast<unsigned long long>(c.seed), k, r.converged, r.iterations, r.factorizations, r.substeps, r.residual_mm,
+                sigma_along);
         }
         const std::vector<kj_pose> lib = poses_of(m), lib_twin = poses_of(twin);
         if (std::memcmp(lib.data(), lib_twin.data(), lib.size() * sizeof(kj_pose)) != 0 || r.iterations != r_twin.iterations) {
@@ -348,13 +357,17 @@ void run_mechanism(const Chain& c, int steps, Figures& f) {
             break;
         }
         const auto [position, rotation] = pose_gap(lib, ref_poses);
-        f.worst_position = std::max(f.worst_position, position);
-        f.worst_rotation = std::max(f.worst_rotation, rotation);
+        if (position > 1e-3 && sigma_along < kSingularPoint) {
+            ++f.singular_branch_choices;  // the branches meet on this step: either is its continuation
+            break;
+        }
         if (position > 1e-3) {
             ++f.branch_changes;
             say(c, k, "on another branch than the continuation, mm", position);
             break;
         }
+        f.worst_position = std::max(f.worst_position, position);  // on the same branch
+        f.worst_rotation = std::max(f.worst_rotation, rotation);
         // Where the pose is ill-conditioned, a residual r within tolerance moves it by up to about
         // r / sigma_min: that much (times 30, for the rows and the lever arms) is agreement too.
         const double allowed = std::max(kPoseTolerance, 30.0 * (r.residual_mm + 1e-11) / ref.smallest_singular_value(q));
@@ -364,6 +377,10 @@ void run_mechanism(const Chain& c, int steps, Figures& f) {
             say(c, k, "pose differs from the reference, mm", position);
         }
         const auto [floating_position, floating_rotation] = pose_gap(relative_to_first(poses_of(floating)), ref_poses);
+        if (!r_floating.converged && near_singular && r_floating.structural_residual_mm <= 1e-9) {
+            ++f.singular_refusals;
+            break;
+        }
         if (!r_floating.converged || floating_position > allowed || floating_rotation > allowed) {
             ++f.floating_disagreements;
             say(c, k, r_floating.converged ? "floating: pose relative to its base differs, mm" : "floating: not converged",
@@ -423,8 +440,9 @@ int main(int argc, char** argv) {
         f.inverse_other_answers, f.inverse_local_minima);
     std::printf(
         "steps compared at the conditioning's bound (above 1e-8): %d; sweeps ended where the chain outgrew %gx its size: %d, "
-        "where the library stopped near a singular pose (chain intact): %d\n",
-        f.relaxed_steps, kMaxGrowth, f.left_scale, f.singular_refusals);
+        "where the library stopped near a singular pose (chain intact): %d, where the path met a singular pose and the "
+        "library took the other branch: %d\n",
+        f.relaxed_steps, kMaxGrowth, f.left_scale, f.singular_refusals, f.singular_branch_choices);
     std::printf(
         "disagreements: %d (mobility %d, pose %d, branch %d, converged %d, open chain %d, inverse unreachable %d, inverse values %d, "
         "nondeterministic %d, floating %d)\n",

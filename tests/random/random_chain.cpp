@@ -310,7 +310,7 @@ void Reference::set_drives(Eigen::VectorXd& q, const std::vector<double>& drive_
     }
 }
 
-bool Reference::continue_to(Eigen::VectorXd& q, const std::vector<double>& drive_values, int substeps) const {
+bool Reference::continue_to(Eigen::VectorXd& q, const std::vector<double>& drive_values, int substeps, double* smallest_sigma) const {
     std::vector<double> from(chain_.drives.size()), now(chain_.drives.size());
     for (size_t d = 0; d < chain_.drives.size(); ++d) {
         const int joint = chain_.drives[d];
@@ -324,6 +324,7 @@ bool Reference::continue_to(Eigen::VectorXd& q, const std::vector<double>& drive
         const double tolerance = std::max(1e-11, 64 * std::numeric_limits<double>::epsilon() * (1000.0 + next.cwiseAbs().maxCoeff()));
         if (!close(next, free_, tolerance)) return false;
         q = next;
+        if (smallest_sigma) *smallest_sigma = std::min(*smallest_sigma, smallest_singular_value(q));
     }
     return true;
 }

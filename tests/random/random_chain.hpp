@@ -77,7 +77,9 @@ public:
     bool close(Eigen::VectorXd& q, const std::vector<char>& free, double tolerance_mm) const;
     // From q at the drives' current values to `drive_values` (deg or mm), in `substeps` steps; false
     // (q left at the last closed sub-step) where the chain cannot follow.
-    bool continue_to(Eigen::VectorXd& q, const std::vector<double>& drive_values, int substeps) const;
+    // With `smallest_sigma`: also the smallest singular value met at the sub-steps (the path between
+    // two well-conditioned poses may pass close to a singular one).
+    bool continue_to(Eigen::VectorXd& q, const std::vector<double>& drive_values, int substeps, double* smallest_sigma = nullptr) const;
     void set_drives(Eigen::VectorXd& q, const std::vector<double>& drive_values) const;
     // Smallest singular value of the closure Jacobian in the free coordinates, angles taken as mm of
     // arc at the length scale: how far a residual of 1 mm can move the pose.
