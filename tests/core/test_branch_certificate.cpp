@@ -34,20 +34,11 @@ std::vector<Pose> branch_poses(const SliderCrank& s, double crank_deg, double si
     return poses;
 }
 
-TEST(BranchCertificate, APredictionOnTheOtherBranchIsNotAccepted) {
-    SliderCrank s;
-    for (double drive : {94.0, 98.0}) {
-        s.m.set_drive(s.crank_pivot, drive);
-        ASSERT_TRUE(solve(s.m, s.workspaces).converged);
-        ASSERT_NEAR(s.m.poses()[s.crank + 2].position.x(), slider_x(drive, 1.0), 1e-9);
-    }
-    // The model of the test: our own closed form gives this branch's poses.
-    const std::vector<Pose> here = branch_poses(s, 98.0, 1.0);
-    for (size_t b = 0; b < here.size(); ++b) ASSERT_LT((here[b].position - s.m.poses()[b].position).norm(), 1e-9) << "body " << b;
-    ASSERT_LT(here[s.crank + 1].rotation.angularDistance(s.m.poses()[s.crank + 1].rotation), 1e-9);
-
-    // A linear extrapolation to 102 deg through the newest entry and a doctored older one, chosen so
-    // that it gives the other branch's pose at 102 deg exactly: 2 * (98 deg) - older = other(102).
+// A linear extrapolation to 102 deg through the newest entry and a doctored older one, chosen so
+// that it gives the other branch's pose at 102 deg: 2 * (98 deg) - older = other(102). (A tracked
+// solve measures the motion in its target points, on a circle here: its extrapolation lands within
+// a fraction of a millimetre of that pose.)
+void point_history_at_the_other_branch(SliderCrank& s) {
     const std::vector<Pose> other = branch_poses(s, 102.0, -1.0);
     MotionHistory& h = s.m.mutable_history();
     ASSERT_GE(h.count, 2);
@@ -60,11 +51,54 @@ TEST(BranchCertificate, APredictionOnTheOtherBranchIsNotAccepted) {
         older.poses[b].position = 2.0 * now.position - other[b].position;
         older.poses[b].rotation.coeffs() = 2.0 * now.rotation.coeffs() - side * far.coeffs();
     }
+}
+
+Target crank_pin_at(const SliderCrank& s, double crank_deg) {
+    Target t;
+    t.body = s.crank;
+    t.local_point = Vec3(0, kCrank, 0);
+    t.world_point = Vec3(kCrank * std::cos(crank_deg / kDegPerRad), kCrank * std::sin(crank_deg / kDegPerRad), 0.0);
+    return t;
+}
+
+TEST(BranchCertificate, APredictionOnTheOtherBranchIsNotAccepted) {
+    SliderCrank s;
+    for (double drive : {94.0, 98.0}) {
+        s.m.set_drive(s.crank_pivot, drive);
+        ASSERT_TRUE(solve(s.m, s.workspaces).converged);
+        ASSERT_NEAR(s.m.poses()[s.crank + 2].position.x(), slider_x(drive, 1.0), 1e-9);
+    }
+    // The model of the test: our own closed form gives this branch's poses.
+    const std::vector<Pose> here = branch_poses(s, 98.0, 1.0);
+    for (size_t b = 0; b < here.size(); ++b) ASSERT_LT((here[b].position - s.m.poses()[b].position).norm(), 1e-9) << "body " << b;
+    ASSERT_LT(here[s.crank + 1].rotation.angularDistance(s.m.poses()[s.crank + 1].rotation), 1e-9);
+
+    point_history_at_the_other_branch(s);
     s.m.set_drive(s.crank_pivot, 102.0);
     const SolveReport& report = solve(s.m, s.workspaces);
     ASSERT_TRUE(report.converged);
     EXPECT_NEAR(s.m.poses()[s.crank + 2].position.x(), slider_x(102.0, 1.0), 1e-9)
         << "the step followed the prediction onto the other branch (slider at " << slider_x(102.0, -1.0) << ")";
+}
+
+// The same for tracking: the crank pin follows a target, and the inverse starts from the prediction.
+TEST(BranchCertificate, ATrackedStepFromAPredictionOnTheOtherBranchKeepsItsBranch) {
+    SliderCrank s;
+    s.m.set_drive(s.crank_pivot, 90.0);  // the active joint the target moves
+    for (double crank : {94.0, 98.0}) {
+        s.m.set_target(crank_pin_at(s, crank));
+        const SolveReport& report = solve(s.m, s.workspaces);
+        ASSERT_TRUE(report.converged && report.reachable);
+        ASSERT_NEAR(s.m.poses()[s.crank + 2].position.x(), slider_x(crank, 1.0), 1e-8);
+    }
+    ASSERT_TRUE(s.m.state().history.tracking);
+    point_history_at_the_other_branch(s);
+    s.m.set_target(crank_pin_at(s, 102.0));
+    const SolveReport& report = solve(s.m, s.workspaces);
+    ASSERT_TRUE(report.converged && report.reachable);
+    EXPECT_NEAR(s.m.joint_value(s.crank_pivot) * kDegPerRad, 102.0, 1e-8);
+    EXPECT_NEAR(s.m.poses()[s.crank + 2].position.x(), slider_x(102.0, 1.0), 1e-8)
+        << "the tracked step followed the prediction onto the other branch (slider at " << slider_x(102.0, -1.0) << ")";
 }
 
 }  // namespace
