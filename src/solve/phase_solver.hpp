@@ -48,6 +48,8 @@ public:
     // How far past a limit (rad or mm) a joint may sit before it is held there: the tolerance in the
     // joint's own units.
     double limit_slack() const;
+    // The normal equations of the rows last evaluated, factorized (damping raised until it succeeds).
+    bool factorize(Phase phase);
 
     // The limits as an active set: runs `pass` (a PhaseResult()) again while it leaves joints past
     // their limits, each time holding those at them (the active joints too when include_driven), at
@@ -67,7 +69,6 @@ public:
 
 private:
     bool met(const ResidualNorms& norms, const PhasePolicy& weights) const;
-    bool factorize(Phase phase);
     double apply_increment();  // returns the scale the per-iteration caps applied (1: none)
     void restore_structure();
     void commit_values();

@@ -186,11 +186,11 @@ ResidualNorms closest_pose_towards_targets(Mechanism& m, SolverWorkspace& ws, St
 // pose is then the root Newton reaches from here, so the two lie on one branch. From another branch
 // the step lands on that branch's own pose at the old drive values, a branch gap away. It reads
 // only the rows and the last factorization, so a wrong prediction costs a retry, never a root.
-bool continues_from_step_start(Mechanism& m, SolverWorkspace& ws) {
+bool continues_from(Mechanism& m, SolverWorkspace& ws, const std::vector<Pose>& start_poses, const std::vector<double>& start_values) {
     if (!ws.factor_valid || ws.factor_phase != Phase::Tracking) return false;
     const auto& states = m.joint_states();
     for (size_t s = 0; s < states.size(); ++s) {
-        if (states[s].driven) ws.step_target[s] = ws.solve_start_values[s];
+        if (states[s].driven) ws.step_target[s] = start_values[s];
     }
     evaluate_rows(m, ws, Phase::Tracking);
     assemble_gradient(m, ws);
@@ -202,7 +202,7 @@ bool continues_from_step_start(Mechanism& m, SolverWorkspace& ws) {
     for (size_t k = 0; k < ws.moving_bodies.size(); ++k) {
         const int body = ws.moving_bodies[k];
         const Pose& now = m.poses()[body];
-        const Pose& start = ws.substep_start_poses[body];
+        const Pose& start = start_poses[body];
         const auto step = ws.increment.segment<6>(6 * static_cast<Eigen::Index>(k));  // minus the Newton step
         const Vec3 linear = start.position - now.position + step.head<3>();
         const Vec3 angular = L * quat_log(start.rotation * now.rotation.conjugate()) + step.tail<3>();
@@ -233,7 +233,7 @@ bool solve_predicted(Mechanism& m, SolverWorkspace& ws, SolveReport& report, Res
     // prediction, and the correction must be small beside the predicted motion, so that the root is
     // the one the last closed pose continues to (a solve from there with small sub-steps reaches it).
     bool clean = !result.off_branch && result.travelled <= kPredictionTrust * predicted_move + kNegligibleMove * ws.length_scale;
-    clean = clean && result.structure_met && result.drives_met && continues_from_step_start(m, ws);
+    clean = clean && result.structure_met && result.drives_met && continues_from(m, ws, ws.substep_start_poses, ws.solve_start_values);
     for (size_t s = 0; s < m.coordinate_slots().size(); ++s) {
         const JointState& state = m.joint_states()[s];
         clean = clean && (state.driven || within_limits(m.coordinate_slots()[s], state.value, slack));
@@ -248,25 +248,47 @@ bool solve_predicted(Mechanism& m, SolverWorkspace& ws, SolveReport& report, Res
     return true;
 }
 
+// Back to the last closed pose of a tracked solve, its joint states and drives, without history.
+void restore_tracked_start(Mechanism& m, SolverWorkspace& ws) {
+    for (size_t b = 0; b < ws.solve_start_poses.size(); ++b) m.mutable_poses()[b] = ws.solve_start_poses[b];
+    m.mutable_joint_states() = ws.start_states;
+    MotionPredictor::forget(m);
+}
+
 // The inverse phase of a tracked solve, from the predicted pose when the targets keep moving the same
-// way. Only a reachable result is kept; otherwise the pose and joint states are put back and the
-// inverse runs from the last closed pose as always.
-InverseOutcome solve_tracked_inverse(Mechanism& m, Workspaces& workspaces, SolveReport& report) {
+// way (`predicted` says so). Only a reachable result is kept; otherwise the pose and joint states are
+// put back and the inverse runs from the last closed pose as always. The last closed pose stays in
+// ws.solve_start_poses and ws.start_states for the certificate.
+InverseOutcome solve_tracked_inverse(Mechanism& m, Workspaces& workspaces, SolveReport& report, bool& predicted) {
     SolverWorkspace& ws = workspaces.forward(m);
     PhaseSolver phase(m, ws, report);
-    phase.save(ws.substep_start_poses, ws.substep_start_values);
+    phase.save(ws.solve_start_poses, ws.substep_start_values);
     ws.start_states = m.joint_states();
+    predicted = false;
     if (ws.predictor.predict(m)) {
         // As in a forward step: a fresh factorization at the predicted pose converges there in one
         // Newton step, where the last step's factorization needed two chord steps and a refactor.
         workspaces.inverse(m).factor_valid = false;
-        const InverseOutcome predicted = solve_inverse_in_place(m, workspaces, report);
-        if (predicted.reachable && predicted.chain_closed) return predicted;
-        phase.restore(ws.substep_start_poses, ws.substep_start_values);
-        m.mutable_joint_states() = ws.start_states;
-        MotionPredictor::forget(m);
+        const InverseOutcome outcome = solve_inverse_in_place(m, workspaces, report);
+        if (outcome.reachable && outcome.chain_closed) {
+            predicted = true;
+            return outcome;
+        }
+        restore_tracked_start(m, ws);
     }
     return solve_inverse_in_place(m, workspaces, report);
+}
+
+// The branch certificate of a tracked step that started from a prediction, at the pose its forward
+// solve closed: freshly factorized there, since that solve may have needed no iteration.
+bool tracked_step_continues(Mechanism& m, SolverWorkspace& ws) {
+    SolveReport scratch;
+    PhaseSolver phase(m, ws, scratch);
+    targets_at_drive_targets(m, ws);
+    evaluate_rows(m, ws, Phase::Tracking);
+    if (!phase.factorize(Phase::Tracking)) return false;
+    for (size_t s = 0; s < ws.start_states.size(); ++s) ws.solve_start_values[s] = ws.start_states[s].value;
+    return continues_from(m, ws, ws.solve_start_poses, ws.solve_start_values);
 }
 
 }  // namespace
@@ -376,9 +398,19 @@ const SolveReport& solve(Mechanism& m, Workspaces& workspaces) {
     // Tracking: the targets move the drives first, then a forward solve confirms the pose.
     const auto start = std::chrono::steady_clock::now();
     SolveReport inverse_report;
-    const InverseOutcome outcome = solve_tracked_inverse(m, workspaces, inverse_report);
+    bool predicted = false;
+    InverseOutcome outcome = solve_tracked_inverse(m, workspaces, inverse_report, predicted);
     adopt_active_values_as_drives(m);
     solve_forward(m, workspaces);
+    SolverWorkspace& ws = workspaces.forward(m);
+    if (predicted && m.report().converged && !tracked_step_continues(m, ws)) {
+        // Off the last pose's branch: the whole tracked step again from the last pose, unpredicted.
+        restore_tracked_start(m, ws);
+        ws.factor_valid = false;
+        outcome = solve_inverse_in_place(m, workspaces, inverse_report);
+        adopt_active_values_as_drives(m);
+        solve_forward(m, workspaces);
+    }
     SolveReport& report = m.mutable_report();
     if (!(outcome.reachable && report.converged)) MotionPredictor::forget(m);  // only met targets make history
     report.iterations += inverse_report.iterations;
