@@ -1,5 +1,6 @@
 #include "evaluation.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace kj {
@@ -56,6 +57,8 @@ void add_extra_row(size_t slot, bool angle, const JointValueRow& row, double val
     block.jac_b.row(k) = row.jac_b;
     out.weight(k) = kind == ExtraRow::Drive ? drive_weight : 1.0;
     out.extra_is_angle[out.extra_count] = angle;
+    out.extra_slot[out.extra_count] = static_cast<int>(slot);
+    out.extra_scale[out.extra_count] = row.row_scale;
     out.extra[out.extra_count++] = kind;
 }
 
@@ -223,6 +226,29 @@ void assemble_gradient(const Mechanism& m, SolverWorkspace& ws) {
         if (b >= 0) ws.gradient.segment<6>(6 * b).noalias() += rows.block.jac_b.transpose() * wr;
     }
     add_coupling_gradient(ws);
+}
+
+double normal_quadratic_form(const SolverWorkspace& ws, const Eigen::VectorXd& v) {
+    double sum = 0.0;
+    for (size_t b = 0; b < ws.diagonal.size(); ++b) {
+        const auto vb = v.segment<6>(6 * static_cast<Eigen::Index>(b));
+        sum += vb.dot(ws.diagonal[b] * vb);
+    }
+    const auto& pairs = ws.pattern.off_diagonal;
+    for (size_t k = 0; k < pairs.size(); ++k) {
+        sum += 2.0 * v.segment<6>(6 * pairs[k].first).dot(ws.off_diagonal[k] * v.segment<6>(6 * pairs[k].second));
+    }
+    return std::max(0.0, sum);
+}
+
+void retarget_drive_rows(SolverWorkspace& ws) {
+    for (JointRows& out : ws.rows) {
+        for (int e = 0; e < out.extra_count; ++e) {
+            if (out.extra[e] != ExtraRow::Drive) continue;
+            const int slot = out.extra_slot[e];
+            out.block.residual(out.structural + e) = out.extra_scale[e] * (ws.slot_values[slot] - ws.step_target[slot]);
+        }
+    }
 }
 
 }  // namespace kj

@@ -26,6 +26,14 @@ struct ResidualNorms {
 // Fills ws.rows for every joint (and ws.target_rows for every target when included).
 ResidualNorms evaluate_rows(const Mechanism& m, SolverWorkspace& ws, Phase phase);
 
+// The drive rows of the last evaluation moved to ws.step_target's drive values, without evaluating
+// anything else: no other row depends on them. (ResidualNorms are not updated.)
+void retarget_drive_rows(SolverWorkspace& ws);
+
+// v^T (J^T W J) v from the normal matrix last assembled: the squared weighted change of the rows
+// along the motion v (6 per moving body, as the increment).
+double normal_quadratic_form(const SolverWorkspace& ws, const Eigen::VectorXd& v);
+
 // J^T W J into ws.diagonal / ws.off_diagonal, and J^T W r into ws.gradient.
 void assemble_normal_equations(const Mechanism& m, SolverWorkspace& ws);
 void assemble_gradient(const Mechanism& m, SolverWorkspace& ws);

@@ -179,38 +179,48 @@ ResidualNorms closest_pose_towards_targets(Mechanism& m, SolverWorkspace& ws, St
     return evaluate_rows(m, ws, Phase::Tracking);
 }
 
-// The branch certificate of a step that did not start from its last closed pose: one Newton step
-// from the accepted pose back to the drive values the last pose met (the rows at the accepted pose,
-// the factorization Newton ended with) must land on that pose, within the share of the step that
+// The branch certificate of a step that did not start from its last closed pose: one Newton step from
+// the accepted pose back to the drive values the last pose met (the rows at the accepted pose, the
+// factorization Newton ended with) must land on that pose, within the share of the step that
 // Deuflhard's test allows a contracting Newton (kMaxContraction / (1 - kMaxContraction)): the last
 // pose is then the root Newton reaches from here, so the two lie on one branch. From another branch
-// the step lands on that branch's own pose at the old drive values, a branch gap away. It reads
-// only the rows and the last factorization, so a wrong prediction costs a retry, never a root.
-bool continues_from(Mechanism& m, SolverWorkspace& ws, const std::vector<Pose>& start_poses, const std::vector<double>& start_values) {
+// the step lands on that branch's own pose at the old drive values, a branch gap away. Both are
+// measured by how much they move the rows (|J v| through the normal matrix), not the bodies: a
+// motion no row sees (an idle spin, which the solve leaves where the start put it) is on no branch.
+// Reads the rows of the last evaluation, which must be at this pose.
+bool one_step_back_lands_on(Mechanism& m, SolverWorkspace& ws, const std::vector<Pose>& start_poses) {
     if (!ws.factor_valid || ws.factor_phase != Phase::Tracking) return false;
-    const auto& states = m.joint_states();
-    for (size_t s = 0; s < states.size(); ++s) {
-        if (states[s].driven) ws.step_target[s] = start_values[s];
-    }
-    evaluate_rows(m, ws, Phase::Tracking);
+    retarget_drive_rows(ws);
     assemble_gradient(m, ws);
-    ws.system->solve(ws.gradient, ws.increment);
-    targets_at_drive_targets(m, ws);
+    ws.system->solve(ws.gradient, ws.increment);  // minus the Newton step
     if (!ws.increment.allFinite()) return false;
     const double L = ws.length_scale;
-    double back_sq = 0.0, miss_sq = 0.0;
+    const double back = std::sqrt(normal_quadratic_form(ws, ws.increment));
     for (size_t k = 0; k < ws.moving_bodies.size(); ++k) {
         const int body = ws.moving_bodies[k];
         const Pose& now = m.poses()[body];
         const Pose& start = start_poses[body];
-        const auto step = ws.increment.segment<6>(6 * static_cast<Eigen::Index>(k));  // minus the Newton step
-        const Vec3 linear = start.position - now.position + step.head<3>();
-        const Vec3 angular = L * quat_log(start.rotation * now.rotation.conjugate()) + step.tail<3>();
-        back_sq += step.squaredNorm();
-        miss_sq += linear.squaredNorm() + angular.squaredNorm();
+        auto miss = ws.increment.segment<6>(6 * static_cast<Eigen::Index>(k));
+        miss.head<3>() += start.position - now.position;
+        miss.tail<3>() += L * quat_log(start.rotation * now.rotation.conjugate());
     }
+    const double miss = std::sqrt(normal_quadratic_form(ws, ws.increment));
     constexpr double kContractionBall = kMaxContraction / (1.0 - kMaxContraction);
-    return std::sqrt(miss_sq) <= kContractionBall * std::sqrt(back_sq) + kJudgedMove * L;
+    return miss <= kContractionBall * back + kJudgedMove * L;
+}
+
+// Whether the closed pose now continues the one in start_poses, which met start_values (per slot;
+// the driven ones are read). It reads only the rows and the last factorization (the fallback runs the
+// corrector), so a wrong prediction costs a retry, never a root.
+bool continues_from(Mechanism& m, SolverWorkspace& ws, const std::vector<Pose>& start_poses, const std::vector<double>& start_values) {
+    const auto& states = m.joint_states();
+    for (size_t s = 0; s < states.size(); ++s) {
+        if (states[s].driven) ws.step_target[s] = start_values[s];
+    }
+    const bool continues = one_step_back_lands_on(m, ws, start_poses);
+    targets_at_drive_targets(m, ws);
+    retarget_drive_rows(ws);  // the rows belong to the accepted pose and its drives again
+    return continues;
 }
 
 // A single-step solve started from the motion predictor's pose. Only a clean success is kept: the
@@ -281,9 +291,8 @@ InverseOutcome solve_tracked_inverse(Mechanism& m, Workspaces& workspaces, Solve
 
 // The branch certificate of a tracked step that started from a prediction, at the pose its forward
 // solve closed: freshly factorized there, since that solve may have needed no iteration.
-bool tracked_step_continues(Mechanism& m, SolverWorkspace& ws) {
-    SolveReport scratch;
-    PhaseSolver phase(m, ws, scratch);
+bool tracked_step_continues(Mechanism& m, SolverWorkspace& ws, SolveReport& report) {
+    PhaseSolver phase(m, ws, report);
     targets_at_drive_targets(m, ws);
     evaluate_rows(m, ws, Phase::Tracking);
     if (!phase.factorize(Phase::Tracking)) return false;
@@ -403,7 +412,7 @@ const SolveReport& solve(Mechanism& m, Workspaces& workspaces) {
     adopt_active_values_as_drives(m);
     solve_forward(m, workspaces);
     SolverWorkspace& ws = workspaces.forward(m);
-    if (predicted && m.report().converged && !tracked_step_continues(m, ws)) {
+    if (predicted && m.report().converged && !tracked_step_continues(m, ws, inverse_report)) {
         // Off the last pose's branch: the whole tracked step again from the last pose, unpredicted.
         restore_tracked_start(m, ws);
         ws.factor_valid = false;

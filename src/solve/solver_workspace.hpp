@@ -25,6 +25,8 @@ struct JointRows {
     int extra_count = 0;  // drive and limit rows after the structural ones, one per slot that has one
     ExtraRow extra[kMaxScalarCoordinates] = {};
     bool extra_is_angle[kMaxScalarCoordinates] = {};  // the row is L times an angle (the report's units)
+    int extra_slot[kMaxScalarCoordinates] = {};       // the slot each extra row holds
+    double extra_scale[kMaxScalarCoordinates] = {};   // its row scale (mm per unit of value)
     JointValueRow value_row;                          // the value's row at the evaluated pose (drivable joints): couplings read it
 };
 
