@@ -241,12 +241,18 @@ double normal_quadratic_form(const SolverWorkspace& ws, const Eigen::VectorXd& v
     return std::max(0.0, sum);
 }
 
-void retarget_drive_rows(SolverWorkspace& ws) {
-    for (JointRows& out : ws.rows) {
-        for (int e = 0; e < out.extra_count; ++e) {
-            if (out.extra[e] != ExtraRow::Drive) continue;
-            const int slot = out.extra_slot[e];
-            out.block.residual(out.structural + e) = out.extra_scale[e] * (ws.slot_values[slot] - ws.step_target[slot]);
+void assemble_drive_change_gradient(SolverWorkspace& ws, const std::vector<double>& targets) {
+    ws.gradient.setZero();
+    const size_t joint_count = ws.rows.size();
+    for (size_t j = 0; j < joint_count; ++j) {
+        const JointRows& rows = ws.rows[j];
+        for (int e = 0; e < rows.extra_count; ++e) {
+            if (rows.extra[e] != ExtraRow::Drive) continue;
+            const int k = rows.structural + e, slot = rows.extra_slot[e];
+            const double change = rows.weight(k) * rows.extra_scale[e] * (ws.step_target[slot] - targets[slot]);
+            const int a = ws.joint_block_a[j], b = ws.joint_block_b[j];
+            if (a >= 0) ws.gradient.segment<6>(6 * a).noalias() += change * rows.block.jac_a.row(k).transpose();
+            if (b >= 0) ws.gradient.segment<6>(6 * b).noalias() += change * rows.block.jac_b.row(k).transpose();
         }
     }
 }

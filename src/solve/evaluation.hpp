@@ -26,9 +26,9 @@ struct ResidualNorms {
 // Fills ws.rows for every joint (and ws.target_rows for every target when included).
 ResidualNorms evaluate_rows(const Mechanism& m, SolverWorkspace& ws, Phase phase);
 
-// The drive rows of the last evaluation moved to ws.step_target's drive values, without evaluating
-// anything else: no other row depends on them. (ResidualNorms are not updated.)
-void retarget_drive_rows(SolverWorkspace& ws);
+// J^T W times the change of the last evaluation's drive rows when their targets move from
+// ws.step_target (where they were evaluated) to `targets` (per slot): no other row depends on them.
+void assemble_drive_change_gradient(SolverWorkspace& ws, const std::vector<double>& targets);
 
 // v^T (J^T W J) v from the normal matrix last assembled: the squared weighted change of the rows
 // along the motion v (6 per moving body, as the increment).

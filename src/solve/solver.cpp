@@ -187,40 +187,32 @@ ResidualNorms closest_pose_towards_targets(Mechanism& m, SolverWorkspace& ws, St
 // the step lands on that branch's own pose at the old drive values, a branch gap away. Both are
 // measured by how much they move the rows (|J v| through the normal matrix), not the bodies: a
 // motion no row sees (an idle spin, which the solve leaves where the start put it) is on no branch.
-// Reads the rows of the last evaluation, which must be at this pose.
-bool one_step_back_lands_on(Mechanism& m, SolverWorkspace& ws, const std::vector<Pose>& start_poses) {
+// The accepted pose's rows are closed, so the step's right-hand side is the drive rows' change alone.
+// It reads only the rows and the last factorization, so a wrong prediction costs a retry, never a root.
+bool continues_from(Mechanism& m, SolverWorkspace& ws, const std::vector<Pose>& start_poses, const std::vector<double>& start_values) {
     if (!ws.factor_valid || ws.factor_phase != Phase::Tracking) return false;
-    retarget_drive_rows(ws);
-    assemble_gradient(m, ws);
-    ws.system->solve(ws.gradient, ws.increment);  // minus the Newton step
+    assemble_drive_change_gradient(ws, start_values);
+    ws.system->solve(ws.gradient, ws.increment);  // minus the Newton step d; N d = g
     if (!ws.increment.allFinite()) return false;
+    const double back_sq = ws.increment.dot(ws.gradient);
+    // The step lands at x - d, so it misses x0 by x0 - x + d: |J (x0 - x + d)|^2 =
+    // |J (x0 - x)|^2 + 2 (x0 - x) . g + d . g, the gradient's storage holding x0 - x once its dot
+    // product is taken.
     const double L = ws.length_scale;
-    const double back = std::sqrt(normal_quadratic_form(ws, ws.increment));
+    double cross = 0.0;
     for (size_t k = 0; k < ws.moving_bodies.size(); ++k) {
         const int body = ws.moving_bodies[k];
         const Pose& now = m.poses()[body];
         const Pose& start = start_poses[body];
-        auto miss = ws.increment.segment<6>(6 * static_cast<Eigen::Index>(k));
-        miss.head<3>() += start.position - now.position;
-        miss.tail<3>() += L * quat_log(start.rotation * now.rotation.conjugate());
+        auto apart = ws.gradient.segment<6>(6 * static_cast<Eigen::Index>(k));
+        Eigen::Matrix<double, 6, 1> difference;
+        difference << start.position - now.position, L * quat_log(start.rotation * now.rotation.conjugate());
+        cross += difference.dot(apart);
+        apart = difference;
     }
-    const double miss = std::sqrt(normal_quadratic_form(ws, ws.increment));
+    const double miss_sq = std::max(0.0, normal_quadratic_form(ws, ws.gradient) + 2.0 * cross + back_sq);
     constexpr double kContractionBall = kMaxContraction / (1.0 - kMaxContraction);
-    return miss <= kContractionBall * back + kJudgedMove * L;
-}
-
-// Whether the closed pose now continues the one in start_poses, which met start_values (per slot;
-// the driven ones are read). It reads only the rows and the last factorization (the fallback runs the
-// corrector), so a wrong prediction costs a retry, never a root.
-bool continues_from(Mechanism& m, SolverWorkspace& ws, const std::vector<Pose>& start_poses, const std::vector<double>& start_values) {
-    const auto& states = m.joint_states();
-    for (size_t s = 0; s < states.size(); ++s) {
-        if (states[s].driven) ws.step_target[s] = start_values[s];
-    }
-    const bool continues = one_step_back_lands_on(m, ws, start_poses);
-    targets_at_drive_targets(m, ws);
-    retarget_drive_rows(ws);  // the rows belong to the accepted pose and its drives again
-    return continues;
+    return std::sqrt(miss_sq) <= kContractionBall * std::sqrt(std::max(0.0, back_sq)) + kJudgedMove * L;
 }
 
 // A single-step solve started from the motion predictor's pose. Only a clean success is kept: the
