@@ -33,11 +33,14 @@ constexpr double kSingularPoint = 1e-3;     // ... and where two branches meet, 
 constexpr double kMaxGrowth = 20.0;         // a sweep ends where the chain spans this many times its size
 constexpr double kDriveTolerance = 1e-9;    // deg or mm, inverse answers where the point moves regularly
 constexpr double kRegularPointSpeed = 2.0;  // mm per deg (or per mm): the smallest singular value called regular
+// ... and below which the target sits at a fold of the point's workspace: reaching it to 1e-10 mm
+// there is as ill-posed as following a drive through a singular pose.
+constexpr double kFoldPointSpeed = 1e-3;
 constexpr double kReferenceSubstep = 0.05;  // deg or mm per reference sub-step
 
 struct Figures {
     int mechanisms = 0, planar = 0, swinging = 0, steps = 0, unreachable_steps = 0, inverse_queries = 0, inverse_regular = 0;
-    int relaxed_steps = 0, left_scale = 0, singular_refusals = 0, inverse_other_answers = 0, inverse_local_minima = 0,
+    int relaxed_steps = 0, left_scale = 0, singular_refusals = 0, inverse_other_answers = 0, inverse_local_minima = 0, inverse_at_folds = 0,
         singular_branch_choices = 0;
     int mobility_mismatches = 0, pose_disagreements = 0, branch_changes = 0, converged_mismatches = 0;
     int broken_chains = 0, inverse_unreachable = 0, inverse_value_disagreements = 0, nondeterministic = 0;
@@ -285,13 +288,15 @@ void run_mechanism(const Chain& c, int steps, Figures& f) {
             int32_t reachable = 0;
             ++f.inverse_queries;
             kj_mechanism_solve_inverse(m, body, v3(local), v3(target), values.data(), static_cast<int32_t>(values.size()), &reachable);
+            const double speed = smallest_point_speed(ref, q, drives, body, local);
             if (!reachable && is_local_minimum_of_distance(ref, q_previous, values, body, local, target)) {
                 ++f.inverse_local_minima;  // the inverse is a local method: a documented limit, checked here
+            } else if (!reachable && speed < kFoldPointSpeed) {
+                ++f.inverse_at_folds;  // the target at a fold of the point's workspace: ill-posed, as at a singular pose
             } else if (!reachable) {
                 ++f.inverse_unreachable;
-                say(c, k, "inverse: a point of the path reported unreachable", 0);
+                say(c, k, "inverse: a point of the path reported unreachable", speed);
             }
-            const double speed = smallest_point_speed(ref, q, drives, body, local);
             if (speed >= kRegularPointSpeed) {
                 ++f.inverse_regular;
                 double worst = 0;
@@ -436,8 +441,8 @@ int main(int argc, char** argv) {
         f.unreachable_steps, f.inverse_queries, f.inverse_regular);
     std::printf(
         "inverse answers away from the path's drive values that the reference confirms exact: %d; \"unreachable\" answers it "
-        "confirms a local minimum of the distance: %d\n",
-        f.inverse_other_answers, f.inverse_local_minima);
+        "confirms a local minimum of the distance: %d; at a fold of the point's workspace (speed below %g mm per unit): %d\n",
+        f.inverse_other_answers, f.inverse_local_minima, kFoldPointSpeed, f.inverse_at_folds);
     std::printf(
         "steps compared at the conditioning's bound (above 1e-8): %d; sweeps ended where the chain outgrew %gx its size: %d, "
         "where the library stopped near a singular pose (chain intact): %d, where the path met a singular pose and the "
