@@ -11,10 +11,9 @@ constexpr double kMaxRotationPerIteration = 0.35;     // rad: keeps each iterate
 constexpr double kMaxTranslationPerIteration = 0.35;  // times the length scale
 constexpr double kRefactorContraction = 0.03;         // refactor unless an iteration shrinks the residual 30x (measured best on delta19)
 constexpr double kMaxLambda = 1e8;
-// Contraction is judged on steps above this share of the length scale and of the first step: below
-// them roundoff and conditioning set the ratio. Such steps cannot carry the pose to another branch on
-// their own, and the travel bound below keeps many of them from wandering there.
-constexpr double kJudgedStep = 1e-7;
+// Contraction is judged on steps above kJudgedStep of the length scale and kTailShare of the first
+// step: below them roundoff and conditioning set the ratio. Such steps cannot carry the pose to
+// another branch on their own, and the travel bound below keeps many of them from wandering there.
 constexpr double kTailShare = 1e-3;
 // With each step at most kMaxContraction of the one before, the steps sum to below this many first steps.
 constexpr double kTravelBound = 1.0 / (1.0 - kMaxContraction);

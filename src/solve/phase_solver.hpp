@@ -23,6 +23,9 @@ struct PhaseResult {
 // the one before, so the steps sum to at most 4/3 of the first (the linearised response to the drive
 // change) and the root reached is the one in the start's contraction ball.
 constexpr double kMaxContraction = 0.25;
+// A step (or a branch certificate's miss) below this share of the length scale is set by roundoff and
+// conditioning, not by the distance to another branch.
+constexpr double kJudgedStep = 1e-7;
 
 // Holds every joint past a limit (passive ones; active ones too in inverse mode); true if any.
 bool activate_violated_limits(Mechanism& m, double slack, bool include_driven);

@@ -30,8 +30,6 @@ constexpr double kPredictionTrust = 0.5;
 // ... or when it is below this share of the length scale: no two branches lie that close but at a
 // singular pose, and where the drives turn the predicted motion itself is that small.
 constexpr double kNegligibleMove = 1e-5;
-// A branch certificate's miss below this share of the length scale is roundoff, not a branch gap.
-constexpr double kJudgedMove = 1e-7;
 // A sub-step Newton cannot show to be on its branch is halved, at most this many times in a row.
 constexpr int kMaxSubstepHalvings = 6;
 
@@ -212,7 +210,7 @@ bool continues_from(Mechanism& m, SolverWorkspace& ws, const std::vector<Pose>& 
     }
     const double miss_sq = std::max(0.0, normal_quadratic_form(ws, ws.gradient) + 2.0 * cross + back_sq);
     constexpr double kContractionBall = kMaxContraction / (1.0 - kMaxContraction);
-    return std::sqrt(miss_sq) <= kContractionBall * std::sqrt(std::max(0.0, back_sq)) + kJudgedMove * L;
+    return std::sqrt(miss_sq) <= kContractionBall * std::sqrt(std::max(0.0, back_sq)) + kJudgedStep * L;
 }
 
 // A single-step solve started from the motion predictor's pose. Only a clean success is kept: the
@@ -250,7 +248,13 @@ bool solve_predicted(Mechanism& m, SolverWorkspace& ws, SolveReport& report, Res
     return true;
 }
 
-// Back to the last closed pose of a tracked solve, its joint states and drives, without history.
+// The last closed pose of a tracked solve with its joint states and drives, kept in ws.solve_start_poses
+// and ws.start_states for a retry and for the certificate; restoring also forgets the history.
+void save_tracked_start(const Mechanism& m, SolverWorkspace& ws) {
+    for (size_t b = 0; b < ws.solve_start_poses.size(); ++b) ws.solve_start_poses[b] = m.poses()[b];
+    ws.start_states = m.joint_states();
+}
+
 void restore_tracked_start(Mechanism& m, SolverWorkspace& ws) {
     for (size_t b = 0; b < ws.solve_start_poses.size(); ++b) m.mutable_poses()[b] = ws.solve_start_poses[b];
     m.mutable_joint_states() = ws.start_states;
@@ -259,13 +263,10 @@ void restore_tracked_start(Mechanism& m, SolverWorkspace& ws) {
 
 // The inverse phase of a tracked solve, from the predicted pose when the targets keep moving the same
 // way (`predicted` says so). Only a reachable result is kept; otherwise the pose and joint states are
-// put back and the inverse runs from the last closed pose as always. The last closed pose stays in
-// ws.solve_start_poses and ws.start_states for the certificate.
+// put back and the inverse runs from the last closed pose as always.
 InverseOutcome solve_tracked_inverse(Mechanism& m, Workspaces& workspaces, SolveReport& report, bool& predicted) {
     SolverWorkspace& ws = workspaces.forward(m);
-    PhaseSolver phase(m, ws, report);
-    phase.save(ws.solve_start_poses, ws.substep_start_values);
-    ws.start_states = m.joint_states();
+    save_tracked_start(m, ws);
     predicted = false;
     if (ws.predictor.predict(m)) {
         // As in a forward step: a fresh factorization at the predicted pose converges there in one

@@ -165,22 +165,30 @@ Sweep draw_sweep(const Chain& c) {
     return s;
 }
 
+// Where the point `local` on `body` is once the reference, from q, is closed at the drive values
+// `drives` (close to q's: one Levenberg-Marquardt solve, no continuation). False if it cannot close.
+bool point_closed_at(const Reference& ref, const Eigen::VectorXd& q, const std::vector<double>& drives, int body, const Vec3& local,
+                     Vec3& point) {
+    Eigen::VectorXd p = q;
+    ref.set_drives(p, drives);
+    if (!ref.close(p, ref.free(), 1e-12)) return false;
+    std::vector<Eigen::Isometry3d> poses;
+    ref.place(p, poses);
+    point = poses[body] * local;
+    return true;
+}
+
 // The point's rate per unit drive along the reference path, by central differences.
 double smallest_point_speed(const Reference& ref, const Eigen::VectorXd& q, const std::vector<double>& drives, int body,
                             const Vec3& local) {
     Eigen::MatrixXd rate(3, static_cast<Eigen::Index>(drives.size()));
-    std::vector<Eigen::Isometry3d> poses;
     constexpr double h = 1e-4;
     for (size_t d = 0; d < drives.size(); ++d) {
         Vec3 ends[2];
         for (int side = 0; side < 2; ++side) {
             std::vector<double> moved = drives;
             moved[d] += side == 0 ? h : -h;
-            Eigen::VectorXd p = q;
-            ref.set_drives(p, moved);
-            if (!ref.close(p, ref.free(), 1e-12)) return 0.0;
-            ref.place(p, poses);
-            ends[side] = poses[body] * local;
+            if (!point_closed_at(ref, q, moved, body, local, ends[side])) return 0.0;
         }
         rate.col(static_cast<Eigen::Index>(d)) = (ends[0] - ends[1]) / (2 * h);
     }
@@ -193,10 +201,8 @@ double smallest_point_speed(const Reference& ref, const Eigen::VectorXd& q, cons
 // preimage of the point) is then exact all the same.
 bool reaches_target(const Reference& ref, Eigen::VectorXd q, const std::vector<double>& values, int body, const Vec3& local,
                     const Vec3& target) {
-    if (!ref.continue_to(q, values, 400)) return false;
-    std::vector<Eigen::Isometry3d> poses;
-    ref.place(q, poses);
-    return (poses[body] * local - target).norm() < 1e-7;
+    Vec3 point;
+    return ref.continue_to(q, values, 400) && point_closed_at(ref, q, values, body, local, point) && (point - target).norm() < 1e-7;
 }
 
 // Whether the reference shows an "unreachable" answer to be a strict local minimum of the point's
@@ -207,13 +213,10 @@ bool is_local_minimum_of_distance(const Reference& ref, Eigen::VectorXd q, const
                                   const Vec3& target) {
     constexpr double h = 1e-4;  // deg or mm: the curvature term (~h^2) far above the answer's own error (~1e-7 h)
     if (!ref.continue_to(q, values, 400)) return false;
-    std::vector<Eigen::Isometry3d> poses;
     const auto distance_at = [&](const std::vector<double>& v, double& out) {
-        Eigen::VectorXd p = q;
-        ref.set_drives(p, v);
-        if (!ref.close(p, ref.free(), 1e-12)) return false;
-        ref.place(p, poses);
-        out = (poses[body] * local - target).norm();
+        Vec3 point;
+        if (!point_closed_at(ref, q, v, body, local, point)) return false;
+        out = (point - target).norm();
         return true;
     };
     double at_answer = 0;
