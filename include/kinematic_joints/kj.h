@@ -206,7 +206,8 @@ typedef struct kj_solve_report {
     double structural_residual_mm; /* largest joint-constraint error, mm */
     double drive_residual_mm;      /* largest drive error, mm (revolute: rad x length scale) */
     double solve_time_ms;
-    double singularity_measure; /* ~1 well conditioned, tends to 0 near a toggle position */
+    double singularity_measure; /* ~1 well conditioned, tends to 0 near a toggle position; -1 when
+                                   this solve factorized nothing (it started converged) */
     int32_t reachable;          /* with targets: all met and no active joint at a limit; else = converged */
     int32_t target_count;       /* targets tracked in this solve */
     double target_distance_mm;  /* largest remaining target error, mm */

@@ -165,7 +165,7 @@ private:
         std::vector<Eigen::Triplet<double>> structure, with_drives;
         int structural_rows = 0, all_rows = 0;
         for (int j = 0; j < report_.joint_count; ++j) {
-            const JointRows& rows = ws_.rows[j];
+            const JointRows& rows = ws_.linearization.rows[j];
             for (int k = 0; k < rows.block.count; ++k) {
                 const bool is_structural = k < rows.structural;
                 if (!is_structural && rows.extra[k - rows.structural] != ExtraRow::Drive) continue;
@@ -183,7 +183,7 @@ private:
                 ++all_rows;
             }
         }
-        for (const CouplingRow& row : ws_.coupling_rows) {
+        for (const CouplingRow& row : ws_.linearization.coupling_rows) {
             for (int k = 0; k < row.block_count; ++k) {
                 for (int c = 0; c < 6; ++c) {
                     if (row.jacobian[k](c) == 0.0) continue;
@@ -253,7 +253,7 @@ private:
             spin << (-axis.normalized().cross(anchors[0] - f.position)), axis.normalized() * ws_.length_scale;
             double largest = 0.0;
             for (int j : joints_of[body]) {
-                const JointRows& rows = ws_.rows[j];
+                const JointRows& rows = ws_.linearization.rows[j];
                 const auto& jac = m_.joints()[j].spec.body_a == body ? rows.block.jac_a : rows.block.jac_b;
                 largest = std::max(largest, (jac.topRows(rows.structural) * spin).cwiseAbs().maxCoeff());
             }

@@ -48,6 +48,7 @@ void Mechanism::require_coupling(int coupling) const {
 }
 
 int Mechanism::add_coupling(const CouplingSpec& spec) {
+    ++state_epoch_;
     if (!coupling_type_name(spec.type))
         fail(ErrorCode::InvalidArgument, "coupling type " + std::to_string(static_cast<int>(spec.type)) + " is not a known coupling type");
     if (couplings_.size() >= static_cast<size_t>(kMaxCouplings)) {

@@ -58,6 +58,7 @@ std::string coordinate_names(const JointTypeOps& ops) {
 }  // namespace
 
 int Mechanism::add_body(const std::string& name, const Pose& pose, bool fixed) {
+    ++state_epoch_;
     if (bodies_.size() >= static_cast<size_t>(kMaxBodies)) {
         fail(ErrorCode::InvalidState, "the mechanism has " + std::to_string(kMaxBodies) + " bodies, the most one mechanism may have");
     }
@@ -87,6 +88,7 @@ void Mechanism::check_body_reference(int body, const char* what) const {
 }
 
 int Mechanism::add_joint(const JointSpec& spec) {
+    ++state_epoch_;
     const int type = static_cast<int>(spec.type);
     if (type < 0 || type >= kJointTypeCount) {
         fail(ErrorCode::InvalidArgument, "joint type " + std::to_string(type) + " is not a known joint type");
@@ -213,6 +215,7 @@ void Mechanism::check_drive(int slot, double value) const {
 }
 
 void Mechanism::set_drive(int slot, double value) {
+    ++state_epoch_;
     check_drive(slot, value);
     JointState& state = state_.joints[slot];
     if (!state.driven) ++rows_version_;
@@ -223,6 +226,7 @@ void Mechanism::set_drive(int slot, double value) {
 }
 
 void Mechanism::clear_drive(int slot) {
+    ++state_epoch_;
     JointState& state = state_.joints[slot];
     if (state.driven) ++rows_version_;
     state.driven = false;
@@ -230,6 +234,7 @@ void Mechanism::clear_drive(int slot) {
 }
 
 void Mechanism::set_limits(int slot, bool enabled, double lower, double upper) {
+    ++state_epoch_;
     CoordinateSlot& s = slots_[slot];
     Joint& j = joints_[s.joint];
     require_limits(lower, upper);  // kept even when not in use, so checked even then
@@ -252,6 +257,7 @@ void Mechanism::set_limits(int slot, bool enabled, double lower, double upper) {
 }
 
 void Mechanism::set_body_pose(int body, const Pose& pose) {
+    ++state_epoch_;
     require_body(body, "body");
     require_finite(pose.position, "pose position");
     const Pose target{pose.position, checked_rotation(pose.rotation, "pose rotation")};
@@ -273,6 +279,7 @@ void Mechanism::set_body_pose(int body, const Pose& pose) {
 }
 
 void Mechanism::set_body_fixed(int body, bool fixed) {
+    ++state_epoch_;
     require_body(body, "body");
     if (bodies_[body].fixed == fixed) return;
     // A target's rows live on a moving body's block: a pinned body would have none to write.
@@ -286,6 +293,7 @@ void Mechanism::set_body_fixed(int body, bool fixed) {
 }
 
 void Mechanism::set_settings(const SolverSettings& s) {
+    ++state_epoch_;
     // The ranges bound one solve's work (docs/c-api.md): at most 7 x max_substeps sub-step attempts
     // (each accepted one with at most six halvings before it), each of a bounded number of phases of
     // at most max_iterations iterations.
@@ -347,6 +355,7 @@ double Mechanism::slot_value(int slot) const {
 }
 
 void Mechanism::restore_state(const State& saved) {
+    ++state_epoch_;
     if (saved.poses.size() != bodies_.size() || saved.joints.size() != slots_.size()) {
         fail(ErrorCode::InvalidState, "a saved state of another topology (" + std::to_string(saved.poses.size()) + " bodies, " +
                                           std::to_string(saved.joints.size()) + " joints) cannot be restored");
@@ -385,6 +394,7 @@ void Mechanism::check_target(const Target& t) const {
 }
 
 void Mechanism::set_target(const Target& target) {
+    ++state_epoch_;
     check_target(target);
     Target t = target;
     if (t.has_orientation) t.world_rotation.normalize();
@@ -402,6 +412,7 @@ void Mechanism::set_target(const Target& target) {
 }
 
 void Mechanism::clear_target(int body) {
+    ++state_epoch_;
     require_body(body, "link");
     const auto before = state_.targets.size();
     state_.targets.erase(std::remove_if(state_.targets.begin(), state_.targets.end(), [&](const Target& t) { return t.body == body; }),
@@ -410,6 +421,7 @@ void Mechanism::clear_target(int body) {
 }
 
 void Mechanism::swap_targets(std::vector<Target>& targets) {
+    ++state_epoch_;
     state_.targets.swap(targets);
     ++targets_version_;
 }

@@ -6,6 +6,7 @@
 #include "settings.hpp"
 #include "state.hpp"
 
+#include <cstdint>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -96,8 +97,15 @@ public:
     const std::vector<Pose>& poses() const { return state_.poses; }
     const std::vector<JointState>& joint_states() const { return state_.joints; }  // per slot
     const SolveReport& report() const { return state_.report; }
-    std::vector<Pose>& mutable_poses() { return state_.poses; }
-    std::vector<JointState>& mutable_joint_states() { return state_.joints; }
+    // Writable access moves the state epoch: take it only to write.
+    std::vector<Pose>& mutable_poses() {
+        ++state_epoch_;
+        return state_.poses;
+    }
+    std::vector<JointState>& mutable_joint_states() {
+        ++state_epoch_;
+        return state_.joints;
+    }
     SolveReport& mutable_report() { return state_.report; }
     MotionHistory& mutable_history() { return state_.history; }
 
@@ -115,6 +123,11 @@ public:
     unsigned rows_version() const { return rows_version_; }
     // Bumped whenever the targets change (they only enter inverse solves).
     unsigned targets_version() const { return targets_version_; }
+    // Moves with every change to the poses, the joint states, the drives, limits, targets or settings,
+    // and with every restore (a refused call may move it too: that costs one refactorization at most),
+    // and never comes back: a linearization tagged with it belongs to this
+    // state and no other (src/solve/linearization.hpp).
+    std::uint64_t state_epoch() const { return state_epoch_; }
 
     // Copies the live state into `out` (reusing its storage); restore_state puts such a copy back,
     // moving the rows and targets versions when the drives or the targets' rows differ. The bodies
@@ -134,6 +147,7 @@ private:
     unsigned topology_version_ = 0;
     unsigned rows_version_ = 0;
     unsigned targets_version_ = 0;
+    std::uint64_t state_epoch_ = 0;
 };
 
 }  // namespace kj

@@ -30,6 +30,10 @@ enum class Termination : int {
     NoSolve = 4,      // no solve has run yet
 };
 
+// The singularity measure of a solve that made no factorization of its own (it started closed):
+// no number that could look healthy.
+constexpr double kSingularityNotMeasured = -1.0;
+
 struct SolveReport {
     bool converged = false;
     Termination termination = Termination::NoSolve;
@@ -44,7 +48,7 @@ struct SolveReport {
     double structural_residual_mm = 0.0;
     double drive_residual_mm = 0.0;
     double solve_time_ms = 0.0;
-    double singularity_measure = 1.0;  // ~1 well conditioned, -> 0 at a toggle position
+    double singularity_measure = kSingularityNotMeasured;  // ~1 well conditioned, -> 0 at a toggle position
     // Inverse mode (targets): every target met with no active joint at a limit; without targets, = converged.
     bool reachable = false;
     int target_count = 0;

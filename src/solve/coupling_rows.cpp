@@ -48,12 +48,13 @@ void evaluate_coupling_rows(const Mechanism& m, SolverWorkspace& ws, ResidualNor
     const auto& couplings = m.couplings();
     for (size_t c = 0; c < couplings.size(); ++c) {
         const Coupling& coupling = couplings[c];
-        const JointValueRow& a = ws.slot_row(coupling.slot_a);
-        const JointValueRow& b = ws.slot_row(coupling.slot_b);
-        CouplingRow& row = ws.coupling_rows[c];
+        const JointValueRow& a = ws.linearization.slot_row(coupling.slot_a);
+        const JointValueRow& b = ws.linearization.slot_row(coupling.slot_b);
+        CouplingRow& row = ws.linearization.coupling_rows[c];
         // In mm as b's drive row is: b's row scale times the miss in b's value.
         const double scale = b.row_scale;
-        row.residual = scale * (ws.slot_values[coupling.slot_b] - coupling.ratio * ws.slot_values[coupling.slot_a] - coupling.offset);
+        row.residual = scale * (ws.linearization.slot_values[coupling.slot_b] -
+                                coupling.ratio * ws.linearization.slot_values[coupling.slot_a] - coupling.offset);
         for (int k = 0; k < row.block_count; ++k) row.jacobian[k].setZero();
         // The rows' Jacobians are of row_scale times the value.
         const double weight_of_a = -coupling.ratio * scale / a.row_scale;
@@ -75,7 +76,7 @@ void evaluate_coupling_rows(const Mechanism& m, SolverWorkspace& ws, ResidualNor
 }
 
 void add_coupling_normal_blocks(SolverWorkspace& ws) {
-    for (const CouplingRow& row : ws.coupling_rows) {
+    for (const CouplingRow& row : ws.linearization.coupling_rows) {
         for (int k = 0; k < row.block_count; ++k) ws.diagonal[row.block[k]].noalias() += row.jacobian[k].transpose() * row.jacobian[k];
         for (int p = 0; p < CouplingRow::kMaxPairs; ++p) {
             if (kPairSecond[p] >= row.block_count) continue;
@@ -91,7 +92,7 @@ void add_coupling_normal_blocks(SolverWorkspace& ws) {
 }
 
 void add_coupling_gradient(SolverWorkspace& ws) {
-    for (const CouplingRow& row : ws.coupling_rows) {
+    for (const CouplingRow& row : ws.linearization.coupling_rows) {
         for (int k = 0; k < row.block_count; ++k)
             ws.gradient.segment<6>(6 * row.block[k]).noalias() += row.jacobian[k].transpose() * row.residual;
     }

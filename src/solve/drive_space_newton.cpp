@@ -26,14 +26,14 @@ constexpr double kNoiseRateSquared = 1e-16;
 
 int stacked_target_rows(const Mechanism& m, const SolverWorkspace& ws) {
     int rows = 0;
-    for (size_t t = 0; t < m.targets().size(); ++t) rows += ws.target_rows[t].count;
+    for (size_t t = 0; t < m.targets().size(); ++t) rows += ws.linearization.target_rows[t].count;
     return rows;
 }
 
 void stack_target_errors(const Mechanism& m, const SolverWorkspace& ws, Eigen::VectorXd& out) {
     int row = 0;
     for (size_t t = 0; t < m.targets().size(); ++t) {
-        const TargetRows& rows = ws.target_rows[t];
+        const TargetRows& rows = ws.linearization.target_rows[t];
         out.segment(row, rows.count) = rows.residual.head(rows.count);
         row += rows.count;
     }
@@ -43,7 +43,7 @@ void stack_target_errors(const Mechanism& m, const SolverWorkspace& ws, Eigen::V
 void target_rates(const Mechanism& m, const SolverWorkspace& ws, Eigen::Ref<Eigen::VectorXd> column) {
     int row = 0;
     for (size_t t = 0; t < m.targets().size(); ++t) {
-        const TargetRows& rows = ws.target_rows[t];
+        const TargetRows& rows = ws.linearization.target_rows[t];
         const auto motion = ws.increment.segment<6>(6 * rows.block);
         column.segment(row, rows.count) = (rows.jacobian * motion).head(rows.count);
         row += rows.count;
@@ -78,13 +78,13 @@ private:
     // ws.drive_rates: the target rows' change per unit of each active joint, at
     // the current pose.
     bool drive_rates() {
-        for (const TargetRows& rows : ws_.target_rows) {
+        for (const TargetRows& rows : ws_.linearization.target_rows) {
             if (rows.block < 0) return false;  // a target on a fixed body does not move
         }
         evaluate_rows(m_, ws_, Phase::InverseCorrector);
         assemble_normal_equations(m_, ws_);
-        if (!ws_.system->factorize(ws_.diagonal, ws_.off_diagonal, std::max(m_.settings().damping, 1e-12))) return false;
-        ws_.factor_valid = false;  // the phases' own factorization is gone
+        if (!ws_.linearization.system->factorize(ws_.diagonal, ws_.off_diagonal, std::max(m_.settings().damping, 1e-12))) return false;
+        ws_.linearization.factored = false;  // the phases' own factorization is gone
         const int rows = stacked_target_rows(m_, ws_);
         ws_.drive_rates.resize(rows, static_cast<Eigen::Index>(active_.size()));
         ws_.target_error.resize(rows);
@@ -93,14 +93,14 @@ private:
         // left is linear in the drive change, so a unit change gives the exact
         // rate.
         assemble_gradient(m_, ws_);
-        ws_.system->solve(ws_.gradient, ws_.base_increment);
+        ws_.linearization.system->solve(ws_.gradient, ws_.base_increment);
         for (size_t i = 0; i < active_.size(); ++i) {
             const int j = active_[i];
             const double value = ws_.step_target[j];
             ws_.step_target[j] = value + 1.0;
             evaluate_rows(m_, ws_, Phase::InverseCorrector);
             assemble_gradient(m_, ws_);
-            ws_.system->solve(ws_.gradient, ws_.increment);
+            ws_.linearization.system->solve(ws_.gradient, ws_.increment);
             ws_.increment = ws_.base_increment - ws_.increment;
             ws_.step_target[j] = value;
             target_rates(m_, ws_, ws_.drive_rates.col(static_cast<Eigen::Index>(i)));

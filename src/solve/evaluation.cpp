@@ -10,12 +10,13 @@ namespace {
 // Target point (3 rows) and orientation (3 rows, rotation vector times L) against the world.
 void evaluate_target_rows(const Mechanism& m, SolverWorkspace& ws, double weight, ResidualNorms& norms) {
     const auto& targets = m.targets();
-    if (ws.target_rows.size() != targets.size()) ws.target_rows.resize(targets.size());  // once per target change
+    if (ws.linearization.target_rows.size() != targets.size())
+        ws.linearization.target_rows.resize(targets.size());  // once per target change
     const double L = ws.length_scale;
     for (size_t t = 0; t < targets.size(); ++t) {
         const Target& target = targets[t];
-        TargetRows& out = ws.target_rows[t];
-        const Frame& f = ws.frames[target.body];
+        TargetRows& out = ws.linearization.target_rows[t];
+        const Frame& f = ws.linearization.frames[target.body];
         out.block = ws.moving_index[target.body];
         out.count = target.has_orientation ? 6 : 3;
         out.jacobian.setZero();
@@ -68,7 +69,8 @@ ResidualNorms evaluate_rows(const Mechanism& m, SolverWorkspace& ws, Phase phase
     const PhasePolicy& weights = policy(phase);
     const double drive_weight = weights.drive;
     const auto& poses = m.poses();
-    for (size_t b = 0; b < poses.size(); ++b) ws.frames[b] = frame_of(poses[b]);
+    ws.linearization.rows_epoch = m.state_epoch();
+    for (size_t b = 0; b < poses.size(); ++b) ws.linearization.frames[b] = frame_of(poses[b]);
     const Frame ground;
     const double L = ws.length_scale;
 
@@ -80,9 +82,9 @@ ResidualNorms evaluate_rows(const Mechanism& m, SolverWorkspace& ws, Phase phase
     for (size_t j = 0; j < joints.size(); ++j) {
         const Joint& joint = joints[j];
         const JointTypeOps& ops = joint_type_ops(joint.spec.type);
-        const Frame& fa = joint.spec.body_a == kGround ? ground : ws.frames[joint.spec.body_a];
-        const Frame& fb = joint.spec.body_b == kGround ? ground : ws.frames[joint.spec.body_b];
-        JointRows& out = ws.rows[j];
+        const Frame& fa = joint.spec.body_a == kGround ? ground : ws.linearization.frames[joint.spec.body_a];
+        const Frame& fb = joint.spec.body_b == kGround ? ground : ws.linearization.frames[joint.spec.body_b];
+        JointRows& out = ws.linearization.rows[j];
         RowBlock& block = out.block;
         block.count = 0;
         block.angular = 0;
@@ -100,15 +102,16 @@ ResidualNorms evaluate_rows(const Mechanism& m, SolverWorkspace& ws, Phase phase
             // other coordinates' (cylindrical, planar) from their slots.
             ops.value_row(joint.geometry, fa, fb, L, out.value_row);
             const double value = continuous_value(joint.geometry.value_at_assembly, ops.value_wraps, states[j].value, out.value_row.value);
-            ws.slot_values[j] = value;
+            ws.linearization.slot_values[j] = value;
             add_extra_row(j, ops.value_quantity == Quantity::Angle, out.value_row, value, states[j], ws, drive_weight, out);
             for (int k = 0; ops.scalar_coordinates > 1 && k < joint.other_slot_count; ++k) {
                 const int slot = static_cast<int>(joints.size()) + joint.first_other_slot + k;
                 const CoordinateSlot& model = slots[slot];
-                JointValueRow& row = ws.other_slot_rows[slot - joints.size()];
+                JointValueRow& row = ws.linearization.other_slot_rows[slot - joints.size()];
                 ops.coordinate_row(joint.geometry, fa, fb, L, model.coordinate, row);
-                ws.slot_values[slot] = continuous_value(model, states[slot].value, row.value);
-                add_extra_row(slot, model.quantity == Quantity::Angle, row, ws.slot_values[slot], states[slot], ws, drive_weight, out);
+                ws.linearization.slot_values[slot] = continuous_value(model, states[slot].value, row.value);
+                add_extra_row(slot, model.quantity == Quantity::Angle, row, ws.linearization.slot_values[slot], states[slot], ws,
+                              drive_weight, out);
             }
         }
 
@@ -192,12 +195,12 @@ void assemble_normal_equations(const Mechanism& m, SolverWorkspace& ws) {
     for (Mat6& d : ws.diagonal) d.setZero();
     for (Mat6& o : ws.off_diagonal) o.setZero();
     for (size_t t = 0; t < ws.active_target_count(m); ++t) {
-        const TargetRows& rows = ws.target_rows[t];
+        const TargetRows& rows = ws.linearization.target_rows[t];
         ws.diagonal[rows.block].noalias() += rows.weight * (rows.jacobian.transpose() * rows.jacobian);
     }
     const size_t joint_count = m.joints().size();
     for (size_t j = 0; j < joint_count; ++j) {
-        const JointRows& rows = ws.rows[j];
+        const JointRows& rows = ws.linearization.rows[j];
         if (rows.block.count == 0) continue;
         const int a = ws.joint_block_a[j], b = ws.joint_block_b[j], off = ws.joint_off_block[j];
         kAddNormalBlocks[rows.block.count](rows, a >= 0 ? &ws.diagonal[a] : nullptr, b >= 0 ? &ws.diagonal[b] : nullptr,
@@ -213,12 +216,12 @@ void assemble_normal_equations(const Mechanism& m, SolverWorkspace& ws) {
 void assemble_gradient(const Mechanism& m, SolverWorkspace& ws) {
     ws.gradient.setZero();
     for (size_t t = 0; t < ws.active_target_count(m); ++t) {
-        const TargetRows& rows = ws.target_rows[t];
+        const TargetRows& rows = ws.linearization.target_rows[t];
         ws.gradient.segment<6>(6 * rows.block).noalias() += rows.weight * (rows.jacobian.transpose() * rows.residual);
     }
     const size_t joint_count = m.joints().size();
     for (size_t j = 0; j < joint_count; ++j) {
-        const JointRows& rows = ws.rows[j];
+        const JointRows& rows = ws.linearization.rows[j];
         const Eigen::Matrix<double, kMaxJointRows, 1> wr = rows.weight.cwiseProduct(rows.block.residual);
         const int a = ws.joint_block_a[j];
         const int b = ws.joint_block_b[j];
@@ -243,9 +246,9 @@ double normal_quadratic_form(const SolverWorkspace& ws, const Eigen::VectorXd& v
 
 void assemble_drive_change_gradient(SolverWorkspace& ws, const std::vector<double>& targets) {
     ws.gradient.setZero();
-    const size_t joint_count = ws.rows.size();
+    const size_t joint_count = ws.linearization.rows.size();
     for (size_t j = 0; j < joint_count; ++j) {
-        const JointRows& rows = ws.rows[j];
+        const JointRows& rows = ws.linearization.rows[j];
         for (int e = 0; e < rows.extra_count; ++e) {
             if (rows.extra[e] != ExtraRow::Drive) continue;
             const int k = rows.structural + e, slot = rows.extra_slot[e];

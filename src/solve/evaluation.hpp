@@ -23,7 +23,7 @@ struct ResidualNorms {
     int worst_joint = -1;
 };
 
-// Fills ws.rows for every joint (and ws.target_rows for every target when included).
+// Fills ws.linearization.rows for every joint (and ws.linearization.target_rows for every target when included).
 ResidualNorms evaluate_rows(const Mechanism& m, SolverWorkspace& ws, Phase phase);
 
 // J^T W times the change of the last evaluation's drive rows when their targets move from

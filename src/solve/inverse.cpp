@@ -79,7 +79,7 @@ private:
         const PhaseResult newton = drive_space_newton(m_, ws_, phase_, Phase::InverseProjection);
         if (!newton.structure_met || newton.targets_met) return newton;
         phase_.save_pass_start();
-        ws_.factor_valid = false;
+        ws_.linearization.factored = false;
         const PhaseResult polished = with_limits(Phase::InverseTargets, kProximalRounds);
         if (polished.structure_met && polished.norms.target < newton.norms.target) return polished;
         phase_.restore_pass_start();
@@ -90,13 +90,14 @@ private:
         phase_.save(ws_.solve_start_poses, ws_.solve_start_values);
         ws_.start_states = m_.joint_states();
         ws_.lambda = m_.settings().damping;
+        ws_.linearization.begin_solve(m_);
     }
 
     void restore_start() {
         phase_.restore(ws_.solve_start_poses, ws_.solve_start_values);
         m_.mutable_joint_states() = ws_.start_states;
         ws_.lambda = m_.settings().damping;
-        ws_.factor_valid = false;
+        ws_.linearization.factored = false;
     }
 
     void hold_active_joints_where_they_are() {
@@ -107,14 +108,13 @@ private:
     }
 
     void release_active_joint_limits() {
-        bool changed = false;
+        const auto held = [](const JointState& state) { return state.driven && state.limit_active; };
+        const auto& states = m_.joint_states();
+        if (std::none_of(states.begin(), states.end(), held)) return;  // the state, and its linearization, unchanged
         for (JointState& state : m_.mutable_joint_states()) {
-            if (state.driven && state.limit_active) {
-                state.limit_active = false;
-                changed = true;
-            }
+            if (held(state)) state.limit_active = false;
         }
-        if (changed) ws_.factor_valid = false;
+        ws_.linearization.factored = false;
     }
 
     bool active_joint_at_limit() const {

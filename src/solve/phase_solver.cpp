@@ -29,8 +29,9 @@ PhaseResult PhaseSolver::run(Phase phase, int iteration_limit, bool monitor_cont
     double last_step = -1.0, last_fresh_step = -1.0, first_step = -1.0;  // accepted steps' norms
     ResidualNorms norms = evaluate_rows(m_, ws_, phase);
     const int max_iterations = iteration_limit > 0 ? std::min(iteration_limit, m_.settings().max_iterations) : m_.settings().max_iterations;
-    bool refactor = !ws_.factor_valid || ws_.factor_phase != phase || ws_.factor_rows_version != m_.rows_version() ||
-                    (weights.include_targets && ws_.factor_targets_version != m_.targets_version());
+    bool refactor = !ws_.linearization.factored || ws_.linearization.phase != phase ||
+                    ws_.linearization.rows_version != m_.rows_version() ||
+                    (weights.include_targets && ws_.linearization.targets_version != m_.targets_version());
     for (int iteration = 0; iteration < max_iterations; ++iteration) {
         if (met(norms, weights)) break;
         bool fresh = false;
@@ -40,10 +41,10 @@ PhaseResult PhaseSolver::run(Phase phase, int iteration_limit, bool monitor_cont
             refactor = false;
         }
         assemble_gradient(m_, ws_);
-        ws_.system->solve(ws_.gradient, ws_.increment);
+        ws_.linearization.system->solve(ws_.gradient, ws_.increment);
         ws_.increment = -ws_.increment;  // in place: no temporary on the per-step path
         if (!ws_.increment.allFinite()) {
-            ws_.factor_valid = false;
+            ws_.linearization.factored = false;
             break;
         }
         const double step = ws_.increment.norm();
@@ -89,7 +90,7 @@ PhaseResult PhaseSolver::run(Phase phase, int iteration_limit, bool monitor_cont
             if (weights.limits_within_phase && activate_violated_limits(m_, limit_slack(), true)) {
                 norms = evaluate_rows(m_, ws_, phase);  // new rows: the next step pulls the joint back to its limit
                 refactor = true;
-                ws_.factor_valid = false;
+                ws_.linearization.factored = false;
                 continue;
             }
             // A fresh factorization that barely helps: this is the minimum of the phase.
@@ -142,7 +143,7 @@ void PhaseSolver::save_pass_start() {
 void PhaseSolver::restore_pass_start() {
     restore(ws_.pass_start_poses, ws_.pass_start_values);
     m_.mutable_joint_states() = ws_.pass_start_states;
-    ws_.factor_valid = false;
+    ws_.linearization.factored = false;
 }
 
 bool PhaseSolver::met(const ResidualNorms& norms, const PhasePolicy& weights) const {
@@ -153,19 +154,22 @@ bool PhaseSolver::met(const ResidualNorms& norms, const PhasePolicy& weights) co
 bool PhaseSolver::factorize(Phase phase) {
     assemble_normal_equations(m_, ws_);
     ws_.lambda = std::max(ws_.lambda, m_.settings().damping);  // settings may have raised the floor
-    while (!ws_.system->factorize(ws_.diagonal, ws_.off_diagonal, ws_.lambda)) {
+    while (!ws_.linearization.system->factorize(ws_.diagonal, ws_.off_diagonal, ws_.lambda)) {
         ws_.lambda = std::max(ws_.lambda * 10.0, 1e-12);
         if (ws_.lambda > kMaxLambda) {
-            ws_.factor_valid = false;
+            ws_.linearization.factored = false;
             return false;
         }
     }
     ++report_.factorizations;
-    ws_.factor_valid = true;
-    ws_.factor_phase = phase;
-    ws_.factor_rows_version = m_.rows_version();
-    ws_.factor_targets_version = m_.targets_version();
-    if (phase == Phase::Tracking) ws_.last_tracking_rcond = ws_.system->reciprocal_condition();
+    Linearization& made = ws_.linearization;
+    made.factored = true;
+    made.phase = phase;
+    made.rows_version = m_.rows_version();
+    made.targets_version = m_.targets_version();
+    made.lambda = ws_.lambda;
+    made.factor_epoch = made.rows_epoch;
+    if (phase == Phase::Tracking) made.tracking_rcond = made.system->reciprocal_condition();
     return true;
 }
 
@@ -193,17 +197,17 @@ double PhaseSolver::apply_increment() {
 // own factorization is gone afterwards, so the caller refactors.
 void PhaseSolver::restore_structure() {
     constexpr int kRestorationSteps = 10;
-    ws_.factor_valid = false;
+    ws_.linearization.factored = false;
     for (int k = 0; k < kRestorationSteps; ++k) {
         const ResidualNorms norms = evaluate_rows(m_, ws_, Phase::Projection);
         if (norms.structural <= tolerance_) break;
         {
             assemble_normal_equations(m_, ws_);
-            if (!ws_.system->factorize(ws_.diagonal, ws_.off_diagonal, std::max(m_.settings().damping, 1e-12))) break;
+            if (!ws_.linearization.system->factorize(ws_.diagonal, ws_.off_diagonal, std::max(m_.settings().damping, 1e-12))) break;
             ++report_.factorizations;
         }
         assemble_gradient(m_, ws_);
-        ws_.system->solve(ws_.gradient, ws_.increment);
+        ws_.linearization.system->solve(ws_.gradient, ws_.increment);
         ws_.increment = -ws_.increment;
         if (!ws_.increment.allFinite()) break;
         apply_increment();
@@ -215,7 +219,7 @@ void PhaseSolver::commit_values() {
     std::vector<JointState>& states = m_.mutable_joint_states();
     const auto& slots = m_.coordinate_slots();
     for (size_t slot = 0; slot < states.size(); ++slot) {
-        if (slots[slot].drivable) states[slot].value = ws_.slot_values[slot];
+        if (slots[slot].drivable) states[slot].value = ws_.linearization.slot_values[slot];
     }
 }
 

@@ -65,7 +65,7 @@ public:
             result = pass();
             if (result.off_branch) return result;
             if (!activate_violated_limits(m_, limit_slack(), include_driven)) break;
-            ws_.factor_valid = false;
+            ws_.linearization.factored = false;
         }
         return result;
     }

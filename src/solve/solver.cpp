@@ -3,6 +3,7 @@
 // passive limits are an active set, and unreachable drives give way to the chain, never the reverse.
 #include "solver.hpp"
 
+#include "../model/error.hpp"
 #include "inverse.hpp"
 #include "phase_solver.hpp"
 
@@ -44,7 +45,7 @@ public:
         monitor_ = monitor;
         // The monitor's first step must be the exact Newton step at the closed start (the linearised
         // response to the drive change): a reused factorization's would not bound where the root lies.
-        if (monitor) bump_rows();
+        if (monitor && !ws_.linearization.exact_for(m_, Phase::Tracking)) bump_rows();
         phase_.save(ws_.substep_start_poses, ws_.substep_start_values);
         ws_.substep_start_states = m_.joint_states();
         ws_.driven_chains.place(m_, ws_.step_target);
@@ -105,7 +106,7 @@ private:
 
     double limit_slack() const { return phase_.limit_slack(); }
 
-    void bump_rows() { ws_.factor_valid = false; }
+    void bump_rows() { ws_.linearization.factored = false; }
 
     Mechanism& m_;
     SolverWorkspace& ws_;
@@ -126,12 +127,16 @@ int clamp_drive_targets(Mechanism& m) {
     int clamped = 0;
     const auto& slots = m.coordinate_slots();
     for (size_t s = 0; s < slots.size(); ++s) {
-        JointState& state = m.mutable_joint_states()[s];
+        const JointState& state = m.joint_states()[s];
         if (!state.driven) continue;
         const double target = clamped_into_limits(slots[s], state.drive_request);
-        state.drive_clamped = target != state.drive_request;
-        state.drive_target = target;
-        clamped += state.drive_clamped ? 1 : 0;
+        const bool clamp = target != state.drive_request;
+        clamped += clamp ? 1 : 0;
+        // Written only when it changes: the state, and so its linearization, stays current otherwise.
+        if (clamp == state.drive_clamped && target == state.drive_target) continue;
+        JointState& changed = m.mutable_joint_states()[s];
+        changed.drive_clamped = clamp;
+        changed.drive_target = target;
     }
     return clamped;
 }
@@ -188,9 +193,9 @@ ResidualNorms closest_pose_towards_targets(Mechanism& m, SolverWorkspace& ws, St
 // The accepted pose's rows are closed, so the step's right-hand side is the drive rows' change alone.
 // It reads only the rows and the last factorization, so a wrong prediction costs a retry, never a root.
 bool continues_from(Mechanism& m, SolverWorkspace& ws, const std::vector<Pose>& start_poses, const std::vector<double>& start_values) {
-    if (!ws.factor_valid || ws.factor_phase != Phase::Tracking) return false;
+    if (!ws.linearization.factored || ws.linearization.phase != Phase::Tracking) return false;
     assemble_drive_change_gradient(ws, start_values);
-    ws.system->solve(ws.gradient, ws.increment);  // minus the Newton step d; N d = g
+    ws.linearization.system->solve(ws.gradient, ws.increment);  // minus the Newton step d; N d = g
     if (!ws.increment.allFinite()) return false;
     const double back_sq = ws.increment.dot(ws.gradient);
     // The step lands at x - d, so it misses x0 by x0 - x + d: |J (x0 - x + d)|^2 =
@@ -225,7 +230,7 @@ bool solve_predicted(Mechanism& m, SolverWorkspace& ws, SolveReport& report, Res
     ws.driven_chains.place(m, ws.step_target);
     // The predicted pose is close enough for Newton to converge fast from a fresh factorization;
     // the previous step's factorization contracts only about 30x per step from there (measured).
-    ws.factor_valid = false;
+    ws.linearization.factored = false;
     const double predicted_move = pose_distance(ws.substep_start_poses, m, ws.length_scale);
     const PhaseResult result = phase.run(Phase::Tracking, 0, true);
     const double slack = ws.tolerance(m.settings()) / ws.length_scale;
@@ -271,7 +276,7 @@ InverseOutcome solve_tracked_inverse(Mechanism& m, Workspaces& workspaces, Solve
     if (ws.predictor.predict(m)) {
         // As in a forward step: a fresh factorization at the predicted pose converges there in one
         // Newton step, where the last step's factorization needed two chord steps and a refactor.
-        workspaces.inverse(m).factor_valid = false;
+        workspaces.inverse(m).linearization.factored = false;
         const InverseOutcome outcome = solve_inverse_in_place(m, workspaces, report);
         if (outcome.reachable && outcome.chain_closed) {
             predicted = true;
@@ -293,7 +298,30 @@ bool tracked_step_continues(Mechanism& m, SolverWorkspace& ws, SolveReport& repo
     return continues_from(m, ws, ws.solve_start_poses, ws.solve_start_values);
 }
 
+// See current_linearization; false when no factorization succeeded (the damping ran out).
+bool make_linearization_current(Mechanism& m, SolverWorkspace& ws, SolveReport& report, bool& made) {
+    made = false;
+    if (ws.linearization.exact_for(m, Phase::Tracking) && ws.linearization.lambda == m.settings().damping) return true;
+    made = true;
+    targets_at_drive_targets(m, ws);
+    evaluate_rows(m, ws, Phase::Tracking);
+    ws.lambda = m.settings().damping;
+    return PhaseSolver(m, ws, report).factorize(Phase::Tracking);
+}
+
 }  // namespace
+
+const Linearization& current_linearization(Mechanism& m, Workspaces& workspaces, bool* made) {
+    SolverWorkspace& ws = workspaces.forward(m);
+    if (ws.moving_bodies.empty()) throw Error(ErrorCode::InvalidState, "the mechanism has no moving body to linearize");
+    SolveReport scratch;
+    bool made_here = false;
+    if (!make_linearization_current(m, ws, scratch, made_here)) {
+        throw Error(ErrorCode::NumericFailure, "the constraint rows could not be factorized at this pose, even damped");
+    }
+    if (made != nullptr) *made = made_here;
+    return ws.linearization;
+}
 
 const SolveReport& solve_forward(Mechanism& m, Workspaces& workspaces) {
     const auto start = std::chrono::steady_clock::now();
@@ -303,6 +331,7 @@ const SolveReport& solve_forward(Mechanism& m, Workspaces& workspaces) {
     // Each solve starts at the damping floor: the damping a failed solve escalated to (up to 1e8)
     // would otherwise make the next solves' steps tiny and call reachable drives unreachable.
     ws.lambda = m.settings().damping;
+    ws.linearization.begin_solve(m);
 
     ResidualNorms norms;
     bool chain_closed = true;
@@ -371,7 +400,13 @@ const SolveReport& solve_forward(Mechanism& m, Workspaces& workspaces) {
     report.residual_mm = std::max(norms.structural, norms.drive);
     fill_residuals_by_unit(norms, ws.length_scale, report);
     report.worst_joint = norms.worst_joint;
-    report.singularity_measure = std::sqrt(std::max(0.0, ws.last_tracking_rcond));
+    // Measured by this solve's last factorization of its tracking rows, or, where it needed none (it
+    // started closed), by the linearization of the state it leaves, never by an earlier solve's.
+    bool made = false;
+    if (std::isnan(ws.linearization.tracking_rcond) && !ws.moving_bodies.empty()) make_linearization_current(m, ws, report, made);
+    const double rcond = ws.linearization.tracking_rcond;
+    const bool measured = !std::isnan(rcond);
+    report.singularity_measure = measured ? std::sqrt(std::max(0.0, rcond)) : kSingularityNotMeasured;
     for (const JointState& state : m.joint_states()) report.active_limit_count += state.limit_active ? 1 : 0;
     const bool finite = std::isfinite(norms.structural) && std::isfinite(norms.drive) && std::isfinite(tolerance);
     report.converged = finite && chain_closed && norms.structural <= tolerance && norms.drive <= tolerance;
@@ -380,7 +415,7 @@ const SolveReport& solve_forward(Mechanism& m, Workspaces& workspaces) {
     } else if (!finite || !chain_closed || norms.structural > tolerance) {
         report.termination = Termination::Failed;
     } else {
-        report.termination = ws.last_tracking_rcond < kSingularRcond ? Termination::Singular : Termination::Unreachable;
+        report.termination = measured && rcond < kSingularRcond ? Termination::Singular : Termination::Unreachable;
     }
     MotionPredictor::record(m, report.converged);
     report.solve_time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -408,7 +443,7 @@ const SolveReport& solve(Mechanism& m, Workspaces& workspaces) {
     if (predicted && m.report().converged && !tracked_step_continues(m, ws, inverse_report)) {
         // Off the last pose's branch: the whole tracked step again from the last pose, unpredicted.
         restore_tracked_start(m, ws);
-        ws.factor_valid = false;
+        ws.linearization.factored = false;
         outcome = solve_inverse_in_place(m, workspaces, inverse_report);
         adopt_active_values_as_drives(m);
         solve_forward(m, workspaces);

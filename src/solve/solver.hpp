@@ -2,15 +2,21 @@
 #pragma once
 
 #include "../model/mechanism.hpp"
+#include "linearization.hpp"
 #include "workspaces.hpp"
 
 namespace kj {
 
 // Runs the solve and stores its report in the mechanism. Deterministic: depends only on the
-// mechanism's state and call history.
+// mechanism's model and State (a restored State solves bit for bit as it did when it was saved).
 // With targets set (tracking), the targets first move the drives (inverse mode).
 const SolveReport& solve(Mechanism& mechanism, Workspaces& workspaces);
 // The forward solve alone: drives in, poses out.
 const SolveReport& solve_forward(Mechanism& mechanism, Workspaces& workspaces);
+
+// The forward linearization of the state as it is now (the tracking rows at the drive targets,
+// factorized at the damping floor), for read-outs: the one at hand when it is current, otherwise
+// made here. `made` says which. Needs at least one moving body (throws InvalidState otherwise).
+const Linearization& current_linearization(Mechanism& mechanism, Workspaces& workspaces, bool* made = nullptr);
 
 }  // namespace kj

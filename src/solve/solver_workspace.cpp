@@ -69,28 +69,28 @@ SolverWorkspace::SolverWorkspace(Mechanism& m) : driven_chains(m), topology_vers
         joint_off_block[j] = it->second;
         joint_off_transposed[j] = a > b;
     }
-    coupling_rows = coupling_pattern(m, moving_index, pattern, pair_slot);
+    linearization.coupling_rows = coupling_pattern(m, moving_index, pattern, pair_slot);
     floating_root_blocks = floating_roots(m, moving_index, static_cast<int>(moving_bodies.size()));
     if (pattern.block_count > 0) {
         switch (m.settings().linear_backend) {
             case LinearBackend::Cholmod:
-                system = make_cholmod_system(pattern);
+                linearization.system = make_cholmod_system(pattern);
                 break;
             case LinearBackend::Dense:
-                system = make_dense_system(pattern);
+                linearization.system = make_dense_system(pattern);
                 break;
             case LinearBackend::BlockCholesky:
-                system = make_block_cholesky_system(pattern);
+                linearization.system = make_block_cholesky_system(pattern);
                 break;
         }
     }
 
-    frames.resize(body_count);
-    rows.resize(joint_count);
+    linearization.frames.resize(body_count);
+    linearization.rows.resize(joint_count);
     const size_t slot_count = m.coordinate_slots().size();
     step_target.assign(slot_count, 0.0);
-    slot_values.assign(slot_count, 0.0);
-    other_slot_rows.resize(slot_count - static_cast<size_t>(joint_count));
+    linearization.slot_values.assign(slot_count, 0.0);
+    linearization.other_slot_rows.resize(slot_count - static_cast<size_t>(joint_count));
     diagonal.assign(pattern.block_count, Mat6::Zero());
     off_diagonal.assign(pattern.off_diagonal.size(), Mat6::Zero());
     gradient = Eigen::VectorXd::Zero(6 * pattern.block_count);

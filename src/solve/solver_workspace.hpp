@@ -2,11 +2,8 @@
 // row buffers and saved poses. Rebuilt only when bodies or joints are added.
 #pragma once
 
-#include "../joints/joint_type.hpp"
-#include "../linear/block_system.hpp"
-#include "../model/mechanism.hpp"
-#include "coupling_rows.hpp"
 #include "driven_chains.hpp"
+#include "linearization.hpp"
 #include "motion_predictor.hpp"
 #include "phases.hpp"
 
@@ -15,28 +12,6 @@
 #include <vector>
 
 namespace kj {
-
-enum class ExtraRow : int { None, Drive, Limit };
-
-struct JointRows {
-    RowBlock block;
-    Eigen::Matrix<double, kMaxJointRows, 1> weight = Eigen::Matrix<double, kMaxJointRows, 1>::Zero();
-    int structural = 0;
-    int extra_count = 0;  // drive and limit rows after the structural ones, one per slot that has one
-    ExtraRow extra[kMaxScalarCoordinates] = {};
-    bool extra_is_angle[kMaxScalarCoordinates] = {};  // the row is L times an angle (the report's units)
-    int extra_slot[kMaxScalarCoordinates] = {};       // the slot each extra row holds
-    double extra_scale[kMaxScalarCoordinates] = {};   // its row scale (mm per unit of value)
-    JointValueRow value_row;                          // the value's row at the evaluated pose (drivable joints): couplings read it
-};
-
-struct TargetRows {
-    int block = -1;
-    int count = 3;
-    double weight = 0.0;
-    Eigen::Matrix<double, 6, 1> residual = Eigen::Matrix<double, 6, 1>::Zero();
-    Eigen::Matrix<double, 6, 6> jacobian = Eigen::Matrix<double, 6, 6>::Zero();  // on the body's [dp, L dtheta]
-};
 
 class SolverWorkspace {
 public:
@@ -59,24 +34,13 @@ public:
     // (docs/solver-design.md, "Floating groups") picks one of the equal solutions.
     std::vector<int> floating_root_blocks;
     BlockPattern pattern;
-    std::unique_ptr<BlockSystem> system;
     DrivenChains driven_chains;
 
     // Per step, preallocated.
-    std::vector<Frame> frames;               // per body
-    std::vector<JointRows> rows;             // per joint
-    std::vector<TargetRows> target_rows;     // per target, while targets are evaluated
-    std::vector<CouplingRow> coupling_rows;  // per coupling
-    bool targets_evaluated = false;          // the last evaluation included target rows
+    Linearization linearization;
+    bool targets_evaluated = false;  // the last evaluation included target rows
     size_t active_target_count(const Mechanism& m) const { return targets_evaluated ? m.targets().size() : 0; }
     std::vector<double> step_target;  // per slot: the drive target of the current sub-step
-    std::vector<double> slot_values;  // per slot: its continuous value at the evaluated pose (drivable slots)
-    // The rows of the slots after the joints' values (slot - joint count): couplings read them.
-    std::vector<JointValueRow> other_slot_rows;
-    const JointValueRow& slot_row(int slot) const {
-        const int joints = static_cast<int>(rows.size());
-        return slot < joints ? rows[slot].value_row : other_slot_rows[slot - joints];
-    }
     std::vector<Mat6> diagonal, off_diagonal;
     Eigen::VectorXd gradient, increment;
     std::vector<Pose> saved_poses, substep_start_poses, solve_start_poses;
@@ -93,13 +57,7 @@ public:
     Eigen::MatrixXd drive_rates, drive_normal;
     Eigen::VectorXd target_error, drive_step, base_increment;
 
-    // Factorization reuse across iterations and steps; depends only on the mechanism's own history.
-    bool factor_valid = false;
-    Phase factor_phase = Phase::Tracking;  // the phase the factorization belongs to, while factor_valid
-    unsigned factor_rows_version = ~0u;
-    unsigned factor_targets_version = ~0u;
-    double lambda = 0.0;
-    double last_tracking_rcond = 1.0;
+    double lambda = 0.0;        // the phases' damping now (the factorization keeps the one it was made with)
     MotionPredictor predictor;  // forward solves only (Workspaces::forward sizes its history)
 
 private:

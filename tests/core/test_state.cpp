@@ -4,8 +4,10 @@
 #include "model/error.hpp"
 #include "model/mechanism.hpp"
 #include "slider_crank.hpp"
+#include "solve/inverse.hpp"
 #include "solve/motion_predictor.hpp"
 #include "solve/solver.hpp"
+#include "solve/solver_workspace.hpp"
 
 #include <gtest/gtest.h>
 
@@ -87,8 +89,7 @@ TEST(State, RestoringMovesTheVersionsOnlyWhenDrivesOrTargetsDiffer) {
 }
 
 // The predictor's history is part of the State: a trajectory continued from a restored State takes
-// the steps it took from where it was saved. (Not bit for bit: a step may reuse the factorization of
-// an earlier one, which lives in the solver's workspace, not in the State.)
+// the steps it took from where it was saved (bit for bit too: the twin tests below).
 TEST(State, ATrajectoryContinuedFromARestoredStateTakesTheSameSteps) {
     SliderCrank s;
     auto step = [&](int k) {
@@ -122,6 +123,152 @@ TEST(State, ATrajectoryContinuedFromARestoredStateTakesTheSameSteps) {
         with += first[k - 11].report.iterations;
     }
     EXPECT_GT(without, with) << "the history did nothing: the test above could not fail";
+}
+
+// Every variable a solve reads back, bit for bit: poses, joint coordinates with their turns and drive
+// state, and the report (the timing apart).
+void expect_same_continuation(const Mechanism& a, const Mechanism& b, int step) {
+    EXPECT_TRUE(same_poses(a.state(), b.state())) << "step " << step;
+    for (size_t s = 0; s < a.joint_states().size(); ++s) {
+        const JointState &p = a.joint_states()[s], &q = b.joint_states()[s];
+        EXPECT_EQ(std::memcmp(&p.value, &q.value, sizeof(double)), 0) << "step " << step << " slot " << s;
+        EXPECT_EQ(std::memcmp(&p.drive_request, &q.drive_request, sizeof(double)), 0) << "step " << step << " slot " << s;
+        EXPECT_EQ(p.limit_active, q.limit_active) << "step " << step << " slot " << s;
+    }
+    const SolveReport &p = a.report(), &q = b.report();
+    EXPECT_EQ(p.iterations, q.iterations) << "step " << step;
+    EXPECT_EQ(p.factorizations, q.factorizations) << "step " << step;
+    EXPECT_EQ(p.substeps, q.substeps) << "step " << step;
+    EXPECT_EQ(std::memcmp(&p.residual_mm, &q.residual_mm, sizeof(double)), 0) << "step " << step;
+    EXPECT_EQ(std::memcmp(&p.singularity_measure, &q.singularity_measure, sizeof(double)), 0) << "step " << step;
+}
+
+// The slider's target for tracked step k: back and forth along the track, so that the predictor is
+// refused at every turn and the solves start from the last pose and its linearization.
+Target slider_target(const SliderCrank& s, int k) {
+    Target target;
+    target.body = 2;  // the slider
+    target.world_point = Vec3(std::sqrt(150.0 * 150.0 - 50.0 * 50.0) + 12.0 * std::sin(0.9 * k), 0, 0);
+    (void)s;
+    return target;
+}
+
+// A detour that touches everything the solvers cache: other drives, a pose moved by hand, an inverse
+// query, tracked solves towards other targets.
+void detour(SliderCrank& s) {
+    s.m.set_drive(s.crank_pivot, 200.0);
+    solve(s.m, s.workspaces);
+    Target far = slider_target(s, 3);
+    far.world_point.x() -= 25.0;
+    s.m.set_target(far);
+    solve(s.m, s.workspaces);
+    std::vector<double> values;
+    query_inverse(s.m, s.workspaces, slider_target(s, 7), values);
+    s.m.clear_target(2);
+    Pose turned = s.m.poses()[s.crank];
+    turned.rotation = Quat(Eigen::AngleAxisd(0.4, Vec3::UnitZ())) * turned.rotation;
+    s.m.set_body_pose(s.crank, turned);
+}
+
+// Two twins take the same steps; one of them leaves after step 10 and is restored to the State it
+// saved there. From then on the two solve bit for bit alike: nothing a later solve reads lives
+// outside the State, and the restored twin's caches cannot stand in for its state.
+TEST(State, ATwinRestoredAfterADetourContinuesBitForBitForward) {
+    SliderCrank stayed, left;
+    auto step = [](SliderCrank& s, int k) {
+        s.m.set_drive(s.crank_pivot, 90.0 + 7.0 * std::sin(0.8 * k) + 2.0 * k);
+        solve(s.m, s.workspaces);
+    };
+    for (int k = 1; k <= 10; ++k) {
+        step(stayed, k);
+        step(left, k);
+    }
+    State saved;
+    left.m.save_state(saved);
+    detour(left);
+    left.m.restore_state(saved);
+    for (int k = 11; k <= 30; ++k) {
+        step(stayed, k);
+        step(left, k);
+        ASSERT_TRUE(stayed.m.report().converged) << "step " << k;
+        expect_same_continuation(stayed.m, left.m, k);
+    }
+}
+
+TEST(State, ATwinRestoredAfterADetourContinuesBitForBitTracking) {
+    SliderCrank stayed, left;
+    for (SliderCrank* s : {&stayed, &left}) s->m.set_drive(s->crank_pivot, 90.0);
+    auto step = [](SliderCrank& s, int k) {
+        s.m.set_target(slider_target(s, k));
+        solve(s.m, s.workspaces);
+    };
+    for (int k = 1; k <= 10; ++k) {
+        step(stayed, k);
+        step(left, k);
+    }
+    State saved;
+    left.m.save_state(saved);
+    // Tracked solves elsewhere that keep the targets' rows (only the point moves): nothing but the
+    // State tells the restored twin's caches from the other's.
+    for (int k = 1; k <= 3; ++k) {
+        Target far = slider_target(left, k);
+        far.world_point.x() -= 10.0 * k;
+        left.m.set_target(far);
+        solve(left.m, left.workspaces);
+    }
+    left.m.restore_state(saved);
+    for (int k = 11; k <= 30; ++k) {
+        step(stayed, k);
+        step(left, k);
+        ASSERT_TRUE(stayed.m.report().reachable) << "step " << k;
+        expect_same_continuation(stayed.m, left.m, k);
+    }
+}
+
+// A read-out reuses the linearization of the state as it is; once the state is restored (even to
+// itself) or edited, that linearization belongs to another state and is made again. The one made
+// again is the one a fresh mechanism in that state makes, bit for bit.
+TEST(State, AfterARestoreTheLinearizationIsMadeAgainNeverReused) {
+    SliderCrank s;
+    s.m.set_drive(s.crank_pivot, 120.0);
+    ASSERT_TRUE(solve(s.m, s.workspaces).converged);
+    bool made = false;
+    const Linearization& first = current_linearization(s.m, s.workspaces, &made);
+    EXPECT_TRUE(made) << "a solve's last factorization is of an iterate before its end, never current";
+    const double rcond = first.tracking_rcond;
+    EXPECT_TRUE(first.factorization_is_current(s.m));
+    current_linearization(s.m, s.workspaces, &made);
+    EXPECT_FALSE(made) << "nothing changed: the current linearization serves again";
+
+    State saved;
+    s.m.save_state(saved);
+    State elsewhere = saved;
+    elsewhere.poses[s.crank].rotation = Quat(Eigen::AngleAxisd(0.5, Vec3::UnitZ())) * elsewhere.poses[s.crank].rotation;
+    s.m.restore_state(elsewhere);
+    EXPECT_FALSE(s.workspaces.forward(s.m).linearization.factorization_is_current(s.m)) << "another state's factorization";
+    s.m.restore_state(saved);
+    EXPECT_FALSE(s.workspaces.forward(s.m).linearization.factorization_is_current(s.m));
+    const Linearization& again = current_linearization(s.m, s.workspaces, &made);
+    EXPECT_TRUE(made);
+    EXPECT_EQ(std::memcmp(&again.tracking_rcond, &rcond, sizeof(double)), 0);
+
+    // An edit of the state moves it too.
+    s.m.set_drive(s.crank_pivot, 121.0);
+    EXPECT_FALSE(s.workspaces.forward(s.m).linearization.factorization_is_current(s.m));
+
+    // A solve that starts closed (the drive met) factorizes nothing itself: its singularity measure is
+    // the state's own linearization, the one a read-out would use, and equal to a fresh mechanism's.
+    s.m.set_drive(s.crank_pivot, 120.0);
+    s.m.restore_state(saved);
+    solve(s.m, s.workspaces);
+    SliderCrank fresh;
+    fresh.m.set_drive(fresh.crank_pivot, 120.0);
+    solve(fresh.m, fresh.workspaces);
+    fresh.m.restore_state(saved);
+    solve(fresh.m, fresh.workspaces);
+    EXPECT_EQ(s.m.report().iterations, 0);
+    EXPECT_EQ(std::memcmp(&s.m.report().singularity_measure, &fresh.m.report().singularity_measure, sizeof(double)), 0);
+    EXPECT_NEAR(s.m.report().singularity_measure, std::sqrt(rcond), 0.0);
 }
 
 TEST(State, AStateOfAnotherTopologyIsRefused) {
