@@ -287,17 +287,6 @@ InverseOutcome solve_tracked_inverse(Mechanism& m, Workspaces& workspaces, Solve
     return solve_inverse_in_place(m, workspaces, report);
 }
 
-// The branch certificate of a tracked step that started from a prediction, at the pose its forward
-// solve closed: freshly factorized there, since that solve may have needed no iteration.
-bool tracked_step_continues(Mechanism& m, SolverWorkspace& ws, SolveReport& report) {
-    PhaseSolver phase(m, ws, report);
-    targets_at_drive_targets(m, ws);
-    evaluate_rows(m, ws, Phase::Tracking);
-    if (!phase.factorize(Phase::Tracking)) return false;
-    for (size_t s = 0; s < ws.start_states.size(); ++s) ws.solve_start_values[s] = ws.start_states[s].value;
-    return continues_from(m, ws, ws.solve_start_poses, ws.solve_start_values);
-}
-
 // See current_linearization; false when no factorization succeeded (the damping ran out).
 bool make_linearization_current(Mechanism& m, SolverWorkspace& ws, SolveReport& report, bool& made) {
     made = false;
@@ -307,6 +296,16 @@ bool make_linearization_current(Mechanism& m, SolverWorkspace& ws, SolveReport& 
     evaluate_rows(m, ws, Phase::Tracking);
     ws.lambda = m.settings().damping;
     return PhaseSolver(m, ws, report).factorize(Phase::Tracking);
+}
+
+// The branch certificate of a tracked step that started from a prediction, at the pose its forward
+// solve closed: the linearization of that state (the forward solve may have needed no iteration, and
+// then made it for its singularity measure).
+bool tracked_step_continues(Mechanism& m, SolverWorkspace& ws, SolveReport& report) {
+    bool made = false;
+    if (!make_linearization_current(m, ws, report, made)) return false;
+    for (size_t s = 0; s < ws.start_states.size(); ++s) ws.solve_start_values[s] = ws.start_states[s].value;
+    return continues_from(m, ws, ws.solve_start_poses, ws.solve_start_values);
 }
 
 }  // namespace
