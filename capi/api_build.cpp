@@ -244,7 +244,7 @@ KJ_API kj_status kj_mechanism_get_solver_settings(kj_mechanism_id mechanism, kj_
         out.max_drive_step_mm = s.max_drive_step_mm;
         out.use_dense_backend = s.linear_backend == LinearBackend::Dense ? 1 : 0;
         out.linear_backend = static_cast<int32_t>(s.linear_backend);
-        *out_settings = out;
+        write_output(out_settings, out);  // within the caller's size, as every output struct
     });
 }
 

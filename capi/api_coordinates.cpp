@@ -24,7 +24,7 @@ KJ_API kj_status kj_joint_scalar_coordinate_count(kj_mechanism_id mechanism, int
         const Mechanism& m = lookup(mechanism).mechanism;
         m.require_joint(joint);
         const JointTypeOps& ops = joint_type_ops(m.joints()[joint].spec.type);
-        *out_count = ops.drivable ? ops.scalar_coordinates : 0;
+        *out_count = ops.drivable() ? ops.scalar_coordinates : 0;
     });
 }
 

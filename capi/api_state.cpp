@@ -162,7 +162,7 @@ KJ_API kj_status kj_joint_get_value(kj_mechanism_id mechanism, int32_t joint, do
     return guarded(__func__, [&] {
         require_pointer(out_value, "out_value");
         const Mechanism& m = lookup(mechanism).mechanism;
-        m.value_slot(joint, "kj_joint_get_coordinate_state");
+        require_joint_index(m, joint);
         *out_value = value_in_abi_units(m, joint);
     });
 }

@@ -26,9 +26,11 @@ template <>
 inline constexpr uint32_t kFirstReleaseSize<kj_message> = 280;
 template <>
 inline constexpr uint32_t kFirstReleaseSize<kj_coordinate_state> = 64;  // since ABI 3
+template <>
+inline constexpr uint32_t kFirstReleaseSize<kj_solver_settings> = 64;  // read back by kj_mechanism_get_solver_settings
 
 // The bytes to write into a caller's struct whose struct_size field says `asked`: that size when it
-// is one the struct has had in a release (its first and today's: kj_solve_report grew in 0.2.0 and
+// is one the struct has had in a release (its first and today's: kj_solve_report grew in ABI 2 and
 // no struct had a size in between), else (0, or a value an older caller left unset) the first
 // release's size.
 template <class T>

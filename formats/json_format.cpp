@@ -221,7 +221,7 @@ void read_bodies(const json& root, kj_mechanism_id m, double mm) {
 // "drive": {"slide": 12}, "limits": {"x": [-10, 10]}. `apply` gets each named one with its unit.
 // The index of the scalar coordinate (one drives and limits take) that `name` names; else a failure at `where`.
 int scalar_coordinate_named(const JointTypeOps& ops, const std::string& name, const std::string& where) {
-    const int count = ops.drivable ? ops.scalar_coordinates : 0;
+    const int count = ops.drivable() ? ops.scalar_coordinates : 0;
     std::string names;
     for (int c = 0; c < count; ++c) {
         if (name == ops.coordinate[c].name) return c;
@@ -265,10 +265,10 @@ void read_joints(const json& root, kj_mechanism_id m, double mm, double deg) {
         r.numbers("anchor_b", &def.anchor_b.x, 3, mm);
         r.numbers("axis_a", &def.axis_a.x, 3, 1.0);
         r.numbers("axis_b", &def.axis_b.x, 3, 1.0);
-        const bool angle = joint_type_ops(static_cast<JointType>(def.type)).value_quantity == Quantity::Angle;
+        const bool angle = joint_type_ops(static_cast<JointType>(def.type)).value_quantity() == Quantity::Angle;
         const double file_unit = angle ? deg : mm;  // file unit to the ABI's
         const JointTypeOps& ops = joint_type_ops(static_cast<JointType>(def.type));
-        const bool per_coordinate = ops.drivable && ops.scalar_coordinates > 1;  // cylindrical, planar
+        const bool per_coordinate = ops.drivable() && ops.scalar_coordinates > 1;  // cylindrical, planar
         if (r.has("limits") && !per_coordinate) {
             double limits[2] = {0, 0};
             r.numbers("limits", limits, 2, file_unit);
@@ -325,7 +325,7 @@ const JointTypeOps& type_of(kj_mechanism_id m, int32_t joint) {
 // The file unit of a joint's value, or of its coordinate `coordinate` (-1: the value).
 double value_file_unit(kj_mechanism_id m, int32_t joint, int32_t coordinate, double mm, double deg) {
     const JointTypeOps& ops = type_of(m, joint);
-    const Quantity q = coordinate < 0 ? ops.value_quantity : ops.coordinate[coordinate].quantity;
+    const Quantity q = coordinate < 0 ? ops.value_quantity() : ops.coordinate[coordinate].quantity;
     return q == Quantity::Angle ? deg : mm;
 }
 
@@ -484,7 +484,7 @@ ordered saved_joints(kj_mechanism_id m, const std::vector<ordered>& references) 
         if (def.lead != 0.0) out["lead"] = def.lead;
         if (def.distance != 0.0) out["distance"] = def.distance;
         const JointTypeOps& ops = joint_type_ops(static_cast<JointType>(def.type));
-        if (ops.drivable && ops.scalar_coordinates > 1) {
+        if (ops.drivable() && ops.scalar_coordinates > 1) {
             ordered drives = ordered::object(), limits = ordered::object();
             for (int c = 0; c < ops.scalar_coordinates; ++c) {
                 kj_coordinate_state coordinate;

@@ -211,7 +211,7 @@ typedef struct kj_solve_report {
     int32_t reachable;          /* with targets: all met and no active joint at a limit; else = converged */
     int32_t target_count;       /* targets tracked in this solve */
     double target_distance_mm;  /* largest remaining target error, mm */
-    /* Since 0.2.0 (struct_size 128): the residuals apart by unit, where residual_mm mixes them. */
+    /* Since ABI 2 (struct_size 128): the residuals apart by unit, where residual_mm mixes them. */
     double structural_position_mm; /* largest distance a joint's anchors (a slider: its line) miss by, mm */
     double structural_angle_deg;   /* largest joint-constraint error in orientation, deg: a joint's axes off
                                       their alignment, or a held joint's angle past its limit */
@@ -343,9 +343,9 @@ KJ_API kj_status kj_joint_set_drive(kj_mechanism_id mechanism, int32_t joint, do
 KJ_API kj_status kj_joint_clear_drive(kj_mechanism_id mechanism, int32_t joint);
 KJ_API kj_status kj_mechanism_set_drive_values(kj_mechanism_id mechanism, const int32_t* joints, const double* values, int32_t count);
 KJ_API kj_status kj_joint_set_limits(kj_mechanism_id mechanism, int32_t joint, int32_t use_limits, double lower, double upper);
-/* The calls above, and kj_joint_get_value, act on a joint's one scalar coordinate: on a cylindrical or
-   planar joint, which has several, they are refused (KJ_ERROR_INVALID_STATE) for these (since ABI 3),
-   which name the coordinate (kj_coordinate_state). A coordinate out of range is KJ_ERROR_OUT_OF_RANGE. */
+/* The calls above act on a joint's one scalar coordinate: on a cylindrical or planar joint, which
+   has several, they are refused (KJ_ERROR_INVALID_STATE) for these (since ABI 3), which name the
+   coordinate (kj_coordinate_state). A coordinate out of range is KJ_ERROR_OUT_OF_RANGE. */
 KJ_API kj_status kj_joint_scalar_coordinate_count(kj_mechanism_id mechanism, int32_t joint, int32_t* out_count); /* 0 spherical ... */
 KJ_API kj_status kj_joint_set_coordinate_drive(kj_mechanism_id mechanism, int32_t joint, int32_t coordinate, double value);
 KJ_API kj_status kj_joint_clear_coordinate_drive(kj_mechanism_id mechanism, int32_t joint, int32_t coordinate);
@@ -356,6 +356,7 @@ KJ_API kj_status kj_joint_get_coordinate_state(kj_mechanism_id mechanism, int32_
 
 KJ_API kj_status kj_solver_settings_init(kj_solver_settings* settings, uint32_t struct_size);
 KJ_API kj_status kj_mechanism_set_solver_settings(kj_mechanism_id mechanism, const kj_solver_settings* settings);
+/* Written as an output struct is (struct_size: the caller's size, or 0), ready to be set again. */
 KJ_API kj_status kj_mechanism_get_solver_settings(kj_mechanism_id mechanism, kj_solver_settings* out_settings);
 
 /* Solve: out_report may be NULL. */

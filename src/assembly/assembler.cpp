@@ -189,7 +189,7 @@ AssemblyReport assemble_from_snapshot(Mechanism& m, Workspaces& workspaces, cons
             for (const assembly::TreeEdge& e : group.edges) {
                 const Joint& joint = joints[e.joint];
                 const JointTypeOps& ops = joint_type_ops(joint.spec.type);
-                if (!ops.drivable) continue;
+                if (!ops.drivable()) continue;
                 for (int c = 0; c < ops.scalar_coordinates; ++c) {
                     const int slot = m.coordinate_slot(e.joint, c);
                     const CoordinateSlot& model = m.coordinate_slots()[slot];

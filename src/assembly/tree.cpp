@@ -101,7 +101,7 @@ void snap_child(Mechanism& m, const TreeEdge& e) {
 int held_slot_count(const Mechanism& m, int joint) {
     const JointTypeOps& ops = joint_type_ops(m.joints()[joint].spec.type);
     int count = 0;
-    for (int c = 0; ops.drivable && c < ops.scalar_coordinates; ++c) {
+    for (int c = 0; ops.drivable() && c < ops.scalar_coordinates; ++c) {
         const int slot = m.coordinate_slot(joint, c);
         count += m.joint_states()[slot].driven || m.coordinate_slots()[slot].use_limits ? 1 : 0;
     }
@@ -123,7 +123,7 @@ Coordinate make_coordinate(const Mechanism& m, const Joint& joint, int joint_ind
     const JointTypeOps& ops = joint_type_ops(joint.spec.type);
     const CoordinateInfo& info = ops.coordinate[k];
     Coordinate c;
-    const bool is_scalar = ops.drivable && k < ops.scalar_coordinates;
+    const bool is_scalar = ops.drivable() && k < ops.scalar_coordinates;
     const int slot = is_scalar ? m.coordinate_slot(joint_index, k) : -1;
     if (is_scalar) c.value = m.slot_value(slot);
     const double reach = info.sample_reach * (info.quantity == Quantity::Length ? length_scale : 1.0);
@@ -329,7 +329,7 @@ void evaluate_group(const Mechanism& m, const Topology& t, const Group& group, d
         block.jac_a.setZero();
         block.jac_b.setZero();
         ops.structure(joint.geometry, fa, fb, length_scale, block);
-        for (int c = 0; ops.drivable && c < ops.scalar_coordinates; ++c) {
+        for (int c = 0; ops.drivable() && c < ops.scalar_coordinates; ++c) {
             const int slot = m.coordinate_slot(j, c);
             const CoordinateSlot& model = m.coordinate_slots()[slot];
             const JointState& state = m.joint_states()[slot];

@@ -31,7 +31,7 @@ const JointTypeOps* find_joint_type(std::string_view name, JointType* out_type) 
 std::string joint_type_names(bool drivable_only) {
     std::vector<const char*> names;
     for (const JointTypeOps* ops : kJointTypeTable) {
-        if (!drivable_only || ops->drivable) names.push_back(ops->name);
+        if (!drivable_only || ops->drivable()) names.push_back(ops->name);
     }
     std::string text;
     for (size_t index = 0; index < names.size(); ++index) {

@@ -54,10 +54,7 @@ struct JointTypeOps {
     const char* name;      // as the file formats and the kj command spell it
     int structural_rows;   // rows that hold the joint together (also its Grubler count)
     int coordinate_count;  // DOF the joint leaves free
-    bool drivable;         // has a scalar value that drives and limits act on
     CoordinateInfo coordinate[kMaxJointCoordinates];
-    Quantity value_quantity;   // of the primary value (joint_value)
-    bool value_wraps = false;  // the primary value is an angle kept continuous across turns
     bool uses_axis_a = true;
     const char* axis_b_role = nullptr;  // non-null: axis_b is required, and this names it in messages
     bool axes_perpendicular = false;    // the rows hold axis_a (on A) perpendicular to axis_b (on B)
@@ -84,12 +81,18 @@ struct JointTypeOps {
     Vec3 (*kept_gap)(const JointGeometry& g, const Frame& a, const Frame& b, const Vec3& gap) = nullptr;
     // Which coordinate is the primary value (drivable types: the one one-coordinate calls act on).
     int value_coordinate = 0;
-    // Drivable types: how many leading coordinates take drives and limits (cylindrical 2, planar 3, else 1).
+    // How many leading coordinates take drives and limits (cylindrical 2, planar 3, a type without a
+    // drivable value 0, else 1).
     int scalar_coordinates;
     // A scalar coordinate's raw value (as `coordinates` gives it) and its Jacobian row; null for types
     // whose only scalar coordinate is the value (value_row gives it).
     void (*coordinate_row)(const JointGeometry& g, const Frame& a, const Frame& b, double length_scale, int coordinate,
                            JointValueRow& out) = nullptr;
+
+    // Facts that follow from the fields above, never stated twice.
+    bool drivable() const { return scalar_coordinates > 0; }                                // has a value that drives and limits act on
+    Quantity value_quantity() const { return coordinate[value_coordinate].quantity; }       // of the primary value
+    bool value_wraps() const { return drivable() && value_quantity() == Quantity::Angle; }  // kept continuous across turns
 };
 
 constexpr int kJointTypeCount = 10;
@@ -104,7 +107,7 @@ inline const JointTypeOps& joint_type_ops(JointType type) {
     return *kJointTypeTable[index < kJointTypeCount ? index : 0];
 }
 // The caller's units per core unit of a joint's primary value, and so of its drive and limits.
-inline double value_unit(JointType type) { return caller_unit(joint_type_ops(type).value_quantity); }
+inline double value_unit(JointType type) { return caller_unit(joint_type_ops(type).value_quantity()); }
 // The type a file names, or null.
 const JointTypeOps* find_joint_type(std::string_view name, JointType* out_type);
 // "revolute, prismatic, ... or distance" (only those with a drivable value when asked): for messages

@@ -64,7 +64,7 @@ int Mechanism::add_coupling(const CouplingSpec& spec) {
     const Joint& a = joints_[spec.joint_a];
     const Joint& b = joints_[spec.joint_b];
     for (const Joint* j : {&a, &b}) {
-        if (!joint_type_ops(j->spec.type).drivable) {
+        if (!joint_type_ops(j->spec.type).drivable()) {
             fail(ErrorCode::InvalidArgument, "joint '" + j->spec.name + "' is " + joint_type_ops(j->spec.type).name +
                                                  ", which has no value to couple; couplings tie " + joint_type_names(true) + " joints");
         }

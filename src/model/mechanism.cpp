@@ -37,7 +37,7 @@ CoordinateSlot make_slot(int joint, const JointTypeOps& ops, int coordinate) {
     CoordinateSlot slot;
     slot.joint = joint;
     slot.coordinate = coordinate;
-    slot.drivable = ops.drivable;
+    slot.drivable = ops.drivable();
     slot.quantity = ops.coordinate[coordinate].quantity;
     slot.wraps = slot.drivable && slot.quantity == Quantity::Angle;
     return slot;
@@ -116,7 +116,7 @@ int Mechanism::add_joint(const JointSpec& spec) {
     require_value(spec.value_at_assembly, "value_at_assembly");
     check_type_parameters(spec, frame(spec.body_a), frame(spec.body_b));
     require_limits(spec.lower_limit, spec.upper_limit);
-    if (spec.use_limits && !ops.drivable) {
+    if (spec.use_limits && !ops.drivable()) {
         fail(ErrorCode::InvalidArgument, "limits apply to " + joint_type_names(true) + " joints, not " + ops.name);
     }
     if (spec.use_limits && ops.scalar_coordinates > 1) {
@@ -181,7 +181,7 @@ int Mechanism::coordinate_slot(int joint, int coordinate) const {
     require_joint(joint);
     const Joint& j = joints_[joint];
     const JointTypeOps& ops = joint_type_ops(j.spec.type);
-    if (!ops.drivable) {
+    if (!ops.drivable()) {
         fail(ErrorCode::InvalidState, joint_label(j, joint) + " is " + ops.name + "; only " + joint_type_names(true) +
                                           " joints have coordinates that take drives and limits");
     }
@@ -330,7 +330,7 @@ int Mechanism::joint_coordinates(int joint, double out[kMaxJointCoordinates]) co
     const Joint& j = joints_[joint];
     const int count = joint_type_ops(j.spec.type).coordinates(j.geometry, frame(j.spec.body_a), frame(j.spec.body_b), out);
     const JointTypeOps& ops = joint_type_ops(j.spec.type);
-    if (ops.drivable) {
+    if (ops.drivable()) {
         for (int c = 0; c < ops.scalar_coordinates; ++c) out[c] = slot_value(coordinate_slot(joint, c));
     }
     return count;
@@ -343,7 +343,7 @@ double Mechanism::joint_value(int joint) const {
     const JointTypeOps& ops = joint_type_ops(j.spec.type);
     ops.coordinates(j.geometry, frame(j.spec.body_a), frame(j.spec.body_b), c);
     const double raw = ops.primary_value(c);
-    return ops.drivable ? continuous_value(slots_[joint], state_.joints[joint].value, raw) : raw;
+    return ops.drivable() ? continuous_value(slots_[joint], state_.joints[joint].value, raw) : raw;
 }
 
 double Mechanism::slot_value(int slot) const {

@@ -97,13 +97,14 @@ ResidualNorms evaluate_rows(const Mechanism& m, SolverWorkspace& ws, Phase phase
         out.weight.setZero();
         out.weight.head(block.count).setOnes();
 
-        if (ops.drivable) {
+        if (ops.drivable()) {
             // The value's slot from the joint and its type (what every joint reads anyway), the
             // other coordinates' (cylindrical, planar) from their slots.
             ops.value_row(joint.geometry, fa, fb, L, out.value_row);
-            const double value = continuous_value(joint.geometry.value_at_assembly, ops.value_wraps, states[j].value, out.value_row.value);
+            const double value =
+                continuous_value(joint.geometry.value_at_assembly, ops.value_wraps(), states[j].value, out.value_row.value);
             ws.linearization.slot_values[j] = value;
-            add_extra_row(j, ops.value_quantity == Quantity::Angle, out.value_row, value, states[j], ws, drive_weight, out);
+            add_extra_row(j, ops.value_quantity() == Quantity::Angle, out.value_row, value, states[j], ws, drive_weight, out);
             for (int k = 0; ops.scalar_coordinates > 1 && k < joint.other_slot_count; ++k) {
                 const int slot = static_cast<int>(joints.size()) + joint.first_other_slot + k;
                 const CoordinateSlot& model = slots[slot];

@@ -62,6 +62,12 @@ TEST(AbiOutputs, EveryOutputIsWrittenWithinTheCallersSizeAndSaysWhatItWrote) {
     kj_joint_clear_drive(m, f.rocker_ground);
     expect_written_within_the_callers_size<kj_assembly_report>("kj_mechanism_assemble", 40,
                                                                [&](kj_assembly_report* r) { return kj_mechanism_assemble(id, r); });
+    // The settings read back follow the same rule (a caller's older, smaller struct is never overrun),
+    // and what they write can be set again as it is.
+    expect_written_within_the_callers_size<kj_solver_settings>("kj_mechanism_get_solver_settings", 64, [&](kj_solver_settings* s) {
+        const kj_status status = kj_mechanism_get_solver_settings(id, s);
+        return status == KJ_OK ? kj_mechanism_set_solver_settings(id, s) : status;
+    });
 }
 
 TEST(AbiOutputs, ABatchsStrideIsTheFirstReportsSize) {

@@ -214,8 +214,6 @@ TEST(Coordinates, OneCoordinateCallsRefuseAJointWithSeveralAndNameItsCoordinates
     refused(kj_joint_set_drive(s.m, s.joint, 1.0), KJ_ERROR_INVALID_STATE, "0 (angle) and 1 (slide); give the coordinate");
     refused(kj_joint_clear_drive(s.m, s.joint), KJ_ERROR_INVALID_STATE, "kj_joint_clear_coordinate_drive");
     refused(kj_joint_set_limits(s.m, s.joint, 1, 0.0, 1.0), KJ_ERROR_INVALID_STATE, "kj_joint_set_coordinate_limits");
-    double value = 0.0;
-    refused(kj_joint_get_value(s.m, s.joint, &value), KJ_ERROR_INVALID_STATE, "cylindrical");
     const int32_t joints[1] = {s.joint};
     const double values[1] = {1.0};
     refused(kj_mechanism_set_drive_values(s.m, joints, values, 1), KJ_ERROR_INVALID_STATE, "entry 0");
@@ -225,6 +223,33 @@ TEST(Coordinates, OneCoordinateCallsRefuseAJointWithSeveralAndNameItsCoordinates
     refused(kj_mechanism_add_joint(s.m, &def, nullptr), KJ_ERROR_INVALID_ARGUMENT, "per coordinate");
     EXPECT_EQ(coordinate_state(s.m, s.joint, 0).driven, 0);
     EXPECT_EQ(coordinate_state(s.m, s.joint, 1).driven, 0);
+}
+
+// Reading is never ambiguous: a joint's primary value (a cylindrical joint's angle, a planar one's
+// rotation) is what the bulk read gives for it and what its value coordinate says.
+TEST(Coordinates, TheValueOfAJointWithSeveralCoordinatesIsItsPrimaryOneEverywhere) {
+    Sleeve s;
+    KJ_ASSERT_OK(kj_joint_set_coordinate_drive(s.m, s.joint, 0, 30.0));
+    KJ_ASSERT_OK(kj_joint_set_coordinate_drive(s.m, s.joint, 1, 12.0));
+    kj_joint_def def = joint_def(KJ_JOINT_PLANAR, KJ_WORLD, s.body, Vec3::Zero(), Vec3::Zero(), Vec3::UnitZ());
+    int32_t planar = -1;
+    KJ_ASSERT_OK(kj_mechanism_add_joint(s.m, &def, &planar));
+    KJ_ASSERT_OK(kj_joint_clear_coordinate_drive(s.m, s.joint, 0));
+    KJ_ASSERT_OK(kj_joint_clear_coordinate_drive(s.m, s.joint, 1));
+    KJ_ASSERT_OK(kj_joint_set_coordinate_drive(s.m, planar, 2, 25.0));
+    ASSERT_TRUE(solve(s.m).converged);
+    std::vector<double> values(4, 0.0);
+    int32_t count = 0;
+    KJ_ASSERT_OK(kj_mechanism_get_joint_values(s.m, values.data(), 4, &count));
+    for (const auto& [joint, coordinate] : {std::pair{s.joint, 0}, std::pair{planar, 2}}) {
+        double value = 0.0;
+        KJ_ASSERT_OK(kj_joint_get_value(s.m, joint, &value));
+        EXPECT_EQ(value, values[joint]) << "joint " << joint;
+        EXPECT_NEAR(value, coordinate_state(s.m, joint, coordinate).value, 1e-12) << "joint " << joint;
+    }
+    double angle = 0.0;
+    KJ_ASSERT_OK(kj_joint_get_value(s.m, planar, &angle));
+    EXPECT_NEAR(angle, 25.0, 1e-9);
 }
 
 TEST(Coordinates, BadCoordinateCallsAreRefusedAndChangeNothing) {

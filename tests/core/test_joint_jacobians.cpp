@@ -191,7 +191,7 @@ TEST(JointCoordinates, MotionAxesMoveTheirOwnCoordinateAndKeepTheJointClosed) {
             for (int r = 0; r < rows.count; ++r) EXPECT_NEAR(rows.residual(r), 0.0, 1e-9) << ops.name << " axis " << k << " row " << r;
             double after[kMaxJointCoordinates] = {};
             ops.coordinates(g, a, moved, after);
-            if (!ops.drivable) continue;
+            if (!ops.drivable()) continue;
             const int c = ops.value_coordinate;
             EXPECT_NEAR((after[c] - before[c]) / h, c == k ? 1.0 : 0.0, 1e-6) << ops.name << " axis " << k;
         }
