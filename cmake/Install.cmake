@@ -27,6 +27,11 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/kinematic_jointsConfig.cmake
 
 # Relocatable: the prefix is found from the .pc file's own place, so `cmake --install --prefix` works.
 file(RELATIVE_PATH KJ_PC_TO_PREFIX ${CMAKE_INSTALL_FULL_LIBDIR}/pkgconfig ${CMAKE_INSTALL_PREFIX})
+# A static link needs what the library links: SuiteSparseQR only where the build opted in to it.
+set(KJ_PC_PRIVATE_LIBS "-lcholmod -lsuitesparseconfig -ltinyxml2 -lstdc++ -lm")
+if(KJ_WITH_SPQR)
+  string(PREPEND KJ_PC_PRIVATE_LIBS "-lspqr ")
+endif()
 configure_file(cmake/kinematic_joints.pc.in ${CMAKE_CURRENT_BINARY_DIR}/kinematic_joints.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/kinematic_joints.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/kinematic_joints)

@@ -9,6 +9,13 @@ cmake --install "$build" --prefix "$work/prefix" >/dev/null
 pc=$(find "$work/prefix" -name kinematic_joints.pc -print -quit)
 export PKG_CONFIG_PATH=$(dirname "$pc")
 libdir=$(pkg-config --variable=libdir kinematic_joints)
+# A static link takes Libs.private: each library there is one the shared library links, itself or
+# through another it links (SuiteSparseQR, GPL, only in a build that opted in to it).
+needed=$(ldd "$libdir/libkinematic_joints.so" | sed -n 's/^[[:space:]]*lib\([^.]*\)\.so.*/\1/p')
+for lib in $(pkg-config --libs-only-l --static kinematic_joints | tr ' ' '\n' | sed -n 's/^-l//p'); do
+  [ "$lib" = kinematic_joints ] && continue
+  echo "$needed" | grep -qx "$lib" || { echo "kinematic_joints.pc: Libs.private lists -l$lib, which the library does not link"; exit 1; }
+done
 cc -std=c99 -Wall -Werror "$program" $(pkg-config --cflags --libs kinematic_joints) -Wl,-rpath,"$libdir" -o "$work/first"
 out=$("$work/first")
 [ "$out" = "$expected" ] || { echo "pkg-config build printed: $out"; exit 1; }
