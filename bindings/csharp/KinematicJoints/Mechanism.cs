@@ -171,8 +171,8 @@ namespace KinematicJoints
         // Fill the def from JointDefaults() and pass it here; Name goes separately so the caller never handles pointers.
         public JointId AddJoint(string name, JointDef def)
         {
-            def.StructSize = (uint)Marshal.SizeOf(typeof(JointDef));
-            def.InternalCookie = JointDefaults().InternalCookie;
+            // StructSize and the cookie stay as JointDefaults() left them: a def made any other way is
+            // refused by the library (KJ_ERROR_STRUCT_SIZE) rather than read with zeros for its defaults.
             IntPtr utf8 = AllocUtf8(name);
             try
             {
@@ -309,8 +309,8 @@ namespace KinematicJoints
         {
             get
             {
-                SolverSettings s;
-                KjException.Check(Native.kj_mechanism_get_solver_settings(Id, out s));
+                var s = new SolverSettings { StructSize = (uint)Marshal.SizeOf(typeof(SolverSettings)) };
+                KjException.Check(Native.kj_mechanism_get_solver_settings(Id, ref s));
                 return s;
             }
             set { KjException.Check(Native.kj_mechanism_set_solver_settings(Id, ref value)); }
@@ -333,8 +333,8 @@ namespace KinematicJoints
         // limits allow; set the drives first. A one-off call, not for every frame.
         public AssemblyReport Assemble()
         {
-            AssemblyReport report;
-            KjException.Check(Native.kj_mechanism_assemble(Id, out report));
+            var report = new AssemblyReport { StructSize = (uint)Marshal.SizeOf(typeof(AssemblyReport)) };
+            KjException.Check(Native.kj_mechanism_assemble(Id, ref report));
             return report;
         }
 
@@ -386,16 +386,16 @@ namespace KinematicJoints
 
         public JointState GetState(JointId joint)
         {
-            JointState state;
-            KjException.Check(Native.kj_joint_get_state(Id, joint.Index, out state));
+            var state = new JointState { StructSize = (uint)Marshal.SizeOf(typeof(JointState)) };
+            KjException.Check(Native.kj_joint_get_state(Id, joint.Index, ref state));
             return state;
         }
 
         // ---- validation
         public ValidationReport Validate(out ValidationMessage[] messages)
         {
-            ValidationReport report;
-            KjException.Check(Native.kj_mechanism_validate(Id, out report));
+            var report = new ValidationReport { StructSize = (uint)Marshal.SizeOf(typeof(ValidationReport)) };
+            KjException.Check(Native.kj_mechanism_validate(Id, ref report));
             messages = new ValidationMessage[report.MessageCount];
             IntPtr buffer = Marshal.AllocHGlobal(Marshal.SizeOf(typeof(NativeMessage)));
             try

@@ -136,7 +136,7 @@ namespace KinematicJoints
         [FieldOffset(80)] public int Reachable;
         [FieldOffset(84)] public int TargetCount;
         [FieldOffset(88)] public double TargetDistanceMm;
-        // The residuals apart by unit (library 0.2.0 on; StructSize says whether they were written).
+        // The residuals apart by unit (ABI 2 on; StructSize says whether they were written).
         [FieldOffset(96)] public double StructuralPositionMm;
         [FieldOffset(104)] public double StructuralAngleDeg;
         [FieldOffset(112)] public double DrivePositionMm;
@@ -264,10 +264,10 @@ namespace KinematicJoints
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_get_active_coordinates(ulong m, [Out] int[] coordinates, int capacity, out int count);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_solver_settings_init(ref SolverSettings settings, uint size);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_set_solver_settings(ulong m, ref SolverSettings settings);
-        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_get_solver_settings(ulong m, out SolverSettings settings);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_get_solver_settings(ulong m, ref SolverSettings settings);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_solve(ulong m, ref SolveReport report);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_get_solve_report(ulong m, ref SolveReport report);
-        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_assemble(ulong m, out AssemblyReport report);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_assemble(ulong m, ref AssemblyReport report);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_body_count(ulong m, out int count);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_joint_count(ulong m, out int count);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_body_get_pose(ulong m, int body, out Pose pose);
@@ -276,8 +276,8 @@ namespace KinematicJoints
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_joint_get_value(ulong m, int joint, out double value);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_joint_get_coordinates(ulong m, int joint, [Out] double[] values, int capacity, out int count);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_get_joint_values(ulong m, [Out] double[] values, int capacity, out int count);
-        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_joint_get_state(ulong m, int joint, out JointState state);
-        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_validate(ulong m, out ValidationReport report);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_joint_get_state(ulong m, int joint, ref JointState state);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_validate(ulong m, ref ValidationReport report);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_get_message(ulong m, int index, IntPtr message);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_active_joint_count(ulong m, out int count);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_get_active_joints(ulong m, [Out] int[] joints, int capacity, out int count);

@@ -28,6 +28,7 @@ static class Program
         Run("delta19 inverse round trip", Delta19InverseRoundTrip);
         Run("bad calls raise with the library's message", BadCallsRaise);
         Run("disposal and finalizers release mechanisms", DisposalIsSafe);
+        Run("every output struct arrives whole", OutputsArriveWhole);
         Run("Unity frames convert consistently", UnityFramesAreConsistent);
         Run("a fourbar built from Unity component data follows Freudenstein", UnityBuiltFourbar);
         Run("a rack and pinion and a screw built from Unity component data move by their ratio and lead", UnityBuiltRackAndScrew);
@@ -270,7 +271,34 @@ static class Program
                 Check(false, "too small an array raises");
             }
             catch (KjException e) { Check(e.Status == Status.Capacity, e.Message); }
+            try
+            {
+                // Not from JointDefaults(): the library's init check must see it, and refuse it.
+                m.AddJoint("unprepared", new JointDef { Type = JointType.Revolute, BodyA = -1, BodyB = b.Index, AxisA = new Vec3(0, 0, 1) });
+                Check(false, "a def not made by JointDefaults raises");
+            }
+            catch (KjException e) { Check(e.Status == Status.StructSize && e.Message.Contains("_init"), "unprepared def: " + e.Message); }
             Check(m.JointCount == 0 && m.BodyCount == 1, "failed calls changed nothing");
+        }
+    }
+
+    // Every output struct is asked for at the binding's own size and arrives whole (a struct left at
+    // StructSize 0 gets only the first release's bytes, and its later fields read as zeros).
+    static void OutputsArriveWhole()
+    {
+        using (Mechanism m = new Mechanism())
+        {
+            BodyId crank = m.AddBody("crank", new Vec3());
+            JointId pivot = m.AddJoint("pivot", JointType.Revolute, BodyId.World, crank, new Vec3(), new Vec3(), new Vec3(0, 0, 1));
+            m.SetDrive(pivot, 10);
+            Check(m.Solve().StructSize == Marshal.SizeOf(typeof(SolveReport)), "solve report");
+            Check(m.Assemble().StructSize == Marshal.SizeOf(typeof(AssemblyReport)), "assembly report");
+            Check(m.GetState(pivot).StructSize == Marshal.SizeOf(typeof(JointState)), "joint state");
+            ValidationMessage[] messages;
+            Check(m.Validate(out messages).StructSize == Marshal.SizeOf(typeof(ValidationReport)), "validation report");
+            SolverSettings s = m.Settings;
+            Check(s.StructSize == Marshal.SizeOf(typeof(SolverSettings)) && s.MaxIterations == 50, "settings read back whole");
+            m.Settings = s;  // and set again as read
         }
     }
 

@@ -410,12 +410,13 @@ class Mechanism:
         return values
 
     def joint_coordinates(self, joint: int) -> numpy.ndarray:
-        """Every free coordinate of a joint as a float64 array: 1 (revolute deg, prismatic mm),
-        2 (universal, deg) or 3 (spherical: a rotation vector, deg)."""
-        buffer = (ctypes.c_double * 3)()
-        out = ctypes.c_int32()
-        check(lib.kj_joint_get_coordinates(self._id, joint, buffer, 3, ctypes.byref(out)))
-        return numpy.array(buffer[: out.value])
+        """Every free coordinate of a joint as a float64 array, as many as the joint's type leaves
+        free (1 for a revolute joint up to 5 for a point-in-plane or distance joint), deg or mm each."""
+        count = ctypes.c_int32()
+        check(lib.kj_joint_get_coordinates(self._id, joint, None, 0, ctypes.byref(count)))
+        buffer = (ctypes.c_double * count.value)()
+        check(lib.kj_joint_get_coordinates(self._id, joint, buffer, count.value, ctypes.byref(count)))
+        return numpy.array(buffer[: count.value])
 
     def joint_state(self, joint: int) -> JointState:
         """A joint's state: driven, clamped, at a limit, its value and coordinates."""

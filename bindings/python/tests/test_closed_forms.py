@@ -180,3 +180,20 @@ def test_a_cylindrical_joints_turn_and_slide_are_driven_each_on_its_own():
     with pytest.raises(kj.KjError) as error:
         m.set_coordinate_drive(shaft, 2, 1.0)
     assert "coordinate = 2" in str(error.value)
+
+
+@pytest.mark.parametrize("joint_type, count", [(kj.JOINT_REVOLUTE, 1), (kj.JOINT_UNIVERSAL, 2), (kj.JOINT_SPHERICAL, 3),
+                                               (kj.JOINT_POINT_ON_LINE, 4), (kj.JOINT_POINT_IN_PLANE, 5), (kj.JOINT_DISTANCE, 5)])
+def test_every_joint_reads_all_its_coordinates(joint_type, count):
+    """A body slid 7 mm on a joint to the world (along the line, or in the plane whose normal is x):
+    every free coordinate read, each type's own count."""
+    with kj.Mechanism() as m:
+        body = m.add_body("body")
+        axis_b = (0, 1, 0) if joint_type == kj.JOINT_UNIVERSAL else (0, 0, 0)
+        joint = m.add_joint(joint_type, kj.WORLD, body, axis_a=(1, 0, 0), axis_b=axis_b, anchor_b=(0, 0, 0),
+                            distance=10.0 if joint_type == kj.JOINT_DISTANCE else 0.0)
+        m.set_body_pose(body, (0, 7.0, 0) if joint_type == kj.JOINT_POINT_IN_PLANE else (7.0, 0, 0))
+        coordinates = m.joint_coordinates(joint)
+        assert len(coordinates) == count
+        if joint_type in (kj.JOINT_POINT_ON_LINE, kj.JOINT_POINT_IN_PLANE):
+            assert min(abs(abs(coordinates[:2]) - 7.0)) < 1e-9, coordinates  # the in-plane axes are the plane's own
