@@ -58,6 +58,9 @@ add_library(kj_core OBJECT
   src/model/input_checks.cpp
   src/model/coupling.cpp
   src/model/portable_math.cpp
+  src/kinematics/rigid_motion.cpp
+  src/kinematics/placement.cpp
+  src/kinematics/floating_groups.cpp
   src/solve/solver_workspace.cpp
   src/solve/workspaces.cpp
   src/solve/evaluation.cpp

@@ -91,6 +91,37 @@ KJ_API kj_status kj_joint_type_name(int32_t type, const char** out_name) {
     });
 }
 
+KJ_API kj_status kj_joint_type_get_info(int32_t type, kj_joint_type_info* out_info) {
+    return guarded(__func__, [&] {
+        require_pointer(out_info, "out_info");
+        if (type < 0 || type >= kJointTypeCount) {
+            throw ApiError(KJ_ERROR_INVALID_ARGUMENT, "joint type " + std::to_string(type) + " is not a known joint type (" +
+                                                          joint_type_names() + " are 0 to " + std::to_string(kJointTypeCount - 1) + ")");
+        }
+        const JointTypeOps& ops = joint_type_ops(static_cast<JointType>(type));
+        const auto unit_of = [](Quantity q) { return q == Quantity::Angle ? KJ_UNIT_DEG : KJ_UNIT_MM; };
+        kj_joint_type_info info{};
+        info.type = type;
+        info.name = ops.name;
+        info.structural_rows = ops.structural_rows;
+        info.coordinate_count = ops.coordinate_count;
+        info.scalar_coordinate_count = ops.scalar_coordinates;
+        info.value_coordinate = ops.value_coordinate;
+        info.value_unit = unit_of(ops.value_quantity());
+        info.value_wraps = ops.value_wraps() ? 1 : 0;
+        info.axis_a_use = ops.uses_axis_a ? KJ_AXIS_REQUIRED : KJ_AXIS_UNUSED;
+        info.axis_b_use = ops.axis_b_role ? KJ_AXIS_REQUIRED : ops.reads_axis_b ? KJ_AXIS_OPTIONAL : KJ_AXIS_UNUSED;
+        info.axes_perpendicular = ops.axes_perpendicular ? 1 : 0;
+        static_assert(kMaxJointCoordinates >= KJ_MAX_JOINT_COORDINATES);
+        for (int c = 0; c < KJ_MAX_JOINT_COORDINATES; ++c) {
+            const bool has = c < ops.coordinate_count;
+            info.coordinate_names[c] = has ? ops.coordinate[c].name : nullptr;
+            info.coordinate_units[c] = has ? unit_of(ops.coordinate[c].quantity) : -1;
+        }
+        write_output(out_info, info);
+    });
+}
+
 KJ_API kj_status kj_mechanism_create(kj_mechanism_id* out_mechanism) {
     return guarded(__func__, [&] {
         require_pointer(out_mechanism, "out_mechanism");

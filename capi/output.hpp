@@ -27,7 +27,9 @@ inline constexpr uint32_t kFirstReleaseSize<kj_message> = 280;
 template <>
 inline constexpr uint32_t kFirstReleaseSize<kj_coordinate_state> = 64;  // since ABI 3
 template <>
-inline constexpr uint32_t kFirstReleaseSize<kj_solver_settings> = 64;  // read back by kj_mechanism_get_solver_settings
+inline constexpr uint32_t kFirstReleaseSize<kj_solver_settings> = 64;
+template <>
+inline constexpr uint32_t kFirstReleaseSize<kj_joint_type_info> = 120;  // since ABI 3  // read back by kj_mechanism_get_solver_settings
 
 // The bytes to write into a caller's struct whose struct_size field says `asked`: that size when it
 // is one the struct has had in a release (its first and today's: kj_solve_report grew in ABI 2 and

@@ -496,6 +496,36 @@ KJ_API kj_status kj_joint_type_name(int32_t type, const char** out_name);
    "x", "y", "rotation_x", ... (since ABI 3). A coordinate the type does not have: KJ_ERROR_OUT_OF_RANGE. */
 KJ_API kj_status kj_joint_coordinate_name(int32_t type, int32_t coordinate, const char** out_name);
 
+/* Everything about a joint type that a file format, an editor or a binding needs to read and write
+   joints of it, filled from the library's own joint table (since ABI 3), so that nobody keeps a
+   copy. Every type reads both anchors. */
+#define KJ_MAX_JOINT_COORDINATES 5 /* the most coordinates any type has (kj_joint_get_coordinates) */
+#define KJ_UNIT_DEG 0              /* an angle: degrees in and out of the ABI */
+#define KJ_UNIT_MM 1               /* a length: millimetres */
+#define KJ_AXIS_UNUSED 0
+#define KJ_AXIS_OPTIONAL 1 /* axis_b: zero takes it from the assembled pose */
+#define KJ_AXIS_REQUIRED 2
+typedef struct kj_joint_type_info {
+    uint32_t struct_size;            /* caller: sizeof, or 0; library: the bytes it wrote */
+    int32_t type;                    /* KJ_JOINT_* */
+    const char* name;                /* as the file formats spell it (kj_joint_type_name); static text */
+    int32_t structural_rows;         /* equations that hold the joint together (its Grubler count) */
+    int32_t coordinate_count;        /* free coordinates (kj_joint_get_coordinates) */
+    int32_t scalar_coordinate_count; /* leading coordinates that take drives and limits; 0: none */
+    int32_t value_coordinate;        /* the primary value's coordinate (kj_joint_get_value) */
+    int32_t value_unit;              /* KJ_UNIT_* of the value, and of the drive and limits of a one-coordinate call */
+    int32_t value_wraps;             /* 1: the value is an angle kept continuous across turns */
+    int32_t axis_a_use;              /* KJ_AXIS_*: KJ_AXIS_REQUIRED or KJ_AXIS_UNUSED */
+    int32_t axis_b_use;              /* KJ_AXIS_* */
+    int32_t axes_perpendicular;      /* 1: the joint holds axis_a perpendicular to axis_b (universal) */
+    int32_t _reserved;
+    const char* coordinate_names[KJ_MAX_JOINT_COORDINATES]; /* static text; NULL past coordinate_count */
+    int32_t coordinate_units[KJ_MAX_JOINT_COORDINATES];     /* KJ_UNIT_*; -1 past coordinate_count */
+    int32_t _reserved2;
+} kj_joint_type_info;
+/* An unknown type: KJ_ERROR_INVALID_ARGUMENT, *out_info untouched. */
+KJ_API kj_status kj_joint_type_get_info(int32_t type, kj_joint_type_info* out_info);
+
 /* ---- Definitions, read back ---------------------------------------------------------------- */
 /* A body's or a joint's definition as the caller gave it (limits and `fixed` as last set), written
    into a def prepared by its _init function, so that it can be added to another mechanism as is.

@@ -1,9 +1,9 @@
 #include "validation.hpp"
 
+#include "../kinematics/floating_groups.hpp"
 #include "../solve/evaluation.hpp"
 
 #include <cstdio>
-#include <map>
 #include <numeric>
 #include <set>
 
@@ -138,21 +138,20 @@ private:
                 "the mechanism is anchored to " + std::to_string(static_bases.size()) + " independent static bases (" + names +
                     "); moving one does not move the others");
         }
-        // One message per floating group (a free-floating robot is one group, not one message per link),
-        // naming its first body.
-        std::map<int, std::pair<int, int>> floating;  // group root: (first body, body count)
         for (int k = 0; k < report_.moving_body_count; ++k) {
             const int body = ws_.moving_bodies[k];
             if (degree[k + 1] == 0) {
                 say(MessageCode::UnconnectedBody, Severity::Warning, body, -1,
                     "no joint reaches body " + body_name(body) + "; the solver leaves it where it is");
-            } else if (find(k + 1) != find(0)) {
-                auto [it, first] = floating.emplace(find(k + 1), std::make_pair(body, 0));
-                ++it->second.second;
             }
         }
-        for (const auto& [root, group] : floating) {
-            const auto [body, count] = group;
+        // One message per floating group (a free-floating robot is one group, not one message per link),
+        // naming its first body; a body no joint reaches has its own message above.
+        std::vector<char> fixed(m_.bodies().size(), 0);
+        for (size_t b = 0; b < fixed.size(); ++b) fixed[b] = m_.bodies()[b].fixed;
+        for (const FloatingGroup& group : floating_groups(m_, fixed)) {
+            const int body = group.first_body, count = group.body_count;
+            if (count == 1 && degree[ws_.moving_index[body] + 1] == 0) continue;
             say(MessageCode::FloatingGroup, Severity::Warning, body, -1,
                 count == 1 ? "body " + body_name(body) + " is not connected to the world or a fixed body; it floats freely"
                            : "a group of " + std::to_string(count) + " bodies, from " + body_name(body) +

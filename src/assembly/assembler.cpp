@@ -179,14 +179,14 @@ AssemblyReport assemble_from_snapshot(Mechanism& m, Workspaces& workspaces, cons
         }
         if (residual > closed_within) {
             std::vector<int> bodies;
-            for (const assembly::TreeEdge& e : group.edges) bodies.push_back(e.child);
+            for (const TreeEdge& e : group.edges) bodies.push_back(e.child);
             restore_initial(&bodies);
             ++report.open_group_count;
             Eigen::VectorXd r;
             assembly::evaluate_group(m, t, group, length_scale, r, nullptr);
             residual = r.size() > 0 ? r.lpNorm<Eigen::Infinity>() : 0.0;
         } else {
-            for (const assembly::TreeEdge& e : group.edges) {
+            for (const TreeEdge& e : group.edges) {
                 const Joint& joint = joints[e.joint];
                 const JointTypeOps& ops = joint_type_ops(joint.spec.type);
                 if (!ops.drivable()) continue;

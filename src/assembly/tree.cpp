@@ -1,6 +1,7 @@
 #include "tree.hpp"
 
 #include "../joints/joint_type.hpp"
+#include "../kinematics/floating_groups.hpp"
 
 #include <algorithm>
 
@@ -8,94 +9,7 @@ namespace kj::assembly {
 
 namespace {
 
-// The instantaneous motion one coordinate gives the child side: a rotation about a world axis through
-// a point, or a translation along it; sign -1 when the child is the joint's body A.
-struct Generator {
-    bool rotation = true;
-    Vec3 axis = Vec3::UnitZ();
-    Vec3 point = Vec3::Zero();
-    double pitch = 0.0;  // mm along the axis per radian (a screw)
-    double sign = 1.0;
-};
-
-// x -> rotation * x + translation
-struct Motion {
-    Quat rotation = Quat::Identity();
-    Vec3 translation = Vec3::Zero();
-};
-
-Motion compose(const Motion& outer, const Motion& inner) {
-    return Motion{outer.rotation * inner.rotation, outer.rotation * inner.translation + outer.translation};
-}
-
-Motion rotation_about(const Vec3& point, const Quat& rotation) { return Motion{rotation, point - rotation * point}; }
-
-void apply(const Motion& motion, Pose& pose) {
-    pose.position = motion.rotation * pose.position + motion.translation;
-    pose.rotation = (motion.rotation * pose.rotation).normalized();
-}
-
 bool is_placed(const Topology& t, int body) { return body == kGround || t.group_of_body[body] < 0; }
-
-int generators(const Mechanism& m, const TreeEdge& e, Generator out[kMaxJointCoordinates]) {
-    const Joint& joint = m.joints()[e.joint];
-    const JointGeometry& g = joint.geometry;
-    const Frame a = m.frame(joint.spec.body_a);
-    const Frame b = m.frame(joint.spec.body_b);
-    const double sign = e.child_is_b ? 1.0 : -1.0;
-    const Vec3 anchor_a = a.position + a.rotation * g.anchor_a;
-    const Vec3 anchor_b = b.position + b.rotation * g.anchor_b;
-    // A's anchor as the child moves: B's when the child is A (they coincide where the joint holds them).
-    const Vec3 pivot = e.child_is_b ? anchor_a : anchor_b;
-    MotionAxis axes[kMaxJointCoordinates];
-    const int count = joint_type_ops(joint.spec.type).motion_axes(g, a, b, axes);
-    for (int k = 0; k < count; ++k)
-        out[k] = Generator{axes[k].rotation, axes[k].axis, axes[k].about_anchor_b ? anchor_b : pivot, axes[k].pitch, sign};
-    return count;
-}
-
-// The child's rigid motion for coordinate increments `delta` (generators taken before anything moved).
-Motion edge_motion(const Generator* gens, int count, const double* delta, bool rotation_vector) {
-    if (rotation_vector) {
-        const Vec3 rotation_vector_delta = gens[0].sign * Vec3(delta[0], delta[1], delta[2]);
-        return rotation_about(gens[0].point, quat_exp(rotation_vector_delta));
-    }
-    // B's motion relative to A is the first coordinate's step after the second's, and so on; the child
-    // A takes its inverse, the steps reversed and undone, so that the joint holds exactly either way.
-    Motion motion;
-    for (int k = 0; k < count; ++k) {
-        const double amount = gens[k].sign * delta[k];
-        Motion step = Motion{Quat::Identity(), amount * gens[k].axis};
-        if (gens[k].rotation) {
-            step = rotation_about(gens[k].point, axis_angle(amount, gens[k].axis));
-            step.translation += gens[k].pitch * amount * gens[k].axis;
-        }
-        motion = gens[k].sign > 0.0 ? compose(motion, step) : compose(step, motion);
-    }
-    return motion;
-}
-
-// Puts the child of a tree joint onto its parent so the joint holds exactly, moving the child only.
-void snap_child(Mechanism& m, const TreeEdge& e) {
-    const Joint& joint = m.joints()[e.joint];
-    const JointTypeOps& ops = joint_type_ops(joint.spec.type);
-    const JointGeometry& g = joint.geometry;
-    Pose& child = m.mutable_poses()[e.child];
-    child.rotation = ops.aligned_rotation(g, m.frame(joint.spec.body_a), m.frame(joint.spec.body_b), e.child_is_b, child.rotation);
-    const Frame a = m.frame(joint.spec.body_a);
-    const Frame b = m.frame(joint.spec.body_b);
-    Vec3 gap = (b.position + b.rotation * g.anchor_b) - (a.position + a.rotation * g.anchor_a);
-    if (ops.kept_gap) {
-        gap -= ops.kept_gap(g, a, b, gap);
-    } else {
-        MotionAxis axes[kMaxJointCoordinates];
-        const int count = ops.motion_axes(g, a, b, axes);
-        for (int k = 0; k < count; ++k) {
-            if (!axes[k].rotation) gap -= gap.dot(axes[k].axis) * axes[k].axis;  // a slide is a coordinate, kept
-        }
-    }
-    child.position += e.child_is_b ? Vec3(-gap) : gap;
-}
 
 // The drive and limit rows a loop joint adds: one per scalar coordinate driven or limited.
 int held_slot_count(const Mechanism& m, int joint) {
@@ -106,14 +20,6 @@ int held_slot_count(const Mechanism& m, int joint) {
         count += m.joint_states()[slot].driven || m.coordinate_slots()[slot].use_limits ? 1 : 0;
     }
     return count;
-}
-
-// Moves the child of a tree joint (only it) by `delta` of that joint's coordinates.
-void move_child(Mechanism& m, const TreeEdge& e, const double* delta) {
-    Generator gens[kMaxJointCoordinates];
-    const int count = generators(m, e, gens);
-    const bool rotation_vector = joint_type_ops(m.joints()[e.joint].spec.type).rotation_vector_coordinates;
-    apply(edge_motion(gens, count, delta, rotation_vector), m.mutable_poses()[e.child]);
 }
 
 // Coordinate `k` of a tree joint. A scalar coordinate (a drivable joint's value, a cylindrical joint's
@@ -143,49 +49,6 @@ Coordinate make_coordinate(const Mechanism& m, const Joint& joint, int joint_ind
 
 }  // namespace
 
-void place_child_at(Mechanism& m, const TreeEdge& edge, double value) {
-    snap_child(m, edge);
-    // The value's coordinate moves; the joint's others stay as the snap left them.
-    double delta[kMaxJointCoordinates] = {};
-    delta[joint_type_ops(m.joints()[edge.joint].spec.type).value_coordinate] = value - m.joint_value(edge.joint);
-    move_child(m, edge, delta);
-    m.mutable_joint_states()[edge.joint].value = value;
-}
-
-namespace {
-
-// Moving bodies attached to nothing placed (no joint to the world, a fixed body or a driven-to-fixed
-// one) can sit anywhere as a whole, so their first body is held where it is, as the solver holds it
-// (docs/solver-design.md, "Floating groups"): the rest then splits into independent groups, such as
-// the two legs of a robot with a free pelvis, and each closes or fails on its own.
-template <class OtherSide>
-void hold_floating_roots(std::vector<char>& placed, const std::vector<std::vector<int>>& joints_of, const OtherSide& other_side) {
-    const int body_count = static_cast<int>(placed.size());
-    std::vector<char> seen(body_count, 0);
-    for (int first = 0; first < body_count; ++first) {
-        if (placed[first] || seen[first]) continue;
-        bool attached = false;
-        std::vector<int> stack{first};
-        seen[first] = 1;
-        while (!stack.empty()) {
-            const int body = stack.back();
-            stack.pop_back();
-            for (int j : joints_of[body]) {
-                const int other = other_side(j, body);
-                if (other == kGround || placed[other]) {
-                    attached = true;
-                } else if (!seen[other]) {
-                    seen[other] = 1;
-                    stack.push_back(other);
-                }
-            }
-        }
-        if (!attached) placed[first] = 1;
-    }
-}
-
-}  // namespace
-
 Topology build_topology(Mechanism& m) {
     const auto& joints = m.joints();
     const int body_count = static_cast<int>(m.bodies().size());
@@ -204,7 +67,7 @@ Topology build_topology(Mechanism& m) {
         for (size_t j = 0; j < joints.size(); ++j) {
             const Joint& joint = joints[j];
             const JointState& state = m.joint_states()[j];
-            if (is_edge[j] || !state.driven || joint_type_ops(joint.spec.type).coordinate_count != 1) continue;
+            if (is_edge[j] || !places_its_child(m, static_cast<int>(j))) continue;
             const int a = joint.spec.body_a, b = joint.spec.body_b;
             if (placed_side(a) == placed_side(b)) continue;
             const TreeEdge e{static_cast<int>(j), placed_side(a) ? a : b, placed_side(a) ? b : a, placed_side(a), 0, 1};
@@ -222,7 +85,11 @@ Topology build_topology(Mechanism& m) {
         }
     }
     const auto other_side = [&](int j, int body) { return joints[j].spec.body_a == body ? joints[j].spec.body_b : joints[j].spec.body_a; };
-    hold_floating_roots(placed, joints_of, other_side);
+    // Moving bodies attached to nothing placed (no joint to the world, a fixed body or a driven-to-fixed
+    // one) can sit anywhere as a whole, so their first body is held where it is, as the solver holds it
+    // (docs/solver-design.md, "Floating groups"): the rest then splits into independent groups, such as
+    // the two legs of a robot with a free pelvis, and each closes or fails on its own.
+    for (const FloatingGroup& group : floating_groups(m, placed)) placed[group.first_body] = 1;
 
     const double length_scale = m.length_scale();
     for (int first = 0; first < body_count; ++first) {
@@ -293,17 +160,17 @@ Topology build_topology(Mechanism& m) {
 
 void move_group(Mechanism& m, const Topology& t, Group& group, const Eigen::VectorXd& delta) {
     const size_t count = group.edges.size();
-    std::vector<Generator> gens(kMaxJointCoordinates * count);
-    for (size_t k = 0; k < count; ++k) generators(m, group.edges[k], &gens[kMaxJointCoordinates * k]);
-    std::vector<Motion> motions(count);
+    std::vector<CoordinateTwist> twists(kMaxJointCoordinates * count);
+    for (size_t k = 0; k < count; ++k) coordinate_twists(m, group.edges[k], &twists[kMaxJointCoordinates * k]);
+    std::vector<RigidMotion> motions(count);
     for (size_t k = 0; k < count; ++k) {
         const TreeEdge& e = group.edges[k];
         const bool rotation_vector = joint_type_ops(m.joints()[e.joint].spec.type).rotation_vector_coordinates;
-        const Motion own =
-            edge_motion(&gens[kMaxJointCoordinates * k], e.coordinate_count, delta.data() + e.first_coordinate, rotation_vector);
+        const RigidMotion own = motion_of_coordinates(&twists[kMaxJointCoordinates * k], e.coordinate_count,
+                                                      delta.data() + e.first_coordinate, rotation_vector);
         // The child moves with its parent, then turns about the joint as it stood before the move.
         motions[k] = is_placed(t, e.parent) ? own : compose(motions[t.edge_of_body[e.parent]], own);
-        apply(motions[k], m.mutable_poses()[e.child]);
+        apply_motion(motions[k], m.mutable_poses()[e.child]);
     }
     for (size_t c = 0; c < group.coordinates.size(); ++c) group.coordinates[c].value += delta(static_cast<Eigen::Index>(c));
 }
@@ -312,11 +179,11 @@ void evaluate_group(const Mechanism& m, const Topology& t, const Group& group, d
                     Eigen::MatrixXd* jacobian) {
     const auto& joints = m.joints();
     residual.setZero(group.rows);
-    std::vector<Generator> gens;
+    std::vector<CoordinateTwist> twists;
     if (jacobian) {
         jacobian->setZero(group.rows, static_cast<Eigen::Index>(group.coordinates.size()));
-        gens.resize(kMaxJointCoordinates * group.edges.size());
-        for (size_t k = 0; k < group.edges.size(); ++k) generators(m, group.edges[k], &gens[kMaxJointCoordinates * k]);
+        twists.resize(kMaxJointCoordinates * group.edges.size());
+        for (size_t k = 0; k < group.edges.size(); ++k) coordinate_twists(m, group.edges[k], &twists[kMaxJointCoordinates * k]);
     }
     int row = 0;
     for (int j : group.loop_joints) {
@@ -357,7 +224,7 @@ void evaluate_group(const Mechanism& m, const Topology& t, const Group& group, d
                     const int edge_index = t.edge_of_body[b];
                     const TreeEdge& e = group.edges[edge_index];
                     for (int k = 0; k < e.coordinate_count; ++k) {
-                        const Generator& g = gens[kMaxJointCoordinates * edge_index + k];
+                        const CoordinateTwist& g = twists[kMaxJointCoordinates * edge_index + k];
                         Eigen::Matrix<double, 6, 1> twist;
                         if (g.rotation) {
                             twist << g.sign * (g.axis.cross(position - g.point) + g.pitch * g.axis), g.sign * length_scale * g.axis;

@@ -3,6 +3,7 @@
 // tree coordinate is an exact rigid motion of its subtree, so the tree joints always hold.
 #pragma once
 
+#include "../kinematics/placement.hpp"
 #include "../model/mechanism.hpp"
 
 #include <Eigen/Dense>
@@ -10,16 +11,6 @@
 #include <vector>
 
 namespace kj::assembly {
-
-// A tree joint: `child` is placed from `parent` (a body placed before it, a fixed body or the world).
-struct TreeEdge {
-    int joint = -1;
-    int parent = kGround;
-    int child = 0;
-    bool child_is_b = true;  // the joint's body B is the child: its value moves with the child
-    int first_coordinate = 0;
-    int coordinate_count = 0;
-};
 
 // One unknown. Revolute and prismatic coordinates are the joint's value (rad or mm); universal and
 // spherical ones are increments since the assembly began.
@@ -59,9 +50,5 @@ void move_group(Mechanism& m, const Topology& t, Group& group, const Eigen::Vect
 // their derivatives by the group's coordinates.
 void evaluate_group(const Mechanism& m, const Topology& t, const Group& group, double length_scale, Eigen::VectorXd& residual,
                     Eigen::MatrixXd* jacobian);
-
-// Places the child of a drivable tree joint on its parent with the joint's value at `value` (rad or
-// mm) exactly, its other coordinates as they were, moving the child only.
-void place_child_at(Mechanism& m, const TreeEdge& edge, double value);
 
 }  // namespace kj::assembly

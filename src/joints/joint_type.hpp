@@ -57,6 +57,7 @@ struct JointTypeOps {
     CoordinateInfo coordinate[kMaxJointCoordinates];
     bool uses_axis_a = true;
     const char* axis_b_role = nullptr;  // non-null: axis_b is required, and this names it in messages
+    bool reads_axis_b = false;          // axis_b, when given, is B's reference axis (zero: as assembled)
     bool axes_perpendicular = false;    // the rows hold axis_a (on A) perpendicular to axis_b (on B)
     // Freeze the assembly references from the current world frames of A and B.
     void (*freeze)(const JointSpec& spec, const Frame& a, const Frame& b, JointGeometry& out);

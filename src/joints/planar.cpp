@@ -51,6 +51,7 @@ extern const JointTypeOps kPlanarOps{
     .structural_rows = 3,
     .coordinate_count = 3,
     .coordinate = {{"x", Quantity::Length, 0.5}, {"y", Quantity::Length, 0.5}, {"angle", Quantity::Angle, std::numbers::pi}},
+    .reads_axis_b = true,
     .freeze = freeze,
     .structure = structure,
     .value_row = rows::turn_value_row,

@@ -1,7 +1,7 @@
 #include "driven_chains.hpp"
 
-#include "../assembly/tree.hpp"
 #include "../joints/joint_type.hpp"
+#include "../kinematics/placement.hpp"
 
 namespace kj {
 
@@ -41,8 +41,7 @@ void DrivenChains::determine(const Mechanism& m, int source) {
     for (int k = first_joint_[slot]; k < first_joint_[slot + 1]; ++k) {
         const int j = joint_list_[k];
         const Joint& joint = m.joints()[j];
-        // Only a joint of one coordinate determines its body; one with more leaves it free to move.
-        if (!m.joint_states()[j].driven || joint_type_ops(joint.spec.type).coordinate_count != 1) continue;
+        if (!places_its_child(m, j)) continue;
         const int other = joint.spec.body_a == source ? joint.spec.body_b : joint.spec.body_a;
         if (other == kGround || m.bodies()[other].fixed || determined_[other]) continue;
         determined_[other] = 1;
@@ -92,9 +91,9 @@ void DrivenChains::place(Mechanism& m, const std::vector<double>& step_target) {
     }
     for (int b : chain_bodies_) {
         const int j = parent_joint_[b];
-        const assembly::TreeEdge edge{
+        const TreeEdge edge{
             j, parent_body_[b], b, m.joints()[j].spec.body_b == b, 0, joint_type_ops(m.joints()[j].spec.type).coordinate_count};
-        assembly::place_child_at(m, edge, step_target[j]);
+        place_child_at(m, edge, step_target[j]);
     }
 }
 

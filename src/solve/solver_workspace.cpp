@@ -1,42 +1,12 @@
 #include "solver_workspace.hpp"
 
+#include "../kinematics/floating_groups.hpp"
+
 #include <algorithm>
 #include <limits>
 #include <map>
 
 namespace kj {
-
-namespace {
-
-// The first block of each connected group of moving bodies with no joint to the world or a fixed body.
-std::vector<int> floating_roots(const Mechanism& m, const std::vector<int>& moving_index, int block_count) {
-    std::vector<int> parent(block_count);
-    for (int k = 0; k < block_count; ++k) parent[k] = k;
-    const auto find = [&](int k) {
-        while (parent[k] != k) k = parent[k] = parent[parent[k]];
-        return k;
-    };
-    std::vector<char> grounded(block_count, 0);
-    for (const Joint& joint : m.joints()) {
-        const int a = joint.spec.body_a == kGround ? -1 : moving_index[joint.spec.body_a];
-        const int b = joint.spec.body_b == kGround ? -1 : moving_index[joint.spec.body_b];
-        if (a < 0 && b >= 0) grounded[b] = 1;
-        if (b < 0 && a >= 0) grounded[a] = 1;
-        if (a >= 0 && b >= 0) {
-            const int ra = find(a), rb = find(b);
-            if (ra != rb) parent[std::max(ra, rb)] = std::min(ra, rb);  // the smaller block roots the group
-        }
-    }
-    std::vector<char> group_grounded(block_count, 0);
-    for (int k = 0; k < block_count; ++k) group_grounded[find(k)] |= grounded[k];
-    std::vector<int> roots;
-    for (int k = 0; k < block_count; ++k) {
-        if (find(k) == k && !group_grounded[k]) roots.push_back(k);
-    }
-    return roots;
-}
-
-}  // namespace
 
 SolverWorkspace::SolverWorkspace(Mechanism& m) : driven_chains(m), topology_version_(m.topology_version()) {
     const int body_count = static_cast<int>(m.bodies().size());
@@ -70,7 +40,9 @@ SolverWorkspace::SolverWorkspace(Mechanism& m) : driven_chains(m), topology_vers
         joint_off_transposed[j] = a > b;
     }
     linearization.coupling_rows = coupling_pattern(m, moving_index, pattern, pair_slot);
-    floating_root_blocks = floating_roots(m, moving_index, static_cast<int>(moving_bodies.size()));
+    std::vector<char> fixed(body_count, 0);
+    for (int b = 0; b < body_count; ++b) fixed[b] = m.bodies()[b].fixed;
+    for (const FloatingGroup& group : floating_groups(m, fixed)) floating_root_blocks.push_back(moving_index[group.first_body]);
     if (pattern.block_count > 0) {
         switch (m.settings().linear_backend) {
             case LinearBackend::Cholmod:

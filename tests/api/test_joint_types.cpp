@@ -289,3 +289,87 @@ TEST(JointTypes, EveryTypeHasItsFileName) {
         EXPECT_STREQ(name, expected[type]);
     }
 }
+
+// What kj_joint_type_get_info says of a type is what the library does with a joint of it: built on a
+// body moved off its assembled pose, the joint has that many coordinates and scalar coordinates, its
+// value is its value coordinate in that unit, and the axes it calls required are refused when zero.
+TEST(JointTypes, TheTypeInfoIsWhatAJointOfTheTypeDoes) {
+    for (int32_t type = 0; type <= KJ_JOINT_DISTANCE; ++type) {
+        kj_joint_type_info info;
+        info.struct_size = sizeof info;
+        KJ_ASSERT_OK(kj_joint_type_get_info(type, &info));
+        EXPECT_EQ(info.struct_size, sizeof info);
+        EXPECT_EQ(info.type, type);
+        const char* name = nullptr;
+        KJ_ASSERT_OK(kj_joint_type_name(type, &name));
+        EXPECT_STREQ(info.name, name);
+        ASSERT_GE(info.coordinate_count, 1);
+        ASSERT_LE(info.coordinate_count, KJ_MAX_JOINT_COORDINATES);
+        for (int32_t c = 0; c < KJ_MAX_JOINT_COORDINATES; ++c) {
+            const char* coordinate = nullptr;
+            const kj_status status = kj_joint_coordinate_name(type, c, &coordinate);
+            if (c < info.coordinate_count) {
+                EXPECT_EQ(status, KJ_OK);
+                EXPECT_STREQ(info.coordinate_names[c], coordinate) << name << " " << c;
+                EXPECT_TRUE(info.coordinate_units[c] == KJ_UNIT_DEG || info.coordinate_units[c] == KJ_UNIT_MM);
+            } else {
+                EXPECT_EQ(status, KJ_ERROR_OUT_OF_RANGE);
+                EXPECT_EQ(info.coordinate_names[c], nullptr);
+                EXPECT_EQ(info.coordinate_units[c], -1);
+            }
+        }
+
+        MechanismHandle m;
+        const int32_t body = add_body(m, "body", Vec3::Zero());
+        kj_joint_def def = joint_def(type, KJ_WORLD, body, Vec3::Zero(), Vec3::Zero(), Vec3::UnitZ());
+        def.axis_b = to_abi(Vec3::UnitX());
+        def.lead = 5.0;
+        def.distance = type == KJ_JOINT_DISTANCE ? 10.0 : 0.0;
+        def.anchor_b = to_abi(type == KJ_JOINT_DISTANCE ? Vec3(0, 0, -10) : Vec3::Zero());
+        kj_joint_def zero_a = def, zero_b = def;
+        zero_a.axis_a = to_abi(Vec3::Zero());
+        zero_b.axis_b = to_abi(Vec3::Zero());
+        int32_t unused = -1;
+        EXPECT_EQ(kj_mechanism_add_joint(m, &zero_a, &unused) == KJ_OK, info.axis_a_use != KJ_AXIS_REQUIRED) << name;
+        EXPECT_EQ(kj_mechanism_add_joint(m, &zero_b, &unused) == KJ_OK, info.axis_b_use != KJ_AXIS_REQUIRED) << name;
+        MechanismHandle fresh;
+        const int32_t moved = add_body(fresh, "body", Vec3::Zero());
+        const int32_t joint = add_joint(fresh, def);
+        // A small motion every type allows: a turn about z (every type turns about its axis or freely).
+        kj_pose pose;
+        KJ_ASSERT_OK(kj_body_get_pose(fresh, moved, &pose));
+        const Quat turn(Eigen::AngleAxisd(0.3, Vec3::UnitZ()));
+        pose.rotation = kj_quat{turn.x(), turn.y(), turn.z(), turn.w()};
+        KJ_ASSERT_OK(kj_body_set_pose(fresh, moved, &pose));
+        double coordinates[KJ_MAX_JOINT_COORDINATES];
+        int32_t count = -1, scalar = -1;
+        KJ_ASSERT_OK(kj_joint_get_coordinates(fresh, joint, coordinates, KJ_MAX_JOINT_COORDINATES, &count));
+        EXPECT_EQ(count, info.coordinate_count) << name;
+        KJ_ASSERT_OK(kj_joint_scalar_coordinate_count(fresh, joint, &scalar));
+        EXPECT_EQ(scalar, info.scalar_coordinate_count) << name;
+        if (info.scalar_coordinate_count == 0) continue;
+        double value = 0.0;
+        KJ_ASSERT_OK(kj_joint_get_value(fresh, joint, &value));
+        EXPECT_NEAR(value, coordinates[info.value_coordinate], 1e-9) << name;
+        EXPECT_EQ(info.value_unit, info.coordinate_units[info.value_coordinate]) << name;
+        EXPECT_EQ(info.value_wraps, info.value_unit == KJ_UNIT_DEG ? 1 : 0) << name;
+        for (int32_t c = 0; c < info.scalar_coordinate_count; ++c) {
+            kj_coordinate_state state;
+            state.struct_size = sizeof state;
+            KJ_ASSERT_OK(kj_joint_get_coordinate_state(fresh, joint, c, &state));
+            EXPECT_EQ(state.is_angle, info.coordinate_units[c] == KJ_UNIT_DEG ? 1 : 0) << name << " " << c;
+        }
+    }
+}
+
+TEST(JointTypes, TheTypeInfoOfAnUnknownTypeIsRefusedAndNothingWritten) {
+    kj_joint_type_info info;
+    std::memset(&info, 0xAB, sizeof info);
+    info.struct_size = sizeof info;
+    for (int32_t type : {-1, KJ_JOINT_DISTANCE + 1, 1 << 30}) {
+        EXPECT_EQ(kj_joint_type_get_info(type, &info), KJ_ERROR_INVALID_ARGUMENT);
+        EXPECT_NE(std::string(kj_last_error_message()).find("not a known joint type"), std::string::npos);
+        EXPECT_EQ(info.type, static_cast<int32_t>(0xABABABAB));
+    }
+    EXPECT_EQ(kj_joint_type_get_info(KJ_JOINT_REVOLUTE, nullptr), KJ_ERROR_NULL_POINTER);
+}

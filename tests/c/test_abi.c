@@ -55,6 +55,9 @@ STATIC_ASSERT(offsetof(kj_joint_state, value) == 24, joint_state_value);
 STATIC_ASSERT(sizeof(kj_validation_report) == 56, validation_size);
 STATIC_ASSERT(sizeof(kj_message) == 280, message_size);
 STATIC_ASSERT(offsetof(kj_message, text) == 24, message_text);
+STATIC_ASSERT(sizeof(void*) != 8 || sizeof(kj_joint_type_info) == 120, joint_type_info_size);
+STATIC_ASSERT(sizeof(void*) != 8 || offsetof(kj_joint_type_info, coordinate_names) == 56, joint_type_info_names);
+STATIC_ASSERT(sizeof(void*) != 8 || offsetof(kj_joint_type_info, coordinate_units) == 96, joint_type_info_units);
 
 /* A failed call returns `status`, leaves a message naming the call, and changes nothing. */
 #define CHECK_FAILS(call, status)                                                 \

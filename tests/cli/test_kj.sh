@@ -227,4 +227,15 @@ grep -q "joint 'shaft' has no coordinate 'spin': shaft.angle or shaft.slide" "$w
 grep -q "shaft.slide=20" "$work/sleeve.csv"  # 30 mm is clamped to the slide's 20 mm limit
 "$kj" info "$work/sleeve.json" >"$work/info.txt"
 grep -Eq "shaft +cylindrical +world -> sleeve: 2 coordinates, slide limits -20 \.\. 20 mm$" "$work/info.txt"
+# Every message gives a joint's value in its own unit, as the library's joint table says: a bead on
+# a wire (point on line) held by a string at the one point outside the wire's limits, in mm.
+cat >"$work/bead.json" <<'JSON'
+{"bodies": [{"name": "bead", "position": [20, 0, 0]}],
+ "joints": [{"name": "wire", "type": "point_on_line", "body_b": "bead", "axis_a": [1, 0, 0], "limits": [-5, 5], "value_at_assembly": 20},
+            {"name": "string", "type": "distance", "body_b": "bead", "anchor_a": [20, 10, 0]}]}
+JSON
+"$kj" solve --assemble "$work/bead.json" >/dev/null 2>"$work/err" || true
+grep -q "wire (at 20 mm, limits -5 .. 5 mm)" "$work/err" || { echo "FAIL: a slide's limits in mm:"; cat "$work/err"; exit 1; }
+"$kj" info "$work/bead.json" >"$work/info.txt"
+grep -Eq "wire +point_on_line +world -> bead: 4 coordinates, limits -5 \.\. 5 mm$" "$work/info.txt"
 echo "kj: all checks passed"

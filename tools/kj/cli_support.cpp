@@ -18,6 +18,13 @@ const char* joint_type_name(int32_t type) {
     return name;
 }
 
+const char* value_unit_name(int32_t type) {
+    kj_joint_type_info info;
+    info.struct_size = sizeof info;
+    check(kj_joint_type_get_info(type, &info), "joint type");
+    return info.value_unit == KJ_UNIT_MM ? "mm" : "deg";
+}
+
 std::string name_of(kj_mechanism_id m, int32_t index, bool joint) {
     char buffer[256];
     size_t needed = 0;

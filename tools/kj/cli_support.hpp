@@ -10,6 +10,9 @@
 namespace kjcli {
 
 const char* joint_type_name(int32_t type);
+// "deg" or "mm": the unit of a joint type's value, its one-coordinate drive and limits, as the
+// library's joint table gives it (kj_joint_type_get_info).
+const char* value_unit_name(int32_t type);
 // A body's or joint's name, or body_N / joint_N for an unnamed one.
 std::string name_of(kj_mechanism_id m, int32_t index, bool joint);
 std::vector<std::string> joint_names(kj_mechanism_id m);

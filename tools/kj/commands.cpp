@@ -32,7 +32,7 @@ int info(const std::string& path, const std::string& keyframe) {
         check(kj_mechanism_get_joint_def(m, j, &def), "joint");
         kj_joint_state state{};
         check(kj_joint_get_state(m, j, &state), "joint state");
-        const char* unit = def.type == KJ_JOINT_PRISMATIC || def.type == KJ_JOINT_POINT_ON_LINE ? "mm" : "deg";
+        const char* unit = value_unit_name(def.type);
         std::string details = std::to_string(state.coordinate_count) + (state.coordinate_count == 1 ? " coordinate" : " coordinates");
         char text[160];
         if (def.use_limits) {

@@ -30,8 +30,6 @@ private:
     kj_mechanism_id id_ = KJ_NULL_MECHANISM;
 };
 
-const char* unit_of(int32_t type) { return type == KJ_JOINT_PRISMATIC ? "mm" : "deg"; }
-
 }  // namespace
 
 std::vector<JointOutsideLimits> joints_outside_limits(kj_mechanism_id m) {
@@ -45,8 +43,8 @@ std::vector<JointOutsideLimits> joints_outside_limits(kj_mechanism_id m) {
         if (value >= def.lower_limit && value <= def.upper_limit) continue;
         char text[512];
         const double shown = std::abs(value) < 1e-9 ? 0.0 : value;  // roundoff around a zero pose reads as 0
-        std::snprintf(text, sizeof text, "%s (at %g %s, limits %g .. %g %s)", name_of(m, j, true).c_str(), shown, unit_of(def.type),
-                      def.lower_limit, def.upper_limit, unit_of(def.type));
+        std::snprintf(text, sizeof text, "%s (at %g %s, limits %g .. %g %s)", name_of(m, j, true).c_str(), shown, value_unit_name(def.type),
+                      def.lower_limit, def.upper_limit, value_unit_name(def.type));
         outside.push_back({j, text});
     }
     return outside;

@@ -213,6 +213,60 @@ namespace KinematicJoints
     {
         public const int Revolute = 0, Prismatic = 1, Spherical = 2, Universal = 3, Cylindrical = 4, Planar = 5, Screw = 6,
             PointOnLine = 7, PointInPlane = 8, Distance = 9;
+        public const int Count = 10;
+    }
+
+    public static class Unit
+    {
+        public const int Deg = 0, Mm = 1;
+    }
+
+    public static class AxisUse
+    {
+        public const int Unused = 0, Optional = 1, Required = 2;
+    }
+
+    // A joint type as the library's joint table has it (kj_joint_type_get_info); 64-bit layout.
+    [StructLayout(LayoutKind.Explicit, Size = 120)]
+    public struct JointTypeInfo
+    {
+        [FieldOffset(0)] public uint StructSize;
+        [FieldOffset(4)] public int Type;
+        [FieldOffset(8)] public IntPtr Name;
+        [FieldOffset(16)] public int StructuralRows;
+        [FieldOffset(20)] public int CoordinateCount;
+        [FieldOffset(24)] public int ScalarCoordinateCount;
+        [FieldOffset(28)] public int ValueCoordinate;
+        [FieldOffset(32)] public int ValueUnit;
+        [FieldOffset(36)] public int ValueWraps;
+        [FieldOffset(40)] public int AxisAUse;
+        [FieldOffset(44)] public int AxisBUse;
+        [FieldOffset(48)] public int AxesPerpendicular;
+        [FieldOffset(52)] public int Reserved;
+        [FieldOffset(56)] public IntPtr CoordinateName0;
+        [FieldOffset(64)] public IntPtr CoordinateName1;
+        [FieldOffset(72)] public IntPtr CoordinateName2;
+        [FieldOffset(80)] public IntPtr CoordinateName3;
+        [FieldOffset(88)] public IntPtr CoordinateName4;
+        [FieldOffset(96)] public int CoordinateUnit0;
+        [FieldOffset(100)] public int CoordinateUnit1;
+        [FieldOffset(104)] public int CoordinateUnit2;
+        [FieldOffset(108)] public int CoordinateUnit3;
+        [FieldOffset(112)] public int CoordinateUnit4;
+        [FieldOffset(116)] public int Reserved2;
+
+        public int CoordinateUnit(int coordinate)
+        {
+            switch (coordinate)
+            {
+                case 0: return CoordinateUnit0;
+                case 1: return CoordinateUnit1;
+                case 2: return CoordinateUnit2;
+                case 3: return CoordinateUnit3;
+                case 4: return CoordinateUnit4;
+                default: return -1;
+            }
+        }
     }
 
     public static class CouplingType
@@ -274,6 +328,7 @@ namespace KinematicJoints
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_body_set_pose(ulong m, int body, ref Pose pose);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_get_body_poses(ulong m, [Out] Pose[] poses, int capacity, out int count);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_joint_get_value(ulong m, int joint, out double value);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_joint_type_get_info(int type, ref JointTypeInfo info);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_joint_get_coordinates(ulong m, int joint, [Out] double[] values, int capacity, out int count);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_get_joint_values(ulong m, [Out] double[] values, int capacity, out int count);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_joint_get_state(ulong m, int joint, ref JointState state);

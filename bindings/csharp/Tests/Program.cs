@@ -30,6 +30,7 @@ static class Program
         Run("disposal and finalizers release mechanisms", DisposalIsSafe);
         Run("every output struct arrives whole", OutputsArriveWhole);
         Run("Unity frames convert consistently", UnityFramesAreConsistent);
+        Run("joint types and their units come from the library's table", JointTypesComeFromTheLibrary);
         Run("a fourbar built from Unity component data follows Freudenstein", UnityBuiltFourbar);
         Run("a rack and pinion and a screw built from Unity component data move by their ratio and lead", UnityBuiltRackAndScrew);
         Run("a telescope's slide and a table's x driven per coordinate from Unity component data", UnityBuiltCoordinates);
@@ -53,13 +54,15 @@ static class Program
         { "kj_vec3", typeof(Vec3) }, { "kj_quat", typeof(Quat) }, { "kj_pose", typeof(Pose) }, { "kj_body_def", typeof(BodyDef) },
         { "kj_joint_def", typeof(JointDef) }, { "kj_coupling_def", typeof(CouplingDef) }, { "kj_solver_settings", typeof(SolverSettings) }, { "kj_solve_report", typeof(SolveReport) },
         { "kj_assembly_report", typeof(AssemblyReport) },
-        { "kj_joint_state", typeof(JointState) }, { "kj_coordinate_state", typeof(CoordinateState) }, { "kj_validation_report", typeof(ValidationReport) }, { "kj_message", typeof(NativeMessage) },
+        { "kj_joint_type_info", typeof(JointTypeInfo) }, { "kj_joint_state", typeof(JointState) }, { "kj_coordinate_state", typeof(CoordinateState) }, { "kj_validation_report", typeof(ValidationReport) }, { "kj_message", typeof(NativeMessage) },
     };
 
     static string PascalCase(string field)
     {
         if (field == "text") return "Text0";
         if (field == "coordinates") return "Coordinate0";
+        if (field == "coordinate_names") return "CoordinateName0";
+        if (field == "coordinate_units") return "CoordinateUnit0";
         string[] parts = field.Split('_');
         string result = "";
         foreach (string p in parts) result += p.Length == 0 ? "" : char.ToUpperInvariant(p[0]) + p.Substring(1);
@@ -387,6 +390,39 @@ static class Program
         double[] c1 = { q[1] * v[2] - q[2] * v[1], q[2] * v[0] - q[0] * v[2], q[0] * v[1] - q[1] * v[0] };
         double[] c2 = { q[1] * c1[2] - q[2] * c1[1], q[2] * c1[0] - q[0] * c1[2], q[0] * c1[1] - q[1] * c1[0] };
         return new[] { v[0] + 2 * w * c1[0] + 2 * c2[0], v[1] + 2 * w * c1[1] + 2 * c2[1], v[2] + 2 * w * c1[2] + 2 * c2[2] };
+    }
+
+    // The Unity layer's unit rules are the library's joint table: each type's lengths are exactly the
+    // coordinates the library reads in mm (kj_coordinate_state.is_angle says so for each scalar one).
+    static void JointTypesComeFromTheLibrary()
+    {
+        var names = new HashSet<string>();
+        for (int type = 0; type < JointType.Count; ++type)
+        {
+            JointTypeInfo info = JointTypes.Info(type);
+            names.Add(JointTypes.Name(type));
+            Check(info.Type == type && info.CoordinateCount >= 1 && info.CoordinateCount <= 5, "type " + type + " info read");
+            using (Mechanism m = new Mechanism())
+            {
+                BodyId body = m.AddBody("body", new Vec3());
+                JointDef def = Mechanism.JointDefaults();
+                def.Type = type;
+                def.BodyA = BodyId.World.Index;
+                def.BodyB = body.Index;
+                def.AnchorB = type == JointType.Distance ? new Vec3(0, 0, -10) : new Vec3();
+                def.AxisA = new Vec3(0, 0, 1);
+                def.AxisB = new Vec3(1, 0, 0);
+                def.Lead = 5;  // a screw's
+                JointId joint = m.AddJoint("joint", def);
+                for (int c = 0; c < info.ScalarCoordinateCount; ++c)
+                    Check((m.GetCoordinateState(joint, c).IsAngle == 0) == UnityFrames.CoordinateSlides(type, c), JointTypes.Name(type) + " coordinate " + c + " unit");
+            }
+        }
+        Check(names.Count == JointType.Count, "ten distinct type names");
+        Check(UnityFrames.Slides(JointType.PointOnLine) && !UnityFrames.Slides(JointType.Screw) && UnityFrames.ValueCoordinate(JointType.Planar) == 2,
+              "point-on-line slides, a screw turns, a planar joint's value is its angle");
+        try { JointTypes.Info(42); Check(false, "an unknown type raises"); }
+        catch (KjException e) { Check(e.Status == Status.InvalidArgument && e.Message.Contains("not a known joint type"), e.Message); }
     }
 
     static void UnityFramesAreConsistent()

@@ -10,6 +10,7 @@ from ._native import (COUPLING_GEAR, COUPLING_LINEAR, COUPLING_RACK_AND_PINION, 
                       JOINT_POINT_IN_PLANE, JOINT_POINT_ON_LINE, JOINT_PRISMATIC, JOINT_REVOLUTE, JOINT_SCREW, JOINT_SPHERICAL,
                       JOINT_UNIVERSAL, WORLD, KjError, lib)
 from .definitions import BodyDefinition, JointDefinition
+from .joint_types import JointTypeInfo, joint_type_info
 from .mechanism import JointState, Mechanism, solve_batch
 from .reports import AssemblyReport, BodyPose, SolveReport, ValidationMessage, ValidationReport
 
@@ -18,4 +19,4 @@ __version__ = lib.kj_version_string().decode()
 __all__ = ["Mechanism", "KjError", "SolveReport", "AssemblyReport", "ValidationReport", "ValidationMessage", "BodyPose",
            "JointState", "BodyDefinition", "JointDefinition", "WORLD", "JOINT_REVOLUTE", "JOINT_PRISMATIC", "JOINT_SPHERICAL",
            "JOINT_UNIVERSAL", "JOINT_CYLINDRICAL", "JOINT_PLANAR", "JOINT_SCREW", "JOINT_POINT_ON_LINE", "JOINT_POINT_IN_PLANE",
-           "JOINT_DISTANCE", "COUPLING_LINEAR", "COUPLING_GEAR", "COUPLING_RACK_AND_PINION", "solve_batch", "__version__"]
+           "JOINT_DISTANCE", "COUPLING_LINEAR", "COUPLING_GEAR", "COUPLING_RACK_AND_PINION", "solve_batch", "JointTypeInfo", "joint_type_info", "__version__"]

@@ -82,6 +82,14 @@ class CoordinateState(Structure):
                 ("drive_target", c_double), ("lower_limit", c_double), ("upper_limit", c_double)]
 
 
+class JointTypeInfo(Structure):
+    _fields_ = [("struct_size", c_uint32), ("type", c_int32), ("name", c_char_p), ("structural_rows", c_int32),
+                ("coordinate_count", c_int32), ("scalar_coordinate_count", c_int32), ("value_coordinate", c_int32),
+                ("value_unit", c_int32), ("value_wraps", c_int32), ("axis_a_use", c_int32), ("axis_b_use", c_int32),
+                ("axes_perpendicular", c_int32), ("_reserved", c_int32), ("coordinate_names", c_char_p * 5),
+                ("coordinate_units", c_int32 * 5), ("_reserved2", c_int32)]
+
+
 class ValidationReport(Structure):
     _fields_ = [("struct_size", c_uint32), ("body_count", c_int32), ("moving_body_count", c_int32), ("joint_count", c_int32),
                 ("drive_count", c_int32), ("loop_count", c_int32), ("grubler_dof", c_int32), ("mobility", c_int32),
@@ -96,7 +104,7 @@ class Message(Structure):
 
 STRUCTS = {"kj_vec3": Vec3, "kj_quat": Quat, "kj_pose": Pose, "kj_body_def": BodyDef, "kj_joint_def": JointDef, "kj_coupling_def": CouplingDef,
            "kj_solver_settings": SolverSettings, "kj_solve_report": SolveReport, "kj_assembly_report": AssemblyReport, "kj_joint_state": JointState, "kj_coordinate_state": CoordinateState,
-           "kj_validation_report": ValidationReport, "kj_message": Message}
+           "kj_validation_report": ValidationReport, "kj_message": Message, "kj_joint_type_info": JointTypeInfo}
 
 _id = c_uint64
 _i32p = POINTER(c_int32)
@@ -164,6 +172,7 @@ _PROTOTYPES = {
     "kj_mechanism_import_urdf": (c_int32, [c_char_p, c_size_t, POINTER(_id), c_char_p, c_size_t]),
     "kj_mechanism_import_sdformat": (c_int32, [c_char_p, c_size_t, POINTER(_id), c_char_p, c_size_t]),
     "kj_joint_type_name": (c_int32, [c_int32, POINTER(c_char_p)]),
+    "kj_joint_type_get_info": (c_int32, [c_int32, POINTER(JointTypeInfo)]),
     "kj_mechanism_get_body_def": (c_int32, [_id, c_int32, POINTER(BodyDef)]),
     "kj_mechanism_get_joint_def": (c_int32, [_id, c_int32, POINTER(JointDef)]),
     "kj_termination_string": (c_char_p, [c_int32]),

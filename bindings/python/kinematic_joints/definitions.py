@@ -20,7 +20,7 @@ class BodyDefinition:
 @dataclass
 class JointDefinition:
     """A joint as defined, in the caller's units: anchors and axes in each body's local frame (mm),
-    limits in degrees (revolute) or mm (prismatic). `body_a` is -1 (WORLD) for a joint to the world."""
+    limits in the unit of the type's value (joint_type_info(type_code).value_unit). `body_a` is -1 (WORLD) for a joint to the world."""
 
     name: str
     type: str

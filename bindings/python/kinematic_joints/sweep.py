@@ -6,6 +6,7 @@ from typing import Dict, List, Optional, Sequence, Tuple
 import numpy
 
 from ._native import JOINT_PRISMATIC, WORLD
+from .joint_types import joint_type_info
 from .mechanism import Mechanism
 
 
@@ -131,7 +132,7 @@ def sweep(m: Mechanism, drive: str, values: Sequence[float], trace: Optional[Tup
         raise ValueError(f"no joint is named '{drive}' (the joints: {', '.join(n or f'joint {j}' for j, n in enumerate(names))})")
     joint = names.index(drive)
     definition = m.joint_definition(joint)
-    unit = "mm" if definition.type_code == JOINT_PRISMATIC else "deg"
+    unit = joint_type_info(definition.type_code).value_unit
     result = Sweep(drive, unit, numpy.zeros(0), [], [], "", 0, [m.body_name(b) or f"body {b}" for b in range(m.body_count)])
     _structure(m, result)
     body, local = trace if trace is not None else _default_trace(m, result.link_points)

@@ -194,6 +194,21 @@ def test_every_joint_reads_all_its_coordinates(joint_type, count):
                             distance=10.0 if joint_type == kj.JOINT_DISTANCE else 0.0)
         m.set_body_pose(body, (0, 7.0, 0) if joint_type == kj.JOINT_POINT_IN_PLANE else (7.0, 0, 0))
         coordinates = m.joint_coordinates(joint)
-        assert len(coordinates) == count
+        assert len(coordinates) == count == len(kj.joint_type_info(joint_type).coordinate_names)
         if joint_type in (kj.JOINT_POINT_ON_LINE, kj.JOINT_POINT_IN_PLANE):
             assert min(abs(abs(coordinates[:2]) - 7.0)) < 1e-9, coordinates  # the in-plane axes are the plane's own
+
+
+def test_a_slide_on_a_line_is_swept_in_millimetres():
+    """The sweep's unit is the joint table's: a point-on-line joint's value is a length."""
+    from kinematic_joints.sweep import sweep
+    with kj.Mechanism() as m:
+        bead = m.add_body("bead")
+        m.add_joint(kj.JOINT_POINT_ON_LINE, kj.WORLD, bead, axis_a=(1, 0, 0), name="wire")
+        result = sweep(m, "wire", [0.0, 5.0, 10.0])
+        assert result.drive_unit == "mm"
+        assert abs(m.body_pose(bead).position[0] - 10.0) < 1e-9
+    assert kj.joint_type_info(kj.JOINT_POINT_ON_LINE).value_unit == "mm"
+    assert kj.joint_type_info(kj.JOINT_PLANAR).coordinate_units == ("mm", "mm", "deg")
+    with pytest.raises(kj.KjError, match="not a known joint type"):
+        kj.joint_type_info(42)

@@ -28,8 +28,10 @@ namespace KinematicJoints.Unity
         public static UnityRotation Rotation(Quat q) { return new UnityRotation(-q.X, -q.Z, -q.Y, q.W); }
         public static Pose Pose(UnityVector position, UnityRotation rotation) { return new Pose(Position(position), Rotation(rotation)); }
 
-        // Joint values: angles change sign (degrees both sides); slides (prismatic, point-on-line) become millimetres.
-        public static bool Slides(int jointType) { return jointType == JointType.Prismatic || jointType == JointType.PointOnLine; }
+        // Joint values: angles change sign (degrees both sides); lengths (a prismatic joint's slide, a
+        // point-on-line joint's, a cylindrical joint's second coordinate) become millimetres. Which is
+        // which is the library's joint table's to say (JointTypes).
+        public static bool Slides(int jointType) { return JointTypes.ValueIsLength(jointType); }
 
         public static double JointValue(int jointType, double unityValue)
         {
@@ -41,17 +43,12 @@ namespace KinematicJoints.Unity
             return Slides(jointType) ? libraryValue / MillimetresPerMetre : -libraryValue;
         }
 
-        // The scalar coordinates of cylindrical (0 angle, 1 slide) and planar joints (0 x, 1 y, 2 angle),
-        // each driven and limited on its own; other joints have one, their value.
-        public static bool HasSeveralCoordinates(int jointType) { return jointType == JointType.Cylindrical || jointType == JointType.Planar; }
-        public static int ValueCoordinate(int jointType) { return jointType == JointType.Planar ? 2 : 0; }
+        // Cylindrical (0 angle, 1 slide) and planar joints (0 x, 1 y, 2 angle) have several scalar
+        // coordinates, each driven and limited on its own; other joints have one at most, their value.
+        public static bool HasSeveralCoordinates(int jointType) { return JointTypes.HasSeveralScalarCoordinates(jointType); }
+        public static int ValueCoordinate(int jointType) { return JointTypes.ValueCoordinate(jointType); }
 
-        public static bool CoordinateSlides(int jointType, int coordinate)
-        {
-            if (jointType == JointType.Cylindrical) return coordinate == 1;
-            if (jointType == JointType.Planar) return coordinate < 2;
-            return Slides(jointType);
-        }
+        public static bool CoordinateSlides(int jointType, int coordinate) { return JointTypes.CoordinateIsLength(jointType, coordinate); }
 
         public static double CoordinateValue(int jointType, int coordinate, double unityValue)
         {
