@@ -57,7 +57,7 @@ add_library(kj_core OBJECT
   src/model/mechanism.cpp
   src/model/input_checks.cpp
   src/model/coupling.cpp
-  src/model/portable_math.cpp
+  src/math/portable_math.cpp
   src/kinematics/rigid_motion.cpp
   src/kinematics/placement.cpp
   src/kinematics/floating_groups.cpp

@@ -11,6 +11,7 @@
 
 using namespace kj;
 using namespace kj::api;
+using namespace kj::formats;
 
 namespace {
 

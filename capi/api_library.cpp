@@ -122,6 +122,18 @@ KJ_API kj_status kj_joint_type_get_info(int32_t type, kj_joint_type_info* out_in
     });
 }
 
+KJ_API kj_status kj_rotation_about_axis(kj_vec3 axis, double angle_deg, kj_quat* out_rotation) {
+    return guarded(__func__, [&] {
+        require_pointer(out_rotation, "out_rotation");
+        const Vec3 direction = to_core(axis);
+        if (!direction.allFinite() || !std::isfinite(angle_deg))
+            throw ApiError(KJ_ERROR_INVALID_ARGUMENT, "axis or angle_deg is not finite");
+        if (direction.squaredNorm() == 0.0) throw ApiError(KJ_ERROR_INVALID_ARGUMENT, "axis is the zero vector");
+        const Quat q = axis_angle(angle_deg / kDegPerRad, direction.normalized());
+        *out_rotation = kj_quat{q.x(), q.y(), q.z(), q.w()};
+    });
+}
+
 KJ_API kj_status kj_mechanism_create(kj_mechanism_id* out_mechanism) {
     return guarded(__func__, [&] {
         require_pointer(out_mechanism, "out_mechanism");

@@ -1,5 +1,6 @@
 #include "guard.hpp"
 
+#include "../formats/format_error.hpp"
 #include "../src/model/error.hpp"
 
 #include <new>
@@ -42,6 +43,9 @@ kj_status status_from_current_exception(const char* function) {
     try {
         throw;
     } catch (const ApiError& e) {
+        set_last_error(e.status(), function, e.what());
+        return e.status();
+    } catch (const formats::FormatError& e) {
         set_last_error(e.status(), function, e.what());
         return e.status();
     } catch (const Error& e) {

@@ -1,15 +1,15 @@
 #include "file_limits.hpp"
 
-#include "../capi/guard.hpp"
+#include "format_error.hpp"
 
 #include <cctype>
 #include <string>
 
-namespace kj::api {
+namespace kj::formats {
 
 namespace {
 
-[[noreturn]] void refuse(const std::string& sentence) { throw ApiError(KJ_ERROR_PARSE, sentence); }
+[[noreturn]] void refuse(const std::string& sentence) { throw FormatError(KJ_ERROR_PARSE, sentence); }
 
 size_t line_at(std::string_view text, size_t offset) {
     size_t line = 1;
@@ -77,4 +77,4 @@ void check_sdformat_text(std::string_view text) {
     }
 }
 
-}  // namespace kj::api
+}  // namespace kj::formats

@@ -4,11 +4,11 @@
 
 #include <string_view>
 
-namespace kj::api {
+namespace kj::formats {
 
 void check_file_size(std::string_view text);
 void check_json_nesting(std::string_view text);
 // Also refuses <include>, which would make libsdformat read other files on the host's behalf.
 void check_sdformat_text(std::string_view text);
 
-}  // namespace kj::api
+}  // namespace kj::formats

@@ -1,8 +1,6 @@
 #include "json_format.hpp"
 
-#include "../capi/guard.hpp"
-#include "../src/joints/joint_type.hpp"
-#include "../src/model/coupling.hpp"
+#include "format_error.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -11,7 +9,7 @@
 #include <string>
 #include <vector>
 
-namespace kj::api {
+namespace kj::formats {
 
 namespace {
 
@@ -19,10 +17,11 @@ using nlohmann::json;
 using ordered = nlohmann::ordered_json;  // the writer keeps the format's own key order
 
 constexpr int kFormatVersion = 1;
+constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
 constexpr const char* kFormatName = "kinematic-joints";
 
 [[noreturn]] void fail(const std::string& where, const std::string& sentence) {
-    throw ApiError(KJ_ERROR_PARSE, "at " + (where.empty() ? std::string("/") : where) + ": " + sentence);
+    throw FormatError(KJ_ERROR_PARSE, "at " + (where.empty() ? std::string("/") : where) + ": " + sentence);
 }
 
 // A kj_* call made while loading: its failure becomes a file error at the value that caused it.
@@ -138,10 +137,31 @@ private:
     double mm_, deg_;  // file units to ABI units
 };
 
+// "a, b, ... or z"
+std::string listed(const std::vector<std::string>& names) {
+    std::string text;
+    for (size_t index = 0; index < names.size(); ++index) {
+        if (index > 0) text += index + 1 == names.size() ? " or " : ", ";
+        text += names[index];
+    }
+    return text;
+}
+
+// The KJ_JOINT_* or KJ_COUPLING_* type the library names `name`: `name_of(type, &out)` is its naming
+// call, which refuses the first number past the last type.
+template <class NameOf>
+int32_t type_named(const std::string& name, const std::string& where, const char* what, NameOf name_of) {
+    std::vector<std::string> names;
+    const char* known = nullptr;
+    for (int32_t type = 0; name_of(type, &known) == KJ_OK; ++type) {
+        if (name == known) return type;
+        names.emplace_back(known);
+    }
+    fail(where, "unknown " + std::string(what) + " '" + name + "' (" + listed(names) + ")");
+}
+
 int32_t joint_type_from(const std::string& name, const std::string& where) {
-    JointType type = JointType::Revolute;
-    if (!find_joint_type(name, &type)) fail(where, "unknown joint type '" + name + "' (" + joint_type_names() + ")");
-    return static_cast<int32_t>(type);
+    return type_named(name, where, "joint type", kj_joint_type_name);
 }
 
 // A body reference: a name, an index, or null / "world" for the world frame.
@@ -220,25 +240,28 @@ void read_bodies(const json& root, kj_mechanism_id m, double mm) {
 // A joint with several scalar coordinates gives its drives and limits per coordinate, by name:
 // "drive": {"slide": 12}, "limits": {"x": [-10, 10]}. `apply` gets each named one with its unit.
 // The index of the scalar coordinate (one drives and limits take) that `name` names; else a failure at `where`.
-int scalar_coordinate_named(const JointTypeOps& ops, const std::string& name, const std::string& where) {
-    const int count = ops.drivable() ? ops.scalar_coordinates : 0;
-    std::string names;
-    for (int c = 0; c < count; ++c) {
-        if (name == ops.coordinate[c].name) return c;
-        names += std::string(c ? ", " : "") + ops.coordinate[c].name;
+int scalar_coordinate_named(const kj_joint_type_info& info, const std::string& name, const std::string& where) {
+    std::vector<std::string> names;
+    for (int c = 0; c < info.scalar_coordinate_count; ++c) {
+        if (name == info.coordinate_names[c]) return c;
+        names.emplace_back(info.coordinate_names[c]);
     }
-    fail(where, "a " + std::string(ops.name) + " joint has no coordinate '" + name + "' (" + (names.empty() ? "none" : names) + ")");
+    std::string list;
+    for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+    fail(where, "a " + std::string(info.name) + " joint has no coordinate '" + name + "' (" + (list.empty() ? "none" : list) + ")");
 }
 
+double file_unit_of(int32_t unit, double mm, double deg) { return unit == KJ_UNIT_DEG ? deg : mm; }
+
 template <typename Apply>
-void read_coordinate_values(const Reader& joint, const char* key, const JointTypeOps& ops, Apply apply) {
+void read_coordinate_values(const Reader& joint, const char* key, const kj_joint_type_info& info, Apply apply) {
     if (!joint.has(key)) return;
     if (!joint.raw(key).is_object())
-        fail(joint.at(key), std::string("a ") + ops.name + " joint's \"" + key + "\" is an object keyed by coordinate name");
+        fail(joint.at(key), std::string("a ") + info.name + " joint's \"" + key + "\" is an object keyed by coordinate name");
     const Reader values(joint.raw(key), joint.at(key), joint.mm(), joint.deg());
     for (auto it = joint.raw(key).begin(); it != joint.raw(key).end(); ++it) {
-        const int c = scalar_coordinate_named(ops, it.key(), values.at(it.key().c_str()));
-        apply(c, values, ops.coordinate[c].name, ops.coordinate[c].quantity == Quantity::Angle ? joint.deg() : joint.mm());
+        const int c = scalar_coordinate_named(info, it.key(), values.at(it.key().c_str()));
+        apply(c, values, info.coordinate_names[c], file_unit_of(info.coordinate_units[c], joint.mm(), joint.deg()));
     }
 }
 
@@ -265,10 +288,9 @@ void read_joints(const json& root, kj_mechanism_id m, double mm, double deg) {
         r.numbers("anchor_b", &def.anchor_b.x, 3, mm);
         r.numbers("axis_a", &def.axis_a.x, 3, 1.0);
         r.numbers("axis_b", &def.axis_b.x, 3, 1.0);
-        const bool angle = joint_type_ops(static_cast<JointType>(def.type)).value_quantity() == Quantity::Angle;
-        const double file_unit = angle ? deg : mm;  // file unit to the ABI's
-        const JointTypeOps& ops = joint_type_ops(static_cast<JointType>(def.type));
-        const bool per_coordinate = ops.drivable() && ops.scalar_coordinates > 1;  // cylindrical, planar
+        const kj_joint_type_info info = joint_type_info(def.type);
+        const double file_unit = file_unit_of(info.value_unit, mm, deg);  // file unit to the ABI's
+        const bool per_coordinate = info.scalar_coordinate_count > 1;     // cylindrical, planar
         if (r.has("limits") && !per_coordinate) {
             double limits[2] = {0, 0};
             r.numbers("limits", limits, 2, file_unit);
@@ -282,12 +304,12 @@ void read_joints(const json& root, kj_mechanism_id m, double mm, double deg) {
         int32_t joint = -1;
         call(kj_mechanism_add_joint(m, &def, &joint), where);
         if (per_coordinate) {
-            read_coordinate_values(r, "limits", ops, [&](int c, const Reader& values, const char* name, double unit) {
+            read_coordinate_values(r, "limits", info, [&](int c, const Reader& values, const char* name, double unit) {
                 double limits[2] = {0, 0};
                 values.numbers(name, limits, 2, unit);
                 call(kj_joint_set_coordinate_limits(m, joint, c, 1, limits[0], limits[1]), values.at(name));
             });
-            read_coordinate_values(r, "drive", ops, [&](int c, const Reader& values, const char* name, double unit) {
+            read_coordinate_values(r, "drive", info, [&](int c, const Reader& values, const char* name, double unit) {
                 call(kj_joint_set_coordinate_drive(m, joint, c, values.number(name, 0.0, unit)), values.at(name));
             });
         } else if (r.has("drive")) {
@@ -314,19 +336,18 @@ int32_t joint_from(const Reader& r, const char* key, kj_mechanism_id m) {
     return joint;
 }
 
-// The file's units per ABI unit of a joint's value (deg or mm).
-const JointTypeOps& type_of(kj_mechanism_id m, int32_t joint) {
+// The type of a mechanism's joint, from the library's table.
+kj_joint_type_info type_of(kj_mechanism_id m, int32_t joint) {
     kj_joint_def def;
     kj_joint_def_init(&def, sizeof def);
     kj_mechanism_get_joint_def(m, joint, &def);
-    return joint_type_ops(static_cast<JointType>(def.type));
+    return joint_type_info(def.type);
 }
 
 // The file unit of a joint's value, or of its coordinate `coordinate` (-1: the value).
 double value_file_unit(kj_mechanism_id m, int32_t joint, int32_t coordinate, double mm, double deg) {
-    const JointTypeOps& ops = type_of(m, joint);
-    const Quantity q = coordinate < 0 ? ops.value_quantity() : ops.coordinate[coordinate].quantity;
-    return q == Quantity::Angle ? deg : mm;
+    const kj_joint_type_info info = type_of(m, joint);
+    return file_unit_of(coordinate < 0 ? info.value_unit : info.coordinate_units[coordinate], mm, deg);
 }
 
 // "coordinate_a": "slide" names a scalar coordinate of a cylindrical or planar joint; absent, the value.
@@ -348,10 +369,7 @@ void read_couplings(const json& root, kj_mechanism_id m, double mm, double deg) 
         const std::string name = r.text("name", "");
         def.name = name.c_str();
         const std::string type = r.text("type", "linear");
-        CouplingType core_type = CouplingType::Linear;
-        if (!find_coupling_type(type, &core_type))
-            fail(r.at("type"), "unknown coupling type '" + type + "' (linear, gear or rack_and_pinion)");
-        def.type = static_cast<int32_t>(core_type);
+        def.type = type_named(type, r.at("type"), "coupling type", kj_coupling_type_name);
         def.joint_a = joint_from(r, "joint_a", m);
         def.joint_b = joint_from(r, "joint_b", m);
         def.coordinate_a = coordinate_from(r, "coordinate_a", m, def.joint_a);
@@ -359,7 +377,7 @@ void read_couplings(const json& root, kj_mechanism_id m, double mm, double deg) 
         const double unit_a = value_file_unit(m, def.joint_a, def.coordinate_a, mm, deg);
         const double unit_b = value_file_unit(m, def.joint_b, def.coordinate_b, mm, deg);
         // A linear ratio is b's file unit per a's; a gear's turns per turn; a rack's length per turn.
-        const double ratio_unit = core_type == CouplingType::Linear ? unit_b / unit_a : core_type == CouplingType::RackAndPinion ? mm : 1.0;
+        const double ratio_unit = def.type == KJ_COUPLING_LINEAR ? unit_b / unit_a : def.type == KJ_COUPLING_RACK_AND_PINION ? mm : 1.0;
         def.ratio = r.number("ratio", 1.0, ratio_unit);
         def.offset = r.number("offset", 0.0, unit_b);
         call(kj_mechanism_add_coupling(m, &def, nullptr), where);
@@ -392,15 +410,15 @@ void load_json(std::string_view text, kj_mechanism_id m) {
         const size_t open = what.find('\''), close = what.rfind('\'');
         const std::string number = open != std::string::npos && close > open ? what.substr(open + 1, close - open - 1) : "";
         const size_t at = number.empty() ? std::string_view::npos : text.find(number);
-        throw ApiError(KJ_ERROR_PARSE, "malformed JSON" +
-                                           (at == std::string_view::npos ? std::string() : " at " + line_and_column(text, at + 1)) +
-                                           ": the number " + number + " is beyond the range of a double");
+        throw FormatError(KJ_ERROR_PARSE, "malformed JSON" +
+                                              (at == std::string_view::npos ? std::string() : " at " + line_and_column(text, at + 1)) +
+                                              ": the number " + number + " is beyond the range of a double");
     } catch (const json::parse_error& e) {
         // nlohmann's message names the byte; the sentence after its prefix says what was wrong.
         std::string what = e.what();
         const size_t colon = what.find(": ", what.find("parse error"));
         what = colon == std::string::npos ? what : what.substr(colon + 2);
-        throw ApiError(KJ_ERROR_PARSE, "malformed JSON at " + line_and_column(text, e.byte) + ": " + what);
+        throw FormatError(KJ_ERROR_PARSE, "malformed JSON at " + line_and_column(text, e.byte) + ": " + what);
     }
     const Reader file(root, "", 1.0, 1.0);
     file.allow_only({"format", "version", "units", "bodies", "joints", "couplings", "solver", "comment"});
@@ -419,7 +437,7 @@ namespace {
 
 // A kj_* call made while saving: it cannot fail on a live mechanism, and says why if it does.
 void require_ok(kj_status status) {
-    if (status != KJ_OK) throw ApiError(status, kj_last_error_message());
+    if (status != KJ_OK) throw FormatError(status, kj_last_error_message());
 }
 
 ordered saved_settings(kj_mechanism_id m) {
@@ -477,22 +495,22 @@ ordered saved_joints(kj_mechanism_id m, const std::vector<ordered>& references) 
         out["body_b"] = body_ref(def.body_b);
         out["anchor_a"] = vec(def.anchor_a);
         out["anchor_b"] = vec(def.anchor_b);
-        if (joint_type_ops(static_cast<JointType>(def.type)).uses_axis_a) out["axis_a"] = vec(def.axis_a);
+        const kj_joint_type_info info = joint_type_info(def.type);
+        if (info.axis_a_use != KJ_AXIS_UNUSED) out["axis_a"] = vec(def.axis_a);
         if (def.axis_b.x != 0.0 || def.axis_b.y != 0.0 || def.axis_b.z != 0.0) out["axis_b"] = vec(def.axis_b);
         if (def.use_limits) out["limits"] = ordered::array({def.lower_limit, def.upper_limit});
         if (def.value_at_assembly != 0.0) out["value_at_assembly"] = def.value_at_assembly;
         if (def.lead != 0.0) out["lead"] = def.lead;
         if (def.distance != 0.0) out["distance"] = def.distance;
-        const JointTypeOps& ops = joint_type_ops(static_cast<JointType>(def.type));
-        if (ops.drivable() && ops.scalar_coordinates > 1) {
+        if (info.scalar_coordinate_count > 1) {
             ordered drives = ordered::object(), limits = ordered::object();
-            for (int c = 0; c < ops.scalar_coordinates; ++c) {
+            for (int c = 0; c < info.scalar_coordinate_count; ++c) {
                 kj_coordinate_state coordinate;
                 coordinate.struct_size = sizeof coordinate;
                 require_ok(kj_joint_get_coordinate_state(m, j, c, &coordinate));
-                if (coordinate.driven) drives[ops.coordinate[c].name] = coordinate.drive_request;
+                if (coordinate.driven) drives[info.coordinate_names[c]] = coordinate.drive_request;
                 if (coordinate.use_limits)
-                    limits[ops.coordinate[c].name] = ordered::array({coordinate.lower_limit, coordinate.upper_limit});
+                    limits[info.coordinate_names[c]] = ordered::array({coordinate.lower_limit, coordinate.upper_limit});
             }
             if (!limits.empty()) out["limits"] = limits;
             if (!drives.empty()) out["drive"] = drives;
@@ -526,8 +544,8 @@ ordered saved_couplings(kj_mechanism_id m) {
         out["type"] = type_name;
         out["joint_a"] = joint_ref(def.joint_a);
         out["joint_b"] = joint_ref(def.joint_b);
-        if (def.coordinate_a >= 0) out["coordinate_a"] = type_of(m, def.joint_a).coordinate[def.coordinate_a].name;
-        if (def.coordinate_b >= 0) out["coordinate_b"] = type_of(m, def.joint_b).coordinate[def.coordinate_b].name;
+        if (def.coordinate_a >= 0) out["coordinate_a"] = type_of(m, def.joint_a).coordinate_names[def.coordinate_a];
+        if (def.coordinate_b >= 0) out["coordinate_b"] = type_of(m, def.joint_b).coordinate_names[def.coordinate_b];
         out["ratio"] = def.ratio;
         if (def.offset != 0.0) out["offset"] = def.offset;
         couplings.push_back(out);
@@ -553,4 +571,4 @@ std::string save_json(kj_mechanism_id m) {
     return text;
 }
 
-}  // namespace kj::api
+}  // namespace kj::formats

@@ -7,11 +7,11 @@
 #include <string>
 #include <string_view>
 
-namespace kj::api {
+namespace kj::formats {
 
 // The whole mechanism as JSON text, in mm and degrees, read through the public calls.
 std::string save_json(kj_mechanism_id mechanism);
-// Builds the file into `mechanism`, a fresh one. Throws ApiError(KJ_ERROR_PARSE) naming the position.
+// Builds the file into `mechanism`, a fresh one. Throws FormatError(KJ_ERROR_PARSE) naming the position.
 void load_json(std::string_view text, kj_mechanism_id mechanism);
 
-}  // namespace kj::api
+}  // namespace kj::formats

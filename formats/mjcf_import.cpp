@@ -10,7 +10,7 @@
 #include <sstream>
 #include <vector>
 
-namespace kj::api {
+namespace kj::formats {
 
 namespace {
 
@@ -436,4 +436,4 @@ std::string import_mjcf(std::string_view text, const char* keyframe, kj_mechanis
     return MjcfImporter(mechanism).run(text, keyframe);
 }
 
-}  // namespace kj::api
+}  // namespace kj::formats

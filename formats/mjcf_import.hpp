@@ -8,11 +8,11 @@
 #include <string>
 #include <string_view>
 
-namespace kj::api {
+namespace kj::formats {
 
 // Builds the model into `mechanism`, a fresh one, and returns the notes (one sentence per line,
 // each with its line number). With a keyframe name, the bodies are then placed at that key's qpos.
-// Throws ApiError(KJ_ERROR_PARSE) naming the line.
+// Throws FormatError(KJ_ERROR_PARSE) naming the line.
 std::string import_mjcf(std::string_view text, const char* keyframe, kj_mechanism_id mechanism);
 
-}  // namespace kj::api
+}  // namespace kj::formats

@@ -10,10 +10,10 @@
 #include <string>
 #include <string_view>
 
-namespace kj::api {
+namespace kj::formats {
 
 // Builds the first model of the file into `mechanism`, a fresh one; returns the notes. Throws
-// ApiError: KJ_ERROR_PARSE with libsdformat's message and line, KJ_ERROR_INVALID_STATE without the plugin.
+// FormatError: KJ_ERROR_PARSE with libsdformat's message and line, KJ_ERROR_INVALID_STATE without the plugin.
 std::string import_sdformat(std::string_view text, kj_mechanism_id mechanism);
 
-}  // namespace kj::api
+}  // namespace kj::formats

@@ -2,30 +2,30 @@
 
 #include "file_limits.hpp"
 
-#include "../capi/guard.hpp"
+#include "format_error.hpp"
 
 #include <mutex>
 #include <string>
 
 #if defined(_WIN32)
 
-namespace kj::api {
+namespace kj::formats {
 
 // libsdformat is built for Linux only; a Windows user converts the file there (kj convert).
 std::string import_sdformat(std::string_view text, kj_mechanism_id) {
     check_sdformat_text(text);
-    throw ApiError(KJ_ERROR_INVALID_STATE,
-                   "SDFormat import is not in this build (it needs libsdformat, which the Linux builds load as a plugin): "
-                   "convert the file to kinematic-joints JSON with 'kj convert' on Linux");
+    throw FormatError(KJ_ERROR_INVALID_STATE,
+                      "SDFormat import is not in this build (it needs libsdformat, which the Linux builds load as a plugin): "
+                      "convert the file to kinematic-joints JSON with 'kj convert' on Linux");
 }
 
-}  // namespace kj::api
+}  // namespace kj::formats
 
 #else
 
 #include <dlfcn.h>
 
-namespace kj::api {
+namespace kj::formats {
 
 namespace {
 
@@ -68,14 +68,14 @@ const Plugin& plugin() {
 std::string import_sdformat(std::string_view text, kj_mechanism_id mechanism) {
     check_sdformat_text(text);
     const Plugin& p = plugin();
-    if (!p.import) throw ApiError(KJ_ERROR_INVALID_STATE, p.problem);
+    if (!p.import) throw FormatError(KJ_ERROR_INVALID_STATE, p.problem);
     std::string message(4096, '\0');
     const kj_status status = p.import(text.data(), text.size(), mechanism, message.data(), message.size());
     message.resize(message.find('\0'));
-    if (status != KJ_OK) throw ApiError(status, message);
+    if (status != KJ_OK) throw FormatError(status, message);
     return message;
 }
 
-}  // namespace kj::api
+}  // namespace kj::formats
 
 #endif

@@ -9,13 +9,11 @@
 #include <sstream>
 #include <vector>
 
-namespace kj::api {
+namespace kj::formats {
 
 namespace {
 
 using namespace xml;
-
-constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
 Vec3 triple(const Element* e, const char* attribute, const Vec3& fallback) {
     const char* text = e ? e->Attribute(attribute) : nullptr;
@@ -202,7 +200,7 @@ private:
             kj_joint_def def = joint_def(kind, places_[parent.link], origin_of(j).position, origin_of(j).rotation * axis, places_[child],
                                          Vec3::Zero(), axis);
             def.name = j->Attribute("name");
-            const double unit = kind == KJ_JOINT_PRISMATIC ? kMmPerM : kDegPerRad;
+            const double unit = joint_type_info(kind).value_unit == KJ_UNIT_MM ? kMmPerM : kDegPerRad;  // the file's SI units to the ABI's
             def.value_at_assembly = start * unit;
             def.use_limits = limited ? 1 : 0;
             def.lower_limit = lower * unit;
@@ -252,4 +250,4 @@ private:
 
 std::string import_urdf(std::string_view text, kj_mechanism_id mechanism) { return UrdfImporter(mechanism).run(text); }
 
-}  // namespace kj::api
+}  // namespace kj::formats

@@ -8,9 +8,9 @@
 #include <string>
 #include <string_view>
 
-namespace kj::api {
+namespace kj::formats {
 
-// Builds the model into `mechanism`, a fresh one; returns the notes. Throws ApiError(KJ_ERROR_PARSE).
+// Builds the model into `mechanism`, a fresh one; returns the notes. Throws FormatError(KJ_ERROR_PARSE).
 std::string import_urdf(std::string_view text, kj_mechanism_id mechanism);
 
-}  // namespace kj::api
+}  // namespace kj::formats

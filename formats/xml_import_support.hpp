@@ -2,8 +2,7 @@
 // the ABI's mm, and couplings between joints given in SI units.
 #pragma once
 
-#include "../capi/guard.hpp"
-#include "../src/model/math.hpp"
+#include "format_error.hpp"
 
 #include <tinyxml2.h>
 #include <Eigen/Geometry>
@@ -11,13 +10,24 @@
 #include <string>
 #include <string_view>
 
-namespace kj::api::xml {
+namespace kj::formats::xml {
 
 static_assert(TINYXML2_MAX_ELEMENT_DEPTH == KJ_MAX_XML_DEPTH, "the XML nesting limit is tinyxml2's");
 
 using Vec3 = Eigen::Vector3d;
 using Quat = Eigen::Quaterniond;
 using Element = tinyxml2::XMLElement;
+
+constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
+
+// The rotation by `angle` (rad) about the unit `axis`, in the library's portable arithmetic (the
+// same bits on every platform).
+inline Quat axis_angle(double angle, const Vec3& axis) {
+    kj_quat q;
+    const kj_status status = kj_rotation_about_axis(kj_vec3{axis.x(), axis.y(), axis.z()}, angle * kDegPerRad, &q);
+    if (status != KJ_OK) throw FormatError(status, kj_last_error_message());
+    return Quat(q.w, q.x, q.y, q.z);
+}
 
 constexpr double kMmPerM = 1000.0;
 
@@ -32,18 +42,18 @@ struct Frame {  // a world frame at the model's initial configuration, metres
 
 [[noreturn]] inline void fail(const Element* e, const std::string& sentence) {
     const std::string where = e ? "line " + std::to_string(e->GetLineNum()) + ": <" + e->Name() + "> " : "";
-    throw ApiError(KJ_ERROR_PARSE, where + sentence);
+    throw FormatError(KJ_ERROR_PARSE, where + sentence);
 }
 
 // The document's root element, which must be `root_name`.
 inline const Element* parse(tinyxml2::XMLDocument& doc, std::string_view text, const char* root_name, const char* format) {
     const tinyxml2::XMLError parsed = doc.Parse(text.data(), text.size());
     if (parsed == tinyxml2::XML_ELEMENT_DEPTH_EXCEEDED) {
-        throw ApiError(KJ_ERROR_PARSE, "line " + std::to_string(doc.ErrorLineNum()) + ": elements nest deeper than " +
-                                           std::to_string(KJ_MAX_XML_DEPTH) + " levels (KJ_MAX_XML_DEPTH)");
+        throw FormatError(KJ_ERROR_PARSE, "line " + std::to_string(doc.ErrorLineNum()) + ": elements nest deeper than " +
+                                              std::to_string(KJ_MAX_XML_DEPTH) + " levels (KJ_MAX_XML_DEPTH)");
     }
     if (parsed != tinyxml2::XML_SUCCESS) {
-        throw ApiError(KJ_ERROR_PARSE, "malformed XML at line " + std::to_string(doc.ErrorLineNum()) + ": " + doc.ErrorStr());
+        throw FormatError(KJ_ERROR_PARSE, "malformed XML at line " + std::to_string(doc.ErrorLineNum()) + ": " + doc.ErrorStr());
     }
     const Element* root = doc.RootElement();
     if (!root || std::string(root->Name()) != root_name)
@@ -101,4 +111,4 @@ inline void add_si_coupling(kj_mechanism_id m, const Element* e, const char* lea
     if (kj_mechanism_add_coupling(m, &def, nullptr) != KJ_OK) fail(e, kj_last_error_message());
 }
 
-}  // namespace kj::api::xml
+}  // namespace kj::formats::xml

@@ -82,7 +82,7 @@ add_test(NAME dlopen_harness COMMAND kj_dlopen_test $<TARGET_FILE:kinematic_join
 # The same trajectories give the same bits on every platform: each build prints the hashes, and
 # scripts/test.sh compares the three platforms' (tests/platforms/compare_trajectories.sh).
 add_executable(kj_trajectory_hashes platforms/trajectory_hashes.cpp random/random_chain.cpp random/chain_mechanism.cpp
-  ${PROJECT_SOURCE_DIR}/src/model/portable_math.cpp)  # the portable sine for delta19's drive values
+  ${PROJECT_SOURCE_DIR}/src/math/portable_math.cpp)  # the portable sine for delta19's drive values
 target_include_directories(kj_trajectory_hashes PRIVATE ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(kj_trajectory_hashes PRIVATE kj_reference_mechanisms Eigen3::Eigen)
 target_compile_options(kj_trajectory_hashes PRIVATE ${KJ_WARNINGS})
@@ -237,6 +237,9 @@ find_program(KJ_GIT git)
 if(KJ_CLANG_FORMAT AND KJ_GIT AND EXISTS ${PROJECT_SOURCE_DIR}/.git)
   add_test(NAME source_format COMMAND ${CMAKE_COMMAND} -E env CLANG_FORMAT=${KJ_CLANG_FORMAT} bash ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)
 endif()
+
+# The layers (docs/solver-design.md, "Layers"): the formats use kj.h only, src/'s folders include no loop.
+add_test(NAME include_layers COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check-layers.py ${PROJECT_SOURCE_DIR})
 
 # The ABI gate (scripts/check-abi.sh): abidiff against the last release's dump in tests/abi. It needs
 # the debug information of the sanitizer build (RelWithDebInfo), where the test command runs it.

@@ -533,6 +533,11 @@ KJ_API kj_status kj_joint_type_get_info(int32_t type, kj_joint_type_info* out_in
 KJ_API kj_status kj_mechanism_get_body_def(kj_mechanism_id mechanism, int32_t body, kj_body_def* out_def);
 KJ_API kj_status kj_mechanism_get_joint_def(kj_mechanism_id mechanism, int32_t joint, kj_joint_def* out_def);
 
+/* ---- Rotations ----------------------------------------------------------------------------- */
+/* The rotation by angle_deg about axis (any length but zero) as a unit quaternion, computed with the
+   library's own sine and cosine, so that it is the same bits on every platform (since ABI 3). */
+KJ_API kj_status kj_rotation_about_axis(kj_vec3 axis, double angle_deg, kj_quat* out_rotation);
+
 /* ---- Names --------------------------------------------------------------------------------- */
 /* "converged", "unreachable", "singular", "failed", "no solve" for a KJ_TERMINATION_*; static text,
    "unknown termination" for other values. */

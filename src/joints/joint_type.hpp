@@ -2,7 +2,7 @@
 // The solver sees joint types only through this table.
 #pragma once
 
-#include "../model/joint_model.hpp"
+#include "joint_model.hpp"
 
 #include <string>
 #include <string_view>

@@ -2,7 +2,7 @@
 // the algebra that assembly, the driven-chain placement and the solver's read-outs share.
 #pragma once
 
-#include "../model/math.hpp"
+#include "../math/math.hpp"
 
 namespace kj {
 

@@ -2,8 +2,8 @@
 // Error with a sentence that names the input.
 #pragma once
 
+#include "../math/math.hpp"
 #include "error.hpp"
-#include "math.hpp"
 
 #include <string>
 

@@ -1,8 +1,8 @@
 // The mechanism: bodies, joints, drives, limits and settings. Solving lives in solver.hpp.
 #pragma once
 
+#include "../joints/joint_model.hpp"
 #include "coupling.hpp"
-#include "joint_model.hpp"
 #include "settings.hpp"
 #include "state.hpp"
 
@@ -85,7 +85,7 @@ public:
     const std::vector<Joint>& joints() const { return joints_; }
     const std::vector<Coupling>& couplings() const { return couplings_; }
     // Per slot (joint_states' index): slot j < joints().size() is joint j's value, then the other
-    // scalar coordinates of cylindrical and planar joints (src/model/joint_model.hpp).
+    // scalar coordinates of cylindrical and planar joints (src/joints/joint_model.hpp).
     const std::vector<CoordinateSlot>& coordinate_slots() const { return slots_; }
     void require_coupling(int coupling) const;
     // Per joint: the number of couplings it takes part in.

@@ -1,7 +1,7 @@
 // Solver settings and the report of one solve (after Ceres' Options and Summary).
 #pragma once
 
-#include "units.hpp"
+#include "../math/units.hpp"
 
 namespace kj {
 

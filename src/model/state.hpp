@@ -3,7 +3,7 @@
 // that must change nothing (Mechanism::restore_state).
 #pragma once
 
-#include "joint_model.hpp"
+#include "../joints/joint_model.hpp"
 #include "settings.hpp"
 
 #include <array>

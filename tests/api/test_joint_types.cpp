@@ -373,3 +373,20 @@ TEST(JointTypes, TheTypeInfoOfAnUnknownTypeIsRefusedAndNothingWritten) {
     }
     EXPECT_EQ(kj_joint_type_get_info(KJ_JOINT_REVOLUTE, nullptr), KJ_ERROR_NULL_POINTER);
 }
+
+// The importers' rotations come from the library's portable arithmetic; they are the rotation.
+TEST(Rotations, ARotationAboutAnAxisIsEigensToRoundoffAndBadInputIsRefused) {
+    for (const double angle : {-270.0, -30.0, 0.0, 45.0, 179.9, 720.5}) {
+        const Vec3 axis(1.0, -2.0, 0.5);
+        kj_quat q;
+        KJ_ASSERT_OK(kj_rotation_about_axis(to_abi(axis), angle, &q));
+        const Quat expected(Eigen::AngleAxisd(angle * kDeg, axis.normalized()));
+        EXPECT_NEAR(std::abs(Quat(q.w, q.x, q.y, q.z).dot(expected)), 1.0, 1e-15) << angle;
+    }
+    kj_quat untouched{9, 9, 9, 9};
+    EXPECT_EQ(kj_rotation_about_axis(to_abi(Vec3::Zero()), 10.0, &untouched), KJ_ERROR_INVALID_ARGUMENT);
+    EXPECT_EQ(kj_rotation_about_axis(to_abi(Vec3::UnitZ()), std::nan(""), &untouched), KJ_ERROR_INVALID_ARGUMENT);
+    EXPECT_EQ(kj_rotation_about_axis(to_abi(Vec3(INFINITY, 0, 0)), 1.0, &untouched), KJ_ERROR_INVALID_ARGUMENT);
+    EXPECT_EQ(untouched.w, 9.0);
+    EXPECT_EQ(kj_rotation_about_axis(to_abi(Vec3::UnitZ()), 1.0, nullptr), KJ_ERROR_NULL_POINTER);
+}

@@ -1,7 +1,7 @@
 // Every joint type's Jacobian blocks against central finite differences of its own residual.
 #include "joints/joint_type.hpp"
 #include "linear/block_system.hpp"
-#include "model/math.hpp"
+#include "math/math.hpp"
 
 #include <gtest/gtest.h>
 

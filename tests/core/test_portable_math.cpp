@@ -1,6 +1,6 @@
 // The platform-independent sin, cos, atan2 and asin against the C runtime's (within 2 ulp, which the
 // runtime is within 1 of the truth), identities, and the exact values at the quadrant boundaries.
-#include "model/portable_math.hpp"
+#include "math/portable_math.hpp"
 
 #include <gtest/gtest.h>
 

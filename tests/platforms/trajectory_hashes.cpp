@@ -9,7 +9,7 @@
 
 #include "../random/chain_mechanism.hpp"
 #include "../random/random_chain.hpp"
-#include "model/portable_math.hpp"
+#include "math/portable_math.hpp"
 
 #include <cstdint>
 #include <cstdio>

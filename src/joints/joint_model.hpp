@@ -1,8 +1,8 @@
 // What a joint is: the user's description, the references frozen at assembly, and its drive/limit state.
 #pragma once
 
-#include "math.hpp"
-#include "units.hpp"
+#include "../math/math.hpp"
+#include "../math/units.hpp"
 
 #include <algorithm>
 #include <string>
