@@ -121,7 +121,7 @@ void forward_step(kj_mechanism_id m, const kjref_delta19& d, int k) {
     kj_mechanism_solve(m, nullptr);
 }
 
-// The platform's origin tracks the inverse trajectory of reference-mechanisms.md (a tracked target).
+// The platform's origin tracks the inverse trajectory of docs/reference-mechanisms.md (a tracked target).
 void inverse_step(kj_mechanism_id m, const kjref_delta19& d, int k) {
     const kj_vec3 origin{0, 0, 0};
     const kj_vec3 target{150 * std::cos(2 * M_PI * k / 200), 150 * std::sin(2 * M_PI * k / 200),

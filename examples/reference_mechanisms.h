@@ -1,4 +1,4 @@
-/* The reference mechanisms of shared/reference-mechanisms.md, built through the C API alone.
+/* The reference mechanisms of docs/reference-mechanisms.md, built through the C API alone.
  * Shared by the demo, the C tests and the GoogleTest suite so that all measure the same geometry. */
 #ifndef KJ_REFERENCE_MECHANISMS_H
 #define KJ_REFERENCE_MECHANISMS_H

@@ -1,4 +1,4 @@
-// delta19 of shared/reference-mechanisms.md in metres, for the peers (SI inside, as their users model it).
+// delta19 of docs/reference-mechanisms.md in metres, for the peers (SI inside, as their users model it).
 #pragma once
 
 #include <array>
@@ -54,7 +54,7 @@ inline Geometry geometry() {
     return g;
 }
 
-// Joint targets of forward step k (radians), the trajectory of reference-mechanisms.md.
+// Joint targets of forward step k (radians), the trajectory of docs/reference-mechanisms.md.
 inline void forward_targets(int k, double motors[3], double* tcp) {
     for (int i = 0; i < 3; ++i) motors[i] = 20.0 * M_PI / 180.0 * std::sin(2 * M_PI * k / 200.0 + 2 * M_PI * i / 3.0);
     *tcp = 90.0 * M_PI / 180.0 * std::sin(2 * M_PI * k / 400.0);

@@ -1,4 +1,4 @@
-// MuJoCo on delta19 as a competent user models it (shared/peers.md): a kinematic tree with the six
+// MuJoCo on delta19 as a competent user models it (docs/reference-mechanisms.md, "How the peers are modelled"): a kinematic tree with the six
 // rod ends closed by <equality><connect>, PD position + velocity actuators on the driven joints,
 // ten 2 ms Euler steps per 20 ms FixedUpdate, the stiffest safe constraint settings.
 #include "delta19_geometry.hpp"
@@ -157,7 +157,7 @@ PeerResult mujoco_delta19(int warmup, int steps) {
         for (int s = 1; s <= kSubsteps; ++s) {
             // The PD acts on the state at the substep's start, so its target is the one for that
             // time: the target at the substep's end lagged every joint by one substep (0.14 deg on
-            // tcp_rot at 70 deg/s), this tracks to 0.002 deg as peers.md reports.
+            // tcp_rot at 70 deg/s), this tracks to 0.002 deg.
             const double t = static_cast<double>(s - 1) / kSubsteps;
             for (int j = 0; j < 4; ++j) {
                 data->ctrl[2 * j] = previous[j] + t * (target[j] - previous[j]);

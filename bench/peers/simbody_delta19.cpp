@@ -1,4 +1,4 @@
-// Simbody on delta19 as its users model it (shared/peers.md): a spanning tree of Pin, Universal,
+// Simbody on delta19 as its users model it (docs/reference-mechanisms.md, "How the peers are modelled"): a spanning tree of Pin, Universal,
 // Slider and Ball mobilizers, six Constraint::Ball closures, SI units. Two ways to place it per step:
 // the drives prescribed (Motion::Sinusoid is the reference trajectory exactly) and System::projectQ,
 // or the driven mobilizers locked at their targets and Assembler::assemble.

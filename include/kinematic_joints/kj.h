@@ -124,14 +124,14 @@ typedef struct kj_joint_def {
     int32_t type;             /* KJ_JOINT_* */
     int32_t body_a;           /* body index or KJ_WORLD */
     int32_t body_b;           /* body index or KJ_WORLD; not body_a */
-    int32_t use_limits;       /* 1: lower_limit .. upper_limit apply (revolute, prismatic) */
+    int32_t use_limits;       /* 1: lower_limit .. upper_limit apply (a type with one scalar coordinate) */
     kj_vec3 anchor_a;         /* mm, in A's local frame */
     kj_vec3 anchor_b;         /* mm, in B's local frame */
     kj_vec3 axis_a;           /* in A's local frame; any length but zero (unused by spherical) */
     kj_vec3 axis_b;           /* in B's local frame. Universal: the secondary axis (required).
                                  Revolute/prismatic: zero (default) takes it from the assembled pose. */
-    double lower_limit;       /* deg (revolute) or mm (prismatic) */
-    double upper_limit;       /* deg or mm */
+    double lower_limit;       /* in the unit of the type's value (kj_joint_type_info.value_unit) */
+    double upper_limit;       /* the same unit */
     double value_at_assembly; /* deg or mm: the joint value the assembled pose stands for; default 0 */
     /* Since ABI 3; a def of ABI 1 or 2's size (KJ_JOINT_DEF_SIZE_ABI_2) reads them as 0. */
     double lead;     /* screw: mm of slide per turn, signed (positive: right-handed); not 0 */
@@ -206,8 +206,9 @@ typedef struct kj_solve_report {
     double structural_residual_mm; /* largest joint-constraint error, mm */
     double drive_residual_mm;      /* largest drive error, mm (revolute: rad x length scale) */
     double solve_time_ms;
-    double singularity_measure; /* ~1 well conditioned, tends to 0 near a toggle position; -1 when
-                                   this solve factorized nothing (it started converged) */
+    double singularity_measure; /* ~1 well conditioned, tends to 0 near a toggle position; measured at
+                                   this solve's own linearization, never an earlier solve's; -1 where
+                                   nothing moves or the rows could not be factorized */
     int32_t reachable;          /* with targets: all met and no active joint at a limit; else = converged */
     int32_t target_count;       /* targets tracked in this solve */
     double target_distance_mm;  /* largest remaining target error, mm */
@@ -383,11 +384,15 @@ KJ_API kj_status kj_body_set_pose(kj_mechanism_id mechanism, int32_t body, const
 /* Pins a body where it is (1), such as a floating base held for a projection, or frees it (0). */
 KJ_API kj_status kj_body_set_fixed(kj_mechanism_id mechanism, int32_t body, int32_t fixed);
 KJ_API kj_status kj_mechanism_get_body_poses(kj_mechanism_id mechanism, kj_pose* poses, int32_t capacity, int32_t* out_count);
-/* Primary value: revolute deg (continuous across turns), prismatic mm, universal its first angle (deg),
-   spherical its total rotation since assembly (deg). */
+/* The primary value, in its unit (kj_joint_type_info: value_coordinate, value_unit): revolute, screw,
+   cylindrical and planar joints their turn (deg, continuous across turns), prismatic and point-on-line
+   joints their slide (mm), universal joints their first angle, spherical joints their total rotation
+   since assembly, point-in-plane joints their first in-plane coordinate (mm), distance joints their
+   first swing (deg). */
 KJ_API kj_status kj_joint_get_value(kj_mechanism_id mechanism, int32_t joint, double* out_value);
-/* All free coordinates: revolute/prismatic 1; universal 2 (about axis A, then about axis B);
-   spherical 3 (rotation vector since assembly, A's frame, deg). */
+/* All free coordinates, 1 to KJ_MAX_JOINT_COORDINATES (a point-in-plane or distance joint has 5), each
+   in its unit; kj_joint_type_get_info names them. A universal joint's are its turns about axis A, then
+   about axis B; a spherical joint's a rotation vector since assembly (A's frame, deg). */
 KJ_API kj_status kj_joint_get_coordinates(kj_mechanism_id mechanism, int32_t joint, double* out_values, int32_t capacity,
                                           int32_t* out_count);
 KJ_API kj_status kj_mechanism_get_joint_values(kj_mechanism_id mechanism, double* values, int32_t capacity, int32_t* out_count);

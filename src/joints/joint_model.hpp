@@ -105,6 +105,10 @@ struct Joint {
     // after the joints' value slots, so that adding a joint moves no index).
     int first_other_slot = 0;
     int other_slot_count = 0;
+    // The type's facts about its value, read from the joint table once (the rows read them at every
+    // evaluation, beside the fields above).
+    bool value_wraps = false;
+    bool value_is_angle = false;
 };
 
 // A value (core units) held within the slot's limits; unchanged while it has none.

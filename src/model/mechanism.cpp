@@ -146,6 +146,8 @@ int Mechanism::add_joint(const JointSpec& spec) {
     state.value = joint.geometry.value_at_assembly;
     state_.joints.insert(state_.joints.begin() + index, state);
     joint.first_other_slot = static_cast<int>(slots_.size()) - (index + 1);
+    joint.value_wraps = ops.value_wraps();
+    joint.value_is_angle = ops.value_quantity() == Quantity::Angle;
     for (int c = 0; c < ops.scalar_coordinates; ++c) {
         if (c == ops.value_coordinate) continue;
         slots_.push_back(make_slot(index, ops, c));

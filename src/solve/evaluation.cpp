@@ -69,8 +69,8 @@ ResidualNorms evaluate_rows(const Mechanism& m, SolverWorkspace& ws, Phase phase
     const PhasePolicy& weights = policy(phase);
     const double drive_weight = weights.drive;
     const auto& poses = m.poses();
-    ws.linearization.rows_epoch = m.state_epoch();
-    for (size_t b = 0; b < poses.size(); ++b) ws.linearization.frames[b] = frame_of(poses[b]);
+    Linearization& lin = ws.linearization;
+    for (size_t b = 0; b < poses.size(); ++b) lin.frames[b] = frame_of(poses[b]);
     const Frame ground;
     const double L = ws.length_scale;
 
@@ -82,9 +82,9 @@ ResidualNorms evaluate_rows(const Mechanism& m, SolverWorkspace& ws, Phase phase
     for (size_t j = 0; j < joints.size(); ++j) {
         const Joint& joint = joints[j];
         const JointTypeOps& ops = joint_type_ops(joint.spec.type);
-        const Frame& fa = joint.spec.body_a == kGround ? ground : ws.linearization.frames[joint.spec.body_a];
-        const Frame& fb = joint.spec.body_b == kGround ? ground : ws.linearization.frames[joint.spec.body_b];
-        JointRows& out = ws.linearization.rows[j];
+        const Frame& fa = joint.spec.body_a == kGround ? ground : lin.frames[joint.spec.body_a];
+        const Frame& fb = joint.spec.body_b == kGround ? ground : lin.frames[joint.spec.body_b];
+        JointRows& out = lin.rows[j];
         RowBlock& block = out.block;
         block.count = 0;
         block.angular = 0;
@@ -102,16 +102,16 @@ ResidualNorms evaluate_rows(const Mechanism& m, SolverWorkspace& ws, Phase phase
             // other coordinates' (cylindrical, planar) from their slots.
             ops.value_row(joint.geometry, fa, fb, L, out.value_row);
             const double value =
-                continuous_value(joint.geometry.value_at_assembly, ops.value_wraps(), states[j].value, out.value_row.value);
-            ws.linearization.slot_values[j] = value;
-            add_extra_row(j, ops.value_quantity() == Quantity::Angle, out.value_row, value, states[j], ws, drive_weight, out);
+                continuous_value(joint.geometry.value_at_assembly, joint.value_wraps, states[j].value, out.value_row.value);
+            lin.slot_values[j] = value;
+            add_extra_row(j, joint.value_is_angle, out.value_row, value, states[j], ws, drive_weight, out);
             for (int k = 0; ops.scalar_coordinates > 1 && k < joint.other_slot_count; ++k) {
                 const int slot = static_cast<int>(joints.size()) + joint.first_other_slot + k;
                 const CoordinateSlot& model = slots[slot];
-                JointValueRow& row = ws.linearization.other_slot_rows[slot - joints.size()];
+                JointValueRow& row = lin.other_slot_rows[slot - joints.size()];
                 ops.coordinate_row(joint.geometry, fa, fb, L, model.coordinate, row);
-                ws.linearization.slot_values[slot] = continuous_value(model, states[slot].value, row.value);
-                add_extra_row(slot, model.quantity == Quantity::Angle, row, ws.linearization.slot_values[slot], states[slot], ws,
+                lin.slot_values[slot] = continuous_value(model, states[slot].value, row.value);
+                add_extra_row(slot, model.quantity == Quantity::Angle, row, lin.slot_values[slot], states[slot], ws,
                               drive_weight, out);
             }
         }
@@ -153,6 +153,7 @@ ResidualNorms evaluate_rows(const Mechanism& m, SolverWorkspace& ws, Phase phase
         }
     }
     evaluate_coupling_rows(m, ws, norms);
+    lin.rows_epoch = m.state_epoch();
     ws.targets_evaluated = weights.include_targets && !m.targets().empty();
     if (ws.targets_evaluated) evaluate_target_rows(m, ws, weights.target, norms);
     return norms;

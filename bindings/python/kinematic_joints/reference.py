@@ -1,4 +1,4 @@
-"""The reference mechanisms of shared/reference-mechanisms.md, built through this binding."""
+"""The reference mechanisms of docs/reference-mechanisms.md, built through this binding."""
 import math
 from dataclasses import dataclass, field
 from typing import Dict, List
