@@ -168,6 +168,17 @@ if(NOT KJ_SANITIZE)
       ${KJ_MONO} ${KJ_CSHARP_DIR}/First.exe "${KJ_README_OUTPUT}")
     set_tests_properties(first_example_csharp PROPERTIES ENVIRONMENT
       "LD_LIBRARY_PATH=$<TARGET_FILE_DIR:kinematic_joints>;MONO_PATH=${KJ_CSHARP_DIR}")
+    # The Unity components' plain logic, run against the UnityEngine stub and the real library.
+    file(GLOB KJ_UNITY_RUNTIME_SOURCES ${PROJECT_SOURCE_DIR}/bindings/unity/Runtime/*.cs)
+    add_custom_command(OUTPUT ${KJ_CSHARP_DIR}/UnityRuntimeTests.exe
+      COMMAND ${KJ_MCS} -langversion:7 -warnaserror -nologo -out:${KJ_CSHARP_DIR}/UnityRuntimeTests.exe
+              "${PROJECT_SOURCE_DIR}/bindings/unity/Tests~/UnityEngineStub.cs" ${KJ_UNITY_RUNTIME_SOURCES} ${KJ_CSHARP_SOURCES}
+              ${CMAKE_CURRENT_SOURCE_DIR}/unity/UnityRuntimeTests.cs
+      DEPENDS ${KJ_UNITY_RUNTIME_SOURCES} ${KJ_CSHARP_SOURCES} "${PROJECT_SOURCE_DIR}/bindings/unity/Tests~/UnityEngineStub.cs"
+              ${CMAKE_CURRENT_SOURCE_DIR}/unity/UnityRuntimeTests.cs)
+    add_custom_target(kj_unity_runtime_tests ALL DEPENDS ${KJ_CSHARP_DIR}/UnityRuntimeTests.exe)
+    add_test(NAME unity_runtime COMMAND ${KJ_MONO} ${KJ_CSHARP_DIR}/UnityRuntimeTests.exe)
+    set_tests_properties(unity_runtime PROPERTIES ENVIRONMENT "LD_LIBRARY_PATH=$<TARGET_FILE_DIR:kinematic_joints>")
   endif()
 endif()
 

@@ -9,9 +9,10 @@ namespace KinematicJoints.Unity
     public class KinematicMechanism : MonoBehaviour
     {
         [Header("Solver")]
-        public int solverIterations = 50;
-        public double damping = 1e-10;
-        [Tooltip("Largest constraint error accepted, mm")] public double tolerance = 1e-10;
+        // The library's own defaults (kj_solver_settings_init), not a copy of them.
+        public int solverIterations = SolverDefaults.Settings.MaxIterations;
+        public double damping = SolverDefaults.Settings.Damping;
+        [Tooltip("Largest constraint error accepted, mm")] public double tolerance = SolverDefaults.Settings.ToleranceMm;
 
         [Header("Status")]
         public bool converged;
@@ -47,7 +48,9 @@ namespace KinematicJoints.Unity
         // Reads the joints under this GameObject and builds the native mechanism from them.
         public void Rebuild()
         {
+            // Let go of the old one first: a build that throws leaves no mechanism, never a disposed one.
             if (built != null) built.Dispose();
+            built = null;
             joints = GetComponentsInChildren<KinematicJoint>();
             links.Clear();
             links.Add(transform);
