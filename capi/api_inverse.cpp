@@ -79,23 +79,8 @@ KJ_API kj_status kj_mechanism_drive_to_position(kj_mechanism_id mechanism, int32
                                                 int32_t* out_reachable) {
     return guarded(__func__, [&] {
         Entry& e = lookup(mechanism);
-        Mechanism& m = e.mechanism;
-        const Target target = target_from(link, local_point, world_target);
-        m.check_target(target);
-        if (!has_active_joint(m)) throw ApiError(KJ_ERROR_INVALID_STATE, "the mechanism has no active (driven) joint; set a drive first");
-        // The one target stands in for any tracked ones during this call; a failure changes nothing.
-        State before;
-        m.save_state(before);
-        std::vector<Target> targets{target};
-        m.swap_targets(targets);
-        try {
-            const SolveReport& report = solve(m, e.workspaces);
-            if (out_reachable) *out_reachable = report.reachable ? 1 : 0;
-        } catch (...) {
-            m.restore_state(before);  // the tracked targets too
-            throw;
-        }
-        m.swap_targets(targets);
+        const SolveReport& report = drive_to_position(e.mechanism, e.workspaces, target_from(link, local_point, world_target));
+        if (out_reachable) *out_reachable = report.reachable ? 1 : 0;
     });
 }
 

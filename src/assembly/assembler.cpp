@@ -1,6 +1,7 @@
 #include "assembler.hpp"
 
 #include "../joints/joint_type.hpp"
+#include "../model/state_guard.hpp"
 #include "../solve/solver.hpp"
 #include "tree.hpp"
 
@@ -222,14 +223,10 @@ AssemblyReport assemble_from_snapshot(Mechanism& m, Workspaces& workspaces, cons
 }  // namespace
 
 AssemblyReport assemble(Mechanism& m, Workspaces& workspaces, const AssemblySettings& settings) {
-    State initial;
-    m.save_state(initial);
-    try {
-        return assemble_from_snapshot(m, workspaces, settings, initial);
-    } catch (...) {
-        m.restore_state(initial);  // a failed call changes nothing
-        throw;
-    }
+    StateGuard guard(m);  // a failed call changes nothing
+    const AssemblyReport report = assemble_from_snapshot(m, workspaces, settings, guard.saved());
+    guard.keep();
+    return report;
 }
 
 }  // namespace kj

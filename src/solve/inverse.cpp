@@ -5,8 +5,10 @@
 #include "inverse.hpp"
 
 #include "../model/error.hpp"
+#include "../model/state_guard.hpp"
 #include "drive_space_newton.hpp"
 #include "phase_solver.hpp"
+#include "solver.hpp"
 #include "solver_workspace.hpp"
 
 #include <algorithm>
@@ -170,24 +172,28 @@ InverseOutcome query_inverse(Mechanism& m, Workspaces& workspaces, const Target&
     if (!has_active_joint(m)) {
         throw Error(ErrorCode::InvalidState, "the mechanism has no active (driven) joint for inverse mode to move; set a drive first");
     }
-    // Everything an inverse solve touches is the State (the targets too): saved, and put back.
-    State saved;
-    m.save_state(saved);
+    // Everything an inverse solve touches is the State (the targets too): put back, whatever happens.
+    const StateGuard guard(m);
     std::vector<Target> targets{target};
     m.swap_targets(targets);
-
     SolveReport scratch;
-    InverseOutcome outcome;
-    try {
-        outcome = InverseSolver(m, workspaces.inverse(m), scratch).run();
-        values.clear();
-        for (int s : active_slots(m)) values.push_back(m.joint_states()[s].value);
-    } catch (...) {
-        m.restore_state(saved);
-        throw;
-    }
-    m.restore_state(saved);
+    const InverseOutcome outcome = InverseSolver(m, workspaces.inverse(m), scratch).run();
+    values.clear();
+    for (int s : active_slots(m)) values.push_back(m.joint_states()[s].value);
     return outcome;
+}
+
+const SolveReport& drive_to_position(Mechanism& m, Workspaces& workspaces, const Target& target) {
+    m.check_target(target);
+    if (!has_active_joint(m)) throw Error(ErrorCode::InvalidState, "the mechanism has no active (driven) joint; set a drive first");
+    // The one target stands in for any tracked ones during this call; a failure changes nothing.
+    StateGuard guard(m);
+    std::vector<Target> targets{target};
+    m.swap_targets(targets);
+    solve(m, workspaces);
+    m.swap_targets(targets);  // the tracked targets back, the drives where the target put them
+    guard.keep();
+    return m.report();
 }
 
 void adopt_active_values_as_drives(Mechanism& m) {

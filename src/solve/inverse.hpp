@@ -22,6 +22,12 @@ InverseOutcome solve_inverse_in_place(Mechanism& m, Workspaces& workspaces, Solv
 // `values`; the mechanism is left exactly as it was.
 InverseOutcome query_inverse(Mechanism& m, Workspaces& workspaces, const Target& target, std::vector<double>& values);
 
+// Drives the mechanism so that `target` is met, as a tracked solve towards that one target would
+// (the mechanism's own targets stand aside for the call and stay set): the drives and the pose move
+// there, or, when the target is out of reach, to the closest pose (report().reachable says which).
+// A failure changes nothing.
+const SolveReport& drive_to_position(Mechanism& m, Workspaces& workspaces, const Target& target);
+
 // Writes the active joints' current values into their drives.
 void adopt_active_values_as_drives(Mechanism& m);
 
