@@ -145,40 +145,19 @@ void expect_same_continuation(const Mechanism& a, const Mechanism& b, int step) 
 
 // The slider's target for tracked step k: back and forth along the track, so that the predictor is
 // refused at every turn and the solves start from the last pose and its linearization.
-Target slider_target(const SliderCrank& s, int k) {
+Target slider_target(int k) {
     Target target;
     target.body = 2;  // the slider
     target.world_point = Vec3(std::sqrt(150.0 * 150.0 - 50.0 * 50.0) + 12.0 * std::sin(0.9 * k), 0, 0);
-    (void)s;
     return target;
 }
 
-// A detour that touches everything the solvers cache: other drives, a pose moved by hand, an inverse
-// query, tracked solves towards other targets.
-void detour(SliderCrank& s) {
-    s.m.set_drive(s.crank_pivot, 200.0);
-    solve(s.m, s.workspaces);
-    Target far = slider_target(s, 3);
-    far.world_point.x() -= 25.0;
-    s.m.set_target(far);
-    solve(s.m, s.workspaces);
-    std::vector<double> values;
-    query_inverse(s.m, s.workspaces, slider_target(s, 7), values);
-    s.m.clear_target(2);
-    Pose turned = s.m.poses()[s.crank];
-    turned.rotation = Quat(Eigen::AngleAxisd(0.4, Vec3::UnitZ())) * turned.rotation;
-    s.m.set_body_pose(s.crank, turned);
-}
-
-// Two twins take the same steps; one of them leaves after step 10 and is restored to the State it
-// saved there. From then on the two solve bit for bit alike: nothing a later solve reads lives
-// outside the State, and the restored twin's caches cannot stand in for its state.
-TEST(State, ATwinRestoredAfterADetourContinuesBitForBitForward) {
+// Two twins take the same steps; one of them leaves after step 10 (`detour`) and is restored to the
+// State it saved there. From then on the two solve bit for bit alike: nothing a later solve reads
+// lives outside the State, and the restored twin's caches cannot stand in for its state.
+template <class Step, class Detour>
+void expect_twins_agree_after_a_detour(Step step, Detour detour, bool (*met)(const SolveReport&)) {
     SliderCrank stayed, left;
-    auto step = [](SliderCrank& s, int k) {
-        s.m.set_drive(s.crank_pivot, 90.0 + 7.0 * std::sin(0.8 * k) + 2.0 * k);
-        solve(s.m, s.workspaces);
-    };
     for (int k = 1; k <= 10; ++k) {
         step(stayed, k);
         step(left, k);
@@ -190,39 +169,53 @@ TEST(State, ATwinRestoredAfterADetourContinuesBitForBitForward) {
     for (int k = 11; k <= 30; ++k) {
         step(stayed, k);
         step(left, k);
-        ASSERT_TRUE(stayed.m.report().converged) << "step " << k;
+        ASSERT_TRUE(met(stayed.m.report())) << "step " << k;
         expect_same_continuation(stayed.m, left.m, k);
     }
 }
 
-TEST(State, ATwinRestoredAfterADetourContinuesBitForBitTracking) {
-    SliderCrank stayed, left;
-    for (SliderCrank* s : {&stayed, &left}) s->m.set_drive(s->crank_pivot, 90.0);
-    auto step = [](SliderCrank& s, int k) {
-        s.m.set_target(slider_target(s, k));
+// A detour that touches everything the solvers cache: other drives, a pose moved by hand, an inverse
+// query, tracked solves towards other targets.
+TEST(State, ATwinRestoredAfterADetourContinuesBitForBitForward) {
+    const auto step = [](SliderCrank& s, int k) {
+        s.m.set_drive(s.crank_pivot, 90.0 + 7.0 * std::sin(0.8 * k) + 2.0 * k);
         solve(s.m, s.workspaces);
     };
-    for (int k = 1; k <= 10; ++k) {
-        step(stayed, k);
-        step(left, k);
-    }
-    State saved;
-    left.m.save_state(saved);
-    // Tracked solves elsewhere that keep the targets' rows (only the point moves): nothing but the
-    // State tells the restored twin's caches from the other's.
-    for (int k = 1; k <= 3; ++k) {
-        Target far = slider_target(left, k);
-        far.world_point.x() -= 10.0 * k;
-        left.m.set_target(far);
-        solve(left.m, left.workspaces);
-    }
-    left.m.restore_state(saved);
-    for (int k = 11; k <= 30; ++k) {
-        step(stayed, k);
-        step(left, k);
-        ASSERT_TRUE(stayed.m.report().reachable) << "step " << k;
-        expect_same_continuation(stayed.m, left.m, k);
-    }
+    const auto detour = [](SliderCrank& s) {
+        s.m.set_drive(s.crank_pivot, 200.0);
+        solve(s.m, s.workspaces);
+        Target far = slider_target(3);
+        far.world_point.x() -= 25.0;
+        s.m.set_target(far);
+        solve(s.m, s.workspaces);
+        std::vector<double> values;
+        query_inverse(s.m, s.workspaces, slider_target(7), values);
+        s.m.clear_target(2);
+        Pose turned = s.m.poses()[s.crank];
+        turned.rotation = Quat(Eigen::AngleAxisd(0.4, Vec3::UnitZ())) * turned.rotation;
+        s.m.set_body_pose(s.crank, turned);
+    };
+    expect_twins_agree_after_a_detour(step, detour, [](const SolveReport& r) { return r.converged; });
+}
+
+// Tracked solves elsewhere that keep the targets' rows (only the point moves): nothing but the State
+// tells the restored twin's caches from the other's. (Before the state epoch, the restored twin
+// reused its inverse workspace's factorization of the detour.)
+TEST(State, ATwinRestoredAfterADetourContinuesBitForBitTracking) {
+    const auto step = [](SliderCrank& s, int k) {
+        if (k == 1) s.m.set_drive(s.crank_pivot, 90.0);
+        s.m.set_target(slider_target(k));
+        solve(s.m, s.workspaces);
+    };
+    const auto detour = [](SliderCrank& s) {
+        for (int k = 1; k <= 3; ++k) {
+            Target far = slider_target(k);
+            far.world_point.x() -= 10.0 * k;
+            s.m.set_target(far);
+            solve(s.m, s.workspaces);
+        }
+    };
+    expect_twins_agree_after_a_detour(step, detour, [](const SolveReport& r) { return r.reachable; });
 }
 
 // A read-out reuses the linearization of the state as it is; once the state is restored (even to
