@@ -1,6 +1,7 @@
 // The Unity components' plain logic under Mono, against the real library, with the UnityEngine stub
 // (bindings/unity/Tests~). Prints "N passed, N failed".
 using System;
+using System.Collections.Generic;
 using KinematicJoints;
 using KinematicJoints.Unity;
 using UnityEngine;
@@ -26,6 +27,9 @@ static class UnityRuntimeTests
     {
         Run("a mechanism's solver defaults are the library's", DefaultsAreTheLibrarys);
         Run("a rebuild that throws leaves no disposed mechanism in place", ARebuildThatThrowsLeavesNoMechanismBehind);
+        Run("a mechanism moved and turned between steps solves as one that never moved, relative to its base", AMovedMechanismCarriesItsLinks);
+        Run("a Delta with its links nested three deep ends where the flat one does", ANestedDeltaEndsWhereTheFlatOneDoes);
+        Run("a gripper on a Delta's tool follows the tool", AGripperOnADeltaFollowsItsTool);
         Console.WriteLine(passed + " passed, " + failed + " failed");
         return failed == 0 ? 0 : 1;
     }
@@ -68,5 +72,233 @@ static class UnityRuntimeTests
         }
         catch (ArgumentException e) { Check(e.Message.Contains("not under mechanism"), e.Message); }
         Check(m.Built == null, "the disposed mechanism is not left in place");
+    }
+
+    // ---- scenes built from components, in the library's frame (mm) and converted to Unity's
+    static Vector3 At(double x, double y, double z) { return Frames.To(UnityFrames.Position(new Vec3(x, y, z))); }
+    static Vector3 Along(Vec3 direction) { return Frames.To(UnityFrames.Direction(direction)); }
+
+    static Transform Link(string name, Transform parent, Vector3 world)
+    {
+        GameObject link = new GameObject(name);
+        link.transform.SetParent(parent);
+        link.transform.position = world;
+        return link.transform;
+    }
+
+    static int jointCount;
+
+    static KinematicJoint Joint(Transform root, KinematicJointType type, Transform a, Transform b, Vector3 anchorA, Vector3 anchorB, Vector3 axisA,
+                                Vector3 axisB = new Vector3())
+    {
+        GameObject holder = new GameObject("joint_" + ++jointCount);  // the builder finds joints by name
+        holder.transform.SetParent(root);
+        KinematicJoint j = holder.AddComponent<KinematicJoint>();
+        j.type = type;
+        j.bodyA = a;
+        j.bodyB = b;
+        j.anchorA = anchorA;
+        j.anchorB = anchorB;
+        j.axisA = axisA;
+        j.axisB = axisB;
+        return j;
+    }
+
+    class Gripper
+    {
+        public KinematicMechanism Mechanism;
+        public KinematicJoint Plunger;
+        public Transform[] Links;
+    }
+
+    // The reference gripper: a plunger on a driven slide along z at (0, 0, 30), two links of 50 to
+    // jaws at (-40, 0, 0) and (40, 0, 0) that slide along x on the base. Links nest under the base.
+    static Gripper BuildGripper(string name, Transform parent)
+    {
+        GameObject root = new GameObject(name);
+        if (parent != null) root.transform.SetParent(parent);
+        root.transform.localPosition = Vector3.zero;
+        root.transform.localRotation = Quaternion.identity;
+        Gripper g = new Gripper { Mechanism = root.AddComponent<KinematicMechanism>() };
+        Transform b = root.transform;
+        Vector3 baseAt = b.position;
+        Quaternion baseTurn = b.rotation;
+        Func<double, double, double, Vector3> world = (px, py, pz) => baseAt + baseTurn * At(px, py, pz);
+        Transform plunger = Link("plunger", b, world(0, 0, 30));
+        Transform left = Link("link_l", b, world(0, 0, 30)), right = Link("link_r", b, world(0, 0, 30));
+        Transform jawL = Link("jaw_l", b, world(-40, 0, 0)), jawR = Link("jaw_r", b, world(40, 0, 0));
+        foreach (Transform t in new[] { plunger, left, right, jawL, jawR }) t.rotation = baseTurn;
+        Vector3 zero = Vector3.zero, y = Along(new Vec3(0, 1, 0));
+        g.Plunger = Joint(b, KinematicJointType.Prismatic, b, plunger, At(0, 0, 30), zero, Along(new Vec3(0, 0, 1)));
+        g.Plunger.drivenBy = true;
+        g.Plunger.driveValue = 0f;  // metres from the assembled height
+        Joint(b, KinematicJointType.Revolute, plunger, left, zero, zero, y);
+        Joint(b, KinematicJointType.Revolute, plunger, right, zero, zero, y);
+        Joint(b, KinematicJointType.Revolute, left, jawL, At(-40, 0, -30), zero, y);
+        Joint(b, KinematicJointType.Revolute, right, jawR, At(40, 0, -30), zero, y);
+        Joint(b, KinematicJointType.Prismatic, b, jawL, At(-40, 0, 0), zero, Along(new Vec3(1, 0, 0)));
+        Joint(b, KinematicJointType.Prismatic, b, jawR, At(40, 0, 0), zero, Along(new Vec3(1, 0, 0)));
+        g.Links = new[] { plunger, left, right, jawL, jawR };
+        g.Mechanism.Rebuild();
+        return g;
+    }
+
+    // A link's pose in its mechanism's base frame.
+    static Vector3 RelativePosition(Transform baseFrame, Transform link) { return Quaternion.Inverse(baseFrame.rotation) * (link.position - baseFrame.position); }
+    static Quaternion RelativeRotation(Transform baseFrame, Transform link) { return Quaternion.Inverse(baseFrame.rotation) * link.rotation; }
+
+    static double Apart(Quaternion a, Quaternion b)
+    {
+        double dot = Math.Abs(a.x * b.x + a.y * b.y + a.z * b.z + a.w * b.w);
+        return 1.0 - Math.Min(1.0, dot);
+    }
+
+    const double kFloatMetres = 2e-6;  // float positions of about a metre, composed through a hierarchy
+
+    static void ExpectSameRelativePoses(Transform baseA, Transform[] linksA, Transform baseB, Transform[] linksB, string what)
+    {
+        double worst = 0, worstTurn = 0;
+        for (int i = 0; i < linksA.Length; ++i)
+        {
+            worst = Math.Max(worst, (RelativePosition(baseA, linksA[i]) - RelativePosition(baseB, linksB[i])).magnitude);
+            worstTurn = Math.Max(worstTurn, Apart(RelativeRotation(baseA, linksA[i]), RelativeRotation(baseB, linksB[i])));
+        }
+        Check(worst < kFloatMetres && worstTurn < 1e-6, what + ": links apart by " + worst + " m, " + worstTurn + " in rotation");
+    }
+
+    static void AMovedMechanismCarriesItsLinks()
+    {
+        Gripper still = BuildGripper("still", null), moving = BuildGripper("moving", null);
+        Transform carriage = moving.Mechanism.transform;
+        for (int k = 1; k <= 8; ++k)
+        {
+            carriage.position = new Vector3(0.3f * k, 0.1f * k, -0.2f * k);
+            carriage.rotation = Quaternion.AngleAxis(17f * k, new Vector3(0.3f, 1f, 0.2f));
+            float z = -0.002f * k;
+            still.Plunger.driveValue = moving.Plunger.driveValue = z;
+            still.Mechanism.SolveNow();
+            moving.Mechanism.SolveNow();
+            Check(moving.Mechanism.converged, "moved gripper converged at step " + k);
+            ExpectSameRelativePoses(still.Mechanism.transform, still.Links, carriage, moving.Links, "step " + k);
+        }
+    }
+
+    class Delta
+    {
+        public KinematicMechanism Mechanism;
+        public KinematicJoint[] Motors = new KinematicJoint[3];
+        public Transform[] Links;
+        public Transform Tool;
+    }
+
+    // delta19 (docs/reference-mechanisms.md) from components. Nested: each rod under its arm, the
+    // platform under rod_0_a, the tool under the platform; flat: every link under the base. The
+    // joints are listed lower joints first, so that the platform is named before the rods and arms.
+    static Delta BuildDelta(string name, bool nested)
+    {
+        GameObject root = new GameObject(name);
+        Delta d = new Delta { Mechanism = root.AddComponent<KinematicMechanism>() };
+        Transform b = root.transform;
+        double zp = -175.0 - Math.Sqrt(800.0 * 800.0 - Math.Pow(200.0 + 350.0 * Math.Cos(Math.PI / 6) - 60.0, 2));
+        var arms = new Transform[3];
+        var rods = new Transform[6];
+        var m = new Vec3[3]; var e = new Vec3[3]; var p = new Vec3[3]; var t = new Vec3[3];
+        for (int i = 0; i < 3; ++i)
+        {
+            double phi = 2 * Math.PI * i / 3;
+            Vec3 u = new Vec3(Math.Cos(phi), Math.Sin(phi), 0);
+            t[i] = new Vec3(-Math.Sin(phi), Math.Cos(phi), 0);
+            m[i] = new Vec3(200 * u.X, 200 * u.Y, 0);
+            double reach = 200 + 350 * Math.Cos(Math.PI / 6);
+            e[i] = new Vec3(reach * u.X, reach * u.Y, -175);
+            p[i] = new Vec3(60 * u.X, 60 * u.Y, zp);
+            arms[i] = Link("arm_" + i, b, At(m[i].X, m[i].Y, m[i].Z));
+            for (int s = 0; s < 2; ++s)
+            {
+                double side = s == 0 ? 40 : -40;
+                rods[2 * i + s] = Link("rod_" + i + (s == 0 ? "_a" : "_b"), nested ? arms[i] : b,
+                                       At(e[i].X + side * t[i].X, e[i].Y + side * t[i].Y, e[i].Z));
+            }
+        }
+        Transform platform = Link("platform", nested ? rods[0] : b, At(0, 0, zp));
+        Transform outer = Link("tele_outer", b, At(0, 0, 0));
+        Transform inner = Link("tele_inner", b, At(0, 0, zp));
+        d.Tool = Link("tcp", nested ? platform : b, At(0, 0, zp));
+        Vector3 zero = Vector3.zero;
+        for (int i = 0; i < 3; ++i)
+        {
+            for (int s = 0; s < 2; ++s)
+            {
+                double side = s == 0 ? 40 : -40;
+                Joint(b, KinematicJointType.Spherical, rods[2 * i + s], platform, At(p[i].X - e[i].X, p[i].Y - e[i].Y, p[i].Z - e[i].Z),
+                      At(p[i].X + side * t[i].X, p[i].Y + side * t[i].Y, 0), Vector3.forward);
+            }
+        }
+        Joint(b, KinematicJointType.Universal, b, outer, zero, zero, Along(new Vec3(1, 0, 0)), Along(new Vec3(0, 1, 0)));
+        Joint(b, KinematicJointType.Prismatic, outer, inner, zero, zero, Along(new Vec3(0, 0, -1)));
+        Joint(b, KinematicJointType.Spherical, inner, platform, zero, zero, Vector3.forward);
+        KinematicJoint tool = Joint(b, KinematicJointType.Revolute, platform, d.Tool, zero, zero, Along(new Vec3(0, 0, 1)));
+        tool.drivenBy = true;
+        for (int i = 0; i < 3; ++i)
+        {
+            Vec3 along = new Vec3(p[i].X - e[i].X, p[i].Y - e[i].Y, p[i].Z - e[i].Z);
+            Vec3 second = new Vec3(t[i].Y * along.Z - t[i].Z * along.Y, t[i].Z * along.X - t[i].X * along.Z, t[i].X * along.Y - t[i].Y * along.X);
+            double n = Math.Sqrt(second.X * second.X + second.Y * second.Y + second.Z * second.Z);
+            for (int s = 0; s < 2; ++s)
+            {
+                double side = s == 0 ? 40 : -40;
+                Joint(b, KinematicJointType.Universal, arms[i], rods[2 * i + s],
+                      At(e[i].X + side * t[i].X - m[i].X, e[i].Y + side * t[i].Y - m[i].Y, e[i].Z), zero, Along(t[i]),
+                      Along(new Vec3(second.X / n, second.Y / n, second.Z / n)));
+            }
+        }
+        for (int i = 0; i < 3; ++i)
+        {
+            d.Motors[i] = Joint(b, KinematicJointType.Revolute, b, arms[i], At(m[i].X, m[i].Y, m[i].Z), zero, Along(t[i]));
+            d.Motors[i].drivenBy = true;
+        }
+        var links = new List<Transform>(arms);
+        links.AddRange(rods);
+        links.AddRange(new[] { platform, outer, inner, d.Tool });
+        d.Links = links.ToArray();
+        d.Mechanism.Rebuild();
+        return d;
+    }
+
+    static void DriveDelta(Delta d, int k)
+    {
+        for (int i = 0; i < 3; ++i) d.Motors[i].driveValue = (float)(20 * Math.Sin(2 * Math.PI * k / 200 * 10 + 2 * Math.PI * i / 3));
+    }
+
+    static void ANestedDeltaEndsWhereTheFlatOneDoes()
+    {
+        Delta flat = BuildDelta("flat", false), nested = BuildDelta("nested", true);
+        for (int k = 1; k <= 6; ++k)
+        {
+            DriveDelta(flat, k);
+            DriveDelta(nested, k);
+            flat.Mechanism.SolveNow();
+            nested.Mechanism.SolveNow();
+            Check(flat.Mechanism.converged && nested.Mechanism.converged, "both converged at step " + k);
+            double worst = 0;
+            for (int i = 0; i < flat.Links.Length; ++i) worst = Math.Max(worst, (flat.Links[i].position - nested.Links[i].position).magnitude);
+            Check(worst < kFloatMetres, "step " + k + ": the nested links are " + worst + " m from the flat ones");
+        }
+    }
+
+    static void AGripperOnADeltaFollowsItsTool()
+    {
+        Delta delta = BuildDelta("delta", false);
+        Gripper mounted = BuildGripper("mounted", delta.Tool), alone = BuildGripper("alone", null);
+        for (int k = 1; k <= 6; ++k)
+        {
+            DriveDelta(delta, k);
+            delta.Mechanism.SolveNow();  // the tool moves, and the mounted gripper's base with it
+            mounted.Plunger.driveValue = alone.Plunger.driveValue = -0.003f * k;
+            mounted.Mechanism.SolveNow();
+            alone.Mechanism.SolveNow();
+            Check(mounted.Mechanism.converged, "mounted gripper converged at step " + k);
+            ExpectSameRelativePoses(alone.Mechanism.transform, alone.Links, delta.Tool, mounted.Links, "step " + k);
+        }
     }
 }

@@ -29,6 +29,12 @@ namespace KinematicJoints.Unity
         // must not produce garbage.
         private string[] jointKeys = new string[0];
         private readonly Dictionary<Transform, BodyId> linkIds = new Dictionary<Transform, BodyId>();
+        // The moving links (indices into links) parents before children: a link written after its
+        // parent stays where it is written, whatever nests under what.
+        private int[] writeOrder = new int[0];
+        // The base's world pose the mechanism was last given (Rebuild or PushInputs).
+        private Vector3 basePosition;
+        private Quaternion baseRotation;
 
         internal BuiltMechanism Built { get { return built; } }
 
@@ -92,6 +98,24 @@ namespace KinematicJoints.Unity
             built.Mechanism.Settings = s;
             positions = new UnityVector[links.Count];
             rotations = new UnityRotation[links.Count];
+            writeOrder = ParentsFirst(links);
+            basePosition = transform.position;
+            baseRotation = transform.rotation;
+        }
+
+        // Links 1 .. count-1 ordered by their depth in the scene's hierarchy (stable: equal depths keep
+        // the order the joints name them in).
+        private static int[] ParentsFirst(List<Transform> links)
+        {
+            var order = new List<int>();
+            var depth = new int[links.Count];
+            for (int i = 1; i < links.Count; ++i)
+            {
+                order.Add(i);
+                for (Transform up = links[i].parent; up != null; up = up.parent) ++depth[i];
+            }
+            order.Sort((a, b) => depth[a] != depth[b] ? depth[a].CompareTo(depth[b]) : a.CompareTo(b));
+            return order.ToArray();
         }
 
         // "Validate": the library's report, in the console.
@@ -122,6 +146,7 @@ namespace KinematicJoints.Unity
         internal void PushInputs()
         {
             if (built == null) return;
+            PushBasePose();
             for (int i = 0; i < joints.Length; ++i)
             {
                 if (joints[i].drivenBy) built.SetDrive(jointKeys[i], joints[i].driveValue);
@@ -140,13 +165,28 @@ namespace KinematicJoints.Unity
             }
         }
 
+        // The base moved (the GameObject was moved or turned, or an object it hangs under moved): the
+        // library carries the whole mechanism with its fixed frame, so the links follow it rigidly
+        // before the solve starts. World coordinates; the Transform's scale is not applied.
+        private void PushBasePose()
+        {
+            Vector3 p = transform.position;
+            Quaternion q = transform.rotation;
+            if (p.x == basePosition.x && p.y == basePosition.y && p.z == basePosition.z && q.x == baseRotation.x && q.y == baseRotation.y &&
+                q.z == baseRotation.z && q.w == baseRotation.w)
+                return;
+            built.Mechanism.SetPose(linkIds[transform], UnityFrames.Pose(Frames.From(p), Frames.From(q)));
+            basePosition = p;
+            baseRotation = q;
+        }
+
         internal void Apply(SolveReport report)
         {
             converged = report.IsConverged;
             residualError = (float)report.ResidualMm;
             solveTime = (float)report.SolveTimeMs;
             built.ReadPoses(positions, rotations);
-            for (int i = 1; i < links.Count; ++i)  // the base (index 0) is not moved by the solver
+            foreach (int i in writeOrder)  // the base (index 0) is not moved by the solver
             {
                 links[i].SetPositionAndRotation(Frames.To(positions[i]), Frames.To(rotations[i]));
             }

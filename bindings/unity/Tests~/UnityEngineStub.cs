@@ -11,12 +11,34 @@ namespace UnityEngine
         public float x, y, z;
         public Vector3(float x, float y, float z) { this.x = x; this.y = y; this.z = z; }
         public static Vector3 forward { get { return new Vector3(0, 0, 1); } }
+        public static Vector3 zero { get { return new Vector3(0, 0, 0); } }
+        public static Vector3 operator +(Vector3 a, Vector3 b) { return new Vector3(a.x + b.x, a.y + b.y, a.z + b.z); }
+        public static Vector3 operator -(Vector3 a, Vector3 b) { return new Vector3(a.x - b.x, a.y - b.y, a.z - b.z); }
+        public float magnitude { get { return (float)System.Math.Sqrt(x * x + y * y + z * z); } }
     }
     public struct Quaternion
     {
         public float x, y, z, w;
         public Quaternion(float x, float y, float z, float w) { this.x = x; this.y = y; this.z = z; this.w = w; }
         public static Quaternion identity { get { return new Quaternion(0, 0, 0, 1); } }
+        public static Quaternion operator *(Quaternion a, Quaternion b)
+        {
+            return new Quaternion(a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y, a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
+                                  a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w, a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z);
+        }
+        public static Vector3 operator *(Quaternion q, Vector3 v)
+        {
+            // v + 2 w (u x v) + 2 u x (u x v), u the vector part
+            float cx = q.y * v.z - q.z * v.y, cy = q.z * v.x - q.x * v.z, cz = q.x * v.y - q.y * v.x;
+            return new Vector3(v.x + 2 * (q.w * cx + q.y * cz - q.z * cy), v.y + 2 * (q.w * cy + q.z * cx - q.x * cz),
+                               v.z + 2 * (q.w * cz + q.x * cy - q.y * cx));
+        }
+        public static Quaternion Inverse(Quaternion q) { return new Quaternion(-q.x, -q.y, -q.z, q.w); }
+        public static Quaternion AngleAxis(float degrees, Vector3 axis)
+        {
+            double half = degrees * System.Math.PI / 360.0, n = axis.magnitude, s = System.Math.Sin(half) / n;
+            return new Quaternion((float)(axis.x * s), (float)(axis.y * s), (float)(axis.z * s), (float)System.Math.Cos(half));
+        }
     }
     public enum HideFlags { None = 0, HideAndDontSave = 61 }
     public class Object
@@ -38,19 +60,40 @@ namespace UnityEngine
             return found.ToArray();
         }
     }
+    // A Transform keeps its pose relative to its parent, as Unity's does: its world pose is the
+    // parent's world pose times the local one, so moving a parent carries its children along.
     public class Transform : Component
     {
-        public Vector3 position;
-        public Quaternion rotation = Quaternion.identity;
+        public Vector3 localPosition;
+        public Quaternion localRotation = Quaternion.identity;
         private readonly List<Transform> children = new List<Transform>();
         public Transform parent { get; private set; }
+        public Vector3 position
+        {
+            get { return parent == null ? localPosition : parent.position + parent.rotation * localPosition; }
+            set { localPosition = parent == null ? value : Quaternion.Inverse(parent.rotation) * (value - parent.position); }
+        }
+        public Quaternion rotation
+        {
+            get { return parent == null ? localRotation : parent.rotation * localRotation; }
+            set { localRotation = parent == null ? value : Quaternion.Inverse(parent.rotation) * value; }
+        }
+        // As Unity's SetParent(parent): the world pose stays where it is.
         public void SetParent(Transform newParent)
         {
+            Vector3 p = position;
+            Quaternion q = rotation;
             if (parent != null) parent.children.Remove(this);
             parent = newParent;
             if (newParent != null) newParent.children.Add(this);
+            position = p;
+            rotation = q;
         }
-        public void SetPositionAndRotation(Vector3 p, Quaternion q) { position = p; rotation = q; }
+        public void SetPositionAndRotation(Vector3 p, Quaternion q)
+        {
+            position = p;
+            rotation = q;
+        }
         internal void Collect<T>(List<T> found)
         {
             foreach (Component c in gameObject.Components)
