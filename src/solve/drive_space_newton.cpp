@@ -161,7 +161,7 @@ private:
             for (size_t i = 0; i < active_.size(); ++i) {
                 const int j = active_[i];
                 ws_.step_target[j] = clamped_into_limits(
-                    m_.coordinate_slots()[j], ws_.pass_start_values[j] + fraction * ws_.drive_step(static_cast<Eigen::Index>(i)));
+                    m_.coordinate_slots()[j], ws_.pass_start.values[j] + fraction * ws_.drive_step(static_cast<Eigen::Index>(i)));
             }
             const PhaseResult trial = phase_.run(Phase::InverseCorrector);
             if (trial.structure_met && trial.drives_met && trial.norms.target < norms.target) {

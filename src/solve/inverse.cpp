@@ -89,15 +89,13 @@ private:
     }
 
     void save_start() {
-        phase_.save(ws_.solve_start_poses, ws_.solve_start_values);
-        ws_.start_states = m_.joint_states();
+        ws_.solve_start.save(m_);
         ws_.lambda = m_.settings().damping;
         ws_.linearization.begin_solve(m_);
     }
 
     void restore_start() {
-        phase_.restore(ws_.solve_start_poses, ws_.solve_start_values);
-        m_.mutable_joint_states() = ws_.start_states;
+        ws_.solve_start.restore(m_);
         ws_.lambda = m_.settings().damping;
         ws_.linearization.factored = false;
     }

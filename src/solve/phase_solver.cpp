@@ -62,7 +62,7 @@ PhaseResult PhaseSolver::run(Phase phase, int iteration_limit, bool monitor_cont
             result.off_branch = true;
             break;
         }
-        save(ws_.saved_poses, ws_.saved_values);
+        ws_.trial.save_pose(m_);
         const double scale = apply_increment();
         ++report_.iterations;
         if (monitor_contraction && scale < 1.0) {
@@ -96,7 +96,7 @@ PhaseResult PhaseSolver::run(Phase phase, int iteration_limit, bool monitor_cont
             // A fresh factorization that barely helps: this is the minimum of the phase.
             if ((fresh || weights.stall_without_refactor) && improvement <= weights.stall_ratio * (norms.cost + improvement)) break;
         } else {
-            restore(ws_.saved_poses, ws_.saved_values);
+            ws_.trial.restore_pose(m_);
             // Rejected by roundoff alone: the minimum of the phase, not a reason to damp harder.
             if (fresh && std::isfinite(trial.cost) && trial.cost - norms.cost <= weights.stall_ratio * norms.cost) {
                 norms = evaluate_rows(m_, ws_, phase);
@@ -123,26 +123,10 @@ PhaseResult PhaseSolver::run(Phase phase, int iteration_limit, bool monitor_cont
 
 double PhaseSolver::limit_slack() const { return tolerance_ / ws_.length_scale; }
 
-void PhaseSolver::save(std::vector<Pose>& poses, std::vector<double>& values) const {
-    for (size_t b = 0; b < poses.size(); ++b) poses[b] = m_.poses()[b];
-    for (size_t j = 0; j < values.size(); ++j) values[j] = m_.joint_states()[j].value;
-}
-
-void PhaseSolver::restore(const std::vector<Pose>& poses, const std::vector<double>& values) {
-    std::vector<Pose>& now = m_.mutable_poses();
-    for (size_t b = 0; b < poses.size(); ++b) now[b] = poses[b];
-    std::vector<JointState>& states = m_.mutable_joint_states();
-    for (size_t j = 0; j < values.size(); ++j) states[j].value = values[j];
-}
-
-void PhaseSolver::save_pass_start() {
-    save(ws_.pass_start_poses, ws_.pass_start_values);
-    ws_.pass_start_states = m_.joint_states();
-}
+void PhaseSolver::save_pass_start() { ws_.pass_start.save(m_); }
 
 void PhaseSolver::restore_pass_start() {
-    restore(ws_.pass_start_poses, ws_.pass_start_values);
-    m_.mutable_joint_states() = ws_.pass_start_states;
+    ws_.pass_start.restore(m_);
     ws_.linearization.factored = false;
 }
 

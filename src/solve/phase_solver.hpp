@@ -41,9 +41,7 @@ public:
     // soon as a step is clamped, rejected with a fresh factorization, or contracts less than kMaxContraction.
     PhaseResult run(Phase phase, int iteration_limit = 0, bool monitor_contraction = false);
 
-    void save(std::vector<Pose>& poses, std::vector<double>& values) const;
-    void restore(const std::vector<Pose>& poses, const std::vector<double>& values);
-    // Poses and joint states into ws.pass_start_*, for a pass kept only if it improves on its start;
+    // Poses and joint states into ws.pass_start, for a pass kept only if it improves on its start;
     // restoring also drops the factorization, which belonged to the pass.
     void save_pass_start();
     void restore_pass_start();

@@ -46,14 +46,12 @@ public:
         // The monitor's first step must be the exact Newton step at the closed start (the linearised
         // response to the drive change): a reused factorization's would not bound where the root lies.
         if (monitor && !ws_.linearization.exact_for(m_, Phase::Tracking)) bump_rows();
-        phase_.save(ws_.substep_start_poses, ws_.substep_start_values);
-        ws_.substep_start_states = m_.joint_states();
+        ws_.substep_start.save(m_);
         ws_.driven_chains.place(m_, ws_.step_target);
         PhaseResult result = try_release_limits();
         if (!result.structure_met || !result.drives_met) result = solve_with_active_set();
         if (result.off_branch) {
-            phase_.restore(ws_.substep_start_poses, ws_.substep_start_values);
-            m_.mutable_joint_states() = ws_.substep_start_states;
+            ws_.substep_start.restore(m_);
             bump_rows();
         }
         return result;
@@ -72,7 +70,7 @@ private:
         bump_rows();
         const PhaseResult released = track();
         if (released.structure_met && released.drives_met && !violates_limits()) return released;
-        phase_.restore(ws_.substep_start_poses, ws_.substep_start_values);
+        ws_.substep_start.restore_pose(m_);
         set_limits_active(m_, &active);
         bump_rows();
         return none;
@@ -83,13 +81,13 @@ private:
             PhaseResult pass = track();
             if (pass.off_branch || (pass.structure_met && pass.drives_met)) return pass;
             // The drives conflict with the chain: start again from the last closed pose with compliant drives.
-            phase_.restore(ws_.substep_start_poses, ws_.substep_start_values);
+            ws_.substep_start.restore_pose(m_);
             pass = phase_.run(Phase::CompliantDrives);
             return pass.structure_met ? pass : phase_.run(Phase::Projection);
         });
         if (result.off_branch) return result;
         if (!result.structure_met) {
-            phase_.restore(ws_.substep_start_poses, ws_.substep_start_values);
+            ws_.substep_start.restore_pose(m_);
             result.norms = evaluate_rows(m_, ws_, Phase::Tracking);
         }
         return result;
@@ -225,26 +223,26 @@ bool solve_predicted(Mechanism& m, SolverWorkspace& ws, SolveReport& report, Res
     if (!m.targets().empty()) return false;  // a tracked solve's forward pass starts where the inverse left it
     targets_at_drive_targets(m, ws);
     PhaseSolver phase(m, ws, report);
-    phase.save(ws.substep_start_poses, ws.substep_start_values);
+    ws.substep_start.save_pose(m);
     if (!ws.predictor.predict(m)) return false;
     ws.driven_chains.place(m, ws.step_target);
     // The predicted pose is close enough for Newton to converge fast from a fresh factorization;
     // the previous step's factorization contracts only about 30x per step from there (measured).
     ws.linearization.factored = false;
-    const double predicted_move = pose_distance(ws.substep_start_poses, m, ws.length_scale);
+    const double predicted_move = pose_distance(ws.substep_start.poses, m, ws.length_scale);
     const PhaseResult result = phase.run(Phase::Tracking, 0, true);
     const double slack = ws.tolerance(m.settings()) / ws.length_scale;
     // The predictor may only make a step cheaper, never choose its root: Newton must contract from the
     // prediction, and the correction must be small beside the predicted motion, so that the root is
     // the one the last closed pose continues to (a solve from there with small sub-steps reaches it).
     bool clean = !result.off_branch && result.travelled <= kPredictionTrust * predicted_move + kNegligibleMove * ws.length_scale;
-    clean = clean && result.structure_met && result.drives_met && continues_from(m, ws, ws.substep_start_poses, ws.solve_start_values);
+    clean = clean && result.structure_met && result.drives_met && continues_from(m, ws, ws.substep_start.poses, ws.solve_start.values);
     for (size_t s = 0; s < m.coordinate_slots().size(); ++s) {
         const JointState& state = m.joint_states()[s];
         clean = clean && (state.driven || within_limits(m.coordinate_slots()[s], state.value, slack));
     }
     if (!clean) {
-        phase.restore(ws.substep_start_poses, ws.substep_start_values);
+        ws.substep_start.restore_pose(m);
         MotionPredictor::forget(m);
         return false;
     }
@@ -253,16 +251,12 @@ bool solve_predicted(Mechanism& m, SolverWorkspace& ws, SolveReport& report, Res
     return true;
 }
 
-// The last closed pose of a tracked solve with its joint states and drives, kept in ws.solve_start_poses
-// and ws.start_states for a retry and for the certificate; restoring also forgets the history.
-void save_tracked_start(const Mechanism& m, SolverWorkspace& ws) {
-    for (size_t b = 0; b < ws.solve_start_poses.size(); ++b) ws.solve_start_poses[b] = m.poses()[b];
-    ws.start_states = m.joint_states();
-}
+// The last closed pose of a tracked solve with its joint states and drives, kept in ws.solve_start
+// for a retry and for the certificate; restoring also forgets the history.
+void save_tracked_start(const Mechanism& m, SolverWorkspace& ws) { ws.solve_start.save(m); }
 
 void restore_tracked_start(Mechanism& m, SolverWorkspace& ws) {
-    for (size_t b = 0; b < ws.solve_start_poses.size(); ++b) m.mutable_poses()[b] = ws.solve_start_poses[b];
-    m.mutable_joint_states() = ws.start_states;
+    ws.solve_start.restore(m);
     MotionPredictor::forget(m);
 }
 
@@ -304,8 +298,10 @@ bool make_linearization_current(Mechanism& m, SolverWorkspace& ws, SolveReport& 
 bool tracked_step_continues(Mechanism& m, SolverWorkspace& ws, SolveReport& report) {
     bool made = false;
     if (!make_linearization_current(m, ws, report, made)) return false;
-    for (size_t s = 0; s < ws.start_states.size(); ++s) ws.solve_start_values[s] = ws.start_states[s].value;
-    return continues_from(m, ws, ws.solve_start_poses, ws.solve_start_values);
+    // The forward solve took the values for its own start: the tracked start's are in its states.
+    Checkpoint& start = ws.solve_start;
+    for (size_t s = 0; s < start.states.size(); ++s) start.values[s] = start.states[s].value;
+    return continues_from(m, ws, start.poses, start.values);
 }
 
 }  // namespace
@@ -339,7 +335,7 @@ const SolveReport& solve_forward(Mechanism& m, Workspaces& workspaces) {
         chain_closed = norms.structural <= ws.tolerance(m.settings());
     } else {
         const int substeps = substep_count(m, ws);
-        std::vector<double>& start_values = ws.solve_start_values;
+        std::vector<double>& start_values = ws.solve_start.values;
         for (size_t s = 0; s < start_values.size(); ++s) start_values[s] = m.joint_states()[s].value;
         StepSolver step(m, ws, report);
         bool final_rows_evaluated = false;

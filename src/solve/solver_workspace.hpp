@@ -2,6 +2,7 @@
 // row buffers and saved poses. Rebuilt only when bodies or joints are added.
 #pragma once
 
+#include "checkpoint.hpp"
 #include "driven_chains.hpp"
 #include "linearization.hpp"
 #include "motion_predictor.hpp"
@@ -43,15 +44,11 @@ public:
     std::vector<double> step_target;  // per slot: the drive target of the current sub-step
     std::vector<Mat6> diagonal, off_diagonal;
     Eigen::VectorXd gradient, increment;
-    std::vector<Pose> saved_poses, substep_start_poses, solve_start_poses;
-    std::vector<double> saved_values, substep_start_values, solve_start_values;
-    std::vector<char> held_limits;                 // per slot: limits held before a release attempt
-    std::vector<JointState> start_states;          // per slot: states at the start of an inverse solve
-    std::vector<JointState> substep_start_states;  // per slot: states at the start of a forward sub-step
-    // The start of a pass that is kept only if it improves on where it began (inverse mode).
-    std::vector<Pose> pass_start_poses;
-    std::vector<double> pass_start_values;
-    std::vector<JointState> pass_start_states;
+    // The undo points of a solve: a Newton trial, a forward sub-step, a pass kept only if it improves
+    // on where it began, and the solve's start (the last closed pose of a tracked step, an inverse
+    // solve's start; a forward solve's start values, from which its sub-steps interpolate).
+    Checkpoint trial, substep_start, pass_start, solve_start;
+    std::vector<char> held_limits;  // per slot: limits held before a release attempt
     // Inverse mode's drive-space Newton: sized on first use, then reused.
     std::vector<int> active_joint_list;
     Eigen::MatrixXd drive_rates, drive_normal;
