@@ -1,6 +1,6 @@
-// MuJoCo on delta19 as a competent user models it (docs/reference-mechanisms.md, "How the peers are modelled"): a kinematic tree with the six
-// rod ends closed by <equality><connect>, PD position + velocity actuators on the driven joints,
-// ten 2 ms Euler steps per 20 ms FixedUpdate, the stiffest safe constraint settings.
+// MuJoCo on delta19 as a competent user models it (docs/reference-mechanisms.md, "How the peers are modelled"): a kinematic tree with the
+// six rod ends closed by <equality><connect>, PD position + velocity actuators on the driven joints, ten 2 ms Euler steps per 20 ms
+// FixedUpdate, the stiffest safe constraint settings.
 #include "delta19_geometry.hpp"
 #include "peer_result.hpp"
 #include "timing.hpp"

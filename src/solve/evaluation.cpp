@@ -111,8 +111,7 @@ ResidualNorms evaluate_rows(const Mechanism& m, SolverWorkspace& ws, Phase phase
                 JointValueRow& row = lin.other_slot_rows[slot - joints.size()];
                 ops.coordinate_row(joint.geometry, fa, fb, L, model.coordinate, row);
                 lin.slot_values[slot] = continuous_value(model, states[slot].value, row.value);
-                add_extra_row(slot, model.quantity == Quantity::Angle, row, lin.slot_values[slot], states[slot], ws,
-                              drive_weight, out);
+                add_extra_row(slot, model.quantity == Quantity::Angle, row, lin.slot_values[slot], states[slot], ws, drive_weight, out);
             }
         }
 
