@@ -153,7 +153,8 @@ if(NOT KJ_SANITIZE)
       COMMAND ${KJ_MCS} -langversion:7 -warnaserror -nologo -target:library -out:${KJ_CSHARP_DIR}/KinematicJoints.dll ${KJ_CSHARP_SOURCES}
       COMMAND ${KJ_MCS} -langversion:7 -warnaserror -nologo -r:${KJ_CSHARP_DIR}/KinematicJoints.dll
               -out:${KJ_CSHARP_DIR}/KinematicJointsTests.exe ${PROJECT_SOURCE_DIR}/bindings/csharp/Tests/Program.cs
-      DEPENDS ${KJ_CSHARP_SOURCES} ${PROJECT_SOURCE_DIR}/bindings/csharp/Tests/Program.cs)
+              ${PROJECT_SOURCE_DIR}/bindings/csharp/Tests/Checks.cs
+      DEPENDS ${KJ_CSHARP_SOURCES} ${PROJECT_SOURCE_DIR}/bindings/csharp/Tests/Program.cs ${PROJECT_SOURCE_DIR}/bindings/csharp/Tests/Checks.cs)
     add_custom_target(kj_csharp ALL DEPENDS ${KJ_CSHARP_DIR}/KinematicJointsTests.exe)
     add_test(NAME csharp_binding COMMAND ${KJ_MONO} ${KJ_CSHARP_DIR}/KinematicJointsTests.exe ${CMAKE_CURRENT_BINARY_DIR}/abi_layout.txt)
     set_tests_properties(csharp_binding PROPERTIES ENVIRONMENT
@@ -173,9 +174,9 @@ if(NOT KJ_SANITIZE)
     add_custom_command(OUTPUT ${KJ_CSHARP_DIR}/UnityRuntimeTests.exe
       COMMAND ${KJ_MCS} -langversion:7 -warnaserror -nologo -out:${KJ_CSHARP_DIR}/UnityRuntimeTests.exe
               "${PROJECT_SOURCE_DIR}/bindings/unity/Tests~/UnityEngineStub.cs" ${KJ_UNITY_RUNTIME_SOURCES} ${KJ_CSHARP_SOURCES}
-              ${CMAKE_CURRENT_SOURCE_DIR}/unity/UnityRuntimeTests.cs
+              ${CMAKE_CURRENT_SOURCE_DIR}/unity/UnityRuntimeTests.cs ${PROJECT_SOURCE_DIR}/bindings/csharp/Tests/Checks.cs
       DEPENDS ${KJ_UNITY_RUNTIME_SOURCES} ${KJ_CSHARP_SOURCES} "${PROJECT_SOURCE_DIR}/bindings/unity/Tests~/UnityEngineStub.cs"
-              ${CMAKE_CURRENT_SOURCE_DIR}/unity/UnityRuntimeTests.cs)
+              ${CMAKE_CURRENT_SOURCE_DIR}/unity/UnityRuntimeTests.cs ${PROJECT_SOURCE_DIR}/bindings/csharp/Tests/Checks.cs)
     add_custom_target(kj_unity_runtime_tests ALL DEPENDS ${KJ_CSHARP_DIR}/UnityRuntimeTests.exe)
     add_test(NAME unity_runtime COMMAND ${KJ_MONO} ${KJ_CSHARP_DIR}/UnityRuntimeTests.exe)
     set_tests_properties(unity_runtime PROPERTIES ENVIRONMENT "LD_LIBRARY_PATH=$<TARGET_FILE_DIR:kinematic_joints>")

@@ -1,6 +1,7 @@
 // The Unity components' plain logic under Mono, against the real library, with the UnityEngine stub
 // (bindings/unity/Tests~). Prints "N passed, N failed".
 using System;
+using static Checks;
 using System.Collections.Generic;
 using KinematicJoints;
 using KinematicJoints.Unity;
@@ -8,20 +9,7 @@ using UnityEngine;
 
 static class UnityRuntimeTests
 {
-    static int passed, failed;
 
-    static void Check(bool condition, string what)
-    {
-        if (condition) { ++passed; return; }
-        ++failed;
-        Console.Error.WriteLine("FAILED: " + what);
-    }
-
-    static void Run(string name, Action test)
-    {
-        try { test(); }
-        catch (Exception e) { ++failed; Console.Error.WriteLine("FAILED: " + name + ": " + e); }
-    }
 
     static int Main()
     {
@@ -30,8 +18,7 @@ static class UnityRuntimeTests
         Run("a mechanism moved and turned between steps solves as one that never moved, relative to its base", AMovedMechanismCarriesItsLinks);
         Run("a Delta with its links nested three deep ends where the flat one does", ANestedDeltaEndsWhereTheFlatOneDoes);
         Run("a gripper on a Delta's tool follows the tool", AGripperOnADeltaFollowsItsTool);
-        Console.WriteLine(passed + " passed, " + failed + " failed");
-        return failed == 0 ? 0 : 1;
+        return Report();
     }
 
     static void DefaultsAreTheLibrarys()

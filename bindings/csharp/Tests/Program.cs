@@ -1,6 +1,7 @@
 // Mono tests of the C# binding against the real shared library. Prints "N passed, N failed".
 // Usage: mono KinematicJointsTests.exe ABI_LAYOUT_FILE
 using System;
+using static Checks;
 using System.Collections.Generic;
 using System.IO;
 using System.Runtime.InteropServices;
@@ -9,14 +10,6 @@ using KinematicJoints.Unity;
 
 static class Program
 {
-    static int passed, failed;
-
-    static void Check(bool condition, string what)
-    {
-        if (condition) { ++passed; return; }
-        ++failed;
-        Console.Error.WriteLine("FAILED: " + what);
-    }
 
     static double Wrap(double deg) { return Math.IEEERemainder(deg, 360.0); }
 
@@ -38,15 +31,9 @@ static class Program
         Run("a pinned slider misses its drive in millimetres, a pinned crank in degrees", ResidualsByUnit);
         Run("JSON round trip solves bit-identically; bad files raise with the position", JsonRoundTrip);
         Run("assembly closes a slider-crank thrown far off onto its closed form", AssemblyClosesSliderCrank);
-        Console.WriteLine(passed + " passed, " + failed + " failed");
-        return failed == 0 ? 0 : 1;
+        return Report();
     }
 
-    static void Run(string name, Action test)
-    {
-        try { test(); }
-        catch (Exception e) { ++failed; Console.Error.WriteLine("FAILED: " + name + ": " + e); }
-    }
 
     // ---- layout: every size and offset from tests/c/print_layout.c
     static readonly Dictionary<string, Type> Structs = new Dictionary<string, Type>
