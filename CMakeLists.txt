@@ -55,6 +55,9 @@ endif()
 # The solver core: C++, no knowledge of the C ABI.
 add_library(kj_core OBJECT
   src/model/mechanism.cpp
+  src/model/model.cpp
+  src/model/state.cpp
+  src/model/joint_values.cpp
   src/model/input_checks.cpp
   src/model/coupling.cpp
   src/math/portable_math.cpp

@@ -37,7 +37,7 @@ void solve_one(void* context, int32_t i) {
     BatchJob& job = *static_cast<BatchJob*>(context);
     try {
         Entry& entry = *job.entries[i];
-        const SolveReport& report = kj::solve(entry.mechanism, entry.workspaces);
+        const SolveReport& report = kj::solve(entry.mechanism.model(), entry.mechanism.mutable_state(), entry.workspaces);
         if (job.out) write_output(output_element(job.out, job.out_stride, i), to_abi_report(report), job.out_stride);
     } catch (...) {
         job.errors[i] = std::current_exception();

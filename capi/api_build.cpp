@@ -80,7 +80,7 @@ KJ_API kj_status kj_mechanism_find_body(kj_mechanism_id mechanism, const char* n
     return guarded(__func__, [&] {
         require_pointer(name, "name");
         require_pointer(out_body, "out_body");
-        const int body = lookup(mechanism).mechanism.find_body(name);
+        const int body = lookup(mechanism).mechanism.model().find_body(name);
         if (body == kNotFound) throw ApiError(KJ_ERROR_NOT_FOUND, std::string("no body is named '") + name + "'");
         *out_body = body;
     });
@@ -113,7 +113,7 @@ KJ_API kj_status kj_mechanism_get_body_def(kj_mechanism_id mechanism, int32_t bo
         require_initialised(out_def, kBodyDefCookie, "out_def");
         const Mechanism& m = lookup(mechanism).mechanism;
         require_body_index(m, body);
-        const Body& b = m.bodies()[body];
+        const Body& b = m.model().bodies()[body];
         out_def->name = b.name.c_str();
         out_def->pose = to_abi(b.assembled_pose);
         out_def->fixed = b.fixed ? 1 : 0;
@@ -125,7 +125,7 @@ KJ_API kj_status kj_mechanism_get_joint_def(kj_mechanism_id mechanism, int32_t j
         require_initialised(out_def, kJointDefCookie, "out_def");
         const Mechanism& m = lookup(mechanism).mechanism;
         require_joint_index(m, joint);
-        const JointSpec& spec = m.joints()[joint].spec;
+        const JointSpec& spec = m.model().joints()[joint].spec;
         out_def->name = spec.name.c_str();
         out_def->type = static_cast<int32_t>(spec.type);
         out_def->body_a = spec.body_a;
@@ -149,7 +149,7 @@ KJ_API kj_status kj_mechanism_find_joint(kj_mechanism_id mechanism, const char* 
     return guarded(__func__, [&] {
         require_pointer(name, "name");
         require_pointer(out_joint, "out_joint");
-        const int joint = lookup(mechanism).mechanism.find_joint(name);
+        const int joint = lookup(mechanism).mechanism.model().find_joint(name);
         if (joint == kNotFound) throw ApiError(KJ_ERROR_NOT_FOUND, std::string("no joint is named '") + name + "'");
         *out_joint = joint;
     });
@@ -158,14 +158,14 @@ KJ_API kj_status kj_mechanism_find_joint(kj_mechanism_id mechanism, const char* 
 KJ_API kj_status kj_joint_set_drive(kj_mechanism_id mechanism, int32_t joint, double value) {
     return guarded(__func__, [&] {
         Mechanism& m = lookup(mechanism).mechanism;
-        m.set_drive(m.value_slot(joint, "kj_joint_set_coordinate_drive"), value);
+        m.set_drive(m.model().value_slot(joint, "kj_joint_set_coordinate_drive"), value);
     });
 }
 
 KJ_API kj_status kj_joint_clear_drive(kj_mechanism_id mechanism, int32_t joint) {
     return guarded(__func__, [&] {
         Mechanism& m = lookup(mechanism).mechanism;
-        m.clear_drive(m.value_slot(joint, "kj_joint_clear_coordinate_drive"));
+        m.clear_drive(m.model().value_slot(joint, "kj_joint_clear_coordinate_drive"));
     });
 }
 
@@ -179,7 +179,7 @@ KJ_API kj_status kj_mechanism_set_drive_values(kj_mechanism_id mechanism, const 
         // Check every entry before changing any: the checks set_drive makes, the entry named.
         for (int32_t k = 0; k < count; ++k) {
             try {
-                m.check_drive(m.value_slot(joints[k], "kj_joint_set_coordinate_drive"), values[k]);
+                m.model().check_drive(m.model().value_slot(joints[k], "kj_joint_set_coordinate_drive"), values[k]);
             } catch (const Error& error) {
                 throw Error(error.code(), "entry " + std::to_string(k) + ": " + error.what());
             }
@@ -191,7 +191,7 @@ KJ_API kj_status kj_mechanism_set_drive_values(kj_mechanism_id mechanism, const 
 KJ_API kj_status kj_joint_set_limits(kj_mechanism_id mechanism, int32_t joint, int32_t use_limits, double lower, double upper) {
     return guarded(__func__, [&] {
         Mechanism& m = lookup(mechanism).mechanism;
-        m.set_limits(m.value_slot(joint, "kj_joint_set_coordinate_limits"), use_limits != 0, lower, upper);
+        m.set_limits(m.model().value_slot(joint, "kj_joint_set_coordinate_limits"), use_limits != 0, lower, upper);
     });
 }
 
@@ -232,7 +232,7 @@ KJ_API kj_status kj_mechanism_set_solver_settings(kj_mechanism_id mechanism, con
 KJ_API kj_status kj_mechanism_get_solver_settings(kj_mechanism_id mechanism, kj_solver_settings* out_settings) {
     return guarded(__func__, [&] {
         require_pointer(out_settings, "out_settings");
-        const SolverSettings& s = lookup(mechanism).mechanism.settings();
+        const SolverSettings& s = lookup(mechanism).mechanism.model().settings();
         kj_solver_settings out;
         kj_solver_settings_init(&out, sizeof out);
         out.max_iterations = s.max_iterations;

@@ -7,7 +7,7 @@ namespace kj::api {
 namespace {
 
 int slot_of(kj_mechanism_id mechanism, int32_t joint, int32_t coordinate) {
-    return lookup(mechanism).mechanism.coordinate_slot(joint, coordinate);
+    return lookup(mechanism).mechanism.model().coordinate_slot(joint, coordinate);
 }
 
 }  // namespace
@@ -22,8 +22,8 @@ KJ_API kj_status kj_joint_scalar_coordinate_count(kj_mechanism_id mechanism, int
     return guarded(__func__, [&] {
         require_pointer(out_count, "out_count");
         const Mechanism& m = lookup(mechanism).mechanism;
-        m.require_joint(joint);
-        const JointTypeOps& ops = joint_type_ops(m.joints()[joint].spec.type);
+        m.model().require_joint(joint);
+        const JointTypeOps& ops = joint_type_ops(m.model().joints()[joint].spec.type);
         *out_count = ops.drivable() ? ops.scalar_coordinates : 0;
     });
 }
@@ -65,8 +65,8 @@ KJ_API kj_status kj_joint_get_coordinate_state(kj_mechanism_id mechanism, int32_
         require_pointer(out_state, "out_state");
         const Mechanism& m = lookup(mechanism).mechanism;
         const int slot = slot_of(mechanism, joint, coordinate);
-        const CoordinateSlot& model = m.coordinate_slots()[slot];
-        const JointState& state = m.joint_states()[slot];
+        const CoordinateSlot& model = m.model().coordinate_slots()[slot];
+        const JointState& state = m.state().joint_states()[slot];
         const double unit = caller_unit(model.quantity);
         kj_coordinate_state s{};
         s.is_angle = model.quantity == Quantity::Angle ? 1 : 0;
@@ -74,7 +74,7 @@ KJ_API kj_status kj_joint_get_coordinate_state(kj_mechanism_id mechanism, int32_
         s.drive_clamped = state.drive_clamped ? 1 : 0;
         s.limit_active = state.limit_active ? 1 : 0;
         s.use_limits = model.use_limits ? 1 : 0;
-        s.value = m.slot_value(slot) * unit;
+        s.value = slot_value(m.model(), m.state(), slot) * unit;
         s.drive_request = state.drive_request_as_given;
         s.drive_target = state.drive_target * unit;
         s.lower_limit = model.lower_as_given;

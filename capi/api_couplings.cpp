@@ -58,7 +58,7 @@ KJ_API kj_status kj_mechanism_add_coupling(kj_mechanism_id mechanism, const kj_c
 KJ_API kj_status kj_mechanism_coupling_count(kj_mechanism_id mechanism, int32_t* out_count) {
     return guarded(__func__, [&] {
         require_pointer(out_count, "out_count");
-        *out_count = static_cast<int32_t>(lookup(mechanism).mechanism.couplings().size());
+        *out_count = static_cast<int32_t>(lookup(mechanism).mechanism.model().couplings().size());
     });
 }
 
@@ -66,8 +66,8 @@ KJ_API kj_status kj_mechanism_get_coupling_def(kj_mechanism_id mechanism, int32_
     return guarded(__func__, [&] {
         require_initialised(out_def, kCouplingDefCookie, "out_def");
         const Mechanism& m = lookup(mechanism).mechanism;
-        m.require_coupling(coupling);
-        const CouplingSpec& spec = m.couplings()[coupling].spec;
+        m.model().require_coupling(coupling);
+        const CouplingSpec& spec = m.model().couplings()[coupling].spec;
         out_def->name = spec.name.c_str();
         out_def->type = static_cast<int32_t>(spec.type);
         out_def->joint_a = spec.joint_a;

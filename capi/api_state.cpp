@@ -13,13 +13,15 @@ namespace {
 
 // Coordinates in ABI units: angles in degrees, lengths in mm.
 int coordinates_in_abi_units(const Mechanism& m, int joint, double out[kMaxJointCoordinates]) {
-    const int count = m.joint_coordinates(joint, out);
-    const JointTypeOps& ops = joint_type_ops(m.joints()[joint].spec.type);
+    const int count = joint_coordinates(m.model(), m.state(), joint, out);
+    const JointTypeOps& ops = joint_type_ops(m.model().joints()[joint].spec.type);
     for (int k = 0; k < count; ++k) out[k] *= caller_unit(ops.coordinate[k].quantity);
     return count;
 }
 
-double value_in_abi_units(const Mechanism& m, int joint) { return m.joint_value(joint) * value_unit(m.joints()[joint].spec.type); }
+double value_in_abi_units(const Mechanism& m, int joint) {
+    return joint_value(m.model(), m.state(), joint) * value_unit(m.model().joints()[joint].spec.type);
+}
 
 }  // namespace
 
@@ -66,7 +68,7 @@ KJ_API kj_status kj_body_get_name(kj_mechanism_id mechanism, int32_t body, char*
     return guarded(__func__, [&] {
         const Mechanism& m = lookup(mechanism).mechanism;
         require_body_index(m, body);
-        copy_name(m.bodies()[body].name, buffer, capacity, out_needed);
+        copy_name(m.model().bodies()[body].name, buffer, capacity, out_needed);
     });
 }
 
@@ -74,14 +76,14 @@ KJ_API kj_status kj_joint_get_name(kj_mechanism_id mechanism, int32_t joint, cha
     return guarded(__func__, [&] {
         const Mechanism& m = lookup(mechanism).mechanism;
         require_joint_index(m, joint);
-        copy_name(m.joints()[joint].spec.name, buffer, capacity, out_needed);
+        copy_name(m.model().joints()[joint].spec.name, buffer, capacity, out_needed);
     });
 }
 
 KJ_API kj_status kj_mechanism_solve(kj_mechanism_id mechanism, kj_solve_report* out_report) {
     return guarded(__func__, [&] {
         Entry& e = lookup(mechanism);
-        const SolveReport& report = kj::solve(e.mechanism, e.workspaces);
+        const SolveReport& report = kj::solve(e.mechanism.model(), e.mechanism.mutable_state(), e.workspaces);
         if (out_report) write_output(out_report, to_abi_report(report));
     });
 }
@@ -89,7 +91,7 @@ KJ_API kj_status kj_mechanism_solve(kj_mechanism_id mechanism, kj_solve_report* 
 KJ_API kj_status kj_mechanism_assemble(kj_mechanism_id mechanism, kj_assembly_report* out_report) {
     return guarded(__func__, [&] {
         Entry& e = lookup(mechanism);
-        const AssemblyReport report = kj::assemble(e.mechanism, e.workspaces);
+        const AssemblyReport report = kj::assemble(e.mechanism.model(), e.mechanism.mutable_state(), e.workspaces);
         if (!out_report) return;
         kj_assembly_report out{};
         out.closed = report.closed ? 1 : 0;
@@ -106,21 +108,21 @@ KJ_API kj_status kj_mechanism_assemble(kj_mechanism_id mechanism, kj_assembly_re
 KJ_API kj_status kj_mechanism_get_solve_report(kj_mechanism_id mechanism, kj_solve_report* out_report) {
     return guarded(__func__, [&] {
         require_pointer(out_report, "out_report");
-        write_output(out_report, to_abi_report(lookup(mechanism).mechanism.report()));
+        write_output(out_report, to_abi_report(lookup(mechanism).mechanism.state().report()));
     });
 }
 
 KJ_API kj_status kj_mechanism_body_count(kj_mechanism_id mechanism, int32_t* out_count) {
     return guarded(__func__, [&] {
         require_pointer(out_count, "out_count");
-        *out_count = static_cast<int32_t>(lookup(mechanism).mechanism.bodies().size());
+        *out_count = static_cast<int32_t>(lookup(mechanism).mechanism.model().bodies().size());
     });
 }
 
 KJ_API kj_status kj_mechanism_joint_count(kj_mechanism_id mechanism, int32_t* out_count) {
     return guarded(__func__, [&] {
         require_pointer(out_count, "out_count");
-        *out_count = static_cast<int32_t>(lookup(mechanism).mechanism.joints().size());
+        *out_count = static_cast<int32_t>(lookup(mechanism).mechanism.model().joints().size());
     });
 }
 
@@ -129,7 +131,7 @@ KJ_API kj_status kj_body_get_pose(kj_mechanism_id mechanism, int32_t body, kj_po
         require_pointer(out_pose, "out_pose");
         const Mechanism& m = lookup(mechanism).mechanism;
         require_body_index(m, body);
-        *out_pose = to_abi(m.poses()[body]);
+        *out_pose = to_abi(m.state().poses()[body]);
     });
 }
 
@@ -147,14 +149,14 @@ KJ_API kj_status kj_body_set_fixed(kj_mechanism_id mechanism, int32_t body, int3
 KJ_API kj_status kj_mechanism_get_body_poses(kj_mechanism_id mechanism, kj_pose* poses, int32_t capacity, int32_t* out_count) {
     return guarded(__func__, [&] {
         const Mechanism& m = lookup(mechanism).mechanism;
-        const size_t count = m.bodies().size();
+        const size_t count = m.model().bodies().size();
         if (out_count) *out_count = static_cast<int32_t>(count);
         if (poses == nullptr) {
             require_pointer(out_count, "out_count (poses is NULL, so only the count can be returned)");
             return;
         }
         require_capacity(capacity, count, "poses");
-        for (size_t b = 0; b < count; ++b) poses[b] = to_abi(m.poses()[b]);
+        for (size_t b = 0; b < count; ++b) poses[b] = to_abi(m.state().poses()[b]);
     });
 }
 
@@ -187,7 +189,7 @@ KJ_API kj_status kj_joint_get_coordinates(kj_mechanism_id mechanism, int32_t joi
 KJ_API kj_status kj_mechanism_get_joint_values(kj_mechanism_id mechanism, double* values, int32_t capacity, int32_t* out_count) {
     return guarded(__func__, [&] {
         const Mechanism& m = lookup(mechanism).mechanism;
-        const size_t count = m.joints().size();
+        const size_t count = m.model().joints().size();
         if (out_count) *out_count = static_cast<int32_t>(count);
         if (values == nullptr) {
             require_pointer(out_count, "out_count (values is NULL, so only the count can be returned)");
@@ -203,11 +205,11 @@ KJ_API kj_status kj_joint_get_state(kj_mechanism_id mechanism, int32_t joint, kj
         require_pointer(out_state, "out_state");
         const Mechanism& m = lookup(mechanism).mechanism;
         require_joint_index(m, joint);
-        const Joint& j = m.joints()[joint];
+        const Joint& j = m.model().joints()[joint];
         const double unit = value_unit(j.spec.type);
         kj_joint_state s{};
         s.type = static_cast<int32_t>(j.spec.type);
-        const JointState& state = m.joint_states()[joint];
+        const JointState& state = m.state().joint_states()[joint];
         s.driven = state.driven ? 1 : 0;
         s.drive_clamped = state.drive_clamped ? 1 : 0;
         s.limit_active = state.limit_active ? 1 : 0;
@@ -225,7 +227,7 @@ KJ_API kj_status kj_joint_get_state(kj_mechanism_id mechanism, int32_t joint, kj
 KJ_API kj_status kj_mechanism_validate(kj_mechanism_id mechanism, kj_validation_report* out_report) {
     return guarded(__func__, [&] {
         Entry& e = lookup(mechanism);
-        ValidationReport r = validate(e.mechanism, e.workspaces);
+        ValidationReport r = validate(e.mechanism.model(), e.mechanism.mutable_state(), e.workspaces);
         kj_validation_report out{};
         out.body_count = r.body_count;
         out.moving_body_count = r.moving_body_count;

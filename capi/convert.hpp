@@ -56,8 +56,8 @@ void require_struct_size(Def* def, uint32_t struct_size, const char* name) {
 }
 
 // The core words the fact (Mechanism::require_joint/require_body); the guard maps it to KJ_ERROR_OUT_OF_RANGE.
-inline void require_joint_index(const Mechanism& m, int32_t joint) { m.require_joint(joint); }
-inline void require_body_index(const Mechanism& m, int32_t body) { m.require_body(body, "body"); }
+inline void require_joint_index(const Mechanism& m, int32_t joint) { m.model().require_joint(joint); }
+inline void require_body_index(const Mechanism& m, int32_t body) { m.model().require_body(body, "body"); }
 
 inline void require_capacity(int32_t capacity, size_t needed, const char* name) {
     if (capacity < 0 || static_cast<size_t>(capacity) < needed) {

@@ -13,7 +13,8 @@ namespace {
 
 class Validator {
 public:
-    Validator(Mechanism& m, Workspaces& workspaces) : m_(m), ws_(workspaces.forward(m)) {}
+    Validator(const Model& model, State& state, Workspaces& workspaces)
+        : model_(model), state_(state), ws_(workspaces.forward(model, state)) {}
 
     ValidationReport run() {
         count();
@@ -36,31 +37,31 @@ private:
 
     std::string body_name(int b) const {
         if (b == kGround) return "the world";
-        const std::string& name = m_.bodies()[b].name;
+        const std::string& name = model_.bodies()[b].name;
         return name.empty() ? "body " + std::to_string(b) : "'" + name + "'";
     }
 
     std::string joint_name(int j) const {
-        const std::string& name = m_.joints()[j].spec.name;
+        const std::string& name = model_.joints()[j].spec.name;
         return name.empty() ? "joint " + std::to_string(j) : "'" + name + "'";
     }
 
     // A slot's joint, with the coordinate named when it is not the joint's value ("'table' (x)").
     std::string slot_name(int s) const {
-        const CoordinateSlot& slot = m_.coordinate_slots()[s];
+        const CoordinateSlot& slot = model_.coordinate_slots()[s];
         const std::string name = joint_name(slot.joint);
         if (s == slot.joint) return name;
-        return name + " (" + joint_type_ops(m_.joints()[slot.joint].spec.type).coordinate[slot.coordinate].name + ")";
+        return name + " (" + joint_type_ops(model_.joints()[slot.joint].spec.type).coordinate[slot.coordinate].name + ")";
     }
 
     void count() {
-        report_.body_count = static_cast<int>(m_.bodies().size());
+        report_.body_count = static_cast<int>(model_.bodies().size());
         report_.moving_body_count = static_cast<int>(ws_.moving_bodies.size());
-        report_.joint_count = static_cast<int>(m_.joints().size());
+        report_.joint_count = static_cast<int>(model_.joints().size());
         int rows = 0;
-        for (const Joint& j : m_.joints()) rows += joint_type_ops(j.spec.type).structural_rows;
-        rows += static_cast<int>(m_.couplings().size());  // one row each
-        for (const JointState& s : m_.joint_states()) report_.drive_count += s.driven ? 1 : 0;
+        for (const Joint& j : model_.joints()) rows += joint_type_ops(j.spec.type).structural_rows;
+        rows += static_cast<int>(model_.couplings().size());  // one row each
+        for (const JointState& s : state_.joint_states()) report_.drive_count += s.driven ? 1 : 0;
         report_.structural_rows = rows;
         report_.grubler_dof = 6 * report_.moving_body_count - rows;
     }
@@ -68,11 +69,11 @@ private:
     // A pose (an import's start, a caller's set pose) can put a limited joint outside its range; a
     // solve then pulls it to the nearer limit, which the joint's loops may not reach (Cassie's feet).
     void check_limits() {
-        const auto& slots = m_.coordinate_slots();
+        const auto& slots = model_.coordinate_slots();
         for (size_t s = 0; s < slots.size(); ++s) {
             const CoordinateSlot& slot = slots[s];
             if (!slot.use_limits) continue;
-            const double value = m_.slot_value(static_cast<int>(s));
+            const double value = slot_value(model_, state_, static_cast<int>(s));
             const double slack = 1e-9 * std::max(1.0, std::abs(value));
             if (value >= slot.lower - slack && value <= slot.upper + slack) continue;
             const char* unit_name = slot.quantity == Quantity::Angle ? " deg" : " mm";
@@ -92,11 +93,11 @@ private:
 
     void check_geometry() {
         for (int j = 0; j < report_.joint_count; ++j) {
-            const Joint& joint = m_.joints()[j];
+            const Joint& joint = model_.joints()[j];
             const JointGeometry& g = joint.geometry;
             if (joint_type_ops(joint.spec.type).axes_perpendicular) {
-                const Vec3 n = m_.frame(joint.spec.body_a).rotation * g.axis_a;
-                const Vec3 s = m_.frame(joint.spec.body_b).rotation * g.axis_b;
+                const Vec3 n = state_.frame(joint.spec.body_a).rotation * g.axis_a;
+                const Vec3 s = state_.frame(joint.spec.body_b).rotation * g.axis_b;
                 if (std::abs(n.dot(s)) > 1e-6) {
                     say(MessageCode::UniversalNotPerpendicular, Severity::Warning, -1, j,
                         std::string(joint_type_ops(joint.spec.type).name) + " joint " + joint_name(j) +
@@ -119,13 +120,13 @@ private:
         auto node_of = [&](int body) { return body == kGround || ws_.moving_index[body] < 0 ? 0 : ws_.moving_index[body] + 1; };
         std::vector<int> degree(nodes, 0);
         std::set<int> static_bases;
-        for (const Joint& joint : m_.joints()) {
+        for (const Joint& joint : model_.joints()) {
             const int a = node_of(joint.spec.body_a), b = node_of(joint.spec.body_b);
             ++degree[a];
             ++degree[b];
             parent[find(a)] = find(b);
             for (int body : {joint.spec.body_a, joint.spec.body_b}) {
-                if (body == kGround || m_.bodies()[body].fixed) static_bases.insert(body);
+                if (body == kGround || model_.bodies()[body].fixed) static_bases.insert(body);
             }
         }
         int components = 0;
@@ -147,9 +148,9 @@ private:
         }
         // One message per floating group (a free-floating robot is one group, not one message per link),
         // naming its first body; a body no joint reaches has its own message above.
-        std::vector<char> fixed(m_.bodies().size(), 0);
-        for (size_t b = 0; b < fixed.size(); ++b) fixed[b] = m_.bodies()[b].fixed;
-        for (const FloatingGroup& group : floating_groups(m_, fixed)) {
+        std::vector<char> fixed(model_.bodies().size(), 0);
+        for (size_t b = 0; b < fixed.size(); ++b) fixed[b] = model_.bodies()[b].fixed;
+        for (const FloatingGroup& group : floating_groups(model_, fixed)) {
             const int body = group.first_body, count = group.body_count;
             if (count == 1 && degree[ws_.moving_index[body] + 1] == 0) continue;
             say(MessageCode::FloatingGroup, Severity::Warning, body, -1,
@@ -160,7 +161,7 @@ private:
     }
 
     void check_rank() {
-        const ResidualNorms norms = evaluate_rows(m_, ws_, Phase::Tracking);
+        const ResidualNorms norms = evaluate_rows(model_, state_, ws_, Phase::Tracking);
         std::vector<Eigen::Triplet<double>> structure, with_drives;
         int structural_rows = 0, all_rows = 0;
         for (int j = 0; j < report_.joint_count; ++j) {
@@ -210,9 +211,9 @@ private:
         const int effective_drives = report_.mobility - report_.undriven_dof;
         if (report_.drive_count > effective_drives) {
             std::string driven;
-            const int slot_count = static_cast<int>(m_.joint_states().size());
+            const int slot_count = static_cast<int>(state_.joint_states().size());
             for (int s = 0, listed = 0; s < slot_count; ++s) {
-                if (!m_.joint_states()[s].driven) continue;
+                if (!state_.joint_states()[s].driven) continue;
                 driven += (listed == 0 ? "" : listed + 1 == report_.drive_count ? " and " : ", ") + slot_name(s);
                 ++listed;
             }
@@ -220,7 +221,7 @@ private:
                 std::to_string(report_.drive_count) + " drives on a mechanism of mobility " + std::to_string(effective_drives) + ": " +
                     driven + "; they conflict, and a solve ends in the closest achievable pose");
         }
-        if (norms.structural > m_.settings().tolerance_mm && norms.worst_joint >= 0) {
+        if (norms.structural > model_.settings().tolerance_mm && norms.worst_joint >= 0) {
             say(MessageCode::NotAssembled, Severity::Warning, -1, norms.worst_joint,
                 "the current pose does not satisfy the joints (largest error " + std::to_string(norms.structural) + " mm at joint " +
                     joint_name(norms.worst_joint) + "); a solve closes a small gap, assembly a large one");
@@ -229,18 +230,18 @@ private:
 
     // A rotation of one body about the line through two of its anchors that no row resists.
     void check_idle_spin() {
-        std::vector<std::vector<int>> joints_of(m_.bodies().size());
+        std::vector<std::vector<int>> joints_of(model_.bodies().size());
         for (int j = 0; j < report_.joint_count; ++j) {
-            for (int body : {m_.joints()[j].spec.body_a, m_.joints()[j].spec.body_b}) {
+            for (int body : {model_.joints()[j].spec.body_a, model_.joints()[j].spec.body_b}) {
                 if (body != kGround) joints_of[body].push_back(j);
             }
         }
         for (int block = 0; block < report_.moving_body_count; ++block) {
             const int body = ws_.moving_bodies[block];
-            const Frame f = m_.frame(body);
+            const Frame f = state_.frame(body);
             std::vector<Vec3> anchors;
             for (int j : joints_of[body]) {
-                const Joint& joint = m_.joints()[j];
+                const Joint& joint = model_.joints()[j];
                 anchors.push_back(f.position +
                                   f.rotation * (joint.spec.body_a == body ? joint.geometry.anchor_a : joint.geometry.anchor_b));
             }
@@ -253,7 +254,7 @@ private:
             double largest = 0.0;
             for (int j : joints_of[body]) {
                 const JointRows& rows = ws_.linearization.rows[j];
-                const auto& jac = m_.joints()[j].spec.body_a == body ? rows.block.jac_a : rows.block.jac_b;
+                const auto& jac = model_.joints()[j].spec.body_a == body ? rows.block.jac_a : rows.block.jac_b;
                 largest = std::max(largest, (jac.topRows(rows.structural) * spin).cwiseAbs().maxCoeff());
             }
             if (largest < 1e-9 * ws_.length_scale) {
@@ -264,13 +265,14 @@ private:
         }
     }
 
-    Mechanism& m_;
+    const Model& model_;
+    State& state_;
     SolverWorkspace& ws_;
     ValidationReport report_;
 };
 
 }  // namespace
 
-ValidationReport validate(Mechanism& mechanism, Workspaces& workspaces) { return Validator(mechanism, workspaces).run(); }
+ValidationReport validate(const Model& model, State& state, Workspaces& workspaces) { return Validator(model, state, workspaces).run(); }
 
 }  // namespace kj

@@ -1,7 +1,7 @@
 // Structural analysis of a mechanism, callable before any solve.
 #pragma once
 
-#include "../model/mechanism.hpp"
+#include "../model/joint_values.hpp"
 #include "../solve/workspaces.hpp"
 
 #include <Eigen/SparseCore>
@@ -51,7 +51,7 @@ struct ValidationReport {
     std::vector<ValidationMessage> messages;
 };
 
-ValidationReport validate(Mechanism& mechanism, Workspaces& workspaces);
+ValidationReport validate(const Model& model, State& state, Workspaces& workspaces);
 
 // Numerical rank of a sparse matrix given by triplets (dense QR when small, a sparse QR when large).
 int numerical_rank(int rows, int cols, const std::vector<Eigen::Triplet<double>>& entries);

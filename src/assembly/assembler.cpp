@@ -31,17 +31,17 @@ std::vector<unsigned> first_primes(size_t count) {
 
 class GroupSolver {
 public:
-    GroupSolver(Mechanism& m, const Topology& t, Group& g, double length_scale, const AssemblySettings& settings)
-        : m_(m), t_(t), g_(g), length_scale_(length_scale), settings_(settings) {}
+    GroupSolver(const Model& model, State& state, const Topology& t, Group& g, double length_scale, const AssemblySettings& settings)
+        : model_(model), state_(state), t_(t), g_(g), length_scale_(length_scale), settings_(settings) {}
 
     // Bounded Levenberg-Marquardt from the group's current values, until `work` reaches `work_end`;
     // returns the largest row error.
     double minimise(int& iterations, double& work, double work_end) {
         const Eigen::Index n = static_cast<Eigen::Index>(g_.coordinates.size());
-        const double tolerance = m_.settings().tolerance_mm;
+        const double tolerance = model_.settings().tolerance_mm;
         Eigen::VectorXd r, trial;
         Eigen::MatrixXd jacobian;
-        assembly::evaluate_group(m_, t_, g_, length_scale_, r, &jacobian);
+        assembly::evaluate_group(model_, state_, t_, g_, length_scale_, r, &jacobian);
         double cost = r.squaredNorm();
         double lambda = 1e-3;
         std::vector<Pose> before;
@@ -79,8 +79,8 @@ public:
                 }
                 if (!(delta.norm() > 1e-15)) return r.lpNorm<Eigen::Infinity>();  // stalled on the bounds
                 save(before);
-                assembly::move_group(m_, t_, g_, delta);
-                assembly::evaluate_group(m_, t_, g_, length_scale_, trial, nullptr);
+                assembly::move_group(model_, state_, t_, g_, delta);
+                assembly::evaluate_group(model_, state_, t_, g_, length_scale_, trial, nullptr);
                 const double trial_cost = trial.squaredNorm();
                 if (trial_cost < cost) {
                     accepted = true;
@@ -88,7 +88,7 @@ public:
                     r = trial;
                     cost = trial_cost;
                     lambda = std::max(0.25 * lambda, 1e-12);
-                    assembly::evaluate_group(m_, t_, g_, length_scale_, r, &jacobian);
+                    assembly::evaluate_group(model_, state_, t_, g_, length_scale_, r, &jacobian);
                     if (stalled && r.lpNorm<Eigen::Infinity>() > tolerance) return r.lpNorm<Eigen::Infinity>();
                 } else {
                     restore(before);
@@ -112,19 +112,20 @@ public:
             if (q.locked) value = q.held_value;
             delta(static_cast<Eigen::Index>(c)) = value - q.value;
         }
-        assembly::move_group(m_, t_, g_, delta);
+        assembly::move_group(model_, state_, t_, g_, delta);
     }
 
     void save(std::vector<Pose>& out) const {
         out.resize(g_.edges.size());
-        for (size_t k = 0; k < g_.edges.size(); ++k) out[k] = m_.poses()[g_.edges[k].child];
+        for (size_t k = 0; k < g_.edges.size(); ++k) out[k] = state_.poses()[g_.edges[k].child];
     }
     void restore(const std::vector<Pose>& poses) {
-        for (size_t k = 0; k < g_.edges.size(); ++k) m_.mutable_poses()[g_.edges[k].child] = poses[k];
+        for (size_t k = 0; k < g_.edges.size(); ++k) state_.mutable_poses()[g_.edges[k].child] = poses[k];
     }
 
 private:
-    Mechanism& m_;
+    const Model& model_;
+    State& state_;
     const Topology& t_;
     Group& g_;
     double length_scale_;
@@ -135,24 +136,25 @@ private:
 
 namespace {
 
-AssemblyReport assemble_from_snapshot(Mechanism& m, Workspaces& workspaces, const AssemblySettings& settings, const State& initial) {
+AssemblyReport assemble_from_snapshot(const Model& model, State& state, Workspaces& workspaces, const AssemblySettings& settings,
+                                      const State& initial) {
     AssemblyReport report;
     const auto restore_initial = [&](const std::vector<int>* bodies) {
-        if (!bodies) return m.restore_state(initial);
-        for (int b : *bodies) m.mutable_poses()[b] = initial.poses[b];
+        if (!bodies) return state.restore(initial);
+        for (int b : *bodies) state.mutable_poses()[b] = initial.poses()[b];
     };
 
-    const double length_scale = m.length_scale();
+    const double length_scale = kj::length_scale(model, state);
     // Closed when within the solve's tolerance, or at roundoff for a mechanism this size: the solve
     // that follows finishes the pose.
-    const double closed_within = std::max(m.settings().tolerance_mm, 1e-9 * length_scale);
-    Topology t = assembly::build_topology(m);
+    const double closed_within = std::max(model.settings().tolerance_mm, 1e-9 * length_scale);
+    Topology t = assembly::build_topology(model, state);
     report.group_count = static_cast<int>(t.groups.size());
     size_t widest = 0;
     for (const Group& g : t.groups) widest = std::max(widest, g.coordinates.size());
     const std::vector<unsigned> primes = first_primes(widest);
 
-    const auto& joints = m.joints();
+    const auto& joints = model.joints();
     int groups_to_search = 0;
     for (const Group& g : t.groups) groups_to_search += static_cast<int>(g.coordinates.size()) <= settings.max_group_coordinates ? 1 : 0;
     for (Group& group : t.groups) {
@@ -163,7 +165,7 @@ AssemblyReport assemble_from_snapshot(Mechanism& m, Workspaces& workspaces, cons
             continue;
         }
         const double work_end = report.work + (settings.work_budget - report.work) / std::max(groups_to_search--, 1);
-        GroupSolver solver(m, t, group, length_scale, settings);
+        GroupSolver solver(model, state, t, group, length_scale, settings);
         std::vector<Pose> original_poses;
         solver.save(original_poses);
         std::vector<double> original_values;
@@ -184,7 +186,7 @@ AssemblyReport assemble_from_snapshot(Mechanism& m, Workspaces& workspaces, cons
             restore_initial(&bodies);
             ++report.open_group_count;
             Eigen::VectorXd r;
-            assembly::evaluate_group(m, t, group, length_scale, r, nullptr);
+            assembly::evaluate_group(model, state, t, group, length_scale, r, nullptr);
             residual = r.size() > 0 ? r.lpNorm<Eigen::Infinity>() : 0.0;
         } else {
             for (const TreeEdge& e : group.edges) {
@@ -192,14 +194,14 @@ AssemblyReport assemble_from_snapshot(Mechanism& m, Workspaces& workspaces, cons
                 const JointTypeOps& ops = joint_type_ops(joint.spec.type);
                 if (!ops.drivable()) continue;
                 for (int c = 0; c < ops.scalar_coordinates; ++c) {
-                    const int slot = m.coordinate_slot(e.joint, c);
-                    const CoordinateSlot& model = m.coordinate_slots()[slot];
+                    const int slot = model.coordinate_slot(e.joint, c);
+                    const CoordinateSlot& slot_info = model.coordinate_slots()[slot];
                     const int index = e.first_coordinate + c;
                     double value = group.coordinates[index].value;
                     // A start may have been drawn a turn away: an unlimited angle keeps the turn it was on.
                     const double before = original_values[index];
-                    if (model.wraps && !model.use_limits) value = before + wrap_angle(value - before);
-                    m.mutable_joint_states()[slot].value = value;
+                    if (slot_info.wraps && !slot_info.use_limits) value = before + wrap_angle(value - before);
+                    state.mutable_joint_states()[slot].value = value;
                 }
             }
         }
@@ -210,21 +212,21 @@ AssemblyReport assemble_from_snapshot(Mechanism& m, Workspaces& workspaces, cons
         restore_initial(nullptr);  // nothing closed: leave the mechanism exactly as it was
         return report;
     }
-    for (size_t s = 0; s < m.coordinate_slots().size(); ++s) {
-        JointState& state = m.mutable_joint_states()[s];
-        state.limit_active = false;
-        if (m.coordinate_slots()[s].drivable) state.value = m.slot_value(static_cast<int>(s));
+    for (size_t s = 0; s < model.coordinate_slots().size(); ++s) {
+        JointState& joint_state = state.mutable_joint_states()[s];
+        joint_state.limit_active = false;
+        if (model.coordinate_slots()[s].drivable) joint_state.value = slot_value(model, state, static_cast<int>(s));
     }
-    const SolveReport& solved = solve_forward(m, workspaces);
+    const SolveReport& solved = solve_forward(model, state, workspaces);
     report.closed = report.open_group_count == 0 && solved.converged;
     return report;
 }
 
 }  // namespace
 
-AssemblyReport assemble(Mechanism& m, Workspaces& workspaces, const AssemblySettings& settings) {
-    StateGuard guard(m);  // a failed call changes nothing
-    const AssemblyReport report = assemble_from_snapshot(m, workspaces, settings, guard.saved());
+AssemblyReport assemble(const Model& model, State& state, Workspaces& workspaces, const AssemblySettings& settings) {
+    StateGuard guard(state);  // a failed call changes nothing
+    const AssemblyReport report = assemble_from_snapshot(model, state, workspaces, settings, guard.saved());
     guard.keep();
     return report;
 }

@@ -2,7 +2,7 @@
 // limits allow. Used once (after an import, or before the first solve), never per step.
 #pragma once
 
-#include "../model/mechanism.hpp"
+#include "../model/joint_values.hpp"
 #include "../solve/workspaces.hpp"
 
 namespace kj {
@@ -32,6 +32,6 @@ struct AssemblyReport {
 // deterministic sequence of starts spread over the limits. Closed groups are moved there, open ones
 // left as they were; then a solve finishes the pose (and closes, if it can, the groups too large to
 // search). Drives are held at their targets.
-AssemblyReport assemble(Mechanism& m, Workspaces& workspaces, const AssemblySettings& settings = {});
+AssemblyReport assemble(const Model& model, State& state, Workspaces& workspaces, const AssemblySettings& settings = {});
 
 }  // namespace kj

@@ -12,12 +12,12 @@ namespace {
 bool is_placed(const Topology& t, int body) { return body == kGround || t.group_of_body[body] < 0; }
 
 // The drive and limit rows a loop joint adds: one per scalar coordinate driven or limited.
-int held_slot_count(const Mechanism& m, int joint) {
-    const JointTypeOps& ops = joint_type_ops(m.joints()[joint].spec.type);
+int held_slot_count(const Model& model, const State& state, int joint) {
+    const JointTypeOps& ops = joint_type_ops(model.joints()[joint].spec.type);
     int count = 0;
     for (int c = 0; ops.drivable() && c < ops.scalar_coordinates; ++c) {
-        const int slot = m.coordinate_slot(joint, c);
-        count += m.joint_states()[slot].driven || m.coordinate_slots()[slot].use_limits ? 1 : 0;
+        const int slot = model.coordinate_slot(joint, c);
+        count += state.joint_states()[slot].driven || model.coordinate_slots()[slot].use_limits ? 1 : 0;
     }
     return count;
 }
@@ -25,38 +25,38 @@ int held_slot_count(const Mechanism& m, int joint) {
 // Coordinate `k` of a tree joint. A scalar coordinate (a drivable joint's value, a cylindrical joint's
 // slide, ...) is its slot's value, within its limits and held at its drive target when driven; the
 // others are increments since the assembly began.
-Coordinate make_coordinate(const Mechanism& m, const Joint& joint, int joint_index, int k, double length_scale) {
+Coordinate make_coordinate(const Model& model, const State& state, const Joint& joint, int joint_index, int k, double length_scale) {
     const JointTypeOps& ops = joint_type_ops(joint.spec.type);
     const CoordinateInfo& info = ops.coordinate[k];
     Coordinate c;
     const bool is_scalar = ops.drivable() && k < ops.scalar_coordinates;
-    const int slot = is_scalar ? m.coordinate_slot(joint_index, k) : -1;
-    if (is_scalar) c.value = m.slot_value(slot);
+    const int slot = is_scalar ? model.coordinate_slot(joint_index, k) : -1;
+    if (is_scalar) c.value = slot_value(model, state, slot);
     const double reach = info.sample_reach * (info.quantity == Quantity::Length ? length_scale : 1.0);
     c.sample_lower = c.value - reach;
     c.sample_upper = c.value + reach;
     if (!is_scalar) return c;
-    const CoordinateSlot& model = m.coordinate_slots()[slot];
-    if (model.use_limits) {
-        c.lower = c.sample_lower = model.lower;
-        c.upper = c.sample_upper = model.upper;
+    const CoordinateSlot& slot_info = model.coordinate_slots()[slot];
+    if (slot_info.use_limits) {
+        c.lower = c.sample_lower = slot_info.lower;
+        c.upper = c.sample_upper = slot_info.upper;
     }
-    const JointState& state = m.joint_states()[slot];
-    c.locked = state.driven;
-    if (c.locked) c.held_value = clamped_into_limits(model, state.drive_request);
+    const JointState& joint_state = state.joint_states()[slot];
+    c.locked = joint_state.driven;
+    if (c.locked) c.held_value = clamped_into_limits(slot_info, joint_state.drive_request);
     return c;
 }
 
 }  // namespace
 
-Topology build_topology(Mechanism& m) {
-    const auto& joints = m.joints();
-    const int body_count = static_cast<int>(m.bodies().size());
+Topology build_topology(const Model& model, State& state) {
+    const auto& joints = model.joints();
+    const int body_count = static_cast<int>(model.bodies().size());
     Topology t;
     t.edge_of_body.assign(body_count, -1);
     t.group_of_body.assign(body_count, -1);
     std::vector<char> placed(body_count, 0);
-    for (int b = 0; b < body_count; ++b) placed[b] = m.bodies()[b].fixed;
+    for (int b = 0; b < body_count; ++b) placed[b] = model.bodies()[b].fixed;
     const auto placed_side = [&](int body) { return body == kGround || placed[body]; };
     std::vector<char> is_edge(joints.size(), 0);
 
@@ -66,12 +66,12 @@ Topology build_topology(Mechanism& m) {
         changed = false;
         for (size_t j = 0; j < joints.size(); ++j) {
             const Joint& joint = joints[j];
-            const JointState& state = m.joint_states()[j];
-            if (is_edge[j] || !places_its_child(m, static_cast<int>(j))) continue;
+            const JointState& joint_state = state.joint_states()[j];
+            if (is_edge[j] || !places_its_child(model, state, static_cast<int>(j))) continue;
             const int a = joint.spec.body_a, b = joint.spec.body_b;
             if (placed_side(a) == placed_side(b)) continue;
             const TreeEdge e{static_cast<int>(j), placed_side(a) ? a : b, placed_side(a) ? b : a, placed_side(a), 0, 1};
-            place_child_at(m, e, clamped_into_limits(m.coordinate_slots()[j], state.drive_request));
+            place_child_at(model, state, e, clamped_into_limits(model.coordinate_slots()[j], joint_state.drive_request));
             placed[e.child] = 1;
             is_edge[j] = 1;
             changed = true;
@@ -89,9 +89,9 @@ Topology build_topology(Mechanism& m) {
     // one) can sit anywhere as a whole, so their first body is held where it is, as the solver holds it
     // (docs/solver-design.md, "Floating groups"): the rest then splits into independent groups, such as
     // the two legs of a robot with a free pelvis, and each closes or fails on its own.
-    for (const FloatingGroup& group : floating_groups(m, placed)) placed[group.first_body] = 1;
+    for (const FloatingGroup& group : floating_groups(model, placed)) placed[group.first_body] = 1;
 
-    const double length_scale = m.length_scale();
+    const double length_scale = kj::length_scale(model, state);
     for (int first = 0; first < body_count; ++first) {
         if (placed[first] || t.group_of_body[first] >= 0) continue;
         const int group_index = static_cast<int>(t.groups.size());
@@ -136,12 +136,13 @@ Topology build_topology(Mechanism& m) {
             }
         }
         for (TreeEdge& e : group.edges) {
-            snap_child(m, e);
+            snap_child(model, state, e);
             const Joint& joint = joints[e.joint];
             const JointTypeOps& ops = joint_type_ops(joint.spec.type);
             e.first_coordinate = static_cast<int>(group.coordinates.size());
             e.coordinate_count = ops.coordinate_count;
-            for (int k = 0; k < ops.coordinate_count; ++k) group.coordinates.push_back(make_coordinate(m, joint, e.joint, k, length_scale));
+            for (int k = 0; k < ops.coordinate_count; ++k)
+                group.coordinates.push_back(make_coordinate(model, state, joint, e.joint, k, length_scale));
         }
         t.groups.push_back(std::move(group));
     }
@@ -153,58 +154,58 @@ Topology build_topology(Mechanism& m) {
         if (group_index < 0) continue;  // between placed bodies: nothing can move it
         Group& group = t.groups[group_index];
         group.loop_joints.push_back(static_cast<int>(j));
-        group.rows += joint_type_ops(joints[j].spec.type).structural_rows + held_slot_count(m, static_cast<int>(j));
+        group.rows += joint_type_ops(joints[j].spec.type).structural_rows + held_slot_count(model, state, static_cast<int>(j));
     }
     return t;
 }
 
-void move_group(Mechanism& m, const Topology& t, Group& group, const Eigen::VectorXd& delta) {
+void move_group(const Model& model, State& state, const Topology& t, Group& group, const Eigen::VectorXd& delta) {
     const size_t count = group.edges.size();
     std::vector<CoordinateTwist> twists(kMaxJointCoordinates * count);
-    for (size_t k = 0; k < count; ++k) coordinate_twists(m, group.edges[k], &twists[kMaxJointCoordinates * k]);
+    for (size_t k = 0; k < count; ++k) coordinate_twists(model, state, group.edges[k], &twists[kMaxJointCoordinates * k]);
     std::vector<RigidMotion> motions(count);
     for (size_t k = 0; k < count; ++k) {
         const TreeEdge& e = group.edges[k];
-        const bool rotation_vector = joint_type_ops(m.joints()[e.joint].spec.type).rotation_vector_coordinates;
+        const bool rotation_vector = joint_type_ops(model.joints()[e.joint].spec.type).rotation_vector_coordinates;
         const RigidMotion own = motion_of_coordinates(&twists[kMaxJointCoordinates * k], e.coordinate_count,
                                                       delta.data() + e.first_coordinate, rotation_vector);
         // The child moves with its parent, then turns about the joint as it stood before the move.
         motions[k] = is_placed(t, e.parent) ? own : compose(motions[t.edge_of_body[e.parent]], own);
-        apply_motion(motions[k], m.mutable_poses()[e.child]);
+        apply_motion(motions[k], state.mutable_poses()[e.child]);
     }
     for (size_t c = 0; c < group.coordinates.size(); ++c) group.coordinates[c].value += delta(static_cast<Eigen::Index>(c));
 }
 
-void evaluate_group(const Mechanism& m, const Topology& t, const Group& group, double length_scale, Eigen::VectorXd& residual,
-                    Eigen::MatrixXd* jacobian) {
-    const auto& joints = m.joints();
+void evaluate_group(const Model& model, const State& state, const Topology& t, const Group& group, double length_scale,
+                    Eigen::VectorXd& residual, Eigen::MatrixXd* jacobian) {
+    const auto& joints = model.joints();
     residual.setZero(group.rows);
     std::vector<CoordinateTwist> twists;
     if (jacobian) {
         jacobian->setZero(group.rows, static_cast<Eigen::Index>(group.coordinates.size()));
         twists.resize(kMaxJointCoordinates * group.edges.size());
-        for (size_t k = 0; k < group.edges.size(); ++k) coordinate_twists(m, group.edges[k], &twists[kMaxJointCoordinates * k]);
+        for (size_t k = 0; k < group.edges.size(); ++k) coordinate_twists(model, state, group.edges[k], &twists[kMaxJointCoordinates * k]);
     }
     int row = 0;
     for (int j : group.loop_joints) {
         const Joint& joint = joints[j];
         const JointTypeOps& ops = joint_type_ops(joint.spec.type);
-        const Frame fa = m.frame(joint.spec.body_a);
-        const Frame fb = m.frame(joint.spec.body_b);
+        const Frame fa = state.frame(joint.spec.body_a);
+        const Frame fb = state.frame(joint.spec.body_b);
         RowBlock block;
         block.residual.setZero();
         block.jac_a.setZero();
         block.jac_b.setZero();
         ops.structure(joint.geometry, fa, fb, length_scale, block);
         for (int c = 0; ops.drivable() && c < ops.scalar_coordinates; ++c) {
-            const int slot = m.coordinate_slot(j, c);
-            const CoordinateSlot& model = m.coordinate_slots()[slot];
-            const JointState& state = m.joint_states()[slot];
-            if (!state.driven && !model.use_limits) continue;
+            const int slot = model.coordinate_slot(j, c);
+            const CoordinateSlot& slot_info = model.coordinate_slots()[slot];
+            const JointState& joint_state = state.joint_states()[slot];
+            if (!joint_state.driven && !slot_info.use_limits) continue;
             JointValueRow value_row;
             scalar_coordinate_row(ops, joint.geometry, fa, fb, length_scale, c, value_row);
-            const double value = m.slot_value(slot);
-            const double goal = clamped_into_limits(model, state.driven ? state.drive_request : value);
+            const double value = slot_value(model, state, slot);
+            const double goal = clamped_into_limits(slot_info, joint_state.driven ? joint_state.drive_request : value);
             const int k = block.count++;
             block.residual(k) = value_row.row_scale * (value - goal);
             if (value != goal) {  // a limit row only pulls while the coordinate is outside its range
@@ -218,7 +219,7 @@ void evaluate_group(const Mechanism& m, const Topology& t, const Group& group, d
                 const int body = side == 0 ? joint.spec.body_a : joint.spec.body_b;
                 if (is_placed(t, body)) continue;
                 const auto jac = side == 0 ? block.jac_a.topRows(block.count) : block.jac_b.topRows(block.count);
-                const Vec3 position = m.poses()[body].position;
+                const Vec3 position = state.poses()[body].position;
                 // Every tree coordinate between the body and its group's root moves it.
                 for (int b = body; !is_placed(t, b);) {
                     const int edge_index = t.edge_of_body[b];

@@ -4,7 +4,7 @@
 #pragma once
 
 #include "../kinematics/placement.hpp"
-#include "../model/mechanism.hpp"
+#include "../model/joint_values.hpp"
 
 #include <Eigen/Dense>
 
@@ -40,15 +40,15 @@ struct Topology {
 
 // Places the bodies that fixed bodies and driven joints determine (at the drive targets, within the
 // limits), splits the rest into independent groups and puts each group's tree joints together exactly.
-Topology build_topology(Mechanism& m);
+Topology build_topology(const Model& model, State& state);
 
 // Moves the group by `delta` in its coordinates (exact rigid motions, parents before children) and
 // adds delta to the coordinate values.
-void move_group(Mechanism& m, const Topology& t, Group& group, const Eigen::VectorXd& delta);
+void move_group(const Model& model, State& state, const Topology& t, Group& group, const Eigen::VectorXd& delta);
 
 // The loop equations of a group (mm, angular rows times length_scale) and, if jacobian is given,
 // their derivatives by the group's coordinates.
-void evaluate_group(const Mechanism& m, const Topology& t, const Group& group, double length_scale, Eigen::VectorXd& residual,
-                    Eigen::MatrixXd* jacobian);
+void evaluate_group(const Model& model, const State& state, const Topology& t, const Group& group, double length_scale,
+                    Eigen::VectorXd& residual, Eigen::MatrixXd* jacobian);
 
 }  // namespace kj::assembly

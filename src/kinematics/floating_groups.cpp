@@ -5,7 +5,7 @@
 
 namespace kj {
 
-std::vector<FloatingGroup> floating_groups(const Mechanism& m, const std::vector<char>& placed) {
+std::vector<FloatingGroup> floating_groups(const Model& model, const std::vector<char>& placed) {
     const int body_count = static_cast<int>(placed.size());
     const int anchored = body_count;  // one node for the world and every placed body
     std::vector<int> parent(static_cast<size_t>(body_count) + 1);
@@ -15,7 +15,7 @@ std::vector<FloatingGroup> floating_groups(const Mechanism& m, const std::vector
         return k;
     };
     const auto node_of = [&](int body) { return body == kGround || placed[body] ? anchored : body; };
-    for (const Joint& joint : m.joints()) {
+    for (const Joint& joint : model.joints()) {
         const int a = find(node_of(joint.spec.body_a)), b = find(node_of(joint.spec.body_b));
         if (a != b) parent[std::max(a, b)] = std::min(a, b);  // the smaller index roots: the first body, or the anchor
     }

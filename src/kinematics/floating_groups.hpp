@@ -3,7 +3,7 @@
 // singular along six directions per group), assembly places it, validation names the group.
 #pragma once
 
-#include "../model/mechanism.hpp"
+#include "../model/joint_values.hpp"
 
 #include <vector>
 
@@ -16,6 +16,6 @@ struct FloatingGroup {
 
 // The connected groups of unplaced bodies (joined by joints between unplaced bodies) that no joint
 // ties to the world or to a placed body, in order of their first body. `placed`: per body.
-std::vector<FloatingGroup> floating_groups(const Mechanism& m, const std::vector<char>& placed);
+std::vector<FloatingGroup> floating_groups(const Model& model, const std::vector<char>& placed);
 
 }  // namespace kj

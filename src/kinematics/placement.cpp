@@ -4,11 +4,11 @@
 
 namespace kj {
 
-int coordinate_twists(const Mechanism& m, const TreeEdge& edge, CoordinateTwist out[kMaxJointCoordinates]) {
-    const Joint& joint = m.joints()[edge.joint];
+int coordinate_twists(const Model& model, const State& state, const TreeEdge& edge, CoordinateTwist out[kMaxJointCoordinates]) {
+    const Joint& joint = model.joints()[edge.joint];
     const JointGeometry& g = joint.geometry;
-    const Frame a = m.frame(joint.spec.body_a);
-    const Frame b = m.frame(joint.spec.body_b);
+    const Frame a = state.frame(joint.spec.body_a);
+    const Frame b = state.frame(joint.spec.body_b);
     const double sign = edge.child_is_b ? 1.0 : -1.0;
     const Vec3 anchor_a = a.position + a.rotation * g.anchor_a;
     const Vec3 anchor_b = b.position + b.rotation * g.anchor_b;
@@ -21,14 +21,15 @@ int coordinate_twists(const Mechanism& m, const TreeEdge& edge, CoordinateTwist 
     return count;
 }
 
-void snap_child(Mechanism& m, const TreeEdge& edge) {
-    const Joint& joint = m.joints()[edge.joint];
+void snap_child(const Model& model, State& state, const TreeEdge& edge) {
+    const Joint& joint = model.joints()[edge.joint];
     const JointTypeOps& ops = joint_type_ops(joint.spec.type);
     const JointGeometry& g = joint.geometry;
-    Pose& child = m.mutable_poses()[edge.child];
-    child.rotation = ops.aligned_rotation(g, m.frame(joint.spec.body_a), m.frame(joint.spec.body_b), edge.child_is_b, child.rotation);
-    const Frame a = m.frame(joint.spec.body_a);
-    const Frame b = m.frame(joint.spec.body_b);
+    Pose& child = state.mutable_poses()[edge.child];
+    child.rotation =
+        ops.aligned_rotation(g, state.frame(joint.spec.body_a), state.frame(joint.spec.body_b), edge.child_is_b, child.rotation);
+    const Frame a = state.frame(joint.spec.body_a);
+    const Frame b = state.frame(joint.spec.body_b);
     Vec3 gap = (b.position + b.rotation * g.anchor_b) - (a.position + a.rotation * g.anchor_a);
     if (ops.kept_gap) {
         gap -= ops.kept_gap(g, a, b, gap);
@@ -42,20 +43,20 @@ void snap_child(Mechanism& m, const TreeEdge& edge) {
     child.position += edge.child_is_b ? Vec3(-gap) : gap;
 }
 
-void move_child(Mechanism& m, const TreeEdge& edge, const double* delta) {
+void move_child(const Model& model, State& state, const TreeEdge& edge, const double* delta) {
     CoordinateTwist twists[kMaxJointCoordinates];
-    const int count = coordinate_twists(m, edge, twists);
-    const bool rotation_vector = joint_type_ops(m.joints()[edge.joint].spec.type).rotation_vector_coordinates;
-    apply_motion(motion_of_coordinates(twists, count, delta, rotation_vector), m.mutable_poses()[edge.child]);
+    const int count = coordinate_twists(model, state, edge, twists);
+    const bool rotation_vector = joint_type_ops(model.joints()[edge.joint].spec.type).rotation_vector_coordinates;
+    apply_motion(motion_of_coordinates(twists, count, delta, rotation_vector), state.mutable_poses()[edge.child]);
 }
 
-void place_child_at(Mechanism& m, const TreeEdge& edge, double value) {
-    snap_child(m, edge);
+void place_child_at(const Model& model, State& state, const TreeEdge& edge, double value) {
+    snap_child(model, state, edge);
     // The value's coordinate moves; the joint's others stay as the snap left them.
     double delta[kMaxJointCoordinates] = {};
-    delta[joint_type_ops(m.joints()[edge.joint].spec.type).value_coordinate] = value - m.joint_value(edge.joint);
-    move_child(m, edge, delta);
-    m.mutable_joint_states()[edge.joint].value = value;
+    delta[joint_type_ops(model.joints()[edge.joint].spec.type).value_coordinate] = value - joint_value(model, state, edge.joint);
+    move_child(model, state, edge, delta);
+    state.mutable_joint_states()[edge.joint].value = value;
 }
 
 }  // namespace kj

@@ -3,7 +3,7 @@
 #pragma once
 
 #include "../joints/joint_type.hpp"
-#include "../model/mechanism.hpp"
+#include "../model/joint_values.hpp"
 #include "rigid_motion.hpp"
 
 namespace kj {
@@ -20,18 +20,18 @@ struct TreeEdge {
 
 // A driven joint of one coordinate determines its other body from a placed one; a driven joint with
 // more coordinates leaves the others free.
-inline bool places_its_child(const Mechanism& m, int joint) {
-    return m.joint_states()[joint].driven && joint_type_ops(m.joints()[joint].spec.type).coordinate_count == 1;
+inline bool places_its_child(const Model& model, const State& state, int joint) {
+    return state.joint_states()[joint].driven && joint_type_ops(model.joints()[joint].spec.type).coordinate_count == 1;
 }
 
 // The twist of each of the edge's joint coordinates at the current pose; returns how many.
-int coordinate_twists(const Mechanism& m, const TreeEdge& edge, CoordinateTwist out[kMaxJointCoordinates]);
+int coordinate_twists(const Model& model, const State& state, const TreeEdge& edge, CoordinateTwist out[kMaxJointCoordinates]);
 // Puts the child onto its parent so that the joint holds exactly, moving the child only.
-void snap_child(Mechanism& m, const TreeEdge& edge);
+void snap_child(const Model& model, State& state, const TreeEdge& edge);
 // Moves the child (only it) by `delta` of the joint's coordinates.
-void move_child(Mechanism& m, const TreeEdge& edge, const double* delta);
+void move_child(const Model& model, State& state, const TreeEdge& edge, const double* delta);
 // Places the child of a drivable joint with the joint's value at `value` (rad or mm) exactly, its
 // other coordinates as they were, moving the child only.
-void place_child_at(Mechanism& m, const TreeEdge& edge, double value);
+void place_child_at(const Model& model, State& state, const TreeEdge& edge, double value);
 
 }  // namespace kj

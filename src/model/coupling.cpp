@@ -40,7 +40,7 @@ bool find_coupling_type(const std::string& name, CouplingType* out_type) {
     return false;
 }
 
-void Mechanism::require_coupling(int coupling) const {
+void Model::require_coupling(int coupling) const {
     if (coupling < 0 || coupling >= static_cast<int>(couplings_.size())) {
         fail(ErrorCode::OutOfRange, "coupling = " + std::to_string(coupling) + " is not a coupling of this mechanism (" +
                                         std::to_string(couplings_.size()) + " couplings)");
@@ -48,40 +48,40 @@ void Mechanism::require_coupling(int coupling) const {
 }
 
 int Mechanism::add_coupling(const CouplingSpec& spec) {
-    ++state_epoch_;
+    state_.touch();
     if (!coupling_type_name(spec.type))
         fail(ErrorCode::InvalidArgument, "coupling type " + std::to_string(static_cast<int>(spec.type)) + " is not a known coupling type");
-    if (couplings_.size() >= static_cast<size_t>(kMaxCouplings)) {
+    if (model_.couplings_.size() >= static_cast<size_t>(kMaxCouplings)) {
         fail(ErrorCode::InvalidState, "the mechanism has " + std::to_string(kMaxCouplings) + " couplings, the most one mechanism may have");
     }
     require_name(spec.name, "the coupling's name");
     for (const int joint : {spec.joint_a, spec.joint_b}) {
-        if (joint < 0 || joint >= static_cast<int>(joints_.size())) {
+        if (joint < 0 || joint >= static_cast<int>(model_.joints_.size())) {
             fail(ErrorCode::OutOfRange, std::string(joint == spec.joint_a ? "joint_a" : "joint_b") + " = " + std::to_string(joint) +
-                                            " is not a joint of this mechanism (" + std::to_string(joints_.size()) + " joints)");
+                                            " is not a joint of this mechanism (" + std::to_string(model_.joints_.size()) + " joints)");
         }
     }
-    const Joint& a = joints_[spec.joint_a];
-    const Joint& b = joints_[spec.joint_b];
+    const Joint& a = model_.joints_[spec.joint_a];
+    const Joint& b = model_.joints_[spec.joint_b];
     for (const Joint* j : {&a, &b}) {
         if (!joint_type_ops(j->spec.type).drivable()) {
             fail(ErrorCode::InvalidArgument, "joint '" + j->spec.name + "' is " + joint_type_ops(j->spec.type).name +
                                                  ", which has no value to couple; couplings tie " + joint_type_names(true) + " joints");
         }
     }
-    const int slot_a = spec.coordinate_a == -1 ? spec.joint_a : coordinate_slot(spec.joint_a, spec.coordinate_a);
-    const int slot_b = spec.coordinate_b == -1 ? spec.joint_b : coordinate_slot(spec.joint_b, spec.coordinate_b);
+    const int slot_a = spec.coordinate_a == -1 ? spec.joint_a : model_.coordinate_slot(spec.joint_a, spec.coordinate_a);
+    const int slot_b = spec.coordinate_b == -1 ? spec.joint_b : model_.coordinate_slot(spec.joint_b, spec.coordinate_b);
     if (slot_a == slot_b) {
         fail(ErrorCode::InvalidArgument,
              "a coupling ties two different joints, or two coordinates of one (joint_a == joint_b, the same coordinate)");
     }
-    const Quantity qa = slots_[slot_a].quantity, qb = slots_[slot_b].quantity;
+    const Quantity qa = model_.slots_[slot_a].quantity, qb = model_.slots_[slot_b].quantity;
     check_quantities(spec, a, b, qa, qb);
     require_value(spec.ratio, "ratio");
     require_value(spec.offset, "offset");
     if (spec.ratio == 0.0)
         fail(ErrorCode::InvalidArgument, "ratio = 0 holds joint_b still whatever joint_a does: a drive of joint_b does that");
-    for (const Coupling& other : couplings_) {
+    for (const Coupling& other : model_.couplings_) {
         if (!spec.name.empty() && other.spec.name == spec.name)
             fail(ErrorCode::DuplicateName, "a coupling named '" + spec.name + "' already exists");
     }
@@ -95,12 +95,12 @@ int Mechanism::add_coupling(const CouplingSpec& spec) {
     const double caller_ratio = spec.type == CouplingType::RackAndPinion ? spec.ratio / 360.0 : spec.ratio;
     coupling.ratio = caller_ratio * unit_a / unit_b;
     coupling.offset = spec.offset / unit_b;
-    couplings_.push_back(coupling);
-    ++joint_coupling_counts_[spec.joint_a];
-    ++joint_coupling_counts_[spec.joint_b];
-    ++topology_version_;
-    ++rows_version_;
-    return static_cast<int>(couplings_.size()) - 1;
+    model_.couplings_.push_back(coupling);
+    ++model_.joint_coupling_counts_[spec.joint_a];
+    ++model_.joint_coupling_counts_[spec.joint_b];
+    ++model_.topology_version_;
+    ++model_.rows_version_;
+    return static_cast<int>(model_.couplings_.size()) - 1;
 }
 
 }  // namespace kj

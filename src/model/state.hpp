@@ -1,12 +1,14 @@
-// The live state of a mechanism, as a value: what solving, assembly and inverse queries change.
-// Undo is a copy of it taken before (Mechanism::save_state), put back on failure or after a query
-// that must change nothing (Mechanism::restore_state).
+// The live state of a mechanism, as a value: the only thing solving, assembly and inverse queries
+// change. A copy is a snapshot; restore() puts one back. Every writable access moves the state's
+// epoch, which never comes back (a restore moves it on too), so a linearization tagged with an
+// epoch belongs to that state and no other (src/solve/linearization.hpp).
 #pragma once
 
 #include "../joints/joint_model.hpp"
 #include "settings.hpp"
 
 #include <array>
+#include <cstdint>
 #include <vector>
 
 namespace kj {
@@ -33,15 +35,77 @@ struct MotionHistory {
     bool tracking = false;  // the kind of solve the history holds (inverse tracking or forward)
     int newest = 0;
     int count = 0;              // valid entries, 0 .. kDepth
-    unsigned rows_version = 0;  // the mechanism's rows when the newest entry was recorded
+    unsigned rows_version = 0;  // the rows when the newest entry was recorded (rows_version(model, state))
 };
 
-struct State {
-    std::vector<Pose> poses;         // per body: where it is now (unit rotation)
-    std::vector<JointState> joints;  // per coordinate slot: drives, limits held, values with their turns
-    std::vector<Target> targets;     // inverse mode's goals, one per body at most
-    SolveReport report;              // of the last solve
-    MotionHistory history;           // the predictor's closed solves
+class State {
+public:
+    // Per body: where it is now (unit rotation).
+    const std::vector<Pose>& poses() const { return poses_; }
+    // Per coordinate slot: drives, limits held, values with their turns.
+    const std::vector<JointState>& joint_states() const { return joints_; }
+    // Inverse mode's goals, one per body at most.
+    const std::vector<Target>& targets() const { return targets_; }
+    const SolveReport& report() const { return report_; }  // of the last solve
+    const MotionHistory& history() const { return history_; }
+    Frame frame(int body) const { return body == kGround ? Frame{} : frame_of(poses_[body]); }
+
+    // Writable access moves the epoch: take it only to write.
+    std::vector<Pose>& mutable_poses() {
+        ++epoch_;
+        return poses_;
+    }
+    std::vector<JointState>& mutable_joint_states() {
+        ++epoch_;
+        return joints_;
+    }
+    // `rows_change`: the targets' rows change (a target added or removed, or its point or kind), not
+    // only where they aim.
+    std::vector<Target>& mutable_targets(bool rows_change) {
+        ++epoch_;
+        if (rows_change) ++targets_version_;
+        return targets_;
+    }
+    // The report and the predictor's history describe the state; writing them changes no pose.
+    SolveReport& mutable_report() { return report_; }
+    MotionHistory& mutable_history() { return history_; }
+    // The model changed under this state (limits, settings, a body fixed): what was made from it is stale.
+    void touch() { ++epoch_; }
+    // A drive was set or cleared: the rows change.
+    void note_drives_changed() {
+        ++epoch_;
+        ++rows_version_;
+    }
+
+    std::uint64_t epoch() const { return epoch_; }
+    // Bumped whenever the drives change (with Model::rows_version, the solver's rows).
+    unsigned rows_version() const { return rows_version_; }
+    // Bumped whenever the targets' rows change (they only enter inverse solves).
+    unsigned targets_version() const { return targets_version_; }
+
+    // Puts a snapshot back, moving the epoch on, and the rows and targets versions when the drives or
+    // the targets' rows differ. The snapshot must have the same bodies and slots (checked).
+    void restore(const State& saved);
+
+    // Adding a body or a joint (the model grows; Mechanism only).
+    void add_body(const Pose& pose) {
+        ++epoch_;
+        poses_.push_back(pose);
+    }
+    void insert_slot(size_t slot, const JointState& state) {
+        ++epoch_;
+        joints_.insert(joints_.begin() + static_cast<std::ptrdiff_t>(slot), state);
+    }
+
+private:
+    std::vector<Pose> poses_;
+    std::vector<JointState> joints_;
+    std::vector<Target> targets_;
+    SolveReport report_;
+    MotionHistory history_;
+    std::uint64_t epoch_ = 0;
+    unsigned rows_version_ = 0;
+    unsigned targets_version_ = 0;
 };
 
 }  // namespace kj

@@ -1,21 +1,21 @@
-// The one undo of a call that must change nothing when it fails (or ever, for a query): the
-// mechanism's State as it was at construction comes back when the guard leaves its scope, by an
-// exception or a return, unless the call kept what it did (keep()).
+// The one undo of a call that must change nothing when it fails (or ever, for a query): the State
+// as it was at construction comes back when the guard leaves its scope, by an exception or a
+// return, unless the call kept what it did (keep()).
 #pragma once
 
-#include "mechanism.hpp"
+#include "state.hpp"
 
 namespace kj {
 
 class StateGuard {
 public:
-    explicit StateGuard(Mechanism& m) : m_(m) { m_.save_state(saved_); }
+    explicit StateGuard(State& state) : state_(state), saved_(state) {}
     ~StateGuard() {
         if (kept_) return;
         try {
-            m_.restore_state(saved_);
+            state_.restore(saved_);
         } catch (...) {
-            // Unreachable: no guarded call changes the topology, so only an allocation failure while
+            // Unreachable: the snapshot has the state's own sizes, so only an allocation failure while
             // copying the targets back could throw, and a destructor must not.
         }
     }
@@ -26,7 +26,7 @@ public:
     const State& saved() const { return saved_; }
 
 private:
-    Mechanism& m_;
+    State& state_;
     State saved_;
     bool kept_ = false;
 };

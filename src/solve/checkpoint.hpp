@@ -3,7 +3,7 @@
 // copy into that storage and allocate nothing. The State-level undo of a whole call is StateGuard.
 #pragma once
 
-#include "../model/mechanism.hpp"
+#include "../model/joint_values.hpp"
 
 #include <vector>
 
@@ -20,27 +20,27 @@ struct Checkpoint {
         states.resize(slot_count);
     }
     // The poses and the joint values: all a Newton trial changes.
-    void save_pose(const Mechanism& m) {
-        for (size_t b = 0; b < poses.size(); ++b) poses[b] = m.poses()[b];
-        for (size_t s = 0; s < values.size(); ++s) values[s] = m.joint_states()[s].value;
+    void save_pose(const State& state) {
+        for (size_t b = 0; b < poses.size(); ++b) poses[b] = state.poses()[b];
+        for (size_t s = 0; s < values.size(); ++s) values[s] = state.joint_states()[s].value;
     }
     // The poses and the whole joint states (the values too).
-    void save(const Mechanism& m) {
-        save_pose(m);
-        states = m.joint_states();
+    void save(const State& state) {
+        save_pose(state);
+        states = state.joint_states();
     }
     // Back to the saved poses and values, the limits held and the drives as they are now.
-    void restore_pose(Mechanism& m) const {
-        std::vector<Pose>& now = m.mutable_poses();
+    void restore_pose(State& state) const {
+        std::vector<Pose>& now = state.mutable_poses();
         for (size_t b = 0; b < poses.size(); ++b) now[b] = poses[b];
-        std::vector<JointState>& joints = m.mutable_joint_states();
+        std::vector<JointState>& joints = state.mutable_joint_states();
         for (size_t s = 0; s < values.size(); ++s) joints[s].value = values[s];
     }
     // Back to the saved poses and whole joint states.
-    void restore(Mechanism& m) const {
-        std::vector<Pose>& now = m.mutable_poses();
+    void restore(State& state) const {
+        std::vector<Pose>& now = state.mutable_poses();
         for (size_t b = 0; b < poses.size(); ++b) now[b] = poses[b];
-        m.mutable_joint_states() = states;
+        state.mutable_joint_states() = states;
     }
 };
 

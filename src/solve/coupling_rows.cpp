@@ -14,13 +14,13 @@ constexpr int kPairSecond[CouplingRow::kMaxPairs] = {1, 2, 3, 2, 3, 3};
 
 }  // namespace
 
-std::vector<CouplingRow> coupling_pattern(const Mechanism& m, const std::vector<int>& moving_index, BlockPattern& pattern,
+std::vector<CouplingRow> coupling_pattern(const Model& model, const std::vector<int>& moving_index, BlockPattern& pattern,
                                           std::map<std::pair<int, int>, int>& pair_slot) {
-    std::vector<CouplingRow> rows(m.couplings().size());
+    std::vector<CouplingRow> rows(model.couplings().size());
     for (size_t c = 0; c < rows.size(); ++c) {
-        const Coupling& coupling = m.couplings()[c];
-        const Joint& a = m.joints()[coupling.spec.joint_a];
-        const Joint& b = m.joints()[coupling.spec.joint_b];
+        const Coupling& coupling = model.couplings()[c];
+        const Joint& a = model.joints()[coupling.spec.joint_a];
+        const Joint& b = model.joints()[coupling.spec.joint_b];
         const int bodies[4] = {a.spec.body_a, a.spec.body_b, b.spec.body_a, b.spec.body_b};
         CouplingRow& row = rows[c];
         for (int k = 0; k < 4; ++k) {
@@ -44,8 +44,8 @@ std::vector<CouplingRow> coupling_pattern(const Mechanism& m, const std::vector<
     return rows;
 }
 
-void evaluate_coupling_rows(const Mechanism& m, SolverWorkspace& ws, ResidualNorms& norms) {
-    const auto& couplings = m.couplings();
+void evaluate_coupling_rows(const Model& model, SolverWorkspace& ws, ResidualNorms& norms) {
+    const auto& couplings = model.couplings();
     for (size_t c = 0; c < couplings.size(); ++c) {
         const Coupling& coupling = couplings[c];
         const JointValueRow& a = ws.linearization.slot_row(coupling.slot_a);
@@ -64,7 +64,7 @@ void evaluate_coupling_rows(const Mechanism& m, SolverWorkspace& ws, ResidualNor
             if (place >= 0) row.jacobian[place].noalias() += (k < 2 ? weight_of_a : 1.0) * *parts[k];
         }
         const double r = std::abs(row.residual);
-        const bool angle = m.coordinate_slots()[coupling.slot_b].quantity == Quantity::Angle;
+        const bool angle = model.coordinate_slots()[coupling.slot_b].quantity == Quantity::Angle;
         double& squares = angle ? norms.structural_misalignment_sq : norms.structural_position_sq;
         squares = std::max(squares, r * r);
         norms.cost += r * r;

@@ -3,7 +3,7 @@
 #pragma once
 
 #include "../linear/block_system.hpp"
-#include "../model/mechanism.hpp"
+#include "../model/joint_values.hpp"
 
 #include <map>
 #include <vector>
@@ -30,11 +30,11 @@ struct CouplingRow {
 };
 
 // Per topology: each coupling's blocks, their off-diagonal slots added to the pattern.
-std::vector<CouplingRow> coupling_pattern(const Mechanism& m, const std::vector<int>& moving_index, BlockPattern& pattern,
+std::vector<CouplingRow> coupling_pattern(const Model& model, const std::vector<int>& moving_index, BlockPattern& pattern,
                                           std::map<std::pair<int, int>, int>& pair_slot);
 
 // Every coupling's row at the evaluated joint rows (evaluate_rows calls it after the joints').
-void evaluate_coupling_rows(const Mechanism& m, SolverWorkspace& ws, ResidualNorms& norms);
+void evaluate_coupling_rows(const Model& model, SolverWorkspace& ws, ResidualNorms& norms);
 
 // J^T J and J^T r of the coupling rows (weight 1, as structural rows).
 void add_coupling_normal_blocks(SolverWorkspace& ws);

@@ -24,15 +24,15 @@ constexpr double kRelativeDamping = 1e-14;  // settles what the targets leave fr
 // rate computed as a difference of two solves carries about 1e-11 of the largest.
 constexpr double kNoiseRateSquared = 1e-16;
 
-int stacked_target_rows(const Mechanism& m, const SolverWorkspace& ws) {
+int stacked_target_rows(const State& state, const SolverWorkspace& ws) {
     int rows = 0;
-    for (size_t t = 0; t < m.targets().size(); ++t) rows += ws.linearization.target_rows[t].count;
+    for (size_t t = 0; t < state.targets().size(); ++t) rows += ws.linearization.target_rows[t].count;
     return rows;
 }
 
-void stack_target_errors(const Mechanism& m, const SolverWorkspace& ws, Eigen::VectorXd& out) {
+void stack_target_errors(const State& state, const SolverWorkspace& ws, Eigen::VectorXd& out) {
     int row = 0;
-    for (size_t t = 0; t < m.targets().size(); ++t) {
+    for (size_t t = 0; t < state.targets().size(); ++t) {
         const TargetRows& rows = ws.linearization.target_rows[t];
         out.segment(row, rows.count) = rows.residual.head(rows.count);
         row += rows.count;
@@ -40,9 +40,9 @@ void stack_target_errors(const Mechanism& m, const SolverWorkspace& ws, Eigen::V
 }
 
 // Column of the target rows' rate for the pose increment in ws.increment.
-void target_rates(const Mechanism& m, const SolverWorkspace& ws, Eigen::Ref<Eigen::VectorXd> column) {
+void target_rates(const State& state, const SolverWorkspace& ws, Eigen::Ref<Eigen::VectorXd> column) {
     int row = 0;
-    for (size_t t = 0; t < m.targets().size(); ++t) {
+    for (size_t t = 0; t < state.targets().size(); ++t) {
         const TargetRows& rows = ws.linearization.target_rows[t];
         const auto motion = ws.increment.segment<6>(6 * rows.block);
         column.segment(row, rows.count) = (rows.jacobian * motion).head(rows.count);
@@ -52,17 +52,18 @@ void target_rates(const Mechanism& m, const SolverWorkspace& ws, Eigen::Ref<Eige
 
 class DriveSpaceNewton {
 public:
-    DriveSpaceNewton(Mechanism& m, SolverWorkspace& ws, PhaseSolver& phase) : m_(m), ws_(ws), phase_(phase) {}
+    DriveSpaceNewton(const Model& model, State& state, SolverWorkspace& ws, PhaseSolver& phase)
+        : model_(model), state_(state), ws_(ws), phase_(phase) {}
 
     void run() {
         active_.clear();
-        const auto& states = m_.joint_states();
+        const auto& states = state_.joint_states();
         for (size_t s = 0; s < states.size(); ++s) {
             if (states[s].driven) active_.push_back(static_cast<int>(s));
         }
         const double tolerance = phase_.tolerance();
         hold_active_joints_where_they_are();
-        ResidualNorms norms = evaluate_rows(m_, ws_, Phase::InverseCorrector);
+        ResidualNorms norms = evaluate_rows(model_, state_, ws_, Phase::InverseCorrector);
         for (int step = 0; step < kMaxNewtonSteps && norms.target > tolerance && norms.structural <= tolerance; ++step) {
             if (!drive_rates()) return;
             if (!gauss_newton_step()) return;
@@ -72,7 +73,7 @@ public:
 
 private:
     void hold_active_joints_where_they_are() {
-        for (int j : active_) ws_.step_target[j] = m_.joint_states()[j].value;
+        for (int j : active_) ws_.step_target[j] = state_.joint_states()[j].value;
     }
 
     // ws.drive_rates: the target rows' change per unit of each active joint, at
@@ -81,31 +82,31 @@ private:
         for (const TargetRows& rows : ws_.linearization.target_rows) {
             if (rows.block < 0) return false;  // a target on a fixed body does not move
         }
-        evaluate_rows(m_, ws_, Phase::InverseCorrector);
-        assemble_normal_equations(m_, ws_);
-        if (!ws_.linearization.system->factorize(ws_.diagonal, ws_.off_diagonal, std::max(m_.settings().damping, 1e-12))) return false;
+        evaluate_rows(model_, state_, ws_, Phase::InverseCorrector);
+        assemble_normal_equations(model_, state_, ws_);
+        if (!ws_.linearization.system->factorize(ws_.diagonal, ws_.off_diagonal, std::max(model_.settings().damping, 1e-12))) return false;
         ws_.linearization.factored = false;  // the phases' own factorization is gone
-        const int rows = stacked_target_rows(m_, ws_);
+        const int rows = stacked_target_rows(state_, ws_);
         ws_.drive_rates.resize(rows, static_cast<Eigen::Index>(active_.size()));
         ws_.target_error.resize(rows);
-        stack_target_errors(m_, ws_, ws_.target_error);
+        stack_target_errors(state_, ws_, ws_.target_error);
         // The closure correction at this pose, subtracted from each column: what is
         // left is linear in the drive change, so a unit change gives the exact
         // rate.
-        assemble_gradient(m_, ws_);
+        assemble_gradient(model_, state_, ws_);
         ws_.linearization.system->solve(ws_.gradient, ws_.base_increment);
         for (size_t i = 0; i < active_.size(); ++i) {
             const int j = active_[i];
             const double value = ws_.step_target[j];
             ws_.step_target[j] = value + 1.0;
-            evaluate_rows(m_, ws_, Phase::InverseCorrector);
-            assemble_gradient(m_, ws_);
+            evaluate_rows(model_, state_, ws_, Phase::InverseCorrector);
+            assemble_gradient(model_, state_, ws_);
             ws_.linearization.system->solve(ws_.gradient, ws_.increment);
             ws_.increment = ws_.base_increment - ws_.increment;
             ws_.step_target[j] = value;
-            target_rates(m_, ws_, ws_.drive_rates.col(static_cast<Eigen::Index>(i)));
+            target_rates(state_, ws_, ws_.drive_rates.col(static_cast<Eigen::Index>(i)));
         }
-        evaluate_rows(m_, ws_, Phase::InverseCorrector);
+        evaluate_rows(model_, state_, ws_, Phase::InverseCorrector);
         return ws_.drive_rates.allFinite();
     }
 
@@ -145,7 +146,7 @@ private:
 
     // Whether slot s sits at one of its limits and `descent` points beyond it.
     bool pushed_against_limit(int s, double descent) const {
-        const CoordinateSlot& slot = m_.coordinate_slots()[s];
+        const CoordinateSlot& slot = model_.coordinate_slots()[s];
         if (!slot.use_limits) return false;
         const double slack = phase_.limit_slack();
         const double value = ws_.step_target[s];
@@ -161,7 +162,7 @@ private:
             for (size_t i = 0; i < active_.size(); ++i) {
                 const int j = active_[i];
                 ws_.step_target[j] = clamped_into_limits(
-                    m_.coordinate_slots()[j], ws_.pass_start.values[j] + fraction * ws_.drive_step(static_cast<Eigen::Index>(i)));
+                    model_.coordinate_slots()[j], ws_.pass_start.values[j] + fraction * ws_.drive_step(static_cast<Eigen::Index>(i)));
             }
             const PhaseResult trial = phase_.run(Phase::InverseCorrector);
             if (trial.structure_met && trial.drives_met && trial.norms.target < norms.target) {
@@ -175,7 +176,8 @@ private:
         return false;
     }
 
-    Mechanism& m_;
+    const Model& model_;
+    State& state_;
     SolverWorkspace& ws_;
     PhaseSolver& phase_;
     std::vector<int>& active_ = ws_.active_joint_list;
@@ -183,10 +185,10 @@ private:
 
 }  // namespace
 
-PhaseResult drive_space_newton(Mechanism& m, SolverWorkspace& ws, PhaseSolver& phase, Phase measure) {
-    if (!m.targets().empty()) DriveSpaceNewton(m, ws, phase).run();
+PhaseResult drive_space_newton(const Model& model, State& state, SolverWorkspace& ws, PhaseSolver& phase, Phase measure) {
+    if (!state.targets().empty()) DriveSpaceNewton(model, state, ws, phase).run();
     PhaseResult result;
-    result.norms = evaluate_rows(m, ws, measure);
+    result.norms = evaluate_rows(model, state, ws, measure);
     result.structure_met = result.norms.structural <= phase.tolerance();
     result.drives_met = result.norms.drive <= phase.tolerance();
     result.targets_met = result.norms.target <= phase.tolerance();

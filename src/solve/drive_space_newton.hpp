@@ -11,6 +11,6 @@ namespace kj {
 // keeping the chain closed at every accepted trial. Ends where the distance
 // stops shrinking. The pose only changes when the distance went down. Returns
 // the rows measured with `measure` at the final pose.
-PhaseResult drive_space_newton(Mechanism& m, SolverWorkspace& ws, PhaseSolver& phase, Phase measure);
+PhaseResult drive_space_newton(const Model& model, State& state, SolverWorkspace& ws, PhaseSolver& phase, Phase measure);
 
 }  // namespace kj

@@ -11,9 +11,9 @@ int slot_of(int body, int body_count) { return body == kGround ? body_count : bo
 
 }  // namespace
 
-DrivenChains::DrivenChains(const Mechanism& m) {
-    const int body_count = static_cast<int>(m.bodies().size());
-    const auto& joints = m.joints();
+DrivenChains::DrivenChains(const Model& model) {
+    const int body_count = static_cast<int>(model.bodies().size());
+    const auto& joints = model.joints();
     first_joint_.assign(static_cast<size_t>(body_count) + 2, 0);
     for (const Joint& joint : joints) {
         ++first_joint_[slot_of(joint.spec.body_a, body_count) + 1];
@@ -35,15 +35,15 @@ DrivenChains::DrivenChains(const Mechanism& m) {
 }
 
 // Marks the bodies that driven joints from `source` (placed: the world, fixed or determined) determine.
-void DrivenChains::determine(const Mechanism& m, int source) {
-    const int body_count = static_cast<int>(m.bodies().size());
+void DrivenChains::determine(const Model& model, const State& state, int source) {
+    const int body_count = static_cast<int>(model.bodies().size());
     const int slot = slot_of(source, body_count);
     for (int k = first_joint_[slot]; k < first_joint_[slot + 1]; ++k) {
         const int j = joint_list_[k];
-        const Joint& joint = m.joints()[j];
-        if (!places_its_child(m, j)) continue;
+        const Joint& joint = model.joints()[j];
+        if (!places_its_child(model, state, j)) continue;
         const int other = joint.spec.body_a == source ? joint.spec.body_b : joint.spec.body_a;
-        if (other == kGround || m.bodies()[other].fixed || determined_[other]) continue;
+        if (other == kGround || model.bodies()[other].fixed || determined_[other]) continue;
         determined_[other] = 1;
         parent_joint_[other] = j;
         parent_body_[other] = source;
@@ -51,15 +51,15 @@ void DrivenChains::determine(const Mechanism& m, int source) {
     }
 }
 
-void DrivenChains::find_chains(const Mechanism& m) {
-    const int body_count = static_cast<int>(m.bodies().size());
+void DrivenChains::find_chains(const Model& model, const State& state) {
+    const int body_count = static_cast<int>(model.bodies().size());
     for (int b : order_) determined_[b] = coupled_[b] = 0;
     order_.clear();
-    determine(m, kGround);
+    determine(model, state, kGround);
     for (int b = 0; b < body_count; ++b) {
-        if (m.bodies()[b].fixed) determine(m, b);
+        if (model.bodies()[b].fixed) determine(model, state, b);
     }
-    for (size_t next = 0; next < order_.size(); ++next) determine(m, order_[next]);
+    for (size_t next = 0; next < order_.size(); ++next) determine(model, state, order_[next]);
     chain_bodies_.clear();
     if (order_.empty()) return;
 
@@ -68,11 +68,11 @@ void DrivenChains::find_chains(const Mechanism& m) {
     for (int b : order_) {
         for (int k = first_joint_[b]; k < first_joint_[b + 1] && !coupled_[b]; ++k) {
             const int j = joint_list_[k];
-            const Joint& joint = m.joints()[j];
+            const Joint& joint = model.joints()[j];
             const int other = joint.spec.body_a == b ? joint.spec.body_b : joint.spec.body_a;
             const bool tree_joint = j == parent_joint_[b] || (other != kGround && determined_[other] && parent_joint_[other] == j);
             // A coupled joint's row ties its bodies to the other joint's.
-            coupled_[b] = !tree_joint || m.joint_coupling_counts()[j] > 0;
+            coupled_[b] = !tree_joint || model.joint_coupling_counts()[j] > 0;
         }
     }
     for (auto it = order_.rbegin(); it != order_.rend(); ++it) {  // children before parents
@@ -84,16 +84,16 @@ void DrivenChains::find_chains(const Mechanism& m) {
     }
 }
 
-void DrivenChains::place(Mechanism& m, const std::vector<double>& step_target) {
-    if (found_for_rows_version_ != m.rows_version()) {
-        find_chains(m);
-        found_for_rows_version_ = m.rows_version();
+void DrivenChains::place(const Model& model, State& state, const std::vector<double>& step_target) {
+    if (found_for_rows_version_ != kj::rows_version(model, state)) {
+        find_chains(model, state);
+        found_for_rows_version_ = kj::rows_version(model, state);
     }
     for (int b : chain_bodies_) {
         const int j = parent_joint_[b];
         const TreeEdge edge{
-            j, parent_body_[b], b, m.joints()[j].spec.body_b == b, 0, joint_type_ops(m.joints()[j].spec.type).coordinate_count};
-        place_child_at(m, edge, step_target[j]);
+            j, parent_body_[b], b, model.joints()[j].spec.body_b == b, 0, joint_type_ops(model.joints()[j].spec.type).coordinate_count};
+        place_child_at(model, state, edge, step_target[j]);
     }
 }
 

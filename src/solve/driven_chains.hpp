@@ -4,7 +4,7 @@
 // sub-steps and 196 iterations, and 10,000 links 645, as Newton's steps on a long chain shrink.
 #pragma once
 
-#include "../model/mechanism.hpp"
+#include "../model/joint_values.hpp"
 
 #include <vector>
 
@@ -12,15 +12,15 @@ namespace kj {
 
 class DrivenChains {
 public:
-    explicit DrivenChains(const Mechanism& m);  // the body-joint adjacency, once per topology
+    explicit DrivenChains(const Model& model);  // the body-joint adjacency, once per topology
 
     // Places every determined body whose subtree no joint ties to a body the drives do not determine
     // (nor to a fixed body, nor across the tree), each at its joint's entry of step_target. No allocation.
-    void place(Mechanism& m, const std::vector<double>& step_target);
+    void place(const Model& model, State& state, const std::vector<double>& step_target);
 
 private:
-    void determine(const Mechanism& m, int source);
-    void find_chains(const Mechanism& m);  // again whenever the drives or the fixed bodies change
+    void determine(const Model& model, const State& state, int source);
+    void find_chains(const Model& model, const State& state);  // again whenever the drives or the fixed bodies change
 
     unsigned found_for_rows_version_ = ~0u;
     std::vector<int> chain_bodies_;  // the bodies to place, parents before children

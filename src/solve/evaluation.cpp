@@ -8,8 +8,8 @@ namespace kj {
 namespace {
 
 // Target point (3 rows) and orientation (3 rows, rotation vector times L) against the world.
-void evaluate_target_rows(const Mechanism& m, SolverWorkspace& ws, double weight, ResidualNorms& norms) {
-    const auto& targets = m.targets();
+void evaluate_target_rows(const State& state, SolverWorkspace& ws, double weight, ResidualNorms& norms) {
+    const auto& targets = state.targets();
     if (ws.linearization.target_rows.size() != targets.size())
         ws.linearization.target_rows.resize(targets.size());  // once per target change
     const double L = ws.length_scale;
@@ -65,10 +65,10 @@ void add_extra_row(size_t slot, bool angle, const JointValueRow& row, double val
 
 }  // namespace
 
-ResidualNorms evaluate_rows(const Mechanism& m, SolverWorkspace& ws, Phase phase) {
+ResidualNorms evaluate_rows(const Model& model, const State& state, SolverWorkspace& ws, Phase phase) {
     const PhasePolicy& weights = policy(phase);
     const double drive_weight = weights.drive;
-    const auto& poses = m.poses();
+    const auto& poses = state.poses();
     Linearization& lin = ws.linearization;
     for (size_t b = 0; b < poses.size(); ++b) lin.frames[b] = frame_of(poses[b]);
     const Frame ground;
@@ -76,9 +76,9 @@ ResidualNorms evaluate_rows(const Mechanism& m, SolverWorkspace& ws, Phase phase
 
     ResidualNorms norms;
     double worst = -1.0;
-    const auto& joints = m.joints();
-    const auto& slots = m.coordinate_slots();
-    const auto& states = m.joint_states();
+    const auto& joints = model.joints();
+    const auto& slots = model.coordinate_slots();
+    const auto& states = state.joint_states();
     for (size_t j = 0; j < joints.size(); ++j) {
         const Joint& joint = joints[j];
         const JointTypeOps& ops = joint_type_ops(joint.spec.type);
@@ -151,10 +151,10 @@ ResidualNorms evaluate_rows(const Mechanism& m, SolverWorkspace& ws, Phase phase
             norms.worst_joint = static_cast<int>(j);
         }
     }
-    evaluate_coupling_rows(m, ws, norms);
-    lin.rows_epoch = m.state_epoch();
-    ws.targets_evaluated = weights.include_targets && !m.targets().empty();
-    if (ws.targets_evaluated) evaluate_target_rows(m, ws, weights.target, norms);
+    evaluate_coupling_rows(model, ws, norms);
+    lin.rows_epoch = state.epoch();
+    ws.targets_evaluated = weights.include_targets && !state.targets().empty();
+    if (ws.targets_evaluated) evaluate_target_rows(state, ws, weights.target, norms);
     return norms;
 }
 
@@ -192,14 +192,14 @@ static_assert(kMaxJointRows == 6, "one specialisation per row count");
 
 }  // namespace
 
-void assemble_normal_equations(const Mechanism& m, SolverWorkspace& ws) {
+void assemble_normal_equations(const Model& model, const State& state, SolverWorkspace& ws) {
     for (Mat6& d : ws.diagonal) d.setZero();
     for (Mat6& o : ws.off_diagonal) o.setZero();
-    for (size_t t = 0; t < ws.active_target_count(m); ++t) {
+    for (size_t t = 0; t < ws.active_target_count(state); ++t) {
         const TargetRows& rows = ws.linearization.target_rows[t];
         ws.diagonal[rows.block].noalias() += rows.weight * (rows.jacobian.transpose() * rows.jacobian);
     }
-    const size_t joint_count = m.joints().size();
+    const size_t joint_count = model.joints().size();
     for (size_t j = 0; j < joint_count; ++j) {
         const JointRows& rows = ws.linearization.rows[j];
         if (rows.block.count == 0) continue;
@@ -214,13 +214,13 @@ void assemble_normal_equations(const Mechanism& m, SolverWorkspace& ws) {
     for (int block : ws.floating_root_blocks) ws.diagonal[block].diagonal().array() += 1.0;
 }
 
-void assemble_gradient(const Mechanism& m, SolverWorkspace& ws) {
+void assemble_gradient(const Model& model, const State& state, SolverWorkspace& ws) {
     ws.gradient.setZero();
-    for (size_t t = 0; t < ws.active_target_count(m); ++t) {
+    for (size_t t = 0; t < ws.active_target_count(state); ++t) {
         const TargetRows& rows = ws.linearization.target_rows[t];
         ws.gradient.segment<6>(6 * rows.block).noalias() += rows.weight * (rows.jacobian.transpose() * rows.residual);
     }
-    const size_t joint_count = m.joints().size();
+    const size_t joint_count = model.joints().size();
     for (size_t j = 0; j < joint_count; ++j) {
         const JointRows& rows = ws.linearization.rows[j];
         const Eigen::Matrix<double, kMaxJointRows, 1> wr = rows.weight.cwiseProduct(rows.block.residual);

@@ -24,7 +24,7 @@ struct ResidualNorms {
 };
 
 // Fills ws.linearization.rows for every joint (and ws.linearization.target_rows for every target when included).
-ResidualNorms evaluate_rows(const Mechanism& m, SolverWorkspace& ws, Phase phase);
+ResidualNorms evaluate_rows(const Model& model, const State& state, SolverWorkspace& ws, Phase phase);
 
 // J^T W times the change of the last evaluation's drive rows when their targets move from
 // ws.step_target (where they were evaluated) to `targets` (per slot): no other row depends on them.
@@ -35,7 +35,7 @@ void assemble_drive_change_gradient(SolverWorkspace& ws, const std::vector<doubl
 double normal_quadratic_form(const SolverWorkspace& ws, const Eigen::VectorXd& v);
 
 // J^T W J into ws.diagonal / ws.off_diagonal, and J^T W r into ws.gradient.
-void assemble_normal_equations(const Mechanism& m, SolverWorkspace& ws);
-void assemble_gradient(const Mechanism& m, SolverWorkspace& ws);
+void assemble_normal_equations(const Model& model, const State& state, SolverWorkspace& ws);
+void assemble_gradient(const Model& model, const State& state, SolverWorkspace& ws);
 
 }  // namespace kj

@@ -26,7 +26,8 @@ constexpr int kFirstRoundIterations = 1;
 
 class InverseSolver {
 public:
-    InverseSolver(Mechanism& m, SolverWorkspace& ws, SolveReport& report) : m_(m), ws_(ws), phase_(m, ws_, report) {}
+    InverseSolver(const Model& model, State& state, SolverWorkspace& ws, SolveReport& report)
+        : model_(model), state_(state), ws_(ws), phase_(model, state, ws_, report) {}
 
     InverseOutcome run() {
         InverseOutcome outcome;
@@ -51,7 +52,7 @@ public:
         }
         if (!result.structure_met) {
             restore_start();
-            result.norms = evaluate_rows(m_, ws_, Phase::InverseProjection);
+            result.norms = evaluate_rows(model_, state_, ws_, Phase::InverseProjection);
         }
         outcome.chain_closed = result.norms.structural <= phase_.tolerance();
         outcome.target_distance_mm = result.norms.target;
@@ -78,7 +79,7 @@ private:
     // closed only to the tolerance, which can leave the point just outside it at an ill-conditioned pose,
     // and from that close the rounds' holds no longer bias the result.
     PhaseResult refine_in_drive_space() {
-        const PhaseResult newton = drive_space_newton(m_, ws_, phase_, Phase::InverseProjection);
+        const PhaseResult newton = drive_space_newton(model_, state_, ws_, phase_, Phase::InverseProjection);
         if (!newton.structure_met || newton.targets_met) return newton;
         phase_.save_pass_start();
         ws_.linearization.factored = false;
@@ -89,118 +90,119 @@ private:
     }
 
     void save_start() {
-        ws_.solve_start.save(m_);
-        ws_.lambda = m_.settings().damping;
-        ws_.linearization.begin_solve(m_);
+        ws_.solve_start.save(state_);
+        ws_.lambda = model_.settings().damping;
+        ws_.linearization.begin_solve(model_, state_);
     }
 
     void restore_start() {
-        ws_.solve_start.restore(m_);
-        ws_.lambda = m_.settings().damping;
+        ws_.solve_start.restore(state_);
+        ws_.lambda = model_.settings().damping;
         ws_.linearization.factored = false;
     }
 
     void hold_active_joints_where_they_are() {
-        const auto& states = m_.joint_states();
+        const auto& states = state_.joint_states();
         for (size_t s = 0; s < states.size(); ++s) {
             if (states[s].driven) ws_.step_target[s] = states[s].value;
         }
     }
 
     void release_active_joint_limits() {
-        const auto held = [](const JointState& state) { return state.driven && state.limit_active; };
-        const auto& states = m_.joint_states();
+        const auto held = [](const JointState& joint_state) { return joint_state.driven && joint_state.limit_active; };
+        const auto& states = state_.joint_states();
         if (std::none_of(states.begin(), states.end(), held)) return;  // the state, and its linearization, unchanged
-        for (JointState& state : m_.mutable_joint_states()) {
-            if (held(state)) state.limit_active = false;
+        for (JointState& joint_state : state_.mutable_joint_states()) {
+            if (held(joint_state)) joint_state.limit_active = false;
         }
         ws_.linearization.factored = false;
     }
 
     bool active_joint_at_limit() const {
-        const auto& slots = m_.coordinate_slots();
+        const auto& slots = model_.coordinate_slots();
         for (size_t s = 0; s < slots.size(); ++s) {
             const CoordinateSlot& slot = slots[s];
-            const JointState& state = m_.joint_states()[s];
-            if (!state.driven || !slot.use_limits) continue;
-            if (state.limit_active) return true;
+            const JointState& joint_state = state_.joint_states()[s];
+            if (!joint_state.driven || !slot.use_limits) continue;
+            if (joint_state.limit_active) return true;
             const double slack = limit_slack();
-            if (state.value <= slot.lower + slack || state.value >= slot.upper - slack) return true;
+            if (joint_state.value <= slot.lower + slack || joint_state.value >= slot.upper - slack) return true;
         }
         return false;
     }
 
     double limit_slack() const { return phase_.limit_slack(); }
 
-    Mechanism& m_;
+    const Model& model_;
+    State& state_;
     SolverWorkspace& ws_;
     PhaseSolver phase_;
 };
 
-void require_inverse_inputs(const Mechanism& m) {
-    if (!has_active_joint(m)) {
+void require_inverse_inputs(const State& state) {
+    if (!has_active_joint(state)) {
         throw Error(ErrorCode::InvalidState, "the mechanism has no active (driven) joint for inverse mode to move; set a drive first");
     }
-    if (m.targets().empty()) throw Error(ErrorCode::InvalidState, "no target is set");
+    if (state.targets().empty()) throw Error(ErrorCode::InvalidState, "no target is set");
 }
 
 }  // namespace
 
-std::vector<int> active_slots(const Mechanism& m) {
+std::vector<int> active_slots(const State& state) {
     std::vector<int> out;
-    const auto& states = m.joint_states();
+    const auto& states = state.joint_states();
     for (size_t s = 0; s < states.size(); ++s) {
         if (states[s].driven) out.push_back(static_cast<int>(s));
     }
     return out;
 }
 
-bool has_active_joint(const Mechanism& m) {
-    const auto& states = m.joint_states();
+bool has_active_joint(const State& state) {
+    const auto& states = state.joint_states();
     return std::any_of(states.begin(), states.end(), [](const JointState& s) { return s.driven; });
 }
 
-InverseOutcome solve_inverse_in_place(Mechanism& m, Workspaces& workspaces, SolveReport& report) {
-    require_inverse_inputs(m);
-    return InverseSolver(m, workspaces.inverse(m), report).run();
+InverseOutcome solve_inverse_in_place(const Model& model, State& state, Workspaces& workspaces, SolveReport& report) {
+    require_inverse_inputs(state);
+    return InverseSolver(model, state, workspaces.inverse(model, state), report).run();
 }
 
-InverseOutcome query_inverse(Mechanism& m, Workspaces& workspaces, const Target& target, std::vector<double>& values) {
-    m.check_target(target);
-    if (!has_active_joint(m)) {
+InverseOutcome query_inverse(const Model& model, State& state, Workspaces& workspaces, const Target& target, std::vector<double>& values) {
+    model.check_target(target);
+    if (!has_active_joint(state)) {
         throw Error(ErrorCode::InvalidState, "the mechanism has no active (driven) joint for inverse mode to move; set a drive first");
     }
     // Everything an inverse solve touches is the State (the targets too): put back, whatever happens.
-    const StateGuard guard(m);
+    const StateGuard guard(state);
     std::vector<Target> targets{target};
-    m.swap_targets(targets);
+    state.mutable_targets(true).swap(targets);
     SolveReport scratch;
-    const InverseOutcome outcome = InverseSolver(m, workspaces.inverse(m), scratch).run();
+    const InverseOutcome outcome = InverseSolver(model, state, workspaces.inverse(model, state), scratch).run();
     values.clear();
-    for (int s : active_slots(m)) values.push_back(m.joint_states()[s].value);
+    for (int s : active_slots(state)) values.push_back(state.joint_states()[s].value);
     return outcome;
 }
 
-const SolveReport& drive_to_position(Mechanism& m, Workspaces& workspaces, const Target& target) {
-    m.check_target(target);
-    if (!has_active_joint(m)) throw Error(ErrorCode::InvalidState, "the mechanism has no active (driven) joint; set a drive first");
+const SolveReport& drive_to_position(const Model& model, State& state, Workspaces& workspaces, const Target& target) {
+    model.check_target(target);
+    if (!has_active_joint(state)) throw Error(ErrorCode::InvalidState, "the mechanism has no active (driven) joint; set a drive first");
     // The one target stands in for any tracked ones during this call; a failure changes nothing.
-    StateGuard guard(m);
+    StateGuard guard(state);
     std::vector<Target> targets{target};
-    m.swap_targets(targets);
-    solve(m, workspaces);
-    m.swap_targets(targets);  // the tracked targets back, the drives where the target put them
+    state.mutable_targets(true).swap(targets);
+    solve(model, state, workspaces);
+    state.mutable_targets(true).swap(targets);  // the tracked targets back, the drives where the target put them
     guard.keep();
-    return m.report();
+    return state.report();
 }
 
-void adopt_active_values_as_drives(Mechanism& m) {
-    const auto& slots = m.coordinate_slots();
+void adopt_active_values_as_drives(const Model& model, State& state) {
+    const auto& slots = model.coordinate_slots();
     for (size_t s = 0; s < slots.size(); ++s) {
-        JointState& state = m.mutable_joint_states()[s];
-        if (!state.driven) continue;
-        state.drive_request = state.value;
-        state.drive_request_as_given = state.value * caller_unit(slots[s].quantity);
+        JointState& joint_state = state.mutable_joint_states()[s];
+        if (!joint_state.driven) continue;
+        joint_state.drive_request = joint_state.value;
+        joint_state.drive_request_as_given = joint_state.value * caller_unit(slots[s].quantity);
     }
 }
 

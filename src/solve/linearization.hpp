@@ -7,7 +7,7 @@
 
 #include "../joints/joint_type.hpp"
 #include "../linear/block_system.hpp"
-#include "../model/mechanism.hpp"
+#include "../model/joint_values.hpp"
 #include "coupling_rows.hpp"
 #include "phases.hpp"
 
@@ -67,16 +67,16 @@ struct Linearization {
     // over); NaN until there is one.
     double tracking_rcond = std::numeric_limits<double>::quiet_NaN();
 
-    bool factorization_is_current(const Mechanism& m) const { return factored && factor_epoch == m.state_epoch(); }
+    bool factorization_is_current(const State& state) const { return factored && factor_epoch == state.epoch(); }
     // Current, and of `phase`'s rows as the mechanism has them: the exact Newton matrix at this state.
-    bool exact_for(const Mechanism& m, Phase of_phase) const {
-        return factorization_is_current(m) && phase == of_phase && rows_version == m.rows_version() &&
-               targets_version == m.targets_version();
+    bool exact_for(const Model& model, const State& state, Phase of_phase) const {
+        return factorization_is_current(state) && phase == of_phase && rows_version == kj::rows_version(model, state) &&
+               targets_version == state.targets_version();
     }
     // A solve starts here: a factorization carries over only when it was made from the state as it is
     // now with the damping a new solve starts with, where reusing it gives the bits a fresh one would.
-    void begin_solve(const Mechanism& m) {
-        factored = factorization_is_current(m) && lambda == m.settings().damping;
+    void begin_solve(const Model& model, const State& state) {
+        factored = factorization_is_current(state) && lambda == model.settings().damping;
         if (!factored || phase != Phase::Tracking) tracking_rcond = std::numeric_limits<double>::quiet_NaN();
     }
 };

@@ -31,49 +31,49 @@ struct DriveMotion {
 
 }  // namespace
 
-void MotionPredictor::reset(Mechanism& m) {
-    const size_t inputs = std::max<size_t>(m.joint_states().size(), 6);  // a drive per slot at most
-    MotionHistory& h = m.mutable_history();
+void MotionPredictor::reset(const Model& model, State& state) {
+    const size_t inputs = std::max<size_t>(state.joint_states().size(), 6);  // a drive per slot at most
+    MotionHistory& h = state.mutable_history();
     for (MotionHistory::Closed& c : h.closed) {
-        c.poses.assign(m.bodies().size(), Pose{});
+        c.poses.assign(model.bodies().size(), Pose{});
         c.inputs.reserve(inputs);
     }
     now_.reserve(inputs);
     h.count = 0;
 }
 
-void MotionPredictor::motion_coordinates(const Mechanism& m, bool requested, std::vector<double>& out) {
+void MotionPredictor::motion_coordinates(const State& state, bool requested, std::vector<double>& out) {
     out.clear();  // keeps the capacity: no allocation once sized
-    if (m.targets().empty()) {
-        for (const JointState& state : m.joint_states()) {
-            if (state.driven) out.push_back(requested ? state.drive_target : state.value);
+    if (state.targets().empty()) {
+        for (const JointState& joint_state : state.joint_states()) {
+            if (joint_state.driven) out.push_back(requested ? joint_state.drive_target : joint_state.value);
         }
     } else {
-        for (const Target& t : m.targets()) {
+        for (const Target& t : state.targets()) {
             for (int k = 0; k < 3; ++k) out.push_back(t.world_point[k]);
         }
     }
 }
 
-bool MotionPredictor::history_matches(const Mechanism& m) {
-    const MotionHistory& h = m.state().history;
-    if (h.count < 2 || m.rows_version() != h.rows_version || h.tracking != !m.targets().empty()) return false;
+bool MotionPredictor::history_matches(const Model& model, const State& state) {
+    const MotionHistory& h = state.history();
+    if (h.count < 2 || kj::rows_version(model, state) != h.rows_version || h.tracking != !state.targets().empty()) return false;
     // Anything that moved the bodies since the last solve (a pose set by the caller) voids the history.
     const std::vector<Pose>& last = back(h, 0).poses;
     for (size_t b = 0; b < last.size(); ++b) {
-        const Pose& pose = m.poses()[b];
+        const Pose& pose = state.poses()[b];
         if (pose.position != last[b].position || pose.rotation.coeffs() != last[b].rotation.coeffs()) return false;
     }
-    for (const JointState& state : m.joint_states()) {
-        if (state.limit_active) return false;  // the active set may change: no extrapolation across it
+    for (const JointState& joint_state : state.joint_states()) {
+        if (joint_state.limit_active) return false;  // the active set may change: no extrapolation across it
     }
     return true;
 }
 
-bool MotionPredictor::predict(Mechanism& m) const {
-    if (!history_matches(m)) return false;
-    const MotionHistory& h = m.state().history;
-    motion_coordinates(m, true, now_);
+bool MotionPredictor::predict(const Model& model, State& state) const {
+    if (!history_matches(model, state)) return false;
+    const MotionHistory& h = state.history();
+    motion_coordinates(state, true, now_);
     for (int age = 0; age < h.count; ++age) {
         if (back(h, age).inputs.size() != now_.size()) return false;
     }
@@ -123,8 +123,8 @@ bool MotionPredictor::predict(Mechanism& m) const {
     }
     // A body's quaternion traces a smooth curve in R^4 (each taken on the last one's side), so its
     // components extrapolate as accurately as the positions do; normalising puts it back on the sphere.
-    const auto& bodies = m.bodies();
-    std::vector<Pose>& poses = m.mutable_poses();
+    const auto& bodies = model.bodies();
+    std::vector<Pose>& poses = state.mutable_poses();
     for (size_t b = 0; b < bodies.size(); ++b) {
         if (bodies[b].fixed) continue;
         const Pose& p0 = back(h, 0).poses[b];
@@ -143,23 +143,23 @@ bool MotionPredictor::predict(Mechanism& m) const {
     // Inverse mode holds the active joints at their values: they must be the predicted ones. (A forward
     // solve only uses them as the reference for revolute turns, which the last values serve as well.)
     if (h.tracking) {
-        for (size_t s = 0; s < m.coordinate_slots().size(); ++s) {
-            if (m.coordinate_slots()[s].drivable) m.mutable_joint_states()[s].value = m.slot_value(static_cast<int>(s));
+        for (size_t s = 0; s < model.coordinate_slots().size(); ++s) {
+            if (model.coordinate_slots()[s].drivable) state.mutable_joint_states()[s].value = slot_value(model, state, static_cast<int>(s));
         }
     }
     return true;
 }
 
-void MotionPredictor::record(Mechanism& m, bool met) {
-    const bool tracking = !m.targets().empty();
-    MotionHistory& h = m.mutable_history();
-    if (!met || (h.count > 0 && (m.rows_version() != h.rows_version || tracking != h.tracking))) h.count = 0;
+void MotionPredictor::record(const Model& model, State& state, bool met) {
+    const bool tracking = !state.targets().empty();
+    MotionHistory& h = state.mutable_history();
+    if (!met || (h.count > 0 && (kj::rows_version(model, state) != h.rows_version || tracking != h.tracking))) h.count = 0;
     if (!met) return;
     h.newest = (h.newest + 1) % kDepth;
     MotionHistory::Closed& slot = h.closed[h.newest];
-    for (size_t b = 0; b < slot.poses.size(); ++b) slot.poses[b] = m.poses()[b];
-    motion_coordinates(m, false, slot.inputs);
-    h.rows_version = m.rows_version();
+    for (size_t b = 0; b < slot.poses.size(); ++b) slot.poses[b] = state.poses()[b];
+    motion_coordinates(state, false, slot.inputs);
+    h.rows_version = kj::rows_version(model, state);
     h.tracking = tracking;
     h.count = std::min(h.count + 1, kDepth);
 }

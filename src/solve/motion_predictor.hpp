@@ -4,7 +4,7 @@
 // the quartic leaves about 1e-5 mm, and one iteration reaches 1e-11 mm.
 #pragma once
 
-#include "../model/mechanism.hpp"
+#include "../model/joint_values.hpp"
 
 #include <array>
 #include <vector>
@@ -17,18 +17,18 @@ namespace kj {
 class MotionPredictor {
 public:
     // Sizes the history for `m`'s topology and forgets it: it belonged to the previous one.
-    void reset(Mechanism& m);
+    void reset(const Model& model, State& state);
     // Moves the bodies to the predicted pose when the history applies to this solve; false otherwise.
     // In a tracked solve the joints' values follow the predicted pose.
-    bool predict(Mechanism& m) const;
+    bool predict(const Model& model, State& state) const;
     // After a solve: keep its result if it met its inputs, else forget the history.
-    static void record(Mechanism& m, bool met);
-    static void forget(Mechanism& m) { m.mutable_history().count = 0; }
+    static void record(const Model& model, State& state, bool met);
+    static void forget(State& state) { state.mutable_history().count = 0; }
 
 private:
-    static bool history_matches(const Mechanism& m);
+    static bool history_matches(const Model& model, const State& state);
     // Driven joints' values (forward) or target points (tracking); `requested`: the drive targets asked for.
-    static void motion_coordinates(const Mechanism& m, bool requested, std::vector<double>& out);
+    static void motion_coordinates(const State& state, bool requested, std::vector<double>& out);
 
     mutable std::vector<double> now_;  // this solve's inputs, sized once per input count
 };

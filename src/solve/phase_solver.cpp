@@ -20,18 +20,19 @@ constexpr double kTravelBound = 1.0 / (1.0 - kMaxContraction);
 
 }  // namespace
 
-PhaseSolver::PhaseSolver(Mechanism& m, SolverWorkspace& ws, SolveReport& report)
-    : m_(m), ws_(ws), report_(report), tolerance_(ws.tolerance(m.settings())) {}
+PhaseSolver::PhaseSolver(const Model& model, State& state, SolverWorkspace& ws, SolveReport& report)
+    : model_(model), state_(state), ws_(ws), report_(report), tolerance_(ws.tolerance(model.settings())) {}
 
 PhaseResult PhaseSolver::run(Phase phase, int iteration_limit, bool monitor_contraction) {
     const PhasePolicy& weights = policy(phase);
     PhaseResult result;
     double last_step = -1.0, last_fresh_step = -1.0, first_step = -1.0;  // accepted steps' norms
-    ResidualNorms norms = evaluate_rows(m_, ws_, phase);
-    const int max_iterations = iteration_limit > 0 ? std::min(iteration_limit, m_.settings().max_iterations) : m_.settings().max_iterations;
+    ResidualNorms norms = evaluate_rows(model_, state_, ws_, phase);
+    const int max_iterations =
+        iteration_limit > 0 ? std::min(iteration_limit, model_.settings().max_iterations) : model_.settings().max_iterations;
     bool refactor = !ws_.linearization.factored || ws_.linearization.phase != phase ||
-                    ws_.linearization.rows_version != m_.rows_version() ||
-                    (weights.include_targets && ws_.linearization.targets_version != m_.targets_version());
+                    ws_.linearization.rows_version != kj::rows_version(model_, state_) ||
+                    (weights.include_targets && ws_.linearization.targets_version != state_.targets_version());
     for (int iteration = 0; iteration < max_iterations; ++iteration) {
         if (met(norms, weights)) break;
         bool fresh = false;
@@ -40,7 +41,7 @@ PhaseResult PhaseSolver::run(Phase phase, int iteration_limit, bool monitor_cont
             fresh = true;
             refactor = false;
         }
-        assemble_gradient(m_, ws_);
+        assemble_gradient(model_, state_, ws_);
         ws_.linearization.system->solve(ws_.gradient, ws_.increment);
         ws_.increment = -ws_.increment;  // in place: no temporary on the per-step path
         if (!ws_.increment.allFinite()) {
@@ -62,7 +63,7 @@ PhaseResult PhaseSolver::run(Phase phase, int iteration_limit, bool monitor_cont
             result.off_branch = true;
             break;
         }
-        ws_.trial.save_pose(m_);
+        ws_.trial.save_pose(state_);
         const double scale = apply_increment();
         ++report_.iterations;
         if (monitor_contraction && scale < 1.0) {
@@ -73,7 +74,7 @@ PhaseResult PhaseSolver::run(Phase phase, int iteration_limit, bool monitor_cont
             restore_structure();
             refactor = true;
         }
-        const ResidualNorms trial = evaluate_rows(m_, ws_, phase);
+        const ResidualNorms trial = evaluate_rows(model_, state_, ws_, phase);
         if (std::isfinite(trial.cost) && trial.cost < norms.cost) {
             commit_values();
             last_step = step;
@@ -86,9 +87,9 @@ PhaseResult PhaseSolver::run(Phase phase, int iteration_limit, bool monitor_cont
             // Proximal rounds: after a fresh factorization, let the chord step show whether anything is
             // left to gain before paying for another (the round's minimum is not zero: the holds).
             if (contraction > kRefactorContraction && !(fresh && weights.stall_without_refactor)) refactor = true;
-            if (fresh && ws_.lambda > m_.settings().damping) ws_.lambda = std::max(m_.settings().damping, ws_.lambda * 0.1);
-            if (weights.limits_within_phase && activate_violated_limits(m_, limit_slack(), true)) {
-                norms = evaluate_rows(m_, ws_, phase);  // new rows: the next step pulls the joint back to its limit
+            if (fresh && ws_.lambda > model_.settings().damping) ws_.lambda = std::max(model_.settings().damping, ws_.lambda * 0.1);
+            if (weights.limits_within_phase && activate_violated_limits(model_, state_, limit_slack(), true)) {
+                norms = evaluate_rows(model_, state_, ws_, phase);  // new rows: the next step pulls the joint back to its limit
                 refactor = true;
                 ws_.linearization.factored = false;
                 continue;
@@ -96,10 +97,10 @@ PhaseResult PhaseSolver::run(Phase phase, int iteration_limit, bool monitor_cont
             // A fresh factorization that barely helps: this is the minimum of the phase.
             if ((fresh || weights.stall_without_refactor) && improvement <= weights.stall_ratio * (norms.cost + improvement)) break;
         } else {
-            ws_.trial.restore_pose(m_);
+            ws_.trial.restore_pose(state_);
             // Rejected by roundoff alone: the minimum of the phase, not a reason to damp harder.
             if (fresh && std::isfinite(trial.cost) && trial.cost - norms.cost <= weights.stall_ratio * norms.cost) {
-                norms = evaluate_rows(m_, ws_, phase);
+                norms = evaluate_rows(model_, state_, ws_, phase);
                 break;
             }
             if (fresh && monitor_contraction) {
@@ -111,7 +112,7 @@ PhaseResult PhaseSolver::run(Phase phase, int iteration_limit, bool monitor_cont
                 if (ws_.lambda > kMaxLambda) break;
             }
             refactor = true;
-            norms = evaluate_rows(m_, ws_, phase);
+            norms = evaluate_rows(model_, state_, ws_, phase);
         }
     }
     result.norms = norms;
@@ -123,10 +124,10 @@ PhaseResult PhaseSolver::run(Phase phase, int iteration_limit, bool monitor_cont
 
 double PhaseSolver::limit_slack() const { return tolerance_ / ws_.length_scale; }
 
-void PhaseSolver::save_pass_start() { ws_.pass_start.save(m_); }
+void PhaseSolver::save_pass_start() { ws_.pass_start.save(state_); }
 
 void PhaseSolver::restore_pass_start() {
-    ws_.pass_start.restore(m_);
+    ws_.pass_start.restore(state_);
     ws_.linearization.factored = false;
 }
 
@@ -136,8 +137,8 @@ bool PhaseSolver::met(const ResidualNorms& norms, const PhasePolicy& weights) co
 }
 
 bool PhaseSolver::factorize(Phase phase) {
-    assemble_normal_equations(m_, ws_);
-    ws_.lambda = std::max(ws_.lambda, m_.settings().damping);  // settings may have raised the floor
+    assemble_normal_equations(model_, state_, ws_);
+    ws_.lambda = std::max(ws_.lambda, model_.settings().damping);  // settings may have raised the floor
     while (!ws_.linearization.system->factorize(ws_.diagonal, ws_.off_diagonal, ws_.lambda)) {
         ws_.lambda = std::max(ws_.lambda * 10.0, 1e-12);
         if (ws_.lambda > kMaxLambda) {
@@ -149,8 +150,8 @@ bool PhaseSolver::factorize(Phase phase) {
     Linearization& made = ws_.linearization;
     made.factored = true;
     made.phase = phase;
-    made.rows_version = m_.rows_version();
-    made.targets_version = m_.targets_version();
+    made.rows_version = kj::rows_version(model_, state_);
+    made.targets_version = state_.targets_version();
     made.lambda = ws_.lambda;
     made.factor_epoch = made.rows_epoch;
     if (phase == Phase::Tracking) made.tracking_rcond = made.system->reciprocal_condition();
@@ -168,7 +169,7 @@ double PhaseSolver::apply_increment() {
     double scale = 1.0;
     if (largest_rotation > kMaxRotationPerIteration) scale = kMaxRotationPerIteration / largest_rotation;
     if (largest_translation * scale > kMaxTranslationPerIteration * L) scale = kMaxTranslationPerIteration * L / largest_translation;
-    std::vector<Pose>& poses = m_.mutable_poses();
+    std::vector<Pose>& poses = state_.mutable_poses();
     for (int k = 0; k < blocks; ++k) {
         Pose& pose = poses[ws_.moving_bodies[k]];
         pose.position += scale * ws_.increment.segment<3>(6 * k);
@@ -183,14 +184,14 @@ void PhaseSolver::restore_structure() {
     constexpr int kRestorationSteps = 10;
     ws_.linearization.factored = false;
     for (int k = 0; k < kRestorationSteps; ++k) {
-        const ResidualNorms norms = evaluate_rows(m_, ws_, Phase::Projection);
+        const ResidualNorms norms = evaluate_rows(model_, state_, ws_, Phase::Projection);
         if (norms.structural <= tolerance_) break;
         {
-            assemble_normal_equations(m_, ws_);
-            if (!ws_.linearization.system->factorize(ws_.diagonal, ws_.off_diagonal, std::max(m_.settings().damping, 1e-12))) break;
+            assemble_normal_equations(model_, state_, ws_);
+            if (!ws_.linearization.system->factorize(ws_.diagonal, ws_.off_diagonal, std::max(model_.settings().damping, 1e-12))) break;
             ++report_.factorizations;
         }
-        assemble_gradient(m_, ws_);
+        assemble_gradient(model_, state_, ws_);
         ws_.linearization.system->solve(ws_.gradient, ws_.increment);
         ws_.increment = -ws_.increment;
         if (!ws_.increment.allFinite()) break;
@@ -200,35 +201,35 @@ void PhaseSolver::restore_structure() {
 
 // Joint values follow the accepted pose, so revolutes stay continuous across turns.
 void PhaseSolver::commit_values() {
-    std::vector<JointState>& states = m_.mutable_joint_states();
-    const auto& slots = m_.coordinate_slots();
+    std::vector<JointState>& states = state_.mutable_joint_states();
+    const auto& slots = model_.coordinate_slots();
     for (size_t slot = 0; slot < states.size(); ++slot) {
         if (slots[slot].drivable) states[slot].value = ws_.linearization.slot_values[slot];
     }
 }
 
-bool activate_violated_limits(Mechanism& m, double slack, bool include_driven) {
+bool activate_violated_limits(const Model& model, State& state, double slack, bool include_driven) {
     bool changed = false;
-    const auto& slots = m.coordinate_slots();
+    const auto& slots = model.coordinate_slots();
     for (size_t s = 0; s < slots.size(); ++s) {
         const CoordinateSlot& slot = slots[s];
-        JointState& state = m.mutable_joint_states()[s];
-        if (!slot.use_limits || state.limit_active || (state.driven && !include_driven)) continue;
-        if (within_limits(slot, state.value, slack)) continue;
-        state.limit_active = true;
-        state.limit_bound = state.value > slot.upper ? slot.upper : slot.lower;
+        JointState& joint_state = state.mutable_joint_states()[s];
+        if (!slot.use_limits || joint_state.limit_active || (joint_state.driven && !include_driven)) continue;
+        if (within_limits(slot, joint_state.value, slack)) continue;
+        joint_state.limit_active = true;
+        joint_state.limit_bound = joint_state.value > slot.upper ? slot.upper : slot.lower;
         changed = true;
     }
     return changed;
 }
 
-bool any_limit_active(const Mechanism& m) {
-    const auto& states = m.joint_states();
+bool any_limit_active(const State& state) {
+    const auto& states = state.joint_states();
     return std::any_of(states.begin(), states.end(), [](const JointState& s) { return s.limit_active; });
 }
 
-void set_limits_active(Mechanism& m, const std::vector<char>* active) {
-    std::vector<JointState>& states = m.mutable_joint_states();
+void set_limits_active(State& state, const std::vector<char>* active) {
+    std::vector<JointState>& states = state.mutable_joint_states();
     for (size_t j = 0; j < states.size(); ++j) states[j].limit_active = active != nullptr && (*active)[j] != 0;
 }
 

@@ -28,14 +28,14 @@ constexpr double kMaxContraction = 0.25;
 constexpr double kJudgedStep = 1e-7;
 
 // Holds every joint past a limit (passive ones; active ones too in inverse mode); true if any.
-bool activate_violated_limits(Mechanism& m, double slack, bool include_driven);
-bool any_limit_active(const Mechanism& m);
+bool activate_violated_limits(const Model& model, State& state, double slack, bool include_driven);
+bool any_limit_active(const State& state);
 // Hold the limits recorded in `active`, or release them all with nullptr.
-void set_limits_active(Mechanism& m, const std::vector<char>* active);
+void set_limits_active(State& state, const std::vector<char>* active);
 
 class PhaseSolver {
 public:
-    PhaseSolver(Mechanism& m, SolverWorkspace& ws, SolveReport& report);
+    PhaseSolver(const Model& model, State& state, SolverWorkspace& ws, SolveReport& report);
 
     // iteration_limit 0: the settings' max_iterations. monitor_contraction: stop with off_branch as
     // soon as a step is clamped, rejected with a fresh factorization, or contracts less than kMaxContraction.
@@ -58,11 +58,11 @@ public:
     template <class Pass>
     PhaseResult with_active_limits(bool include_driven, Pass&& pass) {
         PhaseResult result;
-        const int passes = 2 + static_cast<int>(m_.joint_states().size());  // each slot's limit taken at most once
+        const int passes = 2 + static_cast<int>(state_.joint_states().size());  // each slot's limit taken at most once
         for (int p = 0; p < passes; ++p) {
             result = pass();
             if (result.off_branch) return result;
-            if (!activate_violated_limits(m_, limit_slack(), include_driven)) break;
+            if (!activate_violated_limits(model_, state_, limit_slack(), include_driven)) break;
             ws_.linearization.factored = false;
         }
         return result;
@@ -74,7 +74,8 @@ private:
     void restore_structure();
     void commit_values();
 
-    Mechanism& m_;
+    const Model& model_;
+    State& state_;
     SolverWorkspace& ws_;
     SolveReport& report_;
     double tolerance_;

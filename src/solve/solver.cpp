@@ -36,7 +36,8 @@ constexpr int kMaxSubstepHalvings = 6;
 
 class StepSolver {
 public:
-    StepSolver(Mechanism& m, SolverWorkspace& ws, SolveReport& report) : m_(m), ws_(ws), phase_(m, ws, report) {}
+    StepSolver(const Model& model, State& state, SolverWorkspace& ws, SolveReport& report)
+        : model_(model), state_(state), ws_(ws), phase_(model, state, ws, report) {}
 
     // One sub-step towards ws.step_target. False if the chain could not be closed (pose restored).
     // `monitor`: the start is closed, and the step is refused (off_branch, everything restored) when
@@ -45,13 +46,13 @@ public:
         monitor_ = monitor;
         // The monitor's first step must be the exact Newton step at the closed start (the linearised
         // response to the drive change): a reused factorization's would not bound where the root lies.
-        if (monitor && !ws_.linearization.exact_for(m_, Phase::Tracking)) bump_rows();
-        ws_.substep_start.save(m_);
-        ws_.driven_chains.place(m_, ws_.step_target);
+        if (monitor && !ws_.linearization.exact_for(model_, state_, Phase::Tracking)) bump_rows();
+        ws_.substep_start.save(state_);
+        ws_.driven_chains.place(model_, state_, ws_.step_target);
         PhaseResult result = try_release_limits();
         if (!result.structure_met || !result.drives_met) result = solve_with_active_set();
         if (result.off_branch) {
-            ws_.substep_start.restore(m_);
+            ws_.substep_start.restore(state_);
             bump_rows();
         }
         return result;
@@ -63,15 +64,15 @@ private:
     // While limits hold joints, first see whether the drives now pull them back inside.
     PhaseResult try_release_limits() {
         PhaseResult none;
-        if (!any_limit_active(m_)) return none;
+        if (!any_limit_active(state_)) return none;
         std::vector<char>& active = ws_.held_limits;
-        for (size_t j = 0; j < active.size(); ++j) active[j] = m_.joint_states()[j].limit_active;
-        set_limits_active(m_, nullptr);
+        for (size_t j = 0; j < active.size(); ++j) active[j] = state_.joint_states()[j].limit_active;
+        set_limits_active(state_, nullptr);
         bump_rows();
         const PhaseResult released = track();
         if (released.structure_met && released.drives_met && !violates_limits()) return released;
-        ws_.substep_start.restore_pose(m_);
-        set_limits_active(m_, &active);
+        ws_.substep_start.restore_pose(state_);
+        set_limits_active(state_, &active);
         bump_rows();
         return none;
     }
@@ -81,23 +82,23 @@ private:
             PhaseResult pass = track();
             if (pass.off_branch || (pass.structure_met && pass.drives_met)) return pass;
             // The drives conflict with the chain: start again from the last closed pose with compliant drives.
-            ws_.substep_start.restore_pose(m_);
+            ws_.substep_start.restore_pose(state_);
             pass = phase_.run(Phase::CompliantDrives);
             return pass.structure_met ? pass : phase_.run(Phase::Projection);
         });
         if (result.off_branch) return result;
         if (!result.structure_met) {
-            ws_.substep_start.restore_pose(m_);
-            result.norms = evaluate_rows(m_, ws_, Phase::Tracking);
+            ws_.substep_start.restore_pose(state_);
+            result.norms = evaluate_rows(model_, state_, ws_, Phase::Tracking);
         }
         return result;
     }
 
     bool violates_limits() const {
-        const auto& slots = m_.coordinate_slots();
+        const auto& slots = model_.coordinate_slots();
         for (size_t s = 0; s < slots.size(); ++s) {
-            const JointState& state = m_.joint_states()[s];
-            if (!state.driven && !within_limits(slots[s], state.value, limit_slack())) return true;
+            const JointState& joint_state = state_.joint_states()[s];
+            if (!joint_state.driven && !within_limits(slots[s], joint_state.value, limit_slack())) return true;
         }
         return false;
     }
@@ -106,33 +107,34 @@ private:
 
     void bump_rows() { ws_.linearization.factored = false; }
 
-    Mechanism& m_;
+    const Model& model_;
+    State& state_;
     SolverWorkspace& ws_;
     PhaseSolver phase_;
     bool monitor_ = false;
 };
 
 // Every driven slot's sub-step target at its final (clamped) drive target.
-void targets_at_drive_targets(const Mechanism& m, SolverWorkspace& ws) {
-    const auto& states = m.joint_states();
+void targets_at_drive_targets(const State& state, SolverWorkspace& ws) {
+    const auto& states = state.joint_states();
     for (size_t s = 0; s < states.size(); ++s) {
         if (states[s].driven) ws.step_target[s] = states[s].drive_target;
     }
 }
 
 // Clamp each drive request into its limits and report how many were clamped.
-int clamp_drive_targets(Mechanism& m) {
+int clamp_drive_targets(const Model& model, State& state) {
     int clamped = 0;
-    const auto& slots = m.coordinate_slots();
+    const auto& slots = model.coordinate_slots();
     for (size_t s = 0; s < slots.size(); ++s) {
-        const JointState& state = m.joint_states()[s];
-        if (!state.driven) continue;
-        const double target = clamped_into_limits(slots[s], state.drive_request);
-        const bool clamp = target != state.drive_request;
+        const JointState& joint_state = state.joint_states()[s];
+        if (!joint_state.driven) continue;
+        const double target = clamped_into_limits(slots[s], joint_state.drive_request);
+        const bool clamp = target != joint_state.drive_request;
         clamped += clamp ? 1 : 0;
         // Written only when it changes: the state, and so its linearization, stays current otherwise.
-        if (clamp == state.drive_clamped && target == state.drive_target) continue;
-        JointState& changed = m.mutable_joint_states()[s];
+        if (clamp == joint_state.drive_clamped && target == joint_state.drive_target) continue;
+        JointState& changed = state.mutable_joint_states()[s];
         changed.drive_clamped = clamp;
         changed.drive_target = target;
     }
@@ -140,10 +142,10 @@ int clamp_drive_targets(Mechanism& m) {
 }
 
 // Distance of the current pose from `poses`, in the solver's step norm (mm, rotations times L).
-double pose_distance(const std::vector<Pose>& poses, const Mechanism& m, double length_scale) {
+double pose_distance(const std::vector<Pose>& poses, const State& state, double length_scale) {
     double sum = 0.0;
     for (size_t b = 0; b < poses.size(); ++b) {
-        const Pose& now = m.poses()[b];
+        const Pose& now = state.poses()[b];
         // Twice the quaternions' chord is the rotation angle to second order, without trigonometry.
         const double side = now.rotation.coeffs().dot(poses[b].rotation.coeffs()) < 0.0 ? -1.0 : 1.0;
         const double angle_sq = 4.0 * (now.rotation.coeffs() - side * poses[b].rotation.coeffs()).squaredNorm();
@@ -152,15 +154,15 @@ double pose_distance(const std::vector<Pose>& poses, const Mechanism& m, double 
     return std::sqrt(sum);
 }
 
-int substep_count(const Mechanism& m, const SolverWorkspace& ws) {
-    const SolverSettings& s = m.settings();
+int substep_count(const Model& model, const State& state, const SolverWorkspace& ws) {
+    const SolverSettings& s = model.settings();
     const double step_mm = s.max_drive_step_mm > 0.0 ? s.max_drive_step_mm : 0.05 * ws.length_scale;
     double count = 1.0;
-    const auto& slots = m.coordinate_slots();
+    const auto& slots = model.coordinate_slots();
     for (size_t slot = 0; slot < slots.size(); ++slot) {
-        const JointState& state = m.joint_states()[slot];
-        if (!state.driven) continue;
-        const double change = std::abs(state.drive_target - state.value);
+        const JointState& joint_state = state.joint_states()[slot];
+        if (!joint_state.driven) continue;
+        const double change = std::abs(joint_state.drive_target - joint_state.value);
         const double step = slots[slot].quantity == Quantity::Angle ? s.max_drive_step_rad() : step_mm;
         count = std::max(count, std::ceil(change / step));
     }
@@ -170,14 +172,14 @@ int substep_count(const Mechanism& m, const SolverWorkspace& ws) {
 // Once the drives cannot follow: the closest pose to the final targets the chain allows. From a
 // continued branch (`continuing`), a pose that meets them lies past this branch's fold, on another
 // branch: the closest pose of this sub-step is kept instead. Returns the rows at the final targets.
-ResidualNorms closest_pose_towards_targets(Mechanism& m, SolverWorkspace& ws, StepSolver& step, bool continuing) {
-    PhaseSolver phase(m, ws, m.mutable_report());
+ResidualNorms closest_pose_towards_targets(const Model& model, State& state, SolverWorkspace& ws, StepSolver& step, bool continuing) {
+    PhaseSolver phase(model, state, ws, state.mutable_report());
     phase.save_pass_start();
-    targets_at_drive_targets(m, ws);
+    targets_at_drive_targets(state, ws);
     const PhaseResult closest = step.run(false);
     if (!continuing || !(closest.structure_met && closest.drives_met)) return closest.norms;
     phase.restore_pass_start();
-    return evaluate_rows(m, ws, Phase::Tracking);
+    return evaluate_rows(model, state, ws, Phase::Tracking);
 }
 
 // The branch certificate of a step that did not start from its last closed pose: one Newton step from
@@ -190,7 +192,7 @@ ResidualNorms closest_pose_towards_targets(Mechanism& m, SolverWorkspace& ws, St
 // motion no row sees (an idle spin, which the solve leaves where the start put it) is on no branch.
 // The accepted pose's rows are closed, so the step's right-hand side is the drive rows' change alone.
 // It reads only the rows and the last factorization, so a wrong prediction costs a retry, never a root.
-bool continues_from(Mechanism& m, SolverWorkspace& ws, const std::vector<Pose>& start_poses, const std::vector<double>& start_values) {
+bool continues_from(State& state, SolverWorkspace& ws, const std::vector<Pose>& start_poses, const std::vector<double>& start_values) {
     if (!ws.linearization.factored || ws.linearization.phase != Phase::Tracking) return false;
     assemble_drive_change_gradient(ws, start_values);
     ws.linearization.system->solve(ws.gradient, ws.increment);  // minus the Newton step d; N d = g
@@ -203,7 +205,7 @@ bool continues_from(Mechanism& m, SolverWorkspace& ws, const std::vector<Pose>& 
     double cross = 0.0;
     for (size_t k = 0; k < ws.moving_bodies.size(); ++k) {
         const int body = ws.moving_bodies[k];
-        const Pose& now = m.poses()[body];
+        const Pose& now = state.poses()[body];
         const Pose& start = start_poses[body];
         auto apart = ws.gradient.segment<6>(6 * static_cast<Eigen::Index>(k));
         Eigen::Matrix<double, 6, 1> difference;
@@ -219,31 +221,31 @@ bool continues_from(Mechanism& m, SolverWorkspace& ws, const std::vector<Pose>& 
 // A single-step solve started from the motion predictor's pose. Only a clean success is kept: the
 // drives met with the chain closed and no passive limit crossed. Anything else restores the last
 // closed pose, so the regular path (and its fallbacks) starts from where it always would.
-bool solve_predicted(Mechanism& m, SolverWorkspace& ws, SolveReport& report, ResidualNorms& norms) {
-    if (!m.targets().empty()) return false;  // a tracked solve's forward pass starts where the inverse left it
-    targets_at_drive_targets(m, ws);
-    PhaseSolver phase(m, ws, report);
-    ws.substep_start.save_pose(m);
-    if (!ws.predictor.predict(m)) return false;
-    ws.driven_chains.place(m, ws.step_target);
+bool solve_predicted(const Model& model, State& state, SolverWorkspace& ws, SolveReport& report, ResidualNorms& norms) {
+    if (!state.targets().empty()) return false;  // a tracked solve's forward pass starts where the inverse left it
+    targets_at_drive_targets(state, ws);
+    PhaseSolver phase(model, state, ws, report);
+    ws.substep_start.save_pose(state);
+    if (!ws.predictor.predict(model, state)) return false;
+    ws.driven_chains.place(model, state, ws.step_target);
     // The predicted pose is close enough for Newton to converge fast from a fresh factorization;
     // the previous step's factorization contracts only about 30x per step from there (measured).
     ws.linearization.factored = false;
-    const double predicted_move = pose_distance(ws.substep_start.poses, m, ws.length_scale);
+    const double predicted_move = pose_distance(ws.substep_start.poses, state, ws.length_scale);
     const PhaseResult result = phase.run(Phase::Tracking, 0, true);
-    const double slack = ws.tolerance(m.settings()) / ws.length_scale;
+    const double slack = ws.tolerance(model.settings()) / ws.length_scale;
     // The predictor may only make a step cheaper, never choose its root: Newton must contract from the
     // prediction, and the correction must be small beside the predicted motion, so that the root is
     // the one the last closed pose continues to (a solve from there with small sub-steps reaches it).
     bool clean = !result.off_branch && result.travelled <= kPredictionTrust * predicted_move + kNegligibleMove * ws.length_scale;
-    clean = clean && result.structure_met && result.drives_met && continues_from(m, ws, ws.substep_start.poses, ws.solve_start.values);
-    for (size_t s = 0; s < m.coordinate_slots().size(); ++s) {
-        const JointState& state = m.joint_states()[s];
-        clean = clean && (state.driven || within_limits(m.coordinate_slots()[s], state.value, slack));
+    clean = clean && result.structure_met && result.drives_met && continues_from(state, ws, ws.substep_start.poses, ws.solve_start.values);
+    for (size_t s = 0; s < model.coordinate_slots().size(); ++s) {
+        const JointState& joint_state = state.joint_states()[s];
+        clean = clean && (joint_state.driven || within_limits(model.coordinate_slots()[s], joint_state.value, slack));
     }
     if (!clean) {
-        ws.substep_start.restore_pose(m);
-        MotionPredictor::forget(m);
+        ws.substep_start.restore_pose(state);
+        MotionPredictor::forget(state);
         return false;
     }
     ++report.substeps;
@@ -253,107 +255,109 @@ bool solve_predicted(Mechanism& m, SolverWorkspace& ws, SolveReport& report, Res
 
 // The last closed pose of a tracked solve with its joint states and drives, kept in ws.solve_start
 // for a retry and for the certificate; restoring also forgets the history.
-void save_tracked_start(const Mechanism& m, SolverWorkspace& ws) { ws.solve_start.save(m); }
+void save_tracked_start(const State& state, SolverWorkspace& ws) { ws.solve_start.save(state); }
 
-void restore_tracked_start(Mechanism& m, SolverWorkspace& ws) {
-    ws.solve_start.restore(m);
-    MotionPredictor::forget(m);
+void restore_tracked_start(State& state, SolverWorkspace& ws) {
+    ws.solve_start.restore(state);
+    MotionPredictor::forget(state);
 }
 
 // The inverse phase of a tracked solve, from the predicted pose when the targets keep moving the same
 // way (`predicted` says so). Only a reachable result is kept; otherwise the pose and joint states are
 // put back and the inverse runs from the last closed pose as always.
-InverseOutcome solve_tracked_inverse(Mechanism& m, Workspaces& workspaces, SolveReport& report, bool& predicted) {
-    SolverWorkspace& ws = workspaces.forward(m);
-    save_tracked_start(m, ws);
+InverseOutcome solve_tracked_inverse(const Model& model, State& state, Workspaces& workspaces, SolveReport& report, bool& predicted) {
+    SolverWorkspace& ws = workspaces.forward(model, state);
+    save_tracked_start(state, ws);
     predicted = false;
-    if (ws.predictor.predict(m)) {
+    if (ws.predictor.predict(model, state)) {
         // As in a forward step: a fresh factorization at the predicted pose converges there in one
         // Newton step, where the last step's factorization needed two chord steps and a refactor.
-        workspaces.inverse(m).linearization.factored = false;
-        const InverseOutcome outcome = solve_inverse_in_place(m, workspaces, report);
+        workspaces.inverse(model, state).linearization.factored = false;
+        const InverseOutcome outcome = solve_inverse_in_place(model, state, workspaces, report);
         if (outcome.reachable && outcome.chain_closed) {
             predicted = true;
             return outcome;
         }
-        restore_tracked_start(m, ws);
+        restore_tracked_start(state, ws);
     }
-    return solve_inverse_in_place(m, workspaces, report);
+    return solve_inverse_in_place(model, state, workspaces, report);
 }
 
 // See current_linearization; false when no factorization succeeded (the damping ran out).
-bool make_linearization_current(Mechanism& m, SolverWorkspace& ws, SolveReport& report, bool& made) {
+bool make_linearization_current(const Model& model, State& state, SolverWorkspace& ws, SolveReport& report, bool& made) {
     made = false;
-    if (ws.linearization.exact_for(m, Phase::Tracking) && ws.linearization.lambda == m.settings().damping) return true;
+    if (ws.linearization.exact_for(model, state, Phase::Tracking) && ws.linearization.lambda == model.settings().damping) return true;
     made = true;
-    targets_at_drive_targets(m, ws);
-    evaluate_rows(m, ws, Phase::Tracking);
-    ws.lambda = m.settings().damping;
-    return PhaseSolver(m, ws, report).factorize(Phase::Tracking);
+    targets_at_drive_targets(state, ws);
+    evaluate_rows(model, state, ws, Phase::Tracking);
+    ws.lambda = model.settings().damping;
+    return PhaseSolver(model, state, ws, report).factorize(Phase::Tracking);
 }
 
 // The branch certificate of a tracked step that started from a prediction, at the pose its forward
 // solve closed: the linearization of that state (the forward solve may have needed no iteration, and
 // then made it for its singularity measure).
-bool tracked_step_continues(Mechanism& m, SolverWorkspace& ws, SolveReport& report) {
+bool tracked_step_continues(const Model& model, State& state, SolverWorkspace& ws, SolveReport& report) {
     bool made = false;
-    if (!make_linearization_current(m, ws, report, made)) return false;
+    if (!make_linearization_current(model, state, ws, report, made)) return false;
     // The forward solve took the values for its own start: the tracked start's are in its states.
     Checkpoint& start = ws.solve_start;
     for (size_t s = 0; s < start.states.size(); ++s) start.values[s] = start.states[s].value;
-    return continues_from(m, ws, start.poses, start.values);
+    return continues_from(state, ws, start.poses, start.values);
 }
 
 }  // namespace
 
-const Linearization& current_linearization(Mechanism& m, Workspaces& workspaces, bool* made) {
-    SolverWorkspace& ws = workspaces.forward(m);
+const Linearization& current_linearization(const Model& model, State& state, Workspaces& workspaces, bool* made) {
+    SolverWorkspace& ws = workspaces.forward(model, state);
     if (ws.moving_bodies.empty()) throw Error(ErrorCode::InvalidState, "the mechanism has no moving body to linearize");
     SolveReport scratch;
     bool made_here = false;
-    if (!make_linearization_current(m, ws, scratch, made_here)) {
+    if (!make_linearization_current(model, state, ws, scratch, made_here)) {
         throw Error(ErrorCode::NumericFailure, "the constraint rows could not be factorized at this pose, even damped");
     }
     if (made != nullptr) *made = made_here;
     return ws.linearization;
 }
 
-const SolveReport& solve_forward(Mechanism& m, Workspaces& workspaces) {
+const SolveReport& solve_forward(const Model& model, State& state, Workspaces& workspaces) {
     const auto start = std::chrono::steady_clock::now();
-    SolverWorkspace& ws = workspaces.forward(m);
+    SolverWorkspace& ws = workspaces.forward(model, state);
     SolveReport report;
-    report.clamped_drive_count = clamp_drive_targets(m);
+    report.clamped_drive_count = clamp_drive_targets(model, state);
     // Each solve starts at the damping floor: the damping a failed solve escalated to (up to 1e8)
     // would otherwise make the next solves' steps tiny and call reachable drives unreachable.
-    ws.lambda = m.settings().damping;
-    ws.linearization.begin_solve(m);
+    ws.lambda = model.settings().damping;
+    ws.linearization.begin_solve(model, state);
 
     ResidualNorms norms;
     bool chain_closed = true;
     if (ws.moving_bodies.empty()) {
-        norms = evaluate_rows(m, ws, Phase::Tracking);
-        chain_closed = norms.structural <= ws.tolerance(m.settings());
+        norms = evaluate_rows(model, state, ws, Phase::Tracking);
+        chain_closed = norms.structural <= ws.tolerance(model.settings());
     } else {
-        const int substeps = substep_count(m, ws);
+        const int substeps = substep_count(model, state, ws);
         std::vector<double>& start_values = ws.solve_start.values;
-        for (size_t s = 0; s < start_values.size(); ++s) start_values[s] = m.joint_states()[s].value;
-        StepSolver step(m, ws, report);
+        for (size_t s = 0; s < start_values.size(); ++s) start_values[s] = state.joint_states()[s].value;
+        StepSolver step(model, state, ws, report);
         bool final_rows_evaluated = false;
-        if (substeps == 1 && solve_predicted(m, ws, report, norms)) {
+        if (substeps == 1 && solve_predicted(model, state, ws, report, norms)) {
             final_rows_evaluated = true;
         }
         // Continuation in t from 0 (the start values) to 1 (the targets). From a closed start every
         // sub-step is monitored; one Newton cannot show on its branch is redone at half the size.
         const double nominal = 1.0 / substeps;
-        const double floor = std::max(nominal / (1 << kMaxSubstepHalvings), 1.0 / m.settings().max_substeps);
-        bool closed = !final_rows_evaluated && evaluate_rows(m, ws, Phase::Projection).structural <= ws.tolerance(m.settings());
+        const double floor = std::max(nominal / (1 << kMaxSubstepHalvings), 1.0 / model.settings().max_substeps);
+        bool closed =
+            !final_rows_evaluated && evaluate_rows(model, state, ws, Phase::Projection).structural <= ws.tolerance(model.settings());
         double t = 0.0, size = nominal;
         while (!final_rows_evaluated && t < 1.0) {
             const double t_next = 1.0 - t <= size * (1.0 + 1e-9) ? 1.0 : t + size;
             for (size_t s = 0; s < start_values.size(); ++s) {
-                const JointState& state = m.joint_states()[s];
-                if (!state.driven) continue;
-                ws.step_target[s] = t_next == 1.0 ? state.drive_target : start_values[s] + t_next * (state.drive_target - start_values[s]);
+                const JointState& joint_state = state.joint_states()[s];
+                if (!joint_state.driven) continue;
+                ws.step_target[s] =
+                    t_next == 1.0 ? joint_state.drive_target : start_values[s] + t_next * (joint_state.drive_target - start_values[s]);
             }
             // At the floor the step is solved unmonitored, with the fallbacks for unreachable drives:
             // near a singular pose (a tangency, a toggle) Newton contracts only linearly, as the test
@@ -374,8 +378,8 @@ const SolveReport& solve_forward(Mechanism& m, Workspaces& workspaces) {
             }
             // Once the drives cannot follow, later sub-steps cannot do better: stop at the closest pose.
             if (!result.drives_met && t < 1.0) {
-                norms = closest_pose_towards_targets(m, ws, step, closed);
-                chain_closed = norms.structural <= ws.tolerance(m.settings());
+                norms = closest_pose_towards_targets(model, state, ws, step, closed);
+                chain_closed = norms.structural <= ws.tolerance(model.settings());
                 final_rows_evaluated = true;
                 break;
             }
@@ -384,12 +388,12 @@ const SolveReport& solve_forward(Mechanism& m, Workspaces& workspaces) {
         }
         // The report measures the final targets, not a sub-step's.
         if (!final_rows_evaluated) {
-            targets_at_drive_targets(m, ws);
-            norms = evaluate_rows(m, ws, Phase::Tracking);
+            targets_at_drive_targets(state, ws);
+            norms = evaluate_rows(model, state, ws, Phase::Tracking);
         }
     }
 
-    const double tolerance = ws.tolerance(m.settings());
+    const double tolerance = ws.tolerance(model.settings());
     report.structural_residual_mm = norms.structural;
     report.drive_residual_mm = norms.drive;
     report.residual_mm = std::max(norms.structural, norms.drive);
@@ -398,11 +402,12 @@ const SolveReport& solve_forward(Mechanism& m, Workspaces& workspaces) {
     // Measured by this solve's last factorization of its tracking rows, or, where it needed none (it
     // started closed), by the linearization of the state it leaves, never by an earlier solve's.
     bool made = false;
-    if (std::isnan(ws.linearization.tracking_rcond) && !ws.moving_bodies.empty()) make_linearization_current(m, ws, report, made);
+    if (std::isnan(ws.linearization.tracking_rcond) && !ws.moving_bodies.empty())
+        make_linearization_current(model, state, ws, report, made);
     const double rcond = ws.linearization.tracking_rcond;
     const bool measured = !std::isnan(rcond);
     report.singularity_measure = measured ? std::sqrt(std::max(0.0, rcond)) : kSingularityNotMeasured;
-    for (const JointState& state : m.joint_states()) report.active_limit_count += state.limit_active ? 1 : 0;
+    for (const JointState& joint_state : state.joint_states()) report.active_limit_count += joint_state.limit_active ? 1 : 0;
     const bool finite = std::isfinite(norms.structural) && std::isfinite(norms.drive) && std::isfinite(tolerance);
     report.converged = finite && chain_closed && norms.structural <= tolerance && norms.drive <= tolerance;
     if (report.converged) {
@@ -412,16 +417,16 @@ const SolveReport& solve_forward(Mechanism& m, Workspaces& workspaces) {
     } else {
         report.termination = measured && rcond < kSingularRcond ? Termination::Singular : Termination::Unreachable;
     }
-    MotionPredictor::record(m, report.converged);
+    MotionPredictor::record(model, state, report.converged);
     report.solve_time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    m.mutable_report() = report;
-    return m.mutable_report();
+    state.mutable_report() = report;
+    return state.mutable_report();
 }
 
-const SolveReport& solve(Mechanism& m, Workspaces& workspaces) {
-    if (m.targets().empty() || !has_active_joint(m)) {
-        solve_forward(m, workspaces);
-        SolveReport& report = m.mutable_report();
+const SolveReport& solve(const Model& model, State& state, Workspaces& workspaces) {
+    if (state.targets().empty() || !has_active_joint(state)) {
+        solve_forward(model, state, workspaces);
+        SolveReport& report = state.mutable_report();
         report.reachable = report.converged;
         report.target_count = 0;
         report.target_distance_mm = 0.0;
@@ -431,24 +436,24 @@ const SolveReport& solve(Mechanism& m, Workspaces& workspaces) {
     const auto start = std::chrono::steady_clock::now();
     SolveReport inverse_report;
     bool predicted = false;
-    InverseOutcome outcome = solve_tracked_inverse(m, workspaces, inverse_report, predicted);
-    adopt_active_values_as_drives(m);
-    solve_forward(m, workspaces);
-    SolverWorkspace& ws = workspaces.forward(m);
-    if (predicted && m.report().converged && !tracked_step_continues(m, ws, inverse_report)) {
+    InverseOutcome outcome = solve_tracked_inverse(model, state, workspaces, inverse_report, predicted);
+    adopt_active_values_as_drives(model, state);
+    solve_forward(model, state, workspaces);
+    SolverWorkspace& ws = workspaces.forward(model, state);
+    if (predicted && state.report().converged && !tracked_step_continues(model, state, ws, inverse_report)) {
         // Off the last pose's branch: the whole tracked step again from the last pose, unpredicted.
-        restore_tracked_start(m, ws);
+        restore_tracked_start(state, ws);
         ws.linearization.factored = false;
-        outcome = solve_inverse_in_place(m, workspaces, inverse_report);
-        adopt_active_values_as_drives(m);
-        solve_forward(m, workspaces);
+        outcome = solve_inverse_in_place(model, state, workspaces, inverse_report);
+        adopt_active_values_as_drives(model, state);
+        solve_forward(model, state, workspaces);
     }
-    SolveReport& report = m.mutable_report();
-    if (!(outcome.reachable && report.converged)) MotionPredictor::forget(m);  // only met targets make history
+    SolveReport& report = state.mutable_report();
+    if (!(outcome.reachable && report.converged)) MotionPredictor::forget(state);  // only met targets make history
     report.iterations += inverse_report.iterations;
     report.factorizations += inverse_report.factorizations;
     report.reachable = outcome.reachable && report.converged;
-    report.target_count = static_cast<int>(m.targets().size());
+    report.target_count = static_cast<int>(state.targets().size());
     report.target_distance_mm = outcome.target_distance_mm;
     report.solve_time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return report;

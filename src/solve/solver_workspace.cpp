@@ -8,14 +8,14 @@
 
 namespace kj {
 
-SolverWorkspace::SolverWorkspace(Mechanism& m) : driven_chains(m), topology_version_(m.topology_version()) {
-    const int body_count = static_cast<int>(m.bodies().size());
-    const int joint_count = static_cast<int>(m.joints().size());
-    length_scale = m.length_scale();
+SolverWorkspace::SolverWorkspace(const Model& model, State& state) : driven_chains(model), topology_version_(model.topology_version()) {
+    const int body_count = static_cast<int>(model.bodies().size());
+    const int joint_count = static_cast<int>(model.joints().size());
+    length_scale = kj::length_scale(model, state);
     resolution_mm = 64.0 * std::numeric_limits<double>::epsilon() * length_scale;
     moving_index.assign(body_count, -1);
     for (int b = 0; b < body_count; ++b) {
-        if (m.bodies()[b].fixed) continue;
+        if (model.bodies()[b].fixed) continue;
         moving_index[b] = static_cast<int>(moving_bodies.size());
         moving_bodies.push_back(b);
     }
@@ -28,8 +28,8 @@ SolverWorkspace::SolverWorkspace(Mechanism& m) : driven_chains(m), topology_vers
     pattern.block_count = static_cast<int>(moving_bodies.size());
     std::map<std::pair<int, int>, int> pair_slot;
     for (int j = 0; j < joint_count; ++j) {
-        const int a = block_of(m.joints()[j].spec.body_a);
-        const int b = block_of(m.joints()[j].spec.body_b);
+        const int a = block_of(model.joints()[j].spec.body_a);
+        const int b = block_of(model.joints()[j].spec.body_b);
         joint_block_a[j] = a;
         joint_block_b[j] = b;
         if (a < 0 || b < 0 || a == b) continue;
@@ -39,12 +39,12 @@ SolverWorkspace::SolverWorkspace(Mechanism& m) : driven_chains(m), topology_vers
         joint_off_block[j] = it->second;
         joint_off_transposed[j] = a > b;
     }
-    linearization.coupling_rows = coupling_pattern(m, moving_index, pattern, pair_slot);
+    linearization.coupling_rows = coupling_pattern(model, moving_index, pattern, pair_slot);
     std::vector<char> fixed(body_count, 0);
-    for (int b = 0; b < body_count; ++b) fixed[b] = m.bodies()[b].fixed;
-    for (const FloatingGroup& group : floating_groups(m, fixed)) floating_root_blocks.push_back(moving_index[group.first_body]);
+    for (int b = 0; b < body_count; ++b) fixed[b] = model.bodies()[b].fixed;
+    for (const FloatingGroup& group : floating_groups(model, fixed)) floating_root_blocks.push_back(moving_index[group.first_body]);
     if (pattern.block_count > 0) {
-        switch (m.settings().linear_backend) {
+        switch (model.settings().linear_backend) {
             case LinearBackend::Cholmod:
                 linearization.system = make_cholmod_system(pattern);
                 break;
@@ -59,7 +59,7 @@ SolverWorkspace::SolverWorkspace(Mechanism& m) : driven_chains(m), topology_vers
 
     linearization.frames.resize(body_count);
     linearization.rows.resize(joint_count);
-    const size_t slot_count = m.coordinate_slots().size();
+    const size_t slot_count = model.coordinate_slots().size();
     step_target.assign(slot_count, 0.0);
     linearization.slot_values.assign(slot_count, 0.0);
     linearization.other_slot_rows.resize(slot_count - static_cast<size_t>(joint_count));
@@ -71,7 +71,7 @@ SolverWorkspace::SolverWorkspace(Mechanism& m) : driven_chains(m), topology_vers
     held_limits.assign(slot_count, 0);
     active_joint_list.reserve(slot_count);
     base_increment = Eigen::VectorXd::Zero(6 * pattern.block_count);
-    lambda = m.settings().damping;
+    lambda = model.settings().damping;
 }
 
 }  // namespace kj

@@ -16,7 +16,7 @@ namespace kj {
 
 class SolverWorkspace {
 public:
-    explicit SolverWorkspace(Mechanism& mechanism);
+    explicit SolverWorkspace(const Model& model, State& state);
 
     unsigned topology_version() const { return topology_version_; }
 
@@ -40,7 +40,7 @@ public:
     // Per step, preallocated.
     Linearization linearization;
     bool targets_evaluated = false;  // the last evaluation included target rows
-    size_t active_target_count(const Mechanism& m) const { return targets_evaluated ? m.targets().size() : 0; }
+    size_t active_target_count(const State& state) const { return targets_evaluated ? state.targets().size() : 0; }
     std::vector<double> step_target;  // per slot: the drive target of the current sub-step
     std::vector<Mat6> diagonal, off_diagonal;
     Eigen::VectorXd gradient, increment;

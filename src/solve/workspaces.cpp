@@ -6,8 +6,8 @@ namespace kj {
 
 namespace {
 
-bool stale(const std::unique_ptr<SolverWorkspace>& slot, const Mechanism& m) {
-    return !slot || slot->topology_version() != m.topology_version();
+bool stale(const std::unique_ptr<SolverWorkspace>& slot, const Model& model) {
+    return !slot || slot->topology_version() != model.topology_version();
 }
 
 }  // namespace
@@ -15,16 +15,16 @@ bool stale(const std::unique_ptr<SolverWorkspace>& slot, const Mechanism& m) {
 Workspaces::Workspaces() = default;
 Workspaces::~Workspaces() = default;
 
-SolverWorkspace& Workspaces::forward(Mechanism& m) {
-    if (stale(forward_, m)) {
-        forward_ = std::make_unique<SolverWorkspace>(m);
-        forward_->predictor.reset(m);  // the history of another topology cannot be extrapolated
+SolverWorkspace& Workspaces::forward(const Model& model, State& state) {
+    if (stale(forward_, model)) {
+        forward_ = std::make_unique<SolverWorkspace>(model, state);
+        forward_->predictor.reset(model, state);  // the history of another topology cannot be extrapolated
     }
     return *forward_;
 }
 
-SolverWorkspace& Workspaces::inverse(Mechanism& m) {
-    if (stale(inverse_, m)) inverse_ = std::make_unique<SolverWorkspace>(m);
+SolverWorkspace& Workspaces::inverse(const Model& model, State& state) {
+    if (stale(inverse_, model)) inverse_ = std::make_unique<SolverWorkspace>(model, state);
     return *inverse_;
 }
 

@@ -4,7 +4,7 @@
 // every later forward solve, exactly as it was.
 #pragma once
 
-#include "../model/mechanism.hpp"
+#include "../model/joint_values.hpp"
 
 #include <memory>
 
@@ -19,8 +19,8 @@ public:
     Workspaces(const Workspaces&) = delete;
     Workspaces& operator=(const Workspaces&) = delete;
 
-    SolverWorkspace& forward(Mechanism& m);
-    SolverWorkspace& inverse(Mechanism& m);
+    SolverWorkspace& forward(const Model& model, State& state);
+    SolverWorkspace& inverse(const Model& model, State& state);
 
 private:
     std::unique_ptr<SolverWorkspace> forward_;

@@ -12,7 +12,7 @@ namespace {
 // A planar chain of `links` revolute links of 10 mm from the world, its end pinned to the world at
 // (reach, 0, 0): unclosable when reach exceeds the chain's length.
 void add_pinned_chain(Mechanism& m, int links, double reach, double y) {
-    const int first = static_cast<int>(m.bodies().size());
+    const int first = static_cast<int>(m.model().bodies().size());
     for (int k = 0; k < links; ++k) {
         Pose pose;
         pose.position = Vec3(10.0 * k, y, 0.0);
@@ -40,7 +40,7 @@ TEST(AssemblyBudget, AnUnclosableLoopStopsAtItsBudget) {
     add_pinned_chain(m, 100, 5000.0, 0.0);  // 1,000 mm of chain, 5,000 mm away
     const AssemblySettings settings;
     Workspaces workspaces;
-    const AssemblyReport report = assemble(m, workspaces, settings);
+    const AssemblyReport report = assemble(m.model(), m.mutable_state(), workspaces, settings);
     EXPECT_FALSE(report.closed);
     EXPECT_EQ(report.open_group_count, 1);
     EXPECT_LE(report.work, settings.work_budget * 1.05);  // one iteration may run past the line
@@ -52,7 +52,7 @@ TEST(AssemblyBudget, AnUnclosableGroupLeavesTheOthersTheirShare) {
     add_pinned_chain(m, 100, 5000.0, 0.0);  // unclosable
     add_pinned_chain(m, 4, 30.0, 500.0);    // a small closable loop beside it
     Workspaces workspaces;
-    const AssemblyReport report = assemble(m, workspaces, AssemblySettings{});
+    const AssemblyReport report = assemble(m.model(), m.mutable_state(), workspaces, AssemblySettings{});
     EXPECT_EQ(report.group_count, 2);
     EXPECT_EQ(report.open_group_count, 1) << "the closable group was starved";
 }

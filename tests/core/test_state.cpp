@@ -2,6 +2,7 @@
 // even when the drives and the targets changed in between (the solver caches keyed to the rows and
 // targets see the change).
 #include "model/error.hpp"
+#include "model/joint_values.hpp"
 #include "model/mechanism.hpp"
 #include "slider_crank.hpp"
 #include "solve/inverse.hpp"
@@ -20,9 +21,9 @@ namespace {
 
 // Bit for bit, coordinate by coordinate: a Pose has padding between its position and its rotation.
 bool same_poses(const State& a, const State& b) {
-    if (a.poses.size() != b.poses.size()) return false;
-    for (size_t i = 0; i < a.poses.size(); ++i) {
-        const Pose &p = a.poses[i], &q = b.poses[i];
+    if (a.poses().size() != b.poses().size()) return false;
+    for (size_t i = 0; i < a.poses().size(); ++i) {
+        const Pose &p = a.poses()[i], &q = b.poses()[i];
         if (std::memcmp(p.position.data(), q.position.data(), 3 * sizeof(double)) != 0 ||
             std::memcmp(p.rotation.coeffs().data(), q.rotation.coeffs().data(), 4 * sizeof(double)) != 0)
             return false;
@@ -33,34 +34,34 @@ bool same_poses(const State& a, const State& b) {
 TEST(State, ARestoredStateSolvesAsTheStateItWasAfterTheDrivesChanged) {
     SliderCrank s;
     s.m.set_drive(s.crank_pivot, 120.0);
-    ASSERT_TRUE(solve(s.m, s.workspaces).converged);
+    ASSERT_TRUE(solve(s.m.model(), s.m.mutable_state(), s.workspaces).converged);
     State driven;
-    s.m.save_state(driven);
+    driven = s.m.state();
 
     // In between: the drive cleared and the crank moved by hand, solved without it.
     s.m.clear_drive(s.crank_pivot);
-    Pose turned = s.m.poses()[s.crank];
+    Pose turned = s.m.state().poses()[s.crank];
     turned.rotation = Quat(Eigen::AngleAxisd(0.3, Vec3::UnitZ())) * turned.rotation;
     s.m.set_body_pose(s.crank, turned);
-    solve(s.m, s.workspaces);
+    solve(s.m.model(), s.m.mutable_state(), s.workspaces);
 
-    s.m.restore_state(driven);
+    s.m.mutable_state().restore(driven);
     EXPECT_TRUE(same_poses(s.m.state(), driven));
-    EXPECT_TRUE(s.m.joint_states()[s.crank_pivot].driven);
+    EXPECT_TRUE(s.m.state().joint_states()[s.crank_pivot].driven);
     s.m.set_drive(s.crank_pivot, 150.0);
-    ASSERT_TRUE(solve(s.m, s.workspaces).converged);
+    ASSERT_TRUE(solve(s.m.model(), s.m.mutable_state(), s.workspaces).converged);
 
     // The same drive change on a mechanism that never left the driven state.
     SliderCrank reference;
     reference.m.set_drive(reference.crank_pivot, 120.0);
-    ASSERT_TRUE(solve(reference.m, reference.workspaces).converged);
+    ASSERT_TRUE(solve(reference.m.model(), reference.m.mutable_state(), reference.workspaces).converged);
     reference.m.set_drive(reference.crank_pivot, 150.0);
-    ASSERT_TRUE(solve(reference.m, reference.workspaces).converged);
-    const double expected = reference.m.joint_value(reference.crank_pivot);
-    EXPECT_NEAR(s.m.joint_value(s.crank_pivot) * kDegPerRad, 150.0, 1e-9);
-    EXPECT_NEAR(s.m.joint_value(s.crank_pivot), expected, 1e-12);
-    for (size_t b = 0; b < reference.m.poses().size(); ++b) {
-        EXPECT_LT((s.m.poses()[b].position - reference.m.poses()[b].position).norm(), 1e-9) << "body " << b;
+    ASSERT_TRUE(solve(reference.m.model(), reference.m.mutable_state(), reference.workspaces).converged);
+    const double expected = joint_value(reference.m.model(), reference.m.state(), reference.crank_pivot);
+    EXPECT_NEAR(joint_value(s.m.model(), s.m.state(), s.crank_pivot) * kDegPerRad, 150.0, 1e-9);
+    EXPECT_NEAR(joint_value(s.m.model(), s.m.state(), s.crank_pivot), expected, 1e-12);
+    for (size_t b = 0; b < reference.m.state().poses().size(); ++b) {
+        EXPECT_LT((s.m.state().poses()[b].position - reference.m.state().poses()[b].position).norm(), 1e-9) << "body " << b;
     }
 }
 
@@ -68,11 +69,11 @@ TEST(State, RestoringMovesTheVersionsOnlyWhenDrivesOrTargetsDiffer) {
     SliderCrank s;
     s.m.set_drive(s.crank_pivot, 100.0);
     State saved;
-    s.m.save_state(saved);
-    const unsigned rows = s.m.rows_version(), targets = s.m.targets_version();
-    s.m.restore_state(saved);
-    EXPECT_EQ(s.m.rows_version(), rows) << "nothing changed: the caches stay valid";
-    EXPECT_EQ(s.m.targets_version(), targets);
+    saved = s.m.state();
+    const unsigned rows = rows_version(s.m.model(), s.m.state()), targets = s.m.state().targets_version();
+    s.m.mutable_state().restore(saved);
+    EXPECT_EQ(rows_version(s.m.model(), s.m.state()), rows) << "nothing changed: the caches stay valid";
+    EXPECT_EQ(s.m.state().targets_version(), targets);
 
     s.m.clear_drive(s.crank_pivot);
     Target target;
@@ -80,12 +81,12 @@ TEST(State, RestoringMovesTheVersionsOnlyWhenDrivesOrTargetsDiffer) {
     target.local_point = Vec3(0, 50, 0);
     target.world_point = Vec3(-10, 40, 0);
     s.m.set_target(target);
-    const unsigned rows_after = s.m.rows_version(), targets_after = s.m.targets_version();
-    s.m.restore_state(saved);
-    EXPECT_GT(s.m.rows_version(), rows_after);
-    EXPECT_GT(s.m.targets_version(), targets_after);
-    EXPECT_TRUE(s.m.targets().empty());
-    EXPECT_TRUE(s.m.joint_states()[s.crank_pivot].driven);
+    const unsigned rows_after = rows_version(s.m.model(), s.m.state()), targets_after = s.m.state().targets_version();
+    s.m.mutable_state().restore(saved);
+    EXPECT_GT(rows_version(s.m.model(), s.m.state()), rows_after);
+    EXPECT_GT(s.m.state().targets_version(), targets_after);
+    EXPECT_TRUE(s.m.state().targets().empty());
+    EXPECT_TRUE(s.m.state().joint_states()[s.crank_pivot].driven);
 }
 
 // The predictor's history is part of the State: a trajectory continued from a restored State takes
@@ -94,33 +95,33 @@ TEST(State, ATrajectoryContinuedFromARestoredStateTakesTheSameSteps) {
     SliderCrank s;
     auto step = [&](int k) {
         s.m.set_drive(s.crank_pivot, 90.0 + 4.0 * k);
-        ASSERT_TRUE(solve(s.m, s.workspaces).converged) << "step " << k;
+        ASSERT_TRUE(solve(s.m.model(), s.m.mutable_state(), s.workspaces).converged) << "step " << k;
     };
     for (int k = 1; k <= 10; ++k) step(k);
     State saved;
-    s.m.save_state(saved);
+    saved = s.m.state();
     std::vector<State> first;
     for (int k = 11; k <= 20; ++k) {
         step(k);
         first.emplace_back();
-        s.m.save_state(first.back());
+        first.back() = s.m.state();
     }
-    s.m.restore_state(saved);
+    s.m.mutable_state().restore(saved);
     for (int k = 11; k <= 20; ++k) {
         step(k);
-        for (size_t b = 0; b < s.m.poses().size(); ++b) {
-            EXPECT_LT((s.m.poses()[b].position - first[k - 11].poses[b].position).norm(), 1e-10) << "step " << k;
+        for (size_t b = 0; b < s.m.state().poses().size(); ++b) {
+            EXPECT_LT((s.m.state().poses()[b].position - first[k - 11].poses()[b].position).norm(), 1e-10) << "step " << k;
         }
-        EXPECT_EQ(s.m.report().iterations, first[k - 11].report.iterations) << "step " << k;
+        EXPECT_EQ(s.m.state().report().iterations, first[k - 11].report().iterations) << "step " << k;
     }
     // Without the history the same steps start from the last pose alone: more iterations.
-    s.m.restore_state(saved);
-    MotionPredictor::forget(s.m);
+    s.m.mutable_state().restore(saved);
+    MotionPredictor::forget(s.m.mutable_state());
     int without = 0, with = 0;
     for (int k = 11; k <= 20; ++k) {
         step(k);
-        without += s.m.report().iterations;
-        with += first[k - 11].report.iterations;
+        without += s.m.state().report().iterations;
+        with += first[k - 11].report().iterations;
     }
     EXPECT_GT(without, with) << "the history did nothing: the test above could not fail";
 }
@@ -129,13 +130,13 @@ TEST(State, ATrajectoryContinuedFromARestoredStateTakesTheSameSteps) {
 // state, and the report (the timing apart).
 void expect_same_continuation(const Mechanism& a, const Mechanism& b, int step) {
     EXPECT_TRUE(same_poses(a.state(), b.state())) << "step " << step;
-    for (size_t s = 0; s < a.joint_states().size(); ++s) {
-        const JointState &p = a.joint_states()[s], &q = b.joint_states()[s];
+    for (size_t s = 0; s < a.state().joint_states().size(); ++s) {
+        const JointState &p = a.state().joint_states()[s], &q = b.state().joint_states()[s];
         EXPECT_EQ(std::memcmp(&p.value, &q.value, sizeof(double)), 0) << "step " << step << " slot " << s;
         EXPECT_EQ(std::memcmp(&p.drive_request, &q.drive_request, sizeof(double)), 0) << "step " << step << " slot " << s;
         EXPECT_EQ(p.limit_active, q.limit_active) << "step " << step << " slot " << s;
     }
-    const SolveReport &p = a.report(), &q = b.report();
+    const SolveReport &p = a.state().report(), &q = b.state().report();
     EXPECT_EQ(p.iterations, q.iterations) << "step " << step;
     EXPECT_EQ(p.factorizations, q.factorizations) << "step " << step;
     EXPECT_EQ(p.substeps, q.substeps) << "step " << step;
@@ -163,13 +164,13 @@ void expect_twins_agree_after_a_detour(Step step, Detour detour, bool (*met)(con
         step(left, k);
     }
     State saved;
-    left.m.save_state(saved);
+    saved = left.m.state();
     detour(left);
-    left.m.restore_state(saved);
+    left.m.mutable_state().restore(saved);
     for (int k = 11; k <= 30; ++k) {
         step(stayed, k);
         step(left, k);
-        ASSERT_TRUE(met(stayed.m.report())) << "step " << k;
+        ASSERT_TRUE(met(stayed.m.state().report())) << "step " << k;
         expect_same_continuation(stayed.m, left.m, k);
     }
 }
@@ -179,19 +180,19 @@ void expect_twins_agree_after_a_detour(Step step, Detour detour, bool (*met)(con
 TEST(State, ATwinRestoredAfterADetourContinuesBitForBitForward) {
     const auto step = [](SliderCrank& s, int k) {
         s.m.set_drive(s.crank_pivot, 90.0 + 7.0 * std::sin(0.8 * k) + 2.0 * k);
-        solve(s.m, s.workspaces);
+        solve(s.m.model(), s.m.mutable_state(), s.workspaces);
     };
     const auto detour = [](SliderCrank& s) {
         s.m.set_drive(s.crank_pivot, 200.0);
-        solve(s.m, s.workspaces);
+        solve(s.m.model(), s.m.mutable_state(), s.workspaces);
         Target far = slider_target(3);
         far.world_point.x() -= 25.0;
         s.m.set_target(far);
-        solve(s.m, s.workspaces);
+        solve(s.m.model(), s.m.mutable_state(), s.workspaces);
         std::vector<double> values;
-        query_inverse(s.m, s.workspaces, slider_target(7), values);
+        query_inverse(s.m.model(), s.m.mutable_state(), s.workspaces, slider_target(7), values);
         s.m.clear_target(2);
-        Pose turned = s.m.poses()[s.crank];
+        Pose turned = s.m.state().poses()[s.crank];
         turned.rotation = Quat(Eigen::AngleAxisd(0.4, Vec3::UnitZ())) * turned.rotation;
         s.m.set_body_pose(s.crank, turned);
     };
@@ -205,14 +206,14 @@ TEST(State, ATwinRestoredAfterADetourContinuesBitForBitTracking) {
     const auto step = [](SliderCrank& s, int k) {
         if (k == 1) s.m.set_drive(s.crank_pivot, 90.0);
         s.m.set_target(slider_target(k));
-        solve(s.m, s.workspaces);
+        solve(s.m.model(), s.m.mutable_state(), s.workspaces);
     };
     const auto detour = [](SliderCrank& s) {
         for (int k = 1; k <= 3; ++k) {
             Target far = slider_target(k);
             far.world_point.x() -= 10.0 * k;
             s.m.set_target(far);
-            solve(s.m, s.workspaces);
+            solve(s.m.model(), s.m.mutable_state(), s.workspaces);
         }
     };
     expect_twins_agree_after_a_detour(step, detour, [](const SolveReport& r) { return r.reachable; });
@@ -224,53 +225,54 @@ TEST(State, ATwinRestoredAfterADetourContinuesBitForBitTracking) {
 TEST(State, AfterARestoreTheLinearizationIsMadeAgainNeverReused) {
     SliderCrank s;
     s.m.set_drive(s.crank_pivot, 120.0);
-    ASSERT_TRUE(solve(s.m, s.workspaces).converged);
+    ASSERT_TRUE(solve(s.m.model(), s.m.mutable_state(), s.workspaces).converged);
     bool made = false;
-    const Linearization& first = current_linearization(s.m, s.workspaces, &made);
+    const Linearization& first = current_linearization(s.m.model(), s.m.mutable_state(), s.workspaces, &made);
     EXPECT_TRUE(made) << "a solve's last factorization is of an iterate before its end, never current";
     const double rcond = first.tracking_rcond;
-    EXPECT_TRUE(first.factorization_is_current(s.m));
-    current_linearization(s.m, s.workspaces, &made);
+    EXPECT_TRUE(first.factorization_is_current(s.m.state()));
+    current_linearization(s.m.model(), s.m.mutable_state(), s.workspaces, &made);
     EXPECT_FALSE(made) << "nothing changed: the current linearization serves again";
 
     State saved;
-    s.m.save_state(saved);
+    saved = s.m.state();
     State elsewhere = saved;
-    elsewhere.poses[s.crank].rotation = Quat(Eigen::AngleAxisd(0.5, Vec3::UnitZ())) * elsewhere.poses[s.crank].rotation;
-    s.m.restore_state(elsewhere);
-    EXPECT_FALSE(s.workspaces.forward(s.m).linearization.factorization_is_current(s.m)) << "another state's factorization";
-    s.m.restore_state(saved);
-    EXPECT_FALSE(s.workspaces.forward(s.m).linearization.factorization_is_current(s.m));
-    const Linearization& again = current_linearization(s.m, s.workspaces, &made);
+    elsewhere.mutable_poses()[s.crank].rotation = Quat(Eigen::AngleAxisd(0.5, Vec3::UnitZ())) * elsewhere.poses()[s.crank].rotation;
+    s.m.mutable_state().restore(elsewhere);
+    EXPECT_FALSE(s.workspaces.forward(s.m.model(), s.m.mutable_state()).linearization.factorization_is_current(s.m.state()))
+        << "another state's factorization";
+    s.m.mutable_state().restore(saved);
+    EXPECT_FALSE(s.workspaces.forward(s.m.model(), s.m.mutable_state()).linearization.factorization_is_current(s.m.state()));
+    const Linearization& again = current_linearization(s.m.model(), s.m.mutable_state(), s.workspaces, &made);
     EXPECT_TRUE(made);
     EXPECT_EQ(std::memcmp(&again.tracking_rcond, &rcond, sizeof(double)), 0);
 
     // An edit of the state moves it too.
     s.m.set_drive(s.crank_pivot, 121.0);
-    EXPECT_FALSE(s.workspaces.forward(s.m).linearization.factorization_is_current(s.m));
+    EXPECT_FALSE(s.workspaces.forward(s.m.model(), s.m.mutable_state()).linearization.factorization_is_current(s.m.state()));
 
     // A solve that starts closed (the drive met) factorizes nothing itself: its singularity measure is
     // the state's own linearization, the one a read-out would use, and equal to a fresh mechanism's.
     s.m.set_drive(s.crank_pivot, 120.0);
-    s.m.restore_state(saved);
-    solve(s.m, s.workspaces);
+    s.m.mutable_state().restore(saved);
+    solve(s.m.model(), s.m.mutable_state(), s.workspaces);
     SliderCrank fresh;
     fresh.m.set_drive(fresh.crank_pivot, 120.0);
-    solve(fresh.m, fresh.workspaces);
-    fresh.m.restore_state(saved);
-    solve(fresh.m, fresh.workspaces);
-    EXPECT_EQ(s.m.report().iterations, 0);
-    EXPECT_EQ(std::memcmp(&s.m.report().singularity_measure, &fresh.m.report().singularity_measure, sizeof(double)), 0);
-    EXPECT_NEAR(s.m.report().singularity_measure, std::sqrt(rcond), 0.0);
+    solve(fresh.m.model(), fresh.m.mutable_state(), fresh.workspaces);
+    fresh.m.mutable_state().restore(saved);
+    solve(fresh.m.model(), fresh.m.mutable_state(), fresh.workspaces);
+    EXPECT_EQ(s.m.state().report().iterations, 0);
+    EXPECT_EQ(std::memcmp(&s.m.state().report().singularity_measure, &fresh.m.state().report().singularity_measure, sizeof(double)), 0);
+    EXPECT_NEAR(s.m.state().report().singularity_measure, std::sqrt(rcond), 0.0);
 }
 
 TEST(State, AStateOfAnotherTopologyIsRefused) {
     SliderCrank s;
     State saved;
-    s.m.save_state(saved);
+    saved = s.m.state();
     s.m.add_body("extra", Pose{}, false);
-    EXPECT_THROW(s.m.restore_state(saved), Error);
-    EXPECT_EQ(s.m.poses().size(), 4u);
+    EXPECT_THROW(s.m.mutable_state().restore(saved), Error);
+    EXPECT_EQ(s.m.state().poses().size(), 4u);
 }
 
 }  // namespace

@@ -41,7 +41,7 @@ TEST_P(TreeMotion, AFiniteStepOfEveryCoordinateKeepsTheJointExact) {
     }
     spec.lead = 7.0;
     const int joint = m.add_joint(spec);
-    assembly::Topology topology = assembly::build_topology(m);
+    assembly::Topology topology = assembly::build_topology(m.model(), m.mutable_state());
     ASSERT_EQ(topology.groups.size(), 1u);
     assembly::Group& group = topology.groups[0];
     ASSERT_EQ(group.edges.size(), 1u);
@@ -52,15 +52,15 @@ TEST_P(TreeMotion, AFiniteStepOfEveryCoordinateKeepsTheJointExact) {
         const bool length = ops.coordinate[k].quantity == Quantity::Length;
         delta(k) = length ? 20.0 - 7.0 * k : 0.45 - 0.2 * k;  // finite steps: tens of mm, tenths of a radian
     }
-    const double value_before = ops.drivable() ? m.joint_value(joint) : 0.0;
-    assembly::move_group(m, topology, group, delta);
+    const double value_before = ops.drivable() ? joint_value(m.model(), m.state(), joint) : 0.0;
+    assembly::move_group(m.model(), m.mutable_state(), topology, group, delta);
     RowBlock rows;
     rows.residual.setZero();
-    const Joint& j = m.joints()[joint];
-    ops.structure(j.geometry, m.frame(j.spec.body_a), m.frame(j.spec.body_b), 100.0, rows);
+    const Joint& j = m.model().joints()[joint];
+    ops.structure(j.geometry, m.state().frame(j.spec.body_a), m.state().frame(j.spec.body_b), 100.0, rows);
     for (int r = 0; r < rows.count; ++r) EXPECT_NEAR(rows.residual(r), 0.0, 1e-10) << ops.name << " row " << r;
     if (ops.drivable()) {
-        EXPECT_NEAR(m.joint_value(joint) - value_before, delta(ops.value_coordinate), 1e-12) << ops.name;
+        EXPECT_NEAR(joint_value(m.model(), m.state(), joint) - value_before, delta(ops.value_coordinate), 1e-12) << ops.name;
     }
 }
 
