@@ -74,7 +74,8 @@ ResidualNorms evaluate_rows(const Model& model, const State& state, SolverWorksp
     const Frame ground;
     const double L = ws.length_scale;
 
-    ResidualNorms norms;
+    // Accumulated in a local the loop never takes the address of, so that it stays in registers.
+    ResidualNorms sums;
     double worst = -1.0;
     const auto& joints = model.joints();
     const auto& slots = model.coordinate_slots();
@@ -107,50 +108,56 @@ ResidualNorms evaluate_rows(const Model& model, const State& state, SolverWorksp
             add_extra_row(j, joint.value_is_angle, out.value_row, value, states[j], ws, drive_weight, out);
             for (int k = 0; ops.scalar_coordinates > 1 && k < joint.other_slot_count; ++k) {
                 const int slot = static_cast<int>(joints.size()) + joint.first_other_slot + k;
-                const CoordinateSlot& model = slots[slot];
+                const CoordinateSlot& slot_info = slots[slot];
                 JointValueRow& row = lin.other_slot_rows[slot - joints.size()];
-                ops.coordinate_row(joint.geometry, fa, fb, L, model.coordinate, row);
-                lin.slot_values[slot] = continuous_value(model, states[slot].value, row.value);
-                add_extra_row(slot, model.quantity == Quantity::Angle, row, lin.slot_values[slot], states[slot], ws, drive_weight, out);
+                ops.coordinate_row(joint.geometry, fa, fb, L, slot_info.coordinate, row);
+                lin.slot_values[slot] = continuous_value(slot_info, states[slot].value, row.value);
+                add_extra_row(slot, slot_info.quantity == Quantity::Angle, row, lin.slot_values[slot], states[slot], ws, drive_weight, out);
             }
         }
 
         double joint_worst = 0.0;
         // The joint's positional rows together (the distance its anchors miss by) and its axis rows
-        // together (L times the sine of its misalignment), as squares; indexed, not branched on.
-        double squares[2] = {0.0, 0.0};
+        // together (L times the sine of its misalignment), as squares. A structural row's weight is 1.
+        double position_sq = 0.0, misalignment_sq = 0.0;
         for (int k = 0; k < out.structural; ++k) {
             const double r = std::abs(block.residual(k));
-            squares[(block.angular >> k) & 1u] += r * r;
+            const double square = r * r;
+            const bool angular = (block.angular >> k) & 1u;
+            position_sq += angular ? 0.0 : square;
+            misalignment_sq += angular ? square : 0.0;
             joint_worst = std::max(joint_worst, r);
-            norms.cost += out.weight(k) * r * r;
+            sums.cost += square;
         }
-        norms.structural = std::max(norms.structural, joint_worst);
-        norms.structural_position_sq = std::max(norms.structural_position_sq, squares[0]);
-        norms.structural_misalignment_sq = std::max(norms.structural_misalignment_sq, squares[1]);
+        sums.structural = std::max(sums.structural, joint_worst);
+        sums.structural_position_sq = std::max(sums.structural_position_sq, position_sq);
+        sums.structural_misalignment_sq = std::max(sums.structural_misalignment_sq, misalignment_sq);
         for (int e = 0; e < out.extra_count; ++e) {
             const int k = out.structural + e;
             const double r = std::abs(block.residual(k));
             const bool angle = out.extra_is_angle[e];
             if (out.extra[e] == ExtraRow::Drive) {
-                norms.drive = std::max(norms.drive, r);
-                double& by_unit = angle ? norms.drive_angle : norms.drive_position;
-                by_unit = std::max(by_unit, r);
-            } else {
-                norms.structural = std::max(norms.structural, r);
+                sums.drive = std::max(sums.drive, r);
                 if (angle)
-                    norms.limit_angle = std::max(norms.limit_angle, r);
+                    sums.drive_angle = std::max(sums.drive_angle, r);
                 else
-                    norms.limit_position = std::max(norms.limit_position, r);
+                    sums.drive_position = std::max(sums.drive_position, r);
+            } else {
+                sums.structural = std::max(sums.structural, r);
+                if (angle)
+                    sums.limit_angle = std::max(sums.limit_angle, r);
+                else
+                    sums.limit_position = std::max(sums.limit_position, r);
             }
             joint_worst = std::max(joint_worst, r);
-            norms.cost += out.weight(k) * r * r;
+            sums.cost += out.weight(k) * r * r;
         }
         if (joint_worst > worst) {
             worst = joint_worst;
-            norms.worst_joint = static_cast<int>(j);
+            sums.worst_joint = static_cast<int>(j);
         }
     }
+    ResidualNorms norms = sums;
     evaluate_coupling_rows(model, ws, norms);
     lin.rows_epoch = state.epoch();
     ws.targets_evaluated = weights.include_targets && !state.targets().empty();
