@@ -206,12 +206,8 @@ void evaluate_group(const Model& model, const State& state, const Topology& t, c
             scalar_coordinate_row(ops, joint.geometry, fa, fb, length_scale, c, value_row);
             const double value = slot_value(model, state, slot);
             const double goal = clamped_into_limits(slot_info, joint_state.driven ? joint_state.drive_request : value);
-            const int k = block.count++;
-            block.residual(k) = value_row.row_scale * (value - goal);
-            if (value != goal) {  // a limit row only pulls while the coordinate is outside its range
-                block.jac_a.row(k) = value_row.jac_a;
-                block.jac_b.row(k) = value_row.jac_b;
-            }
+            // A limit row only pulls while the coordinate is outside its range.
+            append_value_row(block, value_row, value, goal, value != goal);
         }
         residual.segment(row, block.count) = block.residual.head(block.count);
         if (jacobian) {

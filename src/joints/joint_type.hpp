@@ -136,4 +136,17 @@ inline void scalar_coordinate_row(const JointTypeOps& ops, const JointGeometry& 
         ops.coordinate_row(g, a, b, length_scale, coordinate, out);
 }
 
+// A drive or limit row after a joint's rows so far: row_scale times (value - goal) in mm, with the
+// coordinate's Jacobians, or none when the row does not pull (a limit inside its range: the rows
+// after the last are zero). Returns the row's index. The solver's and the assembly's rows alike.
+inline int append_value_row(RowBlock& block, const JointValueRow& row, double value, double goal, bool pulls = true) {
+    const int k = block.count++;
+    block.residual(k) = row.row_scale * (value - goal);
+    if (pulls) {
+        block.jac_a.row(k) = row.jac_a;
+        block.jac_b.row(k) = row.jac_b;
+    }
+    return k;
+}
+
 }  // namespace kj

@@ -51,11 +51,7 @@ void add_extra_row(size_t slot, bool angle, const JointValueRow& row, double val
         target = ws.step_target[slot];
     }
     if (kind == ExtraRow::None) return;
-    RowBlock& block = out.block;
-    const int k = block.count++;
-    block.residual(k) = row.row_scale * (value - target);
-    block.jac_a.row(k) = row.jac_a;
-    block.jac_b.row(k) = row.jac_b;
+    const int k = append_value_row(out.block, row, value, target);
     out.weight(k) = kind == ExtraRow::Drive ? drive_weight : 1.0;
     out.extra_is_angle[out.extra_count] = angle;
     out.extra_slot[out.extra_count] = static_cast<int>(slot);
