@@ -67,7 +67,7 @@ struct JointGeometry {
 
 // A joint's drivable, limitable scalar coordinate (docs/joints.md): every joint's value, and the other
 // coordinates of a cylindrical (its slide) or planar joint (its x and y). The mechanism lists them as
-// slots: slot j is joint j's value, the others follow the joints' (Mechanism::coordinate_slots).
+// slots: slot j is joint j's value, the others follow the joints' (Model::coordinate_slots).
 constexpr int kMaxScalarCoordinates = 3;  // planar: x, y and the angle
 
 struct CoordinateSlot {
@@ -97,7 +97,7 @@ struct JointState {
 };
 
 // A joint of the model: what the caller gave and what was frozen from it. Its live state is the
-// mechanism's State (Mechanism::joint_states, per coordinate slot).
+// State (State::joint_states, per coordinate slot).
 struct Joint {
     JointSpec spec;
     JointGeometry geometry;

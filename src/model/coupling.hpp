@@ -23,7 +23,7 @@ struct CouplingSpec {
     int joint_b = 0;
     double ratio = 1.0;
     double offset = 0.0;
-    int coordinate_a = -1;  // -1: joint_a's value; else its scalar coordinate (Mechanism::coordinate_slot)
+    int coordinate_a = -1;  // -1: joint_a's value; else its scalar coordinate (Model::coordinate_slot)
     int coordinate_b = -1;
 };
 

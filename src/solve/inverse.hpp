@@ -32,7 +32,7 @@ const SolveReport& drive_to_position(const Model& model, State& state, Workspace
 void adopt_active_values_as_drives(const Model& model, State& state);
 
 // The driven coordinate slots, in slot order: the active joints' values, then the other coordinates
-// of cylindrical and planar joints (Mechanism::coordinate_slots).
+// of cylindrical and planar joints (Model::coordinate_slots).
 std::vector<int> active_slots(const State& state);
 bool has_active_joint(const State& state);  // without allocating: for the per-step path
 
