@@ -1,5 +1,5 @@
 // A joint's scalar coordinates one by one: drives, limits and their state (cylindrical and planar
-// joints have several; Mechanism::coordinate_slots).
+// joints have several; Model::coordinate_slots).
 #include "convert.hpp"
 #include "output.hpp"
 

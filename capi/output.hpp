@@ -29,6 +29,8 @@ inline constexpr uint32_t kFirstReleaseSize<kj_coordinate_state> = 64;  // since
 template <>
 inline constexpr uint32_t kFirstReleaseSize<kj_solver_settings> = 64;
 template <>
+inline constexpr uint32_t kFirstReleaseSize<kj_velocity_report> = 32;  // since ABI 3
+template <>
 inline constexpr uint32_t kFirstReleaseSize<kj_joint_type_info> = 120;  // since ABI 3  // read back by kj_mechanism_get_solver_settings
 
 // The bytes to write into a caller's struct whose struct_size field says `asked`: that size when it

@@ -47,7 +47,10 @@ add_executable(kj_api_tests
   api/test_assembly.cpp
   api/test_strandbeest.cpp
   api/test_correctness_regressions.cpp
-  api/test_reliability.cpp)
+  api/test_reliability.cpp
+  api/test_velocities.cpp
+  random/random_chain.cpp
+  random/chain_mechanism.cpp)
 if(KJ_WITH_SDFORMAT)
   target_sources(kj_api_tests PRIVATE api/test_sdformat.cpp)
   add_dependencies(kj_api_tests kinematic_joints_sdformat)  # loaded at run time

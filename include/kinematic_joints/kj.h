@@ -543,6 +543,43 @@ KJ_API kj_status kj_mechanism_get_joint_def(kj_mechanism_id mechanism, int32_t j
    library's own sine and cosine, so that it is the same bits on every platform (since ABI 3). */
 KJ_API kj_status kj_rotation_about_axis(kj_vec3 axis, double angle_deg, kj_quat* out_rotation);
 
+/* ---- Velocities (since ABI 3) -------------------------------------------------------------- */
+/* The velocities of the pose the last solve left, for the active coordinates' rates (docs/motion.md).
+   drive_rates: one per active coordinate, in the order of kj_mechanism_get_active_joints, in deg/s or
+   mm/s as its drive; rate_count must be their number. Every body's twist and every drivable
+   coordinate's rate follow: joints and couplings hold, a passive joint held at a limit stays still.
+   Kept with the state until it changes; the read-outs below refuse velocities of an earlier state
+   (KJ_ERROR_INVALID_STATE). Refused before any solve and where the chain is open at the pose. */
+typedef struct kj_twist {
+    kj_vec3 linear;  /* the velocity of the body's origin, mm/s, world frame */
+    kj_vec3 angular; /* its angular velocity, deg/s, world frame */
+} kj_twist;
+
+typedef struct kj_velocity_report {
+    uint32_t struct_size;  /* caller: sizeof, or 0; library: the bytes it wrote */
+    int32_t met;           /* 1: every rate is met, with every joint, coupling and held limit */
+    int32_t limited_count; /* active coordinates held at a limit (a drive clamped to it, a joint held at
+                              it in inverse mode) that the rates ask to move past it */
+    int32_t refinements;   /* refinement steps against this pose's rows */
+    int32_t factorized;    /* 1: this call made the factorization it used (none of these rows was at hand) */
+    int32_t _reserved;
+    double residual;       /* the largest miss of a constraint or drive row's rate, mm/s (angular rows:
+                              rad/s times the length scale) */
+} kj_velocity_report;
+
+KJ_API kj_status kj_mechanism_solve_velocities(kj_mechanism_id mechanism, const double* drive_rates, int32_t rate_count,
+                                               kj_velocity_report* out_report);
+KJ_API kj_status kj_body_get_velocity(kj_mechanism_id mechanism, int32_t body, kj_twist* out_twist);
+/* Bulk: twists may be NULL to ask only for the count; otherwise capacity >= body count. */
+KJ_API kj_status kj_mechanism_get_body_velocities(kj_mechanism_id mechanism, kj_twist* twists, int32_t capacity, int32_t* out_count);
+/* The velocity of local_point (mm, in the body's frame) of a body, mm/s, world frame. */
+KJ_API kj_status kj_body_get_point_velocity(kj_mechanism_id mechanism, int32_t body, kj_vec3 local_point, kj_vec3* out_velocity);
+/* A drivable joint's value rate (deg/s or mm/s, the unit of its value); a joint with several scalar
+   coordinates (cylindrical, planar) takes kj_joint_get_coordinate_rate. Types without a value:
+   KJ_ERROR_INVALID_STATE. */
+KJ_API kj_status kj_joint_get_rate(kj_mechanism_id mechanism, int32_t joint, double* out_rate);
+KJ_API kj_status kj_joint_get_coordinate_rate(kj_mechanism_id mechanism, int32_t joint, int32_t coordinate, double* out_rate);
+
 /* ---- Names --------------------------------------------------------------------------------- */
 /* "converged", "unreachable", "singular", "failed", "no solve" for a KJ_TERMINATION_*; static text,
    "unknown termination" for other values. */

@@ -38,6 +38,14 @@ struct MotionHistory {
     unsigned rows_version = 0;  // the rows when the newest entry was recorded (rows_version(model, state))
 };
 
+// The velocities of the state's pose for the drive rates last asked for (src/motion/velocity.hpp):
+// read-outs only, so writing them moves no epoch; `of_epoch` tells which pose they belong to.
+struct Velocities {
+    std::vector<Eigen::Matrix<double, 6, 1>> bodies;  // per body: origin velocity (mm/s), angular velocity (rad/s), world
+    std::vector<double> slot_rates;                   // per slot: its coordinate's rate (rad/s or mm/s); drivable slots
+    std::uint64_t of_epoch = ~std::uint64_t{0};       // no state's: none computed yet
+};
+
 class State {
 public:
     // Per body: where it is now (unit rotation).
@@ -69,6 +77,8 @@ public:
     // The report and the predictor's history describe the state; writing them changes no pose.
     SolveReport& mutable_report() { return report_; }
     MotionHistory& mutable_history() { return history_; }
+    const Velocities& velocities() const { return velocities_; }
+    Velocities& mutable_velocities() { return velocities_; }
     // The model changed under this state (limits, settings, a body fixed): what was made from it is stale.
     void touch() { ++epoch_; }
     // A drive was set or cleared: the rows change.
@@ -103,6 +113,7 @@ private:
     std::vector<Target> targets_;
     SolveReport report_;
     MotionHistory history_;
+    Velocities velocities_;
     std::uint64_t epoch_ = 0;
     unsigned rows_version_ = 0;
     unsigned targets_version_ = 0;

@@ -156,6 +156,7 @@ ResidualNorms evaluate_rows(const Model& model, const State& state, SolverWorksp
     ResidualNorms norms = sums;
     evaluate_coupling_rows(model, ws, norms);
     lin.rows_epoch = state.epoch();
+    lin.rows_phase = phase;
     ws.targets_evaluated = weights.include_targets && !state.targets().empty();
     if (ws.targets_evaluated) evaluate_target_rows(state, ws, weights.target, norms);
     return norms;

@@ -54,6 +54,7 @@ struct Linearization {
         return slot < joints ? rows[slot].value_row : other_slot_rows[slot - joints];
     }
     std::uint64_t rows_epoch = 0;
+    Phase rows_phase = Phase::Tracking;  // the phase whose rows (and weights) they are
 
     // The normal matrix of those rows (with the phase's weights), factorized with damping `lambda`.
     std::unique_ptr<BlockSystem> system;

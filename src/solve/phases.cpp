@@ -33,8 +33,10 @@ constexpr PhasePolicy kPolicies[] = {
     {.drive = 0.0, .drives_required = false, .include_targets = true, .limits_within_phase = true},
     // InverseCorrector
     {.drive = 1.0, .include_targets = true, .limits_within_phase = true},
+    // CompliantRates
+    {.drive = 1e-12, .drives_required = false},
 };
-static_assert(sizeof kPolicies / sizeof kPolicies[0] == static_cast<int>(Phase::InverseCorrector) + 1, "one policy per phase");
+static_assert(sizeof kPolicies / sizeof kPolicies[0] == static_cast<int>(Phase::CompliantRates) + 1, "one policy per phase");
 
 }  // namespace
 

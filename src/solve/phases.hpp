@@ -18,6 +18,10 @@ enum class Phase {
     InverseCompliantTargets,
     InverseProjection,
     InverseCorrector,
+    // Velocities whose rates the chain cannot meet (src/motion/velocity.hpp): the drives' rows a
+    // millionth of a millionth of the joints', so that the joints and held limits hold and the
+    // drives give.
+    CompliantRates,
 };
 
 struct PhasePolicy {

@@ -284,14 +284,15 @@ InverseOutcome solve_tracked_inverse(const Model& model, State& state, Workspace
 }
 
 // See current_linearization; false when no factorization succeeded (the damping ran out).
-bool make_linearization_current(const Model& model, State& state, SolverWorkspace& ws, SolveReport& report, bool& made) {
+bool make_linearization_current(const Model& model, State& state, SolverWorkspace& ws, SolveReport& report, bool& made,
+                                Phase phase = Phase::Tracking) {
     made = false;
-    if (ws.linearization.exact_for(model, state, Phase::Tracking) && ws.linearization.lambda == model.settings().damping) return true;
+    if (ws.linearization.exact_for(model, state, phase) && ws.linearization.lambda == model.settings().damping) return true;
     made = true;
     targets_at_drive_targets(state, ws);
-    evaluate_rows(model, state, ws, Phase::Tracking);
+    evaluate_rows(model, state, ws, phase);
     ws.lambda = model.settings().damping;
-    return PhaseSolver(model, state, ws, report).factorize(Phase::Tracking);
+    return PhaseSolver(model, state, ws, report).factorize(phase);
 }
 
 // The branch certificate of a tracked step that started from a prediction, at the pose its forward
@@ -308,12 +309,12 @@ bool tracked_step_continues(const Model& model, State& state, SolverWorkspace& w
 
 }  // namespace
 
-const Linearization& current_linearization(const Model& model, State& state, Workspaces& workspaces, bool* made) {
+const Linearization& current_linearization(const Model& model, State& state, Workspaces& workspaces, bool* made, Phase phase) {
     SolverWorkspace& ws = workspaces.forward(model, state);
     if (ws.moving_bodies.empty()) throw Error(ErrorCode::InvalidState, "the mechanism has no moving body to linearize");
     SolveReport scratch;
     bool made_here = false;
-    if (!make_linearization_current(model, state, ws, scratch, made_here)) {
+    if (!make_linearization_current(model, state, ws, scratch, made_here, phase)) {
         throw Error(ErrorCode::NumericFailure, "the constraint rows could not be factorized at this pose, even damped");
     }
     if (made != nullptr) *made = made_here;

@@ -17,6 +17,8 @@ const SolveReport& solve_forward(const Model& model, State& state, Workspaces& w
 // The forward linearization of the state as it is now (the tracking rows at the drive targets,
 // factorized at the damping floor), for read-outs: the one at hand when it is current, otherwise
 // made here. `made` says which. Needs at least one moving body (throws InvalidState otherwise).
-const Linearization& current_linearization(const Model& model, State& state, Workspaces& workspaces, bool* made = nullptr);
+// Another forward `phase` gives its rows and weights instead (the tracking rows' by default).
+const Linearization& current_linearization(const Model& model, State& state, Workspaces& workspaces, bool* made = nullptr,
+                                           Phase phase = Phase::Tracking);
 
 }  // namespace kj

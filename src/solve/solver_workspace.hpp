@@ -54,6 +54,11 @@ public:
     Eigen::MatrixXd drive_rates, drive_normal;
     Eigen::VectorXd target_error, drive_step, base_increment;
 
+    // Velocity solves (src/motion/velocity.hpp): sized on first use, then reused.
+    std::vector<Eigen::Matrix<double, kMaxJointRows, 1>> motion_row_goal;  // per joint: its rows' rates
+    std::vector<double> motion_slot_rate;                                 // per slot: its drive's rate
+    Eigen::VectorXd motion_velocity, motion_gradient, motion_step;
+
     double lambda = 0.0;        // the phases' damping now (the factorization keeps the one it was made with)
     MotionPredictor predictor;  // forward solves only (Workspaces::forward sizes its history)
 

@@ -1,27 +1,9 @@
 // The four-bar against Freudenstein's equation, on both assembly branches, and branch continuity.
-#include "support.hpp"
+#include "fourbar_closed_form.hpp"
 
 using namespace kjtest;
 
 namespace {
-
-// Freudenstein: A tan^2(t4/2) + B tan(t4/2) + C = 0 for crank angle t2; `sign` picks the branch.
-double freudenstein_rocker_deg(double crank_deg, double sign) {
-    const double a = KJREF_FOURBAR_CRANK, b = KJREF_FOURBAR_COUPLER, c = KJREF_FOURBAR_ROCKER, d = KJREF_FOURBAR_GROUND;
-    const double t2 = crank_deg * kDeg;
-    const double k1 = d / a, k2 = d / c, k3 = (a * a - b * b + c * c + d * d) / (2 * a * c);
-    const double A = std::cos(t2) - k1 - k2 * std::cos(t2) + k3;
-    const double B = -2 * std::sin(t2);
-    const double C = k1 - (k2 + 1) * std::cos(t2) + k3;
-    return 2 * std::atan2(-B + sign * std::sqrt(B * B - 4 * A * C), 2 * A) / kDeg;
-}
-
-// The Freudenstein root that the assembled pose of this branch is on.
-double branch_sign(double assembled_rocker_deg) {
-    const double plus = std::abs(wrap_deg(freudenstein_rocker_deg(60.0, 1.0) - assembled_rocker_deg));
-    const double minus = std::abs(wrap_deg(freudenstein_rocker_deg(60.0, -1.0) - assembled_rocker_deg));
-    return plus < minus ? 1.0 : -1.0;
-}
 
 class FourbarBranch : public ::testing::TestWithParam<int> {};
 

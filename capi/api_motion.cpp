@@ -1,0 +1,117 @@
+// Velocities through the C ABI (docs/motion.md): solved from the active coordinates' rates, then
+// read back per body, per point and per joint coordinate.
+#include "convert.hpp"
+#include "output.hpp"
+
+#include "../src/motion/velocity.hpp"
+#include "../src/model/input_checks.hpp"
+
+#include <string>
+
+using namespace kj;
+using namespace kj::api;
+
+namespace {
+
+// The velocities of the state as it is, or a refusal that says why there are none.
+const Velocities& current_velocities(const Mechanism& m) {
+    const Velocities& v = m.state().velocities();
+    if (v.of_epoch != m.state().epoch()) {
+        throw ApiError(KJ_ERROR_INVALID_STATE, v.bodies.empty()
+                                                   ? "no velocities yet: kj_mechanism_solve_velocities first"
+                                                   : "the velocities are of an earlier state (the mechanism changed since): "
+                                                     "kj_mechanism_solve_velocities again");
+    }
+    return v;
+}
+
+kj_twist twist_in_abi_units(const Eigen::Matrix<double, 6, 1>& twist) {
+    return kj_twist{to_abi(Vec3(twist.head<3>())), to_abi(Vec3(twist.tail<3>() * kDegPerRad))};
+}
+
+double slot_rate_in_abi_units(const Mechanism& m, int slot) {
+    return current_velocities(m).slot_rates[slot] * caller_unit(m.model().coordinate_slots()[slot].quantity);
+}
+
+}  // namespace
+
+extern "C" {
+
+KJ_API kj_status kj_mechanism_solve_velocities(kj_mechanism_id mechanism, const double* drive_rates, int32_t rate_count,
+                                               kj_velocity_report* out_report) {
+    return guarded(__func__, [&] {
+        if (rate_count < 0) throw ApiError(KJ_ERROR_INVALID_ARGUMENT, "rate_count = " + std::to_string(rate_count) + " is negative");
+        if (rate_count > 0) require_pointer(drive_rates, "drive_rates");
+        Entry& e = lookup(mechanism);
+        Mechanism& m = e.mechanism;
+        const VelocityOutcome outcome =
+            solve_velocities(m.model(), m.mutable_state(), e.workspaces, drive_rates, static_cast<size_t>(rate_count));
+        if (out_report) {
+            kj_velocity_report r{};
+            r.met = outcome.met ? 1 : 0;
+            r.limited_count = outcome.limited_count;
+            r.refinements = outcome.refinements;
+            r.factorized = outcome.factorized ? 1 : 0;
+            r.residual = outcome.residual;
+            write_output(out_report, r);
+        }
+    });
+}
+
+KJ_API kj_status kj_body_get_velocity(kj_mechanism_id mechanism, int32_t body, kj_twist* out_twist) {
+    return guarded(__func__, [&] {
+        require_pointer(out_twist, "out_twist");
+        const Mechanism& m = lookup(mechanism).mechanism;
+        require_body_index(m, body);
+        *out_twist = twist_in_abi_units(current_velocities(m).bodies[body]);
+    });
+}
+
+KJ_API kj_status kj_mechanism_get_body_velocities(kj_mechanism_id mechanism, kj_twist* twists, int32_t capacity, int32_t* out_count) {
+    return guarded(__func__, [&] {
+        const Mechanism& m = lookup(mechanism).mechanism;
+        const size_t count = m.model().bodies().size();
+        if (twists == nullptr) {
+            require_pointer(out_count, "out_count (twists is NULL, so only the count can be returned)");
+            *out_count = static_cast<int32_t>(count);
+            return;
+        }
+        require_capacity(capacity, count, "twists");
+        const Velocities& v = current_velocities(m);
+        if (out_count) *out_count = static_cast<int32_t>(count);
+        for (size_t b = 0; b < count; ++b) twists[b] = twist_in_abi_units(v.bodies[b]);
+    });
+}
+
+KJ_API kj_status kj_body_get_point_velocity(kj_mechanism_id mechanism, int32_t body, kj_vec3 local_point, kj_vec3* out_velocity) {
+    return guarded(__func__, [&] {
+        require_pointer(out_velocity, "out_velocity");
+        const Mechanism& m = lookup(mechanism).mechanism;
+        require_body_index(m, body);
+        const Vec3 local = to_core(local_point);
+        require_finite(local, "local_point");
+        const Eigen::Matrix<double, 6, 1>& twist = current_velocities(m).bodies[body];
+        const Vec3 arm = m.state().poses()[body].rotation * local;
+        *out_velocity = to_abi(Vec3(twist.head<3>() + twist.tail<3>().cross(arm)));
+    });
+}
+
+KJ_API kj_status kj_joint_get_rate(kj_mechanism_id mechanism, int32_t joint, double* out_rate) {
+    return guarded(__func__, [&] {
+        require_pointer(out_rate, "out_rate");
+        const Mechanism& m = lookup(mechanism).mechanism;
+        m.model().value_slot(joint, "kj_joint_get_coordinate_rate");
+        const int slot = m.model().coordinate_slot(joint, joint_type_ops(m.model().joints()[joint].spec.type).value_coordinate);
+        *out_rate = slot_rate_in_abi_units(m, slot);
+    });
+}
+
+KJ_API kj_status kj_joint_get_coordinate_rate(kj_mechanism_id mechanism, int32_t joint, int32_t coordinate, double* out_rate) {
+    return guarded(__func__, [&] {
+        require_pointer(out_rate, "out_rate");
+        const Mechanism& m = lookup(mechanism).mechanism;
+        *out_rate = slot_rate_in_abi_units(m, m.model().coordinate_slot(joint, coordinate));
+    });
+}
+
+}  // extern "C"
