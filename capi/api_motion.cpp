@@ -3,8 +3,8 @@
 #include "convert.hpp"
 #include "output.hpp"
 
-#include "../src/motion/velocity.hpp"
 #include "../src/model/input_checks.hpp"
+#include "../src/motion/velocity.hpp"
 
 #include <string>
 
@@ -17,10 +17,9 @@ namespace {
 const Velocities& current_velocities(const Mechanism& m) {
     const Velocities& v = m.state().velocities();
     if (v.of_epoch != m.state().epoch()) {
-        throw ApiError(KJ_ERROR_INVALID_STATE, v.bodies.empty()
-                                                   ? "no velocities yet: kj_mechanism_solve_velocities first"
-                                                   : "the velocities are of an earlier state (the mechanism changed since): "
-                                                     "kj_mechanism_solve_velocities again");
+        throw ApiError(KJ_ERROR_INVALID_STATE, v.bodies.empty() ? "no velocities yet: kj_mechanism_solve_velocities first"
+                                                                : "the velocities are of an earlier state (the mechanism changed since): "
+                                                                  "kj_mechanism_solve_velocities again");
     }
     return v;
 }

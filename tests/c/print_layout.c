@@ -121,6 +121,16 @@ int main(void) {
     FIELD(kj_coordinate_state, drive_target);
     FIELD(kj_coordinate_state, lower_limit);
     FIELD(kj_coordinate_state, upper_limit);
+    SIZE(kj_twist);
+    FIELD(kj_twist, linear);
+    FIELD(kj_twist, angular);
+    SIZE(kj_velocity_report);
+    FIELD(kj_velocity_report, struct_size);
+    FIELD(kj_velocity_report, met);
+    FIELD(kj_velocity_report, limited_count);
+    FIELD(kj_velocity_report, refinements);
+    FIELD(kj_velocity_report, factorized);
+    FIELD(kj_velocity_report, residual);
     SIZE(kj_joint_type_info);
     FIELD(kj_joint_type_info, struct_size);
     FIELD(kj_joint_type_info, type);

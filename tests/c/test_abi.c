@@ -58,6 +58,10 @@ STATIC_ASSERT(offsetof(kj_message, text) == 24, message_text);
 STATIC_ASSERT(sizeof(void*) != 8 || sizeof(kj_joint_type_info) == 120, joint_type_info_size);
 STATIC_ASSERT(sizeof(void*) != 8 || offsetof(kj_joint_type_info, coordinate_names) == 56, joint_type_info_names);
 STATIC_ASSERT(sizeof(void*) != 8 || offsetof(kj_joint_type_info, coordinate_units) == 96, joint_type_info_units);
+STATIC_ASSERT(sizeof(kj_twist) == 48, twist_size);
+STATIC_ASSERT(offsetof(kj_twist, angular) == 24, twist_angular);
+STATIC_ASSERT(sizeof(kj_velocity_report) == 32, velocity_report_size);
+STATIC_ASSERT(offsetof(kj_velocity_report, residual) == 24, velocity_report_residual);
 
 /* A failed call returns `status`, leaves a message naming the call, and changes nothing. */
 #define CHECK_FAILS(call, status)                                                 \

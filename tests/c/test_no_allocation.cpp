@@ -81,10 +81,12 @@ int main() {
     };
     kj_solve_report report;
     int unconverged = 0;
+    const double rates[4] = {20.0, -15.0, 5.0, 30.0};  // deg/s: the motors' and the tool's
     // Warm-up: workspaces, the pool's threads and the batch buffers come into being here.
     for (int k = 0; k < 50; ++k) {
         drive_forward(forward, df, k);
         kj_mechanism_solve(forward, nullptr);
+        kj_mechanism_solve_velocities(forward, rates, 4, nullptr);
         kj_mechanism_set_target(inverse, di.platform, origin, target_at(k));
         kj_mechanism_solve(inverse, nullptr);
         for (int j = 0; j < 8; ++j) drive_forward(fleet[j], dfleet[j], k);
@@ -98,6 +100,20 @@ int main() {
         unconverged += report.converged ? 0 : 1;
     }
     expect_none("1000 forward solves", allocations.load());
+
+    allocations = 0;
+    kj_velocity_report velocities;
+    velocities.struct_size = sizeof velocities;
+    kj_twist twists[32];
+    int32_t twist_count = 0;
+    for (int k = 1050; k < 2050; ++k) {
+        drive_forward(forward, df, k);
+        kj_mechanism_solve(forward, &report);
+        kj_mechanism_solve_velocities(forward, rates, 4, &velocities);
+        kj_mechanism_get_body_velocities(forward, twists, 32, &twist_count);
+        unconverged += report.converged && velocities.met ? 0 : 1;
+    }
+    expect_none("1000 forward solves, each with its velocities", allocations.load());
 
     allocations = 0;
     for (int k = 50; k < 1050; ++k) {

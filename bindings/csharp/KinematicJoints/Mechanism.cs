@@ -369,6 +369,56 @@ namespace KinematicJoints
             return count;
         }
 
+        private static readonly uint VelocityReportSize = (uint)Marshal.SizeOf(typeof(VelocityReport));
+
+        // The velocities of the solved pose for the active coordinates' rates (deg/s or mm/s, in the
+        // order of the active joints); read back with GetVelocity, GetVelocities, GetPointVelocity and
+        // GetRate until the mechanism changes.
+        public VelocityReport SolveVelocities(double[] driveRates)
+        {
+            if (driveRates == null) throw new ArgumentNullException("driveRates");
+            var report = new VelocityReport { StructSize = VelocityReportSize };
+            KjException.Check(Native.kj_mechanism_solve_velocities(Id, driveRates, driveRates.Length, ref report));
+            return report;
+        }
+
+        public Twist GetVelocity(BodyId body)
+        {
+            Twist twist;
+            KjException.Check(Native.kj_body_get_velocity(Id, body.Index, out twist));
+            return twist;
+        }
+
+        // Every body's twist into `twists` (at least BodyCount long); returns the count.
+        public int GetVelocities(Twist[] twists)
+        {
+            if (twists == null) throw new ArgumentNullException("twists");
+            int count;
+            KjException.Check(Native.kj_mechanism_get_body_velocities(Id, twists, twists.Length, out count));
+            return count;
+        }
+
+        public Vec3 GetPointVelocity(BodyId body, Vec3 localPoint)
+        {
+            Vec3 velocity;
+            KjException.Check(Native.kj_body_get_point_velocity(Id, body.Index, localPoint, out velocity));
+            return velocity;
+        }
+
+        public double GetRate(JointId joint)
+        {
+            double rate;
+            KjException.Check(Native.kj_joint_get_rate(Id, joint.Index, out rate));
+            return rate;
+        }
+
+        public double GetCoordinateRate(JointId joint, int coordinate)
+        {
+            double rate;
+            KjException.Check(Native.kj_joint_get_coordinate_rate(Id, joint.Index, coordinate, out rate));
+            return rate;
+        }
+
         public double GetValue(JointId joint)
         {
             double value;

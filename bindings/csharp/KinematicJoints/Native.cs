@@ -145,6 +145,27 @@ namespace KinematicJoints
         public bool IsReachable { get { return Reachable != 0; } }
     }
 
+    // A body's velocity: its origin's (mm/s) and its angular velocity (deg/s), world frame.
+    [StructLayout(LayoutKind.Explicit, Size = 48)]
+    public struct Twist
+    {
+        [FieldOffset(0)] public Vec3 Linear;
+        [FieldOffset(24)] public Vec3 Angular;
+    }
+
+    [StructLayout(LayoutKind.Explicit, Size = 32)]
+    public struct VelocityReport
+    {
+        [FieldOffset(0)] public uint StructSize;
+        [FieldOffset(4)] public int Met;
+        [FieldOffset(8)] public int LimitedCount;
+        [FieldOffset(12)] public int Refinements;
+        [FieldOffset(16)] public int Factorized;
+        [FieldOffset(20)] public int Reserved;
+        [FieldOffset(24)] public double Residual;
+        public bool IsMet { get { return Met != 0; } }
+    }
+
     [StructLayout(LayoutKind.Explicit, Size = 40)]
     public struct AssemblyReport
     {
@@ -328,6 +349,12 @@ namespace KinematicJoints
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_body_set_pose(ulong m, int body, ref Pose pose);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_get_body_poses(ulong m, [Out] Pose[] poses, int capacity, out int count);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_joint_get_value(ulong m, int joint, out double value);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_solve_velocities(ulong m, double[] rates, int count, ref VelocityReport report);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_body_get_velocity(ulong m, int body, out Twist twist);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_get_body_velocities(ulong m, [Out] Twist[] twists, int capacity, out int count);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_body_get_point_velocity(ulong m, int body, Vec3 localPoint, out Vec3 velocity);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_joint_get_rate(ulong m, int joint, out double rate);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_joint_get_coordinate_rate(ulong m, int joint, int coordinate, out double rate);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_joint_type_get_info(int type, ref JointTypeInfo info);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_joint_get_coordinates(ulong m, int joint, [Out] double[] values, int capacity, out int count);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_get_joint_values(ulong m, [Out] double[] values, int capacity, out int count);

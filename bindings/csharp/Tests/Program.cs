@@ -31,6 +31,7 @@ static class Program
         Run("a pinned slider misses its drive in millimetres, a pinned crank in degrees", ResidualsByUnit);
         Run("JSON round trip solves bit-identically; bad files raise with the position", JsonRoundTrip);
         Run("assembly closes a slider-crank thrown far off onto its closed form", AssemblyClosesSliderCrank);
+        Run("the slider-crank's velocities follow the closed form; a wrong rate count raises", SliderCrankVelocities);
         return Report();
     }
 
@@ -42,6 +43,7 @@ static class Program
         { "kj_joint_def", typeof(JointDef) }, { "kj_coupling_def", typeof(CouplingDef) }, { "kj_solver_settings", typeof(SolverSettings) }, { "kj_solve_report", typeof(SolveReport) },
         { "kj_assembly_report", typeof(AssemblyReport) },
         { "kj_joint_type_info", typeof(JointTypeInfo) }, { "kj_joint_state", typeof(JointState) }, { "kj_coordinate_state", typeof(CoordinateState) }, { "kj_validation_report", typeof(ValidationReport) }, { "kj_message", typeof(NativeMessage) },
+        { "kj_twist", typeof(Twist) }, { "kj_velocity_report", typeof(VelocityReport) },
     };
 
     static string PascalCase(string field)
@@ -615,6 +617,34 @@ static class Program
             double th = (90.0 + 50.0) * Math.PI / 180.0;
             double x = 50 * Math.Cos(th) + Math.Sqrt(150 * 150 - 2500 * Math.Sin(th) * Math.Sin(th)) - Math.Sqrt(150 * 150 - 2500);
             Check(Math.Abs(m.GetValue(slide) - x) < 1e-9, "slider-crank closed form after assembly: " + m.GetValue(slide) + " vs " + x);
+        }
+    }
+
+    // The slider's velocity x' = -r w sin(th) (1 + r cos(th) / sqrt(l^2 - r^2 sin^2(th))), the crank's
+    // angle th measured from +x (the crank is assembled at 90 deg).
+    static void SliderCrankVelocities()
+    {
+        using (Mechanism m = Mechanism.FromJson(SliderCrankJson))
+        {
+            JointId crank = m.FindJoint("crank_pivot"), slide = m.FindJoint("slide");
+            BodyId slider = m.FindBody("slider");
+            var twists = new Twist[m.BodyCount];
+            for (int step = 0; step <= 360; step += 30)
+            {
+                m.SetDrive(crank, step);
+                Check(m.Solve().IsConverged, "solve at " + step);
+                VelocityReport report = m.SolveVelocities(new[] { 60.0 });
+                Check(report.IsMet, "the rate is met at " + step);
+                double th = (90.0 + step) * Math.PI / 180.0, w = 60.0 * Math.PI / 180.0, s = Math.Sin(th);
+                double expected = -50 * w * s * (1 + 50 * Math.Cos(th) / Math.Sqrt(150 * 150 - 2500 * s * s));
+                Check(Math.Abs(m.GetRate(slide) - expected) < 1e-8, "slider rate " + m.GetRate(slide) + " vs " + expected);
+                Check(m.GetVelocities(twists) == twists.Length && Math.Abs(twists[slider.Index].Linear.X - expected) < 1e-8, "slider body velocity");
+                Check(Math.Abs(m.GetVelocity(m.FindBody("crank")).Angular.Z - 60.0) < 1e-9, "the crank turns at its rate");
+            }
+            bool raised = false;
+            try { m.SolveVelocities(new[] { 1.0, 2.0 }); }
+            catch (KjException e) { raised = e.Message.Contains("active"); }
+            Check(raised, "two rates for one active coordinate raise, naming the count");
         }
     }
 

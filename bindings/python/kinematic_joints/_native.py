@@ -102,9 +102,19 @@ class Message(Structure):
                 ("_reserved", c_int32), ("text", c_char * MESSAGE_TEXT_CAPACITY)]
 
 
+class Twist(Structure):
+    _fields_ = [("linear", Vec3), ("angular", Vec3)]
+
+
+class VelocityReport(Structure):
+    _fields_ = [("struct_size", c_uint32), ("met", c_int32), ("limited_count", c_int32), ("refinements", c_int32),
+                ("factorized", c_int32), ("_reserved", c_int32), ("residual", c_double)]
+
+
 STRUCTS = {"kj_vec3": Vec3, "kj_quat": Quat, "kj_pose": Pose, "kj_body_def": BodyDef, "kj_joint_def": JointDef, "kj_coupling_def": CouplingDef,
            "kj_solver_settings": SolverSettings, "kj_solve_report": SolveReport, "kj_assembly_report": AssemblyReport, "kj_joint_state": JointState, "kj_coordinate_state": CoordinateState,
-           "kj_validation_report": ValidationReport, "kj_message": Message, "kj_joint_type_info": JointTypeInfo}
+           "kj_validation_report": ValidationReport, "kj_message": Message, "kj_joint_type_info": JointTypeInfo,
+           "kj_twist": Twist, "kj_velocity_report": VelocityReport}
 
 _id = c_uint64
 _i32p = POINTER(c_int32)
@@ -177,6 +187,12 @@ _PROTOTYPES = {
     "kj_mechanism_get_joint_def": (c_int32, [_id, c_int32, POINTER(JointDef)]),
     "kj_termination_string": (c_char_p, [c_int32]),
     "kj_mechanism_get_message_text": (c_int32, [_id, c_int32, c_char_p, c_size_t, POINTER(c_size_t)]),
+    "kj_mechanism_solve_velocities": (c_int32, [_id, POINTER(c_double), c_int32, POINTER(VelocityReport)]),
+    "kj_body_get_velocity": (c_int32, [_id, c_int32, POINTER(Twist)]),
+    "kj_mechanism_get_body_velocities": (c_int32, [_id, c_void_p, c_int32, _i32p]),
+    "kj_body_get_point_velocity": (c_int32, [_id, c_int32, Vec3, POINTER(Vec3)]),
+    "kj_joint_get_rate": (c_int32, [_id, c_int32, POINTER(c_double)]),
+    "kj_joint_get_coordinate_rate": (c_int32, [_id, c_int32, c_int32, POINTER(c_double)]),
 }
 
 

@@ -9,7 +9,7 @@ import numpy
 from . import _native as n
 from ._native import check, lib
 from .definitions import BodyDefinition, JointDefinition
-from .reports import AssemblyReport, BodyPose, SolveReport, ValidationMessage, ValidationReport, native_solve_report
+from .reports import AssemblyReport, BodyPose, SolveReport, ValidationMessage, ValidationReport, VelocityReport, native_solve_report
 
 Vector = Sequence[float]
 
@@ -394,6 +394,41 @@ class Mechanism:
         out = ctypes.c_int32()
         check(lib.kj_mechanism_get_body_poses(self._id, poses.ctypes.data_as(ctypes.c_void_p), count, ctypes.byref(out)))
         return poses
+
+    def solve_velocities(self, drive_rates: Sequence[float]) -> VelocityReport:
+        """The velocities of the solved pose for the active coordinates' rates (deg/s or mm/s each, in
+        the order of active_joints()); read them with body_velocities(), joint_rate() and
+        point_velocity() until the mechanism changes."""
+        rates = numpy.ascontiguousarray(drive_rates, dtype=numpy.float64).reshape(-1)
+        r = n.VelocityReport()
+        r.struct_size = ctypes.sizeof(r)
+        check(lib.kj_mechanism_solve_velocities(self._id, rates.ctypes.data_as(ctypes.POINTER(ctypes.c_double)), rates.size,
+                                                ctypes.byref(r)))
+        return VelocityReport.from_native(r)
+
+    def body_velocities(self) -> numpy.ndarray:
+        """Every body's twist: a (body_count, 6) float64 array of rows [vx, vy, vz, wx, wy, wz], the
+        origin's velocity in mm/s and the angular velocity in deg/s, world frame."""
+        count = self.body_count
+        twists = numpy.zeros((count, 6))
+        out = ctypes.c_int32()
+        check(lib.kj_mechanism_get_body_velocities(self._id, twists.ctypes.data_as(ctypes.c_void_p), count, ctypes.byref(out)))
+        return twists
+
+    def point_velocity(self, body: int, local_point: Sequence[float]) -> numpy.ndarray:
+        """The velocity (mm/s, world) of a point given in the body's frame (mm)."""
+        out = n.Vec3()
+        check(lib.kj_body_get_point_velocity(self._id, body, n.Vec3(*local_point), ctypes.byref(out)))
+        return numpy.array([out.x, out.y, out.z])
+
+    def joint_rate(self, joint: int, coordinate: Optional[int] = None) -> float:
+        """A drivable joint's value rate (deg/s or mm/s), or one scalar coordinate's."""
+        out = ctypes.c_double()
+        if coordinate is None:
+            check(lib.kj_joint_get_rate(self._id, joint, ctypes.byref(out)))
+        else:
+            check(lib.kj_joint_get_coordinate_rate(self._id, joint, coordinate, ctypes.byref(out)))
+        return out.value
 
     def joint_value(self, joint: int) -> float:
         """A joint's primary coordinate: deg (revolute, continuous across turns) or mm (prismatic)."""

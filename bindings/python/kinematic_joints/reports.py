@@ -120,3 +120,23 @@ class ValidationReport:
     error_count: int
     warning_count: int
     messages: List[ValidationMessage] = field(default_factory=list)
+
+
+@dataclass
+class VelocityReport:
+    """The outcome of one velocity solve (kj_velocity_report).
+
+    `met`: every rate is met with every joint, coupling and held limit. Otherwise the joints and held
+    limits hold and the drives give: `residual` (mm/s) says by how much, `limited_count` how many
+    active coordinates were asked to move past a limit they are held at.
+    """
+
+    met: bool
+    limited_count: int
+    refinements: int
+    factorized: bool
+    residual: float
+
+    @staticmethod
+    def from_native(r) -> "VelocityReport":
+        return VelocityReport(bool(r.met), r.limited_count, r.refinements, bool(r.factorized), r.residual)

@@ -212,3 +212,26 @@ def test_a_slide_on_a_line_is_swept_in_millimetres():
     assert kj.joint_type_info(kj.JOINT_PLANAR).coordinate_units == ("mm", "mm", "deg")
     with pytest.raises(kj.KjError, match="not a known joint type"):
         kj.joint_type_info(42)
+
+
+def test_slider_crank_velocities_follow_the_closed_form():
+    """The slider's velocity, x' = -r w sin t (1 + r cos t / sqrt(l^2 - r^2 sin^2 t)), as the slider body's
+    velocity, as its joint's rate and in a (body_count, 6) array, through both dead centres."""
+    built = reference.slidercrank()
+    m, j, b = built.mechanism, built.joints, built.bodies
+    r, l, w = 50.0, 150.0, 90.0
+    for crank in range(90, 451, 15):
+        m.set_drive(j["ground_crank"], crank)
+        assert m.solve().converged
+        report = m.solve_velocities([w])
+        assert report.met
+        t = math.radians(crank)
+        expected = -r * math.radians(w) * math.sin(t) * (1 + r * math.cos(t) / math.sqrt(l * l - (r * math.sin(t)) ** 2))
+        twists = m.body_velocities()
+        assert twists.shape == (m.body_count, 6)
+        assert twists[b["slider"], 0] == pytest.approx(expected, abs=1e-8)
+        assert m.joint_rate(j["slider_track"]) == pytest.approx(expected, abs=1e-8)
+        assert twists[b["crank"], 5] == pytest.approx(w, abs=1e-9)
+        assert math.hypot(*m.point_velocity(b["crank"], [r, 0, 0])[:2]) == pytest.approx(r * math.radians(w), abs=1e-9)
+    with pytest.raises(kj.KjError):
+        m.solve_velocities([1.0, 2.0])  # one active coordinate
