@@ -121,6 +121,15 @@ void forward_step(kj_mechanism_id m, const kjref_delta19& d, int k) {
     kj_mechanism_solve(m, nullptr);
 }
 
+// The forward step and then the velocities of its pose for the motors' and the tool's rates (the
+// trajectory's own rates are immaterial to the cost): the velocity solve's cost is this case's time
+// minus delta19_forward's.
+void forward_step_with_velocities(kj_mechanism_id m, const kjref_delta19& d, int k) {
+    forward_step(m, d, k);
+    const double rates[4] = {20.0 * std::sin(0.01 * k), -15.0, 5.0, 30.0};
+    BENCH_CHECK(kj_mechanism_solve_velocities(m, rates, 4, nullptr));
+}
+
 // The platform's origin tracks the inverse trajectory of docs/reference-mechanisms.md (a tracked target).
 void inverse_step(kj_mechanism_id m, const kjref_delta19& d, int k) {
     const kj_vec3 origin{0, 0, 0};
@@ -267,6 +276,7 @@ int main(int argc, char** argv) {
     }
     const int warmup = quick ? 20 : 200, steps = quick ? 200 : 2000;
     std::vector<CaseResult> results = {delta19_case("delta19_forward", warmup, steps, forward_step),
+                                       delta19_case("delta19_velocities", warmup, steps, forward_step_with_velocities),
                                        delta19_case("delta19_inverse", warmup, steps, inverse_step),
                                        fourbar_case(warmup, steps),
                                        gripper_case(warmup, steps),

@@ -563,8 +563,8 @@ typedef struct kj_velocity_report {
     int32_t refinements;   /* refinement steps against this pose's rows */
     int32_t factorized;    /* 1: this call made the factorization it used (none of these rows was at hand) */
     int32_t _reserved;
-    double residual;       /* the largest miss of a constraint or drive row's rate, mm/s (angular rows:
-                              rad/s times the length scale) */
+    double residual; /* the largest miss of a constraint or drive row's rate, mm/s (angular rows:
+                        rad/s times the length scale) */
 } kj_velocity_report;
 
 KJ_API kj_status kj_mechanism_solve_velocities(kj_mechanism_id mechanism, const double* drive_rates, int32_t rate_count,

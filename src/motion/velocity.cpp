@@ -19,6 +19,8 @@ namespace {
 constexpr int kMaxRefinements = 6;
 // The share of the largest rate a row may miss by and the rates still count as met.
 constexpr double kMetShare = 1e-9;
+// Misses (and steps) this small beside the largest rate (the velocity) are roundoff: refining ends.
+constexpr double kRoundoffShare = 1e-13;
 // A chain this far open is not at a pose whose velocities mean anything.
 constexpr double kOpenChainFactor = 100.0;
 
@@ -40,33 +42,67 @@ void set_row_goals(SolverWorkspace& ws) {
     }
 }
 
-// gradient = J^T W (b - J v) over the joints' rows, the couplings' (goal 0) and the floating groups'
-// held roots (goal 0); returns the largest miss |b - J v| of a weighted row.
-double misses_gradient(const SolverWorkspace& ws, const Eigen::VectorXd& v, Eigen::VectorXd& gradient) {
-    gradient.setZero();
+// The misses b - J v of the joints' rows, the couplings' (goal 0) and the floating groups' held
+// roots (goal 0) into the workspace; returns the largest of a weighted row.
+double row_misses(SolverWorkspace& ws, const Eigen::VectorXd& v) {
     double largest = 0.0;
+    const Linearization& lin = ws.linearization;
+    for (size_t j = 0; j < lin.rows.size(); ++j) {
+        const JointRows& rows = lin.rows[j];
+        Eigen::Matrix<double, kMaxJointRows, 1>& miss = ws.motion_row_miss[j];
+        miss = ws.motion_row_goal[j];
+        if (rows.block.count == 0) continue;
+        const int a = ws.joint_block_a[j], b = ws.joint_block_b[j];
+        if (a >= 0) miss.noalias() -= rows.block.jac_a * v.segment<6>(6 * a);
+        if (b >= 0) miss.noalias() -= rows.block.jac_b * v.segment<6>(6 * b);
+        for (int k = 0; k < rows.block.count; ++k) largest = std::max(largest, std::abs(miss(k)));
+    }
+    for (size_t c = 0; c < lin.coupling_rows.size(); ++c) {
+        const CouplingRow& row = lin.coupling_rows[c];
+        double miss = 0.0;
+        for (int k = 0; k < row.block_count; ++k) miss -= row.jacobian[k].dot(v.segment<6>(6 * row.block[k]));
+        ws.motion_coupling_miss[c] = miss;
+        largest = std::max(largest, std::abs(miss));
+    }
+    return largest;
+}
+
+// gradient = J^T W (the misses row_misses left) for the velocity v they were taken at.
+void misses_gradient(SolverWorkspace& ws, const Eigen::VectorXd& v, Eigen::VectorXd& gradient) {
+    gradient.setZero();
     const Linearization& lin = ws.linearization;
     for (size_t j = 0; j < lin.rows.size(); ++j) {
         const JointRows& rows = lin.rows[j];
         if (rows.block.count == 0) continue;
         const int a = ws.joint_block_a[j], b = ws.joint_block_b[j];
-        Eigen::Matrix<double, kMaxJointRows, 1> miss = ws.motion_row_goal[j];
-        if (a >= 0) miss.noalias() -= rows.block.jac_a * v.segment<6>(6 * a);
-        if (b >= 0) miss.noalias() -= rows.block.jac_b * v.segment<6>(6 * b);
-        for (int k = 0; k < rows.block.count; ++k) largest = std::max(largest, std::abs(miss(k)));
-        const Eigen::Matrix<double, kMaxJointRows, 1> weighted = rows.weight.cwiseProduct(miss);
+        const Eigen::Matrix<double, kMaxJointRows, 1> weighted = rows.weight.cwiseProduct(ws.motion_row_miss[j]);
         if (a >= 0) gradient.segment<6>(6 * a).noalias() += rows.block.jac_a.transpose() * weighted;
         if (b >= 0) gradient.segment<6>(6 * b).noalias() += rows.block.jac_b.transpose() * weighted;
     }
-    for (const CouplingRow& row : lin.coupling_rows) {
-        double miss = 0.0;
-        for (int k = 0; k < row.block_count; ++k) miss -= row.jacobian[k].dot(v.segment<6>(6 * row.block[k]));
-        largest = std::max(largest, std::abs(miss));
-        for (int k = 0; k < row.block_count; ++k) gradient.segment<6>(6 * row.block[k]).noalias() += row.jacobian[k].transpose() * miss;
+    for (size_t c = 0; c < lin.coupling_rows.size(); ++c) {
+        const CouplingRow& row = lin.coupling_rows[c];
+        for (int k = 0; k < row.block_count; ++k)
+            gradient.segment<6>(6 * row.block[k]).noalias() += row.jacobian[k].transpose() * ws.motion_coupling_miss[c];
     }
     // A floating group's rigid motion is held by one row per coordinate of its first body.
     for (int block : ws.floating_root_blocks) gradient.segment<6>(6 * block) -= v.segment<6>(6 * block);
-    return largest;
+}
+
+// J^T W b at v = 0: only the drive rows have a goal.
+void goal_gradient(const SolverWorkspace& ws, Eigen::VectorXd& gradient) {
+    gradient.setZero();
+    const Linearization& lin = ws.linearization;
+    for (size_t j = 0; j < lin.rows.size(); ++j) {
+        const JointRows& rows = lin.rows[j];
+        const int a = ws.joint_block_a[j], b = ws.joint_block_b[j];
+        for (int e = 0; e < rows.extra_count; ++e) {
+            const int k = rows.structural + e;
+            const double weighted = rows.weight(k) * ws.motion_row_goal[j](k);
+            if (weighted == 0.0) continue;
+            if (a >= 0) gradient.segment<6>(6 * a).noalias() += weighted * rows.block.jac_a.row(k).transpose();
+            if (b >= 0) gradient.segment<6>(6 * b).noalias() += weighted * rows.block.jac_b.row(k).transpose();
+        }
+    }
 }
 
 // The largest structural or coupling row at the evaluated pose, mm.
@@ -79,18 +115,22 @@ double open_chain_mm(const Linearization& lin) {
     return open;
 }
 
-// v refined from zero through the factorization at hand; true when the steps ran out of change.
-bool refine(SolverWorkspace& ws, VelocityOutcome& out) {
+// v from zero through the factorization at hand, refined against the rows until they are met to
+// roundoff, or until the steps stop changing v (rates the rows cannot meet: their least-squares
+// answer); false when neither happens within kMaxRefinements (a factorization of another pose).
+bool refine(SolverWorkspace& ws, double goal_size, VelocityOutcome& out) {
     Eigen::VectorXd& v = ws.motion_velocity;
     v.setZero();
-    for (out.refinements = 0; out.refinements < kMaxRefinements; ++out.refinements) {
-        misses_gradient(ws, v, ws.motion_gradient);
+    goal_gradient(ws, ws.motion_gradient);
+    for (out.refinements = 0; out.refinements < kMaxRefinements;) {
         ws.linearization.system->solve(ws.motion_gradient, ws.motion_step);
+        ++out.refinements;
         if (!ws.motion_step.allFinite()) return false;
         v += ws.motion_step;
-        const double size = v.lpNorm<Eigen::Infinity>();
-        if (ws.motion_step.lpNorm<Eigen::Infinity>() <= 1e-14 * size) return true;
-        if (size == 0.0) return true;  // every goal zero: the bodies stand still
+        out.residual = row_misses(ws, v);
+        if (out.residual <= kRoundoffShare * goal_size) return true;
+        if (ws.motion_step.lpNorm<Eigen::Infinity>() <= kRoundoffShare * v.lpNorm<Eigen::Infinity>()) return true;
+        misses_gradient(ws, v, ws.motion_gradient);
     }
     return false;
 }
@@ -168,6 +208,8 @@ VelocityOutcome solve_velocities(const Model& model, State& state, Workspaces& w
                                                  " mm): velocities are of a closed pose (solve first)");
     }
     ws.motion_row_goal.resize(lin.rows.size());  // once per topology
+    ws.motion_row_miss.resize(lin.rows.size());
+    ws.motion_coupling_miss.resize(lin.coupling_rows.size());
     ws.motion_slot_rate.resize(model.coordinate_slots().size());
     // Per slot in core units: the active slots are the driven ones in slot order, the k-th takes rates[k].
     for (size_t s = 0, k = 0; s < joint_states.size(); ++s)
@@ -179,20 +221,14 @@ VelocityOutcome solve_velocities(const Model& model, State& state, Workspaces& w
     // A factorization of these rows (the same rows, from the solve that left this pose or from a
     // read-out of it) serves as it is; the refinement makes the answer the rows' own.
     const bool usable = lin.factored && lin.phase == Phase::Tracking && lin.rows_version == rows_version(model, state);
-    bool converged = false;
-    if (usable) {
-        set_row_goals(ws);
-        converged = refine(ws, out);
-    }
-    if (!converged) {
-        out.factorized = !lin.factorization_is_current(state) || lin.phase != Phase::Tracking;
-        current_linearization(model, state, workspaces);
-        set_row_goals(ws);
-        refine(ws, out);
-    }
+    set_row_goals(ws);
     double goal_size = 0.0;
     for (const auto& goal : ws.motion_row_goal) goal_size = std::max(goal_size, goal.lpNorm<Eigen::Infinity>());
-    out.residual = misses_gradient(ws, ws.motion_velocity, ws.motion_gradient);
+    if (!usable || !refine(ws, goal_size, out)) {
+        out.factorized = !lin.factorization_is_current(state) || lin.phase != Phase::Tracking;
+        current_linearization(model, state, workspaces);
+        refine(ws, goal_size, out);
+    }
     out.limited_count = count_limited(model, state, ws.motion_slot_rate);
     out.met = out.residual <= kMetShare * goal_size && out.limited_count == 0;
     if (out.residual > kMetShare * goal_size) {
@@ -200,9 +236,7 @@ VelocityOutcome solve_velocities(const Model& model, State& state, Workspaces& w
         // joints and the held limits hold, and the drives give.
         current_linearization(model, state, workspaces, nullptr, Phase::CompliantRates);
         out.factorized = true;
-        set_row_goals(ws);
-        refine(ws, out);
-        out.residual = misses_gradient(ws, ws.motion_velocity, ws.motion_gradient);
+        refine(ws, goal_size, out);
     }
     store_velocities(model, state, ws);
     return out;

@@ -200,12 +200,17 @@ void PhaseSolver::restore_structure() {
 }
 
 // Joint values follow the accepted pose, so revolutes stay continuous across turns.
+// The values written are the ones the rows were evaluated with: rows of the state before are rows of
+// the state after (read-outs reuse them).
 void PhaseSolver::commit_values() {
+    Linearization& lin = ws_.linearization;
+    const bool rows_current = lin.rows_epoch == state_.epoch();
     std::vector<JointState>& states = state_.mutable_joint_states();
     const auto& slots = model_.coordinate_slots();
     for (size_t slot = 0; slot < states.size(); ++slot) {
-        if (slots[slot].drivable) states[slot].value = ws_.linearization.slot_values[slot];
+        if (slots[slot].drivable) states[slot].value = lin.slot_values[slot];
     }
+    if (rows_current) lin.rows_epoch = state_.epoch();
 }
 
 bool activate_violated_limits(const Model& model, State& state, double slack, bool include_driven) {
@@ -213,9 +218,10 @@ bool activate_violated_limits(const Model& model, State& state, double slack, bo
     const auto& slots = model.coordinate_slots();
     for (size_t s = 0; s < slots.size(); ++s) {
         const CoordinateSlot& slot = slots[s];
-        JointState& joint_state = state.mutable_joint_states()[s];
-        if (!slot.use_limits || joint_state.limit_active || (joint_state.driven && !include_driven)) continue;
-        if (within_limits(slot, joint_state.value, slack)) continue;
+        const JointState& now = state.joint_states()[s];
+        if (!slot.use_limits || now.limit_active || (now.driven && !include_driven)) continue;
+        if (within_limits(slot, now.value, slack)) continue;
+        JointState& joint_state = state.mutable_joint_states()[s];  // written only when it changes
         joint_state.limit_active = true;
         joint_state.limit_bound = joint_state.value > slot.upper ? slot.upper : slot.lower;
         changed = true;

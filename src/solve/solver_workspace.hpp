@@ -56,7 +56,9 @@ public:
 
     // Velocity solves (src/motion/velocity.hpp): sized on first use, then reused.
     std::vector<Eigen::Matrix<double, kMaxJointRows, 1>> motion_row_goal;  // per joint: its rows' rates
-    std::vector<double> motion_slot_rate;                                 // per slot: its drive's rate
+    std::vector<Eigen::Matrix<double, kMaxJointRows, 1>> motion_row_miss;  // per joint: its rows' misses
+    std::vector<double> motion_coupling_miss;                              // per coupling: its row's miss
+    std::vector<double> motion_slot_rate;                                  // per slot: its drive's rate
     Eigen::VectorXd motion_velocity, motion_gradient, motion_step;
 
     double lambda = 0.0;        // the phases' damping now (the factorization keeps the one it was made with)
