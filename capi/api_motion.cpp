@@ -28,6 +28,35 @@ kj_twist twist_in_abi_units(const Eigen::Matrix<double, 6, 1>& twist) {
     return kj_twist{to_abi(Vec3(twist.head<3>())), to_abi(Vec3(twist.tail<3>() * kDegPerRad))};
 }
 
+size_t active_count(const Mechanism& m) {
+    size_t count = 0;
+    for (const JointState& joint_state : m.state().joint_states()) count += joint_state.driven ? 1 : 0;
+    return count;
+}
+
+// A Jacobian of `rows` rows into the caller's buffer, or its column count alone.
+void write_jacobian(kj_mechanism_id mechanism, int32_t body, const kj_vec3* local_point, size_t rows, double* jacobian, int32_t capacity,
+                    int32_t* out_columns) {
+    Entry& e = lookup(mechanism);
+    Mechanism& m = e.mechanism;
+    require_body_index(m, body);
+    const size_t columns = active_count(m);
+    if (jacobian == nullptr) {
+        require_pointer(out_columns, "out_columns (jacobian is NULL, so only the columns can be returned)");
+        *out_columns = static_cast<int32_t>(columns);
+        return;
+    }
+    require_capacity(capacity, rows * columns, "jacobian");
+    Vec3 point = Vec3::Zero();
+    if (local_point) {
+        point = to_core(*local_point);
+        require_finite(point, "local_point");
+    }
+    drive_jacobian(m.model(), m.mutable_state(), e.workspaces, body, local_point ? &point : nullptr, jacobian,
+                   static_cast<size_t>(capacity));
+    if (out_columns) *out_columns = static_cast<int32_t>(columns);
+}
+
 double slot_rate_in_abi_units(const Mechanism& m, int slot) {
     return current_velocities(m).slot_rates[slot] * caller_unit(m.model().coordinate_slots()[slot].quantity);
 }
@@ -110,6 +139,31 @@ KJ_API kj_status kj_joint_get_coordinate_rate(kj_mechanism_id mechanism, int32_t
         require_pointer(out_rate, "out_rate");
         const Mechanism& m = lookup(mechanism).mechanism;
         *out_rate = slot_rate_in_abi_units(m, m.model().coordinate_slot(joint, coordinate));
+    });
+}
+
+KJ_API kj_status kj_mechanism_get_body_jacobian(kj_mechanism_id mechanism, int32_t body, double* jacobian, int32_t capacity,
+                                                int32_t* out_columns) {
+    return guarded(__func__, [&] { write_jacobian(mechanism, body, nullptr, 6, jacobian, capacity, out_columns); });
+}
+
+KJ_API kj_status kj_mechanism_get_point_jacobian(kj_mechanism_id mechanism, int32_t body, kj_vec3 local_point, double* jacobian,
+                                                 int32_t capacity, int32_t* out_columns) {
+    return guarded(__func__, [&] { write_jacobian(mechanism, body, &local_point, 3, jacobian, capacity, out_columns); });
+}
+
+KJ_API kj_status kj_mechanism_drive_rates_for_point_velocity(kj_mechanism_id mechanism, int32_t body, kj_vec3 local_point, kj_vec3 velocity,
+                                                             double* out_rates, int32_t capacity, int32_t* out_reachable) {
+    return guarded(__func__, [&] {
+        Entry& e = lookup(mechanism);
+        Mechanism& m = e.mechanism;
+        require_body_index(m, body);
+        const size_t columns = active_count(m);
+        if (columns > 0) require_pointer(out_rates, "out_rates");
+        require_capacity(capacity, columns, "out_rates");
+        const PointRates result = drive_rates_for_point_velocity(m.model(), m.mutable_state(), e.workspaces, body, to_core(local_point),
+                                                                 to_core(velocity), out_rates, static_cast<size_t>(capacity));
+        if (out_reachable) *out_reachable = result.reachable ? 1 : 0;
     });
 }
 

@@ -580,6 +580,23 @@ KJ_API kj_status kj_body_get_point_velocity(kj_mechanism_id mechanism, int32_t b
 KJ_API kj_status kj_joint_get_rate(kj_mechanism_id mechanism, int32_t joint, double* out_rate);
 KJ_API kj_status kj_joint_get_coordinate_rate(kj_mechanism_id mechanism, int32_t joint, int32_t coordinate, double* out_rate);
 
+/* ---- The drive Jacobian (since ABI 3) ------------------------------------------------------- */
+/* Per active coordinate (a column, in the order of kj_mechanism_get_active_joints): a body's velocity
+   at the solved pose for a unit rate of that coordinate alone (1 deg/s or 1 mm/s), written row-major
+   (element [row][column] at row * columns + column). kj_mechanism_get_body_jacobian: 6 rows, the
+   origin's velocity (mm/s) then the angular velocity (deg/s), world frame; kj_mechanism_get_point_jacobian:
+   3 rows, the velocity of local_point (mm, the body's frame). capacity counts doubles; jacobian NULL
+   asks only for the columns. Velocities read back by kj_body_get_velocity stay as they were. */
+KJ_API kj_status kj_mechanism_get_body_jacobian(kj_mechanism_id mechanism, int32_t body, double* jacobian, int32_t capacity,
+                                                int32_t* out_columns);
+KJ_API kj_status kj_mechanism_get_point_jacobian(kj_mechanism_id mechanism, int32_t body, kj_vec3 local_point, double* jacobian,
+                                                 int32_t capacity, int32_t* out_columns);
+/* The active coordinates' rates (deg/s or mm/s, active-joint order) that give local_point of a body the
+   world velocity (mm/s): least squares where no rates give it (*out_reachable 0), the least norm in
+   the rates as given where several do. out_reachable may be NULL. */
+KJ_API kj_status kj_mechanism_drive_rates_for_point_velocity(kj_mechanism_id mechanism, int32_t body, kj_vec3 local_point, kj_vec3 velocity,
+                                                             double* out_rates, int32_t capacity, int32_t* out_reachable);
+
 /* ---- Names --------------------------------------------------------------------------------- */
 /* "converged", "unreachable", "singular", "failed", "no solve" for a KJ_TERMINATION_*; static text,
    "unknown termination" for other values. */

@@ -1,10 +1,13 @@
 #include "velocity.hpp"
 
 #include "../model/error.hpp"
+#include "../model/input_checks.hpp"
 #include "../model/mechanism.hpp"
 #include "../solve/evaluation.hpp"
 #include "../solve/solver.hpp"
 #include "../solve/solver_workspace.hpp"
+
+#include <Eigen/Eigenvalues>
 
 #include <algorithm>
 #include <cmath>
@@ -172,33 +175,13 @@ void store_velocities(const Model& model, State& state, const SolverWorkspace& w
     out.of_epoch = state.epoch();
 }
 
-}  // namespace
-
-VelocityOutcome solve_velocities(const Model& model, State& state, Workspaces& workspaces, const double* rates, size_t count) {
-    const auto& joint_states = state.joint_states();
-    const size_t active = static_cast<size_t>(
-        std::count_if(joint_states.begin(), joint_states.end(), [](const JointState& joint_state) { return joint_state.driven; }));
-    if (count != active) {
-        throw Error(ErrorCode::InvalidArgument, "rate_count = " + std::to_string(count) + ", but the mechanism has " +
-                                                    std::to_string(active) + " active coordinates (kj_mechanism_active_joint_count)");
-    }
-    for (size_t k = 0; k < count; ++k) {
-        if (!std::isfinite(rates[k]) || std::abs(rates[k]) > kMaxMagnitude)
-            throw Error(ErrorCode::InvalidArgument, "drive_rates[" + std::to_string(k) + "] = " + std::to_string(rates[k]) +
-                                                        " is not a finite rate within +-1e9 per second");
-    }
+// Refuses a pose without a solve or with an open chain, and sizes the scratch; the forward
+// workspace, with this pose's tracking rows evaluated.
+SolverWorkspace& prepare(const Model& model, State& state, Workspaces& workspaces) {
     if (state.report().termination == Termination::NoSolve)
         throw Error(ErrorCode::InvalidState, "no solve has run yet: velocities are of a solved pose (kj_mechanism_solve first)");
     SolverWorkspace& ws = workspaces.forward(model, state);
-    VelocityOutcome out;
-    Velocities& stored = state.mutable_velocities();
-    if (ws.moving_bodies.empty()) {
-        stored.bodies.assign(model.bodies().size(), Vec6::Zero());
-        stored.slot_rates.assign(model.coordinate_slots().size(), 0.0);
-        stored.of_epoch = state.epoch();
-        out.met = count == 0;
-        return out;
-    }
+    if (ws.moving_bodies.empty()) return ws;
     Linearization& lin = ws.linearization;
     const bool rows_at_hand = lin.rows_epoch == state.epoch() && lin.rows_phase == Phase::Tracking;
     if (!rows_at_hand) evaluate_rows(model, state, ws, Phase::Tracking);
@@ -211,13 +194,15 @@ VelocityOutcome solve_velocities(const Model& model, State& state, Workspaces& w
     ws.motion_row_miss.resize(lin.rows.size());
     ws.motion_coupling_miss.resize(lin.coupling_rows.size());
     ws.motion_slot_rate.resize(model.coordinate_slots().size());
-    // Per slot in core units: the active slots are the driven ones in slot order, the k-th takes rates[k].
-    for (size_t s = 0, k = 0; s < joint_states.size(); ++s)
-        ws.motion_slot_rate[s] = joint_states[s].driven ? rates[k++] / caller_unit(model.coordinate_slots()[s].quantity) : 0.0;
     ws.motion_velocity.resize(6 * static_cast<Eigen::Index>(ws.moving_bodies.size()));
     ws.motion_gradient.resizeLike(ws.motion_velocity);
     ws.motion_step.resizeLike(ws.motion_velocity);
+    return ws;
+}
 
+// ws.motion_velocity for the slots' rates in ws.motion_slot_rate (core units).
+void solve_slot_rates(const Model& model, State& state, Workspaces& workspaces, SolverWorkspace& ws, VelocityOutcome& out) {
+    Linearization& lin = ws.linearization;
     // A factorization of these rows (the same rows, from the solve that left this pose or from a
     // read-out of it) serves as it is; the refinement makes the answer the rows' own.
     const bool usable = lin.factored && lin.phase == Phase::Tracking && lin.rows_version == rows_version(model, state);
@@ -238,8 +223,112 @@ VelocityOutcome solve_velocities(const Model& model, State& state, Workspaces& w
         out.factorized = true;
         refine(ws, goal_size, out);
     }
+}
+
+size_t active_count(const State& state) {
+    const auto& joint_states = state.joint_states();
+    return static_cast<size_t>(
+        std::count_if(joint_states.begin(), joint_states.end(), [](const JointState& joint_state) { return joint_state.driven; }));
+}
+
+}  // namespace
+
+VelocityOutcome solve_velocities(const Model& model, State& state, Workspaces& workspaces, const double* rates, size_t count) {
+    const size_t active = active_count(state);
+    if (count != active) {
+        throw Error(ErrorCode::InvalidArgument, "rate_count = " + std::to_string(count) + ", but the mechanism has " +
+                                                    std::to_string(active) + " active coordinates (kj_mechanism_active_joint_count)");
+    }
+    for (size_t k = 0; k < count; ++k) {
+        if (!std::isfinite(rates[k]) || std::abs(rates[k]) > kMaxMagnitude)
+            throw Error(ErrorCode::InvalidArgument, "drive_rates[" + std::to_string(k) + "] = " + std::to_string(rates[k]) +
+                                                        " is not a finite rate within +-1e9 per second");
+    }
+    SolverWorkspace& ws = prepare(model, state, workspaces);
+    VelocityOutcome out;
+    if (ws.moving_bodies.empty()) {
+        Velocities& stored = state.mutable_velocities();
+        stored.bodies.assign(model.bodies().size(), Vec6::Zero());
+        stored.slot_rates.assign(model.coordinate_slots().size(), 0.0);
+        stored.of_epoch = state.epoch();
+        out.met = count == 0;
+        return out;
+    }
+    // Per slot in core units: the active slots are the driven ones in slot order, the k-th takes rates[k].
+    const auto& joint_states = state.joint_states();
+    for (size_t s = 0, k = 0; s < joint_states.size(); ++s)
+        ws.motion_slot_rate[s] = joint_states[s].driven ? rates[k++] / caller_unit(model.coordinate_slots()[s].quantity) : 0.0;
+    solve_slot_rates(model, state, workspaces, ws, out);
     store_velocities(model, state, ws);
     return out;
+}
+
+size_t drive_jacobian(const Model& model, State& state, Workspaces& workspaces, int body, const Vec3* local_point, double* out,
+                      size_t capacity) {
+    model.require_body(body, "body");
+    const size_t columns = active_count(state);
+    const size_t rows = local_point ? 3 : 6;
+    if (capacity < rows * columns) {
+        throw Error(ErrorCode::InvalidArgument, "capacity = " + std::to_string(capacity) + " holds less than the " + std::to_string(rows) +
+                                                    " x " + std::to_string(columns) + " Jacobian");
+    }
+    SolverWorkspace& ws = prepare(model, state, workspaces);
+    const int block = ws.moving_bodies.empty() ? -1 : ws.moving_index[body];
+    const Vec3 arm = local_point ? Vec3(state.poses()[body].rotation * *local_point) : Vec3::Zero();
+    const auto& joint_states = state.joint_states();
+    size_t column = 0;
+    for (size_t s = 0; s < joint_states.size(); ++s) {
+        if (!joint_states[s].driven) continue;
+        Vec6 twist = Vec6::Zero();  // per unit rate of this slot, caller units
+        if (block >= 0) {
+            std::fill(ws.motion_slot_rate.begin(), ws.motion_slot_rate.end(), 0.0);
+            ws.motion_slot_rate[s] = 1.0 / caller_unit(model.coordinate_slots()[s].quantity);
+            VelocityOutcome outcome;
+            solve_slot_rates(model, state, workspaces, ws, outcome);
+            const Vec6 scaled = ws.motion_velocity.segment<6>(6 * block);
+            twist << scaled.head<3>(), scaled.tail<3>() / ws.length_scale * kDegPerRad;
+        }
+        if (local_point) {
+            const Vec3 point = twist.head<3>() + (twist.tail<3>() / kDegPerRad).cross(arm);
+            for (int r = 0; r < 3; ++r) out[r * columns + column] = point(r);
+        } else {
+            for (int r = 0; r < 6; ++r) out[r * columns + column] = twist(r);
+        }
+        ++column;
+    }
+    return columns;
+}
+
+PointRates drive_rates_for_point_velocity(const Model& model, State& state, Workspaces& workspaces, int body, const Vec3& local_point,
+                                          const Vec3& velocity, double* out_rates, size_t capacity) {
+    if (!all_finite(local_point) || !all_finite(velocity) || velocity.lpNorm<Eigen::Infinity>() > kMaxMagnitude)
+        throw Error(ErrorCode::InvalidArgument, "local_point and velocity must be finite (velocity within +-1e9 mm/s)");
+    const size_t columns = active_count(state);
+    if (capacity < columns) {
+        throw Error(ErrorCode::InvalidArgument, "capacity = " + std::to_string(capacity) + " holds less than the " +
+                                                    std::to_string(columns) + " active coordinates' rates");
+    }
+    std::vector<double>& jacobian = workspaces.forward(model, state).motion_jacobian;
+    jacobian.resize(3 * columns);  // grows with the active coordinates only
+    drive_jacobian(model, state, workspaces, body, &local_point, jacobian.data(), jacobian.size());
+    const Eigen::Map<const Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor>> point(jacobian.data(), 3,
+                                                                                            static_cast<Eigen::Index>(columns));
+    // The least-squares rates of least norm: P^T (P P^T)^+ v, the 3 x 3 pseudo-inverse from its
+    // eigenvalues, those below 1e-12 of the largest taken as zero (directions the drives cannot move
+    // the point in).
+    const Eigen::Matrix3d gram = point * point.transpose();
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(gram);
+    const Vec3 values = eigen.eigenvalues();
+    const double cutoff = 1e-12 * values.maxCoeff();
+    Vec3 along = eigen.eigenvectors().transpose() * velocity;
+    for (int k = 0; k < 3; ++k) along(k) = values(k) > cutoff && values(k) > 0.0 ? along(k) / values(k) : 0.0;
+    const Vec3 dual = eigen.eigenvectors() * along;
+    Eigen::Map<Eigen::VectorXd> rates(out_rates, static_cast<Eigen::Index>(columns));
+    rates.noalias() = point.transpose() * dual;
+    PointRates result;
+    result.miss = (point * rates - velocity).norm();
+    result.reachable = result.miss <= kMetShare * std::max(velocity.norm(), 1e-300) || velocity.norm() == 0.0;
+    return result;
 }
 
 }  // namespace kj

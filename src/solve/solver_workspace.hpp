@@ -59,6 +59,7 @@ public:
     std::vector<Eigen::Matrix<double, kMaxJointRows, 1>> motion_row_miss;  // per joint: its rows' misses
     std::vector<double> motion_coupling_miss;                              // per coupling: its row's miss
     std::vector<double> motion_slot_rate;                                  // per slot: its drive's rate
+    std::vector<double> motion_jacobian;                                   // a point's drive Jacobian, 3 x the active coordinates
     Eigen::VectorXd motion_velocity, motion_gradient, motion_step;
 
     double lambda = 0.0;        // the phases' damping now (the factorization keeps the one it was made with)

@@ -124,6 +124,101 @@ TEST(DeltaVelocities, ThePlatformVelocityIsTheDeltaJacobiansAlongTheTrajectory) 
     EXPECT_LT(worst_turn, 1e-9) << "deg/s";
 }
 
+// The platform's drive Jacobian against the Delta's (J_x^-1 D, each motor's column), the tool's
+// rotation moving the platform not at all; and its inverse use against the closed-form inverse
+// kinematics differentiated: q_i' = s_i . p' / (s_i . E_i'), the tool's rate (which moves no
+// platform point) the least norm's zero.
+TEST(DeltaDriveJacobian, ThePlatformsJacobianAndItsInverseAreTheDeltas) {
+    MechanismHandle m;
+    kjref_delta19 delta{};
+    KJ_ASSERT_OK(kjref_build_delta19(m, &delta));
+    const DeltaGeometry g = geometry();
+    double worst_column = 0.0, worst_rate = 0.0;
+    for (int k = 0; k < 200; k += 11) {
+        double q[3], tcp = 0.0;
+        kjref_delta19_forward_step(k, 0.0, q, &tcp);
+        for (int i = 0; i < 3; ++i) KJ_ASSERT_OK(kj_joint_set_drive(m, delta.motor[i], q[i]));
+        KJ_ASSERT_OK(kj_joint_set_drive(m, delta.tcp_rot, tcp));
+        ASSERT_TRUE(solve(m).converged);
+        double jacobian[12];
+        int32_t columns = 0;
+        KJ_ASSERT_OK(kj_mechanism_get_point_jacobian(m, delta.platform, kj_vec3{0, 0, 0}, jacobian, 12, &columns));
+        ASSERT_EQ(columns, 4);
+        const Vec3 p = pose_of(m, delta.platform).position;
+        Eigen::Matrix3d jx;
+        Vec3 jq;
+        for (int i = 0; i < 3; ++i) {
+            const Vec3 s = p + KJREF_DELTA_PLATFORM_RADIUS * g.u[i] - elbow(g, i, q[i]);
+            const double angle = (KJREF_DELTA_ARM_ANGLE_DEG + q[i]) * kDeg;
+            jx.row(i) = s.transpose();
+            jq(i) = s.dot(KJREF_DELTA_ARM_LENGTH * (-std::sin(angle) * g.u[i] - std::cos(angle) * Vec3::UnitZ()) * kDeg);
+        }
+        for (int c = 0; c < 4; ++c) {
+            const Vec3 column(jacobian[c], jacobian[4 + c], jacobian[8 + c]);
+            const Vec3 expected = c < 3 ? Vec3(jx.partialPivLu().solve(Vec3(jq.cwiseProduct(Vec3::Unit(c))))) : Vec3::Zero();
+            worst_column = std::max(worst_column, (column - expected).norm());
+        }
+        const Vec3 wanted(120.0 * std::cos(0.1 * k), -80.0, 35.0);  // mm/s
+        double rates[4];
+        int32_t reachable = 0;
+        KJ_ASSERT_OK(
+            kj_mechanism_drive_rates_for_point_velocity(m, delta.platform, kj_vec3{0, 0, 0}, to_abi(wanted), rates, 4, &reachable));
+        EXPECT_EQ(reachable, 1);
+        for (int i = 0; i < 3; ++i) worst_rate = std::max(worst_rate, std::abs(rates[i] - jx.row(i).dot(wanted) / jq(i)));
+        EXPECT_NEAR(rates[3], 0.0, 1e-9) << "the tool's turn moves no platform point";
+    }
+    EXPECT_LT(worst_column, 1e-9) << "mm/s per deg/s";
+    EXPECT_LT(worst_rate, 1e-8) << "deg/s";
+}
+
+// The Jacobian is the velocities' own map: its product with rates is the velocity solved for them;
+// a coupler point's velocity off its path cannot be had, and the least-squares rate is the one whose
+// velocity is the wanted one's projection on the path.
+TEST(FourbarDriveJacobian, TheJacobianMapsRatesToVelocitiesAndAPathOffVelocityIsUnreachable) {
+    MechanismHandle m;
+    kjref_fourbar fb{};
+    KJ_ASSERT_OK(kjref_build_fourbar(m, 1, &fb));
+    KJ_ASSERT_OK(kj_joint_set_drive(m, fb.ground_crank, 75.0));
+    ASSERT_TRUE(solve(m).converged);
+    const kj_vec3 point{30.0, 20.0, 0.0};
+    double body[6], column[3];
+    int32_t columns = 0;
+    KJ_ASSERT_OK(kj_mechanism_get_body_jacobian(m, fb.coupler, body, 6, &columns));
+    KJ_ASSERT_OK(kj_mechanism_get_point_jacobian(m, fb.coupler, point, column, 3, &columns));
+    EXPECT_EQ(kj_body_get_velocity(m, fb.coupler, nullptr), KJ_ERROR_NULL_POINTER);
+    solve_velocities(m, {7.0});
+    const kj_twist twist = twist_of(m, fb.coupler);
+    kj_vec3 velocity{};
+    KJ_ASSERT_OK(kj_body_get_point_velocity(m, fb.coupler, point, &velocity));
+    for (int r = 0; r < 3; ++r) {
+        EXPECT_NEAR(7.0 * body[r], (&twist.linear.x)[r], 1e-9);
+        EXPECT_NEAR(7.0 * body[3 + r], (&twist.angular.x)[r], 1e-9);
+        EXPECT_NEAR(7.0 * column[r], (&velocity.x)[r], 1e-9);
+    }
+    double rate = 0.0;
+    int32_t reachable = -1;
+    KJ_ASSERT_OK(kj_mechanism_drive_rates_for_point_velocity(m, fb.coupler, point, velocity, &rate, 1, &reachable));
+    EXPECT_EQ(reachable, 1);
+    EXPECT_NEAR(rate, 7.0, 1e-9);
+    const Vec3 along = to_eigen(velocity).normalized(), across = Vec3::UnitZ().cross(along);
+    KJ_ASSERT_OK(
+        kj_mechanism_drive_rates_for_point_velocity(m, fb.coupler, point, to_abi(10.0 * along + 25.0 * across), &rate, 1, &reachable));
+    EXPECT_EQ(reachable, 0);
+    EXPECT_NEAR(rate * to_eigen(velocity).norm() / 7.0, 10.0, 1e-9) << "the least-squares rate: the projection on the path";
+    // Refused: short buffers, a body out of range, a NaN point; the count alone.
+    EXPECT_EQ(kj_mechanism_get_point_jacobian(m, fb.coupler, point, column, 2, &columns), KJ_ERROR_CAPACITY);
+    EXPECT_EQ(kj_mechanism_get_body_jacobian(m, 99, body, 6, &columns), KJ_ERROR_OUT_OF_RANGE);
+    EXPECT_EQ(kj_mechanism_get_point_jacobian(m, fb.coupler, kj_vec3{NAN, 0, 0}, column, 3, &columns), KJ_ERROR_INVALID_ARGUMENT);
+    EXPECT_EQ(kj_mechanism_drive_rates_for_point_velocity(m, fb.coupler, point, kj_vec3{INFINITY, 0, 0}, &rate, 1, &reachable),
+              KJ_ERROR_INVALID_ARGUMENT);
+    EXPECT_EQ(kj_mechanism_drive_rates_for_point_velocity(m, fb.coupler, point, velocity, &rate, 0, &reachable), KJ_ERROR_CAPACITY);
+    columns = 0;
+    KJ_ASSERT_OK(kj_mechanism_get_body_jacobian(m, fb.coupler, nullptr, 0, &columns));
+    EXPECT_EQ(columns, 1);
+    // The velocities read back are still the ones solved for 7 deg/s.
+    EXPECT_EQ(std::memcmp(&twist, &static_cast<const kj_twist&>(twist_of(m, fb.coupler)), sizeof twist), 0);
+}
+
 // A gear's driven joint turns at its ratio: the coupling row holds velocities as it holds values.
 TEST(CouplingVelocities, AGearedJointTurnsAtItsRatio) {
     MechanismHandle m;

@@ -405,6 +405,35 @@ namespace KinematicJoints
             return velocity;
         }
 
+        // The drive Jacobian, row-major into `jacobian`: per active coordinate (a column), the body's
+        // velocity for a unit rate of it alone, 6 rows (origin mm/s, angular deg/s); returns the columns.
+        public int GetDriveJacobian(BodyId body, double[] jacobian)
+        {
+            if (jacobian == null) throw new ArgumentNullException("jacobian");
+            int columns;
+            KjException.Check(Native.kj_mechanism_get_body_jacobian(Id, body.Index, jacobian, jacobian.Length, out columns));
+            return columns;
+        }
+
+        // The same for a point (mm, the body's frame): 3 rows of its velocity.
+        public int GetPointJacobian(BodyId body, Vec3 localPoint, double[] jacobian)
+        {
+            if (jacobian == null) throw new ArgumentNullException("jacobian");
+            int columns;
+            KjException.Check(Native.kj_mechanism_get_point_jacobian(Id, body.Index, localPoint, jacobian, jacobian.Length, out columns));
+            return columns;
+        }
+
+        // The active coordinates' rates that give the point the world velocity (mm/s) into `rates`;
+        // false where none do (then the least-squares rates).
+        public bool DriveRatesForPointVelocity(BodyId body, Vec3 localPoint, Vec3 velocity, double[] rates)
+        {
+            if (rates == null) throw new ArgumentNullException("rates");
+            int reachable;
+            KjException.Check(Native.kj_mechanism_drive_rates_for_point_velocity(Id, body.Index, localPoint, velocity, rates, rates.Length, out reachable));
+            return reachable != 0;
+        }
+
         public double GetRate(JointId joint)
         {
             double rate;

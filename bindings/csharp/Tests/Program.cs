@@ -641,6 +641,14 @@ static class Program
                 Check(m.GetVelocities(twists) == twists.Length && Math.Abs(twists[slider.Index].Linear.X - expected) < 1e-8, "slider body velocity");
                 Check(Math.Abs(m.GetVelocity(m.FindBody("crank")).Angular.Z - 60.0) < 1e-9, "the crank turns at its rate");
             }
+            BodyId crankBody = m.FindBody("crank");
+            var column = new double[3];
+            Vec3 pin = new Vec3 { X = 0, Y = 50, Z = 0 };
+            Check(m.GetPointJacobian(crankBody, pin, column) == 1, "one active coordinate, one column");
+            Vec3 pinVelocity = m.GetPointVelocity(crankBody, pin);
+            Check(Math.Abs(60.0 * column[0] - pinVelocity.X) < 1e-9 && Math.Abs(60.0 * column[1] - pinVelocity.Y) < 1e-9, "the column times the rate is the pin's velocity");
+            var rate = new double[1];
+            Check(m.DriveRatesForPointVelocity(crankBody, pin, pinVelocity, rate) && Math.Abs(rate[0] - 60.0) < 1e-9, "the pin's velocity asks for the rate back");
             bool raised = false;
             try { m.SolveVelocities(new[] { 1.0, 2.0 }); }
             catch (KjException e) { raised = e.Message.Contains("active"); }

@@ -193,6 +193,9 @@ _PROTOTYPES = {
     "kj_body_get_point_velocity": (c_int32, [_id, c_int32, Vec3, POINTER(Vec3)]),
     "kj_joint_get_rate": (c_int32, [_id, c_int32, POINTER(c_double)]),
     "kj_joint_get_coordinate_rate": (c_int32, [_id, c_int32, c_int32, POINTER(c_double)]),
+    "kj_mechanism_get_body_jacobian": (c_int32, [_id, c_int32, POINTER(c_double), c_int32, _i32p]),
+    "kj_mechanism_get_point_jacobian": (c_int32, [_id, c_int32, Vec3, POINTER(c_double), c_int32, _i32p]),
+    "kj_mechanism_drive_rates_for_point_velocity": (c_int32, [_id, c_int32, Vec3, Vec3, POINTER(c_double), c_int32, _i32p]),
 }
 
 

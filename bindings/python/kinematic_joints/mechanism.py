@@ -421,6 +421,31 @@ class Mechanism:
         check(lib.kj_body_get_point_velocity(self._id, body, n.Vec3(*local_point), ctypes.byref(out)))
         return numpy.array([out.x, out.y, out.z])
 
+    def drive_jacobian(self, body: int, local_point: Optional[Sequence[float]] = None) -> numpy.ndarray:
+        """Per active coordinate (a column), the body's velocity for a unit rate of it alone: a (6, n)
+        array (origin velocity mm/s, angular velocity deg/s), or with `local_point` (mm, the body's
+        frame) that point's velocity, (3, n)."""
+        columns = ctypes.c_int32()
+        check(lib.kj_mechanism_get_body_jacobian(self._id, body, None, 0, ctypes.byref(columns)))
+        rows = 6 if local_point is None else 3
+        out = numpy.zeros((rows, columns.value))
+        data = out.ctypes.data_as(ctypes.POINTER(ctypes.c_double))
+        if local_point is None:
+            check(lib.kj_mechanism_get_body_jacobian(self._id, body, data, out.size, ctypes.byref(columns)))
+        else:
+            check(lib.kj_mechanism_get_point_jacobian(self._id, body, n.Vec3(*local_point), data, out.size, ctypes.byref(columns)))
+        return out
+
+    def drive_rates_for_point_velocity(self, body: int, local_point: Sequence[float], velocity: Sequence[float]) -> Tuple[numpy.ndarray, bool]:
+        """The active coordinates' rates that give the point (mm, the body's frame) the world velocity
+        (mm/s), and whether they do (least squares when not; the least norm when several do)."""
+        rates = numpy.zeros(len(self.active_joints()))
+        reachable = ctypes.c_int32()
+        check(lib.kj_mechanism_drive_rates_for_point_velocity(self._id, body, n.Vec3(*local_point), n.Vec3(*velocity),
+                                                              rates.ctypes.data_as(ctypes.POINTER(ctypes.c_double)), rates.size,
+                                                              ctypes.byref(reachable)))
+        return rates, bool(reachable.value)
+
     def joint_rate(self, joint: int, coordinate: Optional[int] = None) -> float:
         """A drivable joint's value rate (deg/s or mm/s), or one scalar coordinate's."""
         out = ctypes.c_double()

@@ -235,3 +235,20 @@ def test_slider_crank_velocities_follow_the_closed_form():
         assert math.hypot(*m.point_velocity(b["crank"], [r, 0, 0])[:2]) == pytest.approx(r * math.radians(w), abs=1e-9)
     with pytest.raises(kj.KjError):
         m.solve_velocities([1.0, 2.0])  # one active coordinate
+
+
+def test_the_drive_jacobian_maps_rates_to_velocities_and_back():
+    """The slider-crank's crank pin: its Jacobian column times the rate is its velocity, and the rate
+    asked for that velocity is the rate back."""
+    built = reference.slidercrank()
+    m, j, b = built.mechanism, built.joints, built.bodies
+    m.set_drive(j["ground_crank"], 120.0)
+    assert m.solve().converged
+    m.solve_velocities([40.0])
+    column = m.drive_jacobian(b["crank"], [0.0, 50.0, 0.0])
+    assert column.shape == (3, 1)
+    velocity = m.point_velocity(b["crank"], [0.0, 50.0, 0.0])
+    assert 40.0 * column[:, 0] == pytest.approx(velocity, abs=1e-9)
+    assert m.drive_jacobian(b["slider"]).shape == (6, 1)
+    rates, reachable = m.drive_rates_for_point_velocity(b["crank"], [0.0, 50.0, 0.0], velocity)
+    assert reachable and rates[0] == pytest.approx(40.0, abs=1e-9)
