@@ -414,6 +414,69 @@ private:
                 if (choice == 0) kj_shutdown();
                 if (choice >= 128) add_coupling(m, joints);
                 if (choice >= 64 && choice < 128) coordinate_call(m, joints);
+                if (choice >= 1 && choice < 64) velocity_call(m, bodies, joints);
+                return;
+            }
+        }
+    }
+
+    // Velocities and the drive Jacobian: solved for rates of any count, read back; none changes a pose.
+    void velocity_call(kj_mechanism_id m, int32_t bodies, int32_t joints) {
+        const int32_t active = count_of(m, kj_mechanism_active_joint_count);
+        const int32_t body = in_.shifted_index(bodies + 1, -1);
+        const kj_vec3 local = in_.byte() < 128 ? kj_vec3{0, 0, 0} : vec3();
+        std::array<double, 16> buffer{};
+        switch (in_.small(4)) {
+            case 0: {
+                const int32_t count = in_.byte() < 200 ? std::min(active, 16) : in_.index(17);
+                for (int32_t k = 0; k < count && k < 16; ++k)
+                    buffer[static_cast<size_t>(k)] = in_.byte() < 200 ? in_.small(60) - 30.0 : in_.number();
+                kj_velocity_report report;
+                report.struct_size = sizeof report;
+                const kj_status s = checked(m, "kj_mechanism_solve_velocities", Changes::Nothing, [&] {
+                    return kj_mechanism_solve_velocities(m, in_.byte() == 0 ? nullptr : buffer.data(), count, &report);
+                });
+                if (s == KJ_OK && !finite(report.residual)) violation("kj_mechanism_solve_velocities reported a non-finite residual");
+                return;
+            }
+            case 1: {
+                kj_twist twist;
+                kj_vec3 velocity;
+                double rate = 0.0;
+                if (checked(m, "kj_body_get_velocity", Changes::Nothing, [&] { return kj_body_get_velocity(m, body, &twist); }) == KJ_OK &&
+                    !(finite(twist.linear.x) && finite(twist.angular.z)))
+                    violation("kj_body_get_velocity wrote a non-finite twist");
+                checked(m, "kj_body_get_point_velocity", Changes::Nothing,
+                        [&] { return kj_body_get_point_velocity(m, body, local, &velocity); });
+                const int32_t joint = in_.shifted_index(joints + 1, -1);
+                checked(m, "kj_joint_get_rate", Changes::Nothing, [&] { return kj_joint_get_rate(m, joint, &rate); });
+                checked(m, "kj_joint_get_coordinate_rate", Changes::Nothing,
+                        [&] { return kj_joint_get_coordinate_rate(m, joint, in_.shifted_index(5, -1), &rate); });
+                return;
+            }
+            case 2: {
+                int32_t columns = -1;
+                const int32_t capacity = in_.index(17);
+                const kj_status s = checked(m, "kj_mechanism_get_point_jacobian", Changes::Nothing, [&] {
+                    return kj_mechanism_get_point_jacobian(m, body, local, in_.byte() == 0 ? nullptr : buffer.data(), capacity, &columns);
+                });
+                if (s == KJ_OK && columns >= 0) {
+                    for (int32_t k = 0; k < std::min(capacity, 3 * columns); ++k)
+                        if (!finite(buffer[static_cast<size_t>(k)])) violation("a drive Jacobian with a non-finite entry");
+                }
+                return;
+            }
+            default: {
+                int32_t reachable = -1;
+                const kj_vec3 velocity = vec3();
+                const int32_t capacity = in_.index(17);
+                const kj_status s = checked(m, "kj_mechanism_drive_rates_for_point_velocity", Changes::Nothing, [&] {
+                    return kj_mechanism_drive_rates_for_point_velocity(m, body, local, velocity, buffer.data(), capacity, &reachable);
+                });
+                if (s == KJ_OK) {
+                    for (int32_t k = 0; k < std::min(capacity, active); ++k)
+                        if (!finite(buffer[static_cast<size_t>(k)])) violation("drive rates with a non-finite entry");
+                }
                 return;
             }
         }
