@@ -53,6 +53,12 @@ namespace UnityEngine
     {
         public Transform transform;
         public GameObject gameObject;
+        public T GetComponent<T>() where T : class
+        {
+            foreach (Component c in gameObject.Components)
+                if (c is T) return (T)(object)c;
+            return null;
+        }
         public T[] GetComponentsInChildren<T>()
         {
             var found = new List<T>();
@@ -122,6 +128,19 @@ namespace UnityEngine
         }
     }
     public class Behaviour : Component { }
+    // A kinematic Rigidbody moves where MovePosition / MoveRotation put it at the next physics step;
+    // here at once, and the calls are counted.
+    public class Rigidbody : Component
+    {
+        public bool isKinematic;
+        public int moves;
+        public void MovePosition(Vector3 p) { transform.position = p; ++moves; }
+        public void MoveRotation(Quaternion q) { transform.rotation = q; ++moves; }
+    }
+    public static class Time
+    {
+        public static float fixedDeltaTime = 0.02f;
+    }
     public class MonoBehaviour : Behaviour { }
     public static class Debug
     {

@@ -94,6 +94,51 @@ namespace KinematicJoints.Unity
             }
         }
 
+        // The active coordinates (joint, coordinate), their values at the last SolveVelocities and
+        // their rates: read once per build, then reused, so that a frame allocates nothing.
+        private int[] activeJoints, activeCoordinates;
+        private double[] activeValues, activeRates;
+        private bool haveValues;
+        private Twist[] twistBuffer;
+
+        // The velocities of the solved pose in Unity's frame (m/s, rad/s), for the active coordinates'
+        // rates over the last `seconds`: the change of their values since the last call (the drives'
+        // and, in inverse mode, the targets' doing alike; zero the first time). False (and the
+        // velocities left as they were) where the library gives none: a chain the solve left open.
+        public bool SolveVelocities(double seconds, UnityVector[] linear, UnityVector[] angular)
+        {
+            if (activeJoints == null)
+            {
+                activeJoints = Mechanism.ActiveJoints();
+                activeCoordinates = Mechanism.ActiveCoordinates();
+                activeValues = new double[activeJoints.Length];
+                activeRates = new double[activeJoints.Length];
+                twistBuffer = new Twist[poseBuffer.Length];
+            }
+            for (int k = 0; k < activeJoints.Length; ++k)
+            {
+                double value = Mechanism.GetCoordinateState(new JointId(activeJoints[k]), activeCoordinates[k]).Value;
+                activeRates[k] = haveValues && seconds > 0 ? (value - activeValues[k]) / seconds : 0.0;
+                activeValues[k] = value;
+            }
+            haveValues = true;
+            try
+            {
+                Mechanism.SolveVelocities(activeRates);
+            }
+            catch (KjException)
+            {
+                return false;
+            }
+            int count = Mechanism.GetVelocities(twistBuffer);
+            for (int i = 0; i < count && i < linear.Length; ++i)
+            {
+                linear[i] = UnityFrames.Velocity(twistBuffer[i].Linear);
+                angular[i] = UnityFrames.AngularVelocity(twistBuffer[i].Angular);
+            }
+            return true;
+        }
+
         public void Dispose() { Mechanism.Dispose(); }
     }
 

@@ -24,6 +24,15 @@ namespace KinematicJoints.Unity
         public static UnityVector Position(Vec3 p) { return new UnityVector(p.X / MillimetresPerMetre, p.Z / MillimetresPerMetre, p.Y / MillimetresPerMetre); }
         public static Vec3 Direction(UnityVector d) { return new Vec3(d.x, d.z, d.y); }
         public static UnityVector Direction(Vec3 d) { return new UnityVector(d.X, d.Z, d.Y); }
+        // A velocity, mm/s to m/s, as positions map.
+        public static UnityVector Velocity(Vec3 v) { return Position(v); }
+        // An angular velocity, deg/s to Unity's rad/s: an axial vector, so the handedness flip that
+        // swaps y and z also turns its sign (as rotations' angles turn, JointValue).
+        public static UnityVector AngularVelocity(Vec3 w)
+        {
+            const double radPerDeg = System.Math.PI / 180.0;
+            return new UnityVector(-w.X * radPerDeg, -w.Z * radPerDeg, -w.Y * radPerDeg);
+        }
         public static Quat Rotation(UnityRotation q) { return new Quat(-q.x, -q.z, -q.y, q.w); }
         public static UnityRotation Rotation(Quat q) { return new UnityRotation(-q.X, -q.Z, -q.Y, q.W); }
         public static Pose Pose(UnityVector position, UnityRotation rotation) { return new Pose(Position(position), Rotation(rotation)); }
