@@ -7,22 +7,26 @@ using KinematicJoints;
 using KinematicJoints.Unity;
 using UnityEngine;
 
-static class UnityRuntimeTests {
-    static int Main() {
+static class UnityRuntimeTests
+{
+
+
+    static int Main()
+    {
         Run("a mechanism's solver defaults are the library's", DefaultsAreTheLibrarys);
         Run("a rebuild that throws leaves no disposed mechanism in place", ARebuildThatThrowsLeavesNoMechanismBehind);
-        Run("a mechanism moved and turned between steps solves as one that never moved, relative to its base",
-            AMovedMechanismCarriesItsLinks);
+        Run("a mechanism moved and turned between steps solves as one that never moved, relative to its base", AMovedMechanismCarriesItsLinks);
         Run("a Delta with its links nested three deep ends where the flat one does", ANestedDeltaEndsWhereTheFlatOneDoes);
         Run("a gripper on a Delta's tool follows the tool", AGripperOnADeltaFollowsItsTool);
-        Run("a driven gripper's links move at the closed form's velocities; a kinematic Rigidbody link is moved by MovePosition",
-            GripperLinkVelocities);
+        Run("a driven gripper's links move at the closed form's velocities; a kinematic Rigidbody link is moved by MovePosition", GripperLinkVelocities);
         return Report();
     }
 
-    static void DefaultsAreTheLibrarys() {
+    static void DefaultsAreTheLibrarys()
+    {
         KinematicMechanism m = new GameObject("mechanism").AddComponent<KinematicMechanism>();
-        using (Mechanism library = new Mechanism()) {
+        using (Mechanism library = new Mechanism())
+        {
             SolverSettings s = library.Settings;
             Check(m.damping == s.Damping, "damping " + m.damping + ", the library's " + s.Damping);
             Check(m.solverIterations == s.MaxIterations, "iterations " + m.solverIterations + ", the library's " + s.MaxIterations);
@@ -30,7 +34,8 @@ static class UnityRuntimeTests {
         }
     }
 
-    static void ARebuildThatThrowsLeavesNoMechanismBehind() {
+    static void ARebuildThatThrowsLeavesNoMechanismBehind()
+    {
         GameObject root = new GameObject("mechanism");
         KinematicMechanism m = root.AddComponent<KinematicMechanism>();
         GameObject crank = new GameObject("crank");
@@ -48,12 +53,12 @@ static class UnityRuntimeTests {
         KinematicCoupling coupling = couplingObject.AddComponent<KinematicCoupling>();
         coupling.jointA = pivot;
         coupling.jointB = stranger;
-        try {
+        try
+        {
             m.Rebuild();
             Check(false, "a coupling to another mechanism's joint raises");
-        } catch (ArgumentException e) {
-            Check(e.Message.Contains("not under mechanism"), e.Message);
         }
+        catch (ArgumentException e) { Check(e.Message.Contains("not under mechanism"), e.Message); }
         Check(m.Built == null, "the disposed mechanism is not left in place");
     }
 
@@ -61,7 +66,8 @@ static class UnityRuntimeTests {
     static Vector3 At(double x, double y, double z) { return Frames.To(UnityFrames.Position(new Vec3(x, y, z))); }
     static Vector3 Along(Vec3 direction) { return Frames.To(UnityFrames.Direction(direction)); }
 
-    static Transform Link(string name, Transform parent, Vector3 world) {
+    static Transform Link(string name, Transform parent, Vector3 world)
+    {
         GameObject link = new GameObject(name);
         link.transform.SetParent(parent);
         link.transform.position = world;
@@ -70,8 +76,9 @@ static class UnityRuntimeTests {
 
     static int jointCount;
 
-    static KinematicJoint Joint(Transform root, KinematicJointType type, Transform a, Transform b, Vector3 anchorA, Vector3 anchorB,
-                                Vector3 axisA, Vector3 axisB = new Vector3()) {
+    static KinematicJoint Joint(Transform root, KinematicJointType type, Transform a, Transform b, Vector3 anchorA, Vector3 anchorB, Vector3 axisA,
+                                Vector3 axisB = new Vector3())
+    {
         GameObject holder = new GameObject("joint_" + ++jointCount);  // the builder finds joints by name
         holder.transform.SetParent(root);
         KinematicJoint j = holder.AddComponent<KinematicJoint>();
@@ -85,7 +92,8 @@ static class UnityRuntimeTests {
         return j;
     }
 
-    class Gripper {
+    class Gripper
+    {
         public KinematicMechanism Mechanism;
         public KinematicJoint Plunger;
         public Transform[] Links;
@@ -93,7 +101,8 @@ static class UnityRuntimeTests {
 
     // The reference gripper: a plunger on a driven slide along z at (0, 0, 30), two links of 50 to
     // jaws at (-40, 0, 0) and (40, 0, 0) that slide along x on the base. Links nest under the base.
-    static Gripper BuildGripper(string name, Transform parent) {
+    static Gripper BuildGripper(string name, Transform parent)
+    {
         GameObject root = new GameObject(name);
         if (parent != null) root.transform.SetParent(parent);
         root.transform.localPosition = Vector3.zero;
@@ -126,7 +135,8 @@ static class UnityRuntimeTests {
     // closed form's x' = -z z' / sqrt(l^2 - z^2) (z the plunger's height above the jaws, l the link's
     // 50 mm), in Unity's frame (m/s, x the library's x). The right jaw carries a kinematic Rigidbody,
     // which the mechanism moves with MovePosition and MoveRotation instead of its Transform.
-    static void GripperLinkVelocities() {
+    static void GripperLinkVelocities()
+    {
         Gripper g = BuildGripper("velocity_gripper", null);
         Transform jawR = g.Links[4];
         Rigidbody body = jawR.gameObject.AddComponent<Rigidbody>();
@@ -135,18 +145,17 @@ static class UnityRuntimeTests {
         const double rate = -0.010;  // m/s
         Vector3 linear, angular;
         Check(!g.Mechanism.GetLinkVelocity(jawR, out linear, out angular), "no velocity before a solve");
-        for (int k = 0; k <= 10; ++k) {
+        for (int k = 0; k <= 10; ++k)
+        {
             g.Plunger.driveValue = (float)(rate * Time.fixedDeltaTime * k);
             g.Mechanism.SolveNow();
             Check(g.Mechanism.converged, "converged at step " + k);
             if (k == 0) continue;  // the first solve has no earlier value to take a rate from
-            double drive = Math.Round(g.Plunger.driveValue / (double)Time.fixedDeltaTime / rate) * rate * Time.fixedDeltaTime;
-            double z = 30.0 + 1000.0 * drive;                                                  // mm above the jaws
+            double z = 30.0 + 1000.0 * rate * Time.fixedDeltaTime * k;  // mm above the jaws
             double expected = -z * (1000.0 * rate) / Math.Sqrt(50.0 * 50.0 - z * z) / 1000.0;  // m/s
             Check(g.Mechanism.GetLinkVelocity(jawR, out linear, out angular), "the right jaw has a velocity at step " + k);
             // The rate comes from float drive values: 1e-7 m over 0.02 s.
-            Check(Math.Abs(linear.x - expected) < 1e-4 * Math.Abs(expected) + 2e-5,
-                  "step " + k + ": jaw at " + linear.x + " m/s, closed form " + expected);
+            Check(Math.Abs(linear.x - expected) < 1e-4 * Math.Abs(expected) + 2e-5, "step " + k + ": jaw at " + linear.x + " m/s, closed form " + expected);
             Check(angular.magnitude < 1e-6, "a sliding jaw does not turn");
             Vector3 plunger;
             g.Mechanism.GetLinkVelocity(g.Links[0], out plunger, out angular);
@@ -157,33 +166,34 @@ static class UnityRuntimeTests {
     }
 
     // A link's pose in its mechanism's base frame.
-    static Vector3 RelativePosition(Transform baseFrame, Transform link) {
-        return Quaternion.Inverse(baseFrame.rotation) * (link.position - baseFrame.position);
-    }
-    static Quaternion RelativeRotation(Transform baseFrame, Transform link) {
-        return Quaternion.Inverse(baseFrame.rotation) * link.rotation;
-    }
+    static Vector3 RelativePosition(Transform baseFrame, Transform link) { return Quaternion.Inverse(baseFrame.rotation) * (link.position - baseFrame.position); }
+    static Quaternion RelativeRotation(Transform baseFrame, Transform link) { return Quaternion.Inverse(baseFrame.rotation) * link.rotation; }
 
-    static double Apart(Quaternion a, Quaternion b) {
+    static double Apart(Quaternion a, Quaternion b)
+    {
         double dot = Math.Abs(a.x * b.x + a.y * b.y + a.z * b.z + a.w * b.w);
         return 1.0 - Math.Min(1.0, dot);
     }
 
     const double kFloatMetres = 2e-6;  // float positions of about a metre, composed through a hierarchy
 
-    static void ExpectSameRelativePoses(Transform baseA, Transform[] linksA, Transform baseB, Transform[] linksB, string what) {
+    static void ExpectSameRelativePoses(Transform baseA, Transform[] linksA, Transform baseB, Transform[] linksB, string what)
+    {
         double worst = 0, worstTurn = 0;
-        for (int i = 0; i < linksA.Length; ++i) {
+        for (int i = 0; i < linksA.Length; ++i)
+        {
             worst = Math.Max(worst, (RelativePosition(baseA, linksA[i]) - RelativePosition(baseB, linksB[i])).magnitude);
             worstTurn = Math.Max(worstTurn, Apart(RelativeRotation(baseA, linksA[i]), RelativeRotation(baseB, linksB[i])));
         }
         Check(worst < kFloatMetres && worstTurn < 1e-6, what + ": links apart by " + worst + " m, " + worstTurn + " in rotation");
     }
 
-    static void AMovedMechanismCarriesItsLinks() {
+    static void AMovedMechanismCarriesItsLinks()
+    {
         Gripper still = BuildGripper("still", null), moving = BuildGripper("moving", null);
         Transform carriage = moving.Mechanism.transform;
-        for (int k = 1; k <= 8; ++k) {
+        for (int k = 1; k <= 8; ++k)
+        {
             carriage.position = new Vector3(0.3f * k, 0.1f * k, -0.2f * k);
             carriage.rotation = Quaternion.AngleAxis(17f * k, new Vector3(0.3f, 1f, 0.2f));
             float z = -0.002f * k;
@@ -195,7 +205,8 @@ static class UnityRuntimeTests {
         }
     }
 
-    class Delta {
+    class Delta
+    {
         public KinematicMechanism Mechanism;
         public KinematicJoint[] Motors = new KinematicJoint[3];
         public Transform[] Links;
@@ -205,18 +216,17 @@ static class UnityRuntimeTests {
     // delta19 (docs/reference-mechanisms.md) from components. Nested: each rod under its arm, the
     // platform under rod_0_a, the tool under the platform; flat: every link under the base. The
     // joints are listed lower joints first, so that the platform is named before the rods and arms.
-    static Delta BuildDelta(string name, bool nested) {
+    static Delta BuildDelta(string name, bool nested)
+    {
         GameObject root = new GameObject(name);
         Delta d = new Delta { Mechanism = root.AddComponent<KinematicMechanism>() };
         Transform b = root.transform;
         double zp = -175.0 - Math.Sqrt(800.0 * 800.0 - Math.Pow(200.0 + 350.0 * Math.Cos(Math.PI / 6) - 60.0, 2));
         var arms = new Transform[3];
         var rods = new Transform[6];
-        var m = new Vec3[3];
-        var e = new Vec3[3];
-        var p = new Vec3[3];
-        var t = new Vec3[3];
-        for (int i = 0; i < 3; ++i) {
+        var m = new Vec3[3]; var e = new Vec3[3]; var p = new Vec3[3]; var t = new Vec3[3];
+        for (int i = 0; i < 3; ++i)
+        {
             double phi = 2 * Math.PI * i / 3;
             Vec3 u = new Vec3(Math.Cos(phi), Math.Sin(phi), 0);
             t[i] = new Vec3(-Math.Sin(phi), Math.Cos(phi), 0);
@@ -225,7 +235,8 @@ static class UnityRuntimeTests {
             e[i] = new Vec3(reach * u.X, reach * u.Y, -175);
             p[i] = new Vec3(60 * u.X, 60 * u.Y, zp);
             arms[i] = Link("arm_" + i, b, At(m[i].X, m[i].Y, m[i].Z));
-            for (int s = 0; s < 2; ++s) {
+            for (int s = 0; s < 2; ++s)
+            {
                 double side = s == 0 ? 40 : -40;
                 rods[2 * i + s] = Link("rod_" + i + (s == 0 ? "_a" : "_b"), nested ? arms[i] : b,
                                        At(e[i].X + side * t[i].X, e[i].Y + side * t[i].Y, e[i].Z));
@@ -236,8 +247,10 @@ static class UnityRuntimeTests {
         Transform inner = Link("tele_inner", b, At(0, 0, zp));
         d.Tool = Link("tcp", nested ? platform : b, At(0, 0, zp));
         Vector3 zero = Vector3.zero;
-        for (int i = 0; i < 3; ++i) {
-            for (int s = 0; s < 2; ++s) {
+        for (int i = 0; i < 3; ++i)
+        {
+            for (int s = 0; s < 2; ++s)
+            {
                 double side = s == 0 ? 40 : -40;
                 Joint(b, KinematicJointType.Spherical, rods[2 * i + s], platform, At(p[i].X - e[i].X, p[i].Y - e[i].Y, p[i].Z - e[i].Z),
                       At(p[i].X + side * t[i].X, p[i].Y + side * t[i].Y, 0), Vector3.forward);
@@ -248,19 +261,21 @@ static class UnityRuntimeTests {
         Joint(b, KinematicJointType.Spherical, inner, platform, zero, zero, Vector3.forward);
         KinematicJoint tool = Joint(b, KinematicJointType.Revolute, platform, d.Tool, zero, zero, Along(new Vec3(0, 0, 1)));
         tool.drivenBy = true;
-        for (int i = 0; i < 3; ++i) {
+        for (int i = 0; i < 3; ++i)
+        {
             Vec3 along = new Vec3(p[i].X - e[i].X, p[i].Y - e[i].Y, p[i].Z - e[i].Z);
-            Vec3 second =
-                new Vec3(t[i].Y * along.Z - t[i].Z * along.Y, t[i].Z * along.X - t[i].X * along.Z, t[i].X * along.Y - t[i].Y * along.X);
+            Vec3 second = new Vec3(t[i].Y * along.Z - t[i].Z * along.Y, t[i].Z * along.X - t[i].X * along.Z, t[i].X * along.Y - t[i].Y * along.X);
             double n = Math.Sqrt(second.X * second.X + second.Y * second.Y + second.Z * second.Z);
-            for (int s = 0; s < 2; ++s) {
+            for (int s = 0; s < 2; ++s)
+            {
                 double side = s == 0 ? 40 : -40;
                 Joint(b, KinematicJointType.Universal, arms[i], rods[2 * i + s],
                       At(e[i].X + side * t[i].X - m[i].X, e[i].Y + side * t[i].Y - m[i].Y, e[i].Z), zero, Along(t[i]),
                       Along(new Vec3(second.X / n, second.Y / n, second.Z / n)));
             }
         }
-        for (int i = 0; i < 3; ++i) {
+        for (int i = 0; i < 3; ++i)
+        {
             d.Motors[i] = Joint(b, KinematicJointType.Revolute, b, arms[i], At(m[i].X, m[i].Y, m[i].Z), zero, Along(t[i]));
             d.Motors[i].drivenBy = true;
         }
@@ -272,29 +287,33 @@ static class UnityRuntimeTests {
         return d;
     }
 
-    static void DriveDelta(Delta d, int k) {
+    static void DriveDelta(Delta d, int k)
+    {
         for (int i = 0; i < 3; ++i) d.Motors[i].driveValue = (float)(20 * Math.Sin(2 * Math.PI * k / 200 * 10 + 2 * Math.PI * i / 3));
     }
 
-    static void ANestedDeltaEndsWhereTheFlatOneDoes() {
+    static void ANestedDeltaEndsWhereTheFlatOneDoes()
+    {
         Delta flat = BuildDelta("flat", false), nested = BuildDelta("nested", true);
-        for (int k = 1; k <= 6; ++k) {
+        for (int k = 1; k <= 6; ++k)
+        {
             DriveDelta(flat, k);
             DriveDelta(nested, k);
             flat.Mechanism.SolveNow();
             nested.Mechanism.SolveNow();
             Check(flat.Mechanism.converged && nested.Mechanism.converged, "both converged at step " + k);
             double worst = 0;
-            for (int i = 0; i < flat.Links.Length; ++i)
-                worst = Math.Max(worst, (flat.Links[i].position - nested.Links[i].position).magnitude);
+            for (int i = 0; i < flat.Links.Length; ++i) worst = Math.Max(worst, (flat.Links[i].position - nested.Links[i].position).magnitude);
             Check(worst < kFloatMetres, "step " + k + ": the nested links are " + worst + " m from the flat ones");
         }
     }
 
-    static void AGripperOnADeltaFollowsItsTool() {
+    static void AGripperOnADeltaFollowsItsTool()
+    {
         Delta delta = BuildDelta("delta", false);
         Gripper mounted = BuildGripper("mounted", delta.Tool), alone = BuildGripper("alone", null);
-        for (int k = 1; k <= 6; ++k) {
+        for (int k = 1; k <= 6; ++k)
+        {
             DriveDelta(delta, k);
             delta.Mechanism.SolveNow();  // the tool moves, and the mounted gripper's base with it
             mounted.Plunger.driveValue = alone.Plunger.driveValue = -0.003f * k;

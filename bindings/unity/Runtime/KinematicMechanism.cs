@@ -3,27 +3,25 @@
 using System.Collections.Generic;
 using UnityEngine;
 
-namespace KinematicJoints.Unity {
+namespace KinematicJoints.Unity
+{
     [DisallowMultipleComponent]
-    public class KinematicMechanism : MonoBehaviour {
+    public class KinematicMechanism : MonoBehaviour
+    {
         [Header("Solver")]
         // The library's own defaults (kj_solver_settings_init), not a copy of them.
         public int solverIterations = SolverDefaults.Settings.MaxIterations;
         public double damping = SolverDefaults.Settings.Damping;
-        [Tooltip("Largest constraint error accepted, mm")]
-        public double tolerance = SolverDefaults.Settings.ToleranceMm;
+        [Tooltip("Largest constraint error accepted, mm")] public double tolerance = SolverDefaults.Settings.ToleranceMm;
 
         [Header("Motion")]
-        [Tooltip(
-            "After each solve, every link's velocity for the drives' rates (the change of the active joints' values over the fixed time step): GetLinkVelocity reads it")]
+        [Tooltip("After each solve, every link's velocity for the drives' rates (the change of the active joints' values over the fixed time step): GetLinkVelocity reads it")]
         public bool computeVelocities = true;
 
         [Header("Status")]
         public bool converged;
-        [Tooltip("Largest constraint error, mm")]
-        public float residualError;
-        [Tooltip("Milliseconds")]
-        public float solveTime;
+        [Tooltip("Largest constraint error, mm")] public float residualError;
+        [Tooltip("Milliseconds")] public float solveTime;
 
         private BuiltMechanism built;
         private KinematicJoint[] joints = new KinematicJoint[0];
@@ -47,23 +45,24 @@ namespace KinematicJoints.Unity {
         private Vector3 basePosition;
         private Quaternion baseRotation;
 
-        internal BuiltMechanism Built {
-            get { return built; }
-        }
+        internal BuiltMechanism Built { get { return built; } }
 
-        void OnEnable() {
+        void OnEnable()
+        {
             Rebuild();
             KinematicScene.Register(this);
         }
 
-        void OnDisable() {
+        void OnDisable()
+        {
             KinematicScene.Unregister(this);
             if (built != null) built.Dispose();
             built = null;
         }
 
         // Reads the joints under this GameObject and builds the native mechanism from them.
-        public void Rebuild() {
+        public void Rebuild()
+        {
             // Let go of the old one first: a build that throws leaves no mechanism, never a disposed one.
             if (built != null) built.Dispose();
             built = null;
@@ -72,9 +71,12 @@ namespace KinematicJoints.Unity {
             links.Add(transform);
             var bodies = new List<BodyData> { Body(transform, true) };
             var data = new List<JointData>();
-            foreach (KinematicJoint j in joints) {
-                foreach (Transform link in new[] { j.bodyA, j.bodyB }) {
-                    if (link != null && !links.Contains(link)) {
+            foreach (KinematicJoint j in joints)
+            {
+                foreach (Transform link in new[] { j.bodyA, j.bodyB })
+                {
+                    if (link != null && !links.Contains(link))
+                    {
                         links.Add(link);
                         bodies.Add(Body(link, false));
                     }
@@ -82,9 +84,11 @@ namespace KinematicJoints.Unity {
                 data.Add(j.ToData(j.bodyA == null ? null : NameOf(j.bodyA), NameOf(j.bodyB)));
             }
             var couplings = new List<CouplingData>();
-            foreach (KinematicCoupling c in GetComponentsInChildren<KinematicCoupling>()) {
+            foreach (KinematicCoupling c in GetComponentsInChildren<KinematicCoupling>())
+            {
                 // The builder finds joints by name: a joint of another mechanism could share a name with one of ours.
-                foreach (KinematicJoint j in new[] { c.jointA, c.jointB }) {
+                foreach (KinematicJoint j in new[] { c.jointA, c.jointB })
+                {
                     if (j != null && System.Array.IndexOf(joints, j) < 0)
                         throw new System.ArgumentException("coupling '" + c.name + "' refers to joint '" + j.name +
                                                            "', which is not under mechanism '" + name + "'");
@@ -107,7 +111,8 @@ namespace KinematicJoints.Unity {
             angularVelocities = new UnityVector[links.Count];
             velocitiesKnown = false;
             kinematicBodies = new Rigidbody[links.Count];
-            for (int i = 1; i < links.Count; ++i) {
+            for (int i = 1; i < links.Count; ++i)
+            {
                 Rigidbody body = links[i].GetComponent<Rigidbody>();
                 kinematicBodies[i] = body != null && body.isKinematic ? body : null;
             }
@@ -118,10 +123,12 @@ namespace KinematicJoints.Unity {
 
         // Links 1 .. count-1 ordered by their depth in the scene's hierarchy (stable: equal depths keep
         // the order the joints name them in).
-        private static int[] ParentsFirst(List<Transform> links) {
+        private static int[] ParentsFirst(List<Transform> links)
+        {
             var order = new List<int>();
             var depth = new int[links.Count];
-            for (int i = 1; i < links.Count; ++i) {
+            for (int i = 1; i < links.Count; ++i)
+            {
                 order.Add(i);
                 for (Transform up = links[i].parent; up != null; up = up.parent) ++depth[i];
             }
@@ -130,7 +137,8 @@ namespace KinematicJoints.Unity {
         }
 
         // "Validate": the library's report, in the console.
-        public void Validate() {
+        public void Validate()
+        {
             if (built == null) Rebuild();
             ValidationMessage[] messages;
             ValidationReport r = built.Mechanism.Validate(out messages);
@@ -140,31 +148,36 @@ namespace KinematicJoints.Unity {
         }
 
         // "Solve Now": one solve outside FixedUpdate.
-        public void SolveNow() {
+        public void SolveNow()
+        {
             PushInputs();
             Apply(built.Mechanism.Solve());
         }
 
-        internal void AddTarget(KinematicTarget t) {
-            if (!targets.Contains(t)) targets.Add(t);
-        }
-        internal void RemoveTarget(KinematicTarget t) {
+        internal void AddTarget(KinematicTarget t) { if (!targets.Contains(t)) targets.Add(t); }
+        internal void RemoveTarget(KinematicTarget t)
+        {
             targets.Remove(t);
             if (built != null && t.targetLink != null) built.Mechanism.ClearTarget(LinkId(t.targetLink));
         }
 
-        internal void PushInputs() {
+        internal void PushInputs()
+        {
             if (built == null) return;
             PushBasePose();
-            for (int i = 0; i < joints.Length; ++i) {
+            for (int i = 0; i < joints.Length; ++i)
+            {
                 if (joints[i].drivenBy) built.SetDrive(jointKeys[i], joints[i].driveValue);
             }
-            foreach (KinematicTarget t in targets) {
+            foreach (KinematicTarget t in targets)
+            {
                 BodyId link = LinkId(t.targetLink);
-                if (t.trackingActive) {
-                    built.Mechanism.SetTarget(link, UnityFrames.Position(Frames.From(t.localPoint)),
-                                              UnityFrames.Position(Frames.From(t.transform.position)));
-                } else {
+                if (t.trackingActive)
+                {
+                    built.Mechanism.SetTarget(link, UnityFrames.Position(Frames.From(t.localPoint)), UnityFrames.Position(Frames.From(t.transform.position)));
+                }
+                else
+                {
                     built.Mechanism.ClearTarget(link);
                 }
             }
@@ -173,7 +186,8 @@ namespace KinematicJoints.Unity {
         // The base moved (the GameObject was moved or turned, or an object it hangs under moved): the
         // library carries the whole mechanism with its fixed frame, so the links follow it rigidly
         // before the solve starts. World coordinates; the Transform's scale is not applied.
-        private void PushBasePose() {
+        private void PushBasePose()
+        {
             Vector3 p = transform.position;
             Quaternion q = transform.rotation;
             if (p.x == basePosition.x && p.y == basePosition.y && p.z == basePosition.z && q.x == baseRotation.x && q.y == baseRotation.y &&
@@ -184,7 +198,8 @@ namespace KinematicJoints.Unity {
             baseRotation = q;
         }
 
-        internal void Apply(SolveReport report) {
+        internal void Apply(SolveReport report)
+        {
             converged = report.IsConverged;
             residualError = (float)report.ResidualMm;
             solveTime = (float)report.SolveTimeMs;
@@ -193,16 +208,20 @@ namespace KinematicJoints.Unity {
             {
                 Vector3 p = Frames.To(positions[i]);
                 Quaternion q = Frames.To(rotations[i]);
-                if (kinematicBodies[i] != null) {
+                if (kinematicBodies[i] != null)
+                {
                     kinematicBodies[i].MovePosition(p);
                     kinematicBodies[i].MoveRotation(q);
-                } else {
+                }
+                else
+                {
                     links[i].SetPositionAndRotation(p, q);
                 }
             }
             velocitiesKnown = computeVelocities && built.SolveVelocities(Time.fixedDeltaTime, linearVelocities, angularVelocities);
             for (int i = 0; i < joints.Length; ++i) joints[i].currentValue = (float)built.JointValue(jointKeys[i]);
-            foreach (KinematicTarget t in targets) {
+            foreach (KinematicTarget t in targets)
+            {
                 t.reachable = report.IsReachable;
                 t.remainingDistance = (float)(report.TargetDistanceMm / UnityFrames.MillimetresPerMetre);
             }
@@ -211,7 +230,8 @@ namespace KinematicJoints.Unity {
         // A link's velocity after the last solve (world frame: its origin's in m/s, its angular velocity
         // in rad/s, as Rigidbody's); false for a Transform that is not a link of this mechanism, or
         // when none is known (computeVelocities off, no solve yet, a chain left open).
-        public bool GetLinkVelocity(Transform link, out Vector3 linear, out Vector3 angular) {
+        public bool GetLinkVelocity(Transform link, out Vector3 linear, out Vector3 angular)
+        {
             linear = Vector3.zero;
             angular = Vector3.zero;
             int i = velocitiesKnown ? links.IndexOf(link) : -1;
@@ -221,18 +241,20 @@ namespace KinematicJoints.Unity {
             return true;
         }
 
-        private BodyId LinkId(Transform link) {
+        private BodyId LinkId(Transform link)
+        {
             BodyId id;
-            if (!linkIds.TryGetValue(link, out id)) {
+            if (!linkIds.TryGetValue(link, out id))
+            {
                 id = built.Bodies[NameOf(link)];  // a target link no joint names: resolved once
                 linkIds[link] = id;
             }
             return id;
         }
 
-        private static BodyData Body(Transform t, bool isFixed) {
-            return new BodyData { Name = NameOf(t), Position = Frames.From(t.position), Rotation = Frames.From(t.rotation),
-                                  IsFixed = isFixed };
+        private static BodyData Body(Transform t, bool isFixed)
+        {
+            return new BodyData { Name = NameOf(t), Position = Frames.From(t.position), Rotation = Frames.From(t.rotation), IsFixed = isFixed };
         }
 
         // Transforms may share names: the instance id keeps body names unique.
