@@ -18,7 +18,7 @@ for file in "$examples"/*.json; do
   "$kj" convert "$file" "$work/copy.json"
   cmp "$file" "$work/copy.json"
 done
-"$kj" sweep "$examples/fourbar.json" --drive ground_crank=60:420:2 --csv >"$work/fourbar.csv"
+"$kj" sweep "$examples/fourbar.json" --drive ground_crank=60:420:2 --csv --velocities >"$work/fourbar.csv"
 /usr/bin/python3 "$checker" "$work/fourbar.csv"
 "$kj" sweep "$examples/gripper.json" --drive plunger_slide=30:10:0.5 --json | /usr/bin/python3 -c '
 import json, math, sys

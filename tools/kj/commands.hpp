@@ -22,6 +22,9 @@ struct SweepOutput {
     std::string format = "table";  // "table", "csv", "json" (JSON Lines: one object per step) or "document" (one JSON document)
     bool joints = false;           // joint values (always in csv and JSON)
     bool bodies = false;           // body poses
+    // The joints' rates (and with `bodies` the bodies' velocities) for the swept drives moving one
+    // STEP per second, held drives still.
+    bool velocities = false;
 };
 
 // drives: NAME=FROM:TO:STEP (swept together, the same number of steps each) or NAME=VALUE (held);

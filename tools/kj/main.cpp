@@ -89,6 +89,9 @@ int main(int argc, char** argv) {
     sweep->add_option("--undrive", undrive, "NAME: clear the drive the file sets on this joint; repeatable");
     sweep->add_flag("--joints", what.joints, "print the joint values of each step (csv and JSON always do)");
     sweep->add_flag("--bodies", what.bodies, "print the body poses of each step");
+    sweep->add_flag("--velocities", what.velocities,
+                    "print each drivable joint's rate (and with --bodies each body's velocity) for the swept drives moving one STEP per "
+                    "second");
     auto* csv_flag = sweep->add_flag("--csv", csv, "comma-separated values, one row per step");
     auto* json_flag = sweep->add_flag("--json", json, "JSON Lines: one JSON object per line and step (--json-document for one document)");
     json_flag->excludes(csv_flag);

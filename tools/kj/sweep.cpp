@@ -4,6 +4,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -65,6 +66,9 @@ long common_steps(const std::vector<SweptDrive>& drives) {
 struct StepOutput {
     std::vector<double> joint_values;
     std::vector<kj_pose> poses;
+    bool velocities_met = false;
+    std::vector<double> joint_rates;  // per joint, deg/s or mm/s; NaN for a joint without a single value
+    std::vector<kj_twist> twists;     // per body
     std::vector<std::string> clamps;  // "NAME=TARGET" of each drive clamped to its limits
 };
 
@@ -83,6 +87,16 @@ void print_header(kj_mechanism_id m, const std::vector<SweptDrive>& drives, cons
             for (int32_t b = 0; b < bodies; ++b) {
                 const std::string n = name_of(m, b, false);
                 for (const char* c : {"x", "y", "z", "qx", "qy", "qz", "qw"}) std::printf(",%s.%s", n.c_str(), c);
+            }
+        }
+        if (what.velocities) {
+            std::printf(",velocities_met");
+            for (int32_t j = 0; j < joints; ++j) std::printf(",rate:%s", name_of(m, j, true).c_str());
+            if (what.bodies) {
+                for (int32_t b = 0; b < bodies; ++b) {
+                    const std::string n = name_of(m, b, false);
+                    for (const char* c : {"vx", "vy", "vz", "wx", "wy", "wz"}) std::printf(",%s.%s", n.c_str(), c);
+                }
             }
         }
         std::printf("\n");
@@ -115,6 +129,16 @@ void print_step(kj_mechanism_id m, const std::vector<SweptDrive>& drives, const 
                             p.rotation.y, p.rotation.z, p.rotation.w);
             }
         }
+        if (what.velocities) {
+            std::printf(",%d", out.velocities_met ? 1 : 0);
+            for (double rate : out.joint_rates) std::printf(",%.17g", rate);
+            if (what.bodies) {
+                for (const kj_twist& t : out.twists) {
+                    std::printf(",%.17g,%.17g,%.17g,%.17g,%.17g,%.17g", t.linear.x, t.linear.y, t.linear.z, t.angular.x, t.angular.y,
+                                t.angular.z);
+                }
+            }
+        }
         std::printf("\n");
         return;
     }
@@ -131,6 +155,21 @@ void print_step(kj_mechanism_id m, const std::vector<SweptDrive>& drives, const 
                 std::printf("%10s %-24s (%.6f, %.6f, %.6f) mm\n", "", name_of(m, static_cast<int32_t>(b), false).c_str(), p.position.x,
                             p.position.y, p.position.z);
             }
+        }
+        if (what.velocities) {
+            for (int32_t j = 0; j < joints; ++j) {
+                if (!std::isnan(out.joint_rates[j]))
+                    std::printf("%10s rate:%-19s %.9f\n", "", name_of(m, j, true).c_str(), out.joint_rates[j]);
+            }
+            if (what.bodies) {
+                for (size_t b = 0; b < out.twists.size(); ++b) {
+                    const kj_twist& t = out.twists[b];
+                    std::printf("%10s %-24s (%.6f, %.6f, %.6f) mm/s, (%.6f, %.6f, %.6f) deg/s\n", "",
+                                name_of(m, static_cast<int32_t>(b), false).c_str(), t.linear.x, t.linear.y, t.linear.z, t.angular.x,
+                                t.angular.y, t.angular.z);
+                }
+            }
+            if (!out.velocities_met) std::printf("%10s velocities not met\n", "");
         }
         return;
     }
@@ -163,7 +202,62 @@ void print_step(kj_mechanism_id m, const std::vector<SweptDrive>& drives, const 
         }
         std::printf("]");
     }
+    if (what.velocities) {
+        // JSON has no NaN: a joint without a single value's rate is null.
+        std::printf(", \"velocities_met\": %s, \"joint_rates\": [", out.velocities_met ? "true" : "false");
+        for (int32_t j = 0; j < joints; ++j) {
+            if (std::isnan(out.joint_rates[j]))
+                std::printf("%snull", j ? ", " : "");
+            else
+                std::printf("%s%.17g", j ? ", " : "", out.joint_rates[j]);
+        }
+        std::printf("]");
+        if (what.bodies) {
+            std::printf(", \"body_velocities\": [");
+            for (size_t b = 0; b < out.twists.size(); ++b) {
+                const kj_twist& t = out.twists[b];
+                std::printf("%s{\"linear\": [%.17g, %.17g, %.17g], \"angular\": [%.17g, %.17g, %.17g]}", b ? ", " : "", t.linear.x,
+                            t.linear.y, t.linear.z, t.angular.x, t.angular.y, t.angular.z);
+            }
+            std::printf("]");
+        }
+    }
     std::printf(what.format == "document" ? "}" : "}\n");
+}
+
+// Per active coordinate (kj_mechanism_get_active_joints order): its rate when the swept drives move
+// one STEP per second and the held ones stay.
+std::vector<double> active_rates(kj_mechanism_id m, const std::vector<SweptDrive>& drives) {
+    int32_t count = 0;
+    check(kj_mechanism_active_joint_count(m, &count), "active joints");
+    std::vector<int32_t> joints(count), coordinates(count);
+    check(kj_mechanism_get_active_joints(m, joints.data(), count, &count), "active joints");
+    check(kj_mechanism_get_active_coordinates(m, coordinates.data(), count, &count), "active coordinates");
+    std::vector<double> rates(count, 0.0);
+    for (int32_t k = 0; k < count; ++k) {
+        for (const SweptDrive& d : drives) {
+            if (d.ranged && d.target.joint == joints[k] && (d.target.coordinate < 0 || d.target.coordinate == coordinates[k]))
+                rates[k] = d.direction * d.step;
+        }
+    }
+    return rates;
+}
+
+// The velocities of the step's pose; not met (and NaN) where the library gives none (an open chain).
+void read_velocities(kj_mechanism_id m, const std::vector<double>& rates, StepOutput& out) {
+    kj_velocity_report report;
+    report.struct_size = sizeof report;
+    std::fill(out.joint_rates.begin(), out.joint_rates.end(), NAN);
+    std::fill(out.twists.begin(), out.twists.end(), kj_twist{{NAN, NAN, NAN}, {NAN, NAN, NAN}});
+    out.velocities_met = false;
+    if (kj_mechanism_solve_velocities(m, rates.data(), static_cast<int32_t>(rates.size()), &report) != KJ_OK) return;
+    out.velocities_met = report.met != 0;
+    for (size_t j = 0; j < out.joint_rates.size(); ++j) {
+        double rate = NAN;
+        if (kj_joint_get_rate(m, static_cast<int32_t>(j), &rate) == KJ_OK) out.joint_rates[j] = rate;
+    }
+    int32_t n = 0;
+    check(kj_mechanism_get_body_velocities(m, out.twists.data(), static_cast<int32_t>(out.twists.size()), &n), "body velocities");
 }
 
 }  // namespace
@@ -188,6 +282,9 @@ int sweep(const std::string& path, const std::string& keyframe, const std::vecto
     StepOutput out;
     out.joint_values.resize(count_of(m, true));
     out.poses.resize(count_of(m, false));
+    out.joint_rates.resize(out.joint_values.size());
+    out.twists.resize(out.poses.size());
+    const std::vector<double> rates = what.velocities ? active_rates(m, drives) : std::vector<double>();
     print_header(m, drives, what);
     long unconverged = 0, clamped_steps = 0;
     for (long k = 0; k < steps; ++k) {
@@ -203,6 +300,7 @@ int sweep(const std::string& path, const std::string& keyframe, const std::vecto
         int32_t n = 0;
         check(kj_mechanism_get_joint_values(m, out.joint_values.data(), static_cast<int32_t>(out.joint_values.size()), &n), "joint values");
         check(kj_mechanism_get_body_poses(m, out.poses.data(), static_cast<int32_t>(out.poses.size()), &n), "body poses");
+        if (what.velocities) read_velocities(m, rates, out);
         print_step(m, drives, what, k, r, out);
         if (progress && (k % 50 == 0 || k + 1 == steps)) {
             const int width = 40, done = static_cast<int>(width * (k + 1) / steps);
