@@ -59,4 +59,22 @@ inline double delta_inverse_deg(const DeltaGeometry& g, int i, const Vec3& c) {
     return std::remainder(a - alpha, 2 * M_PI) / kDeg;
 }
 
+// The Delta's Jacobian at platform centre p and motor angles q (deg): each rod's direction
+// s_i = p + rp u_i - E_i is normal to the rod's motion, so s_i . p' = s_i . dE_i/dq_i q_i'. Rows s_i
+// in `jx`, and the per-degree factors s_i . dE_i/dq_i in `d`: jx p' = diag(d) q'.
+struct DeltaJacobian {
+    Eigen::Matrix3d jx;
+    Vec3 d;
+};
+inline DeltaJacobian delta_jacobian(const DeltaGeometry& g, const Vec3& p, const double q_deg[3]) {
+    DeltaJacobian j;
+    for (int i = 0; i < 3; ++i) {
+        const Vec3 s = p + KJREF_DELTA_PLATFORM_RADIUS * g.u[i] - elbow(g, i, q_deg[i]);
+        const double angle = (KJREF_DELTA_ARM_ANGLE_DEG + q_deg[i]) * kDeg;
+        j.jx.row(i) = s.transpose();
+        j.d(i) = s.dot(KJREF_DELTA_ARM_LENGTH * (-std::sin(angle) * g.u[i] - std::cos(angle) * Vec3::UnitZ()) * kDeg);
+    }
+    return j;
+}
+
 }  // namespace kjtest

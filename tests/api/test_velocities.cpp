@@ -30,6 +30,15 @@ double rate_of(kj_mechanism_id m, int32_t joint) {
     return rate;
 }
 
+// delta19 driven to step k of its trajectory (the motor angles into q) and solved; false unless it converged.
+bool solve_delta19_step(kj_mechanism_id m, const kjref_delta19& delta, int k, double q[3]) {
+    double tcp = 0.0;
+    kjref_delta19_forward_step(k, 0.0, q, &tcp);
+    for (int i = 0; i < 3; ++i) kj_joint_set_drive(m, delta.motor[i], q[i]);
+    kj_joint_set_drive(m, delta.tcp_rot, tcp);
+    return solve(m).converged != 0;
+}
+
 class FourbarVelocities : public ::testing::TestWithParam<int> {};
 
 // Over a full crank turn on each branch: the rocker's and the coupler's angular velocities, as the
@@ -86,8 +95,7 @@ TEST(SliderCrankVelocities, TheSliderFollowsTheClosedFormThroughBothDeadCentres)
     EXPECT_LT(worst, 1e-8) << "mm/s";
 }
 
-// The Delta's Jacobian: each rod's direction s_i = P + rp u_i - E_i is normal to the rod's motion,
-// so s_i . P' = s_i . E_i'(q_i) q_i' gives the platform velocity from the motor rates.
+// The Delta's Jacobian (delta_closed_form.hpp) gives the platform velocity from the motor rates.
 TEST(DeltaVelocities, ThePlatformVelocityIsTheDeltaJacobiansAlongTheTrajectory) {
     MechanismHandle m;
     kjref_delta19 delta{};
@@ -95,26 +103,14 @@ TEST(DeltaVelocities, ThePlatformVelocityIsTheDeltaJacobiansAlongTheTrajectory) 
     const DeltaGeometry g = geometry();
     double worst = 0.0, worst_turn = 0.0;
     for (int k = 0; k < 200; k += 7) {
-        double q[3], tcp = 0.0;
-        kjref_delta19_forward_step(k, 0.0, q, &tcp);
-        for (int i = 0; i < 3; ++i) KJ_ASSERT_OK(kj_joint_set_drive(m, delta.motor[i], q[i]));
-        KJ_ASSERT_OK(kj_joint_set_drive(m, delta.tcp_rot, tcp));
-        ASSERT_TRUE(solve(m).converged);
+        double q[3];
+        ASSERT_TRUE(solve_delta19_step(m, delta, k, q)) << "step " << k;
         const double rates[3] = {40.0 * std::sin(0.3 * k), -25.0, 10.0 + k * 0.1};
         const double tcp_rate = 12.0;
         const kj_velocity_report r = solve_velocities(m, {rates[0], rates[1], rates[2], tcp_rate});
         EXPECT_EQ(r.met, 1);
-        const Vec3 p = pose_of(m, delta.platform).position;
-        Eigen::Matrix3d jx;
-        Vec3 jq;
-        for (int i = 0; i < 3; ++i) {
-            const Vec3 s = p + KJREF_DELTA_PLATFORM_RADIUS * g.u[i] - elbow(g, i, q[i]);
-            const double angle = (KJREF_DELTA_ARM_ANGLE_DEG + q[i]) * kDeg;
-            const Vec3 elbow_rate = KJREF_DELTA_ARM_LENGTH * (-std::sin(angle) * g.u[i] - std::cos(angle) * Vec3::UnitZ()) * kDeg;
-            jx.row(i) = s.transpose();
-            jq(i) = s.dot(elbow_rate) * rates[i];
-        }
-        const Vec3 expected = jx.partialPivLu().solve(jq);
+        const DeltaJacobian j = delta_jacobian(g, pose_of(m, delta.platform).position, q);
+        const Vec3 expected = j.jx.partialPivLu().solve(Vec3(j.d.cwiseProduct(Vec3(rates[0], rates[1], rates[2]))));
         const kj_twist platform = twist_of(m, delta.platform);
         worst = std::max(worst, (to_eigen(platform.linear) - expected).norm());
         EXPECT_LT(to_eigen(platform.angular).norm(), 1e-9) << "the parallelograms keep the platform's orientation";
@@ -135,27 +131,16 @@ TEST(DeltaDriveJacobian, ThePlatformsJacobianAndItsInverseAreTheDeltas) {
     const DeltaGeometry g = geometry();
     double worst_column = 0.0, worst_rate = 0.0;
     for (int k = 0; k < 200; k += 11) {
-        double q[3], tcp = 0.0;
-        kjref_delta19_forward_step(k, 0.0, q, &tcp);
-        for (int i = 0; i < 3; ++i) KJ_ASSERT_OK(kj_joint_set_drive(m, delta.motor[i], q[i]));
-        KJ_ASSERT_OK(kj_joint_set_drive(m, delta.tcp_rot, tcp));
-        ASSERT_TRUE(solve(m).converged);
+        double q[3];
+        ASSERT_TRUE(solve_delta19_step(m, delta, k, q)) << "step " << k;
         double jacobian[12];
         int32_t columns = 0;
         KJ_ASSERT_OK(kj_mechanism_get_point_jacobian(m, delta.platform, kj_vec3{0, 0, 0}, jacobian, 12, &columns));
         ASSERT_EQ(columns, 4);
-        const Vec3 p = pose_of(m, delta.platform).position;
-        Eigen::Matrix3d jx;
-        Vec3 jq;
-        for (int i = 0; i < 3; ++i) {
-            const Vec3 s = p + KJREF_DELTA_PLATFORM_RADIUS * g.u[i] - elbow(g, i, q[i]);
-            const double angle = (KJREF_DELTA_ARM_ANGLE_DEG + q[i]) * kDeg;
-            jx.row(i) = s.transpose();
-            jq(i) = s.dot(KJREF_DELTA_ARM_LENGTH * (-std::sin(angle) * g.u[i] - std::cos(angle) * Vec3::UnitZ()) * kDeg);
-        }
+        const DeltaJacobian j = delta_jacobian(g, pose_of(m, delta.platform).position, q);
         for (int c = 0; c < 4; ++c) {
             const Vec3 column(jacobian[c], jacobian[4 + c], jacobian[8 + c]);
-            const Vec3 expected = c < 3 ? Vec3(jx.partialPivLu().solve(Vec3(jq.cwiseProduct(Vec3::Unit(c))))) : Vec3::Zero();
+            const Vec3 expected = c < 3 ? Vec3(j.jx.partialPivLu().solve(Vec3(j.d.cwiseProduct(Vec3::Unit(c))))) : Vec3::Zero();
             worst_column = std::max(worst_column, (column - expected).norm());
         }
         const Vec3 wanted(120.0 * std::cos(0.1 * k), -80.0, 35.0);  // mm/s
@@ -164,7 +149,7 @@ TEST(DeltaDriveJacobian, ThePlatformsJacobianAndItsInverseAreTheDeltas) {
         KJ_ASSERT_OK(
             kj_mechanism_drive_rates_for_point_velocity(m, delta.platform, kj_vec3{0, 0, 0}, to_abi(wanted), rates, 4, &reachable));
         EXPECT_EQ(reachable, 1);
-        for (int i = 0; i < 3; ++i) worst_rate = std::max(worst_rate, std::abs(rates[i] - jx.row(i).dot(wanted) / jq(i)));
+        for (int i = 0; i < 3; ++i) worst_rate = std::max(worst_rate, std::abs(rates[i] - j.jx.row(i).dot(wanted) / j.d(i)));
         EXPECT_NEAR(rates[3], 0.0, 1e-9) << "the tool's turn moves no platform point";
     }
     EXPECT_LT(worst_column, 1e-9) << "mm/s per deg/s";
