@@ -70,6 +70,11 @@ for platform in "${platforms[@]}"; do
     if [ "$platform" = windows-x86_64 ]; then
       /usr/lib/wine/wine64 wineboot --init >/dev/null 2>&1
       /usr/lib/wine/wineserver -w
+      # One wineserver for every test, running before they start: tests started side by side would
+      # each start one, and a test that connects while another's server starts or exits has its
+      # connection reset (seen once under load: "wine client error:0: recvmsg: Connection reset by
+      # peer"). It exits by itself 60 s after the last test.
+      /usr/lib/wine/wineserver -p60
     fi
     ctest --test-dir "$build" --output-on-failure -j "$jobs" -L platform
   else
