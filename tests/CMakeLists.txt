@@ -69,7 +69,7 @@ target_compile_options(kj_abi_test PRIVATE -Wall -Wextra -pedantic -Werror)
 add_test(NAME c_abi COMMAND kj_abi_test)
 
 # The C++ core on its own: constraint Jacobians and the linear algebra backends.
-add_executable(kj_core_tests core/test_joint_jacobians.cpp core/test_tree_motions.cpp core/test_assembly_budget.cpp core/test_state.cpp core/test_branch_certificate.cpp core/test_rank.cpp core/test_portable_math.cpp)
+add_executable(kj_core_tests core/test_joint_jacobians.cpp core/test_velocity_products.cpp core/test_tree_motions.cpp core/test_assembly_budget.cpp core/test_state.cpp core/test_branch_certificate.cpp core/test_rank.cpp core/test_portable_math.cpp)
 target_link_libraries(kj_core_tests PRIVATE kj_core GTest::gtest_main)
 target_include_directories(kj_core_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)  # the core's own headers, under test
 target_compile_options(kj_core_tests PRIVATE ${KJ_WARNINGS})

@@ -27,7 +27,7 @@ int coordinates(const JointGeometry& g, const Frame& a, const Frame& b, double o
 
 // The slide (coordinate 1); the turn is the value.
 void coordinate_row(const JointGeometry& g, const Frame& a, const Frame& b, double length_scale, int, JointValueRow& out) {
-    rows::slide_row(a.rotation * g.axis_a, g, a, b, g.offset_at_assembly, length_scale, out);
+    rows::axis_slide_row(g, a, b, length_scale, out);
 }
 
 int motion_axes(const JointGeometry& g, const Frame& a, const Frame&, MotionAxis out[kMaxJointCoordinates]) {

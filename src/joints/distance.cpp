@@ -34,6 +34,13 @@ void structure(const JointGeometry& g, const Frame& a, const Frame& b, double le
     out.residual(k) = rows::separation_along(u, anchor_a, anchor_b, length_scale, jac_a, jac_b) - g.distance;
     out.jac_a.row(k) = jac_a;
     out.jac_b.row(k) = jac_b;
+    if (out.motion) {
+        // |d|'' = u . d'' + (|d'|^2 - (u . d')^2) / |d|: the rate across the rod turns it.
+        const Vec3 rate = rows::separation_rate(*out.motion, anchor_a, anchor_b);
+        const double length = (anchor_b.world - anchor_a.world).norm();
+        const double across_sq = rate.squaredNorm() - rate.dot(u) * rate.dot(u);
+        out.velocity_product(k) = u.dot(rows::separation_product(*out.motion, anchor_a, anchor_b)) + (length > 0.0 ? across_sq / length : 0.0);
+    }
     out.count += 1;
 }
 

@@ -11,6 +11,15 @@ namespace kj {
 
 constexpr int kMaxJointRows = 6;  // five structural rows plus one drive or limit row
 
+// The velocities of a joint's two bodies (world frame: each origin's velocity in mm/s, the angular
+// velocity in rad/s; zero for the world), for the rows' velocity-product terms.
+struct RowMotion {
+    Vec3 linear_a = Vec3::Zero();
+    Vec3 angular_a = Vec3::Zero();
+    Vec3 linear_b = Vec3::Zero();
+    Vec3 angular_b = Vec3::Zero();
+};
+
 // Rows of one joint. Columns of each block are the body increment [dp (mm), L * dtheta (mm)],
 // so that every row, angular rows scaled by the length scale L, is measured in mm.
 struct RowBlock {
@@ -19,6 +28,12 @@ struct RowBlock {
     Eigen::Matrix<double, kMaxJointRows, 1> residual;
     Eigen::Matrix<double, kMaxJointRows, 6> jac_a;
     Eigen::Matrix<double, kMaxJointRows, 6> jac_b;
+    // With `motion` set (accelerations; the solver leaves it null), each row builder also gives its
+    // row's velocity product: the row's second time derivative as the bodies move with those
+    // velocities and no acceleration (J-dot times the velocities, mm/s^2), so that a row and its
+    // derivatives are written once.
+    const RowMotion* motion = nullptr;
+    Eigen::Matrix<double, kMaxJointRows, 1> velocity_product;
 };
 
 struct JointValueRow {
@@ -26,6 +41,10 @@ struct JointValueRow {
     double row_scale = 1.0;  // mm per unit of value in the row below
     Eigen::Matrix<double, 1, 6> jac_a;
     Eigen::Matrix<double, 1, 6> jac_b;
+    // As RowBlock's: with `motion` set, the row's velocity product (mm/s^2), exact where the
+    // joint's structural rows hold and the bodies move as they allow.
+    const RowMotion* motion = nullptr;
+    double velocity_product = 0.0;
 };
 
 struct CoordinateInfo {

@@ -20,13 +20,6 @@ void structure(const JointGeometry& g, const Frame& a, const Frame& b, double le
     rows::point_on_line(a.rotation * g.perp_a2, anchor_a, anchor_b, length_scale, out);
 }
 
-void value_row(const JointGeometry& g, const Frame& a, const Frame& b, double length_scale, JointValueRow& out) {
-    out.value = rows::separation_along(a.rotation * g.axis_a, rows::anchor(a, g.anchor_a), rows::anchor(b, g.anchor_b), length_scale,
-                                       out.jac_a, out.jac_b) -
-                g.offset_at_assembly;
-    out.row_scale = 1.0;
-}
-
 int coordinates(const JointGeometry& g, const Frame& a, const Frame& b, double out[kMaxJointCoordinates]) {
     out[0] = rows::slide_along(a.rotation * g.axis_a, g, a, b, g.offset_at_assembly);
     rows::rotation_since_assembly(g, a, b, out + 1);
@@ -51,7 +44,7 @@ extern const JointTypeOps kPointOnLineOps{.name = "point_on_line",
                                           .reads_axis_b = true,
                                           .freeze = freeze,
                                           .structure = structure,
-                                          .value_row = value_row,
+                                          .value_row = rows::axis_slide_row,
                                           .coordinates = coordinates,
                                           .motion_axes = motion_axes,
                                           .aligned_rotation = rows::free_rotation,

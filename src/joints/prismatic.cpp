@@ -27,13 +27,6 @@ void structure(const JointGeometry& g, const Frame& a, const Frame& b, double le
     rows::point_on_line(u2, anchor_a, anchor_b, length_scale, out);
 }
 
-void value_row(const JointGeometry& g, const Frame& a, const Frame& b, double length_scale, JointValueRow& out) {
-    const Vec3 n = a.rotation * g.axis_a;
-    out.value = rows::separation_along(n, rows::anchor(a, g.anchor_a), rows::anchor(b, g.anchor_b), length_scale, out.jac_a, out.jac_b) -
-                g.offset_at_assembly;
-    out.row_scale = 1.0;
-}
-
 int coordinates(const JointGeometry& g, const Frame& a, const Frame& b, double out[kMaxJointCoordinates]) {
     const Vec3 d = rows::anchor(b, g.anchor_b).world - rows::anchor(a, g.anchor_a).world;
     out[0] = d.dot(a.rotation * g.axis_a) - g.offset_at_assembly;
@@ -63,7 +56,7 @@ extern const JointTypeOps kPrismaticOps{.name = "prismatic",
                                         .reads_axis_b = true,
                                         .freeze = freeze,
                                         .structure = structure,
-                                        .value_row = value_row,
+                                        .value_row = rows::axis_slide_row,
                                         .coordinates = coordinates,
                                         .motion_axes = motion_axes,
                                         .aligned_rotation = aligned_rotation,
