@@ -77,7 +77,9 @@ add_library(kj_core OBJECT
   src/solve/drive_space_newton.cpp
   src/analysis/validation.cpp
   src/analysis/rank.cpp
+  src/motion/motion_rows.cpp
   src/motion/velocity.cpp
+  src/motion/acceleration.cpp
   src/assembly/tree.cpp
   src/assembly/assembler.cpp
   src/joints/joint_type.cpp

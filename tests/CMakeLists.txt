@@ -49,6 +49,7 @@ add_executable(kj_api_tests
   api/test_correctness_regressions.cpp
   api/test_reliability.cpp
   api/test_velocities.cpp
+  api/test_accelerations.cpp
   random/random_chain.cpp
   random/chain_mechanism.cpp)
 if(KJ_WITH_SDFORMAT)

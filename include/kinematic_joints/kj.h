@@ -580,6 +580,31 @@ KJ_API kj_status kj_body_get_point_velocity(kj_mechanism_id mechanism, int32_t b
 KJ_API kj_status kj_joint_get_rate(kj_mechanism_id mechanism, int32_t joint, double* out_rate);
 KJ_API kj_status kj_joint_get_coordinate_rate(kj_mechanism_id mechanism, int32_t joint, int32_t coordinate, double* out_rate);
 
+/* ---- Accelerations (since ABI 3) ----------------------------------------------------------- */
+/* The accelerations of the solved pose at the velocities kj_mechanism_solve_velocities left, for the
+   active coordinates' accelerations (docs/motion.md): drive_accelerations one per active coordinate,
+   in active-joint order, in deg/s^2 or mm/s^2 as its drive; acceleration_count must be their number.
+   Every body's acceleration and every drivable coordinate's follow, with each joint's and coupling's
+   velocity terms (the centripetal and Coriolis parts): joints and couplings hold, a joint held at a
+   limit does not accelerate. The report is a kj_velocity_report whose residual is in mm/s^2.
+   Refused (KJ_ERROR_INVALID_STATE) without velocities of the state as it is; a velocity solve or any
+   change of the state makes the accelerations stale, and the read-outs below refuse them. */
+KJ_API kj_status kj_mechanism_solve_accelerations(kj_mechanism_id mechanism, const double* drive_accelerations, int32_t acceleration_count,
+                                                  kj_velocity_report* out_report);
+/* linear: the acceleration of the body's origin, mm/s^2; angular: its angular acceleration, deg/s^2;
+   world frame, in a kj_twist's two fields. */
+KJ_API kj_status kj_body_get_acceleration(kj_mechanism_id mechanism, int32_t body, kj_twist* out_acceleration);
+/* Bulk: accelerations may be NULL to ask only for the count; otherwise capacity >= body count. */
+KJ_API kj_status kj_mechanism_get_body_accelerations(kj_mechanism_id mechanism, kj_twist* accelerations, int32_t capacity,
+                                                     int32_t* out_count);
+/* The acceleration of local_point (mm, in the body's frame) of a body, mm/s^2, world frame (with its
+   centripetal part). */
+KJ_API kj_status kj_body_get_point_acceleration(kj_mechanism_id mechanism, int32_t body, kj_vec3 local_point, kj_vec3* out_acceleration);
+/* A drivable joint's value acceleration (deg/s^2 or mm/s^2), or a scalar coordinate's, as the rates. */
+KJ_API kj_status kj_joint_get_acceleration(kj_mechanism_id mechanism, int32_t joint, double* out_acceleration);
+KJ_API kj_status kj_joint_get_coordinate_acceleration(kj_mechanism_id mechanism, int32_t joint, int32_t coordinate,
+                                                      double* out_acceleration);
+
 /* ---- The drive Jacobian (since ABI 3) ------------------------------------------------------- */
 /* Per active coordinate (a column, in the order of kj_mechanism_get_active_joints): a body's velocity
    at the solved pose for a unit rate of that coordinate alone (1 deg/s or 1 mm/s), written row-major

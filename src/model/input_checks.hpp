@@ -9,6 +9,11 @@
 
 namespace kj {
 
+// Every number that comes in (positions, anchors, targets, drive values, limits, rates) lies within
+// +-kMaxMagnitude: far beyond any mechanism (1000 km, or 160 million turns), and far enough inside
+// double's range that no norm or product of two overflows.
+constexpr double kMaxMagnitude = 1e9;
+
 [[noreturn]] void fail(ErrorCode code, const std::string& message);
 // Finite and within +-kMaxMagnitude (mm, or deg for an angle).
 void require_value(double x, const std::string& what);

@@ -1,6 +1,7 @@
 // The mechanism: bodies, joints, drives, limits and settings. Solving lives in solver.hpp.
 #pragma once
 
+#include "input_checks.hpp"
 #include "model.hpp"
 #include "state.hpp"
 
@@ -9,10 +10,7 @@
 namespace kj {
 
 // The model takes and keeps numbers in the caller's units (mm, degrees) and converts them once into
-// the core's (mm, radians). Every number that comes in (positions, anchors, targets, drive values,
-// limits) lies within +-kMaxMagnitude: far beyond any mechanism (1000 km, or 160 million turns), and far enough
-// inside double's range that no norm or product of two overflows.
-constexpr double kMaxMagnitude = 1e9;
+// the core's (mm, radians); every number that comes in lies within +-kMaxMagnitude (input_checks.hpp).
 // The largest mechanism and the longest name (UTF-8 bytes) accepted; kj.h publishes the same values.
 constexpr int kMaxBodies = 1'000'000;
 constexpr int kMaxJoints = 1'000'000;

@@ -46,6 +46,14 @@ struct Velocities {
     std::uint64_t of_epoch = ~std::uint64_t{0};       // no state's: none computed yet
 };
 
+// The accelerations of the state's pose for those velocities and the drive accelerations last asked
+// for (src/motion/acceleration.hpp); a velocity solve makes them stale (of no epoch).
+struct Accelerations {
+    std::vector<Eigen::Matrix<double, 6, 1>> bodies;  // per body: origin acceleration (mm/s^2), angular acceleration (rad/s^2), world
+    std::vector<double> slot_accelerations;           // per slot (rad/s^2 or mm/s^2); drivable slots
+    std::uint64_t of_epoch = ~std::uint64_t{0};
+};
+
 class State {
 public:
     // Per body: where it is now (unit rotation).
@@ -79,6 +87,8 @@ public:
     MotionHistory& mutable_history() { return history_; }
     const Velocities& velocities() const { return velocities_; }
     Velocities& mutable_velocities() { return velocities_; }
+    const Accelerations& accelerations() const { return accelerations_; }
+    Accelerations& mutable_accelerations() { return accelerations_; }
     // The model changed under this state (limits, settings, a body fixed): what was made from it is stale.
     void touch() { ++epoch_; }
     // A drive was set or cleared: the rows change.
@@ -114,6 +124,7 @@ private:
     SolveReport report_;
     MotionHistory history_;
     Velocities velocities_;
+    Accelerations accelerations_;
     std::uint64_t epoch_ = 0;
     unsigned rows_version_ = 0;
     unsigned targets_version_ = 0;

@@ -9,23 +9,16 @@
 #include "../model/model.hpp"
 #include "../model/state.hpp"
 #include "../solve/workspaces.hpp"
+#include "motion_rows.hpp"
 
 #include <cstddef>
 
 namespace kj {
 
-struct VelocityOutcome {
-    bool met = false;         // every rate met, with every joint, coupling and held limit
-    int limited_count = 0;    // active coordinates held at a limit and asked to move past it
-    int refinements = 0;      // refinement steps taken
-    bool factorized = false;  // no factorization of these rows was at hand: this call made one
-    double residual = 0.0;    // the largest miss of a row's rate, mm/s (angular rows: L times rad/s)
-};
-
 // `rates`: one per active slot, in active_slots order, in the drives' caller units (deg/s or mm/s);
 // `count` must be their number. Refused (InvalidState) before any solve, or where the chain is open at the pose.
-// Writes state.velocities() and nothing else of the state.
-VelocityOutcome solve_velocities(const Model& model, State& state, Workspaces& workspaces, const double* rates, size_t count);
+// Writes state.velocities() (making state.accelerations() stale) and nothing else of the state.
+MotionOutcome solve_velocities(const Model& model, State& state, Workspaces& workspaces, const double* rates, size_t count);
 
 // The drive Jacobian of a body at the state's pose: per active slot (a column, active_slots order),
 // the body's twist for a unit rate of that slot alone (1 deg/s or 1 mm/s), rows linear velocity

@@ -54,13 +54,15 @@ public:
     Eigen::MatrixXd drive_rates, drive_normal;
     Eigen::VectorXd target_error, drive_step, base_increment;
 
-    // Velocity solves (src/motion/velocity.hpp): sized on first use, then reused.
-    std::vector<Eigen::Matrix<double, kMaxJointRows, 1>> motion_row_goal;  // per joint: its rows' rates
+    // Velocity and acceleration solves (src/motion/motion_rows.hpp): sized on first use, then reused.
+    std::vector<Eigen::Matrix<double, kMaxJointRows, 1>> motion_row_goal;  // per joint: its rows' rates (or their derivatives)
     std::vector<Eigen::Matrix<double, kMaxJointRows, 1>> motion_row_miss;  // per joint: its rows' misses
+    std::vector<double> motion_coupling_goal;                              // per coupling: its row's
     std::vector<double> motion_coupling_miss;                              // per coupling: its row's miss
-    std::vector<double> motion_slot_rate;                                  // per slot: its drive's rate
+    std::vector<double> motion_slot_goal;                                  // per slot: its drive's rate (or acceleration)
+    std::vector<double> motion_slot_product;                               // per drivable slot: its row's velocity product
     std::vector<double> motion_jacobian;                                   // a point's drive Jacobian, 3 x the active coordinates
-    Eigen::VectorXd motion_velocity, motion_gradient, motion_step;
+    Eigen::VectorXd motion_solution, motion_gradient, motion_step;         // per moving body: [linear, L angular] rates
 
     double lambda = 0.0;        // the phases' damping now (the factorization keeps the one it was made with)
     MotionPredictor predictor;  // forward solves only (Workspaces::forward sizes its history)

@@ -1,8 +1,11 @@
 // The reference four-bar in closed form: Freudenstein's equation for the rocker, and the loop
-// equation differentiated for the angular velocities (the independent references of the tests).
+// equation differentiated once for the angular velocities and twice for the angular accelerations
+// (the independent references of the tests).
 #pragma once
 
 #include "support.hpp"
+
+#include <complex>
 
 namespace kjtest {
 
@@ -39,6 +42,22 @@ inline double fourbar_coupler_rate(double t2, double t3, double t4, double w2) {
 }
 inline double fourbar_rocker_rate(double t2, double t3, double t4, double w2) {
     return KJREF_FOURBAR_CRANK * w2 * std::sin(t2 - t3) / (KJREF_FOURBAR_ROCKER * std::sin(t4 - t3));
+}
+
+// The loop differentiated twice, each term x e^(i t) giving x (i a - w^2) e^(i t):
+// i b a3 e^(i t3) - i c a4 e^(i t4) = R, R = a (w2^2 - i a2) e^(i t2) + b w3^2 e^(i t3) - c w4^2 e^(i t4);
+// its real parts after multiplying by e^(-i t4) and by e^(-i t3) give the coupler's and the rocker's
+// angular accelerations (rad/s^2 from rad/s and rad/s^2).
+struct FourbarAccelerations {
+    double coupler = 0.0, rocker = 0.0;
+};
+inline FourbarAccelerations fourbar_accelerations(double t2, double t3, double t4, double w2, double w3, double w4, double a2) {
+    using C = std::complex<double>;
+    const C i(0.0, 1.0);
+    const double a = KJREF_FOURBAR_CRANK, b = KJREF_FOURBAR_COUPLER, c = KJREF_FOURBAR_ROCKER;
+    const C r = a * (w2 * w2 - i * a2) * std::exp(i * t2) + b * w3 * w3 * std::exp(i * t3) - c * w4 * w4 * std::exp(i * t4);
+    return FourbarAccelerations{-std::real(r * std::exp(-i * t4)) / (b * std::sin(t3 - t4)),
+                                std::real(r * std::exp(-i * t3)) / (c * std::sin(t4 - t3))};
 }
 
 }  // namespace kjtest

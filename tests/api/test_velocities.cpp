@@ -4,31 +4,13 @@
 #include "../random/chain_mechanism.hpp"
 #include "delta_closed_form.hpp"
 #include "fourbar_closed_form.hpp"
+#include "motion_support.hpp"
 
 #include <algorithm>
 
 using namespace kjtest;
 
 namespace {
-
-kj_velocity_report solve_velocities(kj_mechanism_id m, const std::vector<double>& rates) {
-    kj_velocity_report r{};
-    r.struct_size = sizeof r;
-    EXPECT_EQ(kj_mechanism_solve_velocities(m, rates.data(), static_cast<int32_t>(rates.size()), &r), KJ_OK) << kj_last_error_message();
-    return r;
-}
-
-kj_twist twist_of(kj_mechanism_id m, int32_t body) {
-    kj_twist t{};
-    EXPECT_EQ(kj_body_get_velocity(m, body, &t), KJ_OK) << kj_last_error_message();
-    return t;
-}
-
-double rate_of(kj_mechanism_id m, int32_t joint) {
-    double rate = NAN;
-    EXPECT_EQ(kj_joint_get_rate(m, joint, &rate), KJ_OK) << kj_last_error_message();
-    return rate;
-}
 
 // delta19 driven to step k of its trajectory (the motor angles into q) and solved; false unless it converged.
 bool solve_delta19_step(kj_mechanism_id m, const kjref_delta19& delta, int k, double q[3]) {
