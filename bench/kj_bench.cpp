@@ -130,6 +130,14 @@ void forward_step_with_velocities(kj_mechanism_id m, const kjref_delta19& d, int
     BENCH_CHECK(kj_mechanism_solve_velocities(m, rates, 4, nullptr));
 }
 
+// The velocities and then the accelerations of the step's pose: the acceleration solve's cost is this
+// case's time minus delta19_velocities'.
+void forward_step_with_motion(kj_mechanism_id m, const kjref_delta19& d, int k) {
+    forward_step_with_velocities(m, d, k);
+    const double accelerations[4] = {-40.0, 25.0 * std::cos(0.01 * k), 10.0, -60.0};
+    BENCH_CHECK(kj_mechanism_solve_accelerations(m, accelerations, 4, nullptr));
+}
+
 // The platform's origin tracks the inverse trajectory of docs/reference-mechanisms.md (a tracked target).
 void inverse_step(kj_mechanism_id m, const kjref_delta19& d, int k) {
     const kj_vec3 origin{0, 0, 0};
@@ -277,6 +285,7 @@ int main(int argc, char** argv) {
     const int warmup = quick ? 20 : 200, steps = quick ? 200 : 2000;
     std::vector<CaseResult> results = {delta19_case("delta19_forward", warmup, steps, forward_step),
                                        delta19_case("delta19_velocities", warmup, steps, forward_step_with_velocities),
+                                       delta19_case("delta19_motion", warmup, steps, forward_step_with_motion),
                                        delta19_case("delta19_inverse", warmup, steps, inverse_step),
                                        fourbar_case(warmup, steps),
                                        gripper_case(warmup, steps),

@@ -40,7 +40,6 @@ kj_twist twist_in_abi_units(const Eigen::Matrix<double, 6, 1>& twist) {
     return kj_twist{to_abi(Vec3(twist.head<3>())), to_abi(Vec3(twist.tail<3>() * kDegPerRad))};
 }
 
-
 // A Jacobian of `rows` rows into the caller's buffer, or its column count alone.
 void write_jacobian(kj_mechanism_id mechanism, int32_t body, const kj_vec3* local_point, size_t rows, double* jacobian, int32_t capacity,
                     int32_t* out_columns) {
@@ -176,8 +175,8 @@ KJ_API kj_status kj_mechanism_solve_accelerations(kj_mechanism_id mechanism, con
         require_active_values(drive_accelerations, acceleration_count, "drive_accelerations");
         Entry& e = lookup(mechanism);
         Mechanism& m = e.mechanism;
-        const MotionOutcome outcome = solve_accelerations(m.model(), m.mutable_state(), e.workspaces, drive_accelerations,
-                                                          static_cast<size_t>(acceleration_count));
+        const MotionOutcome outcome =
+            solve_accelerations(m.model(), m.mutable_state(), e.workspaces, drive_accelerations, static_cast<size_t>(acceleration_count));
         if (out_report) write_output(out_report, report_in_abi(outcome));
     });
 }

@@ -39,7 +39,8 @@ void structure(const JointGeometry& g, const Frame& a, const Frame& b, double le
         const Vec3 rate = rows::separation_rate(*out.motion, anchor_a, anchor_b);
         const double length = (anchor_b.world - anchor_a.world).norm();
         const double across_sq = rate.squaredNorm() - rate.dot(u) * rate.dot(u);
-        out.velocity_product(k) = u.dot(rows::separation_product(*out.motion, anchor_a, anchor_b)) + (length > 0.0 ? across_sq / length : 0.0);
+        out.velocity_product(k) =
+            u.dot(rows::separation_product(*out.motion, anchor_a, anchor_b)) + (length > 0.0 ? across_sq / length : 0.0);
     }
     out.count += 1;
 }

@@ -44,8 +44,8 @@ void structure(const JointGeometry& g, const Frame& a, const Frame& b, double le
     out.jac_a.block<1, 3>(k, 3) -= per_column * turn_by_a.transpose();
     out.jac_b.block<1, 3>(k, 3) -= per_column * turn_by_b.transpose();
     if (out.motion) {
-        out.velocity_product(k) =
-            rows::separation_along_product(*out.motion, n, anchor_a, anchor_b) - g.lead_per_radian * rows::turn_product(g, a, b, *out.motion);
+        out.velocity_product(k) = rows::separation_along_product(*out.motion, n, anchor_a, anchor_b) -
+                                  g.lead_per_radian * rows::turn_product(g, a, b, *out.motion);
     }
     out.count += 1;
 }

@@ -91,8 +91,7 @@ void store_accelerations(const Model& model, State& state, const SolverWorkspace
         if (!slots[s].drivable) continue;
         const int joint = slots[s].joint;
         const JointValueRow& row = ws.linearization.slot_row(static_cast<int>(s));
-        const double rows_rate =
-            row.jac_a.dot(block_of(a, ws.joint_block_a[joint])) + row.jac_b.dot(block_of(a, ws.joint_block_b[joint]));
+        const double rows_rate = row.jac_a.dot(block_of(a, ws.joint_block_a[joint])) + row.jac_b.dot(block_of(a, ws.joint_block_b[joint]));
         out.slot_accelerations[s] = (rows_rate + ws.motion_slot_product[s]) / row.row_scale;
     }
     out.of_epoch = state.epoch();
@@ -103,8 +102,9 @@ void store_accelerations(const Model& model, State& state, const SolverWorkspace
 MotionOutcome solve_accelerations(const Model& model, State& state, Workspaces& workspaces, const double* accelerations, size_t count) {
     check_active_values(state, accelerations, count, "drive_accelerations");
     if (state.velocities().of_epoch != state.epoch()) {
-        throw Error(ErrorCode::InvalidState, "no velocities of this state: accelerations follow from them "
-                                             "(kj_mechanism_solve_velocities first, after the last change)");
+        throw Error(ErrorCode::InvalidState,
+                    "no velocities of this state: accelerations follow from them "
+                    "(kj_mechanism_solve_velocities first, after the last change)");
     }
     SolverWorkspace& ws = prepare_motion(model, state, workspaces);
     MotionOutcome out;

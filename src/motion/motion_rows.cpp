@@ -165,7 +165,8 @@ int count_limited(const Model& model, const State& state, const std::vector<doub
 
 SolverWorkspace& prepare_motion(const Model& model, State& state, Workspaces& workspaces) {
     if (state.report().termination == Termination::NoSolve)
-        throw Error(ErrorCode::InvalidState, "no solve has run yet: velocities and accelerations are of a solved pose (kj_mechanism_solve first)");
+        throw Error(ErrorCode::InvalidState,
+                    "no solve has run yet: velocities and accelerations are of a solved pose (kj_mechanism_solve first)");
     SolverWorkspace& ws = workspaces.forward(model, state);
     if (ws.moving_bodies.empty()) return ws;
     Linearization& lin = ws.linearization;

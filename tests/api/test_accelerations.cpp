@@ -111,7 +111,8 @@ bool compare_with_differences(kj_mechanism_id m, const std::vector<Coordinate>& 
     const double h = 1e-3;  // s
     Motion accelerations, at_h, at_2h;
     if (!accelerations_at_start(m, drives, q0, w, a, read, accelerations)) return false;
-    if (!differenced_accelerations(m, drives, q0, w, a, h, read, at_h) || !differenced_accelerations(m, drives, q0, w, a, 2 * h, read, at_2h))
+    if (!differenced_accelerations(m, drives, q0, w, a, h, read, at_h) ||
+        !differenced_accelerations(m, drives, q0, w, a, 2 * h, read, at_2h))
         return false;
     expect_near_differences(accelerations, at_h, at_2h, h, what);
     return true;
@@ -174,8 +175,7 @@ Rig build_rig(kj_mechanism_id m, int which) {
         const int32_t shaft = add_body(m, "shaft", Vec3::Zero());
         const int32_t platform = add_body(m, "platform", 50.0 * n);
         const int32_t crank = add_joint(m, joint_def(KJ_JOINT_REVOLUTE, KJ_WORLD, shaft, Vec3::Zero(), Vec3::Zero(), n));
-        const int32_t slide =
-            add_joint(m, joint_def(KJ_JOINT_PRISMATIC, KJ_WORLD, platform, Vec3(80, 0, 0) + 50.0 * n, Vec3(80, 0, 0), n));
+        const int32_t slide = add_joint(m, joint_def(KJ_JOINT_PRISMATIC, KJ_WORLD, platform, Vec3(80, 0, 0) + 50.0 * n, Vec3(80, 0, 0), n));
         kj_joint_def screw = joint_def(KJ_JOINT_SCREW, shaft, platform, 50.0 * n, Vec3::Zero(), n);
         screw.lead = 6.0;
         const int32_t thread = add_joint(m, screw);
@@ -230,8 +230,7 @@ Rig build_rig(kj_mechanism_id m, int which) {
         const int32_t spin = add_joint(m, joint_def(KJ_JOINT_REVOLUTE, KJ_WORLD, wheel, Vec3::Zero(), Vec3::Zero(), Vec3::UnitZ()));
         const int32_t mesh = add_joint(m, joint_def(KJ_JOINT_REVOLUTE, KJ_WORLD, gear, Vec3(60, 0, 0), Vec3::Zero(), Vec3::UnitZ()));
         const int32_t track = add_joint(m, joint_def(KJ_JOINT_PRISMATIC, KJ_WORLD, rack, Vec3(0, 40, 0), Vec3::Zero(), Vec3::UnitX()));
-        const int32_t sleeve_joint =
-            add_joint(m, joint_def(KJ_JOINT_CYLINDRICAL, KJ_WORLD, sleeve, Vec3(0, 0, 30), Vec3::Zero(), n));
+        const int32_t sleeve_joint = add_joint(m, joint_def(KJ_JOINT_CYLINDRICAL, KJ_WORLD, sleeve, Vec3(0, 0, 30), Vec3::Zero(), n));
         couple(m, KJ_COUPLING_GEAR, spin, mesh, -0.5);
         couple(m, KJ_COUPLING_RACK_AND_PINION, spin, track, 2.0 * M_PI * 20.0);
         couple(m, KJ_COUPLING_LINEAR, spin, sleeve_joint, 0.25, 1);  // mm of slide per degree

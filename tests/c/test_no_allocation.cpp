@@ -81,12 +81,14 @@ int main() {
     };
     kj_solve_report report;
     int unconverged = 0;
-    const double rates[4] = {20.0, -15.0, 5.0, 30.0};  // deg/s: the motors' and the tool's
+    const double rates[4] = {20.0, -15.0, 5.0, 30.0};            // deg/s: the motors' and the tool's
+    const double accelerations[4] = {-40.0, 25.0, 10.0, -60.0};  // deg/s^2
     // Warm-up: workspaces, the pool's threads and the batch buffers come into being here.
     for (int k = 0; k < 50; ++k) {
         drive_forward(forward, df, k);
         kj_mechanism_solve(forward, nullptr);
         kj_mechanism_solve_velocities(forward, rates, 4, nullptr);
+        kj_mechanism_solve_accelerations(forward, accelerations, 4, nullptr);
         kj_mechanism_set_target(inverse, di.platform, origin, target_at(k));
         kj_mechanism_solve(inverse, nullptr);
         for (int j = 0; j < 8; ++j) drive_forward(fleet[j], dfleet[j], k);
@@ -111,9 +113,11 @@ int main() {
         kj_mechanism_solve(forward, &report);
         kj_mechanism_solve_velocities(forward, rates, 4, &velocities);
         kj_mechanism_get_body_velocities(forward, twists, 32, &twist_count);
+        kj_mechanism_solve_accelerations(forward, accelerations, 4, &velocities);
+        kj_mechanism_get_body_accelerations(forward, twists, 32, &twist_count);
         unconverged += report.converged && velocities.met ? 0 : 1;
     }
-    expect_none("1000 forward solves, each with its velocities", allocations.load());
+    expect_none("1000 forward solves, each with its velocities and accelerations", allocations.load());
 
     allocations = 0;
     for (int k = 50; k < 1050; ++k) {

@@ -420,6 +420,36 @@ private:
         }
     }
 
+    // Accelerations after the velocities (or without them): solved for accelerations of any count,
+    // read back; none changes a pose.
+    void acceleration_call(kj_mechanism_id m, int32_t bodies, int32_t joints, int32_t active) {
+        std::array<double, 16> buffer{};
+        const int32_t count = in_.byte() < 200 ? std::min(active, 16) : in_.index(17);
+        for (int32_t k = 0; k < count && k < 16; ++k)
+            buffer[static_cast<size_t>(k)] = in_.byte() < 200 ? in_.small(200) - 100.0 : in_.number();
+        kj_velocity_report report;
+        report.struct_size = sizeof report;
+        const kj_status s = checked(m, "kj_mechanism_solve_accelerations", Changes::Nothing, [&] {
+            return kj_mechanism_solve_accelerations(m, in_.byte() == 0 ? nullptr : buffer.data(), count, &report);
+        });
+        if (s == KJ_OK && !finite(report.residual)) violation("kj_mechanism_solve_accelerations reported a non-finite residual");
+        const int32_t body = in_.shifted_index(bodies + 1, -1);
+        kj_twist acceleration;
+        kj_vec3 point;
+        double value = 0.0;
+        if (checked(m, "kj_body_get_acceleration", Changes::Nothing, [&] { return kj_body_get_acceleration(m, body, &acceleration); }) ==
+                KJ_OK &&
+            !(finite(acceleration.linear.x) && finite(acceleration.angular.z)))
+            violation("kj_body_get_acceleration wrote a non-finite acceleration");
+        checked(m, "kj_body_get_point_acceleration", Changes::Nothing, [&] {
+            return kj_body_get_point_acceleration(m, body, in_.byte() < 128 ? kj_vec3{0, 0, 0} : vec3(), &point);
+        });
+        const int32_t joint = in_.shifted_index(joints + 1, -1);
+        checked(m, "kj_joint_get_acceleration", Changes::Nothing, [&] { return kj_joint_get_acceleration(m, joint, &value); });
+        checked(m, "kj_joint_get_coordinate_acceleration", Changes::Nothing,
+                [&] { return kj_joint_get_coordinate_acceleration(m, joint, in_.shifted_index(5, -1), &value); });
+    }
+
     // Velocities and the drive Jacobian: solved for rates of any count, read back; none changes a pose.
     void velocity_call(kj_mechanism_id m, int32_t bodies, int32_t joints) {
         const int32_t active = count_of(m, kj_mechanism_active_joint_count);
@@ -437,6 +467,7 @@ private:
                     return kj_mechanism_solve_velocities(m, in_.byte() == 0 ? nullptr : buffer.data(), count, &report);
                 });
                 if (s == KJ_OK && !finite(report.residual)) violation("kj_mechanism_solve_velocities reported a non-finite residual");
+                acceleration_call(m, bodies, joints, active);
                 return;
             }
             case 1: {
