@@ -405,6 +405,55 @@ namespace KinematicJoints
             return velocity;
         }
 
+        // The accelerations of the solved pose at the velocities SolveVelocities left, for the active
+        // coordinates' accelerations (deg/s^2 or mm/s^2, active-joint order); read back with
+        // GetAcceleration, GetAccelerations, GetPointAcceleration and GetJointAcceleration (a Twist's
+        // Linear in mm/s^2, Angular in deg/s^2) until the mechanism or its velocities change.
+        public VelocityReport SolveAccelerations(double[] driveAccelerations)
+        {
+            if (driveAccelerations == null) throw new ArgumentNullException("driveAccelerations");
+            var report = new VelocityReport { StructSize = VelocityReportSize };
+            KjException.Check(Native.kj_mechanism_solve_accelerations(Id, driveAccelerations, driveAccelerations.Length, ref report));
+            return report;
+        }
+
+        public Twist GetAcceleration(BodyId body)
+        {
+            Twist acceleration;
+            KjException.Check(Native.kj_body_get_acceleration(Id, body.Index, out acceleration));
+            return acceleration;
+        }
+
+        // Every body's acceleration into `accelerations` (at least BodyCount long); returns the count.
+        public int GetAccelerations(Twist[] accelerations)
+        {
+            if (accelerations == null) throw new ArgumentNullException("accelerations");
+            int count;
+            KjException.Check(Native.kj_mechanism_get_body_accelerations(Id, accelerations, accelerations.Length, out count));
+            return count;
+        }
+
+        public Vec3 GetPointAcceleration(BodyId body, Vec3 localPoint)
+        {
+            Vec3 acceleration;
+            KjException.Check(Native.kj_body_get_point_acceleration(Id, body.Index, localPoint, out acceleration));
+            return acceleration;
+        }
+
+        public double GetJointAcceleration(JointId joint)
+        {
+            double acceleration;
+            KjException.Check(Native.kj_joint_get_acceleration(Id, joint.Index, out acceleration));
+            return acceleration;
+        }
+
+        public double GetCoordinateAcceleration(JointId joint, int coordinate)
+        {
+            double acceleration;
+            KjException.Check(Native.kj_joint_get_coordinate_acceleration(Id, joint.Index, coordinate, out acceleration));
+            return acceleration;
+        }
+
         // The drive Jacobian, row-major into `jacobian`: per active coordinate (a column), the body's
         // velocity for a unit rate of it alone, 6 rows (origin mm/s, angular deg/s); returns the columns.
         public int GetDriveJacobian(BodyId body, double[] jacobian)

@@ -355,6 +355,12 @@ namespace KinematicJoints
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_body_get_point_velocity(ulong m, int body, Vec3 localPoint, out Vec3 velocity);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_joint_get_rate(ulong m, int joint, out double rate);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_joint_get_coordinate_rate(ulong m, int joint, int coordinate, out double rate);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_solve_accelerations(ulong m, double[] accelerations, int count, ref VelocityReport report);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_body_get_acceleration(ulong m, int body, out Twist acceleration);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_get_body_accelerations(ulong m, [Out] Twist[] accelerations, int capacity, out int count);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_body_get_point_acceleration(ulong m, int body, Vec3 localPoint, out Vec3 acceleration);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_joint_get_acceleration(ulong m, int joint, out double acceleration);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_joint_get_coordinate_acceleration(ulong m, int joint, int coordinate, out double acceleration);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_get_body_jacobian(ulong m, int body, [Out] double[] jacobian, int capacity, out int columns);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_get_point_jacobian(ulong m, int body, Vec3 localPoint, [Out] double[] jacobian, int capacity, out int columns);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_drive_rates_for_point_velocity(ulong m, int body, Vec3 localPoint, Vec3 velocity, [Out] double[] rates, int capacity, out int reachable);

@@ -640,6 +640,15 @@ static class Program
                 Check(Math.Abs(m.GetRate(slide) - expected) < 1e-8, "slider rate " + m.GetRate(slide) + " vs " + expected);
                 Check(m.GetVelocities(twists) == twists.Length && Math.Abs(twists[slider.Index].Linear.X - expected) < 1e-8, "slider body velocity");
                 Check(Math.Abs(m.GetVelocity(m.FindBody("crank")).Angular.Z - 60.0) < 1e-9, "the crank turns at its rate");
+                // x'' = x_tt w^2 + x_t a for the crank's acceleration a.
+                Check(m.SolveAccelerations(new[] { -40.0 }).IsMet, "the acceleration is met at " + step);
+                double a = -40.0 * Math.PI / 180.0, c = Math.Cos(th), root = Math.Sqrt(150 * 150 - 2500 * s * s);
+                double xt = -50 * s - 2500 * s * c / root;
+                double xtt = -50 * c - 2500 * (c * c - s * s) / root - 2500.0 * 2500.0 * s * s * c * c / (root * root * root);
+                double expectedAcceleration = xtt * w * w + xt * a;
+                Check(Math.Abs(m.GetJointAcceleration(slide) - expectedAcceleration) < 1e-8, "slider acceleration " + m.GetJointAcceleration(slide) + " vs " + expectedAcceleration);
+                Check(m.GetAccelerations(twists) == twists.Length && Math.Abs(twists[slider.Index].Linear.X - expectedAcceleration) < 1e-8, "slider body acceleration");
+                Check(Math.Abs(m.GetAcceleration(m.FindBody("crank")).Angular.Z + 40.0) < 1e-9, "the crank accelerates as driven");
             }
             BodyId crankBody = m.FindBody("crank");
             var column = new double[3];

@@ -421,6 +421,42 @@ class Mechanism:
         check(lib.kj_body_get_point_velocity(self._id, body, n.Vec3(*local_point), ctypes.byref(out)))
         return numpy.array([out.x, out.y, out.z])
 
+    def solve_accelerations(self, drive_accelerations: Sequence[float]) -> VelocityReport:
+        """The accelerations of the solved pose at the velocities solve_velocities() left, for the
+        active coordinates' accelerations (deg/s^2 or mm/s^2 each, in the order of active_joints());
+        read them with body_accelerations(), joint_acceleration() and point_acceleration() until the
+        mechanism or its velocities change. The report's residual is in mm/s^2."""
+        accelerations = numpy.ascontiguousarray(drive_accelerations, dtype=numpy.float64).reshape(-1)
+        r = n.VelocityReport()
+        r.struct_size = ctypes.sizeof(r)
+        check(lib.kj_mechanism_solve_accelerations(self._id, accelerations.ctypes.data_as(ctypes.POINTER(ctypes.c_double)),
+                                                   accelerations.size, ctypes.byref(r)))
+        return VelocityReport.from_native(r)
+
+    def body_accelerations(self) -> numpy.ndarray:
+        """Every body's acceleration: a (body_count, 6) float64 array of rows [ax, ay, az, alpha_x,
+        alpha_y, alpha_z], the origin's in mm/s^2 and the angular one in deg/s^2, world frame."""
+        count = self.body_count
+        accelerations = numpy.zeros((count, 6))
+        out = ctypes.c_int32()
+        check(lib.kj_mechanism_get_body_accelerations(self._id, accelerations.ctypes.data_as(ctypes.c_void_p), count, ctypes.byref(out)))
+        return accelerations
+
+    def point_acceleration(self, body: int, local_point: Sequence[float]) -> numpy.ndarray:
+        """The acceleration (mm/s^2, world) of a point given in the body's frame (mm)."""
+        out = n.Vec3()
+        check(lib.kj_body_get_point_acceleration(self._id, body, n.Vec3(*local_point), ctypes.byref(out)))
+        return numpy.array([out.x, out.y, out.z])
+
+    def joint_acceleration(self, joint: int, coordinate: Optional[int] = None) -> float:
+        """A drivable joint's value acceleration (deg/s^2 or mm/s^2), or one scalar coordinate's."""
+        out = ctypes.c_double()
+        if coordinate is None:
+            check(lib.kj_joint_get_acceleration(self._id, joint, ctypes.byref(out)))
+        else:
+            check(lib.kj_joint_get_coordinate_acceleration(self._id, joint, coordinate, ctypes.byref(out)))
+        return out.value
+
     def drive_jacobian(self, body: int, local_point: Optional[Sequence[float]] = None) -> numpy.ndarray:
         """Per active coordinate (a column), the body's velocity for a unit rate of it alone: a (6, n)
         array (origin velocity mm/s, angular velocity deg/s), or with `local_point` (mm, the body's

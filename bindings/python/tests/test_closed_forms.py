@@ -237,6 +237,36 @@ def test_slider_crank_velocities_follow_the_closed_form():
         m.solve_velocities([1.0, 2.0])  # one active coordinate
 
 
+def test_slider_crank_accelerations_follow_the_closed_form():
+    """The slider at x = r cos t + S, S = sqrt(l^2 - r^2 sin^2 t): x'' = x_tt w^2 + x_t a, as the slider
+    body's acceleration, as its joint's and in a (body_count, 6) array; the crank pin's acceleration
+    has its tangential part r a and its centripetal part r w^2."""
+    built = reference.slidercrank()
+    m, j, b = built.mechanism, built.joints, built.bodies
+    r, l, w, a = 50.0, 150.0, 90.0, -40.0
+    for crank in range(90, 451, 15):
+        m.set_drive(j["ground_crank"], crank)
+        assert m.solve().converged
+        m.solve_velocities([w])
+        assert m.solve_accelerations([a]).met
+        t = math.radians(crank)
+        s, c = math.sin(t), math.cos(t)
+        root = math.sqrt(l * l - (r * s) ** 2)
+        x_t = -r * s - r * r * s * c / root
+        x_tt = -r * c - r * r * (c * c - s * s) / root - r ** 4 * s * s * c * c / root ** 3
+        expected = x_tt * math.radians(w) ** 2 + x_t * math.radians(a)
+        accelerations = m.body_accelerations()
+        assert accelerations.shape == (m.body_count, 6)
+        assert accelerations[b["slider"], 0] == pytest.approx(expected, abs=1e-8)
+        assert m.joint_acceleration(j["slider_track"]) == pytest.approx(expected, abs=1e-8)
+        assert accelerations[b["crank"], 5] == pytest.approx(a, abs=1e-9)
+        pin = m.point_acceleration(b["crank"], [r, 0, 0])
+        assert math.hypot(*pin[:2]) == pytest.approx(r * math.hypot(math.radians(a), math.radians(w) ** 2), abs=1e-8)
+    m.set_drive(j["ground_crank"], 10.0)
+    with pytest.raises(kj.KjError, match="velocities"):
+        m.solve_accelerations([a])  # the velocities are of the pose before
+
+
 def test_the_drive_jacobian_maps_rates_to_velocities_and_back():
     """The slider-crank's crank pin: its Jacobian column times the rate is its velocity, and the rate
     asked for that velocity is the rate back."""
