@@ -90,6 +90,7 @@ inline kj_solve_report to_abi_report(const SolveReport& r) {
     out.structural_angle_deg = r.structural_angle_deg;
     out.drive_position_mm = r.drive_position_mm;
     out.drive_angle_deg = r.drive_angle_deg;
+    out.constraint_singularity = r.constraint_singularity;
     return out;
 }
 

@@ -32,15 +32,25 @@ template <>
 inline constexpr uint32_t kFirstReleaseSize<kj_velocity_report> = 32;  // since ABI 3
 template <>
 inline constexpr uint32_t kFirstReleaseSize<kj_joint_type_info> = 120;  // since ABI 3  // read back by kj_mechanism_get_solver_settings
+template <>
+inline constexpr uint32_t kFirstReleaseSize<kj_singularity_report> = 136;  // since ABI 3
+
+// A size a struct had in a release between its first and today's (0: none): kj_solve_report's
+// 128 bytes of ABI 2, before the constraint singularity was appended in ABI 3.
+template <class T>
+inline constexpr uint32_t kBetweenReleaseSize = 0;
+template <>
+inline constexpr uint32_t kBetweenReleaseSize<kj_solve_report> = 128;
 
 // The bytes to write into a caller's struct whose struct_size field says `asked`: that size when it
-// is one the struct has had in a release (its first and today's: kj_solve_report grew in ABI 2 and
-// no struct had a size in between), else (0, or a value an older caller left unset) the first
-// release's size.
+// is one the struct has had in a release (its first, today's, or one between), else (0, or a value
+// an older caller left unset) the first release's size.
 template <class T>
 constexpr uint32_t output_size(uint32_t asked) {
     static_assert(kFirstReleaseSize<T> > 0 && sizeof(T) >= kFirstReleaseSize<T>, "an output struct needs its first release's size");
-    return asked == sizeof(T) ? static_cast<uint32_t>(sizeof(T)) : kFirstReleaseSize<T>;
+    if (asked == sizeof(T)) return static_cast<uint32_t>(sizeof(T));
+    if (kBetweenReleaseSize < T >> 0 && asked == kBetweenReleaseSize<T>) return kBetweenReleaseSize<T>;
+    return kFirstReleaseSize<T>;
 }
 
 // Writes `value` into `out` as the caller's size allows; struct_size then says how much was written.

@@ -218,6 +218,12 @@ typedef struct kj_solve_report {
                                       their alignment, or a held joint's angle past its limit */
     double drive_position_mm;      /* largest prismatic drive error, mm */
     double drive_angle_deg;        /* largest revolute drive error, deg */
+    /* Since ABI 3 (struct_size 136): how near the drives come to leaving the passive coordinates
+       undetermined (a constraint singularity, docs/motion.md): the smallest singular value of the
+       rows' Jacobian in scaled units, estimated with this solve's own factorization of them (never
+       below the true value); 0 at a singular pose, -1 where this solve made none (nothing moves, or
+       it ended on other rows). kj_mechanism_get_singularity measures it fully. */
+    double constraint_singularity;
 } kj_solve_report;
 
 /* ---- Assembly ------------------------------------------------------------------------------ */
@@ -621,6 +627,41 @@ KJ_API kj_status kj_mechanism_get_point_jacobian(kj_mechanism_id mechanism, int3
    the rates as given where several do. out_reachable may be NULL. */
 KJ_API kj_status kj_mechanism_drive_rates_for_point_velocity(kj_mechanism_id mechanism, int32_t body, kj_vec3 local_point, kj_vec3 velocity,
                                                              double* out_rates, int32_t capacity, int32_t* out_reachable);
+
+/* ---- Singularities (since ABI 3) ----------------------------------------------------------- */
+/* How near the solved pose is to the two singularities of parallel-robot practice (docs/motion.md),
+   each as a singular value in scaled units (every length over the mechanism's length scale), so the
+   same for a mechanism scaled up or down, and 0 at the singular pose:
+   - constraint_measure: the drives no longer determine the passive coordinates (a Delta's platform
+     gains a freedom; a slider-crank driven at its slider at a dead centre): the smallest singular
+     value of the rows' Jacobian, drives included, the idle spins left out, found with a
+     factorization of this very pose (kj_solve_report's constraint_singularity estimates it per solve);
+   - inverse_measure: the drives lose control of local_point of body (with with_orientation, of the
+     body's pose): the k-th singular value, k = min(3 or 6, active coordinates), of its drive
+     Jacobian (a four-bar's rocker at its extreme, a Delta's arm in line with its rods); -1 without
+     active coordinates.
+   Each lists what takes part in its direction, largest first, those moving at least a tenth of the
+   largest, the first KJ_SINGULARITY_LISTED of them (the counts say how many there are): the joints
+   and bodies moving along the constraint singularity's direction, and the active coordinates (their
+   index in kj_mechanism_get_active_joints order) whose rates the point no longer sees.
+   Refused before any solve and where the chain is open at the pose. */
+#define KJ_SINGULARITY_LISTED 8
+typedef struct kj_singularity_report {
+    uint32_t struct_size; /* caller: sizeof, or 0; library: the bytes it wrote */
+    int32_t factorized;   /* 1: this call made the factorization it measured */
+    double constraint_measure;
+    double inverse_measure;
+    int32_t constraint_joint_count;
+    int32_t constraint_body_count;
+    int32_t inverse_drive_count;
+    int32_t _reserved;
+    int32_t constraint_joints[KJ_SINGULARITY_LISTED];
+    int32_t constraint_bodies[KJ_SINGULARITY_LISTED];
+    int32_t inverse_drives[KJ_SINGULARITY_LISTED];
+} kj_singularity_report;
+
+KJ_API kj_status kj_mechanism_get_singularity(kj_mechanism_id mechanism, int32_t body, kj_vec3 local_point, int32_t with_orientation,
+                                              kj_singularity_report* out_report);
 
 /* ---- Names --------------------------------------------------------------------------------- */
 /* "converged", "unreachable", "singular", "failed", "no solve" for a KJ_TERMINATION_*; static text,

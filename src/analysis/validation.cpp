@@ -1,5 +1,7 @@
 #include "validation.hpp"
 
+#include "../solve/idle_spin.hpp"
+
 #include "../kinematics/floating_groups.hpp"
 #include "../solve/evaluation.hpp"
 
@@ -238,26 +240,8 @@ private:
         }
         for (int block = 0; block < report_.moving_body_count; ++block) {
             const int body = ws_.moving_bodies[block];
-            const Frame f = state_.frame(body);
-            std::vector<Vec3> anchors;
-            for (int j : joints_of[body]) {
-                const Joint& joint = model_.joints()[j];
-                anchors.push_back(f.position +
-                                  f.rotation * (joint.spec.body_a == body ? joint.geometry.anchor_a : joint.geometry.anchor_b));
-            }
-            if (anchors.size() < 2) continue;
-            Vec3 axis = Vec3::Zero();
-            for (size_t k = 1; k < anchors.size() && axis.norm() < 1e-9; ++k) axis = anchors[k] - anchors[0];
-            if (axis.norm() < 1e-9) continue;
             Eigen::Matrix<double, 6, 1> spin;
-            spin << (-axis.normalized().cross(anchors[0] - f.position)), axis.normalized() * ws_.length_scale;
-            double largest = 0.0;
-            for (int j : joints_of[body]) {
-                const JointRows& rows = ws_.linearization.rows[j];
-                const auto& jac = model_.joints()[j].spec.body_a == body ? rows.block.jac_a : rows.block.jac_b;
-                largest = std::max(largest, (jac.topRows(rows.structural) * spin).cwiseAbs().maxCoeff());
-            }
-            if (largest < 1e-9 * ws_.length_scale) {
+            if (idle_spin(model_, ws_, body, joints_of[body], spin)) {
                 say(MessageCode::IdleSpin, Severity::Warning, body, -1,
                     "body " + body_name(body) +
                         " spins freely about the line through its joint anchors (an idle DOF, e.g. a rod between two spherical joints)");

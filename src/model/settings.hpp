@@ -59,6 +59,9 @@ struct SolveReport {
     double structural_angle_deg = 0.0;
     double drive_position_mm = 0.0;
     double drive_angle_deg = 0.0;
+    // The constraint singularity's measure (src/analysis/singularity.hpp) at this solve's own tracking
+    // factorization; kSingularityNotMeasured where there is none.
+    double constraint_singularity = kSingularityNotMeasured;
 };
 
 }  // namespace kj

@@ -3,6 +3,8 @@
 // passive limits are an active set, and unreachable drives give way to the chain, never the reverse.
 #include "solver.hpp"
 
+#include "constraint_singularity.hpp"
+
 #include "../model/error.hpp"
 #include "inverse.hpp"
 #include "phase_solver.hpp"
@@ -408,6 +410,7 @@ const SolveReport& solve_forward(const Model& model, State& state, Workspaces& w
     const double rcond = ws.linearization.tracking_rcond;
     const bool measured = !std::isnan(rcond);
     report.singularity_measure = measured ? std::sqrt(std::max(0.0, rcond)) : kSingularityNotMeasured;
+    report.constraint_singularity = estimate_constraint_singularity(model, ws, kSolveSingularityIterations);
     for (const JointState& joint_state : state.joint_states()) report.active_limit_count += joint_state.limit_active ? 1 : 0;
     const bool finite = std::isfinite(norms.structural) && std::isfinite(norms.drive) && std::isfinite(tolerance);
     report.converged = finite && chain_closed && norms.structural <= tolerance && norms.drive <= tolerance;

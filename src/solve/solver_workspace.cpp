@@ -43,6 +43,25 @@ SolverWorkspace::SolverWorkspace(const Model& model, State& state) : driven_chai
     std::vector<char> fixed(body_count, 0);
     for (int b = 0; b < body_count; ++b) fixed[b] = model.bodies()[b].fixed;
     for (const FloatingGroup& group : floating_groups(model, fixed)) floating_root_blocks.push_back(moving_index[group.first_body]);
+    std::vector<std::vector<int>> joints_of(body_count);
+    std::vector<char> point_joints_only(body_count, 1);
+    for (int j = 0; j < joint_count; ++j) {
+        const JointSpec& spec = model.joints()[j].spec;
+        const bool holds_points_only = spec.type == JointType::Spherical || spec.type == JointType::Distance;
+        for (int body : {spec.body_a, spec.body_b}) {
+            if (body == kGround) continue;
+            joints_of[body].push_back(j);
+            point_joints_only[body] = point_joints_only[body] && holds_points_only;
+        }
+    }
+    for (int b : moving_bodies) {
+        if (!point_joints_only[b] || joints_of[b].size() < 2) continue;
+        spin_candidates.push_back(b);
+        spin_candidate_joints.push_back(joints_of[b]);
+    }
+    idle_spins.reserve(spin_candidates.size());
+    singular_direction.resize(6 * static_cast<Eigen::Index>(moving_bodies.size()));
+    singular_step.resizeLike(singular_direction);
     if (pattern.block_count > 0) {
         switch (model.settings().linear_backend) {
             case LinearBackend::Cholmod:

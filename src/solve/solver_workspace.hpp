@@ -34,6 +34,10 @@ public:
     // directions per group, where roundoff in the gradient becomes motion; holding the first body
     // (docs/solver-design.md, "Floating groups") picks one of the equal solutions.
     std::vector<int> floating_root_blocks;
+    // Bodies that may spin idly (every joint of theirs a spherical or distance joint, two or more),
+    // with their joints: the singularity measure leaves their spins out (src/analysis/singularity.hpp).
+    std::vector<int> spin_candidates;
+    std::vector<std::vector<int>> spin_candidate_joints;
     BlockPattern pattern;
     DrivenChains driven_chains;
 
@@ -63,6 +67,10 @@ public:
     std::vector<double> motion_slot_product;                               // per drivable slot: its row's velocity product
     std::vector<double> motion_jacobian;                                   // a point's drive Jacobian, 3 x the active coordinates
     Eigen::VectorXd motion_solution, motion_gradient, motion_step;         // per moving body: [linear, L angular] rates
+    // The singularity measure's (src/analysis/singularity.hpp): the idle spins at the pose (block,
+    // unit spin) and the direction of the smallest singular value.
+    std::vector<std::pair<int, Eigen::Matrix<double, 6, 1>>> idle_spins;
+    Eigen::VectorXd singular_direction, singular_step;
 
     double lambda = 0.0;        // the phases' damping now (the factorization keeps the one it was made with)
     MotionPredictor predictor;  // forward solves only (Workspaces::forward sizes its history)

@@ -62,12 +62,39 @@ TEST(AbiOutputs, EveryOutputIsWrittenWithinTheCallersSizeAndSaysWhatItWrote) {
     kj_joint_clear_drive(m, f.rocker_ground);
     expect_written_within_the_callers_size<kj_assembly_report>("kj_mechanism_assemble", 40,
                                                                [&](kj_assembly_report* r) { return kj_mechanism_assemble(id, r); });
+    expect_written_within_the_callers_size<kj_singularity_report>("kj_mechanism_get_singularity", 136, [&](kj_singularity_report* r) {
+        return kj_mechanism_get_singularity(id, f.rocker, kj_vec3{0, 0, 0}, 0, r);
+    });
     // The settings read back follow the same rule (a caller's older, smaller struct is never overrun),
     // and what they write can be set again as it is.
     expect_written_within_the_callers_size<kj_solver_settings>("kj_mechanism_get_solver_settings", 64, [&](kj_solver_settings* s) {
         const kj_status status = kj_mechanism_get_solver_settings(id, s);
         return status == KJ_OK ? kj_mechanism_set_solver_settings(id, s) : status;
     });
+}
+
+// A caller built against ABI 2 (a kj_solve_report of 128 bytes, before the constraint singularity
+// was appended) gets its 128 bytes whole, alone and as a batch's stride, and nothing past them.
+TEST(AbiOutputs, AnAbi2CallersSolveReportIsWrittenWhole) {
+    MechanismHandle m;
+    kjref_fourbar f;
+    KJ_ASSERT_OK(kjref_build_fourbar(m, 1, &f));
+    const kj_mechanism_id id = m;
+    constexpr uint32_t abi_2 = 128;
+    uint32_t written = 0;
+    EXPECT_EQ(untouched_from<kj_solve_report>(
+                  abi_2, abi_2, [&](kj_solve_report* r) { return kj_mechanism_solve(id, r); }, &written),
+              sizeof(kj_solve_report) + kSlack - abi_2);
+    EXPECT_EQ(written, abi_2);
+    std::vector<unsigned char> buffer(2 * abi_2 + kSlack, kCanary);
+    std::memcpy(buffer.data(), &abi_2, sizeof abi_2);
+    const kj_mechanism_id ids[] = {id, id};
+    KJ_ASSERT_OK(kj_solve_batch(ids, 1, 1, reinterpret_cast<kj_solve_report*>(buffer.data())));
+    kj_solve_report first{};
+    std::memcpy(&first, buffer.data(), abi_2);
+    EXPECT_EQ(first.struct_size, abi_2);
+    EXPECT_NEAR(first.drive_angle_deg, 0.0, 1e-6) << "the ABI 2 fields are there";
+    for (size_t k = abi_2; k < buffer.size(); ++k) ASSERT_EQ(buffer[k], kCanary) << "written past an ABI 2 report";
 }
 
 TEST(AbiOutputs, ABatchsStrideIsTheFirstReportsSize) {

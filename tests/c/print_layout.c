@@ -89,6 +89,7 @@ int main(void) {
     FIELD(kj_solve_report, structural_angle_deg);
     FIELD(kj_solve_report, drive_position_mm);
     FIELD(kj_solve_report, drive_angle_deg);
+    FIELD(kj_solve_report, constraint_singularity);
     SIZE(kj_assembly_report);
     FIELD(kj_assembly_report, struct_size);
     FIELD(kj_assembly_report, closed);

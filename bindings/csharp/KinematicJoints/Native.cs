@@ -115,7 +115,7 @@ namespace KinematicJoints
         [FieldOffset(60)] public int LinearBackend; // KJ_LINEAR_BACKEND_*
     }
 
-    [StructLayout(LayoutKind.Explicit, Size = 128)]
+    [StructLayout(LayoutKind.Explicit, Size = 136)]
     public struct SolveReport
     {
         [FieldOffset(0)] public uint StructSize;
@@ -141,6 +141,9 @@ namespace KinematicJoints
         [FieldOffset(104)] public double StructuralAngleDeg;
         [FieldOffset(112)] public double DrivePositionMm;
         [FieldOffset(120)] public double DriveAngleDeg;
+        // The constraint singularity's estimate (ABI 3 on): the smallest singular value of the rows'
+        // Jacobian, 0 at a singular pose, -1 where the solve made no factorization of them.
+        [FieldOffset(128)] public double ConstraintSingularity;
         public bool IsConverged { get { return Converged != 0; } }
         public bool IsReachable { get { return Reachable != 0; } }
     }

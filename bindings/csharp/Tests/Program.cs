@@ -322,7 +322,7 @@ static class Program
                 SolveReport r = m.Solve();
                 double missed = 25 - m.GetValue(driven);
                 bool prismatic = type == JointType.Prismatic;
-                Check(!r.IsConverged && r.StructSize == 128, "solve report of today's size, not converged");
+                Check(!r.IsConverged && r.StructSize == 136, "solve report of today's size, not converged");
                 Check(missed > 24, "the pinned body stays put: " + missed);
                 Check(Math.Abs((prismatic ? r.DrivePositionMm : r.DriveAngleDeg) - missed) < 1e-9, "the miss in the drive's unit");
                 Check((prismatic ? r.DriveAngleDeg : r.DrivePositionMm) == 0, "nothing in the other unit");
@@ -356,7 +356,7 @@ static class Program
             Mechanism.SolveBatch(list, ids, 2, reports);
             for (int j = 0; j < 5; ++j)
             {
-                Check(reports[j].IsConverged && reports[j].StructSize == 128, "batched delta converged, reports at today's stride");
+                Check(reports[j].IsConverged && reports[j].StructSize == 136, "batched delta converged, reports at today's stride");
                 alone[j].M.GetBodyPoses(a);
                 batched[j].M.GetBodyPoses(b);
                 for (int p = 0; p < a.Length; ++p)

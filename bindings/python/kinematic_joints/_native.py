@@ -61,7 +61,7 @@ class SolveReport(Structure):
                 ("structural_residual_mm", c_double), ("drive_residual_mm", c_double), ("solve_time_ms", c_double),
                 ("singularity_measure", c_double), ("reachable", c_int32), ("target_count", c_int32),
                 ("target_distance_mm", c_double), ("structural_position_mm", c_double), ("structural_angle_deg", c_double),
-                ("drive_position_mm", c_double), ("drive_angle_deg", c_double)]
+                ("drive_position_mm", c_double), ("drive_angle_deg", c_double), ("constraint_singularity", c_double)]
 
 
 class AssemblyReport(Structure):

@@ -49,6 +49,7 @@ class SolveReport:
     structural_angle_deg: float
     drive_position_mm: float
     drive_angle_deg: float
+    constraint_singularity: float  # the smallest singular value of the rows' Jacobian, estimated; -1 not measured
 
     @classmethod
     def from_native(cls, r: n.SolveReport) -> "SolveReport":
@@ -57,7 +58,7 @@ class SolveReport:
                    r.substeps, r.active_limit_count, r.clamped_drive_count, r.worst_joint, r.residual_mm,
                    r.structural_residual_mm, r.drive_residual_mm, r.solve_time_ms, r.singularity_measure, bool(r.reachable),
                    r.target_count, r.target_distance_mm, r.structural_position_mm, r.structural_angle_deg, r.drive_position_mm,
-                   r.drive_angle_deg)
+                   r.drive_angle_deg, r.constraint_singularity)
 
 
 def native_solve_report() -> n.SolveReport:

@@ -1,0 +1,25 @@
+// The constraint (forward) singularity's measure (docs/motion.md, "Singularities"): where the drives
+// no longer determine the passive coordinates. It is the smallest singular value of the tracking
+// rows' Jacobian (joints, couplings, held limits and drives, every row in mm over columns
+// [mm, L rad]: dimensionless, the same for a mechanism scaled up or down), the idle spins left out,
+// found by inverse iteration with the factorization the solve made of those rows.
+#pragma once
+
+#include "../model/model.hpp"
+
+namespace kj {
+
+class SolverWorkspace;
+
+// Inverse iterations a solve spends on its measure (the estimate reads high far from a singularity,
+// never low; docs/motion.md gives its error), and those a singularity query spends.
+constexpr int kSolveSingularityIterations = 2;
+constexpr int kQuerySingularityIterations = 40;
+
+// The estimate after `iterations` inverse iterations with the factorization at hand (the tracking
+// rows', at this pose or within the solve's last step of it), its direction in
+// ws.singular_direction; -1 where there is none (no moving body, another phase's factorization).
+// Allocates nothing once the workspace exists.
+double estimate_constraint_singularity(const Model& model, SolverWorkspace& ws, int iterations);
+
+}  // namespace kj
