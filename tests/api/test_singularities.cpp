@@ -3,10 +3,14 @@
 // line up), and the slider-crank driven at its slider, whose crank the slider stops determining at
 // a dead centre; the joints and bodies each names; the reference trajectories away from both; and
 // refused input.
+#include "delta_closed_form.hpp"
 #include "fourbar_closed_form.hpp"
 #include "motion_support.hpp"
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
+#include <array>
 #include <set>
 #include <string>
 
@@ -143,6 +147,88 @@ TEST(DeltaSingularity, TheReferenceTrajectoryStaysAwayFromBothSingularities) {
     }
     EXPECT_GT(lowest_estimate, 1e-3);
     EXPECT_GT(lowest_inverse, 1e-2);
+}
+
+// The platform's inverse measure is the smallest singular value of the Delta's closed-form drive
+// Jacobian J_x^-1 D times a constant (the units' scale): along the trajectory their ratio holds.
+// Moving the platform to the edge of arm 0's reach, where the arm and its rods line up, the measure
+// falls to zero and names motor 0.
+TEST(DeltaSingularity, ThePlatformsMeasureIsTheDeltaJacobiansAndVanishesWithAnArmInLine) {
+    MechanismHandle m;
+    kjref_delta19 delta{};
+    KJ_ASSERT_OK(kjref_build_delta19(m, &delta));
+    const DeltaGeometry g = geometry();
+    const auto closed_form = [&](const double q[3]) {
+        const DeltaJacobian j = delta_jacobian(g, delta_forward(g, q), q);
+        const Eigen::Matrix3d p = j.jx.inverse() * j.d.asDiagonal();
+        const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(p.transpose() * p);
+        return std::sqrt(eigen.eigenvalues()(0));
+    };
+    const auto drive = [&](const double q[3]) {
+        for (int i = 0; i < 3; ++i) kj_joint_set_drive(m, delta.motor[i], q[i]);
+        return solve(m).converged != 0;
+    };
+    double first = 0.0, worst = 0.0;
+    for (int k = 0; k < 200; k += 10) {
+        double q[3], tcp = 0.0;
+        kjref_delta19_forward_step(k, 0.0, q, &tcp);
+        ASSERT_TRUE(drive(q)) << k;
+        const double ratio = singularity_of(m, delta.platform).inverse_measure / closed_form(q);
+        if (first == 0.0) first = ratio;
+        worst = std::max(worst, std::abs(ratio / first - 1.0));
+    }
+    EXPECT_LT(worst, 1e-6);
+
+    // The platform moved away from arm 0 (along -x at the trajectory's height; motor 0's travel
+    // widened past its 75 deg limit to get there) to the edge of arm 0's reach, where its inverse kinematics' two branches meet (K = R in delta_inverse_deg: the arm and
+    // its rods in line), the motors set by the closed-form inverse kinematics.
+    const double z = delta_forward(g, std::array<double, 3>{0.0, 0.0, 0.0}.data()).z();
+    const auto reach = [&](double x) {
+        const Vec3 d = Vec3(x, 0.0, z) + KJREF_DELTA_PLATFORM_RADIUS * g.u[0] - g.motor[0];
+        const double K = (KJREF_DELTA_ARM_LENGTH * KJREF_DELTA_ARM_LENGTH + d.squaredNorm() - KJREF_DELTA_ROD_LENGTH * KJREF_DELTA_ROD_LENGTH) /
+                         (2 * KJREF_DELTA_ARM_LENGTH);
+        return K / std::hypot(d.dot(g.u[0]), d.z()) - 1.0;
+    };
+    double lo = -600.0, hi = -700.0;
+    ASSERT_LT(reach(lo), 0.0);
+    ASSERT_GT(reach(hi), 0.0);
+    for (int k = 0; k < 80; ++k) {
+        const double mid = 0.5 * (lo + hi);
+        (reach(mid) < 0.0 ? lo : hi) = mid;
+    }
+    const auto platform_at = [&](double x) {
+        double q[3];
+        for (int i = 0; i < 3; ++i) q[i] = delta_inverse_deg(g, i, Vec3(x, 0.0, z));
+        return drive(q);
+    };
+    KJ_ASSERT_OK(kj_joint_set_limits(m, delta.motor[0], 1, -45.0, 135.0));
+    int32_t active[8];
+    int32_t active_count = 0;
+    KJ_ASSERT_OK(kj_mechanism_get_active_joints(m, active, 8, &active_count));
+    const int32_t motor_0 = static_cast<int32_t>(std::find(active, active + active_count, delta.motor[0]) - active);
+    double last = 1e300;
+    for (double x = 0.0; x >= lo + 20.0; x -= 20.0) {
+        ASSERT_TRUE(platform_at(x)) << x;
+        last = singularity_of(m, delta.platform).inverse_measure;
+    }
+    // The last stretch in small steps of the motors (their angles change ever faster per mm there:
+    // as the square root of the gap), so that the solve follows the platform's branch.
+    double from[3], to[3];
+    for (int i = 0; i < 3; ++i) {
+        from[i] = delta_inverse_deg(g, i, Vec3(lo + 20.0, 0.0, z));
+        to[i] = delta_inverse_deg(g, i, Vec3(lo, 0.0, z));
+    }
+    for (int k = 1; k <= 200; ++k) {
+        double q[3];
+        for (int i = 0; i < 3; ++i) q[i] = from[i] + (to[i] - from[i]) * k / 200.0;
+        ASSERT_TRUE(drive(q)) << k;
+    }
+    EXPECT_LT((pose_of(m, delta.platform).position - Vec3(lo, 0.0, z)).norm(), 1e-6) << "on the closed form's branch";
+    const kj_singularity_report at = singularity_of(m, delta.platform);
+    EXPECT_LT(at.inverse_measure, 1e-3 * last) << "at the edge of arm 0's reach, x = " << lo;
+    ASSERT_GE(at.inverse_drive_count, 1);
+    EXPECT_EQ(at.inverse_drives[0], motor_0) << "motor 0 loses the platform";
+    EXPECT_EQ(at.inverse_drive_count, 1);
 }
 
 // Refused input says why and changes nothing; a solve that factorized nothing says so (-1).
