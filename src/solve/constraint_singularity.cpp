@@ -11,64 +11,66 @@ namespace {
 
 using Vec6 = Eigen::Matrix<double, 6, 1>;
 
-// |W^1/2 J x|^2 over the rows at hand (joints, couplings, the floating roots' rows).
-double rows_norm_sq(const SolverWorkspace& ws, const Eigen::VectorXd& x) {
-    double sum = 0.0;
-    const Linearization& lin = ws.linearization;
-    for (size_t j = 0; j < lin.rows.size(); ++j) {
-        const JointRows& rows = lin.rows[j];
-        if (rows.block.count == 0) continue;
-        Eigen::Matrix<double, kMaxJointRows, 1> rate = Eigen::Matrix<double, kMaxJointRows, 1>::Zero();
-        const int a = ws.joint_block_a[j], b = ws.joint_block_b[j];
-        if (a >= 0) rate.noalias() += rows.block.jac_a * x.segment<6>(6 * a);
-        if (b >= 0) rate.noalias() += rows.block.jac_b * x.segment<6>(6 * b);
-        sum += rows.weight.dot(rate.cwiseAbs2());
-    }
-    for (const CouplingRow& row : lin.coupling_rows) {
-        double rate = 0.0;
-        for (int k = 0; k < row.block_count; ++k) rate += row.jacobian[k].dot(x.segment<6>(6 * row.block[k]));
-        sum += rate * rate;
-    }
-    for (int block : ws.floating_root_blocks) sum += x.segment<6>(6 * block).squaredNorm();
-    return sum;
-}
-
+// The idle spins at the rows' pose, as unit columns of ws.idle_spins. The factorization's own pose
+// may be another (the solve's last step before this one): its spins, along which it is all but
+// singular, are then a little off these, and one back-substitution each turns them onto its own
+// (A^-1 s is A's nearly null direction nearest s, to roundoff); then orthonormal.
 void find_idle_spins(const Model& model, SolverWorkspace& ws) {
-    ws.idle_spins.clear();  // capacity: every candidate (per topology)
+    ws.idle_spin_count = 0;
     for (size_t c = 0; c < ws.spin_candidates.size(); ++c) {
         Vec6 spin;
         const int body = ws.spin_candidates[c];
-        if (idle_spin(model, ws, body, ws.spin_candidate_joints[c], spin))
-            ws.idle_spins.emplace_back(ws.moving_index[body], spin.normalized());
+        if (!idle_spin(model, ws, body, ws.spin_candidate_joints[c], spin)) continue;
+        auto column = ws.idle_spins.col(ws.idle_spin_count++);
+        column.setZero();
+        column.segment<6>(6 * ws.moving_index[body]) = spin.normalized();
+    }
+    const Linearization& lin = ws.linearization;
+    for (int k = 0; k < ws.idle_spin_count; ++k) {
+        auto column = ws.idle_spins.col(k);
+        if (lin.factor_epoch != lin.rows_epoch) {
+            ws.singular_direction = column;
+            lin.system->solve(ws.singular_direction, ws.singular_step);
+            column = ws.singular_step;
+        }
+        for (int earlier = 0; earlier < k; ++earlier) column -= ws.idle_spins.col(earlier).dot(column) * ws.idle_spins.col(earlier);
+        column.normalize();
     }
 }
 
-// x with the idle spins taken out, to unit length; false where nothing is left.
-bool deflate(const SolverWorkspace& ws, Eigen::VectorXd& x) {
-    for (const auto& [block, spin] : ws.idle_spins) x.segment<6>(6 * block) -= spin * spin.dot(x.segment<6>(6 * block));
-    const double norm = x.norm();
-    if (!(norm > 0.0) || !std::isfinite(norm)) return false;
-    x /= norm;
-    return true;
+// x with the idle spins taken out.
+void deflate(const SolverWorkspace& ws, Eigen::VectorXd& x) {
+    for (int k = 0; k < ws.idle_spin_count; ++k) x -= ws.idle_spins.col(k).dot(x) * ws.idle_spins.col(k);
 }
 
 }  // namespace
 
 double estimate_constraint_singularity(const Model& model, SolverWorkspace& ws, int iterations) {
     const Linearization& lin = ws.linearization;
-    if (ws.moving_bodies.empty() || !lin.factored || lin.phase != Phase::Tracking || lin.rows_phase != Phase::Tracking) return -1.0;
+    if (ws.moving_bodies.empty() || !lin.factored || lin.phase != Phase::Tracking) return -1.0;
     find_idle_spins(model, ws);
+    // From a fixed start, so that the measure is the same bits wherever it runs: x, then y = A^-1 x
+    // for A = J^T W J + lambda I as factorized, whose Rayleigh quotient y.A y / y.y = y.x / y.y is
+    // never below A's smallest eigenvalue (and comes nearer it the nearer the pose is to singular).
     Eigen::VectorXd& x = ws.singular_direction;
-    // A fixed start, so that the measure is the same bits wherever it runs.
+    Eigen::VectorXd& y = ws.singular_step;
     x.setOnes();
-    if (!deflate(ws, x)) return -1.0;
+    deflate(ws, x);
+    double quotient = -1.0;
     for (int k = 0; k < iterations; ++k) {
-        lin.system->solve(x, ws.singular_step);
-        x.swap(ws.singular_step);
-        if (!deflate(ws, x)) return -1.0;
+        const double norm = x.norm();
+        if (!(norm > 0.0) || !std::isfinite(norm)) return -1.0;
+        x /= norm;
+        lin.system->solve(x, y);
+        deflate(ws, y);
+        const double squared = y.squaredNorm();
+        if (!(squared > 0.0) || !std::isfinite(squared)) return -1.0;
+        quotient = y.dot(x) / squared;
+        x.swap(y);
     }
-    // The Rayleigh quotient of the rows at hand: never below their smallest singular value squared.
-    return std::sqrt(rows_norm_sq(ws, x));
+    // The direction, in x, to unit length; the damping the factorization added taken back out.
+    x /= x.norm();
+    return std::sqrt(std::max(0.0, quotient - lin.lambda));
 }
 
 }  // namespace kj

@@ -11,13 +11,14 @@ namespace kj {
 
 class SolverWorkspace;
 
-// Inverse iterations a solve spends on its measure (the estimate reads high far from a singularity,
-// never low; docs/motion.md gives its error), and those a singularity query spends.
-constexpr int kSolveSingularityIterations = 2;
+// Inverse iterations a solve spends on its measure (one back-substitution: the estimate reads high
+// far from a singularity, never low; docs/motion.md gives its error), and those a query spends.
+constexpr int kSolveSingularityIterations = 1;
 constexpr int kQuerySingularityIterations = 40;
 
 // The estimate after `iterations` inverse iterations with the factorization at hand (the tracking
-// rows', at this pose or within the solve's last step of it), its direction in
+// rows', at this pose or at one within the solve's last step of it): the square root of the last
+// iterate's Rayleigh quotient, less the factorization's damping; its direction (unit) in
 // ws.singular_direction; -1 where there is none (no moving body, another phase's factorization).
 // Allocates nothing once the workspace exists.
 double estimate_constraint_singularity(const Model& model, SolverWorkspace& ws, int iterations);

@@ -59,7 +59,7 @@ SolverWorkspace::SolverWorkspace(const Model& model, State& state) : driven_chai
         spin_candidates.push_back(b);
         spin_candidate_joints.push_back(joints_of[b]);
     }
-    idle_spins.reserve(spin_candidates.size());
+    idle_spins.resize(6 * static_cast<Eigen::Index>(moving_bodies.size()), static_cast<Eigen::Index>(spin_candidates.size()));
     singular_direction.resize(6 * static_cast<Eigen::Index>(moving_bodies.size()));
     singular_step.resizeLike(singular_direction);
     if (pattern.block_count > 0) {

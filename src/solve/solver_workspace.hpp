@@ -69,7 +69,8 @@ public:
     Eigen::VectorXd motion_solution, motion_gradient, motion_step;         // per moving body: [linear, L angular] rates
     // The singularity measure's (src/analysis/singularity.hpp): the idle spins at the pose (block,
     // unit spin) and the direction of the smallest singular value.
-    std::vector<std::pair<int, Eigen::Matrix<double, 6, 1>>> idle_spins;
+    Eigen::MatrixXd idle_spins;  // a column per spin candidate, the first idle_spin_count in use: unit, orthogonal
+    int idle_spin_count = 0;
     Eigen::VectorXd singular_direction, singular_step;
 
     double lambda = 0.0;        // the phases' damping now (the factorization keeps the one it was made with)

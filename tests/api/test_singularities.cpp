@@ -231,6 +231,34 @@ TEST(DeltaSingularity, ThePlatformsMeasureIsTheDeltaJacobiansAndVanishesWithAnAr
     EXPECT_EQ(at.inverse_drive_count, 1);
 }
 
+// A four-bar whose coupler is a rod between two spherical joints spins idly about the rod: the
+// measure leaves that spin out and reads what the revolute coupler's four-bar reads, scaled alike.
+TEST(IdleSpinSingularity, ARodsIdleSpinIsNoSingularity) {
+    MechanismHandle m;
+    const double a = KJREF_FOURBAR_CRANK, c = KJREF_FOURBAR_ROCKER, d = KJREF_FOURBAR_GROUND;
+    const double t2 = 60.0 * kDeg, t4 = freudenstein_rocker_deg(60.0, 1.0) * kDeg;
+    const Vec3 pin_a(a * std::cos(t2), a * std::sin(t2), 0.0), pin_b(d + c * std::cos(t4), c * std::sin(t4), 0.0);
+    const int32_t crank = add_body(m, "crank", Vec3::Zero());
+    const int32_t rod = add_body(m, "rod", pin_a);
+    const int32_t rocker = add_body(m, "rocker", Vec3(d, 0, 0));
+    const int32_t motor = add_joint(m, joint_def(KJ_JOINT_REVOLUTE, KJ_WORLD, crank, Vec3::Zero(), Vec3::Zero(), Vec3::UnitZ()));
+    add_joint(m, joint_def(KJ_JOINT_SPHERICAL, crank, rod, pin_a, Vec3::Zero(), Vec3::UnitZ()));
+    add_joint(m, joint_def(KJ_JOINT_SPHERICAL, rod, rocker, pin_b - pin_a, pin_b - Vec3(d, 0, 0), Vec3::UnitZ()));
+    add_joint(m, joint_def(KJ_JOINT_REVOLUTE, KJ_WORLD, rocker, Vec3(d, 0, 0), Vec3::Zero(), Vec3::UnitZ()));
+    EXPECT_TRUE(has_message(m, KJ_MESSAGE_IDLE_SPIN, rod)) << "the rod spins idly";
+    double lowest = 1e300;
+    for (double crank_deg = 60.0; crank_deg < 420.0; crank_deg += 10.0) {
+        KJ_ASSERT_OK(kj_joint_set_drive(m, motor, crank_deg));
+        const kj_solve_report r = solve(m);
+        ASSERT_TRUE(r.converged) << crank_deg;
+        lowest = std::min(lowest, r.constraint_singularity);
+        const kj_singularity_report q = singularity_of(m, rocker);
+        EXPECT_GT(q.constraint_measure, 1e-3) << crank_deg;
+        EXPECT_GE(r.constraint_singularity, q.constraint_measure * (1.0 - 1e-6)) << crank_deg;
+    }
+    EXPECT_GT(lowest, 1e-3);
+}
+
 // Refused input says why and changes nothing; a solve that factorized nothing says so (-1).
 TEST(SingularityInput, BadInputIsRefusedAndNothingMeasuredReadsMinusOne) {
     MechanismHandle m;
