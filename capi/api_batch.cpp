@@ -3,6 +3,7 @@
 #include "convert.hpp"
 #include "worker_pool.hpp"
 
+#include "../src/solve/constraint_singularity.hpp"
 #include "../src/solve/solver.hpp"
 
 #include <algorithm>
@@ -37,8 +38,12 @@ void solve_one(void* context, int32_t i) {
     BatchJob& job = *static_cast<BatchJob*>(context);
     try {
         Entry& entry = *job.entries[i];
-        const SolveReport& report = kj::solve(entry.mechanism.model(), entry.mechanism.mutable_state(), entry.workspaces);
-        if (job.out) write_output(output_element(job.out, job.out_stride, i), to_abi_report(report), job.out_stride);
+        kj::solve(entry.mechanism.model(), entry.mechanism.mutable_state(), entry.workspaces);
+        if (job.out) {
+            const SolveReport& report =
+                solve_report_singularity(entry.mechanism.model(), entry.mechanism.mutable_state(), entry.workspaces);
+            write_output(output_element(job.out, job.out_stride, i), to_abi_report(report), job.out_stride);
+        }
     } catch (...) {
         job.errors[i] = std::current_exception();
     }

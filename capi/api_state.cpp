@@ -2,6 +2,7 @@
 #include "convert.hpp"
 
 #include "../src/assembly/assembler.hpp"
+#include "../src/solve/constraint_singularity.hpp"
 #include "../src/solve/solver.hpp"
 
 #include <algorithm>
@@ -83,8 +84,10 @@ KJ_API kj_status kj_joint_get_name(kj_mechanism_id mechanism, int32_t joint, cha
 KJ_API kj_status kj_mechanism_solve(kj_mechanism_id mechanism, kj_solve_report* out_report) {
     return guarded(__func__, [&] {
         Entry& e = lookup(mechanism);
-        const SolveReport& report = kj::solve(e.mechanism.model(), e.mechanism.mutable_state(), e.workspaces);
-        if (out_report) write_output(out_report, to_abi_report(report));
+        kj::solve(e.mechanism.model(), e.mechanism.mutable_state(), e.workspaces);
+        if (out_report)
+            write_output(out_report,
+                         to_abi_report(solve_report_singularity(e.mechanism.model(), e.mechanism.mutable_state(), e.workspaces)));
     });
 }
 
@@ -108,7 +111,8 @@ KJ_API kj_status kj_mechanism_assemble(kj_mechanism_id mechanism, kj_assembly_re
 KJ_API kj_status kj_mechanism_get_solve_report(kj_mechanism_id mechanism, kj_solve_report* out_report) {
     return guarded(__func__, [&] {
         require_pointer(out_report, "out_report");
-        write_output(out_report, to_abi_report(lookup(mechanism).mechanism.state().report()));
+        Entry& e = lookup(mechanism);
+        write_output(out_report, to_abi_report(solve_report_singularity(e.mechanism.model(), e.mechanism.mutable_state(), e.workspaces)));
     });
 }
 

@@ -1,6 +1,8 @@
 // Solver settings and the report of one solve (after Ceres' Options and Summary).
 #pragma once
 
+#include <cstdint>
+
 #include "../math/units.hpp"
 
 namespace kj {
@@ -59,9 +61,11 @@ struct SolveReport {
     double structural_angle_deg = 0.0;
     double drive_position_mm = 0.0;
     double drive_angle_deg = 0.0;
-    // The constraint singularity's measure (src/analysis/singularity.hpp) at this solve's own tracking
-    // factorization; kSingularityNotMeasured where there is none.
+    // The constraint singularity's measure (solve/constraint_singularity.hpp) at this solve's own
+    // tracking factorization; kSingularityNotMeasured where there is none. Estimated when the report
+    // is read (solve_report_singularity): NaN until then, while the state is still at `solved_epoch`.
     double constraint_singularity = kSingularityNotMeasured;
+    std::uint64_t solved_epoch = 0;
 };
 
 }  // namespace kj

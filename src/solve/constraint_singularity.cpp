@@ -73,4 +73,15 @@ double estimate_constraint_singularity(const Model& model, SolverWorkspace& ws, 
     return std::sqrt(std::max(0.0, quotient - lin.lambda));
 }
 
+const SolveReport& solve_report_singularity(const Model& model, State& state, Workspaces& workspaces) {
+    SolveReport& report = state.mutable_report();
+    if (std::isnan(report.constraint_singularity)) {
+        report.constraint_singularity =
+            state.epoch() == report.solved_epoch
+                ? estimate_constraint_singularity(model, workspaces.forward(model, state), kSolveSingularityIterations)
+                : kSingularityNotMeasured;
+    }
+    return report;
+}
+
 }  // namespace kj

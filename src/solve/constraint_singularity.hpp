@@ -6,6 +6,8 @@
 #pragma once
 
 #include "../model/model.hpp"
+#include "../model/state.hpp"
+#include "workspaces.hpp"
 
 namespace kj {
 
@@ -22,5 +24,10 @@ constexpr int kQuerySingularityIterations = 40;
 // ws.singular_direction; -1 where there is none (no moving body, another phase's factorization).
 // Allocates nothing once the workspace exists.
 double estimate_constraint_singularity(const Model& model, SolverWorkspace& ws, int iterations);
+
+// The last solve's report with its constraint measure estimated (once; it costs a back-substitution,
+// so a solve leaves it NaN for whoever reads the report): from the forward workspace's factorization
+// while the state is still the one that solve left, else kSingularityNotMeasured.
+const SolveReport& solve_report_singularity(const Model& model, State& state, Workspaces& workspaces);
 
 }  // namespace kj

@@ -3,8 +3,6 @@
 // passive limits are an active set, and unreachable drives give way to the chain, never the reverse.
 #include "solver.hpp"
 
-#include "constraint_singularity.hpp"
-
 #include "../model/error.hpp"
 #include "inverse.hpp"
 #include "phase_solver.hpp"
@@ -12,6 +10,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 namespace kj {
 
@@ -410,7 +409,8 @@ const SolveReport& solve_forward(const Model& model, State& state, Workspaces& w
     const double rcond = ws.linearization.tracking_rcond;
     const bool measured = !std::isnan(rcond);
     report.singularity_measure = measured ? std::sqrt(std::max(0.0, rcond)) : kSingularityNotMeasured;
-    report.constraint_singularity = estimate_constraint_singularity(model, ws, kSolveSingularityIterations);
+    // The constraint measure costs a back-substitution: made only when the report is read.
+    report.constraint_singularity = std::numeric_limits<double>::quiet_NaN();
     for (const JointState& joint_state : state.joint_states()) report.active_limit_count += joint_state.limit_active ? 1 : 0;
     const bool finite = std::isfinite(norms.structural) && std::isfinite(norms.drive) && std::isfinite(tolerance);
     report.converged = finite && chain_closed && norms.structural <= tolerance && norms.drive <= tolerance;
@@ -423,6 +423,7 @@ const SolveReport& solve_forward(const Model& model, State& state, Workspaces& w
     }
     MotionPredictor::record(model, state, report.converged);
     report.solve_time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    report.solved_epoch = state.epoch();
     state.mutable_report() = report;
     return state.mutable_report();
 }

@@ -90,6 +90,17 @@ int main(void) {
     FIELD(kj_solve_report, drive_position_mm);
     FIELD(kj_solve_report, drive_angle_deg);
     FIELD(kj_solve_report, constraint_singularity);
+    SIZE(kj_singularity_report);
+    FIELD(kj_singularity_report, struct_size);
+    FIELD(kj_singularity_report, factorized);
+    FIELD(kj_singularity_report, constraint_measure);
+    FIELD(kj_singularity_report, inverse_measure);
+    FIELD(kj_singularity_report, constraint_joint_count);
+    FIELD(kj_singularity_report, constraint_body_count);
+    FIELD(kj_singularity_report, inverse_drive_count);
+    FIELD(kj_singularity_report, constraint_joints);
+    FIELD(kj_singularity_report, constraint_bodies);
+    FIELD(kj_singularity_report, inverse_drives);
     SIZE(kj_assembly_report);
     FIELD(kj_assembly_report, struct_size);
     FIELD(kj_assembly_report, closed);

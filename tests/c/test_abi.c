@@ -49,6 +49,9 @@ STATIC_ASSERT(offsetof(kj_solve_report, target_distance_mm) == 88, report_target
 STATIC_ASSERT(offsetof(kj_solve_report, structural_position_mm) == 96, report_structural_position);
 STATIC_ASSERT(offsetof(kj_solve_report, drive_angle_deg) == 120, report_drive_angle);
 STATIC_ASSERT(offsetof(kj_solve_report, residual_mm) == 40, report_residual);
+STATIC_ASSERT(sizeof(kj_singularity_report) == 136, singularity_report_size);
+STATIC_ASSERT(offsetof(kj_singularity_report, constraint_joints) == 40, singularity_report_joints);
+STATIC_ASSERT(offsetof(kj_singularity_report, inverse_drives) == 104, singularity_report_drives);
 STATIC_ASSERT(sizeof(kj_assembly_report) == 40, assembly_report_size);
 STATIC_ASSERT(offsetof(kj_assembly_report, residual_mm) == 32, assembly_report_residual);
 STATIC_ASSERT(sizeof(kj_joint_state) == 72, joint_state_size);

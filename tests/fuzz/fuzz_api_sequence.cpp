@@ -508,9 +508,29 @@ private:
                     for (int32_t k = 0; k < std::min(capacity, active); ++k)
                         if (!finite(buffer[static_cast<size_t>(k)])) violation("drive rates with a non-finite entry");
                 }
+                singularity_call(m, body, local);
                 return;
             }
         }
+    }
+
+    // The singularity measures of a point: finite, and the listed joints and bodies real ones.
+    void singularity_call(kj_mechanism_id m, int32_t body, kj_vec3 local) {
+        kj_singularity_report report;
+        report.struct_size = sizeof report;
+        const int32_t orientation = in_.byte() & 1;
+        const kj_status s = checked(m, "kj_mechanism_get_singularity", Changes::Nothing,
+                                    [&] { return kj_mechanism_get_singularity(m, body, local, orientation, &report); });
+        if (s != KJ_OK) return;
+        if (!finite(report.constraint_measure) || !finite(report.inverse_measure))
+            violation("kj_mechanism_get_singularity reported a non-finite measure");
+        const int32_t joints = count_of(m, kj_mechanism_joint_count), bodies = count_of(m, kj_mechanism_body_count);
+        for (int32_t k = 0; k < std::min<int32_t>(report.constraint_joint_count, KJ_SINGULARITY_LISTED); ++k)
+            if (report.constraint_joints[k] < 0 || report.constraint_joints[k] >= joints)
+                violation("a singularity names a joint that is not there");
+        for (int32_t k = 0; k < std::min<int32_t>(report.constraint_body_count, KJ_SINGULARITY_LISTED); ++k)
+            if (report.constraint_bodies[k] < 0 || report.constraint_bodies[k] >= bodies)
+                violation("a singularity names a body that is not there");
     }
 
     // One coordinate of a joint (cylindrical and planar joints have several): drives, limits, reads.

@@ -454,6 +454,17 @@ namespace KinematicJoints
             return acceleration;
         }
 
+        private static readonly uint SingularityReportSize = (uint)Marshal.SizeOf(typeof(SingularityReport));
+
+        // Both singularity measures at the solved pose: the inverse one for the point (mm, the body's
+        // frame), or with withOrientation for the body's pose (docs/motion.md).
+        public SingularityReport GetSingularity(BodyId body, Vec3 localPoint, bool withOrientation)
+        {
+            var report = new SingularityReport { StructSize = SingularityReportSize };
+            KjException.Check(Native.kj_mechanism_get_singularity(Id, body.Index, localPoint, withOrientation ? 1 : 0, ref report));
+            return report;
+        }
+
         // The drive Jacobian, row-major into `jacobian`: per active coordinate (a column), the body's
         // velocity for a unit rate of it alone, 6 rows (origin mm/s, angular deg/s); returns the columns.
         public int GetDriveJacobian(BodyId body, double[] jacobian)

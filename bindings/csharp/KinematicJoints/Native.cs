@@ -169,6 +169,25 @@ namespace KinematicJoints
         public bool IsMet { get { return Met != 0; } }
     }
 
+    // How near the solved pose is to a singularity (kj_mechanism_get_singularity, docs/motion.md): the
+    // two measures (0 at a singular pose) and the first 8 joints, bodies and active coordinates
+    // (indices in GetActiveJoints order) taking part in each, largest first; the counts say how many.
+    [StructLayout(LayoutKind.Sequential)]
+    public struct SingularityReport
+    {
+        public uint StructSize;
+        public int Factorized;
+        public double ConstraintMeasure;
+        public double InverseMeasure;
+        public int ConstraintJointCount;
+        public int ConstraintBodyCount;
+        public int InverseDriveCount;
+        public int Reserved;
+        [MarshalAs(UnmanagedType.ByValArray, SizeConst = 8)] public int[] ConstraintJoints;
+        [MarshalAs(UnmanagedType.ByValArray, SizeConst = 8)] public int[] ConstraintBodies;
+        [MarshalAs(UnmanagedType.ByValArray, SizeConst = 8)] public int[] InverseDrives;
+    }
+
     [StructLayout(LayoutKind.Explicit, Size = 40)]
     public struct AssemblyReport
     {
@@ -364,6 +383,7 @@ namespace KinematicJoints
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_body_get_point_acceleration(ulong m, int body, Vec3 localPoint, out Vec3 acceleration);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_joint_get_acceleration(ulong m, int joint, out double acceleration);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_joint_get_coordinate_acceleration(ulong m, int joint, int coordinate, out double acceleration);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_get_singularity(ulong m, int body, Vec3 localPoint, int withOrientation, ref SingularityReport report);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_get_body_jacobian(ulong m, int body, [Out] double[] jacobian, int capacity, out int columns);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_get_point_jacobian(ulong m, int body, Vec3 localPoint, [Out] double[] jacobian, int capacity, out int columns);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_drive_rates_for_point_velocity(ulong m, int body, Vec3 localPoint, Vec3 velocity, [Out] double[] rates, int capacity, out int reachable);

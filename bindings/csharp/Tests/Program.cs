@@ -43,7 +43,7 @@ static class Program
         { "kj_joint_def", typeof(JointDef) }, { "kj_coupling_def", typeof(CouplingDef) }, { "kj_solver_settings", typeof(SolverSettings) }, { "kj_solve_report", typeof(SolveReport) },
         { "kj_assembly_report", typeof(AssemblyReport) },
         { "kj_joint_type_info", typeof(JointTypeInfo) }, { "kj_joint_state", typeof(JointState) }, { "kj_coordinate_state", typeof(CoordinateState) }, { "kj_validation_report", typeof(ValidationReport) }, { "kj_message", typeof(NativeMessage) },
-        { "kj_twist", typeof(Twist) }, { "kj_velocity_report", typeof(VelocityReport) },
+        { "kj_twist", typeof(Twist) }, { "kj_velocity_report", typeof(VelocityReport) }, { "kj_singularity_report", typeof(SingularityReport) },
     };
 
     static string PascalCase(string field)
@@ -658,6 +658,9 @@ static class Program
             Check(Math.Abs(60.0 * column[0] - pinVelocity.X) < 1e-9 && Math.Abs(60.0 * column[1] - pinVelocity.Y) < 1e-9, "the column times the rate is the pin's velocity");
             var rate = new double[1];
             Check(m.DriveRatesForPointVelocity(crankBody, pin, pinVelocity, rate) && Math.Abs(rate[0] - 60.0) < 1e-9, "the pin's velocity asks for the rate back");
+            SingularityReport singularity = m.GetSingularity(crankBody, pin, false);
+            Check(singularity.ConstraintMeasure > 1e-3 && singularity.InverseMeasure > 1e-3, "the slider-crank away from its singularities");
+            Check(singularity.InverseDriveCount == 1 && singularity.InverseDrives[0] == 0, "the crank, the only active coordinate, takes part");
             bool raised = false;
             try { m.SolveVelocities(new[] { 1.0, 2.0 }); }
             catch (KjException e) { raised = e.Message.Contains("active"); }

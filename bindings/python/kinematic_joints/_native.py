@@ -111,10 +111,18 @@ class VelocityReport(Structure):
                 ("factorized", c_int32), ("_reserved", c_int32), ("residual", c_double)]
 
 
+class SingularityReport(Structure):
+    _fields_ = [("struct_size", c_uint32), ("factorized", c_int32), ("constraint_measure", c_double), ("inverse_measure", c_double),
+                ("constraint_joint_count", c_int32), ("constraint_body_count", c_int32), ("inverse_drive_count", c_int32),
+                ("_reserved", c_int32), ("constraint_joints", c_int32 * 8), ("constraint_bodies", c_int32 * 8),
+                ("inverse_drives", c_int32 * 8)]
+
+
 STRUCTS = {"kj_vec3": Vec3, "kj_quat": Quat, "kj_pose": Pose, "kj_body_def": BodyDef, "kj_joint_def": JointDef, "kj_coupling_def": CouplingDef,
            "kj_solver_settings": SolverSettings, "kj_solve_report": SolveReport, "kj_assembly_report": AssemblyReport, "kj_joint_state": JointState, "kj_coordinate_state": CoordinateState,
            "kj_validation_report": ValidationReport, "kj_message": Message, "kj_joint_type_info": JointTypeInfo,
-           "kj_twist": Twist, "kj_velocity_report": VelocityReport}
+           "kj_twist": Twist, "kj_velocity_report": VelocityReport,
+           "kj_singularity_report": SingularityReport}
 
 _id = c_uint64
 _i32p = POINTER(c_int32)
@@ -199,6 +207,7 @@ _PROTOTYPES = {
     "kj_body_get_point_acceleration": (c_int32, [_id, c_int32, Vec3, POINTER(Vec3)]),
     "kj_joint_get_acceleration": (c_int32, [_id, c_int32, POINTER(c_double)]),
     "kj_joint_get_coordinate_acceleration": (c_int32, [_id, c_int32, c_int32, POINTER(c_double)]),
+    "kj_mechanism_get_singularity": (c_int32, [_id, c_int32, Vec3, c_int32, POINTER(SingularityReport)]),
     "kj_mechanism_get_body_jacobian": (c_int32, [_id, c_int32, POINTER(c_double), c_int32, _i32p]),
     "kj_mechanism_get_point_jacobian": (c_int32, [_id, c_int32, Vec3, POINTER(c_double), c_int32, _i32p]),
     "kj_mechanism_drive_rates_for_point_velocity": (c_int32, [_id, c_int32, Vec3, Vec3, POINTER(c_double), c_int32, _i32p]),

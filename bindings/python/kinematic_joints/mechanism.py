@@ -9,7 +9,7 @@ import numpy
 from . import _native as n
 from ._native import check, lib
 from .definitions import BodyDefinition, JointDefinition
-from .reports import AssemblyReport, BodyPose, SolveReport, ValidationMessage, ValidationReport, VelocityReport, native_solve_report
+from .reports import AssemblyReport, BodyPose, SolveReport, ValidationMessage, ValidationReport, VelocityReport, Singularity, native_solve_report
 
 Vector = Sequence[float]
 
@@ -456,6 +456,14 @@ class Mechanism:
         else:
             check(lib.kj_joint_get_coordinate_acceleration(self._id, joint, coordinate, ctypes.byref(out)))
         return out.value
+
+    def singularity(self, body: int, local_point: Sequence[float] = (0.0, 0.0, 0.0), with_orientation: bool = False) -> Singularity:
+        """Both singularity measures at the solved pose, the inverse one for the point (mm, the body's
+        frame) or with_orientation for the body's pose, and what takes part in each."""
+        r = n.SingularityReport()
+        r.struct_size = ctypes.sizeof(r)
+        check(lib.kj_mechanism_get_singularity(self._id, body, n.Vec3(*local_point), 1 if with_orientation else 0, ctypes.byref(r)))
+        return Singularity.from_native(r)
 
     def drive_jacobian(self, body: int, local_point: Optional[Sequence[float]] = None) -> numpy.ndarray:
         """Per active coordinate (a column), the body's velocity for a unit rate of it alone: a (6, n)

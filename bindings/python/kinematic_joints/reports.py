@@ -141,3 +141,32 @@ class VelocityReport:
     @staticmethod
     def from_native(r) -> "VelocityReport":
         return VelocityReport(bool(r.met), r.limited_count, r.refinements, bool(r.factorized), r.residual)
+
+
+@dataclass
+class Singularity:
+    """How near the solved pose is to a singularity (kj_mechanism_get_singularity, docs/motion.md).
+
+    `constraint_measure`: the smallest singular value of the rows' Jacobian in scaled units, 0 where
+    the drives stop determining the passive coordinates; `constraint_joints` and `constraint_bodies`
+    move along that direction, largest first. `inverse_measure`: the drives' hold on the point (or the
+    body's pose), 0 where they lose it; `inverse_drives` the active coordinates (indices in
+    active_joints() order) whose rates the point no longer sees. `factorized`: the call made the
+    factorization it measured.
+    """
+
+    constraint_measure: float
+    inverse_measure: float
+    constraint_joints: list
+    constraint_bodies: list
+    inverse_drives: list
+    factorized: bool
+
+    @classmethod
+    def from_native(cls, r: n.SingularityReport) -> "Singularity":
+        """Copies a ctypes kj_singularity_report; the lists hold the listed indices (at most 8 each)."""
+        def listed(array, count):
+            return [array[k] for k in range(min(count, 8))]
+        return cls(r.constraint_measure, r.inverse_measure, listed(r.constraint_joints, r.constraint_joint_count),
+                   listed(r.constraint_bodies, r.constraint_body_count), listed(r.inverse_drives, r.inverse_drive_count),
+                   bool(r.factorized))

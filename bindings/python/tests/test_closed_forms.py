@@ -267,6 +267,29 @@ def test_slider_crank_accelerations_follow_the_closed_form():
         m.solve_accelerations([a])  # the velocities are of the pose before
 
 
+def test_the_slider_cranks_singularity_at_its_dead_centre_when_driven_at_the_slider():
+    """Driven at the slider, the crank is undetermined at the dead centre: the measure falls with the
+    slider's slope x_t = -r s (1 + r c / S) and names the crank's joints, not the slider's own."""
+    built = reference.slidercrank()
+    m, j, b = built.mechanism, built.joints, built.bodies
+    r, l = 50.0, 150.0
+    measures = []
+    for crank in (8.0, 4.0, 2.0):
+        m.clear_drive(j["slider_track"])
+        m.set_drive(j["ground_crank"], crank)
+        assert m.solve().converged
+        m.clear_drive(j["ground_crank"])
+        m.set_drive(j["slider_track"], m.joint_value(j["slider_track"]))
+        report = m.solve()
+        s = m.singularity(b["slider"])
+        assert report.constraint_singularity >= s.constraint_measure * (1 - 1e-9)
+        t = math.radians(crank)
+        slope = abs(-r * math.sin(t) * (1 + r * math.cos(t) / math.sqrt(l * l - (r * math.sin(t)) ** 2)))
+        measures.append(s.constraint_measure / slope)
+        assert set(s.constraint_joints) == {j["ground_crank"], j["crank_rod"], j["rod_slider"]}
+    assert measures[2] == pytest.approx(measures[1], rel=5e-3)
+
+
 def test_the_drive_jacobian_maps_rates_to_velocities_and_back():
     """The slider-crank's crank pin: its Jacobian column times the rate is its velocity, and the rate
     asked for that velocity is the rate back."""
