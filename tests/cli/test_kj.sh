@@ -87,7 +87,7 @@ grep -q "assembly closed the loops: 12 of 12 groups" "$work/strandbeest.err"
 import csv, math, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
 assert len(rows) == 241 and all(r["converged"] == "1" for r in rows), [r["step"] for r in rows if r["converged"] != "1"]
-names = [k for k in rows[0] if k not in ("step", "drive", "clamped_to", "converged", "iterations") and "_error_" not in k]
+names = [k for k in rows[0] if k not in ("step", "drive", "clamped_to", "converged", "iterations", "constraint_singularity") and "_error_" not in k]
 for turn in (120, 240):
     for n in names:
         gap = math.remainder(float(rows[turn][n]) - float(rows[0][n]), 360.0)

@@ -172,10 +172,11 @@ std::string report_json(const kj_solve_report& r) {
     std::snprintf(text, sizeof text,
                   "{\"converged\": %s, \"termination\": \"%s\", \"joint_error_mm\": %.6e, \"joint_error_deg\": %.6e, "
                   "\"drive_error_mm\": %.6e, \"drive_error_deg\": %.6e, \"residual_mm\": %.6e, \"iterations\": %d, "
-                  "\"factorizations\": %d, \"substeps\": %d, \"active_limits\": %d, \"clamped_drives\": %d, \"solve_time_ms\": %.6f}",
+                  "\"factorizations\": %d, \"substeps\": %d, \"active_limits\": %d, \"clamped_drives\": %d, \"solve_time_ms\": %.6f, "
+                  "\"constraint_singularity\": %.6e}",
                   r.converged ? "true" : "false", kj_termination_string(r.termination), r.structural_position_mm, r.structural_angle_deg,
                   r.drive_position_mm, r.drive_angle_deg, r.residual_mm, r.iterations, r.factorizations, r.substeps, r.active_limit_count,
-                  r.clamped_drive_count, r.solve_time_ms);
+                  r.clamped_drive_count, r.solve_time_ms, r.constraint_singularity);
     return text;
 }
 

@@ -79,7 +79,8 @@ void print_header(kj_mechanism_id m, const std::vector<SweptDrive>& drives, cons
         for (const SweptDrive& d : drives) {
             if (d.ranged) std::printf(",%s", &d == &drives.front() || drives.size() == 1 ? "drive" : ("drive:" + d.name).c_str());
         }
-        std::printf(",clamped_to,converged,joint_error_mm,joint_error_deg,drive_error_mm,drive_error_deg,iterations");
+        std::printf(
+            ",clamped_to,converged,joint_error_mm,joint_error_deg,drive_error_mm,drive_error_deg,iterations,constraint_singularity");
         if (what.joints) {
             for (int32_t j = 0; j < joints; ++j) std::printf(",%s", name_of(m, j, true).c_str());
         }
@@ -101,8 +102,8 @@ void print_header(kj_mechanism_id m, const std::vector<SweptDrive>& drives, cons
         }
         std::printf("\n");
     } else if (what.format == "table") {
-        std::printf("%8s %14s %12s %10s %10s %10s %10s %6s\n", "step", "drive", "result", "joints_mm", "joints_deg", "drive_mm",
-                    "drive_deg", "iters");
+        std::printf("%8s %14s %12s %10s %10s %10s %10s %6s %10s\n", "step", "drive", "result", "joints_mm", "joints_deg", "drive_mm",
+                    "drive_deg", "iters", "singular");
     } else if (what.format == "document") {
         std::printf("{\"steps\": [\n");
     }
@@ -118,8 +119,8 @@ void print_step(kj_mechanism_id m, const std::vector<SweptDrive>& drives, const 
         for (const SweptDrive& d : drives) {
             if (d.ranged) std::printf(",%.17g", d.at(k));
         }
-        std::printf(",%s,%d,%.6e,%.6e,%.6e,%.6e,%d", clamp_list.c_str(), r.converged, r.structural_position_mm, r.structural_angle_deg,
-                    r.drive_position_mm, r.drive_angle_deg, r.iterations);
+        std::printf(",%s,%d,%.6e,%.6e,%.6e,%.6e,%d,%.6e", clamp_list.c_str(), r.converged, r.structural_position_mm, r.structural_angle_deg,
+                    r.drive_position_mm, r.drive_angle_deg, r.iterations, r.constraint_singularity);
         if (what.joints) {
             for (double v : out.joint_values) std::printf(",%.17g", v);
         }
@@ -143,8 +144,9 @@ void print_step(kj_mechanism_id m, const std::vector<SweptDrive>& drives, const 
         return;
     }
     if (what.format == "table") {
-        std::printf("%8ld %14.6f %12s %10.2e %10.2e %10.2e %10.2e %6d%s\n", k, drives.front().at(k), kj_termination_string(r.termination),
-                    r.structural_position_mm, r.structural_angle_deg, r.drive_position_mm, r.drive_angle_deg, r.iterations,
+        std::printf("%8ld %14.6f %12s %10.2e %10.2e %10.2e %10.2e %6d %10.2e%s\n", k, drives.front().at(k),
+                    kj_termination_string(r.termination), r.structural_position_mm, r.structural_angle_deg, r.drive_position_mm,
+                    r.drive_angle_deg, r.iterations, r.constraint_singularity,
                     out.clamps.empty() ? "" : ("  clamped: " + clamp_list).c_str());
         if (what.joints) {
             for (int32_t j = 0; j < joints; ++j) std::printf("%10s %-24s %.9f\n", "", name_of(m, j, true).c_str(), out.joint_values[j]);
