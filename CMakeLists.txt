@@ -86,6 +86,7 @@ add_library(kj_core OBJECT
   src/assembly/tree.cpp
   src/assembly/assembler.cpp
   src/joints/joint_type.cpp
+  src/joints/velocity_products.cpp
   src/joints/revolute.cpp
   src/joints/prismatic.cpp
   src/joints/spherical.cpp

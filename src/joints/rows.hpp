@@ -17,29 +17,17 @@ inline Anchor anchor(const Frame& f, const Vec3& local) {
 }
 
 // Velocity products (RowBlock::motion): second time derivatives as the bodies move with their
-// velocities and no acceleration. A body-fixed vector x (a lever or a direction) turning at w has
-// x' = w x x and, with no angular acceleration, x'' = w x (w x x).
-inline Vec3 centripetal(const Vec3& angular, const Vec3& fixed) { return angular.cross(angular.cross(fixed)); }
-
-// The anchors' separation d = a_B - a_A: its rate, and its second derivative.
-inline Vec3 separation_rate(const RowMotion& m, const Anchor& a, const Anchor& b) {
-    return m.linear_b + m.angular_b.cross(b.lever) - m.linear_a - m.angular_a.cross(a.lever);
-}
-inline Vec3 separation_product(const RowMotion& m, const Anchor& a, const Anchor& b) {
-    return centripetal(m.angular_b, b.lever) - centripetal(m.angular_a, a.lever);
-}
-
-// Of d . u for an A-fixed direction u: d'' . u + 2 d' . u' + d . u''.
-inline double separation_along_product(const RowMotion& m, const Vec3& u_a, const Anchor& a, const Anchor& b) {
-    return separation_product(m, a, b).dot(u_a) + 2.0 * separation_rate(m, a, b).dot(m.angular_a.cross(u_a)) +
-           (b.world - a.world).dot(centripetal(m.angular_a, u_a));
-}
-
-// Of L * (n_A . w_B): L (n'' . w + 2 n' . w' + n . w'').
-inline double direction_dot_product(const RowMotion& m, const Vec3& n_a, const Vec3& w_b, double length_scale) {
-    return length_scale * (centripetal(m.angular_a, n_a).dot(w_b) + 2.0 * m.angular_a.cross(n_a).dot(m.angular_b.cross(w_b)) +
-                           n_a.dot(centripetal(m.angular_b, w_b)));
-}
+// velocities and no acceleration (joints/velocity_products.cpp). Out of line, so that the rows'
+// builders stay as small as the solver's every iteration wants them.
+// d = a_B - a_A: its rate, and its second derivative.
+Vec3 separation_rate(const RowMotion& m, const Anchor& a, const Anchor& b);
+Vec3 separation_product(const RowMotion& m, const Anchor& a, const Anchor& b);
+// Of d . u for an A-fixed direction u.
+double separation_along_product(const RowMotion& m, const Vec3& u_a, const Anchor& a, const Anchor& b);
+// Of L * (n_A . w_B).
+double direction_dot_product(const RowMotion& m, const Vec3& n_a, const Vec3& w_b, double length_scale);
+// Of turn_about_axis (rad/s^2), exact at any pose.
+double turn_product(const JointGeometry& g, const Frame& a, const Frame& b, const RowMotion& m);
 
 // a_B - a_A = 0 (three rows).
 inline void point_coincidence(const Anchor& a, const Anchor& b, double length_scale, RowBlock& out) {
@@ -49,7 +37,8 @@ inline void point_coincidence(const Anchor& a, const Anchor& b, double length_sc
     out.jac_a.block<3, 3>(k, 3) = skew(a.lever) / length_scale;
     out.jac_b.block<3, 3>(k, 0) = Mat3::Identity();
     out.jac_b.block<3, 3>(k, 3) = -skew(b.lever) / length_scale;
-    if (out.motion) out.velocity_product.segment<3>(k) = separation_product(*out.motion, a, b);
+    if (out.motion) [[unlikely]]
+        out.velocity_product.segment<3>(k) = separation_product(*out.motion, a, b);
     out.count += 3;
 }
 
@@ -59,7 +48,8 @@ inline void direction_dot(const Vec3& n_a, const Vec3& w_b, double length_scale,
     out.residual(k) = length_scale * n_a.dot(w_b);
     out.jac_a.row(k) << 0.0, 0.0, 0.0, n_a.cross(w_b).transpose();
     out.jac_b.row(k) << 0.0, 0.0, 0.0, w_b.cross(n_a).transpose();
-    if (out.motion) out.velocity_product(k) = direction_dot_product(*out.motion, n_a, w_b, length_scale);
+    if (out.motion) [[unlikely]]
+        out.velocity_product(k) = direction_dot_product(*out.motion, n_a, w_b, length_scale);
     out.angular |= 1u << k;
     out.count += 1;
 }
@@ -79,7 +69,8 @@ inline void point_on_line(const Vec3& u_a, const Anchor& a, const Anchor& b, dou
     out.residual(k) = separation_along(u_a, a, b, length_scale, ja, jb);
     out.jac_a.row(k) = ja;
     out.jac_b.row(k) = jb;
-    if (out.motion) out.velocity_product(k) = separation_along_product(*out.motion, u_a, a, b);
+    if (out.motion) [[unlikely]]
+        out.velocity_product(k) = separation_along_product(*out.motion, u_a, a, b);
     out.count += 1;
 }
 
@@ -144,22 +135,6 @@ inline void turn_gradients(const JointGeometry& g, const Frame& a, const Frame& 
     by_a = inverse * (c * (u.cross(v.cross(n)) + n.cross(uv)) - s * uv);
 }
 
-// The second derivative of turn_about_axis (rad/s^2) as the bodies move with `m`, exact at any pose:
-// the turn is atan2(s, c) with s = (u x v) . n and c = u . v, so with r = s^2 + c^2,
-// turn' = (c s' - s c') / r and turn'' = (c s'' - s c'') / r - turn' r' / r.
-inline double turn_product(const JointGeometry& g, const Frame& a, const Frame& b, const RowMotion& m) {
-    const Vec3 n = a.rotation * g.axis_a, u = a.rotation * g.perp_a1, v = b.rotation * g.perp_b1;
-    const Vec3 dn = m.angular_a.cross(n), du = m.angular_a.cross(u), dv = m.angular_b.cross(v);
-    const Vec3 ddn = m.angular_a.cross(dn), ddu = m.angular_a.cross(du), ddv = m.angular_b.cross(dv);
-    const Vec3 uv = u.cross(v), duv = du.cross(v) + u.cross(dv), dduv = ddu.cross(v) + 2.0 * du.cross(dv) + u.cross(ddv);
-    const double s = uv.dot(n), c = u.dot(v);
-    const double ds = duv.dot(n) + uv.dot(dn), dc = du.dot(v) + u.dot(dv);
-    const double dds = dduv.dot(n) + 2.0 * duv.dot(dn) + uv.dot(ddn), ddc = ddu.dot(v) + 2.0 * du.dot(dv) + u.dot(ddv);
-    const double r = s * s + c * c;
-    const double rate = (c * ds - s * dc) / r;
-    return (c * dds - s * ddc) / r - rate * 2.0 * (s * ds + c * dc) / r;
-}
-
 // The turn as a joint value and its row: exact while the axes are aligned, which the structural rows keep.
 inline void turn_value_row(const JointGeometry& g, const Frame& a, const Frame& b, double length_scale, JointValueRow& out) {
     const Vec3 n = a.rotation * g.axis_a;
@@ -167,7 +142,8 @@ inline void turn_value_row(const JointGeometry& g, const Frame& a, const Frame& 
     out.row_scale = length_scale;
     out.jac_a << 0.0, 0.0, 0.0, -n.transpose();
     out.jac_b << 0.0, 0.0, 0.0, n.transpose();
-    if (out.motion) out.velocity_product = length_scale * turn_product(g, a, b, *out.motion);
+    if (out.motion) [[unlikely]]
+        out.velocity_product = length_scale * turn_product(g, a, b, *out.motion);
 }
 
 // The separation of the anchors along an A-fixed direction (world), less its value at assembly.
@@ -181,7 +157,8 @@ inline void slide_row(const Vec3& u_world, const JointGeometry& g, const Frame& 
     const Anchor anchor_a = anchor(a, g.anchor_a), anchor_b = anchor(b, g.anchor_b);
     out.value = separation_along(u_world, anchor_a, anchor_b, length_scale, out.jac_a, out.jac_b) - at_assembly;
     out.row_scale = 1.0;
-    if (out.motion) out.velocity_product = separation_along_product(*out.motion, u_world, anchor_a, anchor_b);
+    if (out.motion) [[unlikely]]
+        out.velocity_product = separation_along_product(*out.motion, u_world, anchor_a, anchor_b);
 }
 
 // The slide along A's axis since assembly as a value and its row (prismatic, point-on-line, cylindrical).

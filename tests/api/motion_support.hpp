@@ -78,6 +78,29 @@ inline Motion scaled(Motion m, double factor) {
     return m;
 }
 
+// Every body's twist (`bodies`: kj_mechanism_get_body_velocities or ..._accelerations) and each
+// coordinate's (`value` for a joint's value, `coordinate_value` for a scalar coordinate) into `out`.
+inline bool read_motion(kj_mechanism_id m, kj_status (*bodies)(kj_mechanism_id, kj_twist*, int32_t, int32_t*),
+                        kj_status (*value)(kj_mechanism_id, int32_t, double*),
+                        kj_status (*coordinate_value)(kj_mechanism_id, int32_t, int32_t, double*), const std::vector<Coordinate>& read,
+                        Motion& out) {
+    int32_t count = 0;
+    kj_mechanism_body_count(m, &count);
+    std::vector<kj_twist> twists(count);
+    if (bodies(m, twists.data(), count, &count) != KJ_OK) return false;
+    out = Motion{};
+    for (const kj_twist& twist : twists) {
+        out.linear.push_back(to_eigen(twist.linear));
+        out.angular.push_back(to_eigen(twist.angular));
+    }
+    for (const Coordinate& c : read) {
+        double x = NAN;
+        if ((c.coordinate < 0 ? value(m, c.joint, &x) : coordinate_value(m, c.joint, c.coordinate, &x)) != KJ_OK) return false;
+        out.coordinates.push_back(x);
+    }
+    return true;
+}
+
 // The drives of `drives` (deg or mm) at time t of q0 + w t + a t^2 / 2, solved, and the
 // velocities at the rates w + a t read back; false where a solve does not close or the rates are not met.
 inline bool motion_at(kj_mechanism_id m, const std::vector<Coordinate>& drives, const std::vector<double>& q0, const std::vector<double>& w,
@@ -91,23 +114,7 @@ inline bool motion_at(kj_mechanism_id m, const std::vector<Coordinate>& drives, 
         rates.push_back(w[d] + a[d] * t);
     }
     if (!solve(m).converged || solve_velocities(m, rates).met != 1) return false;
-    int32_t bodies = 0;
-    kj_mechanism_body_count(m, &bodies);
-    std::vector<kj_twist> twists(bodies);
-    if (kj_mechanism_get_body_velocities(m, twists.data(), bodies, &bodies) != KJ_OK) return false;
-    out = Motion{};
-    for (const kj_twist& twist : twists) {
-        out.linear.push_back(to_eigen(twist.linear));
-        out.angular.push_back(to_eigen(twist.angular));
-    }
-    for (const Coordinate& c : read) {
-        double rate = NAN;
-        const kj_status status =
-            c.coordinate < 0 ? kj_joint_get_rate(m, c.joint, &rate) : kj_joint_get_coordinate_rate(m, c.joint, c.coordinate, &rate);
-        if (status != KJ_OK) return false;
-        out.coordinates.push_back(rate);
-    }
-    return true;
+    return read_motion(m, kj_mechanism_get_body_velocities, kj_joint_get_rate, kj_joint_get_coordinate_rate, read, out);
 }
 
 // The accelerations the library gives at t = 0 of that trajectory, in the same layout.
@@ -117,23 +124,7 @@ inline bool accelerations_at_start(kj_mechanism_id m, const std::vector<Coordina
     Motion velocities;
     if (!motion_at(m, drives, q0, w, a, 0.0, read, velocities)) return false;
     if (solve_accelerations(m, a).met != 1) return false;
-    int32_t bodies = 0;
-    kj_mechanism_body_count(m, &bodies);
-    std::vector<kj_twist> twists(bodies);
-    if (kj_mechanism_get_body_accelerations(m, twists.data(), bodies, &bodies) != KJ_OK) return false;
-    out = Motion{};
-    for (const kj_twist& twist : twists) {
-        out.linear.push_back(to_eigen(twist.linear));
-        out.angular.push_back(to_eigen(twist.angular));
-    }
-    for (const Coordinate& c : read) {
-        double value = NAN;
-        const kj_status status = c.coordinate < 0 ? kj_joint_get_acceleration(m, c.joint, &value)
-                                                  : kj_joint_get_coordinate_acceleration(m, c.joint, c.coordinate, &value);
-        if (status != KJ_OK) return false;
-        out.coordinates.push_back(value);
-    }
-    return true;
+    return read_motion(m, kj_mechanism_get_body_accelerations, kj_joint_get_acceleration, kj_joint_get_coordinate_acceleration, read, out);
 }
 
 // Central differences of the velocities along the trajectory with step h: the accelerations at t = 0.
@@ -144,6 +135,22 @@ inline bool differenced_accelerations(kj_mechanism_id m, const std::vector<Coord
     if (!motion_at(m, drives, q0, w, a, -h, read, before) || !motion_at(m, drives, q0, w, a, h, read, after)) return false;
     out = scaled(after - before, 1.0 / (2.0 * h));
     return true;
+}
+
+// The reference four-bar (branch 1) with its rocker limited 2 deg past where it was assembled and
+// the crank turned until the rocker is held there; false if it never is.
+inline bool hold_rocker_at_its_limit(kj_mechanism_id m, kjref_fourbar& fb) {
+    if (kjref_build_fourbar(m, 1, &fb) != KJ_OK) return false;
+    const double rocker = joint_value(m, fb.rocker_ground);
+    if (kj_joint_set_limits(m, fb.rocker_ground, 1, rocker - 50.0, rocker + 2.0) != KJ_OK) return false;
+    for (double crank = 60.0; crank <= 160.0; crank += 5.0) {
+        kj_joint_set_drive(m, fb.ground_crank, crank);
+        solve(m);
+        kj_joint_state s{};
+        s.struct_size = sizeof s;
+        if (kj_joint_get_state(m, fb.rocker_ground, &s) == KJ_OK && s.limit_active != 0) return true;
+    }
+    return false;
 }
 
 }  // namespace kjtest
