@@ -15,8 +15,6 @@ namespace kj {
 
 namespace {
 
-using Vec6 = Eigen::Matrix<double, 6, 1>;
-
 void keep_largest(std::vector<Participant>& list, double share) {
     double largest = 0.0;
     for (const Participant& p : list) largest = std::max(largest, p.share);
@@ -30,13 +28,12 @@ void keep_largest(std::vector<Participant>& list, double share) {
 void constraint_participants(const Model& model, const SolverWorkspace& ws, double share, std::vector<Participant>& joints,
                              std::vector<Participant>& bodies) {
     const Eigen::VectorXd& x = ws.singular_direction;
-    const auto twist = [&](int block) { return block < 0 ? Vec6(Vec6::Zero()) : Vec6(x.segment<6>(6 * block)); };
     joints.clear();
     bodies.clear();
     for (size_t j = 0; j < model.joints().size(); ++j) {
         const Joint& joint = model.joints()[j];
         // B's motion relative to A's at B's anchor: [linear mm, L angular].
-        const Vec6 a = twist(ws.joint_block_a[j]), b = twist(ws.joint_block_b[j]);
+        const Vec6 a = block_rates(x, ws.joint_block_a[j]), b = block_rates(x, ws.joint_block_b[j]);
         const Vec3 anchor = joint.spec.body_b == kGround
                                 ? Vec3(joint.geometry.anchor_b)
                                 : Vec3(ws.linearization.frames[joint.spec.body_b].position +

@@ -13,7 +13,8 @@ void freeze(const JointSpec& spec, const Frame& a, const Frame& b, JointGeometry
     g.offset_at_assembly = rows::slide_along(a.rotation * g.axis_a, g, a, b, 0.0);
 }
 
-void structure(const JointGeometry& g, const Frame& a, const Frame& b, double length_scale, RowBlock& out) {
+template <class Rows>
+void structure(const JointGeometry& g, const Frame& a, const Frame& b, double length_scale, Rows& out) {
     const rows::Anchor anchor_a = rows::anchor(a, g.anchor_a);
     const rows::Anchor anchor_b = rows::anchor(b, g.anchor_b);
     rows::axis_on_line(g, a, b, anchor_a, anchor_b, length_scale, out);
@@ -26,7 +27,8 @@ int coordinates(const JointGeometry& g, const Frame& a, const Frame& b, double o
 }
 
 // The slide (coordinate 1); the turn is the value.
-void coordinate_row(const JointGeometry& g, const Frame& a, const Frame& b, double length_scale, int, JointValueRow& out) {
+template <class Row>
+void coordinate_row(const JointGeometry& g, const Frame& a, const Frame& b, double length_scale, int, Row& out) {
     rows::axis_slide_row(g, a, b, length_scale, out);
 }
 
@@ -45,12 +47,15 @@ extern const JointTypeOps kCylindricalOps{.name = "cylindrical",
                                           .coordinate = {{"angle", Quantity::Angle, std::numbers::pi}, {"slide", Quantity::Length, 0.5}},
                                           .reads_axis_b = true,
                                           .freeze = freeze,
-                                          .structure = structure,
-                                          .value_row = rows::turn_value_row,
+                                          .structure = structure<RowBlock>,
+                                          .moving_structure = structure<MovingRowBlock>,
+                                          .value_row = rows::turn_value_row<JointValueRow>,
+                                          .moving_value_row = rows::turn_value_row<MovingValueRow>,
                                           .coordinates = coordinates,
                                           .motion_axes = motion_axes,
                                           .aligned_rotation = rows::axis_aligned_rotation,
                                           .scalar_coordinates = 2,
-                                          .coordinate_row = coordinate_row};
+                                          .coordinate_row = coordinate_row<JointValueRow>,
+                                          .moving_coordinate_row = coordinate_row<MovingValueRow>};
 
 }  // namespace kj

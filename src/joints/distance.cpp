@@ -24,7 +24,9 @@ void freeze(const JointSpec& spec, const Frame& a, const Frame& b, JointGeometry
     g.relative_at_assembly = Quat(a.rotation.transpose() * b.rotation).normalized();
 }
 
-void structure(const JointGeometry& g, const Frame& a, const Frame& b, double length_scale, RowBlock& out) {
+template <class Rows>
+void structure(const JointGeometry& g, const Frame& a, const Frame& b, double length_scale, Rows& moving) {
+    RowBlock& out = moving;
     const rows::Anchor anchor_a = rows::anchor(a, g.anchor_a);
     const rows::Anchor anchor_b = rows::anchor(b, g.anchor_b);
     // Along the rod, the derivative of d . u for a fixed u is that of |d|: u turning with A adds u x d = 0.
@@ -34,13 +36,13 @@ void structure(const JointGeometry& g, const Frame& a, const Frame& b, double le
     out.residual(k) = rows::separation_along(u, anchor_a, anchor_b, length_scale, jac_a, jac_b) - g.distance;
     out.jac_a.row(k) = jac_a;
     out.jac_b.row(k) = jac_b;
-    if (out.motion) {
+    if constexpr (kMovingRows<Rows>) {
         // |d|'' = u . d'' + (|d'|^2 - (u . d')^2) / |d|: the rate across the rod turns it.
-        const Vec3 rate = rows::separation_rate(*out.motion, anchor_a, anchor_b);
+        const Vec3 rate = rows::separation_rate(moving.motion, anchor_a, anchor_b);
         const double length = (anchor_b.world - anchor_a.world).norm();
         const double across_sq = rate.squaredNorm() - rate.dot(u) * rate.dot(u);
-        out.velocity_product(k) =
-            u.dot(rows::separation_product(*out.motion, anchor_a, anchor_b)) + (length > 0.0 ? across_sq / length : 0.0);
+        moving.velocity_product(k) =
+            u.dot(rows::separation_product(moving.motion, anchor_a, anchor_b)) + (length > 0.0 ? across_sq / length : 0.0);
     }
     out.count += 1;
 }
@@ -80,7 +82,8 @@ extern const JointTypeOps kDistanceOps{.name = "distance",
                                                       {"rotation_z", Quantity::Angle, 0.5 * std::numbers::pi}},
                                        .uses_axis_a = false,
                                        .freeze = freeze,
-                                       .structure = structure,
+                                       .structure = structure<RowBlock>,
+                                       .moving_structure = structure<MovingRowBlock>,
                                        .coordinates = coordinates,
                                        .motion_axes = motion_axes,
                                        .aligned_rotation = rows::free_rotation,

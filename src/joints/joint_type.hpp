@@ -6,6 +6,7 @@
 
 #include <string>
 #include <string_view>
+#include <type_traits>
 
 namespace kj {
 
@@ -28,12 +29,6 @@ struct RowBlock {
     Eigen::Matrix<double, kMaxJointRows, 1> residual;
     Eigen::Matrix<double, kMaxJointRows, 6> jac_a;
     Eigen::Matrix<double, kMaxJointRows, 6> jac_b;
-    // With `motion` set (accelerations; the solver leaves it null), each row builder also gives its
-    // row's velocity product: the row's second time derivative as the bodies move with those
-    // velocities and no acceleration (J-dot times the velocities, mm/s^2), so that a row and its
-    // derivatives are written once.
-    const RowMotion* motion = nullptr;
-    Eigen::Matrix<double, kMaxJointRows, 1> velocity_product;
 };
 
 struct JointValueRow {
@@ -41,11 +36,25 @@ struct JointValueRow {
     double row_scale = 1.0;  // mm per unit of value in the row below
     Eigen::Matrix<double, 1, 6> jac_a;
     Eigen::Matrix<double, 1, 6> jac_b;
-    // As RowBlock's: with `motion` set, the row's velocity product (mm/s^2), exact where the
-    // joint's structural rows hold and the bodies move as they allow.
-    const RowMotion* motion = nullptr;
+};
+
+// Rows that also take each row's velocity product (accelerations): the row's second time derivative
+// as the bodies move with `motion` and no acceleration (J-dot times the velocities, mm/s^2). The
+// joint types write their rows once, as templates on the rows' type: the solver's instance computes
+// no product and tests for none, the accelerations' computes them beside the rows.
+struct MovingRowBlock : RowBlock {
+    explicit MovingRowBlock(const RowMotion& m) : motion(m) {}
+    const RowMotion& motion;
+    Eigen::Matrix<double, kMaxJointRows, 1> velocity_product;
+};
+// Its product is exact where the joint's structural rows hold and the bodies move as they allow.
+struct MovingValueRow : JointValueRow {
+    explicit MovingValueRow(const RowMotion& m) : motion(m) {}
+    const RowMotion& motion;
     double velocity_product = 0.0;
 };
+template <class Rows>
+constexpr bool kMovingRows = std::is_same_v<Rows, MovingRowBlock> || std::is_same_v<Rows, MovingValueRow>;
 
 struct CoordinateInfo {
     const char* name = "";
@@ -80,10 +89,12 @@ struct JointTypeOps {
     bool axes_perpendicular = false;    // the rows hold axis_a (on A) perpendicular to axis_b (on B)
     // Freeze the assembly references from the current world frames of A and B.
     void (*freeze)(const JointSpec& spec, const Frame& a, const Frame& b, JointGeometry& out);
-    // Append the structural rows.
+    // Append the structural rows (with their velocity products: moving_structure).
     void (*structure)(const JointGeometry& g, const Frame& a, const Frame& b, double length_scale, RowBlock& out);
+    void (*moving_structure)(const JointGeometry& g, const Frame& a, const Frame& b, double length_scale, MovingRowBlock& out);
     // The scalar value and its Jacobian row (drivable types only).
     void (*value_row)(const JointGeometry& g, const Frame& a, const Frame& b, double length_scale, JointValueRow& out) = nullptr;
+    void (*moving_value_row)(const JointGeometry& g, const Frame& a, const Frame& b, double length_scale, MovingValueRow& out) = nullptr;
     // The free coordinates for reporting (rad or mm), relative to the assembled pose; returns how many.
     int (*coordinates)(const JointGeometry& g, const Frame& a, const Frame& b, double out[kMaxJointCoordinates]);
     // The primary value from the coordinates, before value_at_assembly and turn counting.
@@ -108,6 +119,8 @@ struct JointTypeOps {
     // whose only scalar coordinate is the value (value_row gives it).
     void (*coordinate_row)(const JointGeometry& g, const Frame& a, const Frame& b, double length_scale, int coordinate,
                            JointValueRow& out) = nullptr;
+    void (*moving_coordinate_row)(const JointGeometry& g, const Frame& a, const Frame& b, double length_scale, int coordinate,
+                                  MovingValueRow& out) = nullptr;
 
     // Facts that follow from the fields above, never stated twice.
     bool drivable() const { return scalar_coordinates > 0; }                                // has a value that drives and limits act on
@@ -153,6 +166,13 @@ inline void scalar_coordinate_row(const JointTypeOps& ops, const JointGeometry& 
         ops.value_row(g, a, b, length_scale, out);
     else
         ops.coordinate_row(g, a, b, length_scale, coordinate, out);
+}
+inline void scalar_coordinate_row(const JointTypeOps& ops, const JointGeometry& g, const Frame& a, const Frame& b, double length_scale,
+                                  int coordinate, MovingValueRow& out) {
+    if (coordinate == ops.value_coordinate)
+        ops.moving_value_row(g, a, b, length_scale, out);
+    else
+        ops.moving_coordinate_row(g, a, b, length_scale, coordinate, out);
 }
 
 // A drive or limit row after a joint's rows so far: row_scale times (value - goal) in mm, with the

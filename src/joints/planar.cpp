@@ -15,7 +15,8 @@ void freeze(const JointSpec& spec, const Frame& a, const Frame& b, JointGeometry
     g.second_offset_at_assembly = rows::slide_along(a.rotation * g.perp_a2, g, a, b, 0.0);
 }
 
-void structure(const JointGeometry& g, const Frame& a, const Frame& b, double length_scale, RowBlock& out) {
+template <class Rows>
+void structure(const JointGeometry& g, const Frame& a, const Frame& b, double length_scale, Rows& out) {
     rows::axis_alignment(g, a, b, length_scale, out);
     rows::point_on_line(a.rotation * g.axis_a, rows::anchor(a, g.anchor_a), rows::anchor(b, g.anchor_b), length_scale, out);
 }
@@ -28,7 +29,8 @@ int coordinates(const JointGeometry& g, const Frame& a, const Frame& b, double o
 }
 
 // x and y (coordinates 0 and 1); the turn is the value.
-void coordinate_row(const JointGeometry& g, const Frame& a, const Frame& b, double length_scale, int coordinate, JointValueRow& out) {
+template <class Row>
+void coordinate_row(const JointGeometry& g, const Frame& a, const Frame& b, double length_scale, int coordinate, Row& out) {
     if (coordinate == 0)
         rows::slide_row(a.rotation * g.perp_a1, g, a, b, g.offset_at_assembly, length_scale, out);
     else
@@ -53,14 +55,17 @@ extern const JointTypeOps kPlanarOps{
     .coordinate = {{"x", Quantity::Length, 0.5}, {"y", Quantity::Length, 0.5}, {"angle", Quantity::Angle, std::numbers::pi}},
     .reads_axis_b = true,
     .freeze = freeze,
-    .structure = structure,
-    .value_row = rows::turn_value_row,
+    .structure = structure<RowBlock>,
+    .moving_structure = structure<MovingRowBlock>,
+    .value_row = rows::turn_value_row<JointValueRow>,
+    .moving_value_row = rows::turn_value_row<MovingValueRow>,
     .coordinates = coordinates,
     .primary_value = turn,
     .motion_axes = motion_axes,
     .aligned_rotation = rows::axis_aligned_rotation,
     .value_coordinate = 2,
     .scalar_coordinates = 3,
-    .coordinate_row = coordinate_row};
+    .coordinate_row = coordinate_row<JointValueRow>,
+    .moving_coordinate_row = coordinate_row<MovingValueRow>};
 
 }  // namespace kj

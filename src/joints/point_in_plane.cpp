@@ -14,7 +14,8 @@ void freeze(const JointSpec& spec, const Frame& a, const Frame& b, JointGeometry
     g.second_offset_at_assembly = rows::slide_along(a.rotation * g.perp_a2, g, a, b, 0.0);
 }
 
-void structure(const JointGeometry& g, const Frame& a, const Frame& b, double length_scale, RowBlock& out) {
+template <class Rows>
+void structure(const JointGeometry& g, const Frame& a, const Frame& b, double length_scale, Rows& out) {
     rows::point_on_line(a.rotation * g.axis_a, rows::anchor(a, g.anchor_a), rows::anchor(b, g.anchor_b), length_scale, out);
 }
 
@@ -44,7 +45,8 @@ extern const JointTypeOps kPointInPlaneOps{.name = "point_in_plane",
                                                           {"rotation_z", Quantity::Angle, 0.5 * std::numbers::pi}},
                                            .reads_axis_b = true,
                                            .freeze = freeze,
-                                           .structure = structure,
+                                           .structure = structure<RowBlock>,
+                                           .moving_structure = structure<MovingRowBlock>,
                                            .coordinates = coordinates,
                                            .motion_axes = motion_axes,
                                            .aligned_rotation = rows::free_rotation,

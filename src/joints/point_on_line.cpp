@@ -13,7 +13,8 @@ void freeze(const JointSpec& spec, const Frame& a, const Frame& b, JointGeometry
     g.offset_at_assembly = rows::slide_along(a.rotation * g.axis_a, g, a, b, 0.0);
 }
 
-void structure(const JointGeometry& g, const Frame& a, const Frame& b, double length_scale, RowBlock& out) {
+template <class Rows>
+void structure(const JointGeometry& g, const Frame& a, const Frame& b, double length_scale, Rows& out) {
     const rows::Anchor anchor_a = rows::anchor(a, g.anchor_a);
     const rows::Anchor anchor_b = rows::anchor(b, g.anchor_b);
     rows::point_on_line(a.rotation * g.perp_a1, anchor_a, anchor_b, length_scale, out);
@@ -43,8 +44,10 @@ extern const JointTypeOps kPointOnLineOps{.name = "point_on_line",
                                                          {"rotation_z", Quantity::Angle, 0.5 * std::numbers::pi}},
                                           .reads_axis_b = true,
                                           .freeze = freeze,
-                                          .structure = structure,
-                                          .value_row = rows::axis_slide_row,
+                                          .structure = structure<RowBlock>,
+                                          .moving_structure = structure<MovingRowBlock>,
+                                          .value_row = rows::axis_slide_row<JointValueRow>,
+                                          .moving_value_row = rows::axis_slide_row<MovingValueRow>,
                                           .coordinates = coordinates,
                                           .motion_axes = motion_axes,
                                           .aligned_rotation = rows::free_rotation,

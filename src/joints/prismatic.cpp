@@ -12,7 +12,8 @@ void freeze(const JointSpec& spec, const Frame& a, const Frame& b, JointGeometry
     g.offset_at_assembly = (anchor_b.world - anchor_a.world).dot(a.rotation * g.axis_a);
 }
 
-void structure(const JointGeometry& g, const Frame& a, const Frame& b, double length_scale, RowBlock& out) {
+template <class Rows>
+void structure(const JointGeometry& g, const Frame& a, const Frame& b, double length_scale, Rows& out) {
     const Vec3 n = a.rotation * g.axis_a;
     const Vec3 u1 = a.rotation * g.perp_a1;
     const Vec3 u2 = a.rotation * g.perp_a2;
@@ -55,8 +56,10 @@ extern const JointTypeOps kPrismaticOps{.name = "prismatic",
                                         .coordinate = {{"slide", Quantity::Length, 0.5}},
                                         .reads_axis_b = true,
                                         .freeze = freeze,
-                                        .structure = structure,
-                                        .value_row = rows::axis_slide_row,
+                                        .structure = structure<RowBlock>,
+                                        .moving_structure = structure<MovingRowBlock>,
+                                        .value_row = rows::axis_slide_row<JointValueRow>,
+                                        .moving_value_row = rows::axis_slide_row<MovingValueRow>,
                                         .coordinates = coordinates,
                                         .motion_axes = motion_axes,
                                         .aligned_rotation = aligned_rotation,

@@ -11,7 +11,8 @@ void freeze(const JointSpec& spec, const Frame& a, const Frame& b, JointGeometry
     rows::freeze_axis_pair(a, b, g);
 }
 
-void structure(const JointGeometry& g, const Frame& a, const Frame& b, double length_scale, RowBlock& out) {
+template <class Rows>
+void structure(const JointGeometry& g, const Frame& a, const Frame& b, double length_scale, Rows& out) {
     rows::point_coincidence(rows::anchor(a, g.anchor_a), rows::anchor(b, g.anchor_b), length_scale, out);
     rows::axis_alignment(g, a, b, length_scale, out);
 }
@@ -34,8 +35,10 @@ extern const JointTypeOps kRevoluteOps{.name = "revolute",
                                        .coordinate = {{"angle", Quantity::Angle, std::numbers::pi}},
                                        .reads_axis_b = true,
                                        .freeze = freeze,
-                                       .structure = structure,
-                                       .value_row = rows::turn_value_row,
+                                       .structure = structure<RowBlock>,
+                                       .moving_structure = structure<MovingRowBlock>,
+                                       .value_row = rows::turn_value_row<JointValueRow>,
+                                       .moving_value_row = rows::turn_value_row<MovingValueRow>,
                                        .coordinates = coordinates,
                                        .motion_axes = motion_axes,
                                        .aligned_rotation = rows::axis_aligned_rotation,

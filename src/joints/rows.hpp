@@ -16,9 +16,8 @@ inline Anchor anchor(const Frame& f, const Vec3& local) {
     return Anchor{lever, f.position + lever};
 }
 
-// Velocity products (RowBlock::motion): second time derivatives as the bodies move with their
-// velocities and no acceleration (joints/velocity_products.cpp). Out of line, so that the rows'
-// builders stay as small as the solver's every iteration wants them.
+// Velocity products (MovingRowBlock): second time derivatives as the bodies move with their
+// velocities and no acceleration (joints/velocity_products.cpp).
 // d = a_B - a_A: its rate, and its second derivative.
 Vec3 separation_rate(const RowMotion& m, const Anchor& a, const Anchor& b);
 Vec3 separation_product(const RowMotion& m, const Anchor& a, const Anchor& b);
@@ -30,26 +29,29 @@ double direction_dot_product(const RowMotion& m, const Vec3& n_a, const Vec3& w_
 double turn_product(const JointGeometry& g, const Frame& a, const Frame& b, const RowMotion& m);
 
 // a_B - a_A = 0 (three rows).
-inline void point_coincidence(const Anchor& a, const Anchor& b, double length_scale, RowBlock& out) {
+// (The templates write through a RowBlock& so that Eigen's member templates need no `template`.)
+template <class Rows>
+inline void point_coincidence(const Anchor& a, const Anchor& b, double length_scale, Rows& rows) {
+    RowBlock& out = rows;
     const int k = out.count;
     out.residual.segment<3>(k) = b.world - a.world;
     out.jac_a.block<3, 3>(k, 0) = -Mat3::Identity();
     out.jac_a.block<3, 3>(k, 3) = skew(a.lever) / length_scale;
     out.jac_b.block<3, 3>(k, 0) = Mat3::Identity();
     out.jac_b.block<3, 3>(k, 3) = -skew(b.lever) / length_scale;
-    if (out.motion) [[unlikely]]
-        out.velocity_product.segment<3>(k) = separation_product(*out.motion, a, b);
+    if constexpr (kMovingRows<Rows>) rows.velocity_product.segment(k, 3) = separation_product(rows.motion, a, b);
     out.count += 3;
 }
 
 // L * (n_A . w_B) = 0 for an A-fixed direction n and a B-fixed direction w.
-inline void direction_dot(const Vec3& n_a, const Vec3& w_b, double length_scale, RowBlock& out) {
+template <class Rows>
+inline void direction_dot(const Vec3& n_a, const Vec3& w_b, double length_scale, Rows& rows) {
+    RowBlock& out = rows;
     const int k = out.count;
     out.residual(k) = length_scale * n_a.dot(w_b);
     out.jac_a.row(k) << 0.0, 0.0, 0.0, n_a.cross(w_b).transpose();
     out.jac_b.row(k) << 0.0, 0.0, 0.0, w_b.cross(n_a).transpose();
-    if (out.motion) [[unlikely]]
-        out.velocity_product(k) = direction_dot_product(*out.motion, n_a, w_b, length_scale);
+    if constexpr (kMovingRows<Rows>) rows.velocity_product(k) = direction_dot_product(rows.motion, n_a, w_b, length_scale);
     out.angular |= 1u << k;
     out.count += 1;
 }
@@ -63,14 +65,15 @@ inline double separation_along(const Vec3& u_a, const Anchor& a, const Anchor& b
     return d.dot(u_a);
 }
 
-inline void point_on_line(const Vec3& u_a, const Anchor& a, const Anchor& b, double length_scale, RowBlock& out) {
+template <class Rows>
+inline void point_on_line(const Vec3& u_a, const Anchor& a, const Anchor& b, double length_scale, Rows& rows) {
+    RowBlock& out = rows;
     Eigen::Matrix<double, 1, 6> ja, jb;
     const int k = out.count;
     out.residual(k) = separation_along(u_a, a, b, length_scale, ja, jb);
     out.jac_a.row(k) = ja;
     out.jac_b.row(k) = jb;
-    if (out.motion) [[unlikely]]
-        out.velocity_product(k) = separation_along_product(*out.motion, u_a, a, b);
+    if constexpr (kMovingRows<Rows>) rows.velocity_product(k) = separation_along_product(rows.motion, u_a, a, b);
     out.count += 1;
 }
 
@@ -103,7 +106,8 @@ inline void freeze_axes(const JointSpec& spec, const Frame& a, const Frame& b, J
 }
 
 // L * (n_A . w_B) = 0 for B's two frozen perpendiculars: B's axis stays on A's (two rows).
-inline void axis_alignment(const JointGeometry& g, const Frame& a, const Frame& b, double length_scale, RowBlock& out) {
+template <class Rows>
+inline void axis_alignment(const JointGeometry& g, const Frame& a, const Frame& b, double length_scale, Rows& out) {
     const Vec3 n = a.rotation * g.axis_a;
     direction_dot(n, b.rotation * g.perp_b1, length_scale, out);
     direction_dot(n, b.rotation * g.perp_b2, length_scale, out);
@@ -115,8 +119,9 @@ inline double turn_about_axis(const JointGeometry& g, const Frame& a, const Fram
 }
 
 // B's axis on A's line through A's anchor: axis alignment and B's anchor on the line (four rows).
+template <class Rows>
 inline void axis_on_line(const JointGeometry& g, const Frame& a, const Frame& b, const Anchor& anchor_a, const Anchor& anchor_b,
-                         double length_scale, RowBlock& out) {
+                         double length_scale, Rows& out) {
     axis_alignment(g, a, b, length_scale, out);
     point_on_line(a.rotation * g.perp_a1, anchor_a, anchor_b, length_scale, out);
     point_on_line(a.rotation * g.perp_a2, anchor_a, anchor_b, length_scale, out);
@@ -136,14 +141,15 @@ inline void turn_gradients(const JointGeometry& g, const Frame& a, const Frame& 
 }
 
 // The turn as a joint value and its row: exact while the axes are aligned, which the structural rows keep.
-inline void turn_value_row(const JointGeometry& g, const Frame& a, const Frame& b, double length_scale, JointValueRow& out) {
+template <class Row>
+inline void turn_value_row(const JointGeometry& g, const Frame& a, const Frame& b, double length_scale, Row& row) {
+    JointValueRow& out = row;
     const Vec3 n = a.rotation * g.axis_a;
     out.value = turn_about_axis(g, a, b);
     out.row_scale = length_scale;
     out.jac_a << 0.0, 0.0, 0.0, -n.transpose();
     out.jac_b << 0.0, 0.0, 0.0, n.transpose();
-    if (out.motion) [[unlikely]]
-        out.velocity_product = length_scale * turn_product(g, a, b, *out.motion);
+    if constexpr (kMovingRows<Row>) row.velocity_product = length_scale * turn_product(g, a, b, row.motion);
 }
 
 // The separation of the anchors along an A-fixed direction (world), less its value at assembly.
@@ -152,17 +158,19 @@ inline double slide_along(const Vec3& u_world, const JointGeometry& g, const Fra
 }
 
 // The slide along an A-fixed direction as a coordinate and its row (mm, exact at any pose).
+template <class Row>
 inline void slide_row(const Vec3& u_world, const JointGeometry& g, const Frame& a, const Frame& b, double at_assembly, double length_scale,
-                      JointValueRow& out) {
+                      Row& row) {
+    JointValueRow& out = row;
     const Anchor anchor_a = anchor(a, g.anchor_a), anchor_b = anchor(b, g.anchor_b);
     out.value = separation_along(u_world, anchor_a, anchor_b, length_scale, out.jac_a, out.jac_b) - at_assembly;
     out.row_scale = 1.0;
-    if (out.motion) [[unlikely]]
-        out.velocity_product = separation_along_product(*out.motion, u_world, anchor_a, anchor_b);
+    if constexpr (kMovingRows<Row>) row.velocity_product = separation_along_product(row.motion, u_world, anchor_a, anchor_b);
 }
 
 // The slide along A's axis since assembly as a value and its row (prismatic, point-on-line, cylindrical).
-inline void axis_slide_row(const JointGeometry& g, const Frame& a, const Frame& b, double length_scale, JointValueRow& out) {
+template <class Row>
+inline void axis_slide_row(const JointGeometry& g, const Frame& a, const Frame& b, double length_scale, Row& out) {
     slide_row(a.rotation * g.axis_a, g, a, b, g.offset_at_assembly, length_scale, out);
 }
 

@@ -24,10 +24,12 @@ double thread_slide(const JointGeometry& g, double turn, double slide) {
     return g.lead_per_radian * (turn + kTwoPi * turns);
 }
 
-void structure(const JointGeometry& g, const Frame& a, const Frame& b, double length_scale, RowBlock& out) {
+template <class Rows>
+void structure(const JointGeometry& g, const Frame& a, const Frame& b, double length_scale, Rows& moving) {
+    RowBlock& out = moving;
     const rows::Anchor anchor_a = rows::anchor(a, g.anchor_a);
     const rows::Anchor anchor_b = rows::anchor(b, g.anchor_b);
-    rows::axis_on_line(g, a, b, anchor_a, anchor_b, length_scale, out);
+    rows::axis_on_line(g, a, b, anchor_a, anchor_b, length_scale, moving);
     // slide - lead/(2 pi) * turn: the slide's row less lead/(2 pi L) times the turn's gradients
     // (columns L dtheta), exact away from alignment too, so that assembly's Newton sees the true row.
     const Vec3 n = a.rotation * g.axis_a;
@@ -43,9 +45,9 @@ void structure(const JointGeometry& g, const Frame& a, const Frame& b, double le
     out.jac_b.row(k) = jac_b;
     out.jac_a.block<1, 3>(k, 3) -= per_column * turn_by_a.transpose();
     out.jac_b.block<1, 3>(k, 3) -= per_column * turn_by_b.transpose();
-    if (out.motion) {
-        out.velocity_product(k) = rows::separation_along_product(*out.motion, n, anchor_a, anchor_b) -
-                                  g.lead_per_radian * rows::turn_product(g, a, b, *out.motion);
+    if constexpr (kMovingRows<Rows>) {
+        moving.velocity_product(k) = rows::separation_along_product(moving.motion, n, anchor_a, anchor_b) -
+                                     g.lead_per_radian * rows::turn_product(g, a, b, moving.motion);
     }
     out.count += 1;
 }
@@ -75,8 +77,10 @@ extern const JointTypeOps kScrewOps{.name = "screw",
                                     .coordinate = {{"angle", Quantity::Angle, std::numbers::pi}},
                                     .reads_axis_b = true,
                                     .freeze = freeze,
-                                    .structure = structure,
-                                    .value_row = rows::turn_value_row,
+                                    .structure = structure<RowBlock>,
+                                    .moving_structure = structure<MovingRowBlock>,
+                                    .value_row = rows::turn_value_row<JointValueRow>,
+                                    .moving_value_row = rows::turn_value_row<MovingValueRow>,
                                     .coordinates = coordinates,
                                     .motion_axes = motion_axes,
                                     .aligned_rotation = rows::axis_aligned_rotation,

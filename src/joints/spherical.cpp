@@ -12,7 +12,8 @@ void freeze(const JointSpec& spec, const Frame& a, const Frame& b, JointGeometry
     g.relative_at_assembly = Quat(a.rotation.transpose() * b.rotation).normalized();
 }
 
-void structure(const JointGeometry& g, const Frame& a, const Frame& b, double length_scale, RowBlock& out) {
+template <class Rows>
+void structure(const JointGeometry& g, const Frame& a, const Frame& b, double length_scale, Rows& out) {
     rows::point_coincidence(rows::anchor(a, g.anchor_a), rows::anchor(b, g.anchor_b), length_scale, out);
 }
 
@@ -44,7 +45,8 @@ extern const JointTypeOps kSphericalOps{.name = "spherical",
                                                        {"rotation_z", Quantity::Angle, 0.5 * std::numbers::pi}},
                                         .uses_axis_a = false,
                                         .freeze = freeze,
-                                        .structure = structure,
+                                        .structure = structure<RowBlock>,
+                                        .moving_structure = structure<MovingRowBlock>,
                                         .coordinates = coordinates,
                                         .primary_value = rotation_angle,
                                         .motion_axes = motion_axes,

@@ -16,7 +16,8 @@ void freeze(const JointSpec& spec, const Frame& a, const Frame& b, JointGeometry
     g.relative_at_assembly = Quat(a.rotation.transpose() * b.rotation).normalized();
 }
 
-void structure(const JointGeometry& g, const Frame& a, const Frame& b, double length_scale, RowBlock& out) {
+template <class Rows>
+void structure(const JointGeometry& g, const Frame& a, const Frame& b, double length_scale, Rows& out) {
     rows::point_coincidence(rows::anchor(a, g.anchor_a), rows::anchor(b, g.anchor_b), length_scale, out);
     rows::direction_dot(a.rotation * g.axis_a, b.rotation * g.axis_b, length_scale, out);
 }
@@ -61,7 +62,8 @@ extern const JointTypeOps kUniversalOps{
     .axis_b_role = "axis_b (the universal joint's secondary axis)",
     .axes_perpendicular = true,
     .freeze = freeze,
-    .structure = structure,
+    .structure = structure<RowBlock>,
+    .moving_structure = structure<MovingRowBlock>,
     .coordinates = coordinates,
     .motion_axes = motion_axes,
     .aligned_rotation = aligned_rotation,

@@ -7,10 +7,6 @@ namespace kj {
 
 namespace {
 
-using Vec6 = Eigen::Matrix<double, 6, 1>;
-
-Vec6 block_of(const Eigen::VectorXd& v, int block) { return block < 0 ? Vec6::Zero() : Vec6(v.segment<6>(6 * block)); }
-
 RowMotion motion_of(const Velocities& velocities, int body_a, int body_b) {
     RowMotion m;
     if (body_a != kGround) {
@@ -34,15 +30,13 @@ void joint_products(const Model& model, const State& state, SolverWorkspace& ws,
     const Frame& fa = joint.spec.body_a == kGround ? ground : lin.frames[joint.spec.body_a];
     const Frame& fb = joint.spec.body_b == kGround ? ground : lin.frames[joint.spec.body_b];
     const RowMotion motion = motion_of(state.velocities(), joint.spec.body_a, joint.spec.body_b);
-    RowBlock block;
-    block.motion = &motion;
-    ops.structure(joint.geometry, fa, fb, ws.length_scale, block);
+    MovingRowBlock block(motion);
+    ops.moving_structure(joint.geometry, fa, fb, ws.length_scale, block);
     goal.setZero();
     goal.head(block.count) = -block.velocity_product.head(block.count);
     if (!ops.drivable()) return;
-    JointValueRow row;
-    row.motion = &motion;
-    ops.value_row(joint.geometry, fa, fb, ws.length_scale, row);
+    MovingValueRow row(motion);
+    ops.moving_value_row(joint.geometry, fa, fb, ws.length_scale, row);
     ws.motion_slot_product[j] = row.velocity_product;
     const int joint_count = static_cast<int>(model.joints().size());
     for (int k = 0; k < joint.other_slot_count; ++k) {
@@ -82,17 +76,16 @@ void store_accelerations(const Model& model, State& state, const SolverWorkspace
     const bool moving = !ws.moving_bodies.empty();
     out.bodies.resize(model.bodies().size());
     for (size_t b = 0; b < out.bodies.size(); ++b) {
-        const Vec6 scaled = moving ? block_of(a, ws.moving_index[b]) : Vec6::Zero();
+        const Vec6 scaled = moving ? block_rates(a, ws.moving_index[b]) : Vec6::Zero();
         out.bodies[b] << scaled.head<3>(), scaled.tail<3>() / ws.length_scale;
     }
     const auto& slots = model.coordinate_slots();
     out.slot_accelerations.assign(slots.size(), 0.0);
     for (size_t s = 0; s < slots.size() && moving; ++s) {
         if (!slots[s].drivable) continue;
-        const int joint = slots[s].joint;
-        const JointValueRow& row = ws.linearization.slot_row(static_cast<int>(s));
-        const double rows_rate = row.jac_a.dot(block_of(a, ws.joint_block_a[joint])) + row.jac_b.dot(block_of(a, ws.joint_block_b[joint]));
-        out.slot_accelerations[s] = (rows_rate + ws.motion_slot_product[s]) / row.row_scale;
+        const int slot = static_cast<int>(s);
+        out.slot_accelerations[s] =
+            (slot_row_rate(model, ws, a, slot) + ws.motion_slot_product[s]) / ws.linearization.slot_row(slot).row_scale;
     }
     out.of_epoch = state.epoch();
 }

@@ -122,6 +122,12 @@ bool refine(SolverWorkspace& ws, double goal_size, MotionOutcome& out) {
 
 }  // namespace
 
+double slot_row_rate(const Model& model, const SolverWorkspace& ws, const Eigen::VectorXd& x, int slot) {
+    const int joint = model.coordinate_slots()[slot].joint;
+    const JointValueRow& row = ws.linearization.slot_row(slot);
+    return row.jac_a.dot(block_rates(x, ws.joint_block_a[joint])) + row.jac_b.dot(block_rates(x, ws.joint_block_b[joint]));
+}
+
 size_t active_count(const State& state) {
     const auto& joint_states = state.joint_states();
     return static_cast<size_t>(

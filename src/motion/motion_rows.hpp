@@ -24,6 +24,15 @@ struct MotionOutcome {
     double residual = 0.0;    // the largest miss of a row's goal (mm/s or mm/s^2; angular rows L times rad)
 };
 
+using Vec6 = Eigen::Matrix<double, 6, 1>;
+
+// A moving block's 6 rates of x, zero for the world or a fixed body (block -1).
+inline Vec6 block_rates(const Eigen::VectorXd& x, int block) { return block < 0 ? Vec6(Vec6::Zero()) : Vec6(x.segment<6>(6 * block)); }
+
+// A drivable slot's row's rate J_slot x (mm per second, or per second squared; row scale times the
+// coordinate's), at the evaluated rows.
+double slot_row_rate(const Model& model, const SolverWorkspace& ws, const Eigen::VectorXd& x, int slot);
+
 // Refuses a pose without a solve or with an open chain and sizes the scratch; the forward workspace,
 // with this pose's tracking rows evaluated.
 SolverWorkspace& prepare_motion(const Model& model, State& state, Workspaces& workspaces);

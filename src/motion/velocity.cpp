@@ -15,10 +15,6 @@ namespace kj {
 
 namespace {
 
-using Vec6 = Eigen::Matrix<double, 6, 1>;
-
-Vec6 block_of(const Eigen::VectorXd& v, int block) { return block < 0 ? Vec6::Zero() : Vec6(v.segment<6>(6 * block)); }
-
 // The goal of every row's rate: the drive rows' from the slots' rates (row scale times the rate),
 // zero for the structural, limit and coupling rows.
 void set_rate_goals(SolverWorkspace& ws) {
@@ -46,17 +42,15 @@ void store_velocities(const Model& model, State& state, const SolverWorkspace& w
     const Eigen::VectorXd& v = ws.motion_solution;
     out.bodies.resize(model.bodies().size());
     for (size_t b = 0; b < out.bodies.size(); ++b) {
-        const Vec6 twist = ws.moving_bodies.empty() ? Vec6::Zero() : block_of(v, ws.moving_index[b]);
+        const Vec6 twist = ws.moving_bodies.empty() ? Vec6::Zero() : block_rates(v, ws.moving_index[b]);
         out.bodies[b] << twist.head<3>(), twist.tail<3>() / ws.length_scale;
     }
     const auto& slots = model.coordinate_slots();
     out.slot_rates.assign(slots.size(), 0.0);
     for (size_t s = 0; s < slots.size() && !ws.moving_bodies.empty(); ++s) {
         if (!slots[s].drivable) continue;
-        const int joint = slots[s].joint;
-        const JointValueRow& row = ws.linearization.slot_row(static_cast<int>(s));
-        const double rate = row.jac_a.dot(block_of(v, ws.joint_block_a[joint])) + row.jac_b.dot(block_of(v, ws.joint_block_b[joint]));
-        out.slot_rates[s] = rate / row.row_scale;
+        const int slot = static_cast<int>(s);
+        out.slot_rates[s] = slot_row_rate(model, ws, v, slot) / ws.linearization.slot_row(slot).row_scale;
     }
     out.of_epoch = state.epoch();
     state.mutable_accelerations().of_epoch = ~std::uint64_t{0};  // of other velocities

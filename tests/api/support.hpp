@@ -147,4 +147,20 @@ inline int32_t add_joint(kj_mechanism_id m, const kj_joint_def& def) {
     return joint;
 }
 
+// A coupling value_b = ratio * value_a + offset (coordinate_b: a scalar coordinate of b, -1 its value); its index.
+inline int32_t add_coupling(kj_mechanism_id m, int32_t type, int32_t a, int32_t b, double ratio, double offset = 0.0,
+                            int32_t coordinate_b = -1) {
+    kj_coupling_def def;
+    kj_coupling_def_init(&def, sizeof def);
+    def.type = type;
+    def.joint_a = a;
+    def.joint_b = b;
+    def.ratio = ratio;
+    def.offset = offset;
+    def.coordinate_b = coordinate_b;
+    int32_t c = -1;
+    EXPECT_EQ(kj_mechanism_add_coupling(m, &def, &c), KJ_OK) << kj_last_error_message();
+    return c;
+}
+
 }  // namespace kjtest

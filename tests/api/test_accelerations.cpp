@@ -143,19 +143,6 @@ TEST(RandomChainAccelerations, EveryBodyAcceleratesAsDifferencesOfVelocitySolves
     EXPECT_GE(compared, 30) << "too few chains closed to compare";
 }
 
-int32_t couple(kj_mechanism_id m, int32_t type, int32_t a, int32_t b, double ratio, int32_t coordinate_b = -1) {
-    kj_coupling_def def;
-    kj_coupling_def_init(&def, sizeof def);
-    def.type = type;
-    def.joint_a = a;
-    def.joint_b = b;
-    def.ratio = ratio;
-    def.coordinate_b = coordinate_b;
-    int32_t c = -1;
-    EXPECT_EQ(kj_mechanism_add_coupling(m, &def, &c), KJ_OK) << kj_last_error_message();
-    return c;
-}
-
 // A rig: a mechanism, its drives with where they start, and the coordinates to compare.
 struct Rig {
     std::string name;
@@ -231,9 +218,9 @@ Rig build_rig(kj_mechanism_id m, int which) {
         const int32_t mesh = add_joint(m, joint_def(KJ_JOINT_REVOLUTE, KJ_WORLD, gear, Vec3(60, 0, 0), Vec3::Zero(), Vec3::UnitZ()));
         const int32_t track = add_joint(m, joint_def(KJ_JOINT_PRISMATIC, KJ_WORLD, rack, Vec3(0, 40, 0), Vec3::Zero(), Vec3::UnitX()));
         const int32_t sleeve_joint = add_joint(m, joint_def(KJ_JOINT_CYLINDRICAL, KJ_WORLD, sleeve, Vec3(0, 0, 30), Vec3::Zero(), n));
-        couple(m, KJ_COUPLING_GEAR, spin, mesh, -0.5);
-        couple(m, KJ_COUPLING_RACK_AND_PINION, spin, track, 2.0 * M_PI * 20.0);
-        couple(m, KJ_COUPLING_LINEAR, spin, sleeve_joint, 0.25, 1);  // mm of slide per degree
+        add_coupling(m, KJ_COUPLING_GEAR, spin, mesh, -0.5);
+        add_coupling(m, KJ_COUPLING_RACK_AND_PINION, spin, track, 2.0 * M_PI * 20.0);
+        add_coupling(m, KJ_COUPLING_LINEAR, spin, sleeve_joint, 0.25, 0.0, 1);  // mm of slide per degree
         rig.drives = {{spin}, {sleeve_joint, 0}};
         rig.q0 = {5.0, -12.0};
         rig.read = {{spin}, {mesh}, {track}, {sleeve_joint, 0}, {sleeve_joint, 1}};
@@ -258,19 +245,7 @@ TEST(EveryJointTypeAccelerations, EachTypeAndCouplingAcceleratesAsDifferencesOfV
 TEST(LimitAccelerations, AJointHeldAtItsLimitDoesNotAccelerate) {
     MechanismHandle m;
     kjref_fourbar fb{};
-    KJ_ASSERT_OK(kjref_build_fourbar(m, 1, &fb));
-    const double rocker = joint_value(m, fb.rocker_ground);
-    KJ_ASSERT_OK(kj_joint_set_limits(m, fb.rocker_ground, 1, rocker - 50.0, rocker + 2.0));
-    bool held = false;
-    for (double crank = 60.0; crank <= 160.0 && !held; crank += 5.0) {
-        KJ_ASSERT_OK(kj_joint_set_drive(m, fb.ground_crank, crank));
-        solve(m);
-        kj_joint_state s{};
-        s.struct_size = sizeof s;
-        KJ_ASSERT_OK(kj_joint_get_state(m, fb.rocker_ground, &s));
-        held = s.limit_active != 0;
-    }
-    ASSERT_TRUE(held) << "the crank's travel never carried the rocker to its limit";
+    ASSERT_TRUE(hold_rocker_at_its_limit(m, fb)) << "the crank's travel never carried the rocker to its limit";
     solve_velocities(m, {30.0});
     const kj_velocity_report r = solve_accelerations(m, {20.0});
     EXPECT_EQ(r.met, 0);

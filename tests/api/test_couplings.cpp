@@ -22,19 +22,6 @@ int32_t add_slider(kj_mechanism_id m, const char* name, const Vec3& position, co
     return add_joint(m, joint_def(KJ_JOINT_PRISMATIC, KJ_WORLD, b, position, Vec3::Zero(), axis));
 }
 
-int32_t couple(kj_mechanism_id m, int32_t type, int32_t a, int32_t b, double ratio, double offset = 0.0) {
-    kj_coupling_def def;
-    kj_coupling_def_init(&def, sizeof def);
-    def.type = type;
-    def.joint_a = a;
-    def.joint_b = b;
-    def.ratio = ratio;
-    def.offset = offset;
-    int32_t c = -1;
-    EXPECT_EQ(kj_mechanism_add_coupling(m, &def, &c), KJ_OK) << kj_last_error_message();
-    return c;
-}
-
 // Three meshing wheels of 20, 40 and 10 teeth; the motor turns the first.
 struct GearTrain {
     MechanismHandle m;
@@ -43,8 +30,8 @@ struct GearTrain {
         w1 = add_wheel(m, "w1", Vec3::Zero());
         w2 = add_wheel(m, "w2", Vec3(30, 0, 0), KJ_WORLD, Vec3(30, 0, 0));
         w3 = add_wheel(m, "w3", Vec3(55, 0, 0), KJ_WORLD, Vec3(55, 0, 0));
-        couple(m, KJ_COUPLING_GEAR, w1, w2, -20.0 / 40.0);
-        couple(m, KJ_COUPLING_GEAR, w2, w3, -40.0 / 10.0);
+        add_coupling(m, KJ_COUPLING_GEAR, w1, w2, -20.0 / 40.0);
+        add_coupling(m, KJ_COUPLING_GEAR, w2, w3, -40.0 / 10.0);
     }
 };
 
@@ -75,7 +62,7 @@ TEST(Coupling, ARackMovesItsLengthPerTurnOfThePinion) {
     const int32_t pinion = add_wheel(m, "pinion", Vec3::Zero());
     const int32_t track = add_slider(m, "rack", Vec3(0, -radius, 0), Vec3::UnitX());
     const int32_t rack = 1;  // the second body
-    couple(m, KJ_COUPLING_RACK_AND_PINION, pinion, track, per_turn);
+    add_coupling(m, KJ_COUPLING_RACK_AND_PINION, pinion, track, per_turn);
     KJ_ASSERT_OK(kj_joint_set_drive(m, pinion, 0.0));
     for (double angle = -360.0; angle <= 720.0; angle += 45.0) {
         KJ_ASSERT_OK(kj_joint_set_drive(m, pinion, angle));
@@ -101,8 +88,8 @@ TEST(Coupling, APlanetaryTrainMeetsWillisFormula) {
     kj_mechanism_find_body(m, "carrier", &carrier_body);
     const int32_t sun = add_wheel(m, "sun", Vec3::Zero(), carrier_body);
     const int32_t planet = add_wheel(m, "planet", Vec3(planet_radius, 0, 0), carrier_body, Vec3(planet_radius, 0, 0));
-    couple(m, KJ_COUPLING_GEAR, carrier, planet, -zr / zp);  // ring to carrier is minus the carrier's turn: internal mesh
-    couple(m, KJ_COUPLING_GEAR, planet, sun, -zp / zs);      // external mesh
+    add_coupling(m, KJ_COUPLING_GEAR, carrier, planet, -zr / zp);  // ring to carrier is minus the carrier's turn: internal mesh
+    add_coupling(m, KJ_COUPLING_GEAR, planet, sun, -zp / zs);      // external mesh
     EXPECT_EQ(validate(m).mobility, 1);
     int32_t sun_body = -1;
     kj_mechanism_find_body(m, "sun", &sun_body);
@@ -128,7 +115,7 @@ TEST(Coupling, ARackAndPinionSteeringLinkageTurnsEachKnuckleToItsCirclesIntersec
     const int32_t pinion = add_wheel(m, "pinion", Vec3(0, -40, 0), KJ_WORLD, Vec3(0, -40, 0));
     const int32_t rack_track = add_slider(m, "rack", Vec3(0, -60, 0), Vec3::UnitX());
     const int32_t rack = 1;
-    couple(m, KJ_COUPLING_RACK_AND_PINION, pinion, rack_track, 2.0 * M_PI * radius);
+    add_coupling(m, KJ_COUPLING_RACK_AND_PINION, pinion, rack_track, 2.0 * M_PI * radius);
     struct Knuckle {
         int32_t body;
         Vec3 kingpin, arm_local, rack_end_local;
@@ -187,7 +174,7 @@ TEST(Coupling, ALinearCouplingTiesASlideToATurnWithAnOffset) {
     MechanismHandle m;
     const int32_t crank = add_wheel(m, "crank", Vec3::Zero());
     const int32_t track = add_slider(m, "slider", Vec3(0, 50, 0), Vec3::UnitY());
-    couple(m, KJ_COUPLING_LINEAR, crank, track, 0.25, 3.0);  // mm per degree, mm
+    add_coupling(m, KJ_COUPLING_LINEAR, crank, track, 0.25, 3.0);  // mm per degree, mm
     for (double angle : {0.0, 10.0, -80.0, 370.0}) {
         KJ_ASSERT_OK(kj_joint_set_drive(m, crank, angle));
         ASSERT_TRUE(solve(m).converged);

@@ -180,13 +180,14 @@ TEST(DeltaSingularity, ThePlatformsMeasureIsTheDeltaJacobiansAndVanishesWithAnAr
     EXPECT_LT(worst, 1e-6);
 
     // The platform moved away from arm 0 (along -x at the trajectory's height; motor 0's travel
-    // widened past its 75 deg limit to get there) to the edge of arm 0's reach, where its inverse kinematics' two branches meet (K = R in delta_inverse_deg: the arm and
-    // its rods in line), the motors set by the closed-form inverse kinematics.
+    // widened past its 75 deg limit to get there) to the edge of arm 0's reach, where its inverse kinematics' two branches meet (K = R in
+    // delta_inverse_deg: the arm and its rods in line), the motors set by the closed-form inverse kinematics.
     const double z = delta_forward(g, std::array<double, 3>{0.0, 0.0, 0.0}.data()).z();
     const auto reach = [&](double x) {
         const Vec3 d = Vec3(x, 0.0, z) + KJREF_DELTA_PLATFORM_RADIUS * g.u[0] - g.motor[0];
-        const double K = (KJREF_DELTA_ARM_LENGTH * KJREF_DELTA_ARM_LENGTH + d.squaredNorm() - KJREF_DELTA_ROD_LENGTH * KJREF_DELTA_ROD_LENGTH) /
-                         (2 * KJREF_DELTA_ARM_LENGTH);
+        const double K =
+            (KJREF_DELTA_ARM_LENGTH * KJREF_DELTA_ARM_LENGTH + d.squaredNorm() - KJREF_DELTA_ROD_LENGTH * KJREF_DELTA_ROD_LENGTH) /
+            (2 * KJREF_DELTA_ARM_LENGTH);
         return K / std::hypot(d.dot(g.u[0]), d.z()) - 1.0;
     };
     double lo = -600.0, hi = -700.0;

@@ -212,19 +212,7 @@ TEST(CouplingVelocities, AGearedJointTurnsAtItsRatio) {
 TEST(LimitVelocities, AJointHeldAtItsLimitStaysStillAndTheMissIsSaid) {
     MechanismHandle m;
     kjref_fourbar fb{};
-    KJ_ASSERT_OK(kjref_build_fourbar(m, 1, &fb));
-    const double rocker = joint_value(m, fb.rocker_ground);
-    KJ_ASSERT_OK(kj_joint_set_limits(m, fb.rocker_ground, 1, rocker - 50.0, rocker + 2.0));
-    bool held = false;
-    for (double crank = 60.0; crank <= 160.0 && !held; crank += 5.0) {
-        KJ_ASSERT_OK(kj_joint_set_drive(m, fb.ground_crank, crank));
-        solve(m);
-        kj_joint_state s{};
-        s.struct_size = sizeof s;
-        KJ_ASSERT_OK(kj_joint_get_state(m, fb.rocker_ground, &s));
-        held = s.limit_active != 0;
-    }
-    ASSERT_TRUE(held) << "the crank's travel never carried the rocker to its limit";
+    ASSERT_TRUE(hold_rocker_at_its_limit(m, fb)) << "the crank's travel never carried the rocker to its limit";
     const kj_velocity_report r = solve_velocities(m, {30.0});
     EXPECT_EQ(r.met, 0);
     EXPECT_GT(r.residual, 1e-3);

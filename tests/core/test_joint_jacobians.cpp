@@ -2,6 +2,7 @@
 #include "joints/joint_type.hpp"
 #include "linear/block_system.hpp"
 #include "math/math.hpp"
+#include "random_frames.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,21 +11,13 @@
 namespace kj {
 namespace {
 
-constexpr double kLength = 300.0;
+constexpr double kLength = kTestLengthScale;
 
 Frame perturbed(const Frame& f, const Eigen::Matrix<double, 6, 1>& x) {
     Frame out = f;
     out.position += x.head<3>();
     out.rotation = quat_exp(x.tail<3>() / kLength).toRotationMatrix() * f.rotation;
     return out;
-}
-
-Frame random_frame(std::mt19937& rng) {
-    std::uniform_real_distribution<double> u(-1.0, 1.0);
-    Frame f;
-    f.position = 200.0 * Vec3(u(rng), u(rng), u(rng));
-    f.rotation = Quat(u(rng), u(rng), u(rng), u(rng)).normalized().toRotationMatrix();
-    return f;
 }
 
 class JointJacobian : public ::testing::TestWithParam<JointType> {};

@@ -1,8 +1,9 @@
-// Every joint type's velocity products (RowBlock::motion) against second differences of its own rows
+// Every joint type's velocity products (MovingRowBlock, MovingValueRow) against second differences of its own rows
 // as the two bodies move with constant velocities: origins along straight lines, frames turning at
 // constant angular velocities. The rows' Jacobians are not used, so this checks the products alone.
 #include "joints/joint_type.hpp"
 #include "math/math.hpp"
+#include "random_frames.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,15 +12,7 @@
 namespace kj {
 namespace {
 
-constexpr double kLength = 300.0;
-
-Frame random_frame(std::mt19937& rng) {
-    std::uniform_real_distribution<double> u(-1.0, 1.0);
-    Frame f;
-    f.position = 200.0 * Vec3(u(rng), u(rng), u(rng));
-    f.rotation = Quat(u(rng), u(rng), u(rng), u(rng)).normalized().toRotationMatrix();
-    return f;
-}
+constexpr double kLength = kTestLengthScale;
 
 RowMotion random_motion(std::mt19937& rng) {
     std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -70,9 +63,8 @@ TEST_P(VelocityProduct, StructuralAndScalarRowsMatchSecondDifferences) {
         const auto frame_a = [&](double t) { return moved(a, m.linear_a, m.angular_a, t); };
         const auto frame_b = [&](double t) { return moved(b, m.linear_b, m.angular_b, t); };
 
-        RowBlock block;
-        block.motion = &m;
-        ops.structure(g, a, b, kLength, block);
+        MovingRowBlock block(m);
+        ops.moving_structure(g, a, b, kLength, block);
         for (int k = 0; k < block.count; ++k) {
             const auto residual = [&](double t) {
                 RowBlock at;
@@ -86,8 +78,7 @@ TEST_P(VelocityProduct, StructuralAndScalarRowsMatchSecondDifferences) {
                 << ops.name << " trial " << trial << " row " << k;
         }
         for (int coordinate = 0; coordinate < ops.scalar_coordinates; ++coordinate) {
-            JointValueRow row;
-            row.motion = &m;
+            MovingValueRow row(m);
             scalar_coordinate_row(ops, g, a, b, kLength, coordinate, row);
             // The turn wraps at a half turn: away from it, the value is smooth over the steps.
             if (std::abs(row.value) > 3.0) continue;
@@ -104,16 +95,27 @@ TEST_P(VelocityProduct, StructuralAndScalarRowsMatchSecondDifferences) {
     }
 }
 
-// The solver's rows leave the products alone: without `motion` none is written.
-TEST_P(VelocityProduct, RowsWithoutMotionWriteNoProduct) {
+// The rows and their Jacobians are the same bits with or without the products.
+TEST_P(VelocityProduct, MovingRowsAreTheSolversRows) {
     std::mt19937 rng(5);
     const JointTypeOps& ops = joint_type_ops(GetParam());
     JointGeometry g;
     ops.freeze(spec_of(GetParam()), random_frame(rng), random_frame(rng), g);
-    RowBlock block;
-    block.velocity_product.setConstant(42.0);
-    ops.structure(g, random_frame(rng), random_frame(rng), kLength, block);
-    EXPECT_TRUE((block.velocity_product.array() == 42.0).all()) << ops.name;
+    const Frame a = random_frame(rng), b = random_frame(rng);
+    RowBlock plain;
+    plain.residual.setZero();
+    plain.jac_a.setZero();
+    plain.jac_b.setZero();
+    const RowMotion m = random_motion(rng);
+    MovingRowBlock moving(m);
+    moving.residual.setZero();
+    moving.jac_a.setZero();
+    moving.jac_b.setZero();
+    ops.structure(g, a, b, kLength, plain);
+    ops.moving_structure(g, a, b, kLength, moving);
+    EXPECT_EQ(plain.count, moving.count) << ops.name;
+    EXPECT_EQ(plain.angular, moving.angular) << ops.name;
+    EXPECT_TRUE(plain.residual == moving.residual && plain.jac_a == moving.jac_a && plain.jac_b == moving.jac_b) << ops.name;
 }
 
 INSTANTIATE_TEST_SUITE_P(AllTypes, VelocityProduct,
