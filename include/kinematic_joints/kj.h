@@ -288,6 +288,9 @@ typedef struct kj_coordinate_state {
 #define KJ_MESSAGE_NOT_ASSEMBLED 10  /* the current pose does not satisfy the joints */
 #define KJ_MESSAGE_FLOATING_GROUP 11 /* a group of bodies not connected to the world or a fixed body (one message per group) */
 #define KJ_MESSAGE_OUTSIDE_LIMITS 12 /* a limited joint's value at the current pose lies outside its limits */
+#define KJ_MESSAGE_NEAR_SINGULARITY                                                     \
+    13 /* the drives barely determine the mechanism: a constraint singularity's measure \
+          below 1e-3 (docs/motion.md); body and joint: the first taking part (since ABI 3) */
 
 #define KJ_MESSAGE_TEXT_CAPACITY 256
 

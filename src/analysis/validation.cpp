@@ -1,6 +1,8 @@
 #include "validation.hpp"
 
 #include "../solve/idle_spin.hpp"
+#include "../solve/solver.hpp"
+#include "singularity.hpp"
 
 #include "../kinematics/floating_groups.hpp"
 #include "../solve/evaluation.hpp"
@@ -16,7 +18,7 @@ namespace {
 class Validator {
 public:
     Validator(const Model& model, State& state, Workspaces& workspaces)
-        : model_(model), state_(state), ws_(workspaces.forward(model, state)) {}
+        : model_(model), state_(state), workspaces_(workspaces), ws_(workspaces.forward(model, state)) {}
 
     ValidationReport run() {
         count();
@@ -25,6 +27,7 @@ public:
         check_connectivity();
         check_rank();
         check_idle_spin();
+        check_singularity();
         for (const auto& msg : report_.messages) {
             if (msg.severity == Severity::Error) ++report_.error_count;
             if (msg.severity == Severity::Warning) ++report_.warning_count;
@@ -249,8 +252,30 @@ private:
         }
     }
 
+    // Near a constraint singularity where the drives determine the mechanism, but barely: the measure
+    // (solve/constraint_singularity.hpp) and the joints and bodies along its direction.
+    void check_singularity() {
+        const int effective_drives = report_.mobility - report_.undriven_dof;
+        if (report_.moving_body_count == 0 || report_.undriven_dof > 0 || report_.drive_count != effective_drives) return;
+        current_linearization(model_, state_, workspaces_);
+        const double measure = estimate_constraint_singularity(model_, ws_, kQuerySingularityIterations);
+        if (!(measure >= 0.0) || measure >= kNearSingularity) return;
+        std::vector<Participant> joints, bodies;
+        constraint_participants(model_, ws_, kParticipantShare, joints, bodies);
+        std::string joint_list, body_list;
+        for (size_t k = 0; k < joints.size(); ++k) joint_list += (k == 0 ? "" : ", ") + joint_name(joints[k].index);
+        for (size_t k = 0; k < bodies.size(); ++k) body_list += (k == 0 ? "" : ", ") + body_name(bodies[k].index);
+        char figure[32];
+        std::snprintf(figure, sizeof figure, "%.3g", measure);
+        say(MessageCode::NearSingularity, Severity::Warning, bodies.empty() ? -1 : bodies.front().index,
+            joints.empty() ? -1 : joints.front().index,
+            std::string("the pose is near a constraint singularity (measure ") + figure + ", below " + kNearSingularityText +
+                "): the drives barely determine " + body_list + "; joints " + joint_list + " move along it");
+    }
+
     const Model& model_;
     State& state_;
+    Workspaces& workspaces_;
     SolverWorkspace& ws_;
     ValidationReport report_;
 };

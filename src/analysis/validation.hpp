@@ -20,10 +20,16 @@ enum class MessageCode : int {
     UndrivenFreedom = 7,
     ConflictingDrives = 8,
     RedundantConstraints = 9,
-    NotAssembled = 10,   // the current pose does not satisfy the joints
-    FloatingGroup = 11,  // bodies joined to each other but not to the world or a fixed body
-    OutsideLimits = 12,  // a limited joint's value at the current pose lies outside its limits
+    NotAssembled = 10,     // the current pose does not satisfy the joints
+    FloatingGroup = 11,    // bodies joined to each other but not to the world or a fixed body
+    OutsideLimits = 12,    // a limited joint's value at the current pose lies outside its limits
+    NearSingularity = 13,  // the constraint singularity's measure is below kNearSingularity
 };
+
+// The constraint singularity's measure (scaled units) below which validation warns: a thousandth of
+// what well-conditioned mechanisms read (the reference four-bar 0.63 to 0.72 over a turn).
+constexpr double kNearSingularity = 1e-3;
+constexpr const char* kNearSingularityText = "1e-3";
 
 enum class Severity : int { Info = 0, Warning = 1, Error = 2 };
 

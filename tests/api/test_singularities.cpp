@@ -125,6 +125,53 @@ TEST(SliderCrankSingularity, DrivenAtTheSliderTheMeasureVanishesAtTheDeadCentre)
     EXPECT_LT(estimates[5], 1.01 * measures[5]) << "near a singularity the solve's estimate has converged";
 }
 
+// Validation names a pose near a constraint singularity: the slider-crank driven at its slider a
+// hundredth of a degree from the dead centre gets the warning, its first joint and body ones of the
+// crank's turn and its text naming the three joints; 40 degrees away, and the reference mechanisms
+// at their assembled poses, get none.
+TEST(SingularityValidation, APoseNearAConstraintSingularityIsNamed) {
+    MechanismHandle m;
+    kjref_slidercrank sc{};
+    KJ_ASSERT_OK(kjref_build_slidercrank(m, &sc));
+    const auto slider_driven_at = [&](double crank) {
+        KJ_ASSERT_OK(kj_joint_clear_drive(m, sc.slider_track));
+        KJ_ASSERT_OK(kj_joint_set_drive(m, sc.ground_crank, crank));
+        ASSERT_TRUE(solve(m).converged);
+        KJ_ASSERT_OK(kj_joint_clear_drive(m, sc.ground_crank));
+        KJ_ASSERT_OK(kj_joint_set_drive(m, sc.slider_track, joint_value(m, sc.slider_track)));
+    };
+    slider_driven_at(40.0);
+    EXPECT_FALSE(has_message(m, KJ_MESSAGE_NEAR_SINGULARITY));
+    slider_driven_at(0.01);
+    const kj_validation_report v = validate(m);
+    bool found = false;
+    for (int32_t i = 0; i < v.message_count; ++i) {
+        kj_message msg{};
+        msg.struct_size = sizeof msg;
+        KJ_ASSERT_OK(kj_mechanism_get_message(m, i, &msg));
+        if (msg.code != KJ_MESSAGE_NEAR_SINGULARITY) continue;
+        found = true;
+        EXPECT_EQ(msg.severity, KJ_SEVERITY_WARNING);
+        EXPECT_TRUE(msg.joint == sc.ground_crank || msg.joint == sc.crank_rod || msg.joint == sc.rod_slider) << msg.joint;
+        EXPECT_TRUE(msg.body == sc.crank || msg.body == sc.rod) << msg.body;
+        const std::string text = msg.text;
+        for (const char* name : {"ground_crank", "crank_rod", "rod_slider"}) EXPECT_NE(text.find(name), std::string::npos) << text;
+        EXPECT_EQ(text.find("slider_track"), std::string::npos) << text;
+    }
+    EXPECT_TRUE(found) << "a hundredth of a degree from the dead centre";
+    for (int which = 0; which < 2; ++which) {
+        MechanismHandle r;
+        if (which == 0) {
+            kjref_fourbar fb{};
+            KJ_ASSERT_OK(kjref_build_fourbar(r, 1, &fb));
+        } else {
+            kjref_delta19 delta{};
+            KJ_ASSERT_OK(kjref_build_delta19(r, &delta));
+        }
+        EXPECT_FALSE(has_message(r, KJ_MESSAGE_NEAR_SINGULARITY)) << which;
+    }
+}
+
 // delta19 along its reference trajectory: neither measure comes near zero, the solve's estimate is
 // never below the full measure, and the platform's inverse measure names motors only.
 TEST(DeltaSingularity, TheReferenceTrajectoryStaysAwayFromBothSingularities) {
