@@ -487,6 +487,21 @@ KJ_API kj_status kj_mechanism_import_sdformat(const char* text, size_t length, k
    to this one built afresh: the assembled poses, joints, limits, drives and settings as given. */
 KJ_API kj_status kj_mechanism_save_json(kj_mechanism_id mechanism, char* buffer, size_t capacity, size_t* out_needed);
 
+/* ---- State snapshots (docs/snapshots.md): an editor's undo, a simulation's rewind -------------- */
+/* Writes the mechanism's whole variable state into buffer: the poses, the joint values with their
+   turns, the drives and their flags, the held limits, the targets, the last solve's report, the motion
+   history the next solve predicts from, the velocities and accelerations. *out_needed (required)
+   receives its bytes (they change only with the number of targets); with a smaller capacity (buffer
+   may then be NULL) the call returns KJ_ERROR_CAPACITY and writes nothing. */
+KJ_API kj_status kj_mechanism_save_state(kj_mechanism_id mechanism, void* buffer, size_t capacity, size_t* out_needed);
+/* Puts a saved state back: every later solve is bit-identical to a mechanism's that never left it,
+   whatever ran in between. Refused with KJ_ERROR_INVALID_ARGUMENT, a message and the mechanism as it
+   was: a snapshot of a mechanism with other bodies, joints, couplings or geometry (a twin built the
+   same way is the same mechanism), of another format, cut short or damaged, or holding a limit the
+   joint no longer has. Limits and settings are the model's, not the state's: a restore keeps the
+   ones set now. */
+KJ_API kj_status kj_mechanism_restore_state(kj_mechanism_id mechanism, const void* buffer, size_t size);
+
 /* ---- Batch --------------------------------------------------------------------------------- */
 /* Solves every mechanism once, across a persistent worker pool: threads = 0 uses the hardware's
    concurrency, 1 solves in the calling thread. Results are bit-identical to kj_mechanism_solve on each

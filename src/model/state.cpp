@@ -28,6 +28,11 @@ void State::restore(const State& saved) {
     epoch_ = epoch + 1;
     rows_version_ = rows_version + (drives_changed ? 1 : 0);
     targets_version_ = targets_version + (targets_changed ? 1 : 0);
+    // The marks of what belonged to the snapshot's state, mapped onto the new counters (the history's
+    // rows version keeps its distance from the state's: the model's part is the same).
+    if (saved.velocities_.of_epoch == saved.epoch_) velocities_.of_epoch = epoch_;
+    if (saved.accelerations_.of_epoch == saved.epoch_) accelerations_.of_epoch = epoch_;
+    history_.rows_version = saved.history_.rows_version - saved.rows_version_ + rows_version_;
 }
 
 }  // namespace kj

@@ -104,7 +104,9 @@ public:
     unsigned targets_version() const { return targets_version_; }
 
     // Puts a snapshot back, moving the epoch on, and the rows and targets versions when the drives or
-    // the targets' rows differ. The snapshot must have the same bodies and slots (checked).
+    // the targets' rows differ. What was current in the snapshot is current again: the velocities and
+    // accelerations of its epoch, and a motion history of its rows. The snapshot must have the same
+    // bodies and slots (checked).
     void restore(const State& saved);
 
     // Adding a body or a joint (the model grows; Mechanism only).
@@ -118,6 +120,7 @@ public:
     }
 
 private:
+    friend class StateSnapshotFields;  // the State as bytes (state_snapshot.hpp)
     std::vector<Pose> poses_;
     std::vector<JointState> joints_;
     std::vector<Target> targets_;

@@ -37,16 +37,6 @@ std::string with_exact_pi(std::string text) {
     return text;
 }
 
-void set_tolerance(kj_mechanism_id m, double tolerance_mm) {
-    kj_solver_settings s;
-    kj_mechanism_get_solver_settings(m, &s);
-    s.tolerance_mm = tolerance_mm;
-    EXPECT_EQ(kj_mechanism_set_solver_settings(m, &s), KJ_OK);
-}
-
-// The file's 12-digit pi tilts the mirrored legs' axes by 2e-12 rad, so no pose of the file as
-// written closes better than about 5e-10 mm: the tests ask for 1e-8 mm (see FileClosesToRoundoff...).
-constexpr double kFileTolerance = 1e-8;
 
 class Strandbeest : public ::testing::Test {
 protected:
