@@ -117,7 +117,7 @@ public:
         number(y, what);
         number(z, what);
         q = Quat(w, x, y, z);
-        if (std::abs(q.squaredNorm() - 1.0) > 1e-12) refuse(std::string(what) + " is not a unit quaternion");
+        if (std::abs(q.squaredNorm() - 1.0) > 1e-9) refuse(std::string(what) + " is not a unit quaternion");
     }
     template <class T, class Each>
     void sequence(std::vector<T>& items, size_t allowed, bool or_empty, const char* what, Each&& each) {

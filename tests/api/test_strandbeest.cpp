@@ -37,7 +37,6 @@ std::string with_exact_pi(std::string text) {
     return text;
 }
 
-
 class Strandbeest : public ::testing::Test {
 protected:
     void SetUp() override {

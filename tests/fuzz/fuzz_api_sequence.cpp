@@ -65,6 +65,8 @@ private:
     std::unordered_map<kj_mechanism_id, MechanismSnapshot> snapshots_;
     const bool trace_ = std::getenv("KJ_FUZZ_TRACE") != nullptr;  // each call and its status on stderr
     int built_parts_ = 0;
+    std::vector<unsigned char> saved_state_;  // the last kj_mechanism_save_state, of any mechanism
+    MechanismSnapshot saved_state_read_;      // what its mechanism read back when it was saved
 
     kj_vec3 vec3() { return {in_.number(), in_.number(), in_.number()}; }
     kj_pose pose() {
@@ -414,7 +416,8 @@ private:
                 if (choice == 0) kj_shutdown();
                 if (choice >= 128) add_coupling(m, joints);
                 if (choice >= 64 && choice < 128) coordinate_call(m, joints);
-                if (choice >= 1 && choice < 64) velocity_call(m, bodies, joints);
+                if (choice >= 1 && choice < 40) velocity_call(m, bodies, joints);
+                if (choice >= 40 && choice < 64) state_snapshot_call(m);
                 return;
             }
         }
@@ -512,6 +515,38 @@ private:
                 return;
             }
         }
+    }
+
+    // State snapshots: saved into buffers of any size, restored as saved, damaged, cut short or onto
+    // another mechanism. A damaged or cut one must be refused; one restored whole brings back every
+    // part of the state that was read when it was saved.
+    void state_snapshot_call(kj_mechanism_id m) {
+        if (in_.byte() < 128 || saved_state_.empty()) {
+            size_t needed = 0;
+            kj_mechanism_save_state(m, nullptr, 0, &needed);
+            const size_t capacity = in_.byte() < 32 && needed > 0 ? needed - 1 : needed;
+            std::vector<unsigned char> bytes(capacity);
+            const kj_status s = checked(m, "kj_mechanism_save_state", Changes::Nothing, [&] {
+                return kj_mechanism_save_state(m, in_.byte() == 0 ? nullptr : bytes.data(), bytes.size(),
+                                               in_.byte() == 0 ? nullptr : &needed);
+            });
+            if (s != KJ_OK) return;
+            saved_state_ = std::move(bytes);
+            saved_state_read_ = kj_fuzz::take_snapshot(m, false);
+            return;
+        }
+        std::vector<unsigned char> bytes = saved_state_;
+        const uint8_t how = in_.byte();
+        const bool damaged = how < 64, cut = how >= 64 && how < 96;
+        if (damaged)
+            bytes[static_cast<size_t>(in_.index(static_cast<int32_t>(bytes.size())))] ^= static_cast<unsigned char>(1 + in_.small(255));
+        if (cut) bytes.resize(static_cast<size_t>(in_.index(static_cast<int32_t>(bytes.size()))));
+        const kj_status s = checked(m, "kj_mechanism_restore_state", Changes::Definition,
+                                    [&] { return kj_mechanism_restore_state(m, bytes.data(), bytes.size()); });
+        if (s != KJ_OK) return;
+        if (damaged || cut) violation("kj_mechanism_restore_state took a damaged or cut snapshot");
+        if (const char* what = saved_state_read_.first_state_difference(kj_fuzz::take_snapshot(m, false)))
+            violation("a restored state differs from the saved one in", what);
     }
 
     // The singularity measures of a point: finite, and the listed joints and bodies real ones.

@@ -40,12 +40,17 @@ void violation(const char* what, const char* detail) {
 
 const char* MechanismSnapshot::first_difference(const MechanismSnapshot& other) const {
     if (has_json && other.has_json && saved_json != other.saved_json) return "its saved JSON";
+    if (const char* what = first_state_difference(other)) return what;
+    if (!same_bytes(settings, other.settings)) return "its solver settings";
+    return nullptr;
+}
+
+const char* MechanismSnapshot::first_state_difference(const MechanismSnapshot& other) const {
     if (!same_bytes(poses, other.poses)) return "its body poses";
     if (!same_bytes(joint_values, other.joint_values)) return "its joint values";
     if (!same_bytes(joint_states, other.joint_states)) return "its joint states";
     if (!same_bytes(active_joints, other.active_joints)) return "its active joints";
     if (!same_bytes(report, other.report)) return "its solve report";
-    if (!same_bytes(settings, other.settings)) return "its solver settings";
     return nullptr;
 }
 

@@ -21,6 +21,8 @@ struct MechanismSnapshot {
 
     bool operator==(const MechanismSnapshot& other) const;
     const char* first_difference(const MechanismSnapshot& other) const;  // for the finding's report
+    // The same, in what kj_mechanism_save_state keeps (all but the JSON and the settings).
+    const char* first_state_difference(const MechanismSnapshot& other) const;
     bool all_finite() const;
 };
 

@@ -93,6 +93,25 @@ namespace KinematicJoints
             return Native.FromUtf8Z(buffer);
         }
 
+        /// <summary>The whole variable state (poses, joint values and turns, drives, held limits, targets,
+        /// the last report, the motion history, velocities): an editor's undo, a simulation's rewind.</summary>
+        public byte[] SaveState()
+        {
+            UIntPtr needed;
+            Native.kj_mechanism_save_state(Id, null, UIntPtr.Zero, out needed);
+            byte[] snapshot = new byte[(int)needed];
+            KjException.Check(Native.kj_mechanism_save_state(Id, snapshot, (UIntPtr)snapshot.Length, out needed));
+            return snapshot;
+        }
+
+        /// <summary>Puts a SaveState snapshot back: later solves are bit-identical to a mechanism's that never
+        /// left it. Another mechanism's, a cut or a damaged snapshot throws KjException and changes nothing.</summary>
+        public void RestoreState(byte[] snapshot)
+        {
+            if (snapshot == null) throw new ArgumentNullException(nameof(snapshot));
+            KjException.Check(Native.kj_mechanism_restore_state(Id, snapshot, (UIntPtr)snapshot.Length));
+        }
+
         public string BodyName(BodyId body) { return Name(body.Index, true); }
         public string JointName(JointId joint) { return Name(joint.Index, false); }
 

@@ -408,6 +408,8 @@ namespace KinematicJoints
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_body_set_fixed(ulong m, int body, int fixedInPlace);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_load_json(byte[] text, UIntPtr length, out ulong m, byte[] message, UIntPtr capacity);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_save_json(ulong m, byte[] buffer, UIntPtr capacity, out UIntPtr needed);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_save_state(ulong m, byte[] buffer, UIntPtr capacity, out UIntPtr needed);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_restore_state(ulong m, byte[] buffer, UIntPtr size);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_import_mjcf(byte[] text, UIntPtr length, byte[] keyframe, out ulong m, byte[] message, UIntPtr capacity);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_import_urdf(byte[] text, UIntPtr length, out ulong m, byte[] message, UIntPtr capacity);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_import_sdformat(byte[] text, UIntPtr length, out ulong m, byte[] message, UIntPtr capacity);

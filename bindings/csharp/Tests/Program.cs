@@ -32,6 +32,7 @@ static class Program
         Run("JSON round trip solves bit-identically; bad files raise with the position", JsonRoundTrip);
         Run("assembly closes a slider-crank thrown far off onto its closed form", AssemblyClosesSliderCrank);
         Run("the slider-crank's velocities follow the closed form; a wrong rate count raises", SliderCrankVelocities);
+        Run("a restored delta19 continues as its twin; a damaged snapshot raises", Delta19SnapshotRoundTrip);
         return Report();
     }
 
@@ -233,6 +234,41 @@ static class Program
             Check(d.M.SolveInverse(d.Platform, new Vec3(), reached, values), "reachable");
             for (int i = 0; i < 3; ++i) Check(Math.Abs(values[i] - q[i]) < 1e-6, "inverse motor " + i + ": " + values[i]);
             Check(!d.M.DriveToPosition(d.Platform, new Vec3(), new Vec3(0, 0, -3000)), "far target unreachable");
+        }
+    }
+
+    static void Delta19SnapshotRoundTrip()
+    {
+        Delta d = BuildDelta(), twin = BuildDelta();
+        using (d.M)
+        using (twin.M)
+        {
+            Action<Delta, int> step = (delta, k) =>
+            {
+                double s = 20 * Math.Sin(0.05 * k);
+                delta.M.SetDriveValues(new[] { delta.Motors[0].Index, delta.Motors[1].Index, delta.Motors[2].Index }, new[] { s, -s, 0.5 * s });
+                delta.M.Solve();
+            };
+            for (int k = 0; k < 20; ++k) { step(d, k); step(twin, k); }
+            byte[] snapshot = d.M.SaveState();
+            for (int k = 0; k < 30; ++k) step(d, 7 * k);
+            d.M.RestoreState(snapshot);
+            Pose[] a = new Pose[d.M.BodyCount], b = new Pose[twin.M.BodyCount];
+            for (int k = 20; k < 100; ++k)
+            {
+                step(d, k);
+                step(twin, k);
+                d.M.GetBodyPoses(a);
+                twin.M.GetBodyPoses(b);
+                for (int i = 0; i < a.Length; ++i)
+                    Check(a[i].Position.X == b[i].Position.X && a[i].Position.Y == b[i].Position.Y && a[i].Position.Z == b[i].Position.Z &&
+                          a[i].Rotation.W == b[i].Rotation.W, "restored delta19 as its twin at step " + k + ", body " + i);
+            }
+            snapshot[snapshot.Length - 1] ^= 1;
+            bool raised = false;
+            try { d.M.RestoreState(snapshot); }
+            catch (KjException e) { raised = e.Message.Contains("damaged"); }
+            Check(raised, "a damaged snapshot raises with the library's message");
         }
     }
 

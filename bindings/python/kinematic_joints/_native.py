@@ -186,6 +186,8 @@ _PROTOTYPES = {
     "kj_body_set_fixed": (c_int32, [_id, c_int32, c_int32]),
     "kj_mechanism_load_json": (c_int32, [c_char_p, c_size_t, POINTER(_id), c_char_p, c_size_t]),
     "kj_mechanism_save_json": (c_int32, [_id, c_char_p, c_size_t, POINTER(c_size_t)]),
+    "kj_mechanism_save_state": (c_int32, [_id, c_void_p, c_size_t, POINTER(c_size_t)]),
+    "kj_mechanism_restore_state": (c_int32, [_id, c_char_p, c_size_t]),
     "kj_mechanism_import_mjcf": (c_int32, [c_char_p, c_size_t, c_char_p, POINTER(_id), c_char_p, c_size_t]),
     "kj_mechanism_import_urdf": (c_int32, [c_char_p, c_size_t, POINTER(_id), c_char_p, c_size_t]),
     "kj_mechanism_import_sdformat": (c_int32, [c_char_p, c_size_t, POINTER(_id), c_char_p, c_size_t]),

@@ -129,6 +129,21 @@ class Mechanism:
         check(lib.kj_mechanism_save_json(self._id, buffer, needed, ctypes.byref(needed)))
         return buffer.value.decode("utf-8")
 
+    def save_state(self) -> bytes:
+        """The whole variable state (poses, joint values and turns, drives, held limits, targets, the last
+        report, the motion history, velocities) as bytes: an undo point or a rewind point."""
+        needed = ctypes.c_size_t(0)
+        lib.kj_mechanism_save_state(self._id, None, 0, ctypes.byref(needed))
+        buffer = ctypes.create_string_buffer(needed.value)
+        check(lib.kj_mechanism_save_state(self._id, buffer, needed, ctypes.byref(needed)))
+        return buffer.raw[: needed.value]
+
+    def restore_state(self, snapshot: bytes) -> None:
+        """Puts a save_state snapshot back: later solves are bit-identical to a mechanism's that never left
+        it. Another mechanism's, a cut or a damaged snapshot raises KjError and changes nothing."""
+        data = bytes(snapshot)
+        check(lib.kj_mechanism_restore_state(self._id, data, len(data)))
+
     # ---- lifetime
     def close(self):
         """Releases the native mechanism now; later calls raise KjError (invalid handle)."""
