@@ -189,6 +189,23 @@ TEST(StateSnapshot, VelocitiesOfTheSnapshotComeBack) {
     EXPECT_EQ(std::memcmp(&before, &after, sizeof before), 0);
 }
 
+// The inverse query puts the state back as it was (StateGuard, the same restore): the velocities of
+// the state before it stay readable, as they were.
+TEST(StateSnapshot, APureInverseQueryLeavesTheVelocitiesReadable) {
+    MechanismHandle m;
+    kjref_slidercrank sc{};
+    KJ_ASSERT_OK(kjref_build_slidercrank(m, &sc));
+    solve(m);
+    solve_velocities(m, {30.0});
+    kj_twist before{}, after{};
+    KJ_ASSERT_OK(kj_body_get_velocity(m, sc.slider, &before));
+    double crank = 0.0;
+    int32_t reachable = 0;
+    KJ_ASSERT_OK(kj_mechanism_solve_inverse(m, sc.slider, kj_vec3{0, 0, 0}, kj_vec3{160, 0, 0}, &crank, 1, &reachable));
+    KJ_ASSERT_OK(kj_body_get_velocity(m, sc.slider, &after));
+    EXPECT_EQ(std::memcmp(&before, &after, sizeof before), 0);
+}
+
 // A refused restore says why and changes nothing: the mechanism steps on as its twin does.
 TEST(StateSnapshot, ForeignCutAndDamagedSnapshotsAreRefusedAndChangeNothing) {
     MechanismHandle m, twin, other;
