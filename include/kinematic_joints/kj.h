@@ -681,6 +681,43 @@ typedef struct kj_singularity_report {
 KJ_API kj_status kj_mechanism_get_singularity(kj_mechanism_id mechanism, int32_t body, kj_vec3 local_point, int32_t with_orientation,
                                               kj_singularity_report* out_report);
 
+/* ---- Joint read-back for editors (docs/editor.md, since ABI 3) --------------------------------- */
+#define KJ_READOUT_SCALARS 3    /* scalar coordinates a readout holds: planar has three */
+#define KJ_COORDINATE_LIMITED 1 /* its limits apply */
+#define KJ_COORDINATE_DRIVEN 2  /* an active coordinate */
+#define KJ_COORDINATE_CLAMPED 4 /* its drive request lay beyond a limit and was clamped */
+#define KJ_COORDINATE_HELD 8    /* a passive coordinate held at one of its limits */
+
+/* One joint at the current pose, world frame. */
+typedef struct kj_joint_readout {
+    uint32_t struct_size;                     /* the first element's: the array's stride (below) */
+    int32_t type;                             /* KJ_JOINT_* */
+    int32_t coordinate_count;                 /* its free coordinates (kj_joint_get_coordinates) */
+    int32_t scalar_count;                     /* its scalar coordinates (drives and limits act on them): 0 .. 3 */
+    int32_t scalar_flags[KJ_READOUT_SCALARS]; /* KJ_COORDINATE_* bits, per scalar coordinate */
+    int32_t _reserved;
+    kj_vec3 anchor_a;                             /* mm: the anchor on A, in the world */
+    kj_vec3 anchor_b;                             /* mm: the anchor on B */
+    kj_vec3 axis_a;                               /* unit: A's axis (the one the joint froze) in the world */
+    kj_vec3 axis_b;                               /* unit: B's axis (a universal joint's secondary axis) */
+    double residual_mm;                           /* how far its position rows miss, mm (0 where it holds) */
+    double residual_deg;                          /* how far its orientation rows miss, as an angle */
+    double axes_angle_deg;                        /* between axis_a and axis_b: 90 for a universal joint that holds */
+    double coordinates[KJ_MAX_JOINT_COORDINATES]; /* deg or mm, as kj_joint_get_coordinates */
+    double scalar_value[KJ_READOUT_SCALARS];      /* deg or mm, continuous across turns (kj_coordinate_state.value) */
+    double lower_limit[KJ_READOUT_SCALARS];       /* deg or mm, as set */
+    double upper_limit[KJ_READOUT_SCALARS];
+    double to_lower[KJ_READOUT_SCALARS]; /* value - lower limit (negative: beyond it); +infinity without limits */
+    double to_upper[KJ_READOUT_SCALARS]; /* upper limit - value */
+} kj_joint_readout;
+
+/* Every joint's readout, in joint order, for one frame of a whole scene. readouts may be NULL to ask
+   only for the count; otherwise capacity >= joint count, and the first readout's struct_size is the
+   array's stride: set readouts[0].struct_size = sizeof *readouts (a later library then writes only
+   that many bytes of each). out_count may be NULL when readouts is not. */
+KJ_API kj_status kj_mechanism_get_joint_readouts(kj_mechanism_id mechanism, kj_joint_readout* readouts, int32_t capacity,
+                                                 int32_t* out_count);
+
 /* ---- Names --------------------------------------------------------------------------------- */
 /* "converged", "unreachable", "singular", "failed", "no solve" for a KJ_TERMINATION_*; static text,
    "unknown termination" for other values. */

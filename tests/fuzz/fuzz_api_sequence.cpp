@@ -417,7 +417,8 @@ private:
                 if (choice >= 128) add_coupling(m, joints);
                 if (choice >= 64 && choice < 128) coordinate_call(m, joints);
                 if (choice >= 1 && choice < 40) velocity_call(m, bodies, joints);
-                if (choice >= 40 && choice < 64) state_snapshot_call(m);
+                if (choice >= 40 && choice < 52) state_snapshot_call(m);
+                if (choice >= 52 && choice < 64) joint_readout_call(m, joints);
                 return;
             }
         }
@@ -547,6 +548,25 @@ private:
         if (damaged || cut) violation("kj_mechanism_restore_state took a damaged or cut snapshot");
         if (const char* what = saved_state_read_.first_state_difference(kj_fuzz::take_snapshot(m, false)))
             violation("a restored state differs from the saved one in", what);
+    }
+
+    // Every joint's readout into arrays of any capacity and stride: a pure query, finite where it is OK.
+    void joint_readout_call(kj_mechanism_id m, int32_t joints) {
+        std::array<kj_joint_readout, 8> readouts{};
+        const int32_t capacity = in_.index(9);
+        readouts[0].struct_size = in_.byte() < 200 ? sizeof(kj_joint_readout) : in_.byte();
+        int32_t count = -1;
+        const kj_status s = checked(m, "kj_mechanism_get_joint_readouts", Changes::Nothing, [&] {
+            return kj_mechanism_get_joint_readouts(m, in_.byte() == 0 ? nullptr : readouts.data(), capacity,
+                                                   in_.byte() == 0 ? nullptr : &count);
+        });
+        if (s != KJ_OK || count < 0) return;
+        if (count != joints) violation("kj_mechanism_get_joint_readouts counted other joints than kj_mechanism_joint_count");
+        for (int32_t k = 0; k < std::min(count, capacity); ++k) {
+            const kj_joint_readout& r = readouts[static_cast<size_t>(k)];
+            if (!finite(r.anchor_a.x) || !finite(r.anchor_b.z) || !finite(r.axis_a.y) || !finite(r.residual_mm) || !finite(r.residual_deg))
+                violation("a joint readout with a non-finite number");
+        }
     }
 
     // The singularity measures of a point: finite, and the listed joints and bodies real ones.

@@ -484,6 +484,19 @@ namespace KinematicJoints
             return report;
         }
 
+        private static readonly uint JointReadoutSize = (uint)Marshal.SizeOf(typeof(JointReadout));
+
+        /// <summary>Every joint at the current pose into `readouts` (at least JointCount long), in joint
+        /// order; returns how many.</summary>
+        public int GetJointReadouts(JointReadout[] readouts)
+        {
+            if (readouts == null) throw new ArgumentNullException(nameof(readouts));
+            if (readouts.Length > 0) readouts[0].StructSize = JointReadoutSize;
+            int count;
+            KjException.Check(Native.kj_mechanism_get_joint_readouts(Id, readouts, readouts.Length, out count));
+            return count;
+        }
+
         // The drive Jacobian, row-major into `jacobian`: per active coordinate (a column), the body's
         // velocity for a unit rate of it alone, 6 rows (origin mm/s, angular deg/s); returns the columns.
         public int GetDriveJacobian(BodyId body, double[] jacobian)

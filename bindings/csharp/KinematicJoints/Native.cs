@@ -188,6 +188,40 @@ namespace KinematicJoints
         [MarshalAs(UnmanagedType.ByValArray, SizeConst = 8)] public int[] InverseDrives;
     }
 
+    // One joint at the current pose, world frame (kj_mechanism_get_joint_readouts, docs/editor.md):
+    // anchors in mm, unit axes, its own residual, its coordinates, and per scalar coordinate k its
+    // value, limits, distances to them (infinity without limits) and flags (the constants below).
+    // Blittable (the arrays as numbered fields), so that reading a scene's joints makes no garbage.
+    [StructLayout(LayoutKind.Sequential)]
+    public struct JointReadout
+    {
+        public const int Limited = 1, Driven = 2, Clamped = 4, Held = 8;
+        public uint StructSize;
+        public int Type;
+        public int CoordinateCount;
+        public int ScalarCount;
+        public int ScalarFlags0, ScalarFlags1, ScalarFlags2;
+        public int Reserved;
+        public Vec3 AnchorA;
+        public Vec3 AnchorB;
+        public Vec3 AxisA;
+        public Vec3 AxisB;
+        public double ResidualMm;
+        public double ResidualDeg;
+        public double AxesAngleDeg;
+        public double Coordinate0, Coordinate1, Coordinate2, Coordinate3, Coordinate4;
+        public double ScalarValue0, ScalarValue1, ScalarValue2;
+        public double LowerLimit0, LowerLimit1, LowerLimit2;
+        public double UpperLimit0, UpperLimit1, UpperLimit2;
+        public double ToLower0, ToLower1, ToLower2;
+        public double ToUpper0, ToUpper1, ToUpper2;
+
+        public int Flags(int k) { return k == 0 ? ScalarFlags0 : k == 1 ? ScalarFlags1 : ScalarFlags2; }
+        public double Value(int k) { return k == 0 ? ScalarValue0 : k == 1 ? ScalarValue1 : ScalarValue2; }
+        public double ToLower(int k) { return k == 0 ? ToLower0 : k == 1 ? ToLower1 : ToLower2; }
+        public double ToUpper(int k) { return k == 0 ? ToUpper0 : k == 1 ? ToUpper1 : ToUpper2; }
+    }
+
     [StructLayout(LayoutKind.Explicit, Size = 40)]
     public struct AssemblyReport
     {
@@ -383,6 +417,7 @@ namespace KinematicJoints
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_body_get_point_acceleration(ulong m, int body, Vec3 localPoint, out Vec3 acceleration);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_joint_get_acceleration(ulong m, int joint, out double acceleration);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_joint_get_coordinate_acceleration(ulong m, int joint, int coordinate, out double acceleration);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_get_joint_readouts(ulong m, [In, Out] JointReadout[] readouts, int capacity, out int count);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_get_singularity(ulong m, int body, Vec3 localPoint, int withOrientation, ref SingularityReport report);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_get_body_jacobian(ulong m, int body, [Out] double[] jacobian, int capacity, out int columns);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_get_point_jacobian(ulong m, int body, Vec3 localPoint, [Out] double[] jacobian, int capacity, out int columns);

@@ -32,7 +32,7 @@ static class Program
         Run("JSON round trip solves bit-identically; bad files raise with the position", JsonRoundTrip);
         Run("assembly closes a slider-crank thrown far off onto its closed form", AssemblyClosesSliderCrank);
         Run("the slider-crank's velocities follow the closed form; a wrong rate count raises", SliderCrankVelocities);
-        Run("a restored delta19 continues as its twin; a damaged snapshot raises", Delta19SnapshotRoundTrip);
+        Run("a restored delta19 continues as its twin, its joints read back closed; a damaged snapshot raises", Delta19SnapshotRoundTrip);
         return Report();
     }
 
@@ -44,8 +44,17 @@ static class Program
         { "kj_joint_def", typeof(JointDef) }, { "kj_coupling_def", typeof(CouplingDef) }, { "kj_solver_settings", typeof(SolverSettings) }, { "kj_solve_report", typeof(SolveReport) },
         { "kj_assembly_report", typeof(AssemblyReport) },
         { "kj_joint_type_info", typeof(JointTypeInfo) }, { "kj_joint_state", typeof(JointState) }, { "kj_coordinate_state", typeof(CoordinateState) }, { "kj_validation_report", typeof(ValidationReport) }, { "kj_message", typeof(NativeMessage) },
-        { "kj_twist", typeof(Twist) }, { "kj_velocity_report", typeof(VelocityReport) }, { "kj_singularity_report", typeof(SingularityReport) },
+        { "kj_twist", typeof(Twist) }, { "kj_velocity_report", typeof(VelocityReport) }, { "kj_singularity_report", typeof(SingularityReport) }, { "kj_joint_readout", typeof(JointReadout) },
     };
+
+    // kj_joint_readout's arrays are numbered fields in C# (blittable): each is found by its first.
+    static readonly HashSet<string> ReadoutArrays = new HashSet<string> { "scalar_flags", "scalar_value", "lower_limit", "upper_limit", "to_lower", "to_upper" };
+
+    static string PascalCase(string type, string field)
+    {
+        if (type == "kj_joint_readout" && ReadoutArrays.Contains(field)) return PascalCase(field) + "0";
+        return PascalCase(field);
+    }
 
     static string PascalCase(string field)
     {
@@ -70,7 +79,7 @@ static class Program
             string[] key = words[0].Split('.');
             Type type = Structs[key[0]];
             int expected = int.Parse(words[2]);
-            int actual = words[1] == "size" ? Marshal.SizeOf(type) : (int)Marshal.OffsetOf(type, PascalCase(key[1]));
+            int actual = words[1] == "size" ? Marshal.SizeOf(type) : (int)Marshal.OffsetOf(type, PascalCase(key[0], key[1]));
             Check(actual == expected, words[0] + ": C# " + actual + ", C " + expected);
             ++checkedCount;
         }
@@ -264,6 +273,12 @@ static class Program
                     Check(a[i].Position.X == b[i].Position.X && a[i].Position.Y == b[i].Position.Y && a[i].Position.Z == b[i].Position.Z &&
                           a[i].Rotation.W == b[i].Rotation.W, "restored delta19 as its twin at step " + k + ", body " + i);
             }
+            var readouts = new JointReadout[d.M.JointCount];
+            Check(d.M.GetJointReadouts(readouts) == readouts.Length, "a readout per joint");
+            foreach (JointReadout r in readouts)
+                Check(r.ResidualMm < 1e-9 && r.StructSize == (uint)Marshal.SizeOf(typeof(JointReadout)), "a closed delta19's joints hold");
+            Vec3 pa = readouts[d.Motors[0].Index].AnchorA, pb = readouts[d.Motors[0].Index].AnchorB;
+            Check(Math.Abs(pa.X - pb.X) + Math.Abs(pa.Y - pb.Y) + Math.Abs(pa.Z - pb.Z) < 1e-9, "a motor's anchors meet");
             snapshot[snapshot.Length - 1] ^= 1;
             bool raised = false;
             try { d.M.RestoreState(snapshot); }

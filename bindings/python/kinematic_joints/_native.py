@@ -118,11 +118,25 @@ class SingularityReport(Structure):
                 ("inverse_drives", c_int32 * 8)]
 
 
+READOUT_SCALARS = 3
+MAX_JOINT_COORDINATES = 5
+
+
+class JointReadout(Structure):
+    _fields_ = [("struct_size", c_uint32), ("type", c_int32), ("coordinate_count", c_int32), ("scalar_count", c_int32),
+                ("scalar_flags", c_int32 * READOUT_SCALARS), ("_reserved", c_int32), ("anchor_a", Vec3), ("anchor_b", Vec3),
+                ("axis_a", Vec3), ("axis_b", Vec3), ("residual_mm", c_double), ("residual_deg", c_double),
+                ("axes_angle_deg", c_double), ("coordinates", c_double * MAX_JOINT_COORDINATES),
+                ("scalar_value", c_double * READOUT_SCALARS), ("lower_limit", c_double * READOUT_SCALARS),
+                ("upper_limit", c_double * READOUT_SCALARS), ("to_lower", c_double * READOUT_SCALARS),
+                ("to_upper", c_double * READOUT_SCALARS)]
+
+
 STRUCTS = {"kj_vec3": Vec3, "kj_quat": Quat, "kj_pose": Pose, "kj_body_def": BodyDef, "kj_joint_def": JointDef, "kj_coupling_def": CouplingDef,
            "kj_solver_settings": SolverSettings, "kj_solve_report": SolveReport, "kj_assembly_report": AssemblyReport, "kj_joint_state": JointState, "kj_coordinate_state": CoordinateState,
            "kj_validation_report": ValidationReport, "kj_message": Message, "kj_joint_type_info": JointTypeInfo,
            "kj_twist": Twist, "kj_velocity_report": VelocityReport,
-           "kj_singularity_report": SingularityReport}
+           "kj_singularity_report": SingularityReport, "kj_joint_readout": JointReadout}
 
 _id = c_uint64
 _i32p = POINTER(c_int32)
@@ -210,6 +224,7 @@ _PROTOTYPES = {
     "kj_joint_get_acceleration": (c_int32, [_id, c_int32, POINTER(c_double)]),
     "kj_joint_get_coordinate_acceleration": (c_int32, [_id, c_int32, c_int32, POINTER(c_double)]),
     "kj_mechanism_get_singularity": (c_int32, [_id, c_int32, Vec3, c_int32, POINTER(SingularityReport)]),
+    "kj_mechanism_get_joint_readouts": (c_int32, [_id, c_void_p, c_int32, _i32p]),
     "kj_mechanism_get_body_jacobian": (c_int32, [_id, c_int32, POINTER(c_double), c_int32, _i32p]),
     "kj_mechanism_get_point_jacobian": (c_int32, [_id, c_int32, Vec3, POINTER(c_double), c_int32, _i32p]),
     "kj_mechanism_drive_rates_for_point_velocity": (c_int32, [_id, c_int32, Vec3, Vec3, POINTER(c_double), c_int32, _i32p]),

@@ -9,7 +9,7 @@ import numpy
 from . import _native as n
 from ._native import check, lib
 from .definitions import BodyDefinition, JointDefinition
-from .reports import AssemblyReport, BodyPose, SolveReport, ValidationMessage, ValidationReport, VelocityReport, Singularity, native_solve_report
+from .reports import AssemblyReport, BodyPose, JointReadout, SolveReport, ValidationMessage, ValidationReport, VelocityReport, Singularity, native_solve_report
 
 Vector = Sequence[float]
 
@@ -479,6 +479,16 @@ class Mechanism:
         r.struct_size = ctypes.sizeof(r)
         check(lib.kj_mechanism_get_singularity(self._id, body, n.Vec3(*local_point), 1 if with_orientation else 0, ctypes.byref(r)))
         return Singularity.from_native(r)
+
+    def joint_readouts(self) -> list:
+        """Every joint at the current pose, in joint order: world anchors and axes, its own residual,
+        its coordinates and limits (JointReadout)."""
+        count = ctypes.c_int32()
+        check(lib.kj_mechanism_get_joint_readouts(self._id, None, 0, ctypes.byref(count)))
+        array = (n.JointReadout * max(count.value, 1))()
+        array[0].struct_size = ctypes.sizeof(n.JointReadout)
+        check(lib.kj_mechanism_get_joint_readouts(self._id, array, count.value, ctypes.byref(count)))
+        return [JointReadout.from_native(array[k]) for k in range(count.value)]
 
     def drive_jacobian(self, body: int, local_point: Optional[Sequence[float]] = None) -> numpy.ndarray:
         """Per active coordinate (a column), the body's velocity for a unit rate of it alone: a (6, n)

@@ -170,3 +170,43 @@ class Singularity:
         return cls(r.constraint_measure, r.inverse_measure, listed(r.constraint_joints, r.constraint_joint_count),
                    listed(r.constraint_bodies, r.constraint_body_count), listed(r.inverse_drives, r.inverse_drive_count),
                    bool(r.factorized))
+
+
+COORDINATE_LIMITED, COORDINATE_DRIVEN, COORDINATE_CLAMPED, COORDINATE_HELD = 1, 2, 4, 8
+
+
+@dataclass
+class JointReadout:
+    """One joint at the current pose, world frame (kj_mechanism_get_joint_readouts, docs/editor.md).
+
+    Anchors in mm, axes unit; `residual_mm` and `residual_deg` how far the joint's own rows miss;
+    `axes_angle_deg` between the two axes (90 for a universal joint that holds); `coordinates` all its
+    free coordinates (deg or mm). Per scalar coordinate (drives and limits act on them): `values`
+    (continuous across turns), `lower`, `upper`, the distances `to_lower` and `to_upper` (inf without
+    limits) and `flags` (COORDINATE_* bits).
+    """
+
+    type: int
+    anchor_a: tuple
+    anchor_b: tuple
+    axis_a: tuple
+    axis_b: tuple
+    residual_mm: float
+    residual_deg: float
+    axes_angle_deg: float
+    coordinates: list
+    values: list
+    lower: list
+    upper: list
+    to_lower: list
+    to_upper: list
+    flags: list
+
+    @classmethod
+    def from_native(cls, r: n.JointReadout) -> "JointReadout":
+        def vec(v):
+            return (v.x, v.y, v.z)
+        k = r.scalar_count
+        return cls(r.type, vec(r.anchor_a), vec(r.anchor_b), vec(r.axis_a), vec(r.axis_b), r.residual_mm, r.residual_deg,
+                   r.axes_angle_deg, list(r.coordinates[:r.coordinate_count]), list(r.scalar_value[:k]), list(r.lower_limit[:k]),
+                   list(r.upper_limit[:k]), list(r.to_lower[:k]), list(r.to_upper[:k]), list(r.scalar_flags[:k]))

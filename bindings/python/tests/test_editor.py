@@ -1,5 +1,7 @@
-"""State snapshots: a restored mechanism continues bit for bit as a twin that never left; a
-foreign or damaged snapshot raises KjError and changes nothing."""
+"""The editor's calls: state snapshots (a restored mechanism continues bit for bit as a twin that
+never left; a foreign or damaged one raises KjError and changes nothing) and joint readouts."""
+import math
+
 import pytest
 
 import kinematic_joints as kj
@@ -44,3 +46,19 @@ def test_foreign_and_damaged_snapshots_raise_and_change_nothing():
     with pytest.raises(kj.KjError, match="bytes long"):
         built.mechanism.restore_state(bytes(snapshot[:-8]))
     assert built.mechanism.body_poses().tobytes() == before
+
+
+def test_joint_readouts_give_world_anchors_that_meet_at_a_closed_pose():
+    built = reference.delta19()
+    step(built, 7)
+    readouts = built.mechanism.joint_readouts()
+    assert len(readouts) == built.mechanism.joint_count
+    for r in readouts:
+        assert math.dist(r.anchor_a, r.anchor_b) < 1e-9 or r.type in (kj.JOINT_PRISMATIC,)
+        assert r.residual_mm < 1e-9
+    motor = readouts[built.joints["motor_0"]]
+    assert motor.flags[0] & kj.COORDINATE_DRIVEN
+    if motor.flags[0] & kj.COORDINATE_LIMITED:
+        assert motor.to_lower == [motor.values[0] - motor.lower[0]]
+    else:
+        assert motor.to_lower == [math.inf]
