@@ -82,6 +82,7 @@ add_library(kj_core OBJECT
   src/solve/constraint_singularity.cpp
   src/analysis/singularity.cpp
   src/analysis/joint_readout.cpp
+  src/analysis/debug_draw.cpp
   src/motion/motion_rows.cpp
   src/motion/velocity.cpp
   src/motion/acceleration.cpp
@@ -114,7 +115,7 @@ endif()
 set_target_properties(kj_core PROPERTIES POSITION_INDEPENDENT_CODE ON
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
-set(KJ_CAPI_SOURCES capi/guard.cpp capi/registry.cpp capi/api_library.cpp capi/api_build.cpp capi/api_couplings.cpp capi/api_coordinates.cpp capi/api_state.cpp capi/api_motion.cpp capi/api_singularity.cpp capi/api_snapshot.cpp capi/api_readout.cpp
+set(KJ_CAPI_SOURCES capi/guard.cpp capi/registry.cpp capi/api_library.cpp capi/api_build.cpp capi/api_couplings.cpp capi/api_coordinates.cpp capi/api_state.cpp capi/api_motion.cpp capi/api_singularity.cpp capi/api_snapshot.cpp capi/api_readout.cpp capi/api_debug_draw.cpp
   capi/api_inverse.cpp capi/api_batch.cpp capi/worker_pool.cpp capi/api_files.cpp formats/file_limits.cpp formats/json_format.cpp formats/mjcf_import.cpp formats/urdf_import.cpp)
 if(CMAKE_CROSSCOMPILING)
   # Header-only, from the host's package; its CMake package would put the host's /usr/include on the

@@ -32,6 +32,7 @@ kj_joint_readout readout_in_abi_units(const Model& model, const State& state, in
     r.residual_mm = core.residual_mm;
     r.residual_deg = core.residual_rad * kDegPerRad;
     r.axes_angle_deg = core.axes_angle_rad * kDegPerRad;
+    r.open = core.open ? 1 : 0;
     for (int k = 0; k < core.coordinate_count && k < KJ_MAX_JOINT_COORDINATES; ++k)
         r.coordinates[k] = core.coordinates[k] * caller_unit(ops.coordinate[k].quantity);
     constexpr double kNoLimit = std::numeric_limits<double>::infinity();

@@ -690,12 +690,12 @@ KJ_API kj_status kj_mechanism_get_singularity(kj_mechanism_id mechanism, int32_t
 
 /* One joint at the current pose, world frame. */
 typedef struct kj_joint_readout {
-    uint32_t struct_size;                     /* the first element's: the array's stride (below) */
-    int32_t type;                             /* KJ_JOINT_* */
-    int32_t coordinate_count;                 /* its free coordinates (kj_joint_get_coordinates) */
-    int32_t scalar_count;                     /* its scalar coordinates (drives and limits act on them): 0 .. 3 */
-    int32_t scalar_flags[KJ_READOUT_SCALARS]; /* KJ_COORDINATE_* bits, per scalar coordinate */
-    int32_t _reserved;
+    uint32_t struct_size;                         /* the first element's: the array's stride (below) */
+    int32_t type;                                 /* KJ_JOINT_* */
+    int32_t coordinate_count;                     /* its free coordinates (kj_joint_get_coordinates) */
+    int32_t scalar_count;                         /* its scalar coordinates (drives and limits act on them): 0 .. 3 */
+    int32_t scalar_flags[KJ_READOUT_SCALARS];     /* KJ_COORDINATE_* bits, per scalar coordinate */
+    int32_t open;                                 /* 1: a row misses by more than the solver's tolerance (debug draw's KJ_STYLE_OPEN) */
     kj_vec3 anchor_a;                             /* mm: the anchor on A, in the world */
     kj_vec3 anchor_b;                             /* mm: the anchor on B */
     kj_vec3 axis_a;                               /* unit: A's axis (the one the joint froze) in the world */
@@ -717,6 +717,61 @@ typedef struct kj_joint_readout {
    that many bytes of each). out_count may be NULL when readouts is not. */
 KJ_API kj_status kj_mechanism_get_joint_readouts(kj_mechanism_id mechanism, kj_joint_readout* readouts, int32_t capacity,
                                                  int32_t* out_count);
+
+/* ---- Debug draw (docs/editor.md, since ABI 3) ------------------------------------------------ */
+/* What a segment, point or label depicts (kind). */
+#define KJ_DRAW_AXIS 1        /* a joint's axis or axes */
+#define KJ_DRAW_SYMBOL 2      /* its symbol: a revolute's disc (on A) and needle (on B), a spherical's rings, a slide's end marks */
+#define KJ_DRAW_LIMIT 3       /* its limits: a revolute's arc, a slide's stretch between its limits */
+#define KJ_DRAW_CONNECTOR 4   /* a body's origin to its anchor */
+#define KJ_DRAW_GAP 5         /* anchor A to anchor B of a joint that is open */
+#define KJ_DRAW_TARGET 6      /* a target's crosshair and point */
+#define KJ_DRAW_TARGET_LINE 7 /* the link's point to its target */
+#define KJ_DRAW_ANCHOR 8      /* a joint's anchor (points) */
+#define KJ_DRAW_VALUE 9       /* a joint's value (labels) */
+/* How it stands (style bits). */
+#define KJ_STYLE_BODY_A 1       /* on body A's side */
+#define KJ_STYLE_BODY_B 2       /* on body B's side */
+#define KJ_STYLE_NEAR_LIMIT 4   /* a coordinate within KJ_DRAW_NEAR_SHARE of its range from a limit, or beyond */
+#define KJ_STYLE_OPEN 8         /* the joint misses by more than the solver's tolerance */
+#define KJ_STYLE_UNREACHABLE 16 /* a target its link does not meet */
+#define KJ_STYLE_DRIVEN 32      /* the joint has an active coordinate */
+#define KJ_DRAW_NEAR_SHARE 0.05
+/* What to leave out (flags). */
+#define KJ_DRAW_NO_CONNECTORS 1
+#define KJ_DRAW_NO_LABELS 2
+#define KJ_DRAW_LABEL_BYTES 32
+
+typedef struct kj_draw_segment {
+    kj_vec3 from; /* mm, world */
+    kj_vec3 to;
+    int32_t kind;  /* KJ_DRAW_* */
+    int32_t style; /* KJ_STYLE_* bits */
+    int32_t joint; /* the joint it depicts, or -1 (a target's) */
+    int32_t body;  /* the body whose side it is on (or the target's link), or -1 */
+} kj_draw_segment;
+
+typedef struct kj_draw_point {
+    kj_vec3 at;
+    int32_t kind, style, joint, body;
+} kj_draw_point;
+
+typedef struct kj_draw_label {
+    kj_vec3 at;
+    int32_t kind, style, joint, body;
+    char text[KJ_DRAW_LABEL_BYTES]; /* NUL-terminated ASCII: "12.50 deg", "3.20 mm" */
+} kj_draw_label;
+
+/* Everything to draw of the mechanism at its current pose, in world coordinates: per joint its axis,
+   symbol, limits, anchors, its connectors to its bodies' origins and its value; a gap where it is
+   open; per target its crosshair and its line to the link. symbol_mm: a symbol's size (0: a tenth of
+   the mechanism's length scale). Each *out_*_count (required) receives how many there are; a buffer
+   may be NULL to leave that kind out; a buffer given with a smaller capacity is KJ_ERROR_CAPACITY and
+   nothing is written. */
+KJ_API kj_status kj_mechanism_debug_draw(kj_mechanism_id mechanism, int32_t flags, double symbol_mm, kj_draw_segment* segments,
+                                         int32_t segment_capacity, int32_t* out_segment_count, kj_draw_point* points,
+                                         int32_t point_capacity, int32_t* out_point_count, kj_draw_label* labels, int32_t label_capacity,
+                                         int32_t* out_label_count);
 
 /* ---- Names --------------------------------------------------------------------------------- */
 /* "converged", "unreachable", "singular", "failed", "no solve" for a KJ_TERMINATION_*; static text,

@@ -28,6 +28,8 @@ JointReadout read_joint(const Model& model, const State& state, int joint, doubl
     }
     r.residual_mm = std::sqrt(position_sq);
     r.residual_rad = portable::asin(std::min(1.0, std::sqrt(misalignment_sq) / length_scale));
+    const double tolerance = solve_tolerance_mm(model.settings(), length_scale);
+    r.open = r.residual_mm > tolerance || std::sqrt(misalignment_sq) > tolerance;
     r.coordinate_count = joint_coordinates(model, state, joint, r.coordinates);
     return r;
 }

@@ -13,6 +13,7 @@ struct JointReadout {
     double residual_mm = 0.0;                               // the norm of its position rows
     double residual_rad = 0.0;                              // the angle its orientation rows stand for
     double axes_angle_rad = 0.0;                            // between axis_a and axis_b
+    bool open = false;  // a row misses by more than the solves' tolerance (angular rows: L times the angle)
     int coordinate_count = 0;
     double coordinates[kMaxJointCoordinates] = {};  // core units (joint_coordinates)
 };

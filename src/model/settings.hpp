@@ -24,6 +24,13 @@ struct SolverSettings {
     double max_drive_step_rad() const { return max_drive_step_deg / kDegPerRad; }
 };
 
+// The smallest row error doubles resolve on a mechanism of this length scale: 64 machine epsilons.
+inline double resolution_mm(double length_scale) { return 64.0 * 2.220446049250313e-16 * length_scale; }
+// The tolerance solves close to: the setting, but never below the resolution.
+inline double solve_tolerance_mm(const SolverSettings& s, double length_scale) {
+    return s.tolerance_mm > resolution_mm(length_scale) ? s.tolerance_mm : resolution_mm(length_scale);
+}
+
 enum class Termination : int {
     Converged = 0,
     Unreachable = 1,  // drives cannot all be met: closest achievable pose, chain intact

@@ -12,7 +12,7 @@ SolverWorkspace::SolverWorkspace(const Model& model, State& state) : driven_chai
     const int body_count = static_cast<int>(model.bodies().size());
     const int joint_count = static_cast<int>(model.joints().size());
     length_scale = kj::length_scale(model, state);
-    resolution_mm = 64.0 * std::numeric_limits<double>::epsilon() * length_scale;
+    resolution_mm = kj::resolution_mm(length_scale);
     moving_index.assign(body_count, -1);
     for (int b = 0; b < body_count; ++b) {
         if (model.bodies()[b].fixed) continue;

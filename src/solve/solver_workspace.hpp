@@ -23,8 +23,8 @@ public:
     // Per topology.
     double length_scale = 1.0;
     // The settings' tolerance, but never below what doubles resolve on a mechanism this size.
-    double tolerance(const SolverSettings& s) const { return std::max(s.tolerance_mm, resolution_mm); }
-    double resolution_mm = 0.0;                                      // 64 machine epsilons of the length scale
+    double tolerance(const SolverSettings& s) const { return solve_tolerance_mm(s, length_scale); }
+    double resolution_mm = 0.0;                                      // kj::resolution_mm(length_scale)
     std::vector<int> moving_index;                                   // per body: its block, or -1 for a fixed body
     std::vector<int> moving_bodies;                                  // per block: the body
     std::vector<int> joint_block_a, joint_block_b, joint_off_block;  // -1 where absent

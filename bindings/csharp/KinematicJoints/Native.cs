@@ -201,7 +201,7 @@ namespace KinematicJoints
         public int CoordinateCount;
         public int ScalarCount;
         public int ScalarFlags0, ScalarFlags1, ScalarFlags2;
-        public int Reserved;
+        public int Open;
         public Vec3 AnchorA;
         public Vec3 AnchorB;
         public Vec3 AxisA;

@@ -124,7 +124,7 @@ MAX_JOINT_COORDINATES = 5
 
 class JointReadout(Structure):
     _fields_ = [("struct_size", c_uint32), ("type", c_int32), ("coordinate_count", c_int32), ("scalar_count", c_int32),
-                ("scalar_flags", c_int32 * READOUT_SCALARS), ("_reserved", c_int32), ("anchor_a", Vec3), ("anchor_b", Vec3),
+                ("scalar_flags", c_int32 * READOUT_SCALARS), ("open", c_int32), ("anchor_a", Vec3), ("anchor_b", Vec3),
                 ("axis_a", Vec3), ("axis_b", Vec3), ("residual_mm", c_double), ("residual_deg", c_double),
                 ("axes_angle_deg", c_double), ("coordinates", c_double * MAX_JOINT_COORDINATES),
                 ("scalar_value", c_double * READOUT_SCALARS), ("lower_limit", c_double * READOUT_SCALARS),

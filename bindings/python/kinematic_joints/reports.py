@@ -180,7 +180,8 @@ class JointReadout:
     """One joint at the current pose, world frame (kj_mechanism_get_joint_readouts, docs/editor.md).
 
     Anchors in mm, axes unit; `residual_mm` and `residual_deg` how far the joint's own rows miss;
-    `axes_angle_deg` between the two axes (90 for a universal joint that holds); `coordinates` all its
+    `axes_angle_deg` between the two axes (90 for a universal joint that holds); `open` whether it misses
+    by more than the solver's tolerance; `coordinates` all its
     free coordinates (deg or mm). Per scalar coordinate (drives and limits act on them): `values`
     (continuous across turns), `lower`, `upper`, the distances `to_lower` and `to_upper` (inf without
     limits) and `flags` (COORDINATE_* bits).
@@ -194,6 +195,7 @@ class JointReadout:
     residual_mm: float
     residual_deg: float
     axes_angle_deg: float
+    open: bool
     coordinates: list
     values: list
     lower: list
@@ -208,5 +210,5 @@ class JointReadout:
             return (v.x, v.y, v.z)
         k = r.scalar_count
         return cls(r.type, vec(r.anchor_a), vec(r.anchor_b), vec(r.axis_a), vec(r.axis_b), r.residual_mm, r.residual_deg,
-                   r.axes_angle_deg, list(r.coordinates[:r.coordinate_count]), list(r.scalar_value[:k]), list(r.lower_limit[:k]),
+                   r.axes_angle_deg, bool(r.open), list(r.coordinates[:r.coordinate_count]), list(r.scalar_value[:k]), list(r.lower_limit[:k]),
                    list(r.upper_limit[:k]), list(r.to_lower[:k]), list(r.to_upper[:k]), list(r.scalar_flags[:k]))
