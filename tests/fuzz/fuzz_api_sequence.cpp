@@ -560,12 +560,42 @@ private:
             return kj_mechanism_get_joint_readouts(m, in_.byte() == 0 ? nullptr : readouts.data(), capacity,
                                                    in_.byte() == 0 ? nullptr : &count);
         });
+        debug_draw_call(m);
         if (s != KJ_OK || count < 0) return;
         if (count != joints) violation("kj_mechanism_get_joint_readouts counted other joints than kj_mechanism_joint_count");
         for (int32_t k = 0; k < std::min(count, capacity); ++k) {
             const kj_joint_readout& r = readouts[static_cast<size_t>(k)];
             if (!finite(r.anchor_a.x) || !finite(r.anchor_b.z) || !finite(r.axis_a.y) || !finite(r.residual_mm) || !finite(r.residual_deg))
                 violation("a joint readout with a non-finite number");
+        }
+    }
+
+    // The debug-draw data into buffers of any capacity: a pure query; what it writes is finite and
+    // names real joints, and a refusal writes nothing.
+    void debug_draw_call(kj_mechanism_id m) {
+        std::array<kj_draw_segment, 64> segments;
+        std::array<kj_draw_point, 16> points;
+        std::array<kj_draw_label, 8> labels;
+        std::memset(segments.data(), 0xA5, sizeof segments);
+        const int32_t flags = in_.byte() < 240 ? in_.small(4) : in_.byte();
+        const double symbol = in_.byte() < 200 ? in_.small(50) : in_.number();
+        const int32_t segment_capacity = in_.index(65), point_capacity = in_.index(17), label_capacity = in_.index(9);
+        int32_t s = -1, p = -1, l = -1;
+        const kj_status status = checked(m, "kj_mechanism_debug_draw", Changes::Nothing, [&] {
+            return kj_mechanism_debug_draw(m, flags, symbol, in_.byte() == 0 ? nullptr : segments.data(), segment_capacity, &s,
+                                           in_.byte() == 0 ? nullptr : points.data(), point_capacity, &p,
+                                           in_.byte() == 0 ? nullptr : labels.data(), label_capacity, &l);
+        });
+        if (status != KJ_OK) {
+            const unsigned char* bytes = reinterpret_cast<const unsigned char*>(segments.data());
+            for (size_t k = 0; k < sizeof segments; ++k)
+                if (bytes[k] != 0xA5) violation("a refused kj_mechanism_debug_draw wrote a segment");
+            return;
+        }
+        const int32_t joints = count_of(m, kj_mechanism_joint_count);
+        for (int32_t k = 0; k < std::min(s, segment_capacity); ++k) {
+            const kj_draw_segment& d = segments[static_cast<size_t>(k)];
+            if (!finite(d.from.x) || !finite(d.to.z) || d.joint < -1 || d.joint >= joints) violation("a drawn segment out of its domain");
         }
     }
 

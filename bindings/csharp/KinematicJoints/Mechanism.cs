@@ -497,6 +497,31 @@ namespace KinematicJoints
             return count;
         }
 
+        /// <summary>What to draw of the mechanism at its pose, into the caller's arrays (any may be null to
+        /// leave that kind out); the counts say how many there are. Arrays too short throw KjException
+        /// (capacity) with nothing written: call with nulls first to size them.</summary>
+        public void DebugDraw(int flags, double symbolMm, DrawSegment[] segments, DrawPoint[] points, DrawLabel[] labels,
+                              out int segmentCount, out int pointCount, out int labelCount)
+        {
+            KjException.Check(Native.kj_mechanism_debug_draw(Id, flags, symbolMm, segments, segments == null ? 0 : segments.Length, out segmentCount,
+                                                             points, points == null ? 0 : points.Length, out pointCount, labels,
+                                                             labels == null ? 0 : labels.Length, out labelCount));
+        }
+
+        /// <summary>A debug-draw label's text.</summary>
+        public static string LabelText(DrawLabel[] labels, int index)
+        {
+            if (labels == null) throw new ArgumentNullException(nameof(labels));
+            if (index < 0 || index >= labels.Length) throw new ArgumentOutOfRangeException(nameof(index));
+            GCHandle pinned = GCHandle.Alloc(labels, GCHandleType.Pinned);
+            try
+            {
+                IntPtr text = Marshal.UnsafeAddrOfPinnedArrayElement(labels, index) + (int)Marshal.OffsetOf(typeof(DrawLabel), "Text0");
+                return Marshal.PtrToStringAnsi(text);
+            }
+            finally { pinned.Free(); }
+        }
+
         // The drive Jacobian, row-major into `jacobian`: per active coordinate (a column), the body's
         // velocity for a unit rate of it alone, 6 rows (origin mm/s, angular deg/s); returns the columns.
         public int GetDriveJacobian(BodyId body, double[] jacobian)

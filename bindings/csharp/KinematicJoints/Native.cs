@@ -222,6 +222,43 @@ namespace KinematicJoints
         public double ToUpper(int k) { return k == 0 ? ToUpper0 : k == 1 ? ToUpper1 : ToUpper2; }
     }
 
+    // Debug-draw data (kj_mechanism_debug_draw, docs/editor.md): world mm; Kind says what it depicts,
+    // Style how it stands (the constants below), Joint and Body which (-1: none).
+    public static class Draw
+    {
+        public const int Axis = 1, Symbol = 2, Limit = 3, Connector = 4, Gap = 5, Target = 6, TargetLine = 7, Anchor = 8, Value = 9;
+        public const int BodyA = 1, BodyB = 2, NearLimit = 4, Open = 8, Unreachable = 16, Driven = 32;
+        public const int NoConnectors = 1, NoLabels = 2;
+        public const int LabelBytes = 32;
+    }
+
+    [StructLayout(LayoutKind.Sequential)]
+    public struct DrawSegment
+    {
+        public Vec3 From;
+        public Vec3 To;
+        public int Kind, Style, Joint, Body;
+    }
+
+    [StructLayout(LayoutKind.Sequential)]
+    public struct DrawPoint
+    {
+        public Vec3 At;
+        public int Kind, Style, Joint, Body;
+    }
+
+    // The text is a fixed 32-byte NUL-terminated buffer after the fields: Mechanism.LabelText reads it.
+    [StructLayout(LayoutKind.Explicit, Size = 72)]
+    public struct DrawLabel
+    {
+        [FieldOffset(0)] public Vec3 At;
+        [FieldOffset(24)] public int Kind;
+        [FieldOffset(28)] public int Style;
+        [FieldOffset(32)] public int Joint;
+        [FieldOffset(36)] public int Body;
+        [FieldOffset(40)] public byte Text0;  // first of Draw.LabelBytes bytes
+    }
+
     [StructLayout(LayoutKind.Explicit, Size = 40)]
     public struct AssemblyReport
     {
@@ -417,6 +454,9 @@ namespace KinematicJoints
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_body_get_point_acceleration(ulong m, int body, Vec3 localPoint, out Vec3 acceleration);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_joint_get_acceleration(ulong m, int joint, out double acceleration);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_joint_get_coordinate_acceleration(ulong m, int joint, int coordinate, out double acceleration);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_debug_draw(ulong m, int flags, double symbolMm,
+            [Out] DrawSegment[] segments, int segmentCapacity, out int segmentCount, [Out] DrawPoint[] points, int pointCapacity, out int pointCount,
+            [Out] DrawLabel[] labels, int labelCapacity, out int labelCount);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_get_joint_readouts(ulong m, [In, Out] JointReadout[] readouts, int capacity, out int count);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_get_singularity(ulong m, int body, Vec3 localPoint, int withOrientation, ref SingularityReport report);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_get_body_jacobian(ulong m, int body, [Out] double[] jacobian, int capacity, out int columns);

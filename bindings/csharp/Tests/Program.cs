@@ -32,7 +32,7 @@ static class Program
         Run("JSON round trip solves bit-identically; bad files raise with the position", JsonRoundTrip);
         Run("assembly closes a slider-crank thrown far off onto its closed form", AssemblyClosesSliderCrank);
         Run("the slider-crank's velocities follow the closed form; a wrong rate count raises", SliderCrankVelocities);
-        Run("a restored delta19 continues as its twin, its joints read back closed; a damaged snapshot raises", Delta19SnapshotRoundTrip);
+        Run("a restored delta19 continues as its twin, its joints read back closed and drawn at their anchors; a damaged snapshot raises", Delta19SnapshotRoundTrip);
         return Report();
     }
 
@@ -45,6 +45,7 @@ static class Program
         { "kj_assembly_report", typeof(AssemblyReport) },
         { "kj_joint_type_info", typeof(JointTypeInfo) }, { "kj_joint_state", typeof(JointState) }, { "kj_coordinate_state", typeof(CoordinateState) }, { "kj_validation_report", typeof(ValidationReport) }, { "kj_message", typeof(NativeMessage) },
         { "kj_twist", typeof(Twist) }, { "kj_velocity_report", typeof(VelocityReport) }, { "kj_singularity_report", typeof(SingularityReport) }, { "kj_joint_readout", typeof(JointReadout) },
+        { "kj_draw_segment", typeof(DrawSegment) }, { "kj_draw_point", typeof(DrawPoint) }, { "kj_draw_label", typeof(DrawLabel) },
     };
 
     // kj_joint_readout's arrays are numbered fields in C# (blittable): each is found by its first.
@@ -279,6 +280,21 @@ static class Program
                 Check(r.ResidualMm < 1e-9 && r.StructSize == (uint)Marshal.SizeOf(typeof(JointReadout)), "a closed delta19's joints hold");
             Vec3 pa = readouts[d.Motors[0].Index].AnchorA, pb = readouts[d.Motors[0].Index].AnchorB;
             Check(Math.Abs(pa.X - pb.X) + Math.Abs(pa.Y - pb.Y) + Math.Abs(pa.Z - pb.Z) < 1e-9, "a motor's anchors meet");
+            int segmentCount, pointCount, labelCount;
+            d.M.DebugDraw(0, 0, null, null, null, out segmentCount, out pointCount, out labelCount);
+            var segments = new DrawSegment[segmentCount];
+            var points = new DrawPoint[pointCount];
+            var labels = new DrawLabel[labelCount];
+            d.M.DebugDraw(0, 0, segments, points, labels, out segmentCount, out pointCount, out labelCount);
+            Check(pointCount == 2 * readouts.Length, "two anchors drawn per joint");
+            foreach (DrawPoint p in points)
+            {
+                Vec3 anchor = (p.Style & Draw.BodyA) != 0 ? readouts[p.Joint].AnchorA : readouts[p.Joint].AnchorB;
+                Check(p.At.X == anchor.X && p.At.Y == anchor.Y && p.At.Z == anchor.Z, "an anchor drawn where the readout has it");
+            }
+            bool labelled = false;
+            for (int i = 0; i < labels.Length; ++i) labelled |= Mechanism.LabelText(labels, i).EndsWith(" deg");
+            Check(labelled, "a joint's value labelled in degrees");
             snapshot[snapshot.Length - 1] ^= 1;
             bool raised = false;
             try { d.M.RestoreState(snapshot); }

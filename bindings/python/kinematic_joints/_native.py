@@ -132,11 +132,28 @@ class JointReadout(Structure):
                 ("to_upper", c_double * READOUT_SCALARS)]
 
 
+DRAW_LABEL_BYTES = 32
+
+
+class DrawSegment(Structure):
+    _fields_ = [("from", Vec3), ("to", Vec3), ("kind", c_int32), ("style", c_int32), ("joint", c_int32), ("body", c_int32)]
+
+
+class DrawPoint(Structure):
+    _fields_ = [("at", Vec3), ("kind", c_int32), ("style", c_int32), ("joint", c_int32), ("body", c_int32)]
+
+
+class DrawLabel(Structure):
+    _fields_ = [("at", Vec3), ("kind", c_int32), ("style", c_int32), ("joint", c_int32), ("body", c_int32),
+                ("text", c_char * DRAW_LABEL_BYTES)]
+
+
 STRUCTS = {"kj_vec3": Vec3, "kj_quat": Quat, "kj_pose": Pose, "kj_body_def": BodyDef, "kj_joint_def": JointDef, "kj_coupling_def": CouplingDef,
            "kj_solver_settings": SolverSettings, "kj_solve_report": SolveReport, "kj_assembly_report": AssemblyReport, "kj_joint_state": JointState, "kj_coordinate_state": CoordinateState,
            "kj_validation_report": ValidationReport, "kj_message": Message, "kj_joint_type_info": JointTypeInfo,
            "kj_twist": Twist, "kj_velocity_report": VelocityReport,
-           "kj_singularity_report": SingularityReport, "kj_joint_readout": JointReadout}
+           "kj_singularity_report": SingularityReport, "kj_joint_readout": JointReadout,
+           "kj_draw_segment": DrawSegment, "kj_draw_point": DrawPoint, "kj_draw_label": DrawLabel}
 
 _id = c_uint64
 _i32p = POINTER(c_int32)
@@ -225,6 +242,8 @@ _PROTOTYPES = {
     "kj_joint_get_coordinate_acceleration": (c_int32, [_id, c_int32, c_int32, POINTER(c_double)]),
     "kj_mechanism_get_singularity": (c_int32, [_id, c_int32, Vec3, c_int32, POINTER(SingularityReport)]),
     "kj_mechanism_get_joint_readouts": (c_int32, [_id, c_void_p, c_int32, _i32p]),
+    "kj_mechanism_debug_draw": (c_int32, [_id, c_int32, c_double, c_void_p, c_int32, _i32p, c_void_p, c_int32, _i32p, c_void_p,
+                                          c_int32, _i32p]),
     "kj_mechanism_get_body_jacobian": (c_int32, [_id, c_int32, POINTER(c_double), c_int32, _i32p]),
     "kj_mechanism_get_point_jacobian": (c_int32, [_id, c_int32, Vec3, POINTER(c_double), c_int32, _i32p]),
     "kj_mechanism_drive_rates_for_point_velocity": (c_int32, [_id, c_int32, Vec3, Vec3, POINTER(c_double), c_int32, _i32p]),

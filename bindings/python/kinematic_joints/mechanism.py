@@ -9,7 +9,7 @@ import numpy
 from . import _native as n
 from ._native import check, lib
 from .definitions import BodyDefinition, JointDefinition
-from .reports import AssemblyReport, BodyPose, JointReadout, SolveReport, ValidationMessage, ValidationReport, VelocityReport, Singularity, native_solve_report
+from .reports import AssemblyReport, BodyPose, DebugDraw, JointReadout, SolveReport, ValidationMessage, ValidationReport, VelocityReport, Singularity, native_solve_report
 
 Vector = Sequence[float]
 
@@ -489,6 +489,20 @@ class Mechanism:
         array[0].struct_size = ctypes.sizeof(n.JointReadout)
         check(lib.kj_mechanism_get_joint_readouts(self._id, array, count.value, ctypes.byref(count)))
         return [JointReadout.from_native(array[k]) for k in range(count.value)]
+
+    def debug_draw(self, connectors: bool = True, labels: bool = True, symbol_mm: float = 0.0) -> DebugDraw:
+        """What to draw of the mechanism at its pose: each joint's axis, symbol, limits, anchors, its
+        connectors to its bodies and its value; gaps where joints are open; targets (DebugDraw)."""
+        flags = (0 if connectors else 1) | (0 if labels else 2)
+        counts = [ctypes.c_int32() for _ in range(3)]
+        check(lib.kj_mechanism_debug_draw(self._id, flags, symbol_mm, None, 0, ctypes.byref(counts[0]), None, 0,
+                                          ctypes.byref(counts[1]), None, 0, ctypes.byref(counts[2])))
+        segments = (n.DrawSegment * max(counts[0].value, 1))()
+        points = (n.DrawPoint * max(counts[1].value, 1))()
+        texts = (n.DrawLabel * max(counts[2].value, 1))()
+        check(lib.kj_mechanism_debug_draw(self._id, flags, symbol_mm, segments, counts[0].value, ctypes.byref(counts[0]), points,
+                                          counts[1].value, ctypes.byref(counts[1]), texts, counts[2].value, ctypes.byref(counts[2])))
+        return DebugDraw.from_native(segments[:counts[0].value], points[:counts[1].value], texts[:counts[2].value])
 
     def drive_jacobian(self, body: int, local_point: Optional[Sequence[float]] = None) -> numpy.ndarray:
         """Per active coordinate (a column), the body's velocity for a unit rate of it alone: a (6, n)

@@ -1,11 +1,14 @@
 """A picture of a sweep (matplotlib): each link a bar or plate of its own colour, fixed pivots marked,
 sliders as blocks on their guides, the traced point on every pose coloured by the drive's value, and
-a 3-D mechanism in three projections."""
+a 3-D mechanism in three projections; over the first pose, the library's debug-draw data (joint
+symbols by type, limits and their nearness, open joints), as every front end draws it."""
 from dataclasses import dataclass
 from typing import List, Tuple
 
 import numpy
 
+from .reports import (DRAW_GAP, DRAW_LIMIT, DRAW_TARGET, DRAW_TARGET_LINE, STYLE_NEAR_LIMIT, STYLE_OPEN, STYLE_UNREACHABLE,
+                      DebugDraw)
 from .sweep import Sweep, rotate, world_point
 
 AXIS_NAMES = "xyz"
@@ -22,6 +25,9 @@ class PlotSummary:
     links: int
     fixed_pivots: int
     sliders: int
+    drawn_segments: int = 0  # of the library's debug-draw data, per projection
+    open_joints: int = 0     # joints drawn open (a gap between their anchors)
+    near_limit_joints: int = 0
 
 
 def _projections(sweep: Sweep) -> List[Tuple[int, int]]:
@@ -49,6 +55,27 @@ def _outline(points: numpy.ndarray, i: int, j: int) -> numpy.ndarray:
 
 def _link_world(sweep: Sweep, poses: numpy.ndarray, body: int) -> numpy.ndarray:
     return numpy.asarray([world_point(poses, body, p) for p in sweep.link_points[body]])
+
+
+def _segment_look(kind: int, style: int):
+    """Colour, line style and width of a debug-draw segment: the library's classes, as every front end
+    shows them (docs/editor.md): open joints dashed yellow, limits orange (red near them), targets
+    green (red when unreachable), axes and symbols thin black."""
+    if kind == DRAW_GAP or style & STYLE_OPEN:
+        return "#e6b800", "--", 1.6
+    if kind in (DRAW_TARGET, DRAW_TARGET_LINE):
+        return ("red" if style & STYLE_UNREACHABLE else "green"), ("-" if kind == DRAW_TARGET else ":"), 1.2
+    if style & STYLE_NEAR_LIMIT:
+        return "red", "-", 1.2
+    if kind == DRAW_LIMIT:
+        return "darkorange", "-", 1.0
+    return "black", "-", 0.6
+
+
+def _draw_debug(ax, drawing: DebugDraw, i: int, j: int):
+    for ends, kind, style in zip(drawing.segments, drawing.segment_kind, drawing.segment_style):
+        colour, line, width = _segment_look(int(kind), int(style))
+        ax.plot(ends[:, i], ends[:, j], color=colour, linestyle=line, linewidth=width, zorder=9)
 
 
 def _draw_projection(ax, sweep: Sweep, i: int, j: int, colours, drive_norm, drive_map, scale: float):
@@ -89,6 +116,8 @@ def _draw_projection(ax, sweep: Sweep, i: int, j: int, colours, drive_norm, driv
     if sweep.fixed_pivots:
         pivots = numpy.asarray(sweep.fixed_pivots)
         ax.plot(pivots[:, i], pivots[:, j], "^", color="black", markersize=11, zorder=7, linestyle="none", label="fixed pivot")
+    if sweep.drawing is not None:
+        _draw_debug(ax, sweep.drawing, i, j)
     traced = numpy.asarray(sweep.traced)
     ax.plot(traced[:, i], traced[:, j], color="0.2", linewidth=1.0, zorder=4)
     ax.scatter(traced[:, i], traced[:, j], c=sweep.values, cmap=drive_map, norm=drive_norm, s=14, zorder=8,
@@ -125,5 +154,10 @@ def draw(sweep: Sweep, output: str, title: str) -> PlotSummary:
                  f"{len(sweep.poses)} solved poses{skipped}")
     fig.savefig(output, dpi=110)
     plt.close(fig)
+    drawing = sweep.drawing
+    segments = len(drawing.segments) if drawing is not None else 0
+    def joints_with(style):
+        return len({int(joint) for joint, s in zip(drawing.segment_joint, drawing.segment_style) if s & style and joint >= 0}) if drawing else 0
     return PlotSummary(len(sweep.poses), sweep.skipped, [(AXIS_NAMES[i], AXIS_NAMES[j]) for i, j in projections],
-                       len(sweep.link_points), len(sweep.fixed_pivots), len(sweep.sliders))
+                       len(sweep.link_points), len(sweep.fixed_pivots), len(sweep.sliders), segments, joints_with(STYLE_OPEN),
+                       joints_with(STYLE_NEAR_LIMIT))

@@ -3,6 +3,8 @@ import ctypes
 from dataclasses import dataclass, field
 from typing import List, Tuple
 
+import numpy
+
 from . import _native as n
 from ._native import lib
 
@@ -212,3 +214,50 @@ class JointReadout:
         return cls(r.type, vec(r.anchor_a), vec(r.anchor_b), vec(r.axis_a), vec(r.axis_b), r.residual_mm, r.residual_deg,
                    r.axes_angle_deg, bool(r.open), list(r.coordinates[:r.coordinate_count]), list(r.scalar_value[:k]), list(r.lower_limit[:k]),
                    list(r.upper_limit[:k]), list(r.to_lower[:k]), list(r.to_upper[:k]), list(r.scalar_flags[:k]))
+
+
+# What a drawn element depicts and how it stands (kj.h's KJ_DRAW_* and KJ_STYLE_*, docs/editor.md).
+DRAW_AXIS, DRAW_SYMBOL, DRAW_LIMIT, DRAW_CONNECTOR, DRAW_GAP, DRAW_TARGET, DRAW_TARGET_LINE, DRAW_ANCHOR, DRAW_VALUE = range(1, 10)
+STYLE_BODY_A, STYLE_BODY_B, STYLE_NEAR_LIMIT, STYLE_OPEN, STYLE_UNREACHABLE, STYLE_DRIVEN = 1, 2, 4, 8, 16, 32
+
+
+@dataclass
+class DrawLabel:
+    at: tuple
+    kind: int
+    style: int
+    joint: int
+    body: int
+    text: str
+
+
+@dataclass
+class DebugDraw:
+    """What to draw of the mechanism at its pose (kj_mechanism_debug_draw), world mm: `segments` an
+    (n, 2, 3) array of ends, with per segment its `segment_kind` (DRAW_*), `segment_style` (STYLE_*
+    bits), `segment_joint` and `segment_body` (-1: none); `points` (m, 3) with the same four; `labels`."""
+
+    segments: numpy.ndarray
+    segment_kind: numpy.ndarray
+    segment_style: numpy.ndarray
+    segment_joint: numpy.ndarray
+    segment_body: numpy.ndarray
+    points: numpy.ndarray
+    point_kind: numpy.ndarray
+    point_style: numpy.ndarray
+    point_joint: numpy.ndarray
+    point_body: numpy.ndarray
+    labels: List[DrawLabel]
+
+    @classmethod
+    def from_native(cls, segments, points, labels) -> "DebugDraw":
+        def vec(v):
+            return (v.x, v.y, v.z)
+
+        def column(items, name):
+            return numpy.asarray([getattr(item, name) for item in items], dtype=numpy.int32)
+        ends = numpy.asarray([[vec(getattr(s, "from")), vec(s.to)] for s in segments], dtype=float).reshape(-1, 2, 3)
+        at = numpy.asarray([vec(p.at) for p in points], dtype=float).reshape(-1, 3)
+        return cls(ends, column(segments, "kind"), column(segments, "style"), column(segments, "joint"), column(segments, "body"),
+                   at, column(points, "kind"), column(points, "style"), column(points, "joint"), column(points, "body"),
+                   [DrawLabel(vec(l.at), l.kind, l.style, l.joint, l.body, l.text.decode("ascii")) for l in labels])

@@ -8,6 +8,7 @@ import numpy
 from ._native import JOINT_PRISMATIC, WORLD
 from .joint_types import joint_type_info
 from .mechanism import Mechanism
+from .reports import DebugDraw
 
 
 def rotate(quaternion: Sequence[float], vector: Sequence[float]) -> numpy.ndarray:
@@ -77,6 +78,8 @@ class Sweep:
     """World points of the joints to the world or to a fixed body."""
     sliders: List[Slider] = field(default_factory=list)
     fixed_bodies: List[int] = field(default_factory=list)
+    drawing: Optional[DebugDraw] = None
+    """The library's debug-draw data at the first solved pose, the one drawn in full."""
 
 
 def _structure(m: Mechanism, result: Sweep):
@@ -148,6 +151,8 @@ def sweep(m: Mechanism, drive: str, values: Sequence[float], trace: Optional[Tup
             result.skipped += 1
             continue
         poses = m.body_poses()
+        if result.drawing is None:
+            result.drawing = m.debug_draw(connectors=False, labels=False)
         solved.append(float(value))
         result.poses.append(poses)
         result.traced.append(world_point(poses, body, local))

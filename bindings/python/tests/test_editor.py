@@ -62,3 +62,24 @@ def test_joint_readouts_give_world_anchors_that_meet_at_a_closed_pose():
         assert motor.to_lower == [motor.values[0] - motor.lower[0]]
     else:
         assert motor.to_lower == [math.inf]
+
+
+def test_debug_draw_puts_the_anchors_where_the_readouts_say_and_marks_open_joints():
+    built = reference.delta19()
+    step(built, 3)
+    m = built.mechanism
+    readouts = m.joint_readouts()
+    drawing = m.debug_draw()
+    assert len(drawing.points) == 2 * len(readouts)
+    for at, style, joint in zip(drawing.points, drawing.point_style, drawing.point_joint):
+        anchor = readouts[joint].anchor_a if style & kj.STYLE_BODY_A else readouts[joint].anchor_b
+        assert tuple(at) == anchor
+    assert not (drawing.segment_kind == kj.DRAW_GAP).any()
+    assert any(label.text.endswith("deg") for label in drawing.labels)
+    platform = built.bodies["platform"]
+    pose = m.body_pose(platform)
+    m.set_body_pose(platform, (pose.position[0], pose.position[1], pose.position[2] + 3.0), pose.rotation)
+    moved = m.debug_draw(connectors=False, labels=False)
+    gaps = moved.segment_joint[moved.segment_kind == kj.DRAW_GAP]
+    assert len(gaps) >= 4 and all(r.open for r in (m.joint_readouts()[j] for j in gaps))
+    assert not moved.labels and not (moved.segment_kind == kj.DRAW_CONNECTOR).any()

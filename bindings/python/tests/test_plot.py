@@ -66,6 +66,12 @@ def test_plot_draws_each_file_in_the_views_it_spans(tmp_path, name, drive, views
 
     summary = draw(sweep(m, joint, values), str(tmp_path / "again.png"), name)
     assert summary.projections == views and summary.sliders == sliders and summary.skipped == 0
+    # Over the first pose, the library's debug-draw data of that pose, every segment of it; nothing open.
+    first = kj.Mechanism.from_file(example(name))
+    first.set_drive(first.find_joint(joint), float(values[0]))
+    first.solve()
+    assert summary.drawn_segments == len(first.debug_draw(connectors=False, labels=False).segments) > 0
+    assert summary.open_joints == 0
 
 
 def test_plot_traces_a_chosen_point_and_names_unknown_bodies_and_joints(tmp_path, capsys):
@@ -94,3 +100,16 @@ def test_without_matplotlib_plot_says_so_in_one_sentence(tmp_path):
     assert done.returncode == 1
     assert done.stderr.strip().count("\n") == 0 and "matplotlib, which is not installed" in done.stderr
     assert "Traceback" not in done.stderr and not os.listdir(tmp_path)
+
+
+def test_plot_shows_a_rocker_near_its_limit(tmp_path):
+    m = kj.Mechanism.from_file(example("fourbar"))
+    rocker = m.find_joint("rocker_ground")
+    m.set_drive(m.find_joint("ground_crank"), 0.0)
+    m.solve()
+    value = m.joint_value(rocker)  # at the sweep's first pose: 2 degrees from its lower limit, 1/51 of the range
+    m.set_limits(rocker, (value - 2.0, value + 100.0))
+    from kinematic_joints.plot import draw
+
+    summary = draw(sweep(m, "ground_crank", numpy.arange(0, 31, 10)), str(tmp_path / "near.png"), "fourbar")
+    assert summary.near_limit_joints == 1
