@@ -38,6 +38,8 @@ KJ_API const char* kj_termination_string(int32_t termination) {
             return "failed";
         case KJ_TERMINATION_NO_SOLVE:
             return "no solve";
+        case KJ_TERMINATION_BUDGET_SPENT:
+            return "budget spent";
         default:
             return "unknown termination";
     }

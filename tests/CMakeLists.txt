@@ -54,6 +54,7 @@ add_executable(kj_api_tests
   api/test_snapshots.cpp
   api/test_joint_readouts.cpp
   api/test_debug_draw.cpp
+  api/test_terminations.cpp
   random/random_chain.cpp
   random/chain_mechanism.cpp)
 if(KJ_WITH_SDFORMAT)

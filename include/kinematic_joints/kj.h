@@ -190,6 +190,11 @@ typedef struct kj_solver_settings {
 #define KJ_TERMINATION_SINGULAR 2    /* at a toggle position: the closest pose is held */
 #define KJ_TERMINATION_FAILED 3      /* the chain could not be closed: held at the last valid pose */
 #define KJ_TERMINATION_NO_SOLVE 4    /* no solve has run yet */
+#define KJ_TERMINATION_BUDGET_SPENT                                                                \
+    5 /* the chain holds but the drives are not met because the budget ran out while the solve was \
+         still closing in (a phase stopped at max_iterations, its residual still falling fast, or  \
+         the drive change needed more than max_substeps sub-steps): more of either gets further.   \
+         Since ABI 3; an open chain is still FAILED */
 
 typedef struct kj_solve_report {
     uint32_t struct_size;        /* caller: sizeof, or 0; library: the bytes it wrote */

@@ -37,7 +37,9 @@ enum class Termination : int {
     Singular = 2,     // at a toggle position: closest pose held, the passive Jacobian lost rank
     Failed = 3,       // the chain could not be closed: held at the last valid pose
     NoSolve = 4,      // no solve has run yet
+    BudgetSpent = 5,  // the iteration or sub-step budget ran out while the solve was still closing in
 };
+constexpr Termination kLastTermination = Termination::BudgetSpent;
 
 // The singularity measure of a solve that made no factorization of its own (it started closed):
 // no number that could look healthy.

@@ -200,7 +200,7 @@ public:
         auto& r = s.report_;
         ar.flag(r.converged, "converged");
         int termination = static_cast<int>(r.termination);
-        ar.integer(termination, 0, static_cast<int>(Termination::NoSolve), "the termination");
+        ar.integer(termination, 0, static_cast<int>(kLastTermination), "the termination");
         if constexpr (!std::is_const_v<S>) r.termination = static_cast<Termination>(termination);
         for (auto* count : {&r.iterations, &r.factorizations, &r.substeps, &r.rejected_substeps, &r.active_limit_count,
                             &r.clamped_drive_count, &r.target_count})

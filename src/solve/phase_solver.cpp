@@ -18,6 +18,9 @@ constexpr double kTailShare = 1e-3;
 // With each step at most kMaxContraction of the one before, the steps sum to below this many first steps.
 constexpr double kTravelBound = 1.0 / (1.0 - kMaxContraction);
 
+// A phase whose last step still cut its residual to this share or less was closing in.
+constexpr double kStillClosingIn = 0.5;
+
 }  // namespace
 
 PhaseSolver::PhaseSolver(const Model& model, State& state, SolverWorkspace& ws, SolveReport& report)
@@ -33,7 +36,10 @@ PhaseResult PhaseSolver::run(Phase phase, int iteration_limit, bool monitor_cont
     bool refactor = !ws_.linearization.factored || ws_.linearization.phase != phase ||
                     ws_.linearization.rows_version != kj::rows_version(model_, state_) ||
                     (weights.include_targets && ws_.linearization.targets_version != state_.targets_version());
-    for (int iteration = 0; iteration < max_iterations; ++iteration) {
+    // The last accepted step's residual over the one before it (1 until one is accepted).
+    double last_contraction = 1.0;
+    int iteration = 0;
+    for (; iteration < max_iterations; ++iteration) {
         if (met(norms, weights)) break;
         bool fresh = false;
         if (refactor) {
@@ -82,6 +88,7 @@ PhaseResult PhaseSolver::run(Phase phase, int iteration_limit, bool monitor_cont
             if (first_step < 0.0) first_step = step;
             result.travelled += step;
             const double contraction = std::sqrt(trial.cost / norms.cost);
+            last_contraction = contraction;
             const double improvement = norms.cost - trial.cost;
             norms = trial;
             // Proximal rounds: after a fresh factorization, let the chord step show whether anything is
@@ -115,6 +122,11 @@ PhaseResult PhaseSolver::run(Phase phase, int iteration_limit, bool monitor_cont
             norms = evaluate_rows(model_, state_, ws_, phase);
         }
     }
+    // Stopped by the settings' budget, not by a stall, while the residual still fell fast: the budget
+    // (not the mechanism) is why this phase ends unmet.
+    if (iteration == max_iterations && max_iterations == model_.settings().max_iterations && !met(norms, weights) &&
+        last_contraction <= kStillClosingIn)
+        ws_.budget_spent = true;
     result.norms = norms;
     result.structure_met = norms.structural <= tolerance_;
     result.drives_met = norms.drive <= tolerance_;

@@ -155,7 +155,7 @@ double pose_distance(const std::vector<Pose>& poses, const State& state, double 
     return std::sqrt(sum);
 }
 
-int substep_count(const Model& model, const State& state, const SolverWorkspace& ws) {
+int substep_count(const Model& model, const State& state, SolverWorkspace& ws) {
     const SolverSettings& s = model.settings();
     const double step_mm = s.max_drive_step_mm > 0.0 ? s.max_drive_step_mm : 0.05 * ws.length_scale;
     double count = 1.0;
@@ -167,6 +167,7 @@ int substep_count(const Model& model, const State& state, const SolverWorkspace&
         const double step = slots[slot].quantity == Quantity::Angle ? s.max_drive_step_rad() : step_mm;
         count = std::max(count, std::ceil(change / step));
     }
+    if (count > s.max_substeps) ws.budget_spent = true;  // matters only if the solve then falls short
     return static_cast<int>(std::min<double>(count, s.max_substeps));
 }
 
@@ -331,6 +332,7 @@ const SolveReport& solve_forward(const Model& model, State& state, Workspaces& w
     // would otherwise make the next solves' steps tiny and call reachable drives unreachable.
     ws.lambda = model.settings().damping;
     ws.linearization.begin_solve(model, state);
+    ws.budget_spent = false;
 
     ResidualNorms norms;
     bool chain_closed = true;
@@ -339,12 +341,15 @@ const SolveReport& solve_forward(const Model& model, State& state, Workspaces& w
         chain_closed = norms.structural <= ws.tolerance(model.settings());
     } else {
         const int substeps = substep_count(model, state, ws);
+        const bool substeps_clamped = ws.budget_spent;
         std::vector<double>& start_values = ws.solve_start.values;
         for (size_t s = 0; s < start_values.size(); ++s) start_values[s] = state.joint_states()[s].value;
         StepSolver step(model, state, ws, report);
         bool final_rows_evaluated = false;
         if (substeps == 1 && solve_predicted(model, state, ws, report, norms)) {
             final_rows_evaluated = true;
+        } else {
+            ws.budget_spent = substeps_clamped;  // a prediction that did not hold says nothing of the budget
         }
         // Continuation in t from 0 (the start values) to 1 (the targets). From a closed start every
         // sub-step is monitored; one Newton cannot show on its branch is redone at half the size.
@@ -418,6 +423,8 @@ const SolveReport& solve_forward(const Model& model, State& state, Workspaces& w
         report.termination = Termination::Converged;
     } else if (!finite || !chain_closed || norms.structural > tolerance) {
         report.termination = Termination::Failed;
+    } else if (ws.budget_spent) {
+        report.termination = Termination::BudgetSpent;  // the chain holds: the drives were still coming
     } else {
         report.termination = measured && rcond < kSingularRcond ? Termination::Singular : Termination::Unreachable;
     }

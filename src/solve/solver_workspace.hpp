@@ -44,6 +44,9 @@ public:
     // Per step, preallocated.
     Linearization linearization;
     bool targets_evaluated = false;  // the last evaluation included target rows
+    // This solve stopped a phase at the settings' max_iterations while it was still closing in, or
+    // took fewer sub-steps than its drive change asked for (max_substeps): set by the phases.
+    bool budget_spent = false;
     size_t active_target_count(const State& state) const { return targets_evaluated ? state.targets().size() : 0; }
     std::vector<double> step_target;  // per slot: the drive target of the current sub-step
     std::vector<Mat6> diagonal, off_diagonal;

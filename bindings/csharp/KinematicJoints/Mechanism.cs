@@ -336,7 +336,7 @@ namespace KinematicJoints
         }
 
         // ---- solving and state
-        // "converged", "unreachable", "singular", "failed" or "no solve" for SolveReport.Termination.
+        // "converged", "unreachable", "singular", "failed", "no solve" or "budget spent" for SolveReport.Termination.
         public static string TerminationName(int termination) { return Marshal.PtrToStringAnsi(Native.kj_termination_string(termination)); }
 
         private static readonly uint SolveReportSize = (uint)Marshal.SizeOf(typeof(SolveReport));

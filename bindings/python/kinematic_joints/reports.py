@@ -25,7 +25,8 @@ class SolveReport:
 
     `converged` is the one flag to check: every joint and drive met within the tolerance. Otherwise
     `termination` says why ("unreachable": drives that cannot all be met, the closest pose held with the
-    chain intact; "singular"; "failed"). Residuals come by unit: `structural_position_mm` and
+    chain intact; "singular"; "failed"; "budget spent": max_iterations or max_substeps ran out while
+    the solve was still closing in). Residuals come by unit: `structural_position_mm` and
     `structural_angle_deg` measure how far the joints are from holding, `drive_position_mm` and
     `drive_angle_deg` how far the drives are from their targets; `residual_mm` is the largest of all
     with angles scaled by the length scale, the solver's own measure.
