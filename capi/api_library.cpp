@@ -77,6 +77,8 @@ KJ_API const char* kj_status_string(kj_status status) {
             return "internal error";
         case KJ_ERROR_PARSE:
             return "malformed mechanism file";
+        case KJ_ERROR_VALIDATION:
+            return "validation failed";
         default:
             return "unknown status";
     }

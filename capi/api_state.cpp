@@ -247,6 +247,12 @@ KJ_API kj_status kj_mechanism_validate(kj_mechanism_id mechanism, kj_validation_
         out.warning_count = r.warning_count;
         e.messages = std::move(r.messages);
         if (out_report) write_output(out_report, out);
+        if (out.error_count > 0) {
+            const auto first = std::find_if(e.messages.begin(), e.messages.end(),
+                                            [](const ValidationMessage& m) { return m.severity == Severity::Error; });
+            throw ApiError(KJ_ERROR_VALIDATION, std::to_string(out.error_count) + " configuration error" +
+                                                    (out.error_count > 1 ? "s" : "") + ", the first: " + first->text);
+        }
     });
 }
 

@@ -66,6 +66,9 @@ typedef int32_t kj_status;
 #define KJ_ERROR_ABI_MISMATCH 12
 #define KJ_ERROR_INTERNAL 13
 #define KJ_ERROR_PARSE 14 /* a mechanism file is malformed or describes no valid mechanism */
+#define KJ_ERROR_VALIDATION                                                                         \
+    15 /* kj_mechanism_validate found configuration errors (KJ_SEVERITY_ERROR messages): the report \
+          is written and the messages name them (since ABI 3) */
 
 /* ---- Limits (docs/reliability.md): an input past one is refused with a message that names it ---- */
 #define KJ_MAX_BODIES 1000000                /* bodies in one mechanism (KJ_ERROR_INVALID_STATE beyond) */

@@ -140,7 +140,7 @@ private:
         if (static_bases.size() > 1) {
             std::string names;
             for (int b : static_bases) names += (names.empty() ? "" : ", ") + body_name(b);
-            say(MessageCode::MultipleStaticBases, Severity::Warning, -1, -1,
+            say(MessageCode::MultipleStaticBases, Severity::Error, -1, -1,
                 "the mechanism is anchored to " + std::to_string(static_bases.size()) + " independent static bases (" + names +
                     "); moving one does not move the others");
         }

@@ -62,7 +62,8 @@ inline kj_solve_report solve(kj_mechanism_id m) {
 
 inline kj_validation_report validate(kj_mechanism_id m) {
     kj_validation_report r{};
-    EXPECT_EQ(kj_mechanism_validate(m, &r), KJ_OK) << kj_last_error_message();
+    const kj_status status = kj_mechanism_validate(m, &r);
+    EXPECT_EQ(status, r.error_count > 0 ? KJ_ERROR_VALIDATION : KJ_OK) << kj_last_error_message();
     return r;
 }
 

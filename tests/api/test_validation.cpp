@@ -141,6 +141,21 @@ TEST(Validation, TwoIndependentStaticBasesAreFlagged) {
     EXPECT_FALSE(has_message(m, KJ_MESSAGE_MULTIPLE_STATIC_BASES));
     add_joint(m, KJ_JOINT_SPHERICAL, other, link, Vec3::Zero(), Vec3(250, 0, 0));
     EXPECT_TRUE(has_message(m, KJ_MESSAGE_MULTIPLE_STATIC_BASES));
+    // A configuration error: validation says it failed, with the report written and the error counted.
+    kj_validation_report r{};
+    r.struct_size = sizeof r;
+    EXPECT_EQ(kj_mechanism_validate(m, &r), KJ_ERROR_VALIDATION);
+    EXPECT_EQ(r.error_count, 1);
+    EXPECT_NE(std::string(kj_last_error_message()).find("static bases"), std::string::npos) << kj_last_error_message();
+    kj_message msg{};
+    msg.struct_size = sizeof msg;
+    bool error = false;
+    for (int32_t i = 0; i < r.message_count; ++i) {
+        KJ_ASSERT_OK(kj_mechanism_get_message(m, i, &msg));
+        error = error || (msg.code == KJ_MESSAGE_MULTIPLE_STATIC_BASES && msg.severity == KJ_SEVERITY_ERROR);
+    }
+    EXPECT_TRUE(error);
+    EXPECT_STREQ(kj_status_string(KJ_ERROR_VALIDATION), "validation failed");
 }
 
 TEST(Validation, GroupDetachedFromGroundIsFlagged) {

@@ -100,6 +100,14 @@ echo '{"joints": [{"type": "hinge"}]}' >"$work/bad.json"
 expect_exit 3 "$kj" validate "$work/bad.json"
 grep -q "/joints/0/type" "$work/err"
 expect_exit 3 "$kj" validate "$work/missing.json"
+# A configuration error: the four-bar with its coupler pinned too is anchored to two static bases.
+/usr/bin/python3 -c '
+import json, sys
+m = json.load(open(sys.argv[1]))
+next(b for b in m["bodies"] if b["name"] == "coupler")["fixed"] = True
+json.dump(m, open(sys.argv[2], "w"))' "$examples/fourbar.json" "$work/two_bases.json"
+expect_exit 3 "$kj" validate "$work/two_bases.json"
+grep -q "error .*static bases" "$work/out"
 expect_exit 2 "$kj" frobnicate
 expect_exit 2 "$kj" solve "$examples/fourbar.json" --drive no_such_joint=3
 expect_exit 2 "$kj" sweep "$examples/fourbar.json" --drive ground_crank=1:2:0

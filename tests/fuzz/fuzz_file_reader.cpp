@@ -41,7 +41,9 @@ std::string saved_text(kj_mechanism_id m) {
 void check_accepted(kj_mechanism_id m) {
     if (!kj_fuzz::take_snapshot(m).all_finite()) violation("an accepted file holds a non-finite number");
     kj_validation_report validation;
-    if (kj_mechanism_validate(m, &validation) != KJ_OK) violation("an accepted file does not validate:", kj_last_error_message());
+    const kj_status validated = kj_mechanism_validate(m, &validation);
+    if (validated != KJ_OK && !(validated == KJ_ERROR_VALIDATION && validation.error_count > 0))
+        violation("an accepted file does not validate:", kj_last_error_message());
     kj_solve_report report;
     const kj_status solved = kj_mechanism_solve(m, &report);
     if (solved != KJ_OK && kj_last_error_message()[0] == '\0') violation("a failed solve left no message");

@@ -251,8 +251,7 @@ void assemble(kj_mechanism_id m) {
 
 // Unmet drives on a closed chain: when there are more than the mechanism can take, validation names them.
 void say_conflicting_drives(kj_mechanism_id m) {
-    kj_validation_report r;
-    check(kj_mechanism_validate(m, &r), "validate");
+    const kj_validation_report r = validated(m);
     for (int32_t i = 0; i < r.message_count; ++i) {
         kj_message msg;
         check(kj_mechanism_get_message(m, i, &msg), "message");

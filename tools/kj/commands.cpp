@@ -92,8 +92,7 @@ int validate(const std::string& path, const std::string& keyframe, bool json) {
     LoadedMechanism loaded(path, keyframe);
     if (!loaded.notes().empty()) std::fprintf(stderr, "%s", loaded.notes().c_str());
     const kj_mechanism_id m = loaded.id();
-    kj_validation_report r;
-    check(kj_mechanism_validate(m, &r), "validate");
+    const kj_validation_report r = validated(m);
     std::vector<kj_message> messages(r.message_count);
     std::vector<std::string> texts;
     for (int32_t i = 0; i < r.message_count; ++i) {

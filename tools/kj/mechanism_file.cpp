@@ -35,4 +35,12 @@ void check(kj_status status, const std::string& what) {
     if (status != KJ_OK) throw Failure(kUsage, what + ": " + kj_last_error_message());
 }
 
+kj_validation_report validated(kj_mechanism_id m) {
+    kj_validation_report r{};
+    r.struct_size = sizeof r;
+    const kj_status status = kj_mechanism_validate(m, &r);
+    if (status != KJ_ERROR_VALIDATION) check(status, "validate");
+    return r;
+}
+
 }  // namespace kjcli

@@ -35,5 +35,7 @@ private:
 
 // Throws Failure(kUsage) naming the call when a kj_* call fails on the command's input.
 void check(kj_status status, const std::string& what);
+// The validation report, configuration errors and all (they are in its counts and messages).
+kj_validation_report validated(kj_mechanism_id m);
 
 }  // namespace kjcli

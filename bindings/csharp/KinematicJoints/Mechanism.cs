@@ -591,7 +591,8 @@ namespace KinematicJoints
         public ValidationReport Validate(out ValidationMessage[] messages)
         {
             var report = new ValidationReport { StructSize = (uint)Marshal.SizeOf(typeof(ValidationReport)) };
-            KjException.Check(Native.kj_mechanism_validate(Id, ref report));
+            int status = Native.kj_mechanism_validate(Id, ref report);
+            if (status != Status.Validation) KjException.Check(status);  // configuration errors are in the report
             messages = new ValidationMessage[report.MessageCount];
             IntPtr buffer = Marshal.AllocHGlobal(Marshal.SizeOf(typeof(NativeMessage)));
             try

@@ -392,7 +392,7 @@ namespace KinematicJoints
     {
         public const int Ok = 0, InvalidArgument = 1, NullPointer = 2, InvalidHandle = 3, OutOfRange = 4, NotFound = 5,
             DuplicateName = 6, Capacity = 7, StructSize = 8, InvalidState = 9, Numeric = 10, OutOfMemory = 11, AbiMismatch = 12,
-            Internal = 13;
+            Internal = 13, Parse = 14, Validation = 15;
     }
 
     public static class Native

@@ -8,6 +8,7 @@ ABI_VERSION = 3
 VERSION_NUMBER = 100  # 0.1.0
 
 OK = 0
+ERROR_VALIDATION = 15  # kj_mechanism_validate found configuration errors: the report has them
 WORLD = -1
 MESSAGE_TEXT_CAPACITY = 256
 

@@ -575,7 +575,9 @@ class Mechanism:
         (warnings and errors with the bodies and joints they concern)."""
         r = n.ValidationReport()
         r.struct_size = ctypes.sizeof(r)
-        check(lib.kj_mechanism_validate(self._id, ctypes.byref(r)))
+        status = lib.kj_mechanism_validate(self._id, ctypes.byref(r))
+        if status != n.ERROR_VALIDATION:  # configuration errors are the report's error_count and messages
+            check(status)
         report = ValidationReport(r.body_count, r.moving_body_count, r.joint_count, r.drive_count, r.loop_count, r.grubler_dof,
                                   r.mobility, r.redundant_constraints, r.undriven_dof, r.error_count, r.warning_count)
         for i in range(r.message_count):

@@ -57,3 +57,15 @@ def test_struct_layouts_match_the_c_compiler():
         assert actual == int(value), f"{key}: ctypes says {actual}, C says {value}"
         checked += 1
     assert checked >= 80
+
+
+def test_a_configuration_error_is_in_the_validation_report_not_raised():
+    with kj.Mechanism() as m:
+        base = m.add_body("base", fixed=True)
+        other = m.add_body("other_base", position=(500, 0, 0), fixed=True)
+        link = m.add_body("link", position=(250, 0, 0))
+        m.add_joint(kj.JOINT_REVOLUTE, base, link, anchor_b=(-250, 0, 0))
+        m.add_joint(kj.JOINT_SPHERICAL, other, link, anchor_b=(250, 0, 0))
+        report = m.validate()
+        assert report.error_count == 1
+        assert any("static bases" in message.text and message.severity == "error" for message in report.messages)
