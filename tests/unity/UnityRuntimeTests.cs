@@ -19,6 +19,10 @@ static class UnityRuntimeTests
         Run("a Delta with its links nested three deep ends where the flat one does", ANestedDeltaEndsWhereTheFlatOneDoes);
         Run("a gripper on a Delta's tool follows the tool", AGripperOnADeltaFollowsItsTool);
         Run("a driven gripper's links move at the closed form's velocities; a kinematic Rigidbody link is moved by MovePosition", GripperLinkVelocities);
+        Run("Solve Now works before any OnEnable (edit mode) and the converged signal fires on each change", SolveNowInEditModeAndTheConvergedSignal);
+        Run("an undo through SaveState and RestoreState continues as a gripper that never moved", UndoThroughTheSnapshotContinuesAsATwin);
+        Run("a joint without Body B and a nested mechanism moving the parent's links are refused by name", ConfigurationErrorsNameTheObjects);
+        Run("a gripper's inverse and DriveToPosition in Unity's coordinates; tracking switched off keeps the drives", GripperInverseInUnityCoordinates);
         return Report();
     }
 
@@ -101,7 +105,7 @@ static class UnityRuntimeTests
 
     // The reference gripper: a plunger on a driven slide along z at (0, 0, 30), two links of 50 to
     // jaws at (-40, 0, 0) and (40, 0, 0) that slide along x on the base. Links nest under the base.
-    static Gripper BuildGripper(string name, Transform parent)
+    static Gripper BuildGripper(string name, Transform parent, bool build = true)
     {
         GameObject root = new GameObject(name);
         if (parent != null) root.transform.SetParent(parent);
@@ -127,7 +131,7 @@ static class UnityRuntimeTests
         Joint(b, KinematicJointType.Prismatic, b, jawL, At(-40, 0, 0), zero, Along(new Vec3(1, 0, 0)));
         Joint(b, KinematicJointType.Prismatic, b, jawR, At(40, 0, 0), zero, Along(new Vec3(1, 0, 0)));
         g.Links = new[] { plunger, left, right, jawL, jawR };
-        g.Mechanism.Rebuild();
+        if (build) g.Mechanism.Rebuild();
         return g;
     }
 
@@ -306,6 +310,110 @@ static class UnityRuntimeTests
             for (int i = 0; i < flat.Links.Length; ++i) worst = Math.Max(worst, (flat.Links[i].position - nested.Links[i].position).magnitude);
             Check(worst < kFloatMetres, "step " + k + ": the nested links are " + worst + " m from the flat ones");
         }
+    }
+
+    static void SolveNowInEditModeAndTheConvergedSignal()
+    {
+        Gripper g = BuildGripper("edit_mode_gripper", null, false);  // nothing built it: edit mode, no OnEnable
+        var seen = new List<bool>();
+        g.Mechanism.ConvergedChanged += c => seen.Add(c);
+        int unityEvents = 0;
+        g.Mechanism.onConvergedChanged.AddListener(c => ++unityEvents);
+        g.Plunger.driveValue = -0.005f;
+        g.Mechanism.SolveNow();
+        Check(g.Mechanism.converged, "an edit-mode Solve Now converged");
+        g.Mechanism.SolveNow();                  // converged again: no change, no signal
+        g.Plunger.driveValue = 0.040f;           // 70 mm: the links are 50 long
+        g.Mechanism.SolveNow();
+        g.Plunger.driveValue = -0.002f;
+        g.Mechanism.SolveNow();
+        Check(seen.Count == 3 && seen[0] && !seen[1] && seen[2], "signals on each change: " + string.Join(",", seen));
+        Check(unityEvents == 3, "the UnityEvent fires with the C# event: " + unityEvents);
+    }
+
+    static void UndoThroughTheSnapshotContinuesAsATwin()
+    {
+        Gripper g = BuildGripper("undo_gripper", null), twin = BuildGripper("twin_gripper", null);
+        foreach (Gripper x in new[] { g, twin })
+        {
+            x.Plunger.driveValue = -0.004f;
+            x.Mechanism.SolveNow();
+        }
+        byte[] undo = g.Mechanism.SaveState();
+        for (int k = 1; k <= 5; ++k)  // jogged by an editor's slider
+        {
+            g.Plunger.driveValue = -0.004f - 0.002f * k;
+            g.Mechanism.SolveNow();
+        }
+        g.Mechanism.RestoreState(undo);
+        Check(g.Plunger.driveValue == twin.Plunger.driveValue, "the drive is back at " + twin.Plunger.driveValue + ": " + g.Plunger.driveValue);
+        for (int k = 1; k <= 4; ++k)
+        {
+            foreach (Gripper x in new[] { g, twin })
+            {
+                x.Plunger.driveValue = -0.004f + 0.001f * k;
+                x.Mechanism.SolveNow();
+            }
+            for (int i = 0; i < g.Links.Length; ++i)
+            {
+                Vector3 a = RelativePosition(g.Mechanism.transform, g.Links[i]), b = RelativePosition(twin.Mechanism.transform, twin.Links[i]);
+                Check(a.x == b.x && a.y == b.y && a.z == b.z, "after the undo, step " + k + ": link " + i + " where the twin's is");
+            }
+        }
+    }
+
+    static void ConfigurationErrorsNameTheObjects()
+    {
+        Gripper g = BuildGripper("no_body_b", null);
+        KinematicJoint loose = Joint(g.Mechanism.transform, KinematicJointType.Revolute, g.Links[0], null, Vector3.zero, Vector3.zero, Vector3.forward);
+        try
+        {
+            g.Mechanism.Rebuild();
+            Check(false, "a joint without Body B raises");
+        }
+        catch (ArgumentException e) { Check(e.Message.Contains(loose.name) && e.Message.Contains("Body B"), e.Message); }
+        // A mechanism under the Delta's tool moving one of the Delta's arms: refused, naming both.
+        Delta delta = BuildDelta("delta_with_stowaway", false);
+        GameObject stowaway = new GameObject("stowaway");
+        stowaway.transform.SetParent(delta.Tool);
+        stowaway.AddComponent<KinematicMechanism>();
+        Joint(stowaway.transform, KinematicJointType.Revolute, stowaway.transform, delta.Links[0], Vector3.zero, Vector3.zero, Vector3.forward);
+        try
+        {
+            delta.Mechanism.Rebuild();
+            Check(false, "a nested mechanism moving the parent's link raises");
+        }
+        catch (ArgumentException e) { Check(e.Message.Contains("stowaway") && e.Message.Contains("delta_with_stowaway"), e.Message); }
+        // Riding on the tool as its base is what nesting is for: a mounted gripper is not absorbed.
+        Delta carrier = BuildDelta("carrier", false), bare = BuildDelta("bare", false);
+        Gripper mounted = BuildGripper("mounted_on_carrier", carrier.Tool);
+        carrier.Mechanism.Rebuild();
+        Check(carrier.Mechanism.GetActiveJointCount() == bare.Mechanism.GetActiveJointCount(),
+              "the carrier keeps its own drives: " + carrier.Mechanism.GetActiveJointCount() + ", as a bare Delta's " + bare.Mechanism.GetActiveJointCount());
+        Check(mounted.Mechanism.GetActiveJointCount() == 1, "the mounted gripper its one");
+    }
+
+    static void GripperInverseInUnityCoordinates()
+    {
+        Gripper g = BuildGripper("inverse_gripper", null);
+        Transform jaw = g.Links[4];
+        g.Plunger.driveValue = -0.010f;
+        g.Mechanism.SolveNow();
+        Vector3 reached = jaw.position;
+        g.Plunger.driveValue = 0f;
+        g.Mechanism.SolveNow();
+        Check(g.Mechanism.GetActiveJointCount() == 1, "one active joint");
+        Vector3 before = jaw.position;
+        var values = new double[1];
+        Check(g.Mechanism.SolveInverse(jaw, Vector3.zero, reached, values), "the jaw's earlier place is reachable");
+        Check(Math.Abs(values[0] - (-0.010)) < 1e-6, "the plunger's value for it in metres: " + values[0]);
+        Check(jaw.position.x == before.x && jaw.position.y == before.y && jaw.position.z == before.z && g.Plunger.driveValue == 0f,
+              "the query moved nothing");
+        Check(g.Mechanism.DriveToPosition(jaw, Vector3.zero, reached), "driven there");
+        Check((jaw.position - reached).magnitude < 1e-6f, "the jaw is there");
+        Check(Math.Abs(g.Plunger.driveValue - (-0.010f)) < 1e-6f, "the drive stays where the solve put it: " + g.Plunger.driveValue);
+        g.Mechanism.SolveNow();
+        Check((jaw.position - reached).magnitude < 1e-6f, "a later solve does not snap the drive back");
     }
 
     static void AGripperOnADeltaFollowsItsTool()

@@ -388,6 +388,11 @@ namespace KinematicJoints
         public const int Linear = 0, Gear = 1, RackAndPinion = 2;
     }
 
+    public static class MessageSeverity
+    {
+        public const int Info = 0, Warning = 1, Error = 2;
+    }
+
     public static class Status
     {
         public const int Ok = 0, InvalidArgument = 1, NullPointer = 2, InvalidHandle = 3, OutOfRange = 4, NotFound = 5,

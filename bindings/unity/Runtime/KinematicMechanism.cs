@@ -2,9 +2,15 @@
 // is the fixed base. Every mechanism of a scene is solved in one call per FixedUpdate (KinematicScene).
 using System.Collections.Generic;
 using UnityEngine;
+using UnityEngine.Events;
 
 namespace KinematicJoints.Unity
 {
+    // Converged changed: true when a solve converges after one that did not (or the first), false when
+    // one fails after one that converged (realvirtual's "Signal Converged").
+    [System.Serializable]
+    public class ConvergedEvent : UnityEvent<bool> { }
+
     [DisallowMultipleComponent]
     public class KinematicMechanism : MonoBehaviour
     {
@@ -17,6 +23,10 @@ namespace KinematicJoints.Unity
         [Header("Motion")]
         [Tooltip("After each solve, every link's velocity for the drives' rates (the change of the active joints' values over the fixed time step): GetLinkVelocity reads it")]
         public bool computeVelocities = true;
+
+        [Header("Events")]
+        public ConvergedEvent onConvergedChanged = new ConvergedEvent();
+        public event System.Action<bool> ConvergedChanged;
 
         [Header("Status")]
         public bool converged;
@@ -31,6 +41,7 @@ namespace KinematicJoints.Unity
         private UnityRotation[] rotations = new UnityRotation[0];
         private UnityVector[] linearVelocities = new UnityVector[0], angularVelocities = new UnityVector[0];
         private bool velocitiesKnown;
+        private bool solvedOnce;  // ConvergedChanged fires on the first solve too
         // Per link: its Rigidbody when kinematic, moved with MovePosition / MoveRotation so that the
         // physics step sees the motion (contacts, joints to dynamic bodies); null for a plain Transform.
         private Rigidbody[] kinematicBodies = new Rigidbody[0];
@@ -66,13 +77,23 @@ namespace KinematicJoints.Unity
             // Let go of the old one first: a build that throws leaves no mechanism, never a disposed one.
             if (built != null) built.Dispose();
             built = null;
-            joints = GetComponentsInChildren<KinematicJoint>();
+            // A mechanism nested under one of our links is its own (a gripper on a Delta's tool): its
+            // joints are not ours.
+            var own = new List<KinematicJoint>();
+            foreach (KinematicJoint j in GetComponentsInChildren<KinematicJoint>())
+            {
+                if (OwnerOf(j.transform) == this) own.Add(j);
+            }
+            joints = own.ToArray();
             links.Clear();
             links.Add(transform);
             var bodies = new List<BodyData> { Body(transform, true) };
             var data = new List<JointData>();
             foreach (KinematicJoint j in joints)
             {
+                if (j.bodyB == null)
+                    throw new System.ArgumentException("joint '" + j.name + "' of mechanism '" + name +
+                                                       "' has no Body B: a joint joins two bodies (an empty Body A is the world)");
                 foreach (Transform link in new[] { j.bodyA, j.bodyB })
                 {
                     if (link != null && !links.Contains(link))
@@ -83,6 +104,7 @@ namespace KinematicJoints.Unity
                 }
                 data.Add(j.ToData(j.bodyA == null ? null : NameOf(j.bodyA), NameOf(j.bodyB)));
             }
+            RefuseNestedMechanismsOnOurLinks();
             var couplings = new List<CouplingData>();
             foreach (KinematicCoupling c in GetComponentsInChildren<KinematicCoupling>())
             {
@@ -121,6 +143,35 @@ namespace KinematicJoints.Unity
             baseRotation = transform.rotation;
         }
 
+        // The mechanism a joint belongs to: the nearest one at or above it.
+        private static KinematicMechanism OwnerOf(Transform t)
+        {
+            for (Transform up = t; up != null; up = up.parent)
+            {
+                KinematicMechanism m = up.GetComponent<KinematicMechanism>();
+                if (m != null) return m;
+            }
+            return null;
+        }
+
+        // A nested mechanism rides on one of our links (its base), but may not move one of ours: two
+        // mechanisms would write the same Transform.
+        private void RefuseNestedMechanismsOnOurLinks()
+        {
+            foreach (KinematicJoint j in GetComponentsInChildren<KinematicJoint>())
+            {
+                KinematicMechanism owner = OwnerOf(j.transform);
+                if (owner == this || owner == null) continue;
+                foreach (Transform link in new[] { j.bodyA, j.bodyB })
+                {
+                    if (link != null && link != owner.transform && links.Contains(link))
+                        throw new System.ArgumentException("mechanism '" + owner.name + "', nested in mechanism '" + name + "', moves '" + link.name +
+                                                           "' (joint '" + j.name + "'), a link of '" + name +
+                                                           "' too: a link belongs to one mechanism (a nested one may ride on it as its base)");
+                }
+            }
+        }
+
         // Links 1 .. count-1 ordered by their depth in the scene's hierarchy (stable: equal depths keep
         // the order the joints name them in).
         private static int[] ParentsFirst(List<Transform> links)
@@ -136,22 +187,81 @@ namespace KinematicJoints.Unity
             return order.ToArray();
         }
 
+        // Edit mode has no OnEnable: every call that needs the native mechanism builds it first.
+        private void EnsureBuilt()
+        {
+            if (built == null) Rebuild();
+        }
+
         // "Validate": the library's report, in the console.
         public void Validate()
         {
-            if (built == null) Rebuild();
+            EnsureBuilt();
             ValidationMessage[] messages;
             ValidationReport r = built.Mechanism.Validate(out messages);
             Debug.Log(name + ": " + r.JointCount + " joints, " + r.LoopCount + " loops, Grubler " + r.GrublerDof + ", mobility " +
                       r.Mobility + ", undriven " + r.UndrivenDof);
-            foreach (ValidationMessage m in messages) Debug.LogWarning(name + ": " + m.Text);
+            foreach (ValidationMessage m in messages)
+            {
+                if (m.Severity == MessageSeverity.Error)
+                    Debug.LogError(name + ": " + m.Text);
+                else
+                    Debug.LogWarning(name + ": " + m.Text);
+            }
         }
 
-        // "Solve Now": one solve outside FixedUpdate.
+        // "Solve Now": one solve outside FixedUpdate (in edit mode too).
         public void SolveNow()
         {
+            EnsureBuilt();
             PushInputs();
             Apply(built.Mechanism.Solve());
+        }
+
+        public int GetActiveJointCount()
+        {
+            EnsureBuilt();
+            return built.Mechanism.ActiveJoints().Length;
+        }
+
+        // Inverse mode in Unity's coordinates: the active joints' values (degrees or metres, in the order
+        // of the library's active joints) that bring localPoint (metres, link's frame) of `link` to
+        // worldTarget (metres, world); nothing moves. True when reachable.
+        public bool SolveInverse(Transform link, Vector3 localPoint, Vector3 worldTarget, double[] values)
+        {
+            EnsureBuilt();
+            PushInputs();
+            return built.SolveInverse(NameOf(link), Frames.From(localPoint), Frames.From(worldTarget), values);
+        }
+
+        // The same, with the drives set to those values and the links moved there.
+        public bool DriveToPosition(Transform link, Vector3 localPoint, Vector3 worldTarget)
+        {
+            EnsureBuilt();
+            PushInputs();
+            bool reachable = built.DriveToPosition(NameOf(link), Frames.From(localPoint), Frames.From(worldTarget));
+            Apply(built.Mechanism.LastReport);
+            KeepDrivesWhereTheSolvePutThem();
+            return reachable;
+        }
+
+        // The whole native state (poses, drives, turns, the motion history), for an editor's Undo or a
+        // rewind: RestoreState puts it back, and every later solve is as if it had never left.
+        public byte[] SaveState()
+        {
+            EnsureBuilt();
+            return built.Mechanism.SaveState();
+        }
+
+        public void RestoreState(byte[] snapshot)
+        {
+            EnsureBuilt();
+            built.Mechanism.RestoreState(snapshot);
+            Apply(built.Mechanism.LastReport);
+            for (int i = 0; i < joints.Length; ++i)
+            {
+                if (joints[i].drivenBy) joints[i].driveValue = joints[i].currentValue;
+            }
         }
 
         internal void AddTarget(KinematicTarget t) { if (!targets.Contains(t)) targets.Add(t); }
@@ -200,6 +310,8 @@ namespace KinematicJoints.Unity
 
         internal void Apply(SolveReport report)
         {
+            bool changed = report.IsConverged != converged || !solvedOnce;
+            solvedOnce = true;
             converged = report.IsConverged;
             residualError = (float)report.ResidualMm;
             solveTime = (float)report.SolveTimeMs;
@@ -220,10 +332,27 @@ namespace KinematicJoints.Unity
             }
             velocitiesKnown = computeVelocities && built.SolveVelocities(Time.fixedDeltaTime, linearVelocities, angularVelocities);
             for (int i = 0; i < joints.Length; ++i) joints[i].currentValue = (float)built.JointValue(jointKeys[i]);
+            bool tracked = false;
             foreach (KinematicTarget t in targets)
             {
                 t.reachable = report.IsReachable;
                 t.remainingDistance = (float)(report.TargetDistanceMm / UnityFrames.MillimetresPerMetre);
+                tracked |= t.trackingActive;
+            }
+            // Tracking moved the drives: they stay there when tracking is switched off.
+            if (tracked) KeepDrivesWhereTheSolvePutThem();
+            if (changed)
+            {
+                if (ConvergedChanged != null) ConvergedChanged(converged);
+                if (onConvergedChanged != null) onConvergedChanged.Invoke(converged);
+            }
+        }
+
+        private void KeepDrivesWhereTheSolvePutThem()
+        {
+            for (int i = 0; i < joints.Length; ++i)
+            {
+                if (joints[i].drivenBy) joints[i].driveValue = joints[i].currentValue;
             }
         }
 

@@ -146,8 +146,21 @@ namespace UnityEngine
     {
         public static void Log(object message) { }
         public static void LogWarning(object message) { }
+        public static void LogError(object message) { }
     }
     public class HeaderAttribute : System.Attribute { public HeaderAttribute(string header) { } }
     public class TooltipAttribute : System.Attribute { public TooltipAttribute(string tooltip) { } }
     public class DisallowMultipleComponent : System.Attribute { }
+}
+
+namespace UnityEngine.Events
+{
+    public delegate void UnityAction<T0>(T0 arg0);
+    public abstract class UnityEvent<T0>
+    {
+        private readonly System.Collections.Generic.List<UnityAction<T0>> listeners = new System.Collections.Generic.List<UnityAction<T0>>();
+        public void AddListener(UnityAction<T0> call) { listeners.Add(call); }
+        public void RemoveListener(UnityAction<T0> call) { listeners.Remove(call); }
+        public void Invoke(T0 arg0) { foreach (UnityAction<T0> call in listeners.ToArray()) call(arg0); }
+    }
 }

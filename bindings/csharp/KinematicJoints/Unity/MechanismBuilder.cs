@@ -83,6 +83,25 @@ namespace KinematicJoints.Unity
             return UnityFrames.UnityJointValue(type, Mechanism.GetValue(Joints[joint]));
         }
 
+        // Inverse mode in Unity's frame and units: the active coordinates' values (degrees or metres, in
+        // Mechanism.ActiveJoints order) that bring localPoint (metres, the link's frame) of `link` to
+        // worldTarget (metres); the mechanism is left as it was. True when reachable.
+        public bool SolveInverse(string link, UnityVector localPoint, UnityVector worldTarget, double[] unityValues)
+        {
+            int[] joints = Mechanism.ActiveJoints(), coordinates = Mechanism.ActiveCoordinates();
+            var values = new double[joints.Length];
+            bool reachable = Mechanism.SolveInverse(Bodies[link], UnityFrames.Position(localPoint), UnityFrames.Position(worldTarget), values);
+            for (int k = 0; k < joints.Length && k < unityValues.Length; ++k)
+                unityValues[k] = UnityFrames.UnityCoordinateValue(Mechanism.GetState(new JointId(joints[k])).Type, coordinates[k], values[k]);
+            return reachable;
+        }
+
+        // The same solve, its values written into the drives and the mechanism moved there.
+        public bool DriveToPosition(string link, UnityVector localPoint, UnityVector worldTarget)
+        {
+            return Mechanism.DriveToPosition(Bodies[link], UnityFrames.Position(localPoint), UnityFrames.Position(worldTarget));
+        }
+
         // All body poses in Unity's frame, in one library call per frame.
         public void ReadPoses(UnityVector[] positions, UnityRotation[] rotations)
         {
