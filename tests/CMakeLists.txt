@@ -198,6 +198,11 @@ if(KJ_MCS)
   add_test(NAME unity_components_compile COMMAND ${KJ_MCS} -langversion:7 -warnaserror -nologo -target:library
            -out:${CMAKE_CURRENT_BINARY_DIR}/unity_components_check.dll "${PROJECT_SOURCE_DIR}/bindings/unity/Tests~/UnityEngineStub.cs"
            ${KJ_UNITY_SOURCES} ${KJ_CSHARP_SOURCES})
+  # The Editor/ scripts against the slice of UnityEditor they use, beside the runtime.
+  file(GLOB KJ_UNITY_EDITOR_SOURCES ${PROJECT_SOURCE_DIR}/bindings/unity/Editor/*.cs)
+  add_test(NAME unity_editor_compile COMMAND ${KJ_MCS} -langversion:7 -warnaserror -nologo -target:library
+           -out:${CMAKE_CURRENT_BINARY_DIR}/unity_editor_check.dll "${PROJECT_SOURCE_DIR}/bindings/unity/Tests~/UnityEngineStub.cs"
+           "${PROJECT_SOURCE_DIR}/bindings/unity/Tests~/UnityEditorStub.cs" ${KJ_UNITY_SOURCES} ${KJ_UNITY_EDITOR_SOURCES} ${KJ_CSHARP_SOURCES})
 endif()
 
 # Zero allocations per step (malloc interposed process-wide; not with ASan, which owns malloc).

@@ -21,6 +21,7 @@ static class UnityRuntimeTests
         Run("a driven gripper's links move at the closed form's velocities; a kinematic Rigidbody link is moved by MovePosition", GripperLinkVelocities);
         Run("Solve Now works before any OnEnable (edit mode) and the converged signal fires on each change", SolveNowInEditModeAndTheConvergedSignal);
         Run("an undo through SaveState and RestoreState continues as a gripper that never moved", UndoThroughTheSnapshotContinuesAsATwin);
+        Run("Unity's Undo of a jog, as EditorActions records it, continues as a gripper never jogged", UnityUndoOfAJogIsExact);
         Run("a joint without Body B and a nested mechanism moving the parent's links are refused by name", ConfigurationErrorsNameTheObjects);
         Run("a gripper's inverse and DriveToPosition in Unity's coordinates; tracking switched off keeps the drives", GripperInverseInUnityCoordinates);
         return Report();
@@ -358,6 +359,50 @@ static class UnityRuntimeTests
             {
                 Vector3 a = RelativePosition(g.Mechanism.transform, g.Links[i]), b = RelativePosition(twin.Mechanism.transform, twin.Links[i]);
                 Check(a.x == b.x && a.y == b.y && a.z == b.z, "after the undo, step " + k + ": link " + i + " where the twin's is");
+            }
+        }
+    }
+
+    // What Unity's Undo does with EditorActions.Jog: Undo.RecordObject copies the serialized fields (the
+    // mechanism's editorState, the drive, the links' poses) before the change; Undo writes them back
+    // and calls undoRedoPerformed, which restores the native state from editorState.
+    static void UnityUndoOfAJogIsExact()
+    {
+        Gripper g = BuildGripper("jogged_gripper", null), twin = BuildGripper("unjogged_gripper", null);
+        foreach (Gripper x in new[] { g, twin })
+        {
+            x.Plunger.driveValue = -0.003f;
+            x.Mechanism.SolveNow();
+        }
+        g.Mechanism.RecordEditorState();
+        byte[] recordedState = g.Mechanism.editorState;
+        float recordedDrive = g.Plunger.driveValue;
+        var recordedPositions = new Vector3[g.Links.Length];
+        var recordedRotations = new Quaternion[g.Links.Length];
+        for (int i = 0; i < g.Links.Length; ++i)
+        {
+            recordedPositions[i] = g.Links[i].position;
+            recordedRotations[i] = g.Links[i].rotation;
+        }
+        g.Plunger.driveValue = -0.011f;  // the jog
+        g.Mechanism.SolveNow();
+        g.Mechanism.RecordEditorState();
+        Check(g.Mechanism.editorState != recordedState, "the jog recorded a new state");
+        g.Mechanism.editorState = recordedState;  // Undo
+        g.Plunger.driveValue = recordedDrive;
+        for (int i = 0; i < g.Links.Length; ++i) g.Links[i].SetPositionAndRotation(recordedPositions[i], recordedRotations[i]);
+        g.Mechanism.OnUndoRedo();
+        for (int k = 1; k <= 4; ++k)
+        {
+            foreach (Gripper x in new[] { g, twin })
+            {
+                x.Plunger.driveValue = -0.003f - 0.0015f * k;
+                x.Mechanism.SolveNow();
+            }
+            for (int i = 0; i < g.Links.Length; ++i)
+            {
+                Vector3 a = RelativePosition(g.Mechanism.transform, g.Links[i]), b = RelativePosition(twin.Mechanism.transform, twin.Links[i]);
+                Check(a.x == b.x && a.y == b.y && a.z == b.z, "after Unity's undo, step " + k + ": link " + i + " where the twin's is");
             }
         }
     }

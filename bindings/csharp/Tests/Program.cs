@@ -33,6 +33,7 @@ static class Program
         Run("assembly closes a slider-crank thrown far off onto its closed form", AssemblyClosesSliderCrank);
         Run("the slider-crank's velocities follow the closed form; a wrong rate count raises", SliderCrankVelocities);
         Run("a restored delta19 continues as its twin, its joints read back closed and drawn at their anchors; a damaged snapshot raises", Delta19SnapshotRoundTrip);
+        Run("gizmo lines: the library's drawing in Unity's frame and metres, open joints dashed, the selected joint's sides coloured", GizmoLinesMapTheDrawing);
         return Report();
     }
 
@@ -300,6 +301,49 @@ static class Program
             try { d.M.RestoreState(snapshot); }
             catch (KjException e) { raised = e.Message.Contains("damaged"); }
             Check(raised, "a damaged snapshot raises with the library's message");
+        }
+    }
+
+    static void GizmoLinesMapTheDrawing()
+    {
+        Delta d = BuildDelta();
+        using (d.M)
+        {
+            d.M.Solve();
+            Pose moved = d.M.GetPose(d.Platform);
+            moved.Position.Z += 2;  // the platform's joints open by 2 mm
+            d.M.SetPose(d.Platform, moved);
+            var gizmos = new KinematicJoints.Unity.GizmoLines();
+            int selected = d.Motors[0].Index;
+            gizmos.Update(d.M, selected);
+            int segmentCount, pointCount, labelCount;
+            d.M.DebugDraw(Draw.NoLabels, 0, null, null, null, out segmentCount, out pointCount, out labelCount);
+            Check(gizmos.Count == segmentCount, "a line per segment: " + gizmos.Count + " of " + segmentCount);
+            var readouts = new JointReadout[d.M.JointCount];
+            d.M.GetJointReadouts(readouts);
+            int dashed = 0, sides = 0;
+            for (int i = 0; i < gizmos.Count; ++i)
+            {
+                var line = gizmos.Lines[i];
+                bool open = line.Joint >= 0 && readouts[line.Joint].Open != 0;
+                Check(line.Dashed == open || line.Joint < 0, "dashed exactly where the joint is open, line " + i);
+                if (line.Dashed) ++dashed;
+                bool side = line.Colour == KinematicJoints.Unity.GizmoColour.BodyA || line.Colour == KinematicJoints.Unity.GizmoColour.BodyB;
+                Check(!side || line.Joint == selected, "only the selected joint's sides are coloured");
+                if (side) ++sides;
+            }
+            Check(dashed > 0 && sides > 0, "open lines " + dashed + ", coloured sides " + sides);
+            // A gap runs anchor to anchor: Unity's x is the library's x, y its z, z its y, in metres.
+            bool gapChecked = false;
+            for (int i = 0; i < gizmos.Count && !gapChecked; ++i)
+            {
+                var line = gizmos.Lines[i];
+                if (!line.Dashed) continue;
+                Vec3 a = readouts[line.Joint].AnchorA;
+                if (Math.Abs(line.From.x - a.X / 1000) < 1e-15 && Math.Abs(line.From.y - a.Z / 1000) < 1e-15 && Math.Abs(line.From.z - a.Y / 1000) < 1e-15)
+                    gapChecked = true;
+            }
+            Check(gapChecked, "an open joint's line starts at its anchor A in Unity's frame");
         }
     }
 

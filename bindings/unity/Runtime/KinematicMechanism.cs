@@ -28,10 +28,23 @@ namespace KinematicJoints.Unity
         public ConvergedEvent onConvergedChanged = new ConvergedEvent();
         public event System.Action<bool> ConvergedChanged;
 
+        [Header("Gizmos")]
+        public bool drawGizmos = true;
+        [Tooltip("A joint symbol's size, mm; 0: a tenth of the mechanism's size")] public float gizmoSymbolSize;
+        // The joint whose Body A and Body B sides the gizmos colour (the joint inspector sets it).
+        [System.NonSerialized] public int selectedJoint = -1;
+
         [Header("Status")]
         public bool converged;
         [Tooltip("Largest constraint error, mm")] public float residualError;
         [Tooltip("Milliseconds")] public float solveTime;
+        public int iterations;
+        [Tooltip("Why the last solve ended: converged, unreachable, singular, failed, budget spent")] public string termination = "no solve";
+
+        // The native state after the last editor action (RecordEditorState), serialized with the
+        // component so that Unity's Undo brings back the bytes with the Transforms: OnUndoRedo then
+        // restores the mechanism exactly.
+        [SerializeField, HideInInspector] public byte[] editorState;
 
         private BuiltMechanism built;
         private KinematicJoint[] joints = new KinematicJoint[0];
@@ -42,6 +55,7 @@ namespace KinematicJoints.Unity
         private UnityVector[] linearVelocities = new UnityVector[0], angularVelocities = new UnityVector[0];
         private bool velocitiesKnown;
         private bool solvedOnce;  // ConvergedChanged fires on the first solve too
+        private readonly GizmoLines gizmoLines = new GizmoLines();
         // Per link: its Rigidbody when kinematic, moved with MovePosition / MoveRotation so that the
         // physics step sees the motion (contacts, joints to dynamic bodies); null for a plain Transform.
         private Rigidbody[] kinematicBodies = new Rigidbody[0];
@@ -193,12 +207,29 @@ namespace KinematicJoints.Unity
             if (built == null) Rebuild();
         }
 
+        // The library's validation, for the inspector's panel.
+        public ValidationReport Validate(out ValidationMessage[] messages)
+        {
+            EnsureBuilt();
+            return built.Mechanism.Validate(out messages);
+        }
+
+        // The component a validation message names: its joint's KinematicJoint, or its body's Transform.
+        public Object ComponentOf(int joint, int body)
+        {
+            if (joint >= 0 && joint < joints.Length) return joints[joint];
+            if (body >= 0 && body < links.Count) return links[body];
+            return null;
+        }
+
+        // This mechanism's index of a joint (the library's), -1 if it is not one of its own.
+        public int JointIndexOf(KinematicJoint joint) { return System.Array.IndexOf(joints, joint); }
+
         // "Validate": the library's report, in the console.
         public void Validate()
         {
-            EnsureBuilt();
             ValidationMessage[] messages;
-            ValidationReport r = built.Mechanism.Validate(out messages);
+            ValidationReport r = Validate(out messages);
             Debug.Log(name + ": " + r.JointCount + " joints, " + r.LoopCount + " loops, Grubler " + r.GrublerDof + ", mobility " +
                       r.Mobility + ", undriven " + r.UndrivenDof);
             foreach (ValidationMessage m in messages)
@@ -264,6 +295,39 @@ namespace KinematicJoints.Unity
             }
         }
 
+        // After an editor action: the state Undo will bring back with this component.
+        public void RecordEditorState() { editorState = SaveState(); }
+
+        // Unity's Undo or Redo put the serialized fields back: the native state follows them.
+        public void OnUndoRedo()
+        {
+            if (editorState != null && editorState.Length > 0) RestoreState(editorState);
+        }
+
+        void OnDrawGizmos()
+        {
+            if (!drawGizmos || built == null) return;
+            gizmoLines.Update(built.Mechanism, selectedJoint, gizmoSymbolSize);
+            for (int i = 0; i < gizmoLines.Count; ++i)
+            {
+                GizmoLine line = gizmoLines.Lines[i];
+                Gizmos.color = GizmoColours.Of(line.Colour);
+                Vector3 from = Frames.To(line.From), to = Frames.To(line.To);
+                if (!line.Dashed)
+                {
+                    Gizmos.DrawLine(from, to);
+                    continue;
+                }
+                const int dashes = 8;
+                Vector3 piece = new Vector3((to.x - from.x) / (2 * dashes), (to.y - from.y) / (2 * dashes), (to.z - from.z) / (2 * dashes));
+                for (int k = 0; k < dashes; ++k)
+                {
+                    Vector3 start = new Vector3(from.x + 2 * k * piece.x, from.y + 2 * k * piece.y, from.z + 2 * k * piece.z);
+                    Gizmos.DrawLine(start, start + piece);
+                }
+            }
+        }
+
         internal void AddTarget(KinematicTarget t) { if (!targets.Contains(t)) targets.Add(t); }
         internal void RemoveTarget(KinematicTarget t)
         {
@@ -313,6 +377,8 @@ namespace KinematicJoints.Unity
             bool changed = report.IsConverged != converged || !solvedOnce;
             solvedOnce = true;
             converged = report.IsConverged;
+            iterations = report.Iterations;
+            termination = Mechanism.TerminationName(report.Termination);
             residualError = (float)report.ResidualMm;
             solveTime = (float)report.SolveTimeMs;
             built.ReadPoses(positions, rotations);

@@ -48,6 +48,7 @@ namespace UnityEngine
         public string name;
         public HideFlags hideFlags;
         public int GetInstanceID() { return id; }
+        public static T[] FindObjectsOfType<T>() where T : Object { return new T[0]; }
     }
     public class Component : Object
     {
@@ -57,6 +58,15 @@ namespace UnityEngine
         {
             foreach (Component c in gameObject.Components)
                 if (c is T) return (T)(object)c;
+            return null;
+        }
+        public T GetComponentInParent<T>() where T : class
+        {
+            for (Transform up = transform; up != null; up = up.parent)
+            {
+                T found = up.GetComponent<T>();
+                if (found != null) return found;
+            }
             return null;
         }
         public T[] GetComponentsInChildren<T>()
@@ -148,6 +158,28 @@ namespace UnityEngine
         public static void LogWarning(object message) { }
         public static void LogError(object message) { }
     }
+    public struct Color
+    {
+        public float r, g, b, a;
+        public Color(float r, float g, float b, float a = 1f) { this.r = r; this.g = g; this.b = b; this.a = a; }
+        public static Color red { get { return new Color(1, 0, 0); } }
+        public static Color green { get { return new Color(0, 1, 0); } }
+        public static Color yellow { get { return new Color(1, 0.92f, 0.016f); } }
+        public static Color white { get { return new Color(1, 1, 1); } }
+    }
+    public static class Gizmos
+    {
+        public static Color color;
+        public static int lines;  // drawn so far, for the tests
+        public static void DrawLine(Vector3 from, Vector3 to) { ++lines; }
+    }
+    public class GUIStyle { }
+    public static class GUILayout
+    {
+        public static bool Button(string text) { return false; }
+    }
+    public class SerializeField : System.Attribute { }
+    public class HideInInspector : System.Attribute { }
     public class HeaderAttribute : System.Attribute { public HeaderAttribute(string header) { } }
     public class TooltipAttribute : System.Attribute { public TooltipAttribute(string tooltip) { } }
     public class DisallowMultipleComponent : System.Attribute { }
