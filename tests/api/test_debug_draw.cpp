@@ -1,8 +1,8 @@
 // Debug-draw data (kj_mechanism_debug_draw): what it draws sits where the joints are (their world
 // anchors, from the readouts and the bodies' poses), the open class marks exactly the joints that
 // miss, limits and targets are drawn where they are, and bad calls write nothing.
+#include "editor_support.hpp"
 #include "motion_support.hpp"
-#include "support.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -34,23 +34,7 @@ Drawing draw(kj_mechanism_id m, int32_t flags = 0, double symbol_mm = 0.0) {
     return d;
 }
 
-std::vector<kj_joint_readout> readouts(kj_mechanism_id m) {
-    int32_t count = 0;
-    kj_mechanism_get_joint_readouts(m, nullptr, 0, &count);
-    std::vector<kj_joint_readout> out(static_cast<size_t>(count));
-    out[0].struct_size = sizeof(kj_joint_readout);
-    EXPECT_EQ(kj_mechanism_get_joint_readouts(m, out.data(), count, &count), KJ_OK);
-    return out;
-}
-
 double apart(const kj_vec3& a, const kj_vec3& b) { return (to_eigen(a) - to_eigen(b)).norm(); }
-
-kj_joint_def definition(kj_mechanism_id m, int32_t joint) {
-    kj_joint_def def;
-    kj_joint_def_init(&def, sizeof def);
-    EXPECT_EQ(kj_mechanism_get_joint_def(m, joint, &def), KJ_OK);
-    return def;
-}
 
 // Every drawn anchor, connector and gap at the joints' world anchors (the bodies' origins at the
 // connectors' other end); the open style and the gaps on exactly the joints the readouts call open,
@@ -132,10 +116,7 @@ TEST(DebugDraw, TheOpenClassIsExactlyOnTheJointsAPoseLeavesOpen) {
     kjref_delta19 d{};
     KJ_ASSERT_OK(kjref_build_delta19(m, &d));
     ASSERT_TRUE(solve(m).converged);
-    kj_pose moved{};
-    KJ_ASSERT_OK(kj_body_get_pose(m, d.platform, &moved));
-    moved.position.z += 2.0;
-    KJ_ASSERT_OK(kj_body_set_pose(m, d.platform, &moved));
+    move_body_by(m, d.platform, Vec3(0.0, 0.0, 2.0));
     expect_drawn_where_the_joints_are(m, 1e-10, "delta19, platform moved");
     int open = 0;
     for (const kj_draw_segment& s : draw(m).segments) {
@@ -154,11 +135,7 @@ TEST(DebugDraw, AGripperASolveLeavesOpenIsDrawnOpenThere) {
     kjref_gripper g{};
     KJ_ASSERT_OK(kjref_build_gripper(m, &g));
     ASSERT_TRUE(solve(m).converged);
-    kj_pose far{};
-    KJ_ASSERT_OK(kj_body_get_pose(m, g.plunger, &far));
-    far.position.z += 200.0;
-    KJ_ASSERT_OK(kj_body_set_pose(m, g.plunger, &far));
-    KJ_ASSERT_OK(kj_body_set_fixed(m, g.plunger, 1));
+    pin_plunger_beyond_reach(m, g, 200.0);
     const kj_solve_report report = solve(m);
     ASSERT_FALSE(report.converged);
     expect_drawn_where_the_joints_are(m, 1e-10, "gripper");

@@ -2,8 +2,8 @@
 // the bodies' poses and the joints' definitions, the residual against the anchors' own distance, the
 // coordinates and limits against the per-joint calls, and the joints a pose leaves open.
 #include "../random/chain_mechanism.hpp"
+#include "editor_support.hpp"
 #include "motion_support.hpp"
-#include "support.hpp"
 
 #include <Eigen/Geometry>
 
@@ -16,15 +16,6 @@ using namespace kjtest;
 
 namespace {
 
-std::vector<kj_joint_readout> readouts(kj_mechanism_id m) {
-    int32_t count = 0;
-    EXPECT_EQ(kj_mechanism_get_joint_readouts(m, nullptr, 0, &count), KJ_OK) << kj_last_error_message();
-    std::vector<kj_joint_readout> out(static_cast<size_t>(count));
-    if (count > 0) out[0].struct_size = sizeof(kj_joint_readout);
-    EXPECT_EQ(kj_mechanism_get_joint_readouts(m, out.data(), count, &count), KJ_OK) << kj_last_error_message();
-    return out;
-}
-
 // A point of a body (or the world) in the world, from the body's pose as kj_body_get_pose gives it.
 Vec3 world_point(kj_mechanism_id m, int32_t body, const kj_vec3& local) {
     if (body == KJ_WORLD) return to_eigen(local);
@@ -35,13 +26,6 @@ Vec3 world_point(kj_mechanism_id m, int32_t body, const kj_vec3& local) {
 Vec3 world_direction(kj_mechanism_id m, int32_t body, const kj_vec3& local) {
     const Vec3 unit = to_eigen(local).normalized();
     return body == KJ_WORLD ? unit : Vec3(pose_of(m, body).rotation * unit);
-}
-
-kj_joint_def definition(kj_mechanism_id m, int32_t joint) {
-    kj_joint_def def;
-    kj_joint_def_init(&def, sizeof def);
-    EXPECT_EQ(kj_mechanism_get_joint_def(m, joint, &def), KJ_OK);
-    return def;
 }
 
 // Every readout of a mechanism against what the bodies, the definitions and the per-joint calls say.
@@ -139,11 +123,7 @@ TEST(JointReadouts, ABodyMovedOffOpensExactlyItsJoints) {
     kjref_delta19 d{};
     KJ_ASSERT_OK(kjref_build_delta19(m, &d));
     ASSERT_TRUE(solve(m).converged);
-    kj_pose moved{};
-    KJ_ASSERT_OK(kj_body_get_pose(m, d.platform, &moved));
-    moved.position.x += 3.0;
-    moved.position.y += 4.0;
-    KJ_ASSERT_OK(kj_body_set_pose(m, d.platform, &moved));
+    move_body_by(m, d.platform, Vec3(3.0, 4.0, 0.0));
     const std::vector<kj_joint_readout> all = readouts(m);
     int open = 0;
     for (int32_t j = 0; j < static_cast<int32_t>(all.size()); ++j) {

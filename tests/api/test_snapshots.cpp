@@ -109,6 +109,14 @@ void expect_restore_continues(kj_mechanism_id m, kj_mechanism_id twin, const std
     expect_twins(m, twin, kBefore, 1000, step, what);
 }
 
+// A slider-crank solved with its crank turning at 30 deg/s, and its slider's twist.
+void solve_slider_crank_velocities(kj_mechanism_id m, kjref_slidercrank& sc, kj_twist& slider) {
+    ASSERT_EQ(kjref_build_slidercrank(m, &sc), KJ_OK);
+    solve(m);
+    solve_velocities(m, {30.0});
+    ASSERT_EQ(kj_body_get_velocity(m, sc.slider, &slider), KJ_OK);
+}
+
 void delta19_step(kj_mechanism_id m, const kjref_delta19& d, int k) {
     double q[3], tcp;
     kjref_delta19_forward_step(k, 0.0, q, &tcp);
@@ -175,11 +183,8 @@ TEST(StateSnapshot, RandomChainsRestoredContinueAsTheirTwins) {
 TEST(StateSnapshot, VelocitiesOfTheSnapshotComeBack) {
     MechanismHandle m;
     kjref_slidercrank sc{};
-    KJ_ASSERT_OK(kjref_build_slidercrank(m, &sc));
-    solve(m);
-    solve_velocities(m, {30.0});
     kj_twist before{}, after{};
-    KJ_ASSERT_OK(kj_body_get_velocity(m, sc.slider, &before));
+    solve_slider_crank_velocities(m, sc, before);
     const std::vector<unsigned char> snapshot = save_state(m);
     kj_joint_set_drive(m, sc.ground_crank, 40.0);
     solve(m);
@@ -194,11 +199,8 @@ TEST(StateSnapshot, VelocitiesOfTheSnapshotComeBack) {
 TEST(StateSnapshot, APureInverseQueryLeavesTheVelocitiesReadable) {
     MechanismHandle m;
     kjref_slidercrank sc{};
-    KJ_ASSERT_OK(kjref_build_slidercrank(m, &sc));
-    solve(m);
-    solve_velocities(m, {30.0});
     kj_twist before{}, after{};
-    KJ_ASSERT_OK(kj_body_get_velocity(m, sc.slider, &before));
+    solve_slider_crank_velocities(m, sc, before);
     double crank = 0.0;
     int32_t reachable = 0;
     KJ_ASSERT_OK(kj_mechanism_solve_inverse(m, sc.slider, kj_vec3{0, 0, 0}, kj_vec3{160, 0, 0}, &crank, 1, &reachable));

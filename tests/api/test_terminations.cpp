@@ -1,6 +1,6 @@
 // Each termination code from a case built for it (docs/solver.md, "Termination"): a budget that ran
 // out says so, apart from drives that cannot be met and a chain that cannot close.
-#include "support.hpp"
+#include "editor_support.hpp"
 
 #include <string>
 
@@ -75,11 +75,7 @@ TEST(Terminations, AChainThatCannotCloseFails) {
     MechanismHandle m;
     kjref_gripper g{};
     KJ_ASSERT_OK(kjref_build_gripper(m, &g));
-    kj_pose far{};
-    KJ_ASSERT_OK(kj_body_get_pose(m, g.plunger, &far));
-    far.position.z += 200.0;
-    KJ_ASSERT_OK(kj_body_set_pose(m, g.plunger, &far));
-    KJ_ASSERT_OK(kj_body_set_fixed(m, g.plunger, 1));
+    pin_plunger_beyond_reach(m, g, 200.0);
     const kj_solve_report r = solve(m);
     EXPECT_EQ(r.termination, KJ_TERMINATION_FAILED);
     EXPECT_GT(r.structural_residual_mm, 100.0);
