@@ -114,10 +114,7 @@ CaseResult delta19_case(const std::string& name, int warmup, int steps,
 }
 
 void forward_step(kj_mechanism_id m, const kjref_delta19& d, int k) {
-    double q[3], tcp;
-    kjref_delta19_forward_step(k, 0.0, q, &tcp);
-    for (int i = 0; i < 3; ++i) kj_joint_set_drive(m, d.motor[i], q[i]);
-    kj_joint_set_drive(m, d.tcp_rot, tcp);
+    kjref_delta19_drive_step(m, &d, k, 0.0, nullptr);
     kj_mechanism_solve(m, nullptr);
 }
 

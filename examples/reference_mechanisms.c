@@ -175,6 +175,17 @@ void kjref_delta19_forward_step(int32_t k, double phase, double motors_deg[3], d
     *tcp_deg = 90.0 * sin(2.0 * M_PI * k / 400.0 + phase);
 }
 
+kj_status kjref_delta19_drive_step(kj_mechanism_id m, const kjref_delta19* d, int32_t k, double phase, double motors_deg[3]) {
+    double q[3], tcp;
+    int i;
+    kj_status s = KJ_OK;
+    kjref_delta19_forward_step(k, phase, q, &tcp);
+    for (i = 0; i < 3 && s == KJ_OK; ++i) s = kj_joint_set_drive(m, d->motor[i], q[i]);
+    if (s == KJ_OK) s = kj_joint_set_drive(m, d->tcp_rot, tcp);
+    for (i = 0; i < 3 && motors_deg != NULL; ++i) motors_deg[i] = q[i];
+    return s;
+}
+
 kj_status kjref_build_fourbar(kj_mechanism_id m, int32_t open_branch, kjref_fourbar* out) {
     const double d = KJREF_FOURBAR_GROUND, a = KJREF_FOURBAR_CRANK, b = KJREF_FOURBAR_COUPLER, c = KJREF_FOURBAR_ROCKER;
     const kj_vec3 zero = v3(0, 0, 0), z = v3(0, 0, 1), O4 = v3(d, 0, 0);

@@ -32,6 +32,9 @@ typedef struct kjref_delta19 {
 kj_status kjref_build_delta19(kj_mechanism_id mechanism, kjref_delta19* out);
 /* The forward trajectory at step k: motor angles (deg) and tcp_rot (deg). */
 void kjref_delta19_forward_step(int32_t k, double phase, double motors_deg[3], double* tcp_deg);
+/* delta19's drives set to step k of that trajectory (the motor angles into motors_deg unless it is
+   NULL): the first failing status, or KJ_OK. */
+kj_status kjref_delta19_drive_step(kj_mechanism_id mechanism, const kjref_delta19* delta, int32_t k, double phase, double motors_deg[3]);
 
 /* fourbar: O2 = 0, O4 = (200,0,0), crank 60, coupler 180, rocker 120, crank at 60 deg.
  * The crank and rocker joints report absolute angles from +x (value_at_assembly). */

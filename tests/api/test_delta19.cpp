@@ -10,10 +10,7 @@ using namespace kjtest;
 namespace {
 
 void drive_step(kj_mechanism_id m, const kjref_delta19& delta, int k, double phase, double q[3]) {
-    double tcp = 0;
-    kjref_delta19_forward_step(k, phase, q, &tcp);
-    for (int i = 0; i < 3; ++i) ASSERT_EQ(kj_joint_set_drive(m, delta.motor[i], q[i]), KJ_OK);
-    ASSERT_EQ(kj_joint_set_drive(m, delta.tcp_rot, tcp), KJ_OK);
+    ASSERT_EQ(kjref_delta19_drive_step(m, &delta, k, phase, q), KJ_OK) << kj_last_error_message();
 }
 
 TEST(Delta19, ValidationCountsNineteenJointsAndMobilityFour) {

@@ -88,10 +88,7 @@ TEST(JointReadouts, Delta19AgreesWithItsBodiesAndDefinitionsAlongItsTrajectory) 
     KJ_ASSERT_OK(kjref_build_delta19(m, &d));
     KJ_ASSERT_OK(kj_joint_set_limits(m, d.motor[0], 1, -30.0, 45.0));
     for (int k = 0; k < 120; ++k) {
-        double q[3], tcp;
-        kjref_delta19_forward_step(k, 0.0, q, &tcp);
-        for (int i = 0; i < 3; ++i) kj_joint_set_drive(m, d.motor[i], q[i]);
-        kj_joint_set_drive(m, d.tcp_rot, tcp);
+        KJ_ASSERT_OK(kjref_delta19_drive_step(m, &d, k, 0.0, nullptr));
         ASSERT_TRUE(solve(m).converged);
         if (k % 40 != 0) continue;
         expect_readouts_agree(m, "delta19");

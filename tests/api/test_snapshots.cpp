@@ -118,10 +118,7 @@ void solve_slider_crank_velocities(kj_mechanism_id m, kjref_slidercrank& sc, kj_
 }
 
 void delta19_step(kj_mechanism_id m, const kjref_delta19& d, int k) {
-    double q[3], tcp;
-    kjref_delta19_forward_step(k, 0.0, q, &tcp);
-    for (int i = 0; i < 3; ++i) kj_joint_set_drive(m, d.motor[i], q[i]);
-    kj_joint_set_drive(m, d.tcp_rot, tcp);
+    kjref_delta19_drive_step(m, &d, k, 0.0, nullptr);
     kj_mechanism_solve(m, nullptr);
 }
 

@@ -14,10 +14,7 @@ namespace {
 
 // delta19 driven to step k of its trajectory (the motor angles into q) and solved; false unless it converged.
 bool solve_delta19_step(kj_mechanism_id m, const kjref_delta19& delta, int k, double q[3]) {
-    double tcp = 0.0;
-    kjref_delta19_forward_step(k, 0.0, q, &tcp);
-    for (int i = 0; i < 3; ++i) kj_joint_set_drive(m, delta.motor[i], q[i]);
-    kj_joint_set_drive(m, delta.tcp_rot, tcp);
+    kjref_delta19_drive_step(m, &delta, k, 0.0, q);
     return solve(m).converged != 0;
 }
 
