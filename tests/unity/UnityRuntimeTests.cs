@@ -22,6 +22,7 @@ static class UnityRuntimeTests
         Run("Solve Now works before any OnEnable (edit mode) and the converged signal fires on each change", SolveNowInEditModeAndTheConvergedSignal);
         Run("an undo through SaveState and RestoreState continues as a gripper that never moved", UndoThroughTheSnapshotContinuesAsATwin);
         Run("Unity's Undo of a jog, as EditorActions records it, continues as a gripper never jogged", UnityUndoOfAJogIsExact);
+        Run("a drive ramp follows the trapezoid's and the triangle's closed forms; a gripper's plunger moves at its drive speed", DriveRampsFollowTheirClosedForms);
         Run("a joint without Body B and a nested mechanism moving the parent's links are refused by name", ConfigurationErrorsNameTheObjects);
         Run("a gripper's inverse and DriveToPosition in Unity's coordinates; tracking switched off keeps the drives", GripperInverseInUnityCoordinates);
         return Report();
@@ -404,6 +405,44 @@ static class UnityRuntimeTests
                 Vector3 a = RelativePosition(g.Mechanism.transform, g.Links[i]), b = RelativePosition(twin.Mechanism.transform, twin.Links[i]);
                 Check(a.x == b.x && a.y == b.y && a.z == b.z, "after Unity's undo, step " + k + ": link " + i + " where the twin's is");
             }
+        }
+    }
+
+    // From 0 to 100 at speed 20 and acceleration 10: 2 s up to speed (20 travelled), 3 s at it (60),
+    // 2 s down (20): there at 7 s. To 10: a triangle, peak sqrt(a d) = 10 at 1 s, there at 2 s.
+    static void DriveRampsFollowTheirClosedForms()
+    {
+        foreach (var leg in new[] { new { To = 100.0, Arrival = 7.0, Peak = 20.0 }, new { To = 10.0, Arrival = 2.0, Peak = 10.0 } })
+        {
+            var ramp = new DriveRamp();
+            ramp.Reset(0);
+            const double dt = 1e-3;
+            double t = 0, peak = 0, lastRate = 0, worstJerk = 0;
+            while (ramp.Value != leg.To && t < 20)
+            {
+                ramp.Step(leg.To, 20, 10, dt);
+                t += dt;
+                peak = Math.Max(peak, ramp.Rate);
+                // On arrival it comes to rest from the last step's rate, which is one step's change.
+                worstJerk = Math.Max(worstJerk, Math.Abs(ramp.Rate - lastRate) - 10 * dt);
+                lastRate = ramp.Rate;
+            }
+            Check(Math.Abs(t - leg.Arrival) < 2 * dt, "to " + leg.To + ": there at " + t + " s, the closed form's " + leg.Arrival);
+            Check(Math.Abs(peak - leg.Peak) < 0.05 && peak <= 20, "to " + leg.To + ": peak rate " + peak + ", the closed form's " + leg.Peak);
+            Check(worstJerk <= 1e-9, "the rate never changes faster than the acceleration: " + worstJerk);
+        }
+        var jump = new DriveRamp();
+        jump.Reset(0);
+        Check(jump.Step(42, 0, 0, 0.02) == 42, "speed 0: the drive jumps to its value");
+        // A gripper's plunger at 5 mm/s: 4 mm in 40 fixed steps of 20 ms, 0.1 mm per step.
+        Gripper g = BuildGripper("ramped_gripper", null);
+        g.Mechanism.SolveNow();
+        g.Plunger.driveSpeed = 0.005f;
+        g.Plunger.driveValue = -0.010f;
+        for (int k = 1; k <= 40; ++k)
+        {
+            g.Mechanism.SolveNow();
+            Check(Math.Abs(g.Plunger.currentValue - (-0.0001 * k)) < 1e-7, "step " + k + ": the plunger at " + g.Plunger.currentValue);
         }
     }
 

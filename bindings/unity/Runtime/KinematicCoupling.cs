@@ -6,6 +6,7 @@ namespace KinematicJoints.Unity
 {
     public enum KinematicCouplingType { Linear = 0, Gear = 1, RackAndPinion = 2 }
 
+    [AddComponentMenu("Kinematic Joints/Kinematic Coupling")]
     public class KinematicCoupling : MonoBehaviour
     {
         public KinematicCouplingType type = KinematicCouplingType.Gear;

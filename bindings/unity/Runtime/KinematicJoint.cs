@@ -10,6 +10,7 @@ namespace KinematicJoints.Unity
         PointInPlane = 8, Distance = 9
     }
 
+    [AddComponentMenu("Kinematic Joints/Kinematic Joint")]
     public class KinematicJoint : MonoBehaviour
     {
         public KinematicJointType type = KinematicJointType.Revolute;
@@ -22,6 +23,9 @@ namespace KinematicJoints.Unity
         public float lowerLimit, upperLimit;
         [Tooltip("Driven By: an active joint whose value is set from Drive Value")] public bool drivenBy;
         public float driveValue;
+        [Tooltip("Deg/s or m/s the drive moves to its value at; 0: it jumps there")] public float driveSpeed;
+        [Tooltip("Deg/s² or m/s² it speeds up and slows down at; 0: no ramp")] public float driveAcceleration;
+        internal DriveRamp ramp;
         [Tooltip("Read back after every solve")] public float currentValue;
         [Tooltip("Screw: metres of slide per turn, signed")] public float lead;
         [Tooltip("Distance: the rod's length in metres; 0 takes it from the placed links")] public float distance;

@@ -12,6 +12,7 @@ namespace KinematicJoints.Unity
     public class ConvergedEvent : UnityEvent<bool> { }
 
     [DisallowMultipleComponent]
+    [AddComponentMenu("Kinematic Joints/Kinematic Mechanism")]
     public class KinematicMechanism : MonoBehaviour
     {
         [Header("Solver")]
@@ -289,10 +290,7 @@ namespace KinematicJoints.Unity
             EnsureBuilt();
             built.Mechanism.RestoreState(snapshot);
             Apply(built.Mechanism.LastReport);
-            for (int i = 0; i < joints.Length; ++i)
-            {
-                if (joints[i].drivenBy) joints[i].driveValue = joints[i].currentValue;
-            }
+            KeepDrivesWhereTheSolvePutThem();
         }
 
         // After an editor action: the state Undo will bring back with this component.
@@ -341,7 +339,10 @@ namespace KinematicJoints.Unity
             PushBasePose();
             for (int i = 0; i < joints.Length; ++i)
             {
-                if (joints[i].drivenBy) built.SetDrive(jointKeys[i], joints[i].driveValue);
+                KinematicJoint j = joints[i];
+                if (!j.drivenBy) continue;
+                if (!j.ramp.Started) j.ramp.Reset(j.driveSpeed > 0 && solvedOnce ? j.currentValue : j.driveValue);
+                built.SetDrive(jointKeys[i], j.ramp.Step(j.driveValue, j.driveSpeed, j.driveAcceleration, Time.fixedDeltaTime));
             }
             foreach (KinematicTarget t in targets)
             {
@@ -418,7 +419,9 @@ namespace KinematicJoints.Unity
         {
             for (int i = 0; i < joints.Length; ++i)
             {
-                if (joints[i].drivenBy) joints[i].driveValue = joints[i].currentValue;
+                if (!joints[i].drivenBy) continue;
+                joints[i].driveValue = joints[i].currentValue;
+                joints[i].ramp.Reset(joints[i].currentValue);
             }
         }
 

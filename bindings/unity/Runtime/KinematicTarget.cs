@@ -3,6 +3,7 @@ using UnityEngine;
 
 namespace KinematicJoints.Unity
 {
+    [AddComponentMenu("Kinematic Joints/Kinematic Target")]
     public class KinematicTarget : MonoBehaviour
     {
         public KinematicMechanism mechanism;

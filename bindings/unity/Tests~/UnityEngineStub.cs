@@ -178,6 +178,7 @@ namespace UnityEngine
     {
         public static bool Button(string text) { return false; }
     }
+    public class AddComponentMenu : System.Attribute { public AddComponentMenu(string menuName) { } }
     public class SerializeField : System.Attribute { }
     public class HideInInspector : System.Attribute { }
     public class HeaderAttribute : System.Attribute { public HeaderAttribute(string header) { } }
