@@ -468,6 +468,15 @@ static class UnityRuntimeTests
             Check(false, "a nested mechanism moving the parent's link raises");
         }
         catch (ArgumentException e) { Check(e.Message.Contains("stowaway") && e.Message.Contains("delta_with_stowaway"), e.Message); }
+        // A scaled link would be solved at the wrong size: refused, naming it.
+        Gripper scaled = BuildGripper("scaled_gripper", null);
+        scaled.Links[0].localScale = new Vector3(2, 2, 2);
+        try
+        {
+            scaled.Mechanism.Rebuild();
+            Check(false, "a scaled link raises");
+        }
+        catch (ArgumentException e) { Check(e.Message.Contains(scaled.Links[0].name) && e.Message.Contains("scaled"), e.Message); }
         // Riding on the tool as its base is what nesting is for: a mounted gripper is not absorbed.
         Delta carrier = BuildDelta("carrier", false), bare = BuildDelta("bare", false);
         Gripper mounted = BuildGripper("mounted_on_carrier", carrier.Tool);

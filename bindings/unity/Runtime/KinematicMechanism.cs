@@ -120,6 +120,7 @@ namespace KinematicJoints.Unity
                 data.Add(j.ToData(j.bodyA == null ? null : NameOf(j.bodyA), NameOf(j.bodyB)));
             }
             RefuseNestedMechanismsOnOurLinks();
+            foreach (Transform link in links) RefuseScale(link);
             var couplings = new List<CouplingData>();
             foreach (KinematicCoupling c in GetComponentsInChildren<KinematicCoupling>())
             {
@@ -156,6 +157,17 @@ namespace KinematicJoints.Unity
             writeOrder = ParentsFirst(links);
             basePosition = transform.position;
             baseRotation = transform.rotation;
+        }
+
+        // Anchors, axes and poses are taken in metres as they are: a scaled base or link would be solved
+        // at the wrong size, so it is refused (scale the meshes under the links instead).
+        private void RefuseScale(Transform link)
+        {
+            Vector3 s = link.lossyScale;
+            const float off = 1e-6f;
+            if (System.Math.Abs(s.x - 1) > off || System.Math.Abs(s.y - 1) > off || System.Math.Abs(s.z - 1) > off)
+                throw new System.ArgumentException("'" + link.name + "' of mechanism '" + name + "' is scaled (" + s.x + ", " + s.y + ", " + s.z +
+                                                   "): the solver takes links at scale 1; scale the meshes under the links instead");
         }
 
         // The mechanism a joint belongs to: the nearest one at or above it.

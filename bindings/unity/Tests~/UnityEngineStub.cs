@@ -82,6 +82,16 @@ namespace UnityEngine
     {
         public Vector3 localPosition;
         public Quaternion localRotation = Quaternion.identity;
+        public Vector3 localScale = new Vector3(1, 1, 1);
+        // Unity's is the product along the parents (for the tests' axis-aligned scales, exactly so).
+        public Vector3 lossyScale
+        {
+            get
+            {
+                Vector3 up = parent == null ? new Vector3(1, 1, 1) : parent.lossyScale;
+                return new Vector3(up.x * localScale.x, up.y * localScale.y, up.z * localScale.z);
+            }
+        }
         private readonly List<Transform> children = new List<Transform>();
         public Transform parent { get; private set; }
         public Vector3 position
