@@ -180,11 +180,12 @@ if(NOT KJ_SANITIZE)
       "LD_LIBRARY_PATH=$<TARGET_FILE_DIR:kinematic_joints>;MONO_PATH=${KJ_CSHARP_DIR}")
     # The Unity components' plain logic, run against the UnityEngine stub and the real library.
     file(GLOB KJ_UNITY_RUNTIME_SOURCES ${PROJECT_SOURCE_DIR}/bindings/unity/Runtime/*.cs)
+    file(GLOB KJ_UNITY_SAMPLE_SOURCES ${PROJECT_SOURCE_DIR}/bindings/unity/Samples~/*/*.cs)
     add_custom_command(OUTPUT ${KJ_CSHARP_DIR}/UnityRuntimeTests.exe
       COMMAND ${KJ_MCS} -langversion:7 -warnaserror -nologo -out:${KJ_CSHARP_DIR}/UnityRuntimeTests.exe
               "${PROJECT_SOURCE_DIR}/bindings/unity/Tests~/UnityEngineStub.cs" ${KJ_UNITY_RUNTIME_SOURCES} ${KJ_CSHARP_SOURCES}
-              ${CMAKE_CURRENT_SOURCE_DIR}/unity/UnityRuntimeTests.cs ${PROJECT_SOURCE_DIR}/bindings/csharp/Tests/Checks.cs
-      DEPENDS ${KJ_UNITY_RUNTIME_SOURCES} ${KJ_CSHARP_SOURCES} "${PROJECT_SOURCE_DIR}/bindings/unity/Tests~/UnityEngineStub.cs"
+              ${KJ_UNITY_SAMPLE_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/unity/UnityRuntimeTests.cs ${PROJECT_SOURCE_DIR}/bindings/csharp/Tests/Checks.cs
+      DEPENDS ${KJ_UNITY_SAMPLE_SOURCES} ${KJ_UNITY_RUNTIME_SOURCES} ${KJ_CSHARP_SOURCES} "${PROJECT_SOURCE_DIR}/bindings/unity/Tests~/UnityEngineStub.cs"
               ${CMAKE_CURRENT_SOURCE_DIR}/unity/UnityRuntimeTests.cs ${PROJECT_SOURCE_DIR}/bindings/csharp/Tests/Checks.cs)
     add_custom_target(kj_unity_runtime_tests ALL DEPENDS ${KJ_CSHARP_DIR}/UnityRuntimeTests.exe)
     add_test(NAME unity_runtime COMMAND ${KJ_MONO} ${KJ_CSHARP_DIR}/UnityRuntimeTests.exe)

@@ -5,6 +5,7 @@ using static Checks;
 using System.Collections.Generic;
 using KinematicJoints;
 using KinematicJoints.Unity;
+using KinematicJoints.Unity.Samples;
 using UnityEngine;
 
 static class UnityRuntimeTests
@@ -16,7 +17,7 @@ static class UnityRuntimeTests
         Run("a mechanism's solver defaults are the library's", DefaultsAreTheLibrarys);
         Run("a rebuild that throws leaves no disposed mechanism in place", ARebuildThatThrowsLeavesNoMechanismBehind);
         Run("a mechanism moved and turned between steps solves as one that never moved, relative to its base", AMovedMechanismCarriesItsLinks);
-        Run("a Delta with its links nested three deep ends where the flat one does", ANestedDeltaEndsWhereTheFlatOneDoes);
+        Run("a DeltaRobot with its links nested three deep ends where the flat one does", ANestedDeltaEndsWhereTheFlatOneDoes);
         Run("a gripper on a Delta's tool follows the tool", AGripperOnADeltaFollowsItsTool);
         Run("a driven gripper's links move at the closed form's velocities; a kinematic Rigidbody link is moved by MovePosition", GripperLinkVelocities);
         Run("Solve Now works before any OnEnable (edit mode) and the converged signal fires on each change", SolveNowInEditModeAndTheConvergedSignal);
@@ -211,96 +212,17 @@ static class UnityRuntimeTests
         }
     }
 
-    class Delta
-    {
-        public KinematicMechanism Mechanism;
-        public KinematicJoint[] Motors = new KinematicJoint[3];
-        public Transform[] Links;
-        public Transform Tool;
-    }
+    // The sample's DeltaRobot robot (Samples~/DeltaRobot), so that the sample is what these tests build.
+    static DeltaRobot BuildDelta(string name, bool nested) { return DeltaRobotBuilder.Build(name, nested); }
 
-    // delta19 (docs/reference-mechanisms.md) from components. Nested: each rod under its arm, the
-    // platform under rod_0_a, the tool under the platform; flat: every link under the base. The
-    // joints are listed lower joints first, so that the platform is named before the rods and arms.
-    static Delta BuildDelta(string name, bool nested)
-    {
-        GameObject root = new GameObject(name);
-        Delta d = new Delta { Mechanism = root.AddComponent<KinematicMechanism>() };
-        Transform b = root.transform;
-        double zp = -175.0 - Math.Sqrt(800.0 * 800.0 - Math.Pow(200.0 + 350.0 * Math.Cos(Math.PI / 6) - 60.0, 2));
-        var arms = new Transform[3];
-        var rods = new Transform[6];
-        var m = new Vec3[3]; var e = new Vec3[3]; var p = new Vec3[3]; var t = new Vec3[3];
-        for (int i = 0; i < 3; ++i)
-        {
-            double phi = 2 * Math.PI * i / 3;
-            Vec3 u = new Vec3(Math.Cos(phi), Math.Sin(phi), 0);
-            t[i] = new Vec3(-Math.Sin(phi), Math.Cos(phi), 0);
-            m[i] = new Vec3(200 * u.X, 200 * u.Y, 0);
-            double reach = 200 + 350 * Math.Cos(Math.PI / 6);
-            e[i] = new Vec3(reach * u.X, reach * u.Y, -175);
-            p[i] = new Vec3(60 * u.X, 60 * u.Y, zp);
-            arms[i] = Link("arm_" + i, b, At(m[i].X, m[i].Y, m[i].Z));
-            for (int s = 0; s < 2; ++s)
-            {
-                double side = s == 0 ? 40 : -40;
-                rods[2 * i + s] = Link("rod_" + i + (s == 0 ? "_a" : "_b"), nested ? arms[i] : b,
-                                       At(e[i].X + side * t[i].X, e[i].Y + side * t[i].Y, e[i].Z));
-            }
-        }
-        Transform platform = Link("platform", nested ? rods[0] : b, At(0, 0, zp));
-        Transform outer = Link("tele_outer", b, At(0, 0, 0));
-        Transform inner = Link("tele_inner", b, At(0, 0, zp));
-        d.Tool = Link("tcp", nested ? platform : b, At(0, 0, zp));
-        Vector3 zero = Vector3.zero;
-        for (int i = 0; i < 3; ++i)
-        {
-            for (int s = 0; s < 2; ++s)
-            {
-                double side = s == 0 ? 40 : -40;
-                Joint(b, KinematicJointType.Spherical, rods[2 * i + s], platform, At(p[i].X - e[i].X, p[i].Y - e[i].Y, p[i].Z - e[i].Z),
-                      At(p[i].X + side * t[i].X, p[i].Y + side * t[i].Y, 0), Vector3.forward);
-            }
-        }
-        Joint(b, KinematicJointType.Universal, b, outer, zero, zero, Along(new Vec3(1, 0, 0)), Along(new Vec3(0, 1, 0)));
-        Joint(b, KinematicJointType.Prismatic, outer, inner, zero, zero, Along(new Vec3(0, 0, -1)));
-        Joint(b, KinematicJointType.Spherical, inner, platform, zero, zero, Vector3.forward);
-        KinematicJoint tool = Joint(b, KinematicJointType.Revolute, platform, d.Tool, zero, zero, Along(new Vec3(0, 0, 1)));
-        tool.drivenBy = true;
-        for (int i = 0; i < 3; ++i)
-        {
-            Vec3 along = new Vec3(p[i].X - e[i].X, p[i].Y - e[i].Y, p[i].Z - e[i].Z);
-            Vec3 second = new Vec3(t[i].Y * along.Z - t[i].Z * along.Y, t[i].Z * along.X - t[i].X * along.Z, t[i].X * along.Y - t[i].Y * along.X);
-            double n = Math.Sqrt(second.X * second.X + second.Y * second.Y + second.Z * second.Z);
-            for (int s = 0; s < 2; ++s)
-            {
-                double side = s == 0 ? 40 : -40;
-                Joint(b, KinematicJointType.Universal, arms[i], rods[2 * i + s],
-                      At(e[i].X + side * t[i].X - m[i].X, e[i].Y + side * t[i].Y - m[i].Y, e[i].Z), zero, Along(t[i]),
-                      Along(new Vec3(second.X / n, second.Y / n, second.Z / n)));
-            }
-        }
-        for (int i = 0; i < 3; ++i)
-        {
-            d.Motors[i] = Joint(b, KinematicJointType.Revolute, b, arms[i], At(m[i].X, m[i].Y, m[i].Z), zero, Along(t[i]));
-            d.Motors[i].drivenBy = true;
-        }
-        var links = new List<Transform>(arms);
-        links.AddRange(rods);
-        links.AddRange(new[] { platform, outer, inner, d.Tool });
-        d.Links = links.ToArray();
-        d.Mechanism.Rebuild();
-        return d;
-    }
-
-    static void DriveDelta(Delta d, int k)
+    static void DriveDelta(DeltaRobot d, int k)
     {
         for (int i = 0; i < 3; ++i) d.Motors[i].driveValue = (float)(20 * Math.Sin(2 * Math.PI * k / 200 * 10 + 2 * Math.PI * i / 3));
     }
 
     static void ANestedDeltaEndsWhereTheFlatOneDoes()
     {
-        Delta flat = BuildDelta("flat", false), nested = BuildDelta("nested", true);
+        DeltaRobot flat = BuildDelta("flat", false), nested = BuildDelta("nested", true);
         for (int k = 1; k <= 6; ++k)
         {
             DriveDelta(flat, k);
@@ -457,7 +379,7 @@ static class UnityRuntimeTests
         }
         catch (ArgumentException e) { Check(e.Message.Contains(loose.name) && e.Message.Contains("Body B"), e.Message); }
         // A mechanism under the Delta's tool moving one of the Delta's arms: refused, naming both.
-        Delta delta = BuildDelta("delta_with_stowaway", false);
+        DeltaRobot delta = BuildDelta("delta_with_stowaway", false);
         GameObject stowaway = new GameObject("stowaway");
         stowaway.transform.SetParent(delta.Tool);
         stowaway.AddComponent<KinematicMechanism>();
@@ -478,7 +400,7 @@ static class UnityRuntimeTests
         }
         catch (ArgumentException e) { Check(e.Message.Contains(scaled.Links[0].name) && e.Message.Contains("scaled"), e.Message); }
         // Riding on the tool as its base is what nesting is for: a mounted gripper is not absorbed.
-        Delta carrier = BuildDelta("carrier", false), bare = BuildDelta("bare", false);
+        DeltaRobot carrier = BuildDelta("carrier", false), bare = BuildDelta("bare", false);
         Gripper mounted = BuildGripper("mounted_on_carrier", carrier.Tool);
         carrier.Mechanism.Rebuild();
         Check(carrier.Mechanism.GetActiveJointCount() == bare.Mechanism.GetActiveJointCount(),
@@ -511,7 +433,7 @@ static class UnityRuntimeTests
 
     static void AGripperOnADeltaFollowsItsTool()
     {
-        Delta delta = BuildDelta("delta", false);
+        DeltaRobot delta = BuildDelta("delta", false);
         Gripper mounted = BuildGripper("mounted", delta.Tool), alone = BuildGripper("alone", null);
         for (int k = 1; k <= 6; ++k)
         {
