@@ -33,12 +33,12 @@ inline constexpr uint32_t kFirstReleaseSize<kj_velocity_report> = 32;  // since 
 template <>
 inline constexpr uint32_t kFirstReleaseSize<kj_joint_type_info> = 120;  // since ABI 3  // read back by kj_mechanism_get_solver_settings
 template <>
-inline constexpr uint32_t kFirstReleaseSize<kj_singularity_report> = 136;  // since ABI 3
+inline constexpr uint32_t kFirstReleaseSize<kj_singularity_report> = 136;  // since ABI 4
 template <>
-inline constexpr uint32_t kFirstReleaseSize<kj_joint_readout> = 312;  // since ABI 3
+inline constexpr uint32_t kFirstReleaseSize<kj_joint_readout> = 312;  // since ABI 4
 
 // A size a struct had in a release between its first and today's (0: none): kj_solve_report's
-// 128 bytes of ABI 2, before the constraint singularity was appended in ABI 3.
+// 128 bytes of ABI 2 and 3, before the constraint singularity was appended in ABI 4.
 template <class T>
 inline constexpr uint32_t kBetweenReleaseSize = 0;
 template <>

@@ -46,7 +46,7 @@ extern "C" {
 #define KJ_VERSION_PATCH 0
 #define KJ_VERSION_NUMBER (KJ_VERSION_MAJOR * 10000 + KJ_VERSION_MINOR * 100 + KJ_VERSION_PATCH)
 /* Bumped whenever a struct layout or a call's meaning changes. */
-#define KJ_ABI_VERSION 3
+#define KJ_ABI_VERSION 4
 #define KJ_ABI_OLDEST_SERVED 1 /* callers built for ABI 1 .. KJ_ABI_VERSION run unchanged (docs/c-api.md) */
 
 /* ---- Statuses ------------------------------------------------------------------------------ */
@@ -68,7 +68,7 @@ typedef int32_t kj_status;
 #define KJ_ERROR_PARSE 14 /* a mechanism file is malformed or describes no valid mechanism */
 #define KJ_ERROR_VALIDATION                                                                         \
     15 /* kj_mechanism_validate found configuration errors (KJ_SEVERITY_ERROR messages): the report \
-          is written and the messages name them (since ABI 3) */
+          is written and the messages name them (since ABI 4) */
 
 /* ---- Limits (docs/reliability.md): an input past one is refused with a message that names it ---- */
 #define KJ_MAX_BODIES 1000000                /* bodies in one mechanism (KJ_ERROR_INVALID_STATE beyond) */
@@ -197,7 +197,7 @@ typedef struct kj_solver_settings {
     5 /* the chain holds but the drives are not met because the budget ran out while the solve was \
          still closing in (a phase stopped at max_iterations, its residual still falling fast, or  \
          the drive change needed more than max_substeps sub-steps): more of either gets further.   \
-         Since ABI 3; an open chain is still FAILED */
+         Since ABI 4; an open chain is still FAILED */
 
 typedef struct kj_solve_report {
     uint32_t struct_size;        /* caller: sizeof, or 0; library: the bytes it wrote */
@@ -226,7 +226,7 @@ typedef struct kj_solve_report {
                                       their alignment, or a held joint's angle past its limit */
     double drive_position_mm;      /* largest prismatic drive error, mm */
     double drive_angle_deg;        /* largest revolute drive error, deg */
-    /* Since ABI 3 (struct_size 136): how near the drives come to leaving the passive coordinates
+    /* Since ABI 4 (struct_size 136): how near the drives come to leaving the passive coordinates
        undetermined (a constraint singularity, docs/motion.md): the smallest singular value of the
        rows' Jacobian in scaled units, estimated with this solve's own factorization of them (never
        below the true value); 0 at a singular pose, -1 where this solve made none (nothing moves, or
@@ -298,7 +298,7 @@ typedef struct kj_coordinate_state {
 #define KJ_MESSAGE_OUTSIDE_LIMITS 12 /* a limited joint's value at the current pose lies outside its limits */
 #define KJ_MESSAGE_NEAR_SINGULARITY                                                     \
     13 /* the drives barely determine the mechanism: a constraint singularity's measure \
-          below 1e-3 (docs/motion.md); body and joint: the first taking part (since ABI 3) */
+          below 1e-3 (docs/motion.md); body and joint: the first taking part (since ABI 4) */
 
 #define KJ_MESSAGE_TEXT_CAPACITY 256
 
@@ -495,7 +495,7 @@ KJ_API kj_status kj_mechanism_import_sdformat(const char* text, size_t length, k
    to this one built afresh: the assembled poses, joints, limits, drives and settings as given. */
 KJ_API kj_status kj_mechanism_save_json(kj_mechanism_id mechanism, char* buffer, size_t capacity, size_t* out_needed);
 
-/* ---- State snapshots (docs/snapshots.md): an editor's undo, a simulation's rewind -------------- */
+/* ---- State snapshots (docs/snapshots.md, since ABI 4): an editor's undo, a simulation's rewind -------------- */
 /* Writes the mechanism's whole variable state into buffer: the poses, the joint values with their
    turns, the drives and their flags, the held limits, the targets, the last solve's report, the motion
    history the next solve predicts from, the velocities and accelerations. *out_needed (required)
@@ -654,7 +654,7 @@ KJ_API kj_status kj_mechanism_get_point_jacobian(kj_mechanism_id mechanism, int3
 KJ_API kj_status kj_mechanism_drive_rates_for_point_velocity(kj_mechanism_id mechanism, int32_t body, kj_vec3 local_point, kj_vec3 velocity,
                                                              double* out_rates, int32_t capacity, int32_t* out_reachable);
 
-/* ---- Singularities (since ABI 3) ----------------------------------------------------------- */
+/* ---- Singularities (since ABI 4) ----------------------------------------------------------- */
 /* How near the solved pose is to the two singularities of parallel-robot practice (docs/motion.md),
    each as a singular value in scaled units (every length over the mechanism's length scale), so the
    same for a mechanism scaled up or down, and 0 at the singular pose:
@@ -689,7 +689,7 @@ typedef struct kj_singularity_report {
 KJ_API kj_status kj_mechanism_get_singularity(kj_mechanism_id mechanism, int32_t body, kj_vec3 local_point, int32_t with_orientation,
                                               kj_singularity_report* out_report);
 
-/* ---- Joint read-back for editors (docs/editor.md, since ABI 3) --------------------------------- */
+/* ---- Joint read-back for editors (docs/editor.md, since ABI 4) --------------------------------- */
 #define KJ_READOUT_SCALARS 3    /* scalar coordinates a readout holds: planar has three */
 #define KJ_COORDINATE_LIMITED 1 /* its limits apply */
 #define KJ_COORDINATE_DRIVEN 2  /* an active coordinate */
@@ -726,7 +726,7 @@ typedef struct kj_joint_readout {
 KJ_API kj_status kj_mechanism_get_joint_readouts(kj_mechanism_id mechanism, kj_joint_readout* readouts, int32_t capacity,
                                                  int32_t* out_count);
 
-/* ---- Debug draw (docs/editor.md, since ABI 3) ------------------------------------------------ */
+/* ---- Debug draw (docs/editor.md, since ABI 4) ------------------------------------------------ */
 /* What a segment, point or label depicts (kind). */
 #define KJ_DRAW_AXIS 1        /* a joint's axis or axes */
 #define KJ_DRAW_SYMBOL 2      /* its symbol: a revolute's disc (on A) and needle (on B), a spherical's rings, a slide's end marks */

@@ -39,11 +39,12 @@ STATIC_ASSERT(sizeof(kj_solver_settings) == 64, settings_size);
 STATIC_ASSERT(offsetof(kj_solver_settings, damping) == 16, settings_damping);
 STATIC_ASSERT(offsetof(kj_solver_settings, use_dense_backend) == 56, settings_dense);
 STATIC_ASSERT(offsetof(kj_solver_settings, linear_backend) == 60, settings_backend);
-/* The layouts of ABI 3. kj_solve_report was 96 bytes in ABI 1 (0.1.0) and grew by appended fields
-   (the residuals by unit) in ABI 2 and (the constraint singularity) in ABI 3; kj_joint_def grew (lead, distance) and kj_coupling_def came
-   in ABI 3: any size or offset change here moves KJ_ABI_VERSION. */
-STATIC_ASSERT(KJ_ABI_VERSION == 3, layouts_below_are_abi_3);
-STATIC_ASSERT(sizeof(kj_solve_report) == 136, report_size); /* 128 in ABI 2 */
+/* The layouts of ABI 4. kj_solve_report was 96 bytes in ABI 1 (0.1.0) and grew by appended fields
+   (the residuals by unit) in ABI 2 and (the constraint singularity) in ABI 4; kj_joint_def grew (lead,
+   distance) and kj_coupling_def came in ABI 3; the singularity report, the joint readout and the draw
+   structs came in ABI 4: any size or offset change here moves KJ_ABI_VERSION. */
+STATIC_ASSERT(KJ_ABI_VERSION == 4, layouts_below_are_abi_4);
+STATIC_ASSERT(sizeof(kj_solve_report) == 136, report_size); /* 128 in ABI 2 and 3 */
 STATIC_ASSERT(offsetof(kj_solve_report, constraint_singularity) == 128, report_constraint_singularity);
 STATIC_ASSERT(offsetof(kj_solve_report, target_distance_mm) == 88, report_target_distance);
 STATIC_ASSERT(offsetof(kj_solve_report, structural_position_mm) == 96, report_structural_position);

@@ -403,7 +403,7 @@ namespace KinematicJoints
     public static class Native
     {
         public const string Library = "kinematic_joints";
-        public const int AbiVersion = 3;
+        public const int AbiVersion = 4;
         public const int VersionNumber = 100;
         public const int World = -1;
         public const int MessageTextCapacity = 256;

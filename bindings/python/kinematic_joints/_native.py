@@ -4,7 +4,7 @@ import ctypes.util
 import os
 from ctypes import POINTER, Structure, c_char, c_char_p, c_double, c_int32, c_size_t, c_uint32, c_uint64, c_void_p
 
-ABI_VERSION = 3
+ABI_VERSION = 4
 VERSION_NUMBER = 100  # 0.1.0
 
 OK = 0
