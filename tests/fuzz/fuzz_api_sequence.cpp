@@ -581,10 +581,11 @@ private:
         const double symbol = in_.byte() < 200 ? in_.small(50) : in_.number();
         const int32_t segment_capacity = in_.index(65), point_capacity = in_.index(17), label_capacity = in_.index(9);
         int32_t s = -1, p = -1, l = -1;
+        const bool with_segments = in_.byte() != 0, with_points = in_.byte() != 0, with_labels = in_.byte() != 0;
         const kj_status status = checked(m, "kj_mechanism_debug_draw", Changes::Nothing, [&] {
-            return kj_mechanism_debug_draw(m, flags, symbol, in_.byte() == 0 ? nullptr : segments.data(), segment_capacity, &s,
-                                           in_.byte() == 0 ? nullptr : points.data(), point_capacity, &p,
-                                           in_.byte() == 0 ? nullptr : labels.data(), label_capacity, &l);
+            return kj_mechanism_debug_draw(m, flags, symbol, with_segments ? segments.data() : nullptr, segment_capacity, &s,
+                                           with_points ? points.data() : nullptr, point_capacity, &p, with_labels ? labels.data() : nullptr,
+                                           label_capacity, &l);
         });
         if (status != KJ_OK) {
             const unsigned char* bytes = reinterpret_cast<const unsigned char*>(segments.data());
@@ -592,6 +593,7 @@ private:
                 if (bytes[k] != 0xA5) violation("a refused kj_mechanism_debug_draw wrote a segment");
             return;
         }
+        if (!with_segments) return;  // left out: nothing was written to check
         const int32_t joints = count_of(m, kj_mechanism_joint_count);
         for (int32_t k = 0; k < std::min(s, segment_capacity); ++k) {
             const kj_draw_segment& d = segments[static_cast<size_t>(k)];
