@@ -26,6 +26,7 @@ static class UnityRuntimeTests
         Run("a drive ramp follows the trapezoid's and the triangle's closed forms; a gripper's plunger moves at its drive speed", DriveRampsFollowTheirClosedForms);
         Run("a joint without Body B and a nested mechanism moving the parent's links are refused by name", ConfigurationErrorsNameTheObjects);
         Run("a gripper's inverse and DriveToPosition in Unity's coordinates; tracking switched off keeps the drives", GripperInverseInUnityCoordinates);
+        Run("a gripper saved in metres loads in millimetres and solves as one built in millimetres", AGripperSavedInMetresLoadsInMillimetres);
         return Report();
     }
 
@@ -71,6 +72,7 @@ static class UnityRuntimeTests
 
     // ---- scenes built from components, in the library's frame (mm) and converted to Unity's
     static Vector3 At(double x, double y, double z) { return Frames.To(UnityFrames.Position(new Vec3(x, y, z))); }
+    static Vector3 Mm(double x, double y, double z) { return Frames.To(UnityFrames.InspectorPoint(new Vec3(x, y, z))); }  // an anchor
     static Vector3 Along(Vec3 direction) { return Frames.To(UnityFrames.Direction(direction)); }
 
     static Transform Link(string name, Transform parent, Vector3 world)
@@ -124,15 +126,15 @@ static class UnityRuntimeTests
         Transform jawL = Link("jaw_l", b, world(-40, 0, 0)), jawR = Link("jaw_r", b, world(40, 0, 0));
         foreach (Transform t in new[] { plunger, left, right, jawL, jawR }) t.rotation = baseTurn;
         Vector3 zero = Vector3.zero, y = Along(new Vec3(0, 1, 0));
-        g.Plunger = Joint(b, KinematicJointType.Prismatic, b, plunger, At(0, 0, 30), zero, Along(new Vec3(0, 0, 1)));
+        g.Plunger = Joint(b, KinematicJointType.Prismatic, b, plunger, Mm(0, 0, 30), zero, Along(new Vec3(0, 0, 1)));
         g.Plunger.drivenBy = true;
-        g.Plunger.driveValue = 0f;  // metres from the assembled height
+        g.Plunger.driveValue = 0f;  // mm from the assembled height
         Joint(b, KinematicJointType.Revolute, plunger, left, zero, zero, y);
         Joint(b, KinematicJointType.Revolute, plunger, right, zero, zero, y);
-        Joint(b, KinematicJointType.Revolute, left, jawL, At(-40, 0, -30), zero, y);
-        Joint(b, KinematicJointType.Revolute, right, jawR, At(40, 0, -30), zero, y);
-        Joint(b, KinematicJointType.Prismatic, b, jawL, At(-40, 0, 0), zero, Along(new Vec3(1, 0, 0)));
-        Joint(b, KinematicJointType.Prismatic, b, jawR, At(40, 0, 0), zero, Along(new Vec3(1, 0, 0)));
+        Joint(b, KinematicJointType.Revolute, left, jawL, Mm(-40, 0, -30), zero, y);
+        Joint(b, KinematicJointType.Revolute, right, jawR, Mm(40, 0, -30), zero, y);
+        Joint(b, KinematicJointType.Prismatic, b, jawL, Mm(-40, 0, 0), zero, Along(new Vec3(1, 0, 0)));
+        Joint(b, KinematicJointType.Prismatic, b, jawR, Mm(40, 0, 0), zero, Along(new Vec3(1, 0, 0)));
         g.Links = new[] { plunger, left, right, jawL, jawR };
         if (build) g.Mechanism.Rebuild();
         return g;
@@ -154,14 +156,14 @@ static class UnityRuntimeTests
         Check(!g.Mechanism.GetLinkVelocity(jawR, out linear, out angular), "no velocity before a solve");
         for (int k = 0; k <= 10; ++k)
         {
-            g.Plunger.driveValue = (float)(rate * Time.fixedDeltaTime * k);
+            g.Plunger.driveValue = (float)(UnityFrames.InspectorLength(rate) * Time.fixedDeltaTime * k);
             g.Mechanism.SolveNow();
             Check(g.Mechanism.converged, "converged at step " + k);
             if (k == 0) continue;  // the first solve has no earlier value to take a rate from
             double z = 30.0 + 1000.0 * rate * Time.fixedDeltaTime * k;  // mm above the jaws
             double expected = -z * (1000.0 * rate) / Math.Sqrt(50.0 * 50.0 - z * z) / 1000.0;  // m/s
             Check(g.Mechanism.GetLinkVelocity(jawR, out linear, out angular), "the right jaw has a velocity at step " + k);
-            // The rate comes from float drive values: 1e-7 m over 0.02 s.
+            // The rate comes from float drive values: 2.4e-7 mm over 0.02 s.
             Check(Math.Abs(linear.x - expected) < 1e-4 * Math.Abs(expected) + 2e-5, "step " + k + ": jaw at " + linear.x + " m/s, closed form " + expected);
             Check(angular.magnitude < 1e-6, "a sliding jaw does not turn");
             Vector3 plunger;
@@ -203,7 +205,7 @@ static class UnityRuntimeTests
         {
             carriage.position = new Vector3(0.3f * k, 0.1f * k, -0.2f * k);
             carriage.rotation = Quaternion.AngleAxis(17f * k, new Vector3(0.3f, 1f, 0.2f));
-            float z = -0.002f * k;
+            float z = -2f * k;
             still.Plunger.driveValue = moving.Plunger.driveValue = z;
             still.Mechanism.SolveNow();
             moving.Mechanism.SolveNow();
@@ -243,13 +245,13 @@ static class UnityRuntimeTests
         g.Mechanism.ConvergedChanged += c => seen.Add(c);
         int unityEvents = 0;
         g.Mechanism.onConvergedChanged.AddListener(c => ++unityEvents);
-        g.Plunger.driveValue = -0.005f;
+        g.Plunger.driveValue = -5f;
         g.Mechanism.SolveNow();
         Check(g.Mechanism.converged, "an edit-mode Solve Now converged");
         g.Mechanism.SolveNow();                  // converged again: no change, no signal
-        g.Plunger.driveValue = 0.040f;           // 70 mm: the links are 50 long
+        g.Plunger.driveValue = 40f;              // 70 mm: the links are 50 long
         g.Mechanism.SolveNow();
-        g.Plunger.driveValue = -0.002f;
+        g.Plunger.driveValue = -2f;
         g.Mechanism.SolveNow();
         Check(seen.Count == 3 && seen[0] && !seen[1] && seen[2], "signals on each change: " + string.Join(",", seen));
         Check(unityEvents == 3, "the UnityEvent fires with the C# event: " + unityEvents);
@@ -260,13 +262,13 @@ static class UnityRuntimeTests
         Gripper g = BuildGripper("undo_gripper", null), twin = BuildGripper("twin_gripper", null);
         foreach (Gripper x in new[] { g, twin })
         {
-            x.Plunger.driveValue = -0.004f;
+            x.Plunger.driveValue = -4f;
             x.Mechanism.SolveNow();
         }
         byte[] undo = g.Mechanism.SaveState();
         for (int k = 1; k <= 5; ++k)  // jogged by an editor's slider
         {
-            g.Plunger.driveValue = -0.004f - 0.002f * k;
+            g.Plunger.driveValue = -4f - 2f * k;
             g.Mechanism.SolveNow();
         }
         g.Mechanism.RestoreState(undo);
@@ -275,7 +277,7 @@ static class UnityRuntimeTests
         {
             foreach (Gripper x in new[] { g, twin })
             {
-                x.Plunger.driveValue = -0.004f + 0.001f * k;
+                x.Plunger.driveValue = -4f + 1f * k;
                 x.Mechanism.SolveNow();
             }
             for (int i = 0; i < g.Links.Length; ++i)
@@ -294,7 +296,7 @@ static class UnityRuntimeTests
         Gripper g = BuildGripper("jogged_gripper", null), twin = BuildGripper("unjogged_gripper", null);
         foreach (Gripper x in new[] { g, twin })
         {
-            x.Plunger.driveValue = -0.003f;
+            x.Plunger.driveValue = -3f;
             x.Mechanism.SolveNow();
         }
         g.Mechanism.RecordEditorState();
@@ -307,7 +309,7 @@ static class UnityRuntimeTests
             recordedPositions[i] = g.Links[i].position;
             recordedRotations[i] = g.Links[i].rotation;
         }
-        g.Plunger.driveValue = -0.011f;  // the jog
+        g.Plunger.driveValue = -11f;  // the jog
         g.Mechanism.SolveNow();
         g.Mechanism.RecordEditorState();
         Check(g.Mechanism.editorState != recordedState, "the jog recorded a new state");
@@ -319,7 +321,7 @@ static class UnityRuntimeTests
         {
             foreach (Gripper x in new[] { g, twin })
             {
-                x.Plunger.driveValue = -0.003f - 0.0015f * k;
+                x.Plunger.driveValue = -3f - 1.5f * k;
                 x.Mechanism.SolveNow();
             }
             for (int i = 0; i < g.Links.Length; ++i)
@@ -359,12 +361,12 @@ static class UnityRuntimeTests
         // A gripper's plunger at 5 mm/s: 4 mm in 40 fixed steps of 20 ms, 0.1 mm per step.
         Gripper g = BuildGripper("ramped_gripper", null);
         g.Mechanism.SolveNow();
-        g.Plunger.driveSpeed = 0.005f;
-        g.Plunger.driveValue = -0.010f;
+        g.Plunger.driveSpeed = 5f;
+        g.Plunger.driveValue = -10f;
         for (int k = 1; k <= 40; ++k)
         {
             g.Mechanism.SolveNow();
-            Check(Math.Abs(g.Plunger.currentValue - (-0.0001 * k)) < 1e-7, "step " + k + ": the plunger at " + g.Plunger.currentValue);
+            Check(Math.Abs(g.Plunger.currentValue - (-0.1 * k)) < 1e-4, "step " + k + ": the plunger at " + g.Plunger.currentValue + " mm");
         }
     }
 
@@ -412,7 +414,7 @@ static class UnityRuntimeTests
     {
         Gripper g = BuildGripper("inverse_gripper", null);
         Transform jaw = g.Links[4];
-        g.Plunger.driveValue = -0.010f;
+        g.Plunger.driveValue = -10f;
         g.Mechanism.SolveNow();
         Vector3 reached = jaw.position;
         g.Plunger.driveValue = 0f;
@@ -421,12 +423,12 @@ static class UnityRuntimeTests
         Vector3 before = jaw.position;
         var values = new double[1];
         Check(g.Mechanism.SolveInverse(jaw, Vector3.zero, reached, values), "the jaw's earlier place is reachable");
-        Check(Math.Abs(values[0] - (-0.010)) < 1e-6, "the plunger's value for it in metres: " + values[0]);
+        Check(Math.Abs(values[0] - (-10.0)) < 1e-3, "the plunger's value for it in mm: " + values[0]);
         Check(jaw.position.x == before.x && jaw.position.y == before.y && jaw.position.z == before.z && g.Plunger.driveValue == 0f,
               "the query moved nothing");
         Check(g.Mechanism.DriveToPosition(jaw, Vector3.zero, reached), "driven there");
         Check((jaw.position - reached).magnitude < 1e-6f, "the jaw is there");
-        Check(Math.Abs(g.Plunger.driveValue - (-0.010f)) < 1e-6f, "the drive stays where the solve put it: " + g.Plunger.driveValue);
+        Check(Math.Abs(g.Plunger.driveValue - (-10f)) < 1e-3f, "the drive stays where the solve put it: " + g.Plunger.driveValue);
         g.Mechanism.SolveNow();
         Check((jaw.position - reached).magnitude < 1e-6f, "a later solve does not snap the drive back");
     }
@@ -439,11 +441,53 @@ static class UnityRuntimeTests
         {
             DriveDelta(delta, k);
             delta.Mechanism.SolveNow();  // the tool moves, and the mounted gripper's base with it
-            mounted.Plunger.driveValue = alone.Plunger.driveValue = -0.003f * k;
+            mounted.Plunger.driveValue = alone.Plunger.driveValue = -3f * k;
             mounted.Mechanism.SolveNow();
             alone.Mechanism.SolveNow();
             Check(mounted.Mechanism.converged, "mounted gripper converged at step " + k);
             ExpectSameRelativePoses(alone.Mechanism.transform, alone.Links, delta.Tool, mounted.Links, "step " + k);
         }
+    }
+
+    // A scene saved before the inspector moved to millimetres: its joints' lengths in metres and no unit
+    // system (0). Loading (OnAfterDeserialize) converts them once; the gripper then solves as one built
+    // in millimetres, and a second load changes nothing.
+    static void AGripperSavedInMetresLoadsInMillimetres()
+    {
+        Gripper current = BuildGripper("millimetre_gripper", null), legacy = BuildGripper("metre_gripper", null, false);
+        KinematicJoint[] joints = legacy.Mechanism.GetComponentsInChildren<KinematicJoint>();
+        KinematicJoint[] expected = current.Mechanism.GetComponentsInChildren<KinematicJoint>();
+        foreach (KinematicJoint j in joints)
+        {
+            j.anchorA = j.anchorA * 0.001f;
+            j.anchorB = j.anchorB * 0.001f;
+            j.unitSystem = 0;
+        }
+        legacy.Plunger.driveValue = current.Plunger.driveValue = -3f;
+        legacy.Plunger.driveValue *= 0.001f;
+        legacy.Plunger.driveSpeed = 0.002f;
+        current.Plunger.driveSpeed = 2f;
+        for (int pass = 0; pass < 2; ++pass)
+            foreach (KinematicJoint j in joints) j.OnAfterDeserialize();
+        for (int i = 0; i < joints.Length; ++i)
+        {
+            Check((joints[i].anchorA - expected[i].anchorA).magnitude < 1e-4f && (joints[i].anchorB - expected[i].anchorB).magnitude < 1e-4f,
+                  joints[i].name + "'s anchors in mm: " + joints[i].anchorA.x + ", " + joints[i].anchorA.y + ", " + joints[i].anchorA.z);
+        }
+        Check(Math.Abs(legacy.Plunger.driveValue - (-3f)) < 1e-5f && Math.Abs(legacy.Plunger.driveSpeed - 2f) < 1e-5f,
+              "the slide's drive in mm and mm/s: " + legacy.Plunger.driveValue + ", " + legacy.Plunger.driveSpeed);
+        legacy.Mechanism.Rebuild();
+        for (int k = 0; k < 3; ++k)
+        {
+            legacy.Mechanism.SolveNow();
+            current.Mechanism.SolveNow();
+            Check(legacy.Mechanism.converged, "the loaded gripper converged at step " + k);
+            ExpectSameRelativePoses(current.Mechanism.transform, current.Links, legacy.Mechanism.transform, legacy.Links, "step " + k);
+        }
+        KinematicTarget target = new GameObject("legacy_target").AddComponent<KinematicTarget>();
+        target.localPoint = new Vector3(0.01f, 0.02f, 0.03f);
+        target.unitSystem = 0;
+        target.OnAfterDeserialize();
+        Check((target.localPoint - new Vector3(10, 20, 30)).magnitude < 1e-4f, "a target's local point in mm");
     }
 }

@@ -543,8 +543,20 @@ static class Program
         double[] rotatedLib = Rotate(lq.X, lq.Y, lq.Z, lq.W, new[] { lv.X, lv.Y, lv.Z });
         Check(Math.Abs(rotatedLib[0] - expected.X) + Math.Abs(rotatedLib[1] - expected.Y) + Math.Abs(rotatedLib[2] - expected.Z) < 1e-12,
               "rotations commute with the frame change");
-        Check(UnityFrames.JointValue(JointType.Revolute, 30) == -30 && UnityFrames.JointValue(JointType.Prismatic, 0.5) == 500,
-              "angles change sign, metres become mm");
+        Check(UnityFrames.JointValue(JointType.Revolute, 30) == -30 && UnityFrames.JointValue(JointType.Prismatic, 500) == 500,
+              "joint values: angles change sign, millimetres stay");
+        Vec3 anchor = UnityFrames.InspectorPoint(new UnityVector(250, 1500, -750));
+        Check(anchor.X == 250 && anchor.Y == -750 && anchor.Z == 1500, "an inspector point (mm) swaps its axes and keeps its numbers");
+        // A scene saved in metres: lengths scale by 1000 once, angles stay; a rack of 0.1 m per turn of
+        // its pinion is 100 mm per turn, a linear coupling of a slide to an angle 1 deg per m 0.001 per mm.
+        float ratio = 0.1f, offset = 0.02f;
+        UnityFrames.CouplingFromLegacyUnits(false, true, ref ratio, ref offset);
+        Check(Math.Abs(ratio - 100) < 1e-4 && Math.Abs(offset - 20) < 1e-4, "legacy rack and pinion " + ratio + ", " + offset);
+        ratio = 1f;
+        offset = 3f;
+        UnityFrames.CouplingFromLegacyUnits(true, false, ref ratio, ref offset);
+        Check(Math.Abs(ratio - 0.001) < 1e-9 && offset == 3f, "legacy slide to angle " + ratio + ", " + offset);
+        Check(UnityFrames.FromLegacyUnits(true, 0.25f) == 250f && UnityFrames.FromLegacyUnits(false, 0.25f) == 0.25f, "legacy lengths and angles");
         double lower, upper;
         UnityFrames.Limits(JointType.Revolute, -10, 40, out lower, out upper);
         Check(lower == -40 && upper == 10, "revolute limits stay ordered");
@@ -556,6 +568,7 @@ static class Program
         Vec3 A;
         Vec3 B = UpperPin(out A);
         Func<Vec3, UnityVector> m = v => new UnityVector(v.X / 1000, v.Y / 1000, v.Z / 1000);  // mm in the x-y plane, as Unity metres
+        Func<Vec3, UnityVector> mm = v => new UnityVector(v.X, v.Y, v.Z);                     // an anchor: the inspector's mm
         UnityVector axis = new UnityVector(0, 0, 1);
         Vec3 O4 = new Vec3(200, 0, 0);
         double rocker0 = Math.Atan2(B.Y, B.X - 200) * 180 / Math.PI;
@@ -567,9 +580,9 @@ static class Program
         var joints = new List<JointData>
         {
             new JointData { Name = "motor", BodyA = "frame", BodyB = "crank", AxisA = axis, Driven = true, DriveValue = 0 },
-            new JointData { Name = "crank_coupler", BodyA = "crank", BodyB = "coupler", AnchorA = m(A), AxisA = axis },
-            new JointData { Name = "coupler_rocker", BodyA = "coupler", BodyB = "rocker", AnchorA = m(Sub(B, A)), AnchorB = m(Sub(B, O4)), AxisA = axis },
-            new JointData { Name = "rocker_ground", BodyA = "frame", BodyB = "rocker", AnchorA = m(O4), AxisA = axis },
+            new JointData { Name = "crank_coupler", BodyA = "crank", BodyB = "coupler", AnchorA = mm(A), AxisA = axis },
+            new JointData { Name = "coupler_rocker", BodyA = "coupler", BodyB = "rocker", AnchorA = mm(Sub(B, A)), AnchorB = mm(Sub(B, O4)), AxisA = axis },
+            new JointData { Name = "rocker_ground", BodyA = "frame", BodyB = "rocker", AnchorA = mm(O4), AxisA = axis },
         };
         using (BuiltMechanism built = MechanismBuilder.Build(bodies, joints))
         {
@@ -600,8 +613,8 @@ static class Program
         catch (ArgumentException e) { Check(e.Message.Contains("missing"), e.Message); }
     }
 
-    // In Unity's units: a pinion turning about Unity y drives a rack along x by 0.1 m per turn, and a nut
-    // on a screw of 0.004 m per turn climbs Unity y as its own joint turns.
+    // In Unity's frame: a pinion turning about Unity y drives a rack along x by 100 mm per turn, and a nut
+    // on a screw of 4 mm per turn climbs Unity y as its own joint turns; the scene reads metres.
     static void UnityBuiltRackAndScrew()
     {
         UnityVector up = new UnityVector(0, 1, 0), along = new UnityVector(1, 0, 0);
@@ -613,13 +626,13 @@ static class Program
         var joints = new List<JointData>
         {
             new JointData { Name = "spin", BodyA = "frame", BodyB = "pinion", AxisA = up, Driven = true, DriveValue = 0 },
-            new JointData { Name = "track", BodyA = "frame", BodyB = "rack", AnchorA = new UnityVector(0, 0, 0.02), AxisA = along, Type = JointType.Prismatic },
-            new JointData { Name = "thread", BodyA = "frame", BodyB = "nut", AnchorA = new UnityVector(0.5, 0, 0), AxisA = up, Type = JointType.Screw,
-                            Lead = 0.004, Driven = true, DriveValue = 0 },
+            new JointData { Name = "track", BodyA = "frame", BodyB = "rack", AnchorA = new UnityVector(0, 0, 20), AxisA = along, Type = JointType.Prismatic },
+            new JointData { Name = "thread", BodyA = "frame", BodyB = "nut", AnchorA = new UnityVector(500, 0, 0), AxisA = up, Type = JointType.Screw,
+                            Lead = 4, Driven = true, DriveValue = 0 },
         };
         var couplings = new List<CouplingData>
         {
-            new CouplingData { Name = "mesh", Type = CouplingType.RackAndPinion, JointA = "spin", JointB = "track", Ratio = 0.1 },
+            new CouplingData { Name = "mesh", Type = CouplingType.RackAndPinion, JointA = "spin", JointB = "track", Ratio = 100 },
         };
         using (BuiltMechanism built = MechanismBuilder.Build(bodies, joints, couplings))
         {
@@ -635,7 +648,7 @@ static class Program
                 SceneSolver.SolveAll(list, reports);
                 Check(reports[0].IsConverged, "rack and screw converged at " + turn);
                 built.ReadPoses(positions, rotations);
-                Check(Math.Abs(built.JointValue("track") - 0.1 * turn / 360) < 1e-12, "the rack moves 0.1 m per turn in Unity's sense");
+                Check(Math.Abs(built.JointValue("track") - 100 * turn / 360) < 1e-9, "the rack moves 100 mm per turn in Unity's sense");
                 Check(Math.Abs(positions[2].x - 0.1 * turn / 360) < 1e-12, "the rack's position follows");
                 Check(Math.Abs(positions[3].y - 0.004 * turn / 360) < 1e-12, "the nut climbs 4 mm per turn in Unity's sense of turn");
             }
@@ -655,8 +668,8 @@ static class Program
     }
 
     // A telescope (cylindrical, its slide driven, Coordinate 1) and a table (planar, its x driven and
-    // limited to 0 .. 0.3 m): each moves its body by the value in Unity's metres; the joint calls refuse
-    // them and name their coordinates.
+    // limited to 0 .. 300 mm): each moves its body by the value, read in Unity's metres; the joint
+    // calls refuse them and name their coordinates.
     static void UnityBuiltCoordinates()
     {
         UnityVector up = new UnityVector(0, 1, 0);
@@ -664,8 +677,8 @@ static class Program
         var joints = new List<JointData>
         {
             new JointData { Name = "telescope", BodyB = "tube", AxisA = up, Type = JointType.Cylindrical, Coordinate = 1, Driven = true, DriveValue = 0 },
-            new JointData { Name = "slideway", BodyB = "table", AnchorA = new UnityVector(1, 0, 0), AxisA = up, Type = JointType.Planar, Coordinate = 0,
-                            UseLimits = true, LowerLimit = 0, UpperLimit = 0.3, Driven = true, DriveValue = 0 },
+            new JointData { Name = "slideway", BodyB = "table", AnchorA = new UnityVector(1000, 0, 0), AxisA = up, Type = JointType.Planar, Coordinate = 0,
+                            UseLimits = true, LowerLimit = 0, UpperLimit = 300, Driven = true, DriveValue = 0 },
         };
         using (BuiltMechanism built = MechanismBuilder.Build(bodies, joints))
         {
@@ -673,15 +686,15 @@ static class Program
             Check(built.Mechanism.ScalarCoordinateCount(telescope) == 2 && built.Mechanism.ScalarCoordinateCount(slideway) == 3, "two and three coordinates");
             UnityVector[] positions = new UnityVector[2];
             UnityRotation[] rotations = new UnityRotation[2];
-            built.SetDrive("telescope", 0.25);
-            built.SetDrive("slideway", 0.2);
+            built.SetDrive("telescope", 250);
+            built.SetDrive("slideway", 200);
             Check(built.Mechanism.Solve().IsConverged, "telescope and table converged");
             built.ReadPoses(positions, rotations);
             Check(Math.Abs(positions[0].y - 0.25) < 1e-12, "the tube rises by its slide: " + positions[0].y);
-            Check(Math.Abs(built.JointValue("telescope") - 0.25) < 1e-12, "the telescope reads its slide back");
+            Check(Math.Abs(built.JointValue("telescope") - 250) < 1e-9, "the telescope reads its slide back in mm");
             double moved = Math.Sqrt(Math.Pow(positions[1].x - 1, 2) + Math.Pow(positions[1].z, 2));
             Check(Math.Abs(moved - 0.2) < 1e-12 && Math.Abs(positions[1].y) < 1e-12, "the table moves 0.2 m in its plane: " + moved);
-            built.SetDrive("slideway", 0.5);
+            built.SetDrive("slideway", 500);
             built.Mechanism.Solve();
             CoordinateState x = built.Mechanism.GetCoordinateState(slideway, 0);
             Check(x.DriveClamped == 1 && Math.Abs(x.Value - 300) < 1e-9 && x.UseLimits == 1 && x.IsAngle == 0, "x clamped at its 300 mm limit: " + x.Value);

@@ -25,17 +25,20 @@ namespace KinematicJoints.Unity.Editor
             j.type = (KinematicJointType)EditorGUILayout.EnumPopup("Type", j.type);
             j.bodyA = (Transform)EditorGUILayout.ObjectField("Body A (empty: the world)", j.bodyA, typeof(Transform), true);
             j.bodyB = (Transform)EditorGUILayout.ObjectField("Body B", j.bodyB, typeof(Transform), true);
-            j.anchorA = EditorGUILayout.Vector3Field("Anchor on A (m)", j.anchorA);
-            j.anchorB = EditorGUILayout.Vector3Field("Anchor on B (m)", j.anchorB);
+            j.anchorA = EditorGUILayout.Vector3Field("Anchor on A (mm)", j.anchorA);
+            j.anchorB = EditorGUILayout.Vector3Field("Anchor on B (mm)", j.anchorB);
             bool pointJoint = j.type == KinematicJointType.Spherical || j.type == KinematicJointType.Distance;
             if (!pointJoint) j.axisA = EditorGUILayout.Vector3Field("Axis on A", j.axisA);
             if (j.type == KinematicJointType.Universal) j.axisB = EditorGUILayout.Vector3Field("Secondary axis on B", j.axisB);
-            if (j.type == KinematicJointType.Screw) j.lead = EditorGUILayout.FloatField("Lead (m per turn)", j.lead);
-            if (j.type == KinematicJointType.Distance) j.distance = EditorGUILayout.FloatField("Rod length (m; 0: as placed)", j.distance);
+            if (j.type == KinematicJointType.Screw) j.lead = EditorGUILayout.FloatField("Lead (mm per turn)", j.lead);
+            if (j.type == KinematicJointType.Distance) j.distance = EditorGUILayout.FloatField("Rod length (mm; 0: as placed)", j.distance);
             if (!pointJoint)
             {
-                bool slides = j.type == KinematicJointType.Prismatic || j.type == KinematicJointType.PointOnLine;
-                string unit = slides ? " (m)" : " (deg)";
+                if (j.type == KinematicJointType.Cylindrical || j.type == KinematicJointType.Planar)
+                    j.coordinate = EditorGUILayout.IntField(j.type == KinematicJointType.Cylindrical ? "Coordinate (0 angle, 1 slide; -1 the angle)"
+                                                                                                     : "Coordinate (0 x, 1 y, 2 angle; -1 the angle)",
+                                                            j.coordinate);
+                string unit = " (" + j.DrivenUnit + ")";
                 j.useLimits = EditorGUILayout.Toggle("Use limits", j.useLimits);
                 if (j.useLimits)
                 {
@@ -43,7 +46,12 @@ namespace KinematicJoints.Unity.Editor
                     j.upperLimit = EditorGUILayout.FloatField("Upper limit" + unit, j.upperLimit);
                 }
                 j.drivenBy = EditorGUILayout.Toggle("Driven by", j.drivenBy);
-                if (j.drivenBy) j.driveValue = EditorGUILayout.FloatField("Drive value" + unit, j.driveValue);
+                if (j.drivenBy)
+                {
+                    j.driveValue = EditorGUILayout.FloatField("Drive value" + unit, j.driveValue);
+                    j.driveSpeed = EditorGUILayout.FloatField("Drive speed (" + j.DrivenUnit + "/s; 0: jumps)", j.driveSpeed);
+                    j.driveAcceleration = EditorGUILayout.FloatField("Drive acceleration (" + j.DrivenUnit + "/s²; 0: no ramp)", j.driveAcceleration);
+                }
                 EditorGUILayout.LabelField("Current value" + unit, j.currentValue.ToString("G6"));
             }
         }

@@ -57,11 +57,11 @@ namespace KinematicJoints.Unity.Editor
             foreach (KinematicJoint j in m.GetComponentsInChildren<KinematicJoint>())
             {
                 if (!j.drivenBy || m.JointIndexOf(j) < 0) continue;
-                bool slides = j.type == KinematicJointType.Prismatic || j.type == KinematicJointType.PointOnLine;
-                float range = slides ? 1f : 180f;
+                bool slides = j.DrivenCoordinateSlides;
+                float range = slides ? 1000f : 180f;  // mm or degrees either side of the drive
                 float lower = j.useLimits ? j.lowerLimit : j.driveValue - range, upper = j.useLimits ? j.upperLimit : j.driveValue + range;
                 EditorGUI.BeginChangeCheck();
-                float value = EditorGUILayout.Slider(j.name + (slides ? " (m)" : " (deg)"), j.driveValue, lower, upper);
+                float value = EditorGUILayout.Slider(j.name + " (" + j.DrivenUnit + ")", j.driveValue, lower, upper);
                 if (EditorGUI.EndChangeCheck()) EditorActions.Jog(m, j, value);
             }
         }

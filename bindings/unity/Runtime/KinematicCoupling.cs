@@ -1,5 +1,5 @@
-// An exact equation between two joints' values: value B = ratio x value A + offset, in Unity's units
-// (degrees, metres). Gear: turns of B per turn of A; rack and pinion: metres of rack per turn of A.
+// An exact equation between two joints' values: value B = ratio x value A + offset, in the inspector's
+// units (degrees, millimetres). Gear: turns of B per turn of A; rack and pinion: mm of rack per turn of A.
 using UnityEngine;
 
 namespace KinematicJoints.Unity
@@ -11,7 +11,26 @@ namespace KinematicJoints.Unity
     {
         public KinematicCouplingType type = KinematicCouplingType.Gear;
         public KinematicJoint jointA, jointB;
-        public float ratio = 1, offset;
+        [Tooltip("B per A: deg/deg, mm/deg, deg/mm or mm/mm; gear: turns per turn; rack and pinion: mm per turn")] public float ratio = 1;
+        [Tooltip("Degrees, or mm where B slides")] public float offset;
+
+        // 0 for a coupling saved before lengths were millimetres (see KinematicJoint.unitSystem). Its
+        // conversion needs its joints' types, so it waits for Awake or the mechanism's Rebuild.
+        [SerializeField, HideInInspector] internal int unitSystem;
+
+        void Reset() { unitSystem = UnityFrames.InspectorUnitSystem; }
+        void Awake() { ConvertLegacyUnits(); }
+
+        // One without its joints is new (added at run time) or cannot be built: nothing to convert.
+        internal void ConvertLegacyUnits()
+        {
+            if (unitSystem >= UnityFrames.InspectorUnitSystem) return;
+            unitSystem = UnityFrames.InspectorUnitSystem;
+            if (jointA == null || jointB == null) return;
+            bool aSlides = UnityFrames.DrivenCoordinateSlides((int)jointA.type, jointA.coordinate);
+            bool bSlides = UnityFrames.DrivenCoordinateSlides((int)jointB.type, jointB.coordinate);
+            UnityFrames.CouplingFromLegacyUnits(aSlides, bSlides, ref ratio, ref offset);
+        }
 
         public CouplingData ToData()
         {

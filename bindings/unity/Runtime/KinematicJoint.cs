@@ -1,5 +1,6 @@
 // A joint between two links (Transforms), named and laid out as in realvirtual's Kinematic Joints.
-// Anchors and axes are in each link's local frame, in Unity's units (metres, degrees).
+// Anchors and axes are in each link's local frame (Unity's axes); every length in the inspector is in
+// millimetres and every angle in degrees (UnityFrames states the units and converts them).
 using UnityEngine;
 
 namespace KinematicJoints.Unity
@@ -11,26 +12,57 @@ namespace KinematicJoints.Unity
     }
 
     [AddComponentMenu("Kinematic Joints/Kinematic Joint")]
-    public class KinematicJoint : MonoBehaviour
+    public class KinematicJoint : MonoBehaviour, ISerializationCallbackReceiver
     {
         public KinematicJointType type = KinematicJointType.Revolute;
         [Tooltip("Empty: the world")] public Transform bodyA;
         public Transform bodyB;
-        public Vector3 anchorA, anchorB;
+        [Tooltip("mm, in each link's frame")] public Vector3 anchorA, anchorB;
         public Vector3 axisA = Vector3.forward;
         [Tooltip("Universal: the secondary axis on body B. Revolute/prismatic: leave zero")] public Vector3 axisB;
         public bool useLimits;
-        public float lowerLimit, upperLimit;
+        [Tooltip("Degrees, or mm for a sliding coordinate")] public float lowerLimit, upperLimit;
         [Tooltip("Driven By: an active joint whose value is set from Drive Value")] public bool drivenBy;
-        public float driveValue;
-        [Tooltip("Deg/s or m/s the drive moves to its value at; 0: it jumps there")] public float driveSpeed;
-        [Tooltip("Deg/s² or m/s² it speeds up and slows down at; 0: no ramp")] public float driveAcceleration;
+        [Tooltip("Degrees, or mm for a sliding coordinate")] public float driveValue;
+        [Tooltip("Deg/s or mm/s the drive moves to its value at; 0: it jumps there")] public float driveSpeed;
+        [Tooltip("Deg/s² or mm/s² it speeds up and slows down at; 0: no ramp")] public float driveAcceleration;
         internal DriveRamp ramp;
-        [Tooltip("Read back after every solve")] public float currentValue;
-        [Tooltip("Screw: metres of slide per turn, signed")] public float lead;
-        [Tooltip("Distance: the rod's length in metres; 0 takes it from the placed links")] public float distance;
+        [Tooltip("Read back after every solve: degrees or mm")] public float currentValue;
+        [Tooltip("Screw: mm of slide per turn, signed")] public float lead;
+        [Tooltip("Distance: the rod's length in mm; 0 takes it from the placed links")] public float distance;
         [Tooltip("Cylindrical: 0 angle, 1 slide; planar: 0 x, 1 y, 2 angle; -1: the joint's value. Drive, limits and Current Value act on it")]
         public int coordinate = -1;
+
+        // Whether Drive Value, the limits and Current Value are millimetres (else degrees), and the label.
+        public bool DrivenCoordinateSlides { get { return UnityFrames.DrivenCoordinateSlides((int)type, coordinate); } }
+        public string DrivenUnit { get { return DrivenCoordinateSlides ? "mm" : "deg"; } }
+
+        // 0 for a joint saved before lengths were millimetres; Reset and loading bring it to the current.
+        [SerializeField, HideInInspector] internal int unitSystem;
+
+        void Reset() { unitSystem = UnityFrames.InspectorUnitSystem; }
+        void Awake() { ConvertLegacyUnits(); }
+        public void OnBeforeSerialize() { }
+        public void OnAfterDeserialize() { ConvertLegacyUnits(); }
+
+        // A joint from a scene saved in metres gets its lengths in millimetres, once. A new joint's
+        // lengths are all zero until set, so converting one that never was saved changes nothing.
+        internal void ConvertLegacyUnits()
+        {
+            if (unitSystem >= UnityFrames.InspectorUnitSystem) return;
+            bool slides = DrivenCoordinateSlides;
+            anchorA = anchorA * (float)UnityFrames.MillimetresPerMetre;
+            anchorB = anchorB * (float)UnityFrames.MillimetresPerMetre;
+            lead = UnityFrames.FromLegacyUnits(true, lead);
+            distance = UnityFrames.FromLegacyUnits(true, distance);
+            lowerLimit = UnityFrames.FromLegacyUnits(slides, lowerLimit);
+            upperLimit = UnityFrames.FromLegacyUnits(slides, upperLimit);
+            driveValue = UnityFrames.FromLegacyUnits(slides, driveValue);
+            driveSpeed = UnityFrames.FromLegacyUnits(slides, driveSpeed);
+            driveAcceleration = UnityFrames.FromLegacyUnits(slides, driveAcceleration);
+            currentValue = UnityFrames.FromLegacyUnits(slides, currentValue);
+            unitSystem = UnityFrames.InspectorUnitSystem;
+        }
 
         // The plain data the builder reads (see MechanismBuilder, covered by the Mono tests).
         public JointData ToData(string bodyAName, string bodyBName)

@@ -131,6 +131,7 @@ namespace KinematicJoints.Unity
                         throw new System.ArgumentException("coupling '" + c.name + "' refers to joint '" + j.name +
                                                            "', which is not under mechanism '" + name + "'");
                 }
+                c.ConvertLegacyUnits();  // in edit mode no Awake ran
                 couplings.Add(c.ToData());
             }
             built = MechanismBuilder.Build(bodies, data, couplings);
@@ -268,7 +269,7 @@ namespace KinematicJoints.Unity
             return built.Mechanism.ActiveJoints().Length;
         }
 
-        // Inverse mode in Unity's coordinates: the active joints' values (degrees or metres, in the order
+        // Inverse mode in Unity's coordinates: the active joints' values (degrees or mm, in the order
         // of the library's active joints) that bring localPoint (metres, link's frame) of `link` to
         // worldTarget (metres, world); nothing moves. True when reachable.
         public bool SolveInverse(Transform link, Vector3 localPoint, Vector3 worldTarget, double[] values)
@@ -361,7 +362,7 @@ namespace KinematicJoints.Unity
                 BodyId link = LinkId(t.targetLink);
                 if (t.trackingActive)
                 {
-                    built.Mechanism.SetTarget(link, UnityFrames.Position(Frames.From(t.localPoint)), UnityFrames.Position(Frames.From(t.transform.position)));
+                    built.Mechanism.SetTarget(link, UnityFrames.InspectorPoint(Frames.From(t.localPoint)), UnityFrames.Position(Frames.From(t.transform.position)));
                 }
                 else
                 {
@@ -415,7 +416,7 @@ namespace KinematicJoints.Unity
             foreach (KinematicTarget t in targets)
             {
                 t.reachable = report.IsReachable;
-                t.remainingDistance = (float)(report.TargetDistanceMm / UnityFrames.MillimetresPerMetre);
+                t.remainingDistance = (float)report.TargetDistanceMm;
                 tracked |= t.trackingActive;
             }
             // Tracking moved the drives: they stay there when tracking is switched off.

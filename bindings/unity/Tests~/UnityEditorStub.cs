@@ -27,6 +27,7 @@ namespace UnityEditor
         public static void HelpBox(string message, MessageType type) { }
         public static float Slider(string label, float value, float left, float right) { return value; }
         public static float FloatField(string label, float value) { return value; }
+        public static int IntField(string label, int value) { return value; }
         public static bool Toggle(string label, bool value) { return value; }
         public static Vector3 Vector3Field(string label, Vector3 value) { return value; }
         public static System.Enum EnumPopup(string label, System.Enum selected) { return selected; }

@@ -14,6 +14,7 @@ namespace UnityEngine
         public static Vector3 zero { get { return new Vector3(0, 0, 0); } }
         public static Vector3 operator +(Vector3 a, Vector3 b) { return new Vector3(a.x + b.x, a.y + b.y, a.z + b.z); }
         public static Vector3 operator -(Vector3 a, Vector3 b) { return new Vector3(a.x - b.x, a.y - b.y, a.z - b.z); }
+        public static Vector3 operator *(Vector3 a, float d) { return new Vector3(a.x * d, a.y * d, a.z * d); }
         public float magnitude { get { return (float)System.Math.Sqrt(x * x + y * y + z * z); } }
     }
     public struct Quaternion
@@ -144,6 +145,10 @@ namespace UnityEngine
             c.gameObject = this;
             c.transform = transform;
             Components.Add(c);
+            // As Unity's editor does for a component added in edit mode (the tests' scenes are).
+            System.Reflection.MethodInfo reset = typeof(T).GetMethod("Reset", System.Reflection.BindingFlags.Instance | System.Reflection.BindingFlags.NonPublic |
+                                                                                  System.Reflection.BindingFlags.Public, null, System.Type.EmptyTypes, null);
+            if (reset != null) reset.Invoke(c, null);
             return c;
         }
     }
@@ -194,6 +199,11 @@ namespace UnityEngine
     public class HeaderAttribute : System.Attribute { public HeaderAttribute(string header) { } }
     public class TooltipAttribute : System.Attribute { public TooltipAttribute(string tooltip) { } }
     public class DisallowMultipleComponent : System.Attribute { }
+    public interface ISerializationCallbackReceiver
+    {
+        void OnBeforeSerialize();
+        void OnAfterDeserialize();
+    }
 }
 
 namespace UnityEngine.Events

@@ -1,5 +1,6 @@
 // Builds a library mechanism from the data Unity components hold (KinematicMechanism, KinematicJoint),
-// in Unity's units and frame, and reads it back the same way. No Unity types: Mono tests cover it.
+// in Unity's frame and the units UnityFrames states (scene positions in metres, every joint quantity
+// in millimetres and degrees), and reads it back the same way. No Unity types: Mono tests cover it.
 using System;
 using System.Collections.Generic;
 
@@ -19,20 +20,20 @@ namespace KinematicJoints.Unity
         public int Type = JointType.Revolute;
         public string BodyA;                         // null or empty: the world
         public string BodyB;
-        public UnityVector AnchorA, AnchorB;         // in each body's local frame, metres
+        public UnityVector AnchorA, AnchorB;         // in each body's local frame, millimetres
         public UnityVector AxisA = new UnityVector(0, 0, 1), AxisB;
         public bool UseLimits;
-        public double LowerLimit, UpperLimit;        // degrees (revolute) or metres (prismatic), Unity's sense
+        public double LowerLimit, UpperLimit;        // degrees (revolute) or millimetres (prismatic), Unity's sense
         public bool Driven;                          // realvirtual's "Driven By": an active joint
-        public double DriveValue;                    // degrees or metres
-        public double Lead;                          // screw: metres per turn, Unity's sense of turn
-        public double Distance;                      // distance joint: the rod's length, metres; 0: as placed
+        public double DriveValue;                    // degrees or millimetres
+        public double Lead;                          // screw: millimetres per turn, Unity's sense of turn
+        public double Distance;                      // distance joint: the rod's length, millimetres; 0: as placed
         public int Coordinate = -1;                  // what Driven, DriveValue and the limits act on: cylindrical 0 angle,
                                                      // 1 slide; planar 0 x, 1 y, 2 angle; -1 the joint's value
     }
 
-    // value_b = Ratio * value_a + Offset in Unity's units (degrees, metres), Unity's sense of turn.
-    // Gear: turns of B per turn of A; rack and pinion: metres of rack per turn of pinion A.
+    // value_b = Ratio * value_a + Offset in inspector units (degrees, millimetres), Unity's sense of turn.
+    // Gear: turns of B per turn of A; rack and pinion: millimetres of rack per turn of pinion A.
     public class CouplingData
     {
         public string Name;
@@ -64,7 +65,7 @@ namespace KinematicJoints.Unity
         }
         internal int JointType(string name) { return jointTypes[name]; }
 
-        // The drive of the joint's coordinate (JointData.Coordinate), in Unity's units.
+        // The drive of the joint's coordinate (JointData.Coordinate), in degrees or millimetres.
         public void SetDrive(string joint, double unityValue)
         {
             int type = jointTypes[joint], c = jointCoordinates[joint];
@@ -74,7 +75,7 @@ namespace KinematicJoints.Unity
                 Mechanism.SetDrive(Joints[joint], UnityFrames.JointValue(type, unityValue));
         }
 
-        // The value of the joint's coordinate (JointData.Coordinate), in Unity's units.
+        // The value of the joint's coordinate (JointData.Coordinate), in degrees or millimetres.
         public double JointValue(string joint)
         {
             int type = jointTypes[joint], c = jointCoordinates[joint];
@@ -83,7 +84,7 @@ namespace KinematicJoints.Unity
             return UnityFrames.UnityJointValue(type, Mechanism.GetValue(Joints[joint]));
         }
 
-        // Inverse mode in Unity's frame and units: the active coordinates' values (degrees or metres, in
+        // Inverse mode in Unity's frame: the active coordinates' values (degrees or millimetres, in
         // Mechanism.ActiveJoints order) that bring localPoint (metres, the link's frame) of `link` to
         // worldTarget (metres); the mechanism is left as it was. True when reachable.
         public bool SolveInverse(string link, UnityVector localPoint, UnityVector worldTarget, double[] unityValues)
@@ -183,8 +184,8 @@ namespace KinematicJoints.Unity
                     def.Type = j.Type;
                     def.BodyA = string.IsNullOrEmpty(j.BodyA) ? Native.World : Lookup(built.Bodies, j.BodyA, j.Name).Index;
                     def.BodyB = Lookup(built.Bodies, j.BodyB, j.Name).Index;
-                    def.AnchorA = UnityFrames.Position(j.AnchorA);
-                    def.AnchorB = UnityFrames.Position(j.AnchorB);
+                    def.AnchorA = UnityFrames.InspectorPoint(j.AnchorA);
+                    def.AnchorB = UnityFrames.InspectorPoint(j.AnchorB);
                     def.AxisA = UnityFrames.Direction(j.AxisA);
                     def.AxisB = UnityFrames.Direction(j.AxisB);
                     bool several = UnityFrames.HasSeveralCoordinates(j.Type);
@@ -197,7 +198,7 @@ namespace KinematicJoints.Unity
                         UnityFrames.Limits(j.Type, j.LowerLimit, j.UpperLimit, out def.LowerLimit, out def.UpperLimit);
                     }
                     def.Lead = UnityFrames.Lead(j.Lead);
-                    def.Distance = j.Distance * UnityFrames.MillimetresPerMetre;
+                    def.Distance = j.Distance;
                     JointId added = mechanism.AddJoint(j.Name, def);
                     built.Joints[j.Name] = added;
                     built.AddJointType(j.Name, j.Type, coordinate);

@@ -1,6 +1,7 @@
 // The Delta robot of the reference mechanisms (delta19: three arms of 350 mm on a 200 mm base radius,
 // rods of 800 mm in pairs 80 mm apart, a 60 mm platform held level, a telescopic centre shaft and a
-// turning tool) built from components under a root GameObject, in Unity's frame and metres.
+// turning tool) built from components under a root GameObject: links placed in Unity's frame and
+// metres, joint anchors in millimetres as the inspector holds them.
 // `nested`: each rod under its arm and the platform under a rod, as imported CAD hierarchies nest.
 using System;
 using System.Collections.Generic;
@@ -22,6 +23,8 @@ namespace KinematicJoints.Unity.Samples
     {
         // A point given in the library's frame (mm, z up) in Unity's (metres, y up), and a direction.
         private static Vector3 At(double x, double y, double z) { return ToUnity(UnityFrames.Position(new Vec3(x, y, z))); }
+        // A joint anchor given in the library's frame (mm, z up) as the inspector holds it (mm, y up).
+        private static Vector3 Mm(double x, double y, double z) { return ToUnity(UnityFrames.InspectorPoint(new Vec3(x, y, z))); }
         private static Vector3 Along(Vec3 d) { return ToUnity(UnityFrames.Direction(d)); }
         private static Vector3 ToUnity(UnityVector v) { return new Vector3((float)v.x, (float)v.y, (float)v.z); }
 
@@ -89,7 +92,7 @@ namespace KinematicJoints.Unity.Samples
                 {
                     double side = s == 0 ? 40 : -40;
                     Joint(b, "lower_" + i + "_" + s, KinematicJointType.Spherical, rods[2 * i + s], platform,
-                          At(p[i].X - e[i].X, p[i].Y - e[i].Y, p[i].Z - e[i].Z), At(p[i].X + side * t[i].X, p[i].Y + side * t[i].Y, 0),
+                          Mm(p[i].X - e[i].X, p[i].Y - e[i].Y, p[i].Z - e[i].Z), Mm(p[i].X + side * t[i].X, p[i].Y + side * t[i].Y, 0),
                           Vector3.forward);
                 }
             }
@@ -107,13 +110,13 @@ namespace KinematicJoints.Unity.Samples
                 {
                     double side = s == 0 ? 40 : -40;
                     Joint(b, "upper_" + i + "_" + s, KinematicJointType.Universal, arms[i], rods[2 * i + s],
-                          At(e[i].X + side * t[i].X - m[i].X, e[i].Y + side * t[i].Y - m[i].Y, e[i].Z), zero, Along(t[i]),
+                          Mm(e[i].X + side * t[i].X - m[i].X, e[i].Y + side * t[i].Y - m[i].Y, e[i].Z), zero, Along(t[i]),
                           Along(new Vec3(second.X / n, second.Y / n, second.Z / n)));
                 }
             }
             for (int i = 0; i < 3; ++i)
             {
-                d.Motors[i] = Joint(b, "motor_" + i, KinematicJointType.Revolute, b, arms[i], At(m[i].X, m[i].Y, m[i].Z), zero, Along(t[i]));
+                d.Motors[i] = Joint(b, "motor_" + i, KinematicJointType.Revolute, b, arms[i], Mm(m[i].X, m[i].Y, m[i].Z), zero, Along(t[i]));
                 d.Motors[i].drivenBy = true;
             }
             var links = new List<Transform>(arms);
