@@ -53,6 +53,7 @@ add_executable(kj_api_tests
   api/test_singularities.cpp
   api/test_snapshots.cpp
   api/test_joint_readouts.cpp
+  api/test_readout_rebuild.cpp
   api/test_debug_draw.cpp
   api/test_terminations.cpp
   random/random_chain.cpp

@@ -782,7 +782,7 @@ KJ_API kj_status kj_mechanism_debug_draw(kj_mechanism_id mechanism, int32_t flag
                                          int32_t* out_label_count);
 
 /* ---- Names --------------------------------------------------------------------------------- */
-/* "converged", "unreachable", "singular", "failed", "no solve" for a KJ_TERMINATION_*; static text,
+/* "converged", "unreachable", "singular", "failed", "no solve", "budget spent" for a KJ_TERMINATION_*; static text,
    "unknown termination" for other values. */
 KJ_API const char* kj_termination_string(int32_t termination);
 
