@@ -7,6 +7,7 @@ option(KJ_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" 
 option(KJ_SANITIZE_THREAD "Build with ThreadSanitizer" OFF)
 option(KJ_PLUGIN "A self-contained library: SuiteSparse and tinyxml2 compiled in, libstdc++ linked statically (docs/platforms.md)" OFF)
 option(KJ_BUILD_FUZZERS "Build the libFuzzer programs of tests/fuzz (clang; implies KJ_SANITIZE)" OFF)
+option(KJ_FUZZ_CAMPAIGN "With KJ_BUILD_FUZZERS: the campaign build, for throughput (UBSan trapping, no ASan; docs/reliability.md)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -40,8 +41,17 @@ if(KJ_BUILD_FUZZERS)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "KJ_BUILD_FUZZERS needs clang (CXX=clang++ CC=clang), whose libFuzzer it links")
   endif()
-  set(KJ_SANITIZE ON)
   add_compile_options(-fsanitize=fuzzer-no-link)
+  if(KJ_FUZZ_CAMPAIGN)
+    # Undefined behaviour traps without a runtime; memory errors are the replays' to find, under
+    # ASan + UBSan in the test command, for every input a campaign keeps. The function-type check
+    # leaves too: without its runtime it compares type_info addresses, which differ between the
+    # library and the program, and traps on every call through a pointer (the replays keep it).
+    add_compile_options(-fsanitize=undefined -fsanitize-trap=undefined -fno-sanitize=function,vptr -fno-omit-frame-pointer)
+    add_compile_options(-fsanitize-coverage-ignorelist=${CMAKE_CURRENT_SOURCE_DIR}/tests/fuzz/coverage_ignore.txt)
+  else()
+    set(KJ_SANITIZE ON)
+  endif()
 endif()
 if(KJ_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
@@ -180,8 +190,9 @@ elseif(NOT WIN32)
   set(KJ_EXPORTS_FILE ${CMAKE_CURRENT_SOURCE_DIR}/capi/kinematic_joints.map)
   target_link_options(kinematic_joints PRIVATE "LINKER:--version-script=${KJ_EXPORTS_FILE}")
 endif()
-# clang's sanitizer runtimes live in the executable, so a sanitized clang library has undefined symbols.
-if(NOT APPLE AND NOT (KJ_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang"))
+# clang's sanitizer runtimes (and libFuzzer's coverage counters) live in the executable, so a sanitized
+# or instrumented clang library has undefined symbols.
+if(NOT APPLE AND NOT ((KJ_SANITIZE OR KJ_BUILD_FUZZERS) AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang"))
   target_link_options(kinematic_joints PRIVATE LINKER:--no-undefined)
 endif()
 if(KJ_PLUGIN)

@@ -3,6 +3,7 @@
 #include "error.hpp"
 #include "joint_values.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <string>
@@ -212,14 +213,27 @@ public:
             ar.any_number(*value, "a report figure");                       // a failed solve's residual may be infinite
         ar.number(r.constraint_singularity, "the constraint singularity");  // resolved before writing
         ar.flag(r.reachable, "reachable");
+        // The history as the predictor reads it: its live entries, newest first. Where its ring stands,
+        // the storage behind it and the kind of an empty one change no later solve, so no byte.
         auto& h = s.history_;
-        ar.flag(h.tracking, "the history's kind");
-        ar.integer(h.newest, 0, MotionHistory::kDepth - 1, "the history's newest entry");
-        ar.integer(h.count, 0, MotionHistory::kDepth, "the history's length");
-        for (auto& closed : h.closed) {
+        constexpr int depth = MotionHistory::kDepth;
+        ar.integer(h.count, 0, depth, "the history's length");
+        bool tracking = h.count > 0 && h.tracking;
+        ar.flag(tracking, "the history's kind");
+        if constexpr (!std::is_const_v<S>) {
+            h.tracking = tracking;
+            h.newest = std::max(h.count - 1, 0);
+        }
+        for (int age = 0; age < h.count; ++age) {
+            auto& closed = h.closed[(h.newest + depth - age) % depth];
             ar.sequence(closed.poses, bodies, true, "a history entry's poses", pose);
             bounded_sequence(ar, closed.inputs, slots + 3 * bodies, "a history entry's inputs",
                              [&](auto& input) { ar.number(input, "a history input"); });
+        }
+        if constexpr (!std::is_const_v<S>) {
+            for (auto& closed : h.closed) {
+                if (closed.poses.size() != bodies) closed.poses.assign(bodies, Pose{});  // as the predictor sizes them
+            }
         }
         const auto twist = [&](auto& t) {
             for (int k = 0; k < 6; ++k) ar.number(t(k), "a rate");
@@ -233,7 +247,8 @@ public:
 
     // What only one direction has: the epoch-relative marks, as numbers the other state can map.
     static void write_marks(Writer& w, const Model& model, const State& s) {
-        w.raw(static_cast<std::uint32_t>(s.history_.rows_version - rows_version(model, s)));  // 0: the history fits these rows
+        // 0: the history fits these rows (or is empty, when they do not matter).
+        w.raw(static_cast<std::uint32_t>(s.history_.count > 0 ? s.history_.rows_version - rows_version(model, s) : 0u));
         w.raw(static_cast<std::uint8_t>(s.velocities_.of_epoch == s.epoch_));
         w.raw(static_cast<std::uint8_t>(s.accelerations_.of_epoch == s.epoch_));
     }

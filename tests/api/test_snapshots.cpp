@@ -285,3 +285,26 @@ TEST(StateSnapshot, AHeldLimitTheJointLostIsRefused) {
     KJ_ASSERT_OK(kj_joint_get_state(m, fb.rocker_ground, &state));
     EXPECT_EQ(state.limit_active, 1);
 }
+
+// A snapshot holds what the state is, not how much storage it has: validation (which builds the
+// solver's workspace and sizes the predictor's history) and a restore change nothing a later solve
+// reads, so they change no byte of the snapshot.
+TEST(StateSnapshot, CallsThatChangeNothingLeaveTheSameBytes) {
+    MechanismHandle m;
+    kjref_delta19 d{};
+    KJ_ASSERT_OK(kjref_build_delta19(m, &d));
+    const std::vector<unsigned char> built = save_state(m);
+    validate(m);
+    EXPECT_EQ(save_state(m), built) << "after validation";
+    for (int k = 0; k < 2; ++k) {
+        KJ_ASSERT_OK(kjref_delta19_drive_step(m, &d, k, 0.0, nullptr));
+        ASSERT_TRUE(solve(m).converged);
+    }
+    const std::vector<unsigned char> solved = save_state(m);
+    KJ_ASSERT_OK(kj_mechanism_restore_state(m, solved.data(), solved.size()));
+    EXPECT_EQ(save_state(m), solved) << "after a restore";
+    MechanismHandle fresh;
+    KJ_ASSERT_OK(kjref_build_delta19(fresh, &d));
+    KJ_ASSERT_OK(kj_mechanism_restore_state(fresh, solved.data(), solved.size()));
+    EXPECT_EQ(save_state(fresh), solved) << "restored into a mechanism that never solved";
+}

@@ -11,6 +11,7 @@
 
 #include <kinematic_joints/kj.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -31,6 +32,11 @@ using kj_fuzz::violation;
 constexpr int kMaxCalls = 48;       // per input: keeps one execution in milliseconds
 constexpr int kMaxMechanisms = 4;   // live at once
 constexpr int kMaxBuiltParts = 40;  // bodies or joints added per input
+// The solving one call may do, so that an input costs milliseconds (docs/reliability.md): every
+// mechanism the input makes or loads starts with these budgets, and the settings call picks among
+// them or values the library refuses. The library's own largest budgets are tests' to drive.
+constexpr int32_t kBudgetIterations = 12;
+constexpr int32_t kBudgetSubsteps = 8;
 
 std::vector<std::string> g_example_texts;
 
@@ -89,8 +95,18 @@ private:
     void adopt(kj_status status, kj_mechanism_id id) {
         if (status == KJ_OK) {
             if (id == KJ_NULL_MECHANISM) violation("an OK create returned the null id");
+            bound_budgets(id);
             live_.push_back(id);
         }
+    }
+
+    static void bound_budgets(kj_mechanism_id id) {
+        kj_solver_settings settings;
+        kj_solver_settings_init(&settings, sizeof settings);
+        if (kj_mechanism_get_solver_settings(id, &settings) != KJ_OK) violation("a live mechanism's settings do not read");
+        settings.max_iterations = std::min(settings.max_iterations, kBudgetIterations);
+        settings.max_substeps = std::min(settings.max_substeps, kBudgetSubsteps);
+        if (kj_mechanism_set_solver_settings(id, &settings) != KJ_OK) violation("a live mechanism refuses its own settings, bounded");
     }
 
     // Runs one call on a live mechanism and checks the contract around it.
@@ -100,8 +116,8 @@ private:
     enum class Changes { Nothing, State, Definition };
 
     // The state after one call is the state before the next on the same mechanism, so each call costs
-    // one snapshot (a batch, which solves outside this wrapper, forgets them). The saved JSON is taken
-    // after a failed call, to compare, and after a successful one that may change the definition.
+    // one snapshot (a batch, which solves outside this wrapper, forgets them). The definition record
+    // (which holds the saved state too) is taken after every call but a successful pure query.
     template <typename Call>
     kj_status checked(kj_mechanism_id m, const char* name, Changes changes, Call&& call) {
         auto known = snapshots_.find(m);
@@ -109,19 +125,25 @@ private:
         MechanismSnapshot before = std::move(known->second);
         const kj_status status = call();
         const std::string message = status == KJ_OK ? std::string() : kj_last_error_message();  // before the snapshot's calls
-        const bool definition_may_differ = status != KJ_OK || changes == Changes::Definition;
-        known->second = kj_fuzz::take_snapshot(m, definition_may_differ || !before.has_json);
+        const bool definition_may_differ = status != KJ_OK || changes != Changes::Nothing;
+        known->second = kj_fuzz::take_snapshot(m, definition_may_differ || !before.has_definition);
         MechanismSnapshot& after = known->second;
-        if (!after.has_json) {
-            after.saved_json = std::move(before.saved_json);
-            after.has_json = true;
-            before.has_json = false;
+        if (!after.has_definition) {
+            after.definition = std::move(before.definition);
+            after.has_definition = true;
+            before.has_definition = false;
         }
         if (trace_) std::fprintf(stderr, "%s -> %d %s\n", name, status, message.c_str());
         if (status != KJ_OK) {
             if (message.empty()) violation("a failed call left no message:", name);
             if (const char* what = before.first_difference(after)) {
-                if (trace_) std::fprintf(stderr, "before:\n%s\nafter:\n%s\n", before.saved_json.c_str(), after.saved_json.c_str());
+                if (trace_)
+                    std::fprintf(stderr, "definition %zu bytes before, %zu after\n", before.definition.size(), after.definition.size());
+                if (trace_ && before.definition.size() == after.definition.size()) {
+                    size_t at = 0;
+                    while (at < before.definition.size() && before.definition[at] == after.definition[at]) ++at;
+                    std::fprintf(stderr, "first differing byte %zu of %zu\n", at, before.definition.size());
+                }
                 violation(name, (std::string("failed and changed ") + what).c_str());
             }
         } else {
@@ -283,9 +305,9 @@ private:
                 kj_solver_settings settings;
                 kj_solver_settings_init(&settings, sizeof settings);
                 kj_mechanism_get_solver_settings(m, &settings);
-                // Bounded so that one execution stays short; the out-of-range values are refused anyway.
-                static constexpr int32_t kIterations[] = {50, 1, 5, 0, -1, 1000, 1001, 20};
-                static constexpr int32_t kSubsteps[] = {1000, 1, 4, 0, -3, 10001, 64, 2};
+                // Within the budgets, or refused (0, negative, past the library's 1000 and 10000).
+                static constexpr int32_t kIterations[] = {kBudgetIterations, 1, 5, 0, -1, 8, 1001, 3};
+                static constexpr int32_t kSubsteps[] = {kBudgetSubsteps, 1, 4, 0, -3, 10001, 6, 2};
                 settings.max_iterations = kIterations[in_.small(8)];
                 settings.max_substeps = kSubsteps[in_.small(8)];
                 if (in_.byte() < 64) settings.damping = in_.number();
@@ -713,6 +735,7 @@ private:
             violation("a saved mechanism does not load:", message);
         }
         if (live_.size() < kMaxMechanisms) {
+            bound_budgets(copy);  // a saved mechanism keeps its settings, which may be the defaults again
             live_.push_back(copy);
         } else {
             kj_mechanism_destroy(copy);

@@ -31,6 +31,63 @@ void check(kj_status status, const char* call) {
     if (status != KJ_OK) violation("a read of a live mechanism failed", call);
 }
 
+template <typename T>
+void append_bytes(std::string& out, const T& value) {
+    out.append(reinterpret_cast<const char*>(&value), sizeof value);
+}
+
+// A definition struct's bytes without its name pointer (which points into the mechanism), then the name.
+template <typename Def>
+void append_definition(std::string& out, Def def) {
+    const std::string name = def.name ? def.name : "";
+    def.name = nullptr;
+    append_bytes(out, def);
+    out += name;
+    out += '\0';
+}
+
+std::string definition_of(kj_mechanism_id mechanism) {
+    std::string out;
+    int32_t bodies = 0, joints = 0, couplings = 0;
+    check(kj_mechanism_body_count(mechanism, &bodies), "kj_mechanism_body_count");
+    check(kj_mechanism_joint_count(mechanism, &joints), "kj_mechanism_joint_count");
+    check(kj_mechanism_coupling_count(mechanism, &couplings), "kj_mechanism_coupling_count");
+    for (int32_t b = 0; b < bodies; ++b) {
+        kj_body_def def;
+        kj_body_def_init(&def, sizeof def);
+        check(kj_mechanism_get_body_def(mechanism, b, &def), "kj_mechanism_get_body_def");
+        append_definition(out, def);
+    }
+    for (int32_t j = 0; j < joints; ++j) {
+        kj_joint_def def;
+        kj_joint_def_init(&def, sizeof def);
+        check(kj_mechanism_get_joint_def(mechanism, j, &def), "kj_mechanism_get_joint_def");
+        append_definition(out, def);
+        int32_t scalars = 0;
+        check(kj_joint_scalar_coordinate_count(mechanism, j, &scalars), "kj_joint_scalar_coordinate_count");
+        for (int32_t k = 0; k < scalars; ++k) {
+            kj_coordinate_state state;
+            std::memset(&state, 0, sizeof state);
+            state.struct_size = sizeof state;
+            check(kj_joint_get_coordinate_state(mechanism, j, k, &state), "kj_joint_get_coordinate_state");
+            append_bytes(out, state);
+        }
+    }
+    for (int32_t c = 0; c < couplings; ++c) {
+        kj_coupling_def def;
+        kj_coupling_def_init(&def, sizeof def);
+        check(kj_mechanism_get_coupling_def(mechanism, c, &def), "kj_mechanism_get_coupling_def");
+        append_definition(out, def);
+    }
+    size_t needed = 0;
+    if (kj_mechanism_save_state(mechanism, nullptr, 0, &needed) != KJ_ERROR_CAPACITY || needed == 0)
+        violation("kj_mechanism_save_state did not report its size on a live mechanism");
+    const size_t start = out.size();
+    out.resize(start + needed);
+    check(kj_mechanism_save_state(mechanism, out.data() + start, needed, &needed), "kj_mechanism_save_state");
+    return out;
+}
+
 }  // namespace
 
 void violation(const char* what, const char* detail) {
@@ -39,7 +96,7 @@ void violation(const char* what, const char* detail) {
 }
 
 const char* MechanismSnapshot::first_difference(const MechanismSnapshot& other) const {
-    if (has_json && other.has_json && saved_json != other.saved_json) return "its saved JSON";
+    if (has_definition && other.has_definition && definition != other.definition) return "its definition or saved state";
     if (const char* what = first_state_difference(other)) return what;
     if (!same_bytes(settings, other.settings)) return "its solver settings";
     return nullptr;
@@ -74,16 +131,11 @@ bool MechanismSnapshot::all_finite() const {
     return true;
 }
 
-MechanismSnapshot take_snapshot(kj_mechanism_id mechanism, bool with_json) {
+MechanismSnapshot take_snapshot(kj_mechanism_id mechanism, bool with_definition) {
     MechanismSnapshot s;
-    if (with_json) {
-        size_t needed = 0;
-        if (kj_mechanism_save_json(mechanism, nullptr, 0, &needed) != KJ_ERROR_CAPACITY || needed == 0) {
-            violation("kj_mechanism_save_json did not report its size on a live mechanism");
-        }
-        s.saved_json.resize(needed);
-        check(kj_mechanism_save_json(mechanism, s.saved_json.data(), needed, &needed), "kj_mechanism_save_json");
-        s.has_json = true;
+    if (with_definition) {
+        s.definition = definition_of(mechanism);
+        s.has_definition = true;
     }
 
     int32_t bodies = 0, joints = 0, count = 0;

@@ -10,8 +10,12 @@
 namespace kj_fuzz {
 
 struct MechanismSnapshot {
-    bool has_json = false;  // the saved JSON is the costly part: taken when a call may have changed it
-    std::string saved_json;
+    // What the mechanism is made of and holds beyond the parts below, as bytes: every body's, joint's
+    // and coupling's definition with its name, every scalar coordinate's state (drives and limits of
+    // every coordinate) and the state snapshot (kj_mechanism_save_state: targets, held limits, turns,
+    // the motion history). The costly part: taken when a call may have changed it.
+    bool has_definition = false;
+    std::string definition;
     std::vector<kj_pose> poses;
     std::vector<double> joint_values;
     std::vector<kj_joint_state> joint_states;
@@ -21,13 +25,13 @@ struct MechanismSnapshot {
 
     bool operator==(const MechanismSnapshot& other) const;
     const char* first_difference(const MechanismSnapshot& other) const;  // for the finding's report
-    // The same, in what kj_mechanism_save_state keeps (all but the JSON and the settings).
+    // The same, in what kj_mechanism_save_state restores (all but the definition and the settings).
     const char* first_state_difference(const MechanismSnapshot& other) const;
     bool all_finite() const;
 };
 
 // Reads every readable part of a live mechanism; a read that fails is itself an invariant violation.
-MechanismSnapshot take_snapshot(kj_mechanism_id mechanism, bool with_json = true);
+MechanismSnapshot take_snapshot(kj_mechanism_id mechanism, bool with_definition = true);
 
 // Reports an invariant violation and aborts, which the fuzzer records as a finding.
 [[noreturn]] void violation(const char* what, const char* detail = "");
