@@ -214,17 +214,23 @@ public:
         ar.number(r.constraint_singularity, "the constraint singularity");  // resolved before writing
         ar.flag(r.reachable, "reachable");
         // The history as the predictor reads it: its live entries, newest first. Where its ring stands,
-        // the storage behind it and the kind of an empty one change no later solve, so no byte.
+        // the storage behind it and the kind of an empty one change no later solve, so no byte; nor do
+        // entries of other rows (a body fixed or freed since), which no later solve uses but clears.
         auto& h = s.history_;
         constexpr int depth = MotionHistory::kDepth;
-        ar.integer(h.count, 0, depth, "the history's length");
-        bool tracking = h.count > 0 && h.tracking;
+        int live = h.count;
+        if constexpr (std::is_const_v<S>) {
+            if (h.rows_version != rows_version(model, s)) live = 0;
+        }
+        ar.integer(live, 0, depth, "the history's length");
+        if constexpr (!std::is_const_v<S>) h.count = live;
+        bool tracking = live > 0 && h.tracking;
         ar.flag(tracking, "the history's kind");
         if constexpr (!std::is_const_v<S>) {
             h.tracking = tracking;
             h.newest = std::max(h.count - 1, 0);
         }
-        for (int age = 0; age < h.count; ++age) {
+        for (int age = 0; age < live; ++age) {
             auto& closed = h.closed[(h.newest + depth - age) % depth];
             ar.sequence(closed.poses, bodies, true, "a history entry's poses", pose);
             bounded_sequence(ar, closed.inputs, slots + 3 * bodies, "a history entry's inputs",
@@ -246,9 +252,9 @@ public:
     }
 
     // What only one direction has: the epoch-relative marks, as numbers the other state can map.
-    static void write_marks(Writer& w, const Model& model, const State& s) {
-        // 0: the history fits these rows (or is empty, when they do not matter).
-        w.raw(static_cast<std::uint32_t>(s.history_.count > 0 ? s.history_.rows_version - rows_version(model, s) : 0u));
+    static void write_marks(Writer& w, const State& s) {
+        // The history's rows relative to these: 0, as only a history that fits them is written.
+        w.raw(static_cast<std::uint32_t>(0));
         w.raw(static_cast<std::uint8_t>(s.velocities_.of_epoch == s.epoch_));
         w.raw(static_cast<std::uint8_t>(s.accelerations_.of_epoch == s.epoch_));
     }
@@ -301,14 +307,14 @@ std::uint64_t model_fingerprint(const Model& model) {
 size_t state_snapshot_size(const Model& model, const State& state) {
     Writer count(nullptr);
     StateSnapshotFields::walk(count, model, state);
-    StateSnapshotFields::write_marks(count, model, state);
+    StateSnapshotFields::write_marks(count, state);
     return kHeaderBytes + count.size();
 }
 
 void write_state_snapshot(const Model& model, const State& state, unsigned char* out) {
     Writer payload(out + kHeaderBytes);
     StateSnapshotFields::walk(payload, model, state);
-    StateSnapshotFields::write_marks(payload, model, state);
+    StateSnapshotFields::write_marks(payload, state);
     Fnv1a checksum;
     checksum.add(out + kHeaderBytes, payload.size());
     Writer header(out);

@@ -303,6 +303,11 @@ TEST(StateSnapshot, CallsThatChangeNothingLeaveTheSameBytes) {
     const std::vector<unsigned char> solved = save_state(m);
     KJ_ASSERT_OK(kj_mechanism_restore_state(m, solved.data(), solved.size()));
     EXPECT_EQ(save_state(m), solved) << "after a restore";
+    // Fixing a body changes the rows: the history no later solve can use is as good as none.
+    KJ_ASSERT_OK(kj_body_set_fixed(m, d.arm[0], 1));
+    const std::vector<unsigned char> fixed = save_state(m);
+    validate(m);
+    EXPECT_EQ(save_state(m), fixed) << "after validating the new rows";
     MechanismHandle fresh;
     KJ_ASSERT_OK(kjref_build_delta19(fresh, &d));
     KJ_ASSERT_OK(kj_mechanism_restore_state(fresh, solved.data(), solved.size()));

@@ -142,7 +142,9 @@ private:
                 if (trace_ && before.definition.size() == after.definition.size()) {
                     size_t at = 0;
                     while (at < before.definition.size() && before.definition[at] == after.definition[at]) ++at;
-                    std::fprintf(stderr, "first differing byte %zu of %zu\n", at, before.definition.size());
+                    size_t last = before.definition.size();
+                    while (last > at && before.definition[last - 1] == after.definition[last - 1]) --last;
+                    std::fprintf(stderr, "bytes %zu .. %zu of %zu differ\n", at, last, before.definition.size());
                 }
                 violation(name, (std::string("failed and changed ") + what).c_str());
             }
@@ -455,7 +457,7 @@ private:
             buffer[static_cast<size_t>(k)] = in_.byte() < 200 ? in_.small(200) - 100.0 : in_.number();
         kj_velocity_report report;
         report.struct_size = sizeof report;
-        const kj_status s = checked(m, "kj_mechanism_solve_accelerations", Changes::Nothing, [&] {
+        const kj_status s = checked(m, "kj_mechanism_solve_accelerations", Changes::State, [&] {
             return kj_mechanism_solve_accelerations(m, in_.byte() == 0 ? nullptr : buffer.data(), count, &report);
         });
         if (s == KJ_OK && !finite(report.residual)) violation("kj_mechanism_solve_accelerations reported a non-finite residual");
@@ -489,7 +491,7 @@ private:
                     buffer[static_cast<size_t>(k)] = in_.byte() < 200 ? in_.small(60) - 30.0 : in_.number();
                 kj_velocity_report report;
                 report.struct_size = sizeof report;
-                const kj_status s = checked(m, "kj_mechanism_solve_velocities", Changes::Nothing, [&] {
+                const kj_status s = checked(m, "kj_mechanism_solve_velocities", Changes::State, [&] {
                     return kj_mechanism_solve_velocities(m, in_.byte() == 0 ? nullptr : buffer.data(), count, &report);
                 });
                 if (s == KJ_OK && !finite(report.residual)) violation("kj_mechanism_solve_velocities reported a non-finite residual");
