@@ -48,7 +48,7 @@ void Model::require_coupling(int coupling) const {
 }
 
 int Mechanism::add_coupling(const CouplingSpec& spec) {
-    state_.touch();
+    const TouchOnChange touch(state_);
     if (!coupling_type_name(spec.type))
         fail(ErrorCode::InvalidArgument, "coupling type " + std::to_string(static_cast<int>(spec.type)) + " is not a known coupling type");
     if (model_.couplings_.size() >= static_cast<size_t>(kMaxCouplings)) {

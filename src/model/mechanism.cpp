@@ -47,7 +47,7 @@ CoordinateSlot make_slot(int joint, const JointTypeOps& ops, int coordinate) {
 }  // namespace
 
 int Mechanism::add_body(const std::string& name, const Pose& pose, bool fixed) {
-    state_.touch();
+    const TouchOnChange touch(state_);
     if (model_.bodies_.size() >= static_cast<size_t>(kMaxBodies)) {
         fail(ErrorCode::InvalidState, "the mechanism has " + std::to_string(kMaxBodies) + " bodies, the most one mechanism may have");
     }
@@ -63,7 +63,7 @@ int Mechanism::add_body(const std::string& name, const Pose& pose, bool fixed) {
 }
 
 int Mechanism::add_joint(const JointSpec& spec) {
-    state_.touch();
+    const TouchOnChange touch(state_);
     const int type = static_cast<int>(spec.type);
     if (type < 0 || type >= kJointTypeCount) {
         fail(ErrorCode::InvalidArgument, "joint type " + std::to_string(type) + " is not a known joint type");
@@ -155,7 +155,7 @@ void Mechanism::clear_drive(int slot) {
 }
 
 void Mechanism::set_limits(int slot, bool enabled, double lower, double upper) {
-    state_.touch();
+    const TouchOnChange touch(state_);
     CoordinateSlot& s = model_.slots_[slot];
     Joint& j = model_.joints_[s.joint];
     require_limits(lower, upper);  // kept even when not in use, so checked even then
@@ -178,7 +178,7 @@ void Mechanism::set_limits(int slot, bool enabled, double lower, double upper) {
 }
 
 void Mechanism::set_body_pose(int body, const Pose& pose) {
-    state_.touch();
+    const TouchOnChange touch(state_);
     model_.require_body(body, "body");
     require_finite(pose.position, "pose position");
     const Pose target{pose.position, checked_rotation(pose.rotation, "pose rotation")};
@@ -201,7 +201,7 @@ void Mechanism::set_body_pose(int body, const Pose& pose) {
 }
 
 void Mechanism::set_body_fixed(int body, bool fixed) {
-    state_.touch();
+    const TouchOnChange touch(state_);
     model_.require_body(body, "body");
     if (model_.bodies_[body].fixed == fixed) return;
     // A target's rows live on a moving body's block: a pinned body would have none to write.
@@ -215,7 +215,7 @@ void Mechanism::set_body_fixed(int body, bool fixed) {
 }
 
 void Mechanism::set_settings(const SolverSettings& s) {
-    state_.touch();
+    const TouchOnChange touch(state_);
     // The ranges bound one solve's work (docs/c-api.md): at most 7 x max_substeps sub-step attempts
     // (each accepted one with at most six halvings before it), each of a bounded number of phases of
     // at most max_iterations iterations.

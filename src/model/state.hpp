@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cstdint>
+#include <exception>
 #include <vector>
 
 namespace kj {
@@ -89,7 +90,8 @@ public:
     Velocities& mutable_velocities() { return velocities_; }
     const Accelerations& accelerations() const { return accelerations_; }
     Accelerations& mutable_accelerations() { return accelerations_; }
-    // The model changed under this state (limits, settings, a body fixed): what was made from it is stale.
+    // The model changed under this state (limits, settings, a body fixed): what was made from it is
+    // stale. A change that may be refused takes TouchOnChange instead.
     void touch() { ++epoch_; }
     // A drive was set or cleared: the rows change.
     void note_drives_changed() {
@@ -131,6 +133,22 @@ private:
     std::uint64_t epoch_ = 0;
     unsigned rows_version_ = 0;
     unsigned targets_version_ = 0;
+};
+
+// Touches the state when the change it guards goes through: a refused one (it throws) leaves what
+// was made from the state, velocities and accelerations among it, as readable as before.
+class TouchOnChange {
+public:
+    explicit TouchOnChange(State& state) : state_(state), exceptions_(std::uncaught_exceptions()) {}
+    ~TouchOnChange() {
+        if (std::uncaught_exceptions() == exceptions_) state_.touch();
+    }
+    TouchOnChange(const TouchOnChange&) = delete;
+    TouchOnChange& operator=(const TouchOnChange&) = delete;
+
+private:
+    State& state_;
+    int exceptions_;
 };
 
 }  // namespace kj

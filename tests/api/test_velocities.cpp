@@ -337,3 +337,55 @@ TEST(VelocityReuse, TheSamePoseAnswersTheSameWithoutAFactorization) {
 }
 
 }  // namespace
+
+// A refused change leaves the mechanism as it was, velocities and accelerations included: each
+// call below fails its checks, after which the motion read-outs still answer, the same bits.
+TEST(VelocityInput, ARefusedChangeLeavesTheMotionReadable) {
+    MechanismHandle m;
+    kjref_fourbar fb{};
+    KJ_ASSERT_OK(kjref_build_fourbar(m, 0, &fb));
+    KJ_ASSERT_OK(kj_joint_set_drive(m, fb.ground_crank, 70.0));
+    ASSERT_TRUE(solve(m).converged);
+    const double rate = 30.0, acceleration = 5.0;
+    KJ_ASSERT_OK(kj_mechanism_solve_velocities(m, &rate, 1, nullptr));
+    KJ_ASSERT_OK(kj_mechanism_solve_accelerations(m, &acceleration, 1, nullptr));
+    kj_twist velocity{}, accel{};
+    KJ_ASSERT_OK(kj_body_get_velocity(m, fb.rocker, &velocity));
+    KJ_ASSERT_OK(kj_body_get_acceleration(m, fb.rocker, &accel));
+
+    kj_coupling_def coupling;
+    kj_coupling_def_init(&coupling, sizeof coupling);
+    coupling.joint_a = -1;
+    coupling.joint_b = fb.rocker_ground;
+    kj_joint_def joint;
+    kj_joint_def_init(&joint, sizeof joint);
+    joint.body_a = fb.crank;
+    joint.body_b = fb.crank;  // a joint joins two bodies
+    kj_body_def body;
+    kj_body_def_init(&body, sizeof body);
+    body.pose.position.x = NAN;
+    kj_pose pose{};
+    pose.rotation = {0, 0, 0, 0};  // no rotation
+    kj_solver_settings settings;
+    kj_solver_settings_init(&settings, sizeof settings);
+    kj_mechanism_get_solver_settings(m, &settings);
+    settings.max_iterations = 0;
+    int32_t out = -1;
+    const std::pair<const char*, kj_status> refused[] = {
+        {"add_coupling", kj_mechanism_add_coupling(m, &coupling, &out)},
+        {"add_joint", kj_mechanism_add_joint(m, &joint, &out)},
+        {"add_body", kj_mechanism_add_body(m, &body, &out)},
+        {"set_limits", kj_joint_set_limits(m, fb.rocker_ground, 1, 10.0, -10.0)},
+        {"set_pose", kj_body_set_pose(m, fb.coupler, &pose)},
+        {"set_fixed", kj_body_set_fixed(m, 99, 1)},
+        {"set_settings", kj_mechanism_set_solver_settings(m, &settings)},
+    };
+    for (const auto& [call, status] : refused) {
+        EXPECT_NE(status, KJ_OK) << call;
+    }
+    kj_twist velocity_after{}, accel_after{};
+    KJ_ASSERT_OK(kj_body_get_velocity(m, fb.rocker, &velocity_after));
+    KJ_ASSERT_OK(kj_body_get_acceleration(m, fb.rocker, &accel_after));
+    EXPECT_EQ(std::memcmp(&velocity, &velocity_after, sizeof velocity), 0);
+    EXPECT_EQ(std::memcmp(&accel, &accel_after, sizeof accel), 0);
+}
