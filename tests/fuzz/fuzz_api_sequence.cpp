@@ -515,7 +515,7 @@ private:
             }
             case 2: {
                 int32_t columns = -1;
-                const int32_t capacity = in_.index(17);
+                const int32_t capacity = std::min(in_.index(17), static_cast<int32_t>(buffer.size()));  // never past the buffer
                 const kj_status s = checked(m, "kj_mechanism_get_point_jacobian", Changes::Nothing, [&] {
                     return kj_mechanism_get_point_jacobian(m, body, local, in_.byte() == 0 ? nullptr : buffer.data(), capacity, &columns);
                 });
@@ -528,7 +528,7 @@ private:
             default: {
                 int32_t reachable = -1;
                 const kj_vec3 velocity = vec3();
-                const int32_t capacity = in_.index(17);
+                const int32_t capacity = std::min(in_.index(17), static_cast<int32_t>(buffer.size()));
                 const kj_status s = checked(m, "kj_mechanism_drive_rates_for_point_velocity", Changes::Nothing, [&] {
                     return kj_mechanism_drive_rates_for_point_velocity(m, body, local, velocity, buffer.data(), capacity, &reachable);
                 });
@@ -564,8 +564,8 @@ private:
         const uint8_t how = in_.byte();
         const bool damaged = how < 64, cut = how >= 64 && how < 96;
         if (damaged)
-            bytes[static_cast<size_t>(in_.index(static_cast<int32_t>(bytes.size())))] ^= static_cast<unsigned char>(1 + in_.small(255));
-        if (cut) bytes.resize(static_cast<size_t>(in_.index(static_cast<int32_t>(bytes.size()))));
+            bytes[static_cast<size_t>(in_.small(static_cast<int32_t>(bytes.size())))] ^= static_cast<unsigned char>(1 + in_.small(255));
+        if (cut) bytes.resize(static_cast<size_t>(in_.small(static_cast<int32_t>(bytes.size()))));  // a byte in it, never past it
         const kj_status s = checked(m, "kj_mechanism_restore_state", Changes::Definition,
                                     [&] { return kj_mechanism_restore_state(m, bytes.data(), bytes.size()); });
         if (s != KJ_OK) return;
@@ -577,7 +577,8 @@ private:
     // Every joint's readout into arrays of any capacity and stride: a pure query, finite where it is OK.
     void joint_readout_call(kj_mechanism_id m, int32_t joints) {
         std::array<kj_joint_readout, 8> readouts{};
-        const int32_t capacity = in_.index(9);
+        // Wild (negative, or beyond the joints) but never beyond the array: the library writes what it is told it has.
+        const int32_t capacity = std::min(in_.index(9), static_cast<int32_t>(readouts.size()));
         readouts[0].struct_size = in_.byte() < 200 ? sizeof(kj_joint_readout) : in_.byte();
         int32_t count = -1;
         const kj_status s = checked(m, "kj_mechanism_get_joint_readouts", Changes::Nothing, [&] {
@@ -603,7 +604,10 @@ private:
         std::memset(segments.data(), 0xA5, sizeof segments);
         const int32_t flags = in_.byte() < 240 ? in_.small(4) : in_.byte();
         const double symbol = in_.byte() < 200 ? in_.small(50) : in_.number();
-        const int32_t segment_capacity = in_.index(65), point_capacity = in_.index(17), label_capacity = in_.index(9);
+        // Wild (negative, or short) but never beyond the arrays.
+        const int32_t segment_capacity = std::min(in_.index(65), static_cast<int32_t>(segments.size()));
+        const int32_t point_capacity = std::min(in_.index(17), static_cast<int32_t>(points.size()));
+        const int32_t label_capacity = std::min(in_.index(9), static_cast<int32_t>(labels.size()));
         int32_t s = -1, p = -1, l = -1;
         const bool with_segments = in_.byte() != 0, with_points = in_.byte() != 0, with_labels = in_.byte() != 0;
         const kj_status status = checked(m, "kj_mechanism_debug_draw", Changes::Nothing, [&] {
