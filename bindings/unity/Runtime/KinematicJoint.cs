@@ -12,7 +12,7 @@ namespace KinematicJoints.Unity
     }
 
     [AddComponentMenu("Kinematic Joints/Kinematic Joint")]
-    public class KinematicJoint : MonoBehaviour, ISerializationCallbackReceiver
+    public class KinematicJoint : InspectorUnitsBehaviour
     {
         public KinematicJointType type = KinematicJointType.Revolute;
         [Tooltip("Empty: the world")] public Transform bodyA;
@@ -37,19 +37,8 @@ namespace KinematicJoints.Unity
         public bool DrivenCoordinateSlides { get { return UnityFrames.DrivenCoordinateSlides((int)type, coordinate); } }
         public string DrivenUnit { get { return DrivenCoordinateSlides ? "mm" : "deg"; } }
 
-        // 0 for a joint saved before lengths were millimetres; Reset and loading bring it to the current.
-        [SerializeField, HideInInspector] internal int unitSystem;
-
-        void Reset() { unitSystem = UnityFrames.InspectorUnitSystem; }
-        void Awake() { ConvertLegacyUnits(); }
-        public void OnBeforeSerialize() { }
-        public void OnAfterDeserialize() { ConvertLegacyUnits(); }
-
-        // A joint from a scene saved in metres gets its lengths in millimetres, once. A new joint's
-        // lengths are all zero until set, so converting one that never was saved changes nothing.
-        internal void ConvertLegacyUnits()
+        protected override void LengthsFromMetres()
         {
-            if (unitSystem >= UnityFrames.InspectorUnitSystem) return;
             bool slides = DrivenCoordinateSlides;
             anchorA = anchorA * (float)UnityFrames.MillimetresPerMetre;
             anchorB = anchorB * (float)UnityFrames.MillimetresPerMetre;
@@ -61,7 +50,6 @@ namespace KinematicJoints.Unity
             driveSpeed = UnityFrames.FromLegacyUnits(slides, driveSpeed);
             driveAcceleration = UnityFrames.FromLegacyUnits(slides, driveAcceleration);
             currentValue = UnityFrames.FromLegacyUnits(slides, currentValue);
-            unitSystem = UnityFrames.InspectorUnitSystem;
         }
 
         // The plain data the builder reads (see MechanismBuilder, covered by the Mono tests).

@@ -4,7 +4,7 @@ using UnityEngine;
 namespace KinematicJoints.Unity
 {
     [AddComponentMenu("Kinematic Joints/Kinematic Target")]
-    public class KinematicTarget : MonoBehaviour, ISerializationCallbackReceiver
+    public class KinematicTarget : InspectorUnitsBehaviour
     {
         public KinematicMechanism mechanism;
         public Transform targetLink;
@@ -13,20 +13,10 @@ namespace KinematicJoints.Unity
         [Tooltip("Read back: the target was met with no drive at a limit")] public bool reachable;
         [Tooltip("Read back: remaining distance, mm")] public float remainingDistance;
 
-        // 0 for a target saved before lengths were millimetres (see KinematicJoint.unitSystem).
-        [SerializeField, HideInInspector] internal int unitSystem;
-
-        void Reset() { unitSystem = UnityFrames.InspectorUnitSystem; }
-        void Awake() { ConvertLegacyUnits(); }
-        public void OnBeforeSerialize() { }
-        public void OnAfterDeserialize() { ConvertLegacyUnits(); }
-
-        internal void ConvertLegacyUnits()
+        protected override void LengthsFromMetres()
         {
-            if (unitSystem >= UnityFrames.InspectorUnitSystem) return;
             localPoint = localPoint * (float)UnityFrames.MillimetresPerMetre;
             remainingDistance = UnityFrames.FromLegacyUnits(true, remainingDistance);
-            unitSystem = UnityFrames.InspectorUnitSystem;
         }
 
         void OnEnable() { if (mechanism != null) mechanism.AddTarget(this); }
