@@ -51,17 +51,19 @@ export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktra
 log=$build/logs/$target-$(date +%Y%m%d-%H%M%S).log
 echo "campaign: $target, $runs executions; log $log"
 start=$(date +%s)
+commit=$(git -C "$here" rev-parse --short HEAD)
 set +e
 "$build/tests/fuzz/kj_fuzz_$target" "${options[@]}" "$@" "$work" "${seeds[@]}" 2>&1 | tee "$log" | grep -E '^#[0-9]+.*(pulse|DONE)|ERROR|invariant|SUMMARY|stat::'
 status=${PIPESTATUS[0]}
 set -e
 seconds=$(( $(date +%s) - start ))
 echo "exit $status after $seconds s; findings: $(find "$findings" -type f | wc -l) in $findings"
-# The piece's row: inputs, seconds, coverage (edges, features), working corpus, commit, build.
-done_line=$(grep -E '^#[0-9]+.*DONE' "$log" | tail -1 || true)
-echo "piece: target=$target inputs=$(grep -oE 'number_of_executed_units: *[0-9]+' "$log" | grep -oE '[0-9]+$' || echo 0)" \
-  "seconds=$seconds cov=$(echo "$done_line" | grep -oE 'cov: [0-9]+' | grep -oE '[0-9]+') ft=$(echo "$done_line" | grep -oE 'ft: [0-9]+' | grep -oE '[0-9]+')" \
-  "corpus=$(ls "$work" | wc -l) commit=$(git -C "$here" rev-parse --short HEAD) build=$(basename "$build")"
+# The piece's row: inputs, seconds, coverage (edges, features), working corpus, commit, build. A piece
+# stopped by hand (SIGINT) has no final statistics: its last status line stands for them.
+last=$(grep -E '^#[0-9]+[[:space:]]' "$log" | tail -1 || true)
+inputs=$(grep -oE 'number_of_executed_units: *[0-9]+' "$log" | grep -oE '[0-9]+$' || echo "$last" | grep -oE '^#[0-9]+' | tr -d '#')
+echo "piece: target=$target inputs=$inputs seconds=$seconds cov=$(echo "$last" | grep -oE 'cov: [0-9]+' | grep -oE '[0-9]+')" \
+  "ft=$(echo "$last" | grep -oE 'ft: [0-9]+' | grep -oE '[0-9]+') corpus=$(ls "$work" | wc -l) commit=$commit build=$(basename "$build")"
 if [ "${KJ_FUZZ_MERGE:-0}" = 1 ]; then
   minimised=$(mktemp -d)
   "$build/tests/fuzz/kj_fuzz_$target" -merge=1 -max_len=4096 "$minimised" "$work" >/dev/null 2>&1
