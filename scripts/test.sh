@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
-# Builds everything and runs the whole test suite twice, a release build and ASan + UBSan, between
-# them the native plugins for three platforms with their tests (scripts/build-plugins.sh).
+# Builds everything and runs the whole test suite twice, a release build (with the Godot addon, run in
+# the engine) and ASan + UBSan, between them the native plugins for three platforms with their tests
+# (scripts/build-plugins.sh).
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 "$here/scripts/install-deps.sh"
 jobs=$(nproc)
 
-echo "== release build and tests"
-cmake -S "$here" -B "$here/build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DKJ_BUILD_TESTS=ON >/dev/null
+echo "== release build and tests (with the Godot addon's library, its tests run in godot3-server)"
+godot_include=$("$here/scripts/godot-headers.sh")
+cmake -S "$here" -B "$here/build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DKJ_BUILD_TESTS=ON -DKJ_GODOT_INCLUDE="$godot_include" >/dev/null
 cmake --build "$here/build" -j "$jobs"
 ctest --test-dir "$here/build" --output-on-failure -j "$jobs"
 

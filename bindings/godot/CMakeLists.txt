@@ -1,0 +1,31 @@
+# The Godot 3 GDNative library of the addon: the class KinematicJointsNative over kj.h, linked to the
+# library beside it (rpath $ORIGIN: the addon's bin folder holds both). KJ_GODOT_INCLUDE is the
+# directory scripts/godot-headers.sh prints.
+add_library(kinematic_joints_godot SHARED
+  native/godot_bridge.c
+  native/library.c
+  native/mechanism_methods.c)
+target_include_directories(kinematic_joints_godot PRIVATE ${KJ_GODOT_INCLUDE})
+target_link_libraries(kinematic_joints_godot PRIVATE kinematic_joints)
+# Godot's generated header declares unnamed-parameter prototypes that -Wpedantic would flag: its
+# directory is a system one here, our own files keep every warning.
+target_include_directories(kinematic_joints_godot SYSTEM PRIVATE ${KJ_GODOT_INCLUDE})
+target_compile_options(kinematic_joints_godot PRIVATE ${KJ_WARNINGS})
+set_target_properties(kinematic_joints_godot PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_VISIBILITY_PRESET hidden
+  BUILD_RPATH "$ORIGIN" INSTALL_RPATH "$ORIGIN")
+if(NOT WIN32)
+  target_link_libraries(kinematic_joints_godot PRIVATE m)
+endif()
+
+if(KJ_BUILD_TESTS AND NOT CMAKE_CROSSCOMPILING)
+  add_executable(kj_godot_delta19_reference ${PROJECT_SOURCE_DIR}/tests/godot/delta19_reference.c)
+  target_link_libraries(kj_godot_delta19_reference PRIVATE kj_reference_mechanisms)
+  target_compile_options(kj_godot_delta19_reference PRIVATE ${KJ_WARNINGS})
+  # The engine itself runs these: scripts/install-deps.sh installs godot3-server, so a machine
+  # without it fails them rather than skipping them.
+  find_program(KJ_GODOT_SERVER godot3-server)
+  add_test(NAME godot_addon
+    COMMAND bash ${PROJECT_SOURCE_DIR}/tests/godot/run_tests.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/godot-tests
+      $<TARGET_FILE:kinematic_joints_godot> $<TARGET_FILE:kinematic_joints> $<TARGET_FILE:kj_godot_delta19_reference>)
+  set_tests_properties(godot_addon PROPERTIES TIMEOUT 600)
+endif()

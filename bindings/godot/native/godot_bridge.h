@@ -1,0 +1,41 @@
+/* What the GDNative class needs of Godot: the API tables Godot hands over at initialization, and
+ * conversions between Godot's variants and the C types of kj.h. Godot's units (metres, degrees) meet
+ * the library's (millimetres, degrees) here and nowhere else. */
+#ifndef KJ_GODOT_BRIDGE_H
+#define KJ_GODOT_BRIDGE_H
+
+#include <gdnative_api_struct.gen.h>
+
+#include "kinematic_joints/kj.h"
+
+extern const godot_gdnative_core_api_struct* kjg_api;
+extern const godot_gdnative_ext_nativescript_api_struct* kjg_nativescript_api;
+
+#define KJG_MM_PER_M 1000.0
+
+/* Length in the library's millimetres from Godot's metres, and back. */
+double kjg_mm_from_m(double metres);
+double kjg_m_from_mm(double millimetres);
+kj_vec3 kjg_mm_from_vector3(const godot_vector3* metres);
+godot_vector3 kjg_vector3_from_mm(kj_vec3 millimetres);
+/* A value in a joint coordinate's unit (KJ_UNIT_DEG or KJ_UNIT_MM) from Godot's (deg or m), and back. */
+double kjg_library_value(double godot_value, int32_t unit);
+double kjg_godot_value(double library_value, int32_t unit);
+/* A pose (mm, quaternion) as a Godot Transform (m), and a Transform's pose; 0 if it is not a rotation. */
+godot_transform kjg_transform_from_pose(const kj_pose* pose);
+int kjg_pose_from_transform(const godot_transform* transform, kj_pose* out_pose);
+
+/* Variants. A string argument comes back as UTF-8 that the caller frees with kjg_free_utf8. */
+char* kjg_utf8_from_variant(const godot_variant* variant, size_t* out_length);
+void kjg_free_utf8(char* text);
+godot_variant kjg_variant_from_utf8(const char* text);
+godot_variant kjg_variant_from_bool(int value);
+godot_variant kjg_variant_from_int(int64_t value);
+godot_variant kjg_variant_from_real(double value);
+godot_variant kjg_variant_nil(void);
+int kjg_is_type(const godot_variant* variant, godot_variant_type type);
+/* Numbers: an int or a float variant (GDScript passes either for a number). */
+int kjg_is_number(const godot_variant* variant);
+void kjg_dictionary_set(godot_dictionary* dictionary, const char* key, godot_variant value);
+
+#endif

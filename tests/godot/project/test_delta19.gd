@@ -1,0 +1,174 @@
+extends SceneTree
+# delta19 in the engine, built from nodes and from examples/mechanisms/delta19.json, along 1000
+# physics frames of the reference forward trajectory: every link's global transform against the C
+# library's poses for the same drives (delta19_reference.bin, written by kj_godot_delta19_reference),
+# and converged on every frame. Exits non-zero on any difference.
+#
+# Tolerances. Godot 3 keeps a Transform in 32-bit floats, so the file-built mechanism's transforms
+# are the library's doubles rounded once: within half a float step, 3e-8 for values in [0.5, 1) (no
+# body of delta19 is 1 m from its base), and FILE_TOLERANCE is one step, 6e-8 (measured: 29.8 nm).
+# The node-built one is given its anchors, axes and poses through Vector3 and Transform too, each
+# rounded by up to 3e-8 m; the linkage carries such errors into the poses a few times over, and
+# NODE_TOLERANCE is 2.5e-7 m, 2.5e-7 in the rotation's entries (measured: 52 nm).
+
+const Mechanism = preload("res://addons/kinematic_joints/kinematic_mechanism.gd")
+const Link = preload("res://addons/kinematic_joints/kinematic_link.gd")
+const Joint = preload("res://addons/kinematic_joints/kinematic_joint.gd")
+
+const FRAMES := 1000
+const FILE_TOLERANCE := 6e-8
+const NODE_TOLERANCE := 2.5e-7
+
+var reference_frames := []
+var drive_count := 0
+var body_count := 0
+var from_file
+var from_nodes
+var frame := 0
+var failures := 0
+var worst := {"file": 0.0, "nodes": 0.0}
+var finished := false
+
+
+func _initialize() -> void:
+	if not _read_reference("res://delta19_reference.bin"):
+		_finish()
+		return
+	from_file = Mechanism.new()
+	from_file.name = "delta19_from_file"
+	from_file.mechanism_file = "res://delta19.json"
+	root.add_child(from_file)
+	from_nodes = _delta19_from_nodes("res://delta19.json")
+	root.add_child(from_nodes)
+	for mechanism in [from_file, from_nodes]:
+		_expect(mechanism.built, "%s did not build" % mechanism.name)
+		if mechanism.built:
+			_expect(mechanism.links.size() == body_count, "%s: %d bodies, the library's file has %d" % [mechanism.name, mechanism.links.size(), body_count])
+			_expect(mechanism.native.active_joints().size() == drive_count, "%s: not %d active joints" % [mechanism.name, drive_count])
+	if failures > 0:
+		_finish()
+
+
+func _iteration(_delta: float) -> bool:
+	if finished:
+		return true
+	if frame > 0:
+		_compare(from_file, frame - 1, FILE_TOLERANCE, "file")
+		_compare(from_nodes, frame - 1, NODE_TOLERANCE, "nodes")
+	if frame == FRAMES or failures > 0:
+		_finish()
+		return true
+	var drives: Array = reference_frames[frame]["drives"]
+	from_file.drives = drives
+	from_nodes.drives = drives
+	frame += 1
+	return false
+
+
+func _compare(mechanism, k: int, tolerance: float, label: String) -> void:
+	var expected: Dictionary = reference_frames[k]
+	if not mechanism.converged:
+		_expect(false, "%s: frame %d did not converge (%s)" % [mechanism.name, k, mechanism.report])
+		return
+	_expect(expected["converged"], "the C library did not converge at frame %d" % k)
+	for b in range(body_count):
+		var t: Transform = mechanism.links[b].global_transform
+		var e: Array = expected["bodies"][b]
+		var error := 0.0
+		for r in range(3):
+			for c in range(3):
+				error = max(error, abs(t.basis[c][r] - e[3 * r + c]))
+		error = max(error, abs(t.origin.x - e[9]))
+		error = max(error, abs(t.origin.y - e[10]))
+		error = max(error, abs(t.origin.z - e[11]))
+		worst[label] = max(worst[label], error)
+		if error > tolerance:
+			_expect(false, "%s: frame %d body %s is %.1f nm from the C library's pose (tolerance %.1f nm)" % [mechanism.name, k, mechanism.links[b].name, error * 1e9, tolerance * 1e9])
+			return
+
+
+func _read_reference(path: String) -> bool:
+	var file := File.new()
+	if file.open(path, File.READ) != OK:
+		return _expect(false, "cannot read %s" % path)
+	var frames := int(file.get_double())
+	drive_count = int(file.get_double())
+	body_count = int(file.get_double())
+	if frames < FRAMES:
+		return _expect(false, "%s holds %d frames, %d wanted" % [path, frames, FRAMES])
+	for _k in range(FRAMES):
+		var drives := []
+		for _i in range(drive_count):
+			drives.append(file.get_double())
+		var converged := file.get_double() == 1.0
+		var bodies := []
+		for _b in range(body_count):
+			var values := []
+			for _j in range(12):
+				values.append(file.get_double())
+			bodies.append(values)
+		reference_frames.append({"drives": drives, "converged": converged, "bodies": bodies})
+	file.close()
+	return true
+
+
+# The mechanism the JSON file describes, made of nodes: a KinematicLink per body at its pose and a
+# KinematicJoint per joint, converted from the file's millimetres here (not by the addon).
+func _delta19_from_nodes(path: String):
+	var file := File.new()
+	file.open(path, File.READ)
+	var parsed := JSON.parse(file.get_as_text())
+	file.close()
+	var description: Dictionary = parsed.result
+	var mechanism = Mechanism.new()
+	mechanism.name = "delta19_from_nodes"
+	for body in description["bodies"]:
+		var link = Link.new()
+		link.name = body["name"]
+		link.fixed = body.get("fixed", false)
+		var q: Array = body["rotation"]
+		var p: Array = body["position"]
+		link.transform = Transform(Basis(Quat(q[0], q[1], q[2], q[3])), Vector3(p[0], p[1], p[2]) / 1000.0)
+		mechanism.add_child(link)
+	for description_joint in description["joints"]:
+		var joint = Joint.new()
+		joint.name = description_joint["name"]
+		joint.type = description_joint["type"]
+		joint.body_a = NodePath("../" + description_joint["body_a"])
+		joint.body_b = NodePath("../" + description_joint["body_b"])
+		joint.anchor_a = _vector(description_joint, "anchor_a", 1000.0)
+		joint.anchor_b = _vector(description_joint, "anchor_b", 1000.0)
+		joint.axis_a = _vector(description_joint, "axis_a", 1.0)
+		joint.axis_b = _vector(description_joint, "axis_b", 1.0)
+		var linear: bool = joint.type == "prismatic"
+		if description_joint.has("limits"):
+			joint.use_limits = true
+			joint.lower_limit = description_joint["limits"][0] / (1000.0 if linear else 1.0)
+			joint.upper_limit = description_joint["limits"][1] / (1000.0 if linear else 1.0)
+		if description_joint.has("drive"):
+			joint.driven = true
+			joint.drive = description_joint["drive"] / (1000.0 if linear else 1.0)
+		mechanism.add_child(joint)
+	return mechanism
+
+
+func _vector(d: Dictionary, key: String, divisor: float) -> Vector3:
+	if not d.has(key):
+		return Vector3.ZERO
+	var v: Array = d[key]
+	return Vector3(v[0], v[1], v[2]) / divisor
+
+
+func _expect(condition: bool, message: String) -> bool:
+	if not condition:
+		failures += 1
+		printerr("FAIL: " + message)
+	return condition
+
+
+func _finish() -> void:
+	finished = true
+	# GDScript's "%s" of a float keeps six decimals: the differences are printed in nanometres.
+	print("delta19 in Godot: %d frames compared, largest difference from the C library %.1f nm (file) and %.1f nm (nodes), %d failures"
+			% [frame, worst["file"] * 1e9, worst["nodes"] * 1e9, failures])
+	quit(1 if failures > 0 or frame < FRAMES else 0)

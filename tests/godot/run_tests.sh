@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Runs the Godot addon's tests in the real engine, headless: tests/godot/project with the addon and
+# the built libraries copied into WORK_DIR, then each test script under godot3-server. A script
+# passes when the engine exits 0, its last line says "0 failures" and Godot printed no script error.
+# Usage: run_tests.sh SOURCE_DIR WORK_DIR GODOT_LIBRARY KJ_LIBRARY REFERENCE_PROGRAM
+set -euo pipefail
+source_dir=$1 work=$2 godot_library=$3 kj_library=$4 reference=$5
+godot=$(command -v godot3-server) || { echo "FAIL: godot3-server is not installed (scripts/install-deps.sh installs it)"; exit 1; }
+project="$work/project"
+rm -rf "$work"
+mkdir -p "$work"
+cp -r "$source_dir/tests/godot/project" "$project"
+mkdir -p "$project/addons"
+cp -r "$source_dir/bindings/godot/addons/kinematic_joints" "$project/addons/"
+bin="$project/addons/kinematic_joints/bin/linux_x86_64"
+mkdir -p "$bin"
+cp "$godot_library" "$kj_library" "$bin/"
+sdformat_plugin="$(dirname "$kj_library")/libkinematic_joints_sdformat.so"
+[ -f "$sdformat_plugin" ] && cp "$sdformat_plugin" "$bin/"
+cp "$source_dir/examples/mechanisms/delta19.json" "$project/"
+"$reference" "$project/delta19.json" "$project/delta19_reference.bin" 1000
+
+status=0
+for script in "$project"/test_*.gd; do
+  name=$(basename "$script")
+  log="$work/${name%.gd}.log"
+  set +e
+  # --fixed-fps: every physics frame is one engine iteration, with no waiting for the clock.
+  HOME="$work" timeout 120 "$godot" --path "$project" --fixed-fps 60 -s "res://$name" >"$log" 2>&1
+  code=$?
+  set -e
+  last=$(grep -v '^\s*$' "$log" | grep -E 'failures' | tail -1 || true)
+  if [ $code -ne 0 ] || [[ "$last" != *" 0 failures"* ]] || grep -qE 'SCRIPT ERROR|Parse Error|Failed to load' "$log"; then
+    echo "FAIL: $name (exit $code)"
+    cat "$log"
+    status=1
+  else
+    echo "ok: $name: $last"
+  fi
+done
+exit $status
