@@ -30,9 +30,15 @@ for script in "$project"/test_*.gd; do
   code=$?
   set -e
   last=$(grep -v '^\s*$' "$log" | grep -E 'failures' | tail -1 || true)
-  if [ $code -ne 0 ] || [[ "$last" != *" 0 failures"* ]] || grep -qE 'SCRIPT ERROR|Parse Error|Failed to load' "$log"; then
+  missing=""
+  expected="${script%.gd}.expected" # lines the engine's output must hold (errors the script provokes)
+  if [ -f "$expected" ]; then
+    while IFS= read -r line; do grep -qF -- "$line" "$log" || missing+="  missing from the output: $line"$'\n'; done <"$expected"
+  fi
+  if [ $code -ne 0 ] || [[ "$last" != *" 0 failures"* ]] || [ -n "$missing" ] || grep -qE 'SCRIPT ERROR|Parse Error|Failed to load' "$log"; then
     echo "FAIL: $name (exit $code)"
     cat "$log"
+    printf '%s' "$missing"
     status=1
   else
     echo "ok: $name: $last"

@@ -126,7 +126,7 @@ static godot_variant load_text(kjg_mechanism* self, int argc, godot_variant** ar
     }
     kjg_free_utf8(text);
     kjg_free_utf8(format);
-    if (status != KJ_OK) return fail(self, kjg_variant_from_bool(0), "load_text: %s", message[0] ? message : kj_status_string(status));
+    if (status != KJ_OK) return fail(self, kjg_variant_from_bool(0), "%s", message[0] ? message : kj_status_string(status));
     kjg_mechanism_release(self);
     self->id = loaded;
     succeed(self);

@@ -137,6 +137,8 @@ func solve_inverse(link: Spatial, local_point: Vector3, world_target: Vector3) -
 	var result: Dictionary = native.solve_inverse(body, local_point, global_transform.affine_inverse() * world_target)
 	if result.empty():
 		_error(native.last_error())
+	elif not result["reachable"]:
+		_out_of_reach(link, world_target)
 	return result
 
 
@@ -151,6 +153,8 @@ func drive_to_position(link: Spatial, local_point: Vector3, world_target: Vector
 		return false
 	drives = []
 	write_links()
+	if not reachable:
+		_out_of_reach(link, world_target)
 	return reachable
 
 
@@ -213,8 +217,16 @@ func _body_of(link: Spatial) -> int:
 	return body
 
 
+func _out_of_reach(link: Spatial, world_target: Vector3) -> void:
+	push_warning("KinematicMechanism %s: the target %s of link %s is out of reach (the nearest pose is used)" % [_label(), world_target, link.name])
+
+
+func _label() -> String:
+	return str(get_path()) if is_inside_tree() else name
+
+
 func _error(message: String) -> void:
-	push_error("KinematicMechanism %s: %s" % [get_path() if is_inside_tree() else name, message])
+	push_error("KinematicMechanism %s: %s" % [_label(), message])
 
 
 # ---- Building from a file -------------------------------------------------------------------
