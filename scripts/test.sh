@@ -25,6 +25,11 @@ echo "== the Unity package with the three plugins"
 python3 "$here/tests/unity/check_package.py" "$here/bindings/unity"
 bash "$here/tests/unity/load_packed_plugins.sh" "$here"
 
+echo "== the Godot addon with the three plugins, run in godot3-server as packed"
+"$here/scripts/pack-godot.sh"
+bash "$here/tests/godot/run_tests.sh" "$here" "$here/build-plugin/godot-tests" "$here/build/bindings/godot/kj_godot_delta19_reference" \
+  --addon "$here/build-plugin/godot/addons/kinematic_joints"
+
 echo "== sanitizer build (ASan + UBSan) and tests"
 cmake -S "$here" -B "$here/build-asan" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DKJ_SANITIZE=ON -DKJ_BUILD_TESTS=ON >/dev/null
 cmake --build "$here/build-asan" -j "$jobs"

@@ -4,17 +4,33 @@
 add_library(kinematic_joints_godot SHARED
   native/godot_bridge.c
   native/library.c
-  native/mechanism_methods.c)
+  native/method_support.c
+  native/methods_build.c
+  native/methods_read.c
+  native/methods_solve.c)
 target_include_directories(kinematic_joints_godot PRIVATE ${KJ_GODOT_INCLUDE})
 target_link_libraries(kinematic_joints_godot PRIVATE kinematic_joints)
 # Godot's generated header declares unnamed-parameter prototypes that -Wpedantic would flag: its
 # directory is a system one here, our own files keep every warning.
 target_include_directories(kinematic_joints_godot SYSTEM PRIVATE ${KJ_GODOT_INCLUDE})
 target_compile_options(kinematic_joints_godot PRIVATE ${KJ_WARNINGS})
+if(WIN32)
+  set_target_properties(kinematic_joints_godot PROPERTIES PREFIX "" IMPORT_PREFIX "")  # kinematic_joints_godot.dll
+endif()
 set_target_properties(kinematic_joints_godot PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_VISIBILITY_PRESET hidden
   BUILD_RPATH "$ORIGIN" INSTALL_RPATH "$ORIGIN")
 if(NOT WIN32)
   target_link_libraries(kinematic_joints_godot PRIVATE m)
+endif()
+
+if(KJ_BUILD_TESTS)
+  # On every platform the plugins are built for, under Wine and qemu too (label platform).
+  add_executable(kj_godot_load_test ${PROJECT_SOURCE_DIR}/tests/godot/load_gdnative.c)
+  target_link_libraries(kj_godot_load_test PRIVATE ${CMAKE_DL_LIBS})
+  target_compile_options(kj_godot_load_test PRIVATE ${KJ_WARNINGS})
+  add_dependencies(kj_godot_load_test kinematic_joints_godot)
+  add_test(NAME godot_gdnative_loads COMMAND kj_godot_load_test $<TARGET_FILE:kinematic_joints_godot>)
+  set_tests_properties(godot_gdnative_loads PROPERTIES LABELS platform)
 endif()
 
 if(KJ_BUILD_TESTS AND NOT CMAKE_CROSSCOMPILING)
@@ -26,6 +42,7 @@ if(KJ_BUILD_TESTS AND NOT CMAKE_CROSSCOMPILING)
   find_program(KJ_GODOT_SERVER godot3-server)
   add_test(NAME godot_addon
     COMMAND bash ${PROJECT_SOURCE_DIR}/tests/godot/run_tests.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/godot-tests
-      $<TARGET_FILE:kinematic_joints_godot> $<TARGET_FILE:kinematic_joints> $<TARGET_FILE:kj_godot_delta19_reference>)
+      $<TARGET_FILE:kj_godot_delta19_reference> $<TARGET_FILE:kinematic_joints_godot> $<TARGET_FILE:kinematic_joints>
+      $<$<TARGET_EXISTS:kinematic_joints_sdformat>:$<TARGET_FILE:kinematic_joints_sdformat>>)
   set_tests_properties(godot_addon PROPERTIES TIMEOUT 600)
 endif()

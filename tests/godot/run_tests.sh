@@ -1,32 +1,48 @@
 #!/usr/bin/env bash
 # Runs the Godot addon's tests in the real engine, headless: tests/godot/project with the addon and
-# the built libraries copied into WORK_DIR, then each test script under godot3-server. A script
-# passes when the engine exits 0, its last line says "0 failures" and Godot printed no script error.
-# Usage: run_tests.sh SOURCE_DIR WORK_DIR GODOT_LIBRARY KJ_LIBRARY REFERENCE_PROGRAM
+# the built libraries copied into WORK_DIR, then each test script under godot3-server, then the demo
+# project (bindings/godot/demo) for 600 frames. A run passes when the engine exits 0, its last line
+# says "0 failures" and Godot printed no script error.
+# Usage: run_tests.sh SOURCE_DIR WORK_DIR REFERENCE_PROGRAM (LIBRARY... | --addon ADDON_DIR)
+#   LIBRARY...: the addon from the source tree with these libraries (the build's) in its Linux x86_64 bin
+#   --addon ADDON_DIR: a packed addon as users get it (scripts/pack-godot.sh)
 set -euo pipefail
-source_dir=$1 work=$2 godot_library=$3 kj_library=$4 reference=$5
+source_dir=$1 work=$2 reference=$3
+shift 3
 godot=$(command -v godot3-server) || { echo "FAIL: godot3-server is not installed (scripts/install-deps.sh installs it)"; exit 1; }
 project="$work/project"
 rm -rf "$work"
 mkdir -p "$work"
 cp -r "$source_dir/tests/godot/project" "$project"
 mkdir -p "$project/addons"
-cp -r "$source_dir/bindings/godot/addons/kinematic_joints" "$project/addons/"
-bin="$project/addons/kinematic_joints/bin/linux_x86_64"
-mkdir -p "$bin"
-cp "$godot_library" "$kj_library" "$bin/"
-sdformat_plugin="$(dirname "$kj_library")/libkinematic_joints_sdformat.so"
-[ -f "$sdformat_plugin" ] && cp "$sdformat_plugin" "$bin/"
+if [ "${1:-}" = --addon ]; then
+  cp -r "$2" "$project/addons/kinematic_joints"
+else
+  cp -r "$source_dir/bindings/godot/addons/kinematic_joints" "$project/addons/"
+  bin="$project/addons/kinematic_joints/bin/linux_x86_64"
+  mkdir -p "$bin"
+  cp "$@" "$bin/"
+fi
 cp "$source_dir/examples/mechanisms/delta19.json" "$project/"
 "$reference" "$project/delta19.json" "$project/delta19_reference.bin" 1000
 
+demo="$work/demo"
+cp -r "$source_dir/bindings/godot/demo" "$demo"
+mkdir -p "$demo/addons" "$demo/mechanisms"
+cp -r "$project/addons/kinematic_joints" "$demo/addons/"
+cp "$source_dir/examples/mechanisms/delta19.json" "$source_dir/tests/models/drake/legacy_loop_joint/Strandbeest.urdf" "$demo/mechanisms/"
+
 status=0
-for script in "$project"/test_*.gd; do
+for script in "$project"/test_*.gd "$demo/main.tscn"; do
   name=$(basename "$script")
-  log="$work/${name%.gd}.log"
+  log="$work/${name%.*}.log"
   set +e
   # --fixed-fps: every physics frame is one engine iteration, with no waiting for the clock.
-  HOME="$work" timeout 120 "$godot" --path "$project" --fixed-fps 60 -s "res://$name" >"$log" 2>&1
+  if [ "$name" = main.tscn ]; then
+    HOME="$work" timeout 120 "$godot" --path "$demo" --fixed-fps 60 -- --frames=600 >"$log" 2>&1
+  else
+    HOME="$work" timeout 120 "$godot" --path "$project" --fixed-fps 60 -s "res://$name" >"$log" 2>&1
+  fi
   code=$?
   set -e
   last=$(grep -v '^\s*$' "$log" | grep -E 'failures' | tail -1 || true)

@@ -3,7 +3,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "mechanism_methods.h"
+#include "method_support.h"
 
 #define KJG_CLASS "KinematicJointsNative"
 
@@ -67,11 +67,14 @@ KJG_EXPORT void godot_nativescript_init(void* handle) {
     godot_instance_destroy_func destroy = {NULL, NULL, NULL};
     destroy.destroy_func = &destroy_instance;
     kjg_nativescript_api->godot_nativescript_register_class(handle, KJG_CLASS, "Reference", create, destroy);
-    for (const kjg_method_entry* entry = kjg_mechanism_methods; entry->name; ++entry) {
-        godot_instance_method method = {NULL, NULL, NULL};
-        method.method = &call_method;
-        method.method_data = (void*)entry;
-        godot_method_attributes attributes = {GODOT_METHOD_RPC_MODE_DISABLED};
-        kjg_nativescript_api->godot_nativescript_register_method(handle, KJG_CLASS, entry->name, attributes, method);
+    const kjg_method_entry* tables[] = {kjg_build_methods, kjg_solve_methods, kjg_read_methods};
+    for (size_t t = 0; t < sizeof tables / sizeof tables[0]; ++t) {
+        for (const kjg_method_entry* entry = tables[t]; entry->name; ++entry) {
+            godot_instance_method method = {NULL, NULL, NULL};
+            method.method = &call_method;
+            method.method_data = (void*)entry;
+            godot_method_attributes attributes = {GODOT_METHOD_RPC_MODE_DISABLED};
+            kjg_nativescript_api->godot_nativescript_register_method(handle, KJG_CLASS, entry->name, attributes, method);
+        }
     }
 }

@@ -18,8 +18,13 @@ const DRAW_COLORS := [Color(1, 0.8, 0.2), Color(0.3, 0.8, 1), Color(1, 0.3, 0.3)
 export(String, FILE, "*.json,*.xml,*.urdf,*.sdf") var mechanism_file := ""
 export var solve_in_physics := true # false: call step() yourself, or let a KinematicBatch parent solve
 export var drives := [] # one value per active joint (degrees or metres); empty: the joints' drives
+export var joint_drives := {} # joint name -> drive value (degrees or metres): drives joints of a file by name
 export var debug_draw := false setget set_debug_draw
 export var debug_draw_flags := 0 # kj_mechanism_debug_draw's flags (0: everything)
+export var tolerance := 0.0 # metres: the largest constraint error a solve accepts; 0: the library's 1e-13 m
+# Closing the loops when built: Auto does it for URDF, MJCF and SDFormat files, whose loops are open
+# as written; a JSON file or the nodes are taken as placed (the first solve closes small gaps).
+export(int, "Auto", "Always", "Never") var assemble_on_build := 0
 
 var native = null # the KinematicJointsNative holding the library's mechanism, null until built
 var built := false
@@ -30,6 +35,7 @@ var report := {}
 var links := [] # the KinematicLink of each library body, by body index
 var joints := [] # the KinematicJoint node of each library joint (built from nodes only)
 var _link_scales := []
+var _joint_indices := {} # joint name -> the library's index, for joint_drives
 var _debug_geometry: ImmediateGeometry = null
 
 
@@ -52,9 +58,16 @@ func _physics_process(_delta: float) -> void:
 func build() -> bool:
 	built = false
 	native = NativeScriptResource.new()
+	_joint_indices = {}
 	links = []
 	joints = []
 	var ok: bool = _load_file(mechanism_file) if mechanism_file != "" else _build_from_nodes()
+	if ok and tolerance > 0.0 and not native.set_tolerance(tolerance):
+		_error(native.last_error())
+		ok = false
+	var imported: bool = mechanism_file != "" and FORMATS.get(mechanism_file.get_extension().to_lower(), "json") != "json"
+	if ok and (assemble_on_build == 1 or (assemble_on_build == 0 and imported)):
+		ok = _assemble()
 	if not ok:
 		native = null
 		return false
@@ -62,7 +75,22 @@ func build() -> bool:
 	for link in links:
 		_link_scales.append(link.global_transform.basis.get_scale())
 	built = true
+	write_links() # the assembled pose
 	set_debug_draw(debug_draw)
+	return true
+
+
+func _assemble() -> bool:
+	if not prepare_solve():
+		return false
+	var assembly: Dictionary = native.assemble()
+	if assembly.empty():
+		_error(native.last_error())
+		return false
+	if not assembly["closed"]:
+		_error("its loops do not close: %d of %d groups stay open, %.3f mm apart" % [assembly["open_group_count"],
+				assembly["group_count"], assembly["residual_m"] * 1000.0])
+		return false
 	return true
 
 
@@ -77,6 +105,13 @@ func step() -> Dictionary:
 
 func prepare_solve() -> bool:
 	var ok := true
+	for joint_name in joint_drives:
+		if not _joint_indices.has(joint_name):
+			_joint_indices[joint_name] = native.find_joint(joint_name)
+		var index: int = _joint_indices[joint_name]
+		if index < 0 or not native.set_drive(index, joint_drives[joint_name]):
+			_error("joint_drives: %s: %s" % [joint_name, native.last_error()])
+			return false
 	if drives.size() > 0:
 		ok = native.set_drives(drives)
 	else:
