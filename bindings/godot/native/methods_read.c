@@ -74,6 +74,38 @@ static godot_variant body_transform(kjg_mechanism* self, int argc, godot_variant
     return out;
 }
 
+/* body_transforms() -> an Array of every body's Transform (metres), by body index: one call a frame
+   instead of one per body. Empty on failure. */
+static godot_variant body_transforms(kjg_mechanism* self, int argc, godot_variant** argv) {
+    godot_array array;
+    kjg_api->godot_array_new(&array);
+    int32_t count = 0;
+    kj_pose* poses = NULL;
+    if (kjg_arguments_are(self, "body_transforms", argc, argv, "", "") && kjg_has_mechanism(self, "body_transforms")) {
+        kj_status status = kj_mechanism_body_count(self->id, &count);
+        poses = status == KJ_OK ? (kj_pose*)malloc((size_t)(count > 0 ? count : 1) * sizeof *poses) : NULL;
+        if (status == KJ_OK) status = poses ? kj_mechanism_get_body_poses(self->id, poses, count, &count) : KJ_ERROR_INVALID_STATE;
+        if (status != KJ_OK) {
+            kjg_fail_status(self, kjg_variant_nil(), "body_transforms", status);
+            count = 0;
+        } else {
+            kjg_succeed(self);
+        }
+    }
+    for (int32_t i = 0; i < count; ++i) {
+        godot_transform transform = kjg_transform_from_pose(&poses[i]);
+        godot_variant v;
+        kjg_api->godot_variant_new_transform(&v, &transform);
+        kjg_api->godot_array_append(&array, &v);
+        kjg_api->godot_variant_destroy(&v);
+    }
+    free(poses);
+    godot_variant out;
+    kjg_api->godot_variant_new_array(&out, &array);
+    kjg_api->godot_array_destroy(&array);
+    return out;
+}
+
 /* find_body(name) / find_joint(name) -> index, or -1. */
 static godot_variant find(kjg_mechanism* self, const char* method, int argc, godot_variant** argv,
                           kj_status (*lookup)(kj_mechanism_id, const char*, int32_t*)) {
@@ -218,6 +250,7 @@ const kjg_method_entry kjg_read_methods[] = {
     {"joint_name", joint_name},
     {"body_is_fixed", body_is_fixed},
     {"body_transform", body_transform},
+    {"body_transforms", body_transforms},
     {"find_body", find_body},
     {"find_joint", find_joint},
     {"joint_value", joint_value},

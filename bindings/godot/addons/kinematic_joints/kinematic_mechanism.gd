@@ -142,10 +142,13 @@ func finish_solve(solved: Dictionary) -> Dictionary:
 # Every link's global transform from the library's poses.
 func write_links() -> void:
 	var world := global_transform
+	var poses: Array = native.body_transforms()
+	if poses.size() != links.size():
+		_error(native.last_error())
+		return
 	for i in range(links.size()):
-		var pose: Transform = native.body_transform(i)
-		var scale: Vector3 = _link_scales[i]
-		links[i].global_transform = world * Transform(pose.basis.scaled(scale), pose.origin)
+		var pose: Transform = poses[i]
+		links[i].global_transform = world * Transform(pose.basis.scaled(_link_scales[i]), pose.origin)
 
 
 # The library's validation: {mobility, undriven_dof, error_count, warning_count, messages}; the
