@@ -148,7 +148,12 @@ func write_links() -> void:
 		return
 	for i in range(links.size()):
 		var pose: Transform = poses[i]
-		links[i].global_transform = world * Transform(pose.basis.scaled(_link_scales[i]), pose.origin)
+		var placed := Transform(pose.basis.scaled(_link_scales[i]), pose.origin)
+		# A child's local transform is the pose itself: no product with the base and its inverse.
+		if links[i].get_parent() == self:
+			links[i].transform = placed
+		else:
+			links[i].global_transform = world * placed
 
 
 # The library's validation: {mobility, undriven_dof, error_count, warning_count, messages}; the
