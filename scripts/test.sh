@@ -27,7 +27,7 @@ bash "$here/tests/unity/load_packed_plugins.sh" "$here"
 
 echo "== the Godot addon with the three plugins, run in godot3-server as packed"
 "$here/scripts/pack-godot.sh"
-bash "$here/tests/godot/run_tests.sh" "$here" "$here/build-plugin/godot-tests" "$here/build/bindings/godot/kj_godot_delta19_reference" \
+bash "$here/tests/godot/run_tests.sh" "$here" "$here/build-plugin/godot-tests" "$here/build/bindings/godot/kj_godot_reference" \
   --addon "$here/build-plugin/godot/addons/kinematic_joints"
 
 echo "== sanitizer build (ASan + UBSan) and tests"

@@ -34,15 +34,15 @@ if(KJ_BUILD_TESTS)
 endif()
 
 if(KJ_BUILD_TESTS AND NOT CMAKE_CROSSCOMPILING)
-  add_executable(kj_godot_delta19_reference ${PROJECT_SOURCE_DIR}/tests/godot/delta19_reference.c)
-  target_link_libraries(kj_godot_delta19_reference PRIVATE kj_reference_mechanisms)
-  target_compile_options(kj_godot_delta19_reference PRIVATE ${KJ_WARNINGS})
+  add_executable(kj_godot_reference ${PROJECT_SOURCE_DIR}/tests/godot/godot_reference.c)
+  target_link_libraries(kj_godot_reference PRIVATE kj_reference_mechanisms)
+  target_compile_options(kj_godot_reference PRIVATE ${KJ_WARNINGS})
   # The engine itself runs these: scripts/install-deps.sh installs godot3-server, so a machine
   # without it fails them rather than skipping them.
   find_program(KJ_GODOT_SERVER godot3-server)
   add_test(NAME godot_addon
     COMMAND bash ${PROJECT_SOURCE_DIR}/tests/godot/run_tests.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/godot-tests
-      $<TARGET_FILE:kj_godot_delta19_reference> $<TARGET_FILE:kinematic_joints_godot> $<TARGET_FILE:kinematic_joints>
+      $<TARGET_FILE:kj_godot_reference> $<TARGET_FILE:kinematic_joints_godot> $<TARGET_FILE:kinematic_joints>
       $<$<TARGET_EXISTS:kinematic_joints_sdformat>:$<TARGET_FILE:kinematic_joints_sdformat>>)
   set_tests_properties(godot_addon PROPERTIES TIMEOUT 600)
 endif()

@@ -24,7 +24,13 @@ else
   cp "$@" "$bin/"
 fi
 cp "$source_dir/examples/mechanisms/delta19.json" "$project/"
-"$reference" "$project/delta19.json" "$project/delta19_reference.bin" 1000
+"$reference" delta19 "$project/delta19.json" "$project/delta19_reference.bin" 1000
+# Imported files (test_formats.gd) and the C library's JSON for each.
+models="$source_dir/tests/models"
+cp "$models/mujoco_menagerie/robotiq_2f85/2f85.xml" "$project/robotiq_2f85.xml"
+cp "$models/drake/legacy_loop_joint/FourBar.urdf" "$project/drake_four_bar.urdf"
+"$reference" import mjcf "$project/robotiq_2f85.xml" "$project/robotiq_2f85.expected.json"
+"$reference" import urdf "$project/drake_four_bar.urdf" "$project/drake_four_bar.expected.json"
 
 demo="$work/demo"
 cp -r "$source_dir/bindings/godot/demo" "$demo"

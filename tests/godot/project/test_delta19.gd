@@ -1,7 +1,7 @@
 extends SceneTree
 # delta19 in the engine, built from nodes and from examples/mechanisms/delta19.json, along 1000
 # physics frames of the reference forward trajectory: every link's global transform against the C
-# library's poses for the same drives (delta19_reference.bin, written by kj_godot_delta19_reference),
+# library's poses for the same drives (delta19_reference.bin, written by kj_godot_reference),
 # and converged on every frame. Exits non-zero on any difference.
 #
 # Tolerances. Godot 3 keeps a Transform in 32-bit floats, so the file-built mechanism's transforms

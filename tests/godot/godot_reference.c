@@ -1,8 +1,10 @@
-/* What the C library gives for delta19 loaded from its JSON file along the reference forward
- * trajectory: per frame the drive values (active-joint order), the converged flag and every body's
- * pose as a rotation matrix and an origin in metres, all as little-endian doubles, for the Godot test
- * (test_delta19.gd) to compare the addon's transforms with.
- * Usage: kj_godot_delta19_reference DELTA19_JSON OUT_FILE FRAMES */
+/* What the C library gives, for the Godot tests to compare the addon with:
+ *   delta19 DELTA19_JSON OUT_FILE FRAMES: delta19 loaded from its JSON file along the reference
+ *     forward trajectory; per frame the drive values (active-joint order), the converged flag and
+ *     every body's pose as a rotation matrix and an origin in metres, as little-endian doubles
+ *     (test_delta19.gd);
+ *   import FORMAT IN_FILE OUT_JSON: an MJCF or URDF file imported and saved as JSON (test_formats.gd).
+ * Usage: kj_godot_reference delta19 ... | import ... */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -11,7 +13,7 @@
 #include "reference_mechanisms.h"
 
 static int fail(const char* what) {
-    fprintf(stderr, "kj_godot_delta19_reference: %s: %s\n", what, kj_last_error_message());
+    fprintf(stderr, "kj_godot_reference: %s: %s\n", what, kj_last_error_message());
     return 1;
 }
 
@@ -33,11 +35,41 @@ static char* read_file(const char* path, size_t* out_length) {
 
 static void write_doubles(FILE* out, const double* values, int count) { fwrite(values, sizeof(double), (size_t)count, out); }
 
+static int import_file(const char* format, const char* in_path, const char* out_path) {
+    size_t length = 0;
+    char* text = read_file(in_path, &length);
+    if (!text) return fail(in_path);
+    kj_mechanism_id mechanism = KJ_NULL_MECHANISM;
+    char message[2048];
+    const kj_status status = strcmp(format, "mjcf") == 0 ? kj_mechanism_import_mjcf(text, length, NULL, &mechanism, message, sizeof message)
+                             : strcmp(format, "urdf") == 0 ? kj_mechanism_import_urdf(text, length, &mechanism, message, sizeof message)
+                                                           : KJ_ERROR_INVALID_ARGUMENT;
+    free(text);
+    if (status != KJ_OK) return fail(in_path);
+    size_t needed = 0;
+    kj_mechanism_save_json(mechanism, NULL, 0, &needed);
+    char* json = (char*)malloc(needed);
+    if (!json || kj_mechanism_save_json(mechanism, json, needed, &needed) != KJ_OK) return fail("save_json");
+    FILE* out = fopen(out_path, "wb");
+    if (!out) return fail(out_path);
+    fputs(json, out);
+    fclose(out);
+    free(json);
+    kj_mechanism_destroy(mechanism);
+    return 0;
+}
+
+static int delta19_trajectory(int argc, char** argv);
+
 int main(int argc, char** argv) {
-    if (argc != 4) {
-        fprintf(stderr, "usage: kj_godot_delta19_reference DELTA19_JSON OUT_FILE FRAMES\n");
-        return 2;
-    }
+    if (argc == 5 && strcmp(argv[1], "delta19") == 0) return delta19_trajectory(argc - 1, argv + 1);
+    if (argc == 5 && strcmp(argv[1], "import") == 0) return import_file(argv[2], argv[3], argv[4]);
+    fprintf(stderr, "usage: kj_godot_reference delta19 DELTA19_JSON OUT_FILE FRAMES | import FORMAT IN_FILE OUT_JSON\n");
+    return 2;
+}
+
+static int delta19_trajectory(int argc, char** argv) {
+    (void)argc;
     const int frames = atoi(argv[3]);
     size_t length = 0;
     char* text = read_file(argv[1], &length);
