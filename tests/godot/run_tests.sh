@@ -39,12 +39,15 @@ cp -r "$project/addons/kinematic_joints" "$demo/addons/"
 cp "$source_dir/examples/mechanisms/delta19.json" "$source_dir/tests/models/drake/legacy_loop_joint/Strandbeest.urdf" "$demo/mechanisms/"
 
 status=0
-for script in "$project"/test_*.gd "$demo/main.tscn"; do
+for script in "$project"/test_*.gd "$demo/main.tscn" editor; do
   name=$(basename "$script")
   log="$work/${name%.*}.log"
   set +e
   # --fixed-fps: every physics frame is one engine iteration, with no waiting for the clock.
-  if [ "$name" = main.tscn ]; then
+  if [ "$name" = editor ]; then
+    # The editor itself (the server build has it), headless, with the probe plugin (addons/kj_editor_probe).
+    HOME="$work" timeout 120 "$godot" -e --path "$project" -- --kj-editor-probe >"$log" 2>&1
+  elif [ "$name" = main.tscn ]; then
     HOME="$work" timeout 120 "$godot" --path "$demo" --fixed-fps 60 -- --frames=600 >"$log" 2>&1
   else
     HOME="$work" timeout 120 "$godot" --path "$project" --fixed-fps 60 -s "res://$name" >"$log" 2>&1

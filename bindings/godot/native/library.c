@@ -66,7 +66,8 @@ KJG_EXPORT void godot_nativescript_init(void* handle) {
     create.create_func = &create_instance;
     godot_instance_destroy_func destroy = {NULL, NULL, NULL};
     destroy.destroy_func = &destroy_instance;
-    kjg_nativescript_api->godot_nativescript_register_class(handle, KJG_CLASS, "Reference", create, destroy);
+    /* A tool class: the editor plugin (Validate) calls it in the editor too. */
+    kjg_nativescript_api->godot_nativescript_register_tool_class(handle, KJG_CLASS, "Reference", create, destroy);
     const kjg_method_entry* tables[] = {kjg_build_methods, kjg_solve_methods, kjg_read_methods};
     for (size_t t = 0; t < sizeof tables / sizeof tables[0]; ++t) {
         for (const kjg_method_entry* entry = tables[t]; entry->name; ++entry) {

@@ -45,7 +45,8 @@ func edit(object: Object) -> void:
 var _selected: Node = null
 
 
-# Builds a copy of the selected mechanism (the edited scene is left alone) and validates it.
+# Builds the selected mechanism in the library (from its nodes, or from its file, whose links it
+# places at the assembled pose) and validates it; the report goes to the Output panel.
 func validate_selected() -> Dictionary:
 	if _selected == null:
 		return {}
