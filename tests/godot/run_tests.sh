@@ -2,7 +2,7 @@
 # Runs the Godot addon's tests in the real engine, headless: tests/godot/project with the addon and
 # the built libraries copied into WORK_DIR, then each test script under godot3-server, then the demo
 # project (bindings/godot/demo) for 600 frames. A run passes when the engine exits 0, its last line
-# says "0 failures" and Godot printed no script error.
+# says "0 failures" and Godot printed no script error and no leaked objects.
 # Usage: run_tests.sh SOURCE_DIR WORK_DIR REFERENCE_PROGRAM (LIBRARY... | --addon ADDON_DIR)
 #   LIBRARY...: the addon from the source tree with these libraries (the build's) in its Linux x86_64 bin
 #   --addon ADDON_DIR: a packed addon as users get it (scripts/pack-godot.sh)
@@ -60,7 +60,7 @@ for script in "$project"/test_*.gd "$demo/main.tscn" editor; do
   if [ -f "$expected" ]; then
     while IFS= read -r line; do grep -qF -- "$line" "$log" || missing+="  missing from the output: $line"$'\n'; done <"$expected"
   fi
-  if [ $code -ne 0 ] || [[ "$last" != *" 0 failures"* ]] || [ -n "$missing" ] || grep -qE 'SCRIPT ERROR|Parse Error|Failed to load' "$log"; then
+  if [ $code -ne 0 ] || [[ "$last" != *" 0 failures"* ]] || [ -n "$missing" ] || grep -qE 'SCRIPT ERROR|Parse Error|Failed to load|instances leaked' "$log"; then
     echo "FAIL: $name (exit $code)"
     cat "$log"
     printf '%s' "$missing"

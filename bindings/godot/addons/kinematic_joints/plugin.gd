@@ -26,7 +26,8 @@ func _exit_tree() -> void:
 	remove_custom_type("KinematicJoint")
 	remove_custom_type("KinematicBatch")
 	remove_control_from_container(CONTAINER_SPATIAL_EDITOR_MENU, _validate_button)
-	_validate_button.queue_free()
+	_validate_button.free()
+	_validate_button = null
 
 
 func handles(object: Object) -> bool:
