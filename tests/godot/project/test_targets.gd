@@ -55,8 +55,37 @@ func _initialize() -> void:
 			"set_target left the tool %s m from the target" % tcp.global_transform.origin.distance_to(target))
 	_expect(delta.clear_target(tcp), "clear_target failed")
 	_expect(signals == [true], "converged_changed fired again: %s" % [signals])
+	_check_debug_draw(delta)
 	print("targets in Godot: %d failures" % failures)
 	quit(1 if failures > 0 else 0)
+
+
+# Debug drawing: an ImmediateGeometry child while it is on, none after; the library's lines in the
+# mechanism's frame, each connector (KJ_DRAW_CONNECTOR, 4) from a link's origin, and no gap
+# (KJ_DRAW_GAP, 5) in a closed mechanism.
+func _check_debug_draw(delta) -> void:
+	delta.debug_draw = true
+	delta.step()
+	var geometry = delta.get_node_or_null("KinematicDebugDraw")
+	_expect(geometry is ImmediateGeometry, "debug_draw on made no ImmediateGeometry")
+	var drawing: Dictionary = delta.native.debug_draw(0, 0.0)
+	var lines: PoolVector3Array = drawing.get("lines", PoolVector3Array())
+	var kinds: PoolIntArray = drawing.get("kinds", PoolIntArray())
+	_expect(kinds.size() > 0 and lines.size() == 2 * kinds.size(), "debug_draw: %d lines for %d kinds" % [lines.size(), kinds.size()])
+	var connectors := 0
+	for i in range(kinds.size()):
+		_expect(kinds[i] != 5, "a gap drawn in a closed mechanism")
+		if kinds[i] != 4:
+			continue
+		connectors += 1
+		var from_origin := false
+		for link in delta.links:
+			if lines[2 * i].distance_to(link.transform.origin) < 1e-6 or lines[2 * i + 1].distance_to(link.transform.origin) < 1e-6:
+				from_origin = true
+		_expect(from_origin, "connector %d starts at no link's origin" % i)
+	_expect(connectors >= 2 * 19, "%d connectors for 19 joints" % connectors)
+	delta.debug_draw = false
+	_expect(geometry.is_queued_for_deletion(), "debug_draw off kept the ImmediateGeometry")
 
 
 func _on_converged_changed(converged: bool) -> void:
