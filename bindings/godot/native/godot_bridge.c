@@ -44,6 +44,13 @@ godot_transform kjg_transform_from_pose(const kj_pose* pose) {
     return out;
 }
 
+godot_variant kjg_variant_from_pose(const kj_pose* pose) {
+    godot_transform transform = kjg_transform_from_pose(pose);
+    godot_variant out;
+    kjg_api->godot_variant_new_transform(&out, &transform);
+    return out;
+}
+
 /* Shepperd's method: the largest of the four squared components first, so no division is small. */
 static kj_quat quaternion_from_matrix(double m[3][3]) {
     kj_quat q;
@@ -162,4 +169,23 @@ void kjg_dictionary_set(godot_dictionary* dictionary, const char* key, godot_var
     kjg_api->godot_dictionary_set(dictionary, &key_variant, &value);
     kjg_api->godot_variant_destroy(&key_variant);
     kjg_api->godot_variant_destroy(&value);
+}
+
+void kjg_array_append(godot_array* array, godot_variant value) {
+    kjg_api->godot_array_append(array, &value);
+    kjg_api->godot_variant_destroy(&value);
+}
+
+godot_variant kjg_variant_from_dictionary(godot_dictionary* dictionary) {
+    godot_variant out;
+    kjg_api->godot_variant_new_dictionary(&out, dictionary);
+    kjg_api->godot_dictionary_destroy(dictionary);
+    return out;
+}
+
+godot_variant kjg_variant_from_array(godot_array* array) {
+    godot_variant out;
+    kjg_api->godot_variant_new_array(&out, array);
+    kjg_api->godot_array_destroy(array);
+    return out;
 }

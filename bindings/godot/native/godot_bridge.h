@@ -24,6 +24,7 @@ double kjg_godot_value(double library_value, int32_t unit);
 /* A pose (mm, quaternion) as a Godot Transform (m), and a Transform's pose; 0 if it is not a rotation. */
 godot_transform kjg_transform_from_pose(const kj_pose* pose);
 int kjg_pose_from_transform(const godot_transform* transform, kj_pose* out_pose);
+godot_variant kjg_variant_from_pose(const kj_pose* pose); /* a Transform variant */
 
 /* Variants. A string argument comes back as UTF-8 that the caller frees with kjg_free_utf8. */
 char* kjg_utf8_from_variant(const godot_variant* variant, size_t* out_length);
@@ -36,6 +37,11 @@ godot_variant kjg_variant_nil(void);
 int kjg_is_type(const godot_variant* variant, godot_variant_type type);
 /* Numbers: an int or a float variant (GDScript passes either for a number). */
 int kjg_is_number(const godot_variant* variant);
+/* Containers: a value set or appended is consumed (destroyed once copied in), and a container made
+   into a variant is destroyed too, so a caller never destroys what it handed over. */
 void kjg_dictionary_set(godot_dictionary* dictionary, const char* key, godot_variant value);
+void kjg_array_append(godot_array* array, godot_variant value);
+godot_variant kjg_variant_from_dictionary(godot_dictionary* dictionary);
+godot_variant kjg_variant_from_array(godot_array* array);
 
 #endif

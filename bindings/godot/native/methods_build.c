@@ -193,11 +193,8 @@ static godot_variant assemble(kjg_mechanism* self, int argc, godot_variant** arg
     kjg_dictionary_set(&d, "residual_m", kjg_variant_from_real(kjg_m_from_mm(report.residual_mm)));
     kjg_dictionary_set(&d, "group_count", kjg_variant_from_int(report.group_count));
     kjg_dictionary_set(&d, "open_group_count", kjg_variant_from_int(report.open_group_count));
-    godot_variant out;
-    kjg_api->godot_variant_new_dictionary(&out, &d);
-    kjg_api->godot_dictionary_destroy(&d);
     kjg_succeed(self);
-    return out;
+    return kjg_variant_from_dictionary(&d);
 }
 
 /* set_tolerance(metres) -> bool: the largest constraint error a solve accepts. */

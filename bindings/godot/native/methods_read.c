@@ -61,7 +61,6 @@ static godot_variant body_is_fixed(kjg_mechanism* self, int argc, godot_variant*
 /* body_transform(body) -> its pose as a Transform in metres (identity on failure). */
 static godot_variant body_transform(kjg_mechanism* self, int argc, godot_variant** argv) {
     kj_pose pose = {{0, 0, 0}, {0, 0, 0, 1}};
-    godot_variant out;
     if (kjg_arguments_are(self, "body_transform", argc, argv, "n", "body: int") && kjg_has_mechanism(self, "body_transform")) {
         const kj_status status = kj_body_get_pose(self->id, kjg_int_argument(argv[0]), &pose);
         if (status != KJ_OK)
@@ -69,9 +68,7 @@ static godot_variant body_transform(kjg_mechanism* self, int argc, godot_variant
         else
             kjg_succeed(self);
     }
-    godot_transform transform = kjg_transform_from_pose(&pose);
-    kjg_api->godot_variant_new_transform(&out, &transform);
-    return out;
+    return kjg_variant_from_pose(&pose);
 }
 
 /* body_transforms() -> an Array of every body's Transform (metres), by body index: one call a frame
@@ -93,17 +90,10 @@ static godot_variant body_transforms(kjg_mechanism* self, int argc, godot_varian
         }
     }
     for (int32_t i = 0; i < count; ++i) {
-        godot_transform transform = kjg_transform_from_pose(&poses[i]);
-        godot_variant v;
-        kjg_api->godot_variant_new_transform(&v, &transform);
-        kjg_api->godot_array_append(&array, &v);
-        kjg_api->godot_variant_destroy(&v);
+        kjg_array_append(&array, kjg_variant_from_pose(&poses[i]));
     }
     free(poses);
-    godot_variant out;
-    kjg_api->godot_variant_new_array(&out, &array);
-    kjg_api->godot_array_destroy(&array);
-    return out;
+    return kjg_variant_from_array(&array);
 }
 
 /* find_body(name) / find_joint(name) -> index, or -1. */
@@ -154,13 +144,9 @@ static godot_variant active_joints(kjg_mechanism* self, int argc, godot_variant*
     godot_array array;
     kjg_api->godot_array_new(&array);
     for (int32_t i = 0; i < count; ++i) {
-        godot_variant v = kjg_variant_from_int(joints[i]);
-        kjg_api->godot_array_append(&array, &v);
-        kjg_api->godot_variant_destroy(&v);
+        kjg_array_append(&array, kjg_variant_from_int(joints[i]));
     }
-    godot_variant out;
-    kjg_api->godot_variant_new_array(&out, &array);
-    kjg_api->godot_array_destroy(&array);
+    godot_variant out = kjg_variant_from_array(&array);
     kjg_succeed(self);
     return out;
 }
@@ -208,11 +194,8 @@ static godot_variant debug_draw(kjg_mechanism* self, int argc, godot_variant** a
     kjg_api->godot_pool_int_array_destroy(&kinds);
     kjg_dictionary_set(&d, "lines", lines_variant);
     kjg_dictionary_set(&d, "kinds", kinds_variant);
-    godot_variant out;
-    kjg_api->godot_variant_new_dictionary(&out, &d);
-    kjg_api->godot_dictionary_destroy(&d);
     kjg_succeed(self);
-    return out;
+    return kjg_variant_from_dictionary(&d);
 }
 
 /* save_json() -> the mechanism in the library's JSON format ("" on failure). */

@@ -20,32 +20,29 @@ static godot_variant report_dictionary(const kj_solve_report* report) {
     kjg_dictionary_set(&d, "reachable", kjg_variant_from_bool(report->reachable));
     kjg_dictionary_set(&d, "target_distance_m", kjg_variant_from_real(kjg_m_from_mm(report->target_distance_mm)));
     kjg_dictionary_set(&d, "constraint_singularity", kjg_variant_from_real(report->constraint_singularity));
-    godot_variant out;
-    kjg_api->godot_variant_new_dictionary(&out, &d);
-    kjg_api->godot_dictionary_destroy(&d);
-    return out;
+    return kjg_variant_from_dictionary(&d);
 }
 
-/* solve() -> the report as a Dictionary (empty on failure). */
-static godot_variant solve(kjg_mechanism* self, int argc, godot_variant** argv) {
-    if (!kjg_arguments_are(self, "solve", argc, argv, "", "") || !kjg_has_mechanism(self, "solve")) return kjg_variant_nil();
+/* A call that fills a solve report, its report as a Dictionary (nil on failure). */
+static godot_variant reported(kjg_mechanism* self, const char* method, int argc, godot_variant** argv,
+                              kj_status (*call)(kj_mechanism_id, kj_solve_report*)) {
+    if (!kjg_arguments_are(self, method, argc, argv, "", "") || !kjg_has_mechanism(self, method)) return kjg_variant_nil();
     kj_solve_report report;
     report.struct_size = sizeof report;
-    const kj_status status = kj_mechanism_solve(self->id, &report);
-    if (status != KJ_OK) return kjg_fail_status(self, kjg_variant_nil(), "solve", status);
+    const kj_status status = call(self->id, &report);
+    if (status != KJ_OK) return kjg_fail_status(self, kjg_variant_nil(), method, status);
     kjg_succeed(self);
     return report_dictionary(&report);
+}
+
+/* solve() -> the report as a Dictionary (nil on failure). */
+static godot_variant solve(kjg_mechanism* self, int argc, godot_variant** argv) {
+    return reported(self, "solve", argc, argv, kj_mechanism_solve);
 }
 
 /* last_report() -> the last solve's report (a batch's too). */
 static godot_variant last_report(kjg_mechanism* self, int argc, godot_variant** argv) {
-    if (!kjg_arguments_are(self, "last_report", argc, argv, "", "") || !kjg_has_mechanism(self, "last_report")) return kjg_variant_nil();
-    kj_solve_report report;
-    report.struct_size = sizeof report;
-    const kj_status status = kj_mechanism_get_solve_report(self->id, &report);
-    if (status != KJ_OK) return kjg_fail_status(self, kjg_variant_nil(), "last_report", status);
-    kjg_succeed(self);
-    return report_dictionary(&report);
+    return reported(self, "last_report", argc, argv, kj_mechanism_get_solve_report);
 }
 
 /* solve_batch(mechanisms: Array of KinematicJointsNative, threads) -> Array of bool (converged),
@@ -80,12 +77,9 @@ static godot_variant solve_batch(kjg_mechanism* self, int argc, godot_variant** 
             godot_array converged;
             kjg_api->godot_array_new(&converged);
             for (godot_int i = 0; i < count; ++i) {
-                godot_variant flag = kjg_variant_from_bool(reports[i].converged);
-                kjg_api->godot_array_append(&converged, &flag);
-                kjg_api->godot_variant_destroy(&flag);
+                kjg_array_append(&converged, kjg_variant_from_bool(reports[i].converged));
             }
-            kjg_api->godot_variant_new_array(&out, &converged);
-            kjg_api->godot_array_destroy(&converged);
+            out = kjg_variant_from_array(&converged);
             kjg_succeed(self);
         }
     }
@@ -107,9 +101,7 @@ static godot_variant validate(kjg_mechanism* self, int argc, godot_variant** arg
         kj_message message;
         message.struct_size = sizeof message;
         if (kj_mechanism_get_message(self->id, i, &message) != KJ_OK) continue;
-        godot_variant text = kjg_variant_from_utf8(message.text);
-        kjg_api->godot_array_append(&messages, &text);
-        kjg_api->godot_variant_destroy(&text);
+        kjg_array_append(&messages, kjg_variant_from_utf8(message.text));
     }
     godot_dictionary d;
     kjg_api->godot_dictionary_new(&d);
@@ -118,15 +110,10 @@ static godot_variant validate(kjg_mechanism* self, int argc, godot_variant** arg
     kjg_dictionary_set(&d, "redundant_constraints", kjg_variant_from_int(report.redundant_constraints));
     kjg_dictionary_set(&d, "error_count", kjg_variant_from_int(report.error_count));
     kjg_dictionary_set(&d, "warning_count", kjg_variant_from_int(report.warning_count));
-    godot_variant messages_variant;
-    kjg_api->godot_variant_new_array(&messages_variant, &messages);
-    kjg_api->godot_array_destroy(&messages);
+    godot_variant messages_variant = kjg_variant_from_array(&messages);
     kjg_dictionary_set(&d, "messages", messages_variant);
-    godot_variant out;
-    kjg_api->godot_variant_new_dictionary(&out, &d);
-    kjg_api->godot_dictionary_destroy(&d);
     kjg_succeed(self);
-    return out;
+    return kjg_variant_from_dictionary(&d);
 }
 
 /* ---- Inverse kinematics and targets ------------------------------------------------------------ */
@@ -162,22 +149,15 @@ static godot_variant solve_inverse(kjg_mechanism* self, int argc, godot_variant*
     for (int32_t i = 0; i < count; ++i) {
         int32_t unit = KJ_UNIT_DEG;
         kjg_value_unit(self->id, joints[i], &unit);
-        godot_variant v = kjg_variant_from_real(kjg_godot_value(values[i], unit));
-        kjg_api->godot_array_append(&array, &v);
-        kjg_api->godot_variant_destroy(&v);
+        kjg_array_append(&array, kjg_variant_from_real(kjg_godot_value(values[i], unit)));
     }
     godot_dictionary d;
     kjg_api->godot_dictionary_new(&d);
-    godot_variant values_variant;
-    kjg_api->godot_variant_new_array(&values_variant, &array);
-    kjg_api->godot_array_destroy(&array);
+    godot_variant values_variant = kjg_variant_from_array(&array);
     kjg_dictionary_set(&d, "values", values_variant);
     kjg_dictionary_set(&d, "reachable", kjg_variant_from_bool(reachable));
-    godot_variant out;
-    kjg_api->godot_variant_new_dictionary(&out, &d);
-    kjg_api->godot_dictionary_destroy(&d);
     kjg_succeed(self);
-    return out;
+    return kjg_variant_from_dictionary(&d);
 }
 
 /* drive_to_position(body, local_point, world_target) -> reachable (false also on failure). */
