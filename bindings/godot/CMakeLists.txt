@@ -39,7 +39,6 @@ if(KJ_BUILD_TESTS AND NOT CMAKE_CROSSCOMPILING)
   target_compile_options(kj_godot_reference PRIVATE ${KJ_WARNINGS})
   # The engine itself runs these: scripts/install-deps.sh installs godot3-server, so a machine
   # without it fails them rather than skipping them.
-  find_program(KJ_GODOT_SERVER godot3-server)
   add_test(NAME godot_addon
     COMMAND bash ${PROJECT_SOURCE_DIR}/tests/godot/run_tests.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/godot-tests
       $<TARGET_FILE:kj_godot_reference> $<TARGET_FILE:kinematic_joints_godot> $<TARGET_FILE:kinematic_joints>

@@ -158,6 +158,18 @@ godot_variant kjg_variant_nil(void) {
     return out;
 }
 
+godot_variant kjg_empty_dictionary(void) {
+    godot_dictionary d;
+    kjg_api->godot_dictionary_new(&d);
+    return kjg_variant_from_dictionary(&d);
+}
+
+godot_variant kjg_empty_array(void) {
+    godot_array a;
+    kjg_api->godot_array_new(&a);
+    return kjg_variant_from_array(&a);
+}
+
 int kjg_is_type(const godot_variant* variant, godot_variant_type type) { return kjg_api->godot_variant_get_type(variant) == type; }
 
 int kjg_is_number(const godot_variant* variant) {

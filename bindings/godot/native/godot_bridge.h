@@ -34,6 +34,8 @@ godot_variant kjg_variant_from_bool(int value);
 godot_variant kjg_variant_from_int(int64_t value);
 godot_variant kjg_variant_from_real(double value);
 godot_variant kjg_variant_nil(void);
+godot_variant kjg_empty_dictionary(void); /* what a method returning a Dictionary returns on failure */
+godot_variant kjg_empty_array(void);
 int kjg_is_type(const godot_variant* variant, godot_variant_type type);
 /* Numbers: an int or a float variant (GDScript passes either for a number). */
 int kjg_is_number(const godot_variant* variant);

@@ -182,11 +182,11 @@ static godot_variant set_drives(kjg_mechanism* self, int argc, godot_variant** a
 /* assemble() -> {closed, residual_m, group_count, open_group_count}: closes the loops from the poses
    as they are, on the branch the limits allow (an imported URDF or MJCF model's loops are open). */
 static godot_variant assemble(kjg_mechanism* self, int argc, godot_variant** argv) {
-    if (!kjg_arguments_are(self, "assemble", argc, argv, "", "") || !kjg_has_mechanism(self, "assemble")) return kjg_variant_nil();
+    if (!kjg_arguments_are(self, "assemble", argc, argv, "", "") || !kjg_has_mechanism(self, "assemble")) return kjg_empty_dictionary();
     kj_assembly_report report;
     report.struct_size = sizeof report;
     const kj_status status = kj_mechanism_assemble(self->id, &report);
-    if (status != KJ_OK) return kjg_fail_status(self, kjg_variant_nil(), "assemble", status);
+    if (status != KJ_OK) return kjg_fail_status(self, kjg_empty_dictionary(), "assemble", status);
     godot_dictionary d;
     kjg_api->godot_dictionary_new(&d);
     kjg_dictionary_set(&d, "closed", kjg_variant_from_bool(report.closed));

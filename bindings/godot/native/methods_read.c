@@ -135,12 +135,12 @@ static godot_variant joint_value(kjg_mechanism* self, int argc, godot_variant** 
 /* active_joints() -> Array of joint indices, the order set_drives and solve_inverse use. */
 static godot_variant active_joints(kjg_mechanism* self, int argc, godot_variant** argv) {
     if (!kjg_arguments_are(self, "active_joints", argc, argv, "", "") || !kjg_has_mechanism(self, "active_joints"))
-        return kjg_variant_nil();
+        return kjg_empty_array();
     enum { kMaxDrives = 64 };
     int32_t joints[kMaxDrives];
     int32_t count = 0;
     const kj_status status = kj_mechanism_get_active_joints(self->id, joints, kMaxDrives, &count);
-    if (status != KJ_OK) return kjg_fail_status(self, kjg_variant_nil(), "active_joints", status);
+    if (status != KJ_OK) return kjg_fail_status(self, kjg_empty_array(), "active_joints", status);
     godot_array array;
     kjg_api->godot_array_new(&array);
     for (int32_t i = 0; i < count; ++i) {
@@ -157,7 +157,7 @@ static godot_variant active_joints(kjg_mechanism* self, int argc, godot_variant*
    (KJ_DRAW_* per line)}; flags as kj_mechanism_debug_draw's, symbol size 0 for the default. */
 static godot_variant debug_draw(kjg_mechanism* self, int argc, godot_variant** argv) {
     if (!kjg_arguments_are(self, "debug_draw", argc, argv, "nn", "flags: int, symbol_m: float") || !kjg_has_mechanism(self, "debug_draw"))
-        return kjg_variant_nil();
+        return kjg_empty_dictionary();
     const int32_t flags = kjg_int_argument(argv[0]);
     const double symbol_mm = kjg_mm_from_m(kjg_api->godot_variant_as_real(argv[1]));
     int32_t segment_count = 0, point_count = 0, label_count = 0;
@@ -172,7 +172,7 @@ static godot_variant debug_draw(kjg_mechanism* self, int argc, godot_variant** a
     }
     if (status != KJ_OK) {
         free(segments);
-        return kjg_fail_status(self, kjg_variant_nil(), "debug_draw", status);
+        return kjg_fail_status(self, kjg_empty_dictionary(), "debug_draw", status);
     }
     godot_pool_vector3_array lines;
     godot_pool_int_array kinds;

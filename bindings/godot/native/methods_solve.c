@@ -26,11 +26,11 @@ static godot_variant report_dictionary(const kj_solve_report* report) {
 /* A call that fills a solve report, its report as a Dictionary (nil on failure). */
 static godot_variant reported(kjg_mechanism* self, const char* method, int argc, godot_variant** argv,
                               kj_status (*call)(kj_mechanism_id, kj_solve_report*)) {
-    if (!kjg_arguments_are(self, method, argc, argv, "", "") || !kjg_has_mechanism(self, method)) return kjg_variant_nil();
+    if (!kjg_arguments_are(self, method, argc, argv, "", "") || !kjg_has_mechanism(self, method)) return kjg_empty_dictionary();
     kj_solve_report report;
     report.struct_size = sizeof report;
     const kj_status status = call(self->id, &report);
-    if (status != KJ_OK) return kjg_fail_status(self, kjg_variant_nil(), method, status);
+    if (status != KJ_OK) return kjg_fail_status(self, kjg_empty_dictionary(), method, status);
     kjg_succeed(self);
     return report_dictionary(&report);
 }
@@ -90,11 +90,11 @@ static godot_variant solve_batch(kjg_mechanism* self, int argc, godot_variant** 
 
 /* validate() -> {mobility, undriven_dof, redundant_constraints, error_count, warning_count, messages}. */
 static godot_variant validate(kjg_mechanism* self, int argc, godot_variant** argv) {
-    if (!kjg_arguments_are(self, "validate", argc, argv, "", "") || !kjg_has_mechanism(self, "validate")) return kjg_variant_nil();
+    if (!kjg_arguments_are(self, "validate", argc, argv, "", "") || !kjg_has_mechanism(self, "validate")) return kjg_empty_dictionary();
     kj_validation_report report;
     report.struct_size = sizeof report;
     const kj_status status = kj_mechanism_validate(self->id, &report);
-    if (status != KJ_OK) return kjg_fail_status(self, kjg_variant_nil(), "validate", status);
+    if (status != KJ_OK) return kjg_fail_status(self, kjg_empty_dictionary(), "validate", status);
     godot_array messages;
     kjg_api->godot_array_new(&messages);
     for (int32_t i = 0; i < report.message_count; ++i) {
@@ -136,14 +136,14 @@ static int point_arguments(kjg_mechanism* self, const char* method, int argc, go
 static godot_variant solve_inverse(kjg_mechanism* self, int argc, godot_variant** argv) {
     int32_t body = 0;
     kj_vec3 local, target;
-    if (!point_arguments(self, "solve_inverse", argc, argv, &body, &local, &target)) return kjg_variant_nil();
+    if (!point_arguments(self, "solve_inverse", argc, argv, &body, &local, &target)) return kjg_empty_dictionary();
     enum { kMaxDrives = 64 };
     int32_t joints[kMaxDrives];
     double values[kMaxDrives];
     int32_t count = 0, reachable = 0;
     kj_status status = kj_mechanism_get_active_joints(self->id, joints, kMaxDrives, &count);
     if (status == KJ_OK) status = kj_mechanism_solve_inverse(self->id, body, local, target, values, kMaxDrives, &reachable);
-    if (status != KJ_OK) return kjg_fail_status(self, kjg_variant_nil(), "solve_inverse", status);
+    if (status != KJ_OK) return kjg_fail_status(self, kjg_empty_dictionary(), "solve_inverse", status);
     godot_array array;
     kjg_api->godot_array_new(&array);
     for (int32_t i = 0; i < count; ++i) {

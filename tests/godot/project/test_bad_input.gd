@@ -51,7 +51,15 @@ func _initialize() -> void:
 		_expect(good.native.last_error().find("hinge") >= 0, "the unknown type's error does not name it: " + good.native.last_error())
 		_expect(good.native.body_transform(99) == Transform.IDENTITY, "a body index out of range gave a pose")
 		_expect(good.native.last_error() != "", "a body index out of range left no error")
+		_expect(good.native.solve_inverse("tcp", 1, Vector3.ZERO).empty(), "solve_inverse took a String for a body")
+		_expect(good.native.last_error().find("solve_inverse expects (body: int") >= 0, "wrong argument types: " + good.native.last_error())
+		_expect(good.native.set_drive(0, NAN) == false, "a NaN drive was taken")
 		good.drives = [10.0, -5.0, 3.0, 45.0]
+	var empty = load("res://addons/kinematic_joints/kinematic_joints_native.gdns").new()
+	_expect(empty.solve().empty() and empty.last_error().find("no mechanism yet") >= 0, "solve with no mechanism: " + empty.last_error())
+	_expect(empty.active_joints().empty() and empty.validate().empty(), "a mechanism-less native answered")
+	_expect(empty.load_text("{", "json") == false and empty.last_error() != "", "half a JSON object loaded")
+	_expect(empty.load_text("<robot/>", "collada") == false and empty.last_error().find("collada") >= 0, "an unknown format: " + empty.last_error())
 
 
 func _iteration(_delta: float) -> bool:
