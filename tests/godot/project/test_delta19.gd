@@ -23,7 +23,8 @@ const NODE_TOLERANCE := 5e-7
 # transform is the base's times the library's pose, which Godot forms in 32-bit floats from terms up
 # to 3 m: two float steps at 2 to 4 m (2.4e-7 each), 5e-7 (measured: 205 nm).
 const MOVED_TOLERANCE := 5e-7
-const SCALED_LINK := "tcp" # built from nodes at twice its size: the scale is kept, the pose is rigid
+const SCALED_LINK := "tcp" # built from nodes scaled along its own axes: the scale is kept, the pose is rigid
+const LINK_SCALE := Vector3(2.0, 1.0, 0.5)
 const NESTED_LINK := "tcp" # built from nodes as a child of NESTED_UNDER: a link below another link
 const NESTED_UNDER := "tele_inner"
 
@@ -92,11 +93,11 @@ func _compare(mechanism, k: int, tolerance: float, label: String) -> void:
 	for b in range(body_count):
 		var t: Transform = mechanism.links[b].global_transform
 		var want := _composed(base, expected["bodies"][b])
-		var scale := 2.0 if mechanism == from_nodes and mechanism.links[b].name == SCALED_LINK else 1.0
+		var scale := LINK_SCALE if mechanism == from_nodes and mechanism.links[b].name == SCALED_LINK else Vector3.ONE
 		var error := 0.0
 		for r in range(3):
 			for c in range(3):
-				error = max(error, abs(t.basis[c][r] / scale - want[3 * r + c]))
+				error = max(error, abs(t.basis[c][r] / scale[c] - want[3 * r + c]))
 		for r in range(3):
 			error = max(error, abs(t.origin[r] - want[9 + r]))
 		worst[label] = max(worst[label], error)
@@ -164,8 +165,8 @@ func _delta19_from_nodes(path: String):
 		link.fixed = body.get("fixed", false)
 		var q: Array = body["rotation"]
 		var p: Array = body["position"]
-		var scale := 2.0 if body["name"] == SCALED_LINK else 1.0
-		link.transform = Transform(Basis(Quat(q[0], q[1], q[2], q[3])).scaled(Vector3(scale, scale, scale)), Vector3(p[0], p[1], p[2]) / 1000.0)
+		var scale := LINK_SCALE if body["name"] == SCALED_LINK else Vector3.ONE
+		link.transform = Transform(Basis(Quat(q[0], q[1], q[2], q[3])) * Basis().scaled(scale), Vector3(p[0], p[1], p[2]) / 1000.0)
 		mechanism.add_child(link)
 	var nested: Spatial = mechanism.get_node(NESTED_LINK)
 	var parent: Spatial = mechanism.get_node(NESTED_UNDER)

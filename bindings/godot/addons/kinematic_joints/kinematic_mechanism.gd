@@ -148,7 +148,8 @@ func write_links() -> void:
 		return
 	for i in range(links.size()):
 		var pose: Transform = poses[i]
-		var placed := Transform(pose.basis.scaled(_link_scales[i]), pose.origin)
+		# The link's own axes scaled (the rotation times the scale), as Godot keeps a scaled node.
+		var placed := Transform(pose.basis * Basis().scaled(_link_scales[i]), pose.origin)
 		# A child's local transform is the pose itself: no product with the base and its inverse.
 		if links[i].get_parent() == self:
 			links[i].transform = placed
