@@ -6,6 +6,7 @@ add_library(kinematic_joints_godot SHARED
   native/library.c
   native/method_support.c
   native/methods_build.c
+  native/methods_nodes.c
   native/methods_read.c
   native/methods_solve.c)
 target_include_directories(kinematic_joints_godot PRIVATE ${KJ_GODOT_INCLUDE})

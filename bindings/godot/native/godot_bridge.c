@@ -6,6 +6,15 @@
 
 const godot_gdnative_core_api_struct* kjg_api = NULL;
 const godot_gdnative_ext_nativescript_api_struct* kjg_nativescript_api = NULL;
+const godot_gdnative_core_1_1_api_struct* kjg_api_1_1 = NULL;
+const godot_gdnative_core_1_2_api_struct* kjg_api_1_2 = NULL;
+
+void kjg_find_core_extensions(void) {
+    for (const godot_gdnative_api_struct* part = kjg_api->next; part; part = part->next) {
+        if (part->version.major == 1 && part->version.minor == 1) kjg_api_1_1 = (const godot_gdnative_core_1_1_api_struct*)part;
+        if (part->version.major == 1 && part->version.minor == 2) kjg_api_1_2 = (const godot_gdnative_core_1_2_api_struct*)part;
+    }
+}
 
 double kjg_mm_from_m(double metres) { return metres * KJG_MM_PER_M; }
 double kjg_m_from_mm(double millimetres) { return millimetres / KJG_MM_PER_M; }
@@ -29,13 +38,20 @@ double kjg_library_value(double godot_value, int32_t unit) { return unit == KJ_U
 double kjg_godot_value(double library_value, int32_t unit) { return unit == KJ_UNIT_MM ? kjg_m_from_mm(library_value) : library_value; }
 
 godot_transform kjg_transform_from_pose(const kj_pose* pose) {
-    /* The rotation matrix in double, rounded to Godot's 32-bit floats once. */
+    const double unit[3] = {1, 1, 1};
+    return kjg_transform_from_pose_scaled(pose, unit);
+}
+
+godot_transform kjg_transform_from_pose_scaled(const kj_pose* pose, const double scale[3]) {
+    /* The rotation matrix in double, its columns scaled, rounded to Godot's 32-bit floats once. */
     const double x = pose->rotation.x, y = pose->rotation.y, z = pose->rotation.z, w = pose->rotation.w;
     const double m[3][3] = {{1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)},
                             {2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)},
                             {2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)}};
     godot_vector3 rows[3];
-    for (int r = 0; r < 3; ++r) kjg_api->godot_vector3_new(&rows[r], (godot_real)m[r][0], (godot_real)m[r][1], (godot_real)m[r][2]);
+    for (int r = 0; r < 3; ++r)
+        kjg_api->godot_vector3_new(&rows[r], (godot_real)(m[r][0] * scale[0]), (godot_real)(m[r][1] * scale[1]),
+                                   (godot_real)(m[r][2] * scale[2]));
     godot_basis basis;
     kjg_api->godot_basis_new_with_rows(&basis, &rows[0], &rows[1], &rows[2]);
     godot_vector3 origin = kjg_vector3_from_mm(pose->position);

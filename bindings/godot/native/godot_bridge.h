@@ -10,6 +10,11 @@
 
 extern const godot_gdnative_core_api_struct* kjg_api;
 extern const godot_gdnative_ext_nativescript_api_struct* kjg_nativescript_api;
+/* The core API's 1.1 and 1.2 parts (Godot 3.1 and 3.2; NULL on an older engine): object checks. */
+extern const godot_gdnative_core_1_1_api_struct* kjg_api_1_1;
+extern const godot_gdnative_core_1_2_api_struct* kjg_api_1_2;
+/* Finds them along the core API's chain; called once at initialization. */
+void kjg_find_core_extensions(void);
 
 #define KJG_MM_PER_M 1000.0
 
@@ -23,6 +28,8 @@ double kjg_library_value(double godot_value, int32_t unit);
 double kjg_godot_value(double library_value, int32_t unit);
 /* A pose (mm, quaternion) as a Godot Transform (m), and a Transform's pose; 0 if it is not a rotation. */
 godot_transform kjg_transform_from_pose(const kj_pose* pose);
+/* The same with the node's own axes scaled by `scale` (the rotation times the scale). */
+godot_transform kjg_transform_from_pose_scaled(const kj_pose* pose, const double scale[3]);
 int kjg_pose_from_transform(const godot_transform* transform, kj_pose* out_pose);
 godot_variant kjg_variant_from_pose(const kj_pose* pose); /* a Transform variant */
 

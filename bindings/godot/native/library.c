@@ -28,6 +28,7 @@ static void destroy_instance(godot_object* instance, void* method_data, void* us
     kjg_mechanism* self = (kjg_mechanism*)user_data;
     if (!self) return;
     kjg_mechanism_release(self);
+    kjg_mechanism_free_buffers(self);
     self->magic = 0;
     free(self);
 }
@@ -49,6 +50,7 @@ KJG_EXPORT void godot_gdnative_init(godot_gdnative_init_options* options) {
         if (kjg_api->extensions[i]->type == GDNATIVE_EXT_NATIVESCRIPT)
             kjg_nativescript_api = (const godot_gdnative_ext_nativescript_api_struct*)kjg_api->extensions[i];
     }
+    kjg_find_core_extensions();
     /* The library and the headers it was built against must agree on every struct it passes. */
     if (kj_check_abi(KJ_ABI_VERSION) != KJ_OK)
         kjg_api->godot_print_error(kj_last_error_message(), "godot_gdnative_init", __FILE__, __LINE__);
@@ -68,7 +70,7 @@ KJG_EXPORT void godot_nativescript_init(void* handle) {
     destroy.destroy_func = &destroy_instance;
     /* A tool class: the editor plugin (Validate) calls it in the editor too. */
     kjg_nativescript_api->godot_nativescript_register_tool_class(handle, KJG_CLASS, "Reference", create, destroy);
-    const kjg_method_entry* tables[] = {kjg_build_methods, kjg_solve_methods, kjg_read_methods};
+    const kjg_method_entry* tables[] = {kjg_build_methods, kjg_solve_methods, kjg_read_methods, kjg_node_methods};
     for (size_t t = 0; t < sizeof tables / sizeof tables[0]; ++t) {
         for (const kjg_method_entry* entry = tables[t]; entry->name; ++entry) {
             godot_instance_method method = {NULL, NULL, NULL};

@@ -3,6 +3,7 @@
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 godot_variant kjg_fail(kjg_mechanism* self, godot_variant result, const char* format, ...) {
@@ -43,6 +44,12 @@ int kjg_arguments_are(kjg_mechanism* self, const char* method, int argc, godot_v
                 break;
             case 'a':
                 ok = kjg_is_type(a, GODOT_VARIANT_TYPE_ARRAY);
+                break;
+            case 'p':
+                ok = kjg_is_type(a, GODOT_VARIANT_TYPE_POOL_VECTOR3_ARRAY);
+                break;
+            case 'i':
+                ok = kjg_is_type(a, GODOT_VARIANT_TYPE_POOL_INT_ARRAY);
                 break;
             case 'o':
                 ok = kjg_is_type(a, GODOT_VARIANT_TYPE_OBJECT);
@@ -88,6 +95,12 @@ int kjg_value_unit(kj_mechanism_id id, int32_t joint, int32_t* out_unit) {
 void kjg_mechanism_release(kjg_mechanism* self) {
     if (self->id != KJ_NULL_MECHANISM) kj_mechanism_destroy(self->id);
     self->id = KJ_NULL_MECHANISM;
+}
+
+void kjg_mechanism_free_buffers(kjg_mechanism* self) {
+    free(self->poses);
+    self->poses = NULL;
+    self->pose_capacity = 0;
 }
 
 kjg_mechanism* kjg_mechanism_of_object(godot_object* object) {

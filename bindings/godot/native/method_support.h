@@ -13,6 +13,8 @@ typedef struct kjg_mechanism {
     uint32_t magic;
     kj_mechanism_id id; /* KJ_NULL_MECHANISM until built or loaded */
     char last_error[1024];
+    kj_pose* poses; /* write_links' buffer, grown with the body count, freed with the instance */
+    int32_t pose_capacity;
 } kjg_mechanism;
 
 typedef godot_variant (*kjg_method)(kjg_mechanism* self, int argc, godot_variant** argv);
@@ -26,6 +28,7 @@ typedef struct kjg_method_entry {
 extern const kjg_method_entry kjg_build_methods[];
 extern const kjg_method_entry kjg_solve_methods[];
 extern const kjg_method_entry kjg_read_methods[];
+extern const kjg_method_entry kjg_node_methods[];
 
 /* What every method starts and ends with. A failure keeps its message for last_error() and returns
    `result`; kjg_fail_status takes the library's message. */
@@ -33,7 +36,7 @@ godot_variant kjg_fail(kjg_mechanism* self, godot_variant result, const char* fo
 godot_variant kjg_fail_status(kjg_mechanism* self, godot_variant result, const char* method, kj_status status);
 void kjg_succeed(kjg_mechanism* self);
 /* The arguments' count and types; `types` holds one letter per argument: s String, n finite number,
-   b bool, v Vector3, t Transform, a Array, o Object. usage names them in the message. */
+   b bool, v Vector3, t Transform, a Array, o Object, p PoolVector3Array, i PoolIntArray. usage names them in the message. */
 int kjg_arguments_are(kjg_mechanism* self, const char* method, int argc, godot_variant** argv, const char* types, const char* usage);
 /* 0, with a message, if nothing is loaded or built yet; kjg_ensure_mechanism creates an empty one. */
 int kjg_has_mechanism(kjg_mechanism* self, const char* method);
@@ -44,6 +47,7 @@ int32_t kjg_int_argument(const godot_variant* v);
 int kjg_value_unit(kj_mechanism_id id, int32_t joint, int32_t* out_unit);
 
 void kjg_mechanism_release(kjg_mechanism* self);
+void kjg_mechanism_free_buffers(kjg_mechanism* self); /* with the instance */
 /* The mechanism of another KinematicJointsNative instance (solve_batch), or NULL if it is not one. */
 kjg_mechanism* kjg_mechanism_of_object(godot_object* object);
 

@@ -54,6 +54,25 @@ func _initialize() -> void:
 		_expect(good.native.solve_inverse("tcp", 1, Vector3.ZERO).empty(), "solve_inverse took a String for a body")
 		_expect(good.native.last_error().find("solve_inverse expects (body: int") >= 0, "wrong argument types: " + good.native.last_error())
 		_expect(good.native.set_drive(0, NAN) == false, "a NaN drive was taken")
+		# write_links refuses, writing nothing, links that are freed, not Spatials, or too few.
+		var links: Array = good.links.duplicate()
+		var scales := PoolVector3Array()
+		var local := PoolIntArray()
+		for _i in range(links.size()):
+			scales.append(Vector3.ONE)
+			local.append(1)
+		var freed := Spatial.new()
+		freed.free()
+		var tcp_before: Transform = links[4].transform
+		links[3] = freed
+		_expect(not good.native.write_links(links, scales, local, Transform.IDENTITY), "write_links took a freed node")
+		_expect(good.native.last_error().find("freed or not a Spatial") >= 0, "write_links' error: " + good.native.last_error())
+		links[3] = Node.new()
+		_expect(not good.native.write_links(links, scales, local, Transform.IDENTITY), "write_links took a plain Node")
+		links[3].free()
+		links.pop_back()
+		_expect(not good.native.write_links(links, scales, local, Transform.IDENTITY), "write_links took too few links")
+		_expect(good.links[4].transform == tcp_before, "a refused write_links moved a link")
 		good.drives = [10.0, -5.0, 3.0, 45.0]
 	var empty = load("res://addons/kinematic_joints/kinematic_joints_native.gdns").new()
 	_expect(empty.solve().empty() and empty.last_error().find("no mechanism yet") >= 0, "solve with no mechanism: " + empty.last_error())

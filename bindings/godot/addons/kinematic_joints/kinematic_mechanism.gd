@@ -34,7 +34,8 @@ var solve_time_ms := 0.0
 var report := {}
 var links := [] # the KinematicLink of each library body, by body index
 var joints := [] # the KinematicJoint node of each library joint (built from nodes only)
-var _link_scales := []
+var _link_scales := PoolVector3Array()
+var _link_is_child := PoolIntArray() # 1: the link is a child of the mechanism
 var _joint_indices := {} # joint name -> the library's index, for joint_drives
 var _debug_geometry: ImmediateGeometry = null
 
@@ -71,9 +72,11 @@ func build() -> bool:
 	if not ok:
 		native = null
 		return false
-	_link_scales = []
+	_link_scales = PoolVector3Array()
+	_link_is_child = PoolIntArray()
 	for link in links:
 		_link_scales.append(link.global_transform.basis.get_scale())
+		_link_is_child.append(1 if link.get_parent() == self else 0)
 	built = true
 	write_links() # the assembled pose
 	set_debug_draw(debug_draw)
@@ -139,22 +142,12 @@ func finish_solve(solved: Dictionary) -> Dictionary:
 	return solved
 
 
-# Every link's global transform from the library's poses.
+# Every link's transform from the library's poses, in one native call: a child of the mechanism gets
+# the pose as its local transform (no product with the base and its inverse), a link deeper down its
+# global transform, the mechanism's times the pose; a scaled link keeps its scale along its own axes.
 func write_links() -> void:
-	var world := global_transform
-	var poses: Array = native.body_transforms()
-	if poses.size() != links.size():
+	if not native.write_links(links, _link_scales, _link_is_child, global_transform):
 		_error(native.last_error())
-		return
-	for i in range(links.size()):
-		var pose: Transform = poses[i]
-		# The link's own axes scaled (the rotation times the scale), as Godot keeps a scaled node.
-		var placed := Transform(pose.basis * Basis().scaled(_link_scales[i]), pose.origin)
-		# A child's local transform is the pose itself: no product with the base and its inverse.
-		if links[i].get_parent() == self:
-			links[i].transform = placed
-		else:
-			links[i].global_transform = world * placed
 
 
 # The library's validation: {mobility, undriven_dof, error_count, warning_count, messages}; the
