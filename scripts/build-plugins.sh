@@ -28,7 +28,7 @@ library_of() {
   local name=${2:-kinematic_joints}
   case "$1" in
     windows-x86_64) echo "$here/build-plugin/$1/bin/$name.dll" ;;
-    *) [ "$name" = kinematic_joints ] && echo "$here/build-plugin/$1/lib$name.so" || echo "$here/build-plugin/$1/bindings/godot/lib$name.so" ;;
+    *) echo "$here/build-plugin/$1/lib$name.so" ;;
   esac
 }
 
@@ -37,7 +37,7 @@ library_of() {
 check_dependencies() {
   local platform=$1 name=${2:-kinematic_joints} library ours exported
   library=$(library_of "$platform" "$name")
-  [ "$name" = kinematic_joints ] && ours='^$' exported='^(kj_|KJ_0$)' || ours='^(lib)?kinematic_joints\.(dll|so)$' exported='^godot_'
+  [ "$name" = kinematic_joints ] && ours='^$' exported='^(kj_|KJ_0$)' || ours='^(lib)?kinematic_joints\.(dll|so\.0)$' exported='^godot_'
   case "$platform" in
     windows-x86_64)
       needed=$(x86_64-w64-mingw32-objdump -p "$library" | awk '/DLL Name:/ {print $3}')

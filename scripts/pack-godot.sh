@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Makes the Godot addon as users install it: bindings/godot/addons/kinematic_joints with the three
 # platforms' libraries (scripts/build-plugins.sh; built here if absent) in the bin folders its
-# .gdnlib names, and the notices of what is compiled into them, in
+# .gdnlib names (the Linux plugins under their soname, libkinematic_joints.so.0, which the GDNative
+# library needs), and the notices of what is compiled into them, in
 #   build-plugin/godot/addons/kinematic_joints
 #   build-plugin/kinematic_joints-godot-VERSION.zip   (addons/kinematic_joints/..., as Godot's asset library expects)
 #   build-plugin/godot/demo                           (the demo project with the addon: godot3 --path ...)
@@ -10,12 +11,12 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 plugins="$here/build-plugin"
 declare -A built=(
-  [linux_x86_64/libkinematic_joints.so]="$plugins/linux-x86_64/libkinematic_joints.so"
-  [linux_x86_64/libkinematic_joints_godot.so]="$plugins/linux-x86_64/bindings/godot/libkinematic_joints_godot.so"
+  [linux_x86_64/libkinematic_joints.so.0]="$plugins/linux-x86_64/libkinematic_joints.so"
+  [linux_x86_64/libkinematic_joints_godot.so]="$plugins/linux-x86_64/libkinematic_joints_godot.so"
   [windows_x64/kinematic_joints.dll]="$plugins/windows-x86_64/bin/kinematic_joints.dll"
   [windows_x64/kinematic_joints_godot.dll]="$plugins/windows-x86_64/bin/kinematic_joints_godot.dll"
-  [linux_arm64/libkinematic_joints.so]="$plugins/linux-arm64/libkinematic_joints.so"
-  [linux_arm64/libkinematic_joints_godot.so]="$plugins/linux-arm64/bindings/godot/libkinematic_joints_godot.so"
+  [linux_arm64/libkinematic_joints.so.0]="$plugins/linux-arm64/libkinematic_joints.so"
+  [linux_arm64/libkinematic_joints_godot.so]="$plugins/linux-arm64/libkinematic_joints_godot.so"
 )
 for library in "${built[@]}"; do
   [ -f "$library" ] || { "$here/scripts/build-plugins.sh" --no-tests; break; }

@@ -1,5 +1,6 @@
 # The Godot 3 GDNative library of the addon: the class KinematicJointsNative over kj.h, linked to the
-# library beside it (rpath $ORIGIN: the addon's bin folder holds both). KJ_GODOT_INCLUDE is the
+# library beside it (rpath $ORIGIN: the addon's bin folder holds both, the Linux one under its
+# soname, libkinematic_joints.so.0, the name the GDNative library asks the loader for). KJ_GODOT_INCLUDE is the
 # directory scripts/godot-headers.sh prints.
 add_library(kinematic_joints_godot SHARED
   native/godot_bridge.c
@@ -18,8 +19,10 @@ target_compile_options(kinematic_joints_godot PRIVATE ${KJ_WARNINGS})
 if(WIN32)
   set_target_properties(kinematic_joints_godot PROPERTIES PREFIX "" IMPORT_PREFIX "")  # kinematic_joints_godot.dll
 endif()
+# Beside the kinematic_joints library in the build tree too, and finding it only beside itself
+# ($ORIGIN), as in the addon's bin folder: the tests see the layout users get.
 set_target_properties(kinematic_joints_godot PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_VISIBILITY_PRESET hidden
-  BUILD_RPATH "$ORIGIN" INSTALL_RPATH "$ORIGIN")
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR} BUILD_WITH_INSTALL_RPATH ON INSTALL_RPATH "$ORIGIN")
 if(NOT WIN32)
   target_link_libraries(kinematic_joints_godot PRIVATE m)
 endif()
@@ -42,7 +45,7 @@ if(KJ_BUILD_TESTS AND NOT CMAKE_CROSSCOMPILING)
   # without it fails them rather than skipping them.
   add_test(NAME godot_addon
     COMMAND bash ${PROJECT_SOURCE_DIR}/tests/godot/run_tests.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/godot-tests
-      $<TARGET_FILE:kj_godot_reference> $<TARGET_FILE:kinematic_joints_godot> $<TARGET_FILE:kinematic_joints>
+      $<TARGET_FILE:kj_godot_reference> $<TARGET_FILE:kinematic_joints_godot> $<TARGET_SONAME_FILE:kinematic_joints>
       $<$<TARGET_EXISTS:kinematic_joints_sdformat>:$<TARGET_FILE:kinematic_joints_sdformat>>)
   set_tests_properties(godot_addon PROPERTIES TIMEOUT 600)
 endif()

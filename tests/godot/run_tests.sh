@@ -21,7 +21,7 @@ else
   cp -r "$source_dir/bindings/godot/addons/kinematic_joints" "$project/addons/"
   bin="$project/addons/kinematic_joints/bin/linux_x86_64"
   mkdir -p "$bin"
-  cp "$@" "$bin/"
+  cp -L "$@" "$bin/" # a soname link (libkinematic_joints.so.0) copied as the file it names
 fi
 cp "$source_dir/examples/mechanisms/delta19.json" "$project/"
 "$reference" delta19 "$project/delta19.json" "$project/delta19_reference.bin" 1000
