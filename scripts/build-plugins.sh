@@ -52,7 +52,7 @@ check_dependencies() {
   esac
   local stray
   stray=$(echo "$exports" | grep -vE "$exported" || true)
-  echo "$platform: $name: $(stat -L -c %s "$library") bytes, needs: $(echo $needed), exports: $(echo "$exports" | grep -cE "$exported") calls"
+  echo "$platform: $name: $(stat -L -c %s "$library") bytes, needs: $(echo $needed), exports: $(echo "$exports" | grep -cE '^(kj|godot)_') calls"
   if [ -n "$extra" ]; then echo "$platform: $name needs libraries a user's machine lacks: $extra" >&2; exit 1; fi
   if [ -n "$stray" ]; then echo "$platform: $name exports more than it should: $stray" >&2; exit 1; fi
 }
