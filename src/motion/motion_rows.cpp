@@ -22,6 +22,46 @@ constexpr double kRoundoffShare = 1e-13;
 // A chain this far open is not at a pose whose rates mean anything.
 constexpr double kOpenChainFactor = 100.0;
 
+using RowVector = Eigen::Matrix<double, kMaxJointRows, 1>;
+
+// One joint's misses b - J x on its first `Rows` rows (the rest of its block is zero, and so is the
+// rest of its miss): the products shrink with the row count, which most joints leave well below six.
+template <int Rows>
+double joint_misses(const JointRows& rows, const RowVector& goal, const double* rates_a, const double* rates_b, RowVector& miss) {
+    miss = goal;
+    auto head = miss.head<Rows>();
+    if (rates_a) head.noalias() -= rows.block.jac_a.topRows<Rows>() * Eigen::Map<const Vec6>(rates_a);
+    if (rates_b) head.noalias() -= rows.block.jac_b.topRows<Rows>() * Eigen::Map<const Vec6>(rates_b);
+    return head.cwiseAbs().maxCoeff();
+}
+
+// gradient += J^T W miss for one joint's first `Rows` rows.
+template <int Rows>
+void add_joint_misses_gradient(const JointRows& rows, const RowVector& miss, double* gradient_a, double* gradient_b) {
+    const Eigen::Matrix<double, Rows, 1> weighted = rows.weight.head<Rows>().cwiseProduct(miss.head<Rows>());
+    if (gradient_a) Eigen::Map<Vec6>(gradient_a).noalias() += rows.block.jac_a.topRows<Rows>().transpose() * weighted;
+    if (gradient_b) Eigen::Map<Vec6>(gradient_b).noalias() += rows.block.jac_b.topRows<Rows>().transpose() * weighted;
+}
+
+using JointMisses = double (*)(const JointRows&, const RowVector&, const double*, const double*, RowVector&);
+using AddJointMissesGradient = void (*)(const JointRows&, const RowVector&, double*, double*);
+constexpr JointMisses kJointMisses[kMaxJointRows + 1] = {nullptr,         joint_misses<1>, joint_misses<2>, joint_misses<3>,
+                                                         joint_misses<4>, joint_misses<5>, joint_misses<6>};
+constexpr AddJointMissesGradient kAddJointMissesGradient[kMaxJointRows + 1] = {nullptr,
+                                                                               add_joint_misses_gradient<1>,
+                                                                               add_joint_misses_gradient<2>,
+                                                                               add_joint_misses_gradient<3>,
+                                                                               add_joint_misses_gradient<4>,
+                                                                               add_joint_misses_gradient<5>,
+                                                                               add_joint_misses_gradient<6>};
+static_assert(kMaxJointRows == 6, "one specialisation per row count");
+
+// A moving block's 6 values in `v`, or null for the world or a fixed body (block -1).
+template <class Vector>
+auto block_data(Vector& v, int block) -> decltype(v.data()) {
+    return block < 0 ? nullptr : v.data() + 6 * block;
+}
+
 // The misses b - J x of the joints' rows and the couplings' into the workspace; returns the largest
 // of a row with weight. (The floating roots' rows, goal 0, miss by x itself: misses_gradient takes it.)
 double row_misses(SolverWorkspace& ws, const Eigen::VectorXd& x) {
@@ -29,13 +69,12 @@ double row_misses(SolverWorkspace& ws, const Eigen::VectorXd& x) {
     const Linearization& lin = ws.linearization;
     for (size_t j = 0; j < lin.rows.size(); ++j) {
         const JointRows& rows = lin.rows[j];
-        Eigen::Matrix<double, kMaxJointRows, 1>& miss = ws.motion_row_miss[j];
-        miss = ws.motion_row_goal[j];
-        if (rows.block.count == 0) continue;
-        const int a = ws.joint_block_a[j], b = ws.joint_block_b[j];
-        if (a >= 0) miss.noalias() -= rows.block.jac_a * x.segment<6>(6 * a);
-        if (b >= 0) miss.noalias() -= rows.block.jac_b * x.segment<6>(6 * b);
-        for (int k = 0; k < rows.block.count; ++k) largest = std::max(largest, std::abs(miss(k)));
+        if (rows.block.count == 0) {
+            ws.motion_row_miss[j] = ws.motion_row_goal[j];
+            continue;
+        }
+        largest = std::max(largest, kJointMisses[rows.block.count](rows, ws.motion_row_goal[j], block_data(x, ws.joint_block_a[j]),
+                                                                   block_data(x, ws.joint_block_b[j]), ws.motion_row_miss[j]));
     }
     for (size_t c = 0; c < lin.coupling_rows.size(); ++c) {
         const CouplingRow& row = lin.coupling_rows[c];
@@ -54,10 +93,8 @@ void misses_gradient(SolverWorkspace& ws, const Eigen::VectorXd& x, Eigen::Vecto
     for (size_t j = 0; j < lin.rows.size(); ++j) {
         const JointRows& rows = lin.rows[j];
         if (rows.block.count == 0) continue;
-        const int a = ws.joint_block_a[j], b = ws.joint_block_b[j];
-        const Eigen::Matrix<double, kMaxJointRows, 1> weighted = rows.weight.cwiseProduct(ws.motion_row_miss[j]);
-        if (a >= 0) gradient.segment<6>(6 * a).noalias() += rows.block.jac_a.transpose() * weighted;
-        if (b >= 0) gradient.segment<6>(6 * b).noalias() += rows.block.jac_b.transpose() * weighted;
+        kAddJointMissesGradient[rows.block.count](rows, ws.motion_row_miss[j], block_data(gradient, ws.joint_block_a[j]),
+                                                  block_data(gradient, ws.joint_block_b[j]));
     }
     for (size_t c = 0; c < lin.coupling_rows.size(); ++c) {
         const CouplingRow& row = lin.coupling_rows[c];
@@ -68,19 +105,15 @@ void misses_gradient(SolverWorkspace& ws, const Eigen::VectorXd& x, Eigen::Vecto
     for (int block : ws.floating_root_blocks) gradient.segment<6>(6 * block) -= x.segment<6>(6 * block);
 }
 
-// J^T W b at x = 0, from the rows whose goal is not zero (velocities: the drive rows alone).
+// J^T W b at x = 0, from the joints and couplings whose goal is not zero (velocities: the drives' alone).
 void goal_gradient(const SolverWorkspace& ws, Eigen::VectorXd& gradient) {
     gradient.setZero();
     const Linearization& lin = ws.linearization;
     for (size_t j = 0; j < lin.rows.size(); ++j) {
         const JointRows& rows = lin.rows[j];
-        const int a = ws.joint_block_a[j], b = ws.joint_block_b[j];
-        for (int k = 0; k < rows.block.count; ++k) {
-            const double weighted = rows.weight(k) * ws.motion_row_goal[j](k);
-            if (weighted == 0.0) continue;
-            if (a >= 0) gradient.segment<6>(6 * a).noalias() += weighted * rows.block.jac_a.row(k).transpose();
-            if (b >= 0) gradient.segment<6>(6 * b).noalias() += weighted * rows.block.jac_b.row(k).transpose();
-        }
+        if (rows.block.count == 0 || ws.motion_row_goal[j].isZero(0.0)) continue;
+        kAddJointMissesGradient[rows.block.count](rows, ws.motion_row_goal[j], block_data(gradient, ws.joint_block_a[j]),
+                                                  block_data(gradient, ws.joint_block_b[j]));
     }
     for (size_t c = 0; c < lin.coupling_rows.size(); ++c) {
         const CouplingRow& row = lin.coupling_rows[c];
