@@ -39,3 +39,13 @@ message(STATUS "kj_bench peers: MuJoCo ${KJ_BENCH_MUJOCO}, Simbody ${KJ_BENCH_SI
 if(KJ_BUILD_TESTS AND NOT KJ_SANITIZE AND NOT KJ_SANITIZE_THREAD)
   add_test(NAME bench_quick_runs COMMAND kj_bench --quick --json)
 endif()
+
+# The native side of the managed callers' bench (bench/managed/run.sh runs it beside C# and Python).
+add_executable(kj_managed_native managed/native_steps.c)
+target_link_libraries(kj_managed_native PRIVATE kinematic_joints m)
+target_compile_options(kj_managed_native PRIVATE ${KJ_WARNINGS})
+
+# Big mechanisms' steps and peak memory, one size per process (docs/performance.md).
+add_executable(kj_scale scale.cpp)
+target_link_libraries(kj_scale PRIVATE kj_reference_mechanisms)
+target_compile_options(kj_scale PRIVATE ${KJ_WARNINGS})

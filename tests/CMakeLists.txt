@@ -179,6 +179,17 @@ if(NOT KJ_SANITIZE)
       ${KJ_MONO} ${KJ_CSHARP_DIR}/First.exe "${KJ_README_OUTPUT}")
     set_tests_properties(first_example_csharp PROPERTIES ENVIRONMENT
       "LD_LIBRARY_PATH=$<TARGET_FILE_DIR:kinematic_joints>;MONO_PATH=${KJ_CSHARP_DIR}")
+    # No garbage per frame: 1000 Unity frames of SceneSolver over 100 mechanisms read 0 bytes on Mono's
+    # allocation counter (bench/managed/ManagedBench.cs, which checks the counter sees an array first).
+    add_custom_command(OUTPUT ${KJ_CSHARP_DIR}/ManagedBench.exe
+      COMMAND ${KJ_MCS} -langversion:7 -warnaserror -nologo -r:${KJ_CSHARP_DIR}/KinematicJoints.dll -out:${KJ_CSHARP_DIR}/ManagedBench.exe
+              ${PROJECT_SOURCE_DIR}/bench/managed/ManagedBench.cs
+      DEPENDS ${KJ_CSHARP_DIR}/KinematicJoints.dll ${PROJECT_SOURCE_DIR}/bench/managed/ManagedBench.cs)
+    add_custom_target(kj_csharp_managed_bench ALL DEPENDS ${KJ_CSHARP_DIR}/ManagedBench.exe)
+    add_test(NAME csharp_no_garbage_per_frame COMMAND ${KJ_MONO} ${KJ_CSHARP_DIR}/ManagedBench.exe
+      ${PROJECT_SOURCE_DIR}/examples/mechanisms/delta19.json --garbage-only)
+    set_tests_properties(csharp_no_garbage_per_frame PROPERTIES PASS_REGULAR_EXPRESSION "^csharp garbage 0 0\n$" ENVIRONMENT
+      "LD_LIBRARY_PATH=$<TARGET_FILE_DIR:kinematic_joints>;MONO_PATH=${KJ_CSHARP_DIR}")
     # The Unity components' plain logic, run against the UnityEngine stub and the real library.
     file(GLOB KJ_UNITY_RUNTIME_SOURCES ${PROJECT_SOURCE_DIR}/bindings/unity/Runtime/*.cs)
     file(GLOB KJ_UNITY_SAMPLE_SOURCES ${PROJECT_SOURCE_DIR}/bindings/unity/Samples~/*/*.cs)
