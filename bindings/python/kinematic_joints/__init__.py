@@ -11,7 +11,7 @@ from ._native import (COUPLING_GEAR, COUPLING_LINEAR, COUPLING_RACK_AND_PINION, 
                       JOINT_UNIVERSAL, WORLD, KjError, lib)
 from .definitions import BodyDefinition, JointDefinition
 from .joint_types import JointTypeInfo, joint_type_info
-from .mechanism import JointState, Mechanism, solve_batch
+from .mechanism import JointState, Mechanism, solve_batch, solve_batch_poses
 from .reports import (AssemblyReport, BodyPose, DebugDraw, JointReadout, SolveReport, ValidationMessage, ValidationReport, VelocityReport,
                       Singularity, COORDINATE_LIMITED, COORDINATE_DRIVEN, COORDINATE_CLAMPED, COORDINATE_HELD, DRAW_AXIS, DRAW_SYMBOL,
                       DRAW_LIMIT, DRAW_CONNECTOR, DRAW_GAP, DRAW_TARGET, DRAW_TARGET_LINE, DRAW_ANCHOR, DRAW_VALUE, STYLE_BODY_A,
@@ -22,4 +22,4 @@ __version__ = lib.kj_version_string().decode()
 __all__ = ["Mechanism", "KjError", "SolveReport", "VelocityReport", "Singularity", "JointReadout", "DebugDraw", "DRAW_AXIS", "DRAW_SYMBOL", "DRAW_LIMIT", "DRAW_CONNECTOR", "DRAW_GAP", "DRAW_TARGET", "DRAW_TARGET_LINE", "DRAW_ANCHOR", "DRAW_VALUE", "STYLE_BODY_A", "STYLE_BODY_B", "STYLE_NEAR_LIMIT", "STYLE_OPEN", "STYLE_UNREACHABLE", "STYLE_DRIVEN", "COORDINATE_LIMITED", "COORDINATE_DRIVEN", "COORDINATE_CLAMPED", "COORDINATE_HELD", "AssemblyReport", "ValidationReport", "ValidationMessage", "BodyPose",
            "JointState", "BodyDefinition", "JointDefinition", "WORLD", "JOINT_REVOLUTE", "JOINT_PRISMATIC", "JOINT_SPHERICAL",
            "JOINT_UNIVERSAL", "JOINT_CYLINDRICAL", "JOINT_PLANAR", "JOINT_SCREW", "JOINT_POINT_ON_LINE", "JOINT_POINT_IN_PLANE",
-           "JOINT_DISTANCE", "COUPLING_LINEAR", "COUPLING_GEAR", "COUPLING_RACK_AND_PINION", "solve_batch", "JointTypeInfo", "joint_type_info", "__version__"]
+           "JOINT_DISTANCE", "COUPLING_LINEAR", "COUPLING_GEAR", "COUPLING_RACK_AND_PINION", "solve_batch", "solve_batch_poses", "JointTypeInfo", "joint_type_info", "__version__"]

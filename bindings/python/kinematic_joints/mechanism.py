@@ -142,6 +142,7 @@ class Mechanism:
         """Puts a save_state snapshot back: later solves are bit-identical to a mechanism's that never left
         it. Another mechanism's, a cut or a damaged snapshot raises KjError and changes nothing."""
         data = bytes(snapshot)
+        self._batch_plan = None  # the drives may be others (solve_batch_poses)
         check(lib.kj_mechanism_restore_state(self._id, data, len(data)))
 
     # ---- lifetime
@@ -284,10 +285,12 @@ class Mechanism:
     # ---- drives, limits, settings
     def set_drive(self, joint: int, value: float):
         """Drives a revolute (deg) or prismatic (mm) joint to `value` at the next solve."""
+        self._batch_plan = None
         check(lib.kj_joint_set_drive(self._id, joint, float(value)))
 
     def clear_drive(self, joint: int):
         """Makes a driven joint passive again."""
+        self._batch_plan = None
         check(lib.kj_joint_clear_drive(self._id, joint))
 
     def set_drive_values(self, joints: Sequence[int], values: Sequence[float]):
@@ -295,6 +298,7 @@ class Mechanism:
         if len(joints) != len(values):
             raise ValueError(f"joints and values differ in length ({len(joints)} and {len(values)})")
         count = len(joints)
+        self._batch_plan = None
         check(lib.kj_mechanism_set_drive_values(self._id, (ctypes.c_int32 * count)(*joints),
                                                 (ctypes.c_double * count)(*[float(v) for v in values]), count))
 
@@ -313,10 +317,12 @@ class Mechanism:
 
     def set_coordinate_drive(self, joint: int, coordinate: int, value: float):
         """Drives one coordinate of a joint (deg or mm) at the next solve."""
+        self._batch_plan = None
         check(lib.kj_joint_set_coordinate_drive(self._id, joint, coordinate, float(value)))
 
     def clear_coordinate_drive(self, joint: int, coordinate: int):
         """Makes a driven coordinate passive again."""
+        self._batch_plan = None
         check(lib.kj_joint_clear_coordinate_drive(self._id, joint, coordinate))
 
     def set_coordinate_limits(self, joint: int, coordinate: int, limits: Optional[Tuple[float, float]]):
@@ -646,3 +652,85 @@ def solve_batch(mechanisms: Sequence[Mechanism], threads: int = 0) -> List[Solve
     reports[0].struct_size = ctypes.sizeof(n.SolveReport)  # the array's stride
     check(lib.kj_solve_batch(ids, count, int(threads), reports))
     return [SolveReport.from_native(reports[i]) for i in range(count)]
+
+
+def _active_plan(m: Mechanism):
+    """The active joints (a ctypes array), their coordinates, and whether every one takes the one-call
+    setter; kept with the mechanism until one of its methods changes which coordinates are driven."""
+    plan = m.__dict__.get("_batch_plan")
+    if plan is None:
+        plan = m._batch_plan = _read_active_plan(m)
+    return plan
+
+
+def _read_active_plan(m: Mechanism):
+    count = ctypes.c_int32()
+    check(lib.kj_mechanism_active_joint_count(m.id, ctypes.byref(count)))
+    joints = (ctypes.c_int32 * max(1, count.value))()
+    coordinates = (ctypes.c_int32 * max(1, count.value))()
+    check(lib.kj_mechanism_get_active_joints(m.id, joints, count.value, ctypes.byref(count)))
+    check(lib.kj_mechanism_get_active_coordinates(m.id, coordinates, count.value, ctypes.byref(count)))
+    # Joints are only ever added, so a joint's coordinate count is kept with the mechanism.
+    counts = m.__dict__.setdefault("_coordinate_counts", {})
+    for joint in joints[: count.value]:
+        if joint not in counts:
+            counts[joint] = m.scalar_coordinate_count(joint)
+    single = all(counts[joint] <= 1 for joint in joints[: count.value])
+    return joints, list(joints[: count.value]), list(coordinates[: count.value]), single
+
+
+def _set_active_drives(m: Mechanism, address: int, values: numpy.ndarray, plan):
+    # A joint with one scalar coordinate takes its drive through the one-call setter; a cylindrical or
+    # planar joint's coordinates are driven one by one (the setter refuses those joints).
+    native_joints, joints, coordinates, single = plan
+    if single:
+        check(lib.kj_mechanism_set_drive_values(m.id, native_joints, ctypes.cast(address, ctypes.POINTER(ctypes.c_double)), len(joints)))
+        return
+    counts = m.__dict__["_coordinate_counts"]
+    for joint, coordinate, value in zip(joints, coordinates, values):
+        if counts[joint] <= 1:
+            check(lib.kj_joint_set_drive(m.id, joint, float(value)))
+        else:
+            check(lib.kj_joint_set_coordinate_drive(m.id, joint, coordinate, float(value)))
+
+
+def solve_batch_poses(mechanisms: Sequence[Mechanism], drives, threads: int = 0) -> Tuple[numpy.ndarray, numpy.ndarray]:
+    """Drives many mechanisms and solves them in one batch: `drives` is a (len(mechanisms), A) array
+    whose row m holds mechanism m's active coordinates' values (deg or mm, in its active_joints()
+    order); every mechanism must have A active coordinates and the same number of bodies B. Returns
+    the poses as one (len(mechanisms), B, 7) float64 array of rows [x, y, z, qx, qy, qz, qw] and a
+    (len(mechanisms),) bool array of which converged. The solves are those of solve_batch (bit-identical
+    to solving each alone). Shapes, counts and values are checked before any mechanism is touched: a
+    ValueError leaves every mechanism as it was. Which coordinates are active is read once and kept
+    with each mechanism until its own methods (set_drive, clear_drive, set_drive_values, the
+    coordinate drives, restore_state) change them: drive a mechanism through those, not through its id."""
+    values = numpy.ascontiguousarray(drives, dtype=numpy.float64)
+    count = len(mechanisms)
+    if values.ndim != 2 or values.shape[0] != count:
+        raise ValueError(f"drives must be a ({count}, active coordinates) array, not of shape {values.shape}")
+    if not numpy.isfinite(values).all() or (numpy.abs(values) > 1e9).any():
+        raise ValueError("drives must be finite, within +-1e9")
+    bodies = mechanisms[0].body_count if count else 0
+    plans = []
+    for index, m in enumerate(mechanisms):
+        plan = _active_plan(m)
+        if len(plan[1]) != values.shape[1]:
+            raise ValueError(f"mechanism {index} has {len(plan[1])} active coordinates, the drives' rows {values.shape[1]}")
+        if m.body_count != bodies:
+            raise ValueError(f"mechanism {index} has {m.body_count} bodies, mechanism 0 {bodies}: the poses are one array")
+        plans.append(plan)
+    # Rows by address: numpy's .ctypes of a row per mechanism would cost more than the call it feeds.
+    values_at, row_bytes = values.ctypes.data, values.strides[0]
+    for index, (m, plan) in enumerate(zip(mechanisms, plans)):
+        _set_active_drives(m, values_at + index * row_bytes, values[index], plan)
+    ids = (ctypes.c_uint64 * max(1, count))(*[m.id for m in mechanisms])
+    reports = (n.SolveReport * max(1, count))()
+    reports[0].struct_size = ctypes.sizeof(n.SolveReport)  # the array's stride
+    check(lib.kj_solve_batch(ids, count, int(threads), reports))
+    poses = numpy.zeros((count, bodies, 7))
+    poses_at, pose_bytes = poses.ctypes.data, poses.strides[0]
+    written = ctypes.c_int32()
+    for index, m in enumerate(mechanisms):
+        check(lib.kj_mechanism_get_body_poses(m.id, ctypes.c_void_p(poses_at + index * pose_bytes), bodies, ctypes.byref(written)))
+    converged = numpy.array([bool(reports[i].converged) for i in range(count)], dtype=bool)
+    return poses, converged
