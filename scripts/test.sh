@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds everything and runs the whole test suite twice, a release build (with the Godot addon, run in
 # the engine) and ASan + UBSan, between them the native plugins for three platforms with their tests
-# (scripts/build-plugins.sh).
+# (scripts/build-plugins.sh) and the Unity package, Godot addon and Python wheels made from them.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 "$here/scripts/install-deps.sh"
@@ -29,6 +29,10 @@ echo "== the Godot addon with the three plugins, run in godot3-server as packed"
 "$here/scripts/pack-godot.sh"
 bash "$here/tests/godot/run_tests.sh" "$here" "$here/build-plugin/godot-tests" "$here/build/bindings/godot/kj_godot_reference" \
   --addon "$here/build-plugin/godot/addons/kinematic_joints"
+
+echo "== the Python wheels with the three plugins, the x86_64 one tested in a fresh venv"
+"$here/scripts/pack-python.sh"
+bash "$here/tests/python/test_wheels.sh" "$here" "$here/build-plugin/python" "$here/build"
 
 echo "== sanitizer build (ASan + UBSan) and tests"
 cmake -S "$here" -B "$here/build-asan" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DKJ_SANITIZE=ON -DKJ_BUILD_TESTS=ON >/dev/null
