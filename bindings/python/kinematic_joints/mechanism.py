@@ -1,5 +1,6 @@
 """The Pythonic face of the C API: a Mechanism owns its id; a failed call raises KjError."""
 import ctypes
+import functools
 import os
 from dataclasses import dataclass
 from typing import List, Optional, Sequence, Tuple
@@ -34,6 +35,29 @@ def _encode(name: Optional[str]):
 
 def _decode(text: Optional[bytes]) -> str:
     return "" if text is None else text.decode("utf-8", "replace")
+
+
+def _changes_active_drives(method):
+    """Marks a method that may change which coordinates are driven: the batch plan solve_batch_poses
+    keeps with the mechanism is read again after it."""
+    @functools.wraps(method)
+    def wrapper(self, *args, **kwargs):
+        try:
+            return method(self, *args, **kwargs)
+        finally:
+            self._batch_plan = None
+    return wrapper
+
+
+def _read_active(mechanism_id: int):
+    """The active joints and their coordinates as ctypes arrays (at least one entry), and how many."""
+    count = ctypes.c_int32()
+    check(lib.kj_mechanism_active_joint_count(mechanism_id, ctypes.byref(count)))
+    joints = (ctypes.c_int32 * max(1, count.value))()
+    coordinates = (ctypes.c_int32 * max(1, count.value))()
+    check(lib.kj_mechanism_get_active_joints(mechanism_id, joints, count.value, ctypes.byref(count)))
+    check(lib.kj_mechanism_get_active_coordinates(mechanism_id, coordinates, count.value, ctypes.byref(count)))
+    return joints, coordinates, count.value
 
 
 @dataclass
@@ -138,11 +162,11 @@ class Mechanism:
         check(lib.kj_mechanism_save_state(self._id, buffer, needed, ctypes.byref(needed)))
         return buffer.raw[: needed.value]
 
+    @_changes_active_drives
     def restore_state(self, snapshot: bytes) -> None:
         """Puts a save_state snapshot back: later solves are bit-identical to a mechanism's that never left
         it. Another mechanism's, a cut or a damaged snapshot raises KjError and changes nothing."""
         data = bytes(snapshot)
-        self._batch_plan = None  # the drives may be others (solve_batch_poses)
         check(lib.kj_mechanism_restore_state(self._id, data, len(data)))
 
     # ---- lifetime
@@ -283,22 +307,22 @@ class Mechanism:
         check(lib.kj_body_set_fixed(self._id, body, 1 if fixed else 0))
 
     # ---- drives, limits, settings
+    @_changes_active_drives
     def set_drive(self, joint: int, value: float):
         """Drives a revolute (deg) or prismatic (mm) joint to `value` at the next solve."""
-        self._batch_plan = None
         check(lib.kj_joint_set_drive(self._id, joint, float(value)))
 
+    @_changes_active_drives
     def clear_drive(self, joint: int):
         """Makes a driven joint passive again."""
-        self._batch_plan = None
         check(lib.kj_joint_clear_drive(self._id, joint))
 
+    @_changes_active_drives
     def set_drive_values(self, joints: Sequence[int], values: Sequence[float]):
         """Sets several drives in one call (all or none: a bad joint leaves every drive as it was)."""
         if len(joints) != len(values):
             raise ValueError(f"joints and values differ in length ({len(joints)} and {len(values)})")
         count = len(joints)
-        self._batch_plan = None
         check(lib.kj_mechanism_set_drive_values(self._id, (ctypes.c_int32 * count)(*joints),
                                                 (ctypes.c_double * count)(*[float(v) for v in values]), count))
 
@@ -315,14 +339,14 @@ class Mechanism:
         check(lib.kj_joint_scalar_coordinate_count(self._id, joint, ctypes.byref(count)))
         return count.value
 
+    @_changes_active_drives
     def set_coordinate_drive(self, joint: int, coordinate: int, value: float):
         """Drives one coordinate of a joint (deg or mm) at the next solve."""
-        self._batch_plan = None
         check(lib.kj_joint_set_coordinate_drive(self._id, joint, coordinate, float(value)))
 
+    @_changes_active_drives
     def clear_coordinate_drive(self, joint: int, coordinate: int):
         """Makes a driven coordinate passive again."""
-        self._batch_plan = None
         check(lib.kj_joint_clear_coordinate_drive(self._id, joint, coordinate))
 
     def set_coordinate_limits(self, joint: int, coordinate: int, limits: Optional[Tuple[float, float]]):
@@ -598,19 +622,13 @@ class Mechanism:
     def active_joints(self) -> List[int]:
         """The driven joints, one entry per driven coordinate (values first, in index order): the unknowns of the
         inverse queries."""
-        count = ctypes.c_int32()
-        check(lib.kj_mechanism_active_joint_count(self._id, ctypes.byref(count)))
-        buffer = (ctypes.c_int32 * max(1, count.value))()
-        check(lib.kj_mechanism_get_active_joints(self._id, buffer, count.value, ctypes.byref(count)))
-        return list(buffer[: count.value])
+        joints, _, count = _read_active(self._id)
+        return list(joints[:count])
 
     def active_coordinates(self) -> List[int]:
         """The coordinate of each active_joints entry (a joint driven on two coordinates is listed twice)."""
-        count = ctypes.c_int32()
-        check(lib.kj_mechanism_active_joint_count(self._id, ctypes.byref(count)))
-        buffer = (ctypes.c_int32 * max(1, count.value))()
-        check(lib.kj_mechanism_get_active_coordinates(self._id, buffer, count.value, ctypes.byref(count)))
-        return list(buffer[: count.value])
+        _, coordinates, count = _read_active(self._id)
+        return list(coordinates[:count])
 
     def solve_inverse(self, link: int, local_point: Vector, world_target: Vector) -> Tuple[numpy.ndarray, bool]:
         """The active joints' values (a float64 array, in active_joints() order) that bring the point
@@ -664,19 +682,14 @@ def _active_plan(m: Mechanism):
 
 
 def _read_active_plan(m: Mechanism):
-    count = ctypes.c_int32()
-    check(lib.kj_mechanism_active_joint_count(m.id, ctypes.byref(count)))
-    joints = (ctypes.c_int32 * max(1, count.value))()
-    coordinates = (ctypes.c_int32 * max(1, count.value))()
-    check(lib.kj_mechanism_get_active_joints(m.id, joints, count.value, ctypes.byref(count)))
-    check(lib.kj_mechanism_get_active_coordinates(m.id, coordinates, count.value, ctypes.byref(count)))
+    joints, coordinates, count = _read_active(m.id)
     # Joints are only ever added, so a joint's coordinate count is kept with the mechanism.
     counts = m.__dict__.setdefault("_coordinate_counts", {})
-    for joint in joints[: count.value]:
+    for joint in joints[:count]:
         if joint not in counts:
             counts[joint] = m.scalar_coordinate_count(joint)
-    single = all(counts[joint] <= 1 for joint in joints[: count.value])
-    return joints, list(joints[: count.value]), list(coordinates[: count.value]), single
+    single = all(counts[joint] <= 1 for joint in joints[:count])
+    return joints, list(joints[:count]), list(coordinates[:count]), single
 
 
 def _set_active_drives(m: Mechanism, address: int, values: numpy.ndarray, plan):
