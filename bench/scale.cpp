@@ -78,9 +78,9 @@ int main(int argc, char** argv) {
         if (k >= 2) times.push_back(us);
     }
     std::sort(times.begin(), times.end());
-    std::printf(" stepped %.1f | step %.1f %.1f | last step: %d iterations, %d factorizations\n", peak_mib(), times[times.size() / 2],
-                times[std::min(times.size() - 1, static_cast<size_t>(0.99 * static_cast<double>(times.size())))], report.iterations,
-                report.factorizations);
+    std::printf(" stepped %.1f | step %.1f %.1f | last step: %d iterations, %d factorizations, singularity measure %.3g\n", peak_mib(),
+                times[times.size() / 2], times[std::min(times.size() - 1, static_cast<size_t>(0.99 * static_cast<double>(times.size())))],
+                report.iterations, report.factorizations, report.singularity_measure);
     kj_mechanism_destroy(m);
     return 0;
 }
