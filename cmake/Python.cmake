@@ -26,22 +26,15 @@ if(KJ_INSTALL_PYTHON)
 endif()
 
 # python_wheel: dist/kinematic_joints-VERSION-TAG.whl with the library (and the SDFormat plugin,
-# which finds the library through its $ORIGIN run path) inside the package.
-set(KJ_WHEEL_STAGE ${CMAKE_CURRENT_BINARY_DIR}/python/stage)
+# which finds the library through its $ORIGIN run path) inside the package (scripts/make-wheel.sh).
 set(KJ_WHEEL_DIR ${CMAKE_CURRENT_BINARY_DIR}/python/dist)
-set(KJ_WHEEL_PLUGIN_COPY "")
+set(KJ_WHEEL_PLUGIN "")
 if(TARGET kinematic_joints_sdformat)
-  set(KJ_WHEEL_PLUGIN_COPY COMMAND ${CMAKE_COMMAND} -E copy $<TARGET_FILE:kinematic_joints_sdformat> ${KJ_WHEEL_STAGE}/kinematic_joints/)
+  set(KJ_WHEEL_PLUGIN $<TARGET_FILE:kinematic_joints_sdformat>)
 endif()
 add_custom_target(python_wheel
-  COMMAND ${CMAKE_COMMAND} -E rm -rf ${KJ_WHEEL_STAGE} ${KJ_WHEEL_DIR}
-  COMMAND ${CMAKE_COMMAND} -E make_directory ${KJ_WHEEL_STAGE}
-  COMMAND ${CMAKE_COMMAND} -E copy ${KJ_PYTHON_SOURCE}/pyproject.toml ${KJ_PYTHON_SOURCE}/setup.py ${KJ_PYTHON_SOURCE}/README.md ${KJ_WHEEL_STAGE}/
-  COMMAND ${CMAKE_COMMAND} -E copy_directory ${KJ_PYTHON_SOURCE}/kinematic_joints ${KJ_WHEEL_STAGE}/kinematic_joints
-  COMMAND ${CMAKE_COMMAND} -E rm -rf ${KJ_WHEEL_STAGE}/kinematic_joints/__pycache__
-  COMMAND ${CMAKE_COMMAND} -E copy $<TARGET_FILE:kinematic_joints> ${KJ_WHEEL_STAGE}/kinematic_joints/libkinematic_joints.so.0
-  ${KJ_WHEEL_PLUGIN_COPY}
-  COMMAND ${KJ_PYTHON} -m pip wheel --quiet --no-build-isolation --no-deps --no-index --wheel-dir ${KJ_WHEEL_DIR} ${KJ_WHEEL_STAGE}
+  COMMAND ${CMAKE_COMMAND} -E rm -rf ${KJ_WHEEL_DIR}
+  COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/make-wheel.sh ${KJ_WHEEL_DIR} $<TARGET_FILE:kinematic_joints> libkinematic_joints.so.0 ${KJ_WHEEL_PLUGIN}
   DEPENDS kinematic_joints
   COMMENT "Building the Python wheel in ${KJ_WHEEL_DIR}"
   VERBATIM)

@@ -27,20 +27,14 @@ out="$plugins/python"
 rm -rf "$out"
 mkdir -p "$out"
 cache=${KJ_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/kinematic-joints}
-notices=$(mktemp)
-trap 'rm -f "$notices"' EXIT
+notices_dir=$(mktemp -d)
+trap 'rm -rf "$notices_dir"' EXIT
+notices="$notices_dir/THIRD_PARTY_NOTICES.md"
 "$here/scripts/third-party-notices.sh" "$cache/sources" >"$notices"
 
 for platform in linux-x86_64 linux-arm64 windows-x86_64; do
-  stage="$out/stage-$platform"
-  mkdir -p "$stage"
-  cp "$here/bindings/python/pyproject.toml" "$here/bindings/python/setup.py" "$here/bindings/python/README.md" "$stage/"
-  cp -r "$here/bindings/python/kinematic_joints" "$stage/"
-  rm -rf "$stage/kinematic_joints/__pycache__"
-  "${strip_tool[$platform]}" --strip-unneeded -o "$stage/kinematic_joints/${packaged_name[$platform]}" "${library[$platform]}"
-  cp "$notices" "$stage/kinematic_joints/THIRD_PARTY_NOTICES.md"
-  tag=$("$python" "$here/tests/python/check_wheel.py" --platform-tag "$stage/kinematic_joints/${packaged_name[$platform]}")
-  KJ_WHEEL_PLATFORM=$tag "$python" -m pip wheel --quiet --no-build-isolation --no-deps --no-index --wheel-dir "$out" "$stage"
-  rm -rf "$stage"
+  tag=$("$python" "$here/tests/python/check_wheel.py" --platform-tag "${library[$platform]}")
+  "$here/scripts/make-wheel.sh" --tag "$tag" --strip "${strip_tool[$platform]}" "$out" "${library[$platform]}" "${packaged_name[$platform]}" \
+    "$notices" >/dev/null
 done
 ls "$out"/*.whl | while read -r wheel; do echo "packed $(basename "$wheel"): $(stat -c %s "$wheel") bytes"; done

@@ -23,13 +23,9 @@ x86_64=$(ls "$wheels"/kinematic_joints-*-py3-none-manylinux_*_x86_64.whl)
 # one that carries a library needing more than the C runtime.
 stage="$work/stage"
 mkdir -p "$stage" && (cd "$stage" && $python -m zipfile -e "$x86_64" .)
-rebuild() { # platform tag, library to carry
-  rm -rf "$work/src" && mkdir -p "$work/src"
-  cp "$source/bindings/python/pyproject.toml" "$source/bindings/python/setup.py" "$source/bindings/python/README.md" "$work/src/"
-  cp -r "$stage/kinematic_joints" "$work/src/"
-  cp "$2" "$work/src/kinematic_joints/libkinematic_joints.so.0"
-  rm -rf "$work/bad" && KJ_WHEEL_PLATFORM=$1 $python -m pip wheel --quiet --no-build-isolation --no-deps --no-index --wheel-dir "$work/bad" "$work/src"
-  ls "$work/bad"/*.whl
+rebuild() { # platform tag, library to carry (with the good wheel's notices, so that only the tag or library is wrong)
+  rm -rf "$work/bad"
+  "$source/scripts/make-wheel.sh" --tag "$1" "$work/bad" "$2" libkinematic_joints.so.0 "$stage/kinematic_joints/THIRD_PARTY_NOTICES.md"
 }
 older=$(rebuild manylinux_2_17_x86_64 "$stage/kinematic_joints/libkinematic_joints.so.0")
 if message=$($check "$older" 2>&1); then fail "a wheel tagged manylinux_2_17 passed: $message"; fi
