@@ -91,21 +91,65 @@ KJ_API kj_status kj_mechanism_solve(kj_mechanism_id mechanism, kj_solve_report* 
     });
 }
 
+namespace {
+
+void assemble_into(kj_mechanism_id mechanism, const AssemblySettings& settings, kj_assembly_report* out_report) {
+    Entry& e = lookup(mechanism);
+    const AssemblyReport report = kj::assemble(e.mechanism.model(), e.mechanism.mutable_state(), e.workspaces, settings);
+    if (!out_report) return;
+    kj_assembly_report out{};
+    out.closed = report.closed ? 1 : 0;
+    out.group_count = report.group_count;
+    out.open_group_count = report.open_group_count;
+    out.starts = report.starts;
+    out.iterations = report.iterations;
+    out.unsearched_group_count = report.unsearched_group_count;
+    out.residual_mm = report.residual_mm;
+    write_output(out_report, out);
+}
+
+constexpr int32_t kMostAssemblyStarts = 4096;
+constexpr int32_t kMostAssemblyIterations = 1000;
+constexpr double kLeastAssemblyWork = 1e3, kMostAssemblyWork = 5e10;
+
+AssemblySettings assembly_settings_of(const kj_assembly_settings* settings) {
+    require_initialised(settings, kAssemblySettingsCookie, "settings");
+    if (settings->max_starts < 1 || settings->max_starts > kMostAssemblyStarts)
+        throw ApiError(KJ_ERROR_INVALID_ARGUMENT, "settings.max_starts must be in 1 .. 4096, not " + std::to_string(settings->max_starts));
+    if (settings->max_iterations < 1 || settings->max_iterations > kMostAssemblyIterations)
+        throw ApiError(KJ_ERROR_INVALID_ARGUMENT,
+                       "settings.max_iterations must be in 1 .. 1000, not " + std::to_string(settings->max_iterations));
+    if (!(settings->work_budget >= kLeastAssemblyWork && settings->work_budget <= kMostAssemblyWork))
+        throw ApiError(KJ_ERROR_INVALID_ARGUMENT, "settings.work_budget must be in 1e3 .. 5e10 multiply-adds");
+    AssemblySettings s;
+    s.max_starts = settings->max_starts;
+    s.max_iterations = settings->max_iterations;
+    s.work_budget = settings->work_budget;
+    return s;
+}
+
+}  // namespace
+
 KJ_API kj_status kj_mechanism_assemble(kj_mechanism_id mechanism, kj_assembly_report* out_report) {
+    return guarded(__func__, [&] { assemble_into(mechanism, AssemblySettings{}, out_report); });
+}
+
+KJ_API kj_status kj_assembly_settings_init(kj_assembly_settings* settings, uint32_t struct_size) {
     return guarded(__func__, [&] {
-        Entry& e = lookup(mechanism);
-        const AssemblyReport report = kj::assemble(e.mechanism.model(), e.mechanism.mutable_state(), e.workspaces);
-        if (!out_report) return;
-        kj_assembly_report out{};
-        out.closed = report.closed ? 1 : 0;
-        out.group_count = report.group_count;
-        out.open_group_count = report.open_group_count;
-        out.starts = report.starts;
-        out.iterations = report.iterations;
-        out.unsearched_group_count = report.unsearched_group_count;
-        out.residual_mm = report.residual_mm;
-        write_output(out_report, out);
+        require_struct_size(settings, struct_size, "settings");
+        const AssemblySettings d;
+        std::memset(settings, 0, sizeof *settings);
+        settings->struct_size = sizeof *settings;
+        settings->internal_cookie = kAssemblySettingsCookie;
+        settings->max_starts = d.max_starts;
+        settings->max_iterations = d.max_iterations;
+        settings->work_budget = d.work_budget;
     });
+}
+
+KJ_API kj_status kj_mechanism_assemble_with_settings(kj_mechanism_id mechanism, const kj_assembly_settings* settings,
+                                                     kj_assembly_report* out_report) {
+    return guarded(__func__, [&] { assemble_into(mechanism, assembly_settings_of(settings), out_report); });
 }
 
 KJ_API kj_status kj_mechanism_get_solve_report(kj_mechanism_id mechanism, kj_solve_report* out_report) {

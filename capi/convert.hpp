@@ -14,10 +14,11 @@
 
 namespace kj::api {
 
-constexpr uint32_t kBodyDefCookie = 0x4b4a4244u;      // "KJBD"
-constexpr uint32_t kJointDefCookie = 0x4b4a4a44u;     // "KJJD"
-constexpr uint32_t kSettingsCookie = 0x4b4a5353u;     // "KJSS"
-constexpr uint32_t kCouplingDefCookie = 0x4b4a4344u;  // "KJCD"
+constexpr uint32_t kBodyDefCookie = 0x4b4a4244u;           // "KJBD"
+constexpr uint32_t kJointDefCookie = 0x4b4a4a44u;          // "KJJD"
+constexpr uint32_t kSettingsCookie = 0x4b4a5353u;          // "KJSS"
+constexpr uint32_t kCouplingDefCookie = 0x4b4a4344u;       // "KJCD"
+constexpr uint32_t kAssemblySettingsCookie = 0x4b4a4153u;  // "KJAS"
 
 // The sizes an input struct has had in a release: today's, and for kj_joint_def ABI 1 and 2's (its
 // fields since then read as their defaults from such a def).

@@ -45,6 +45,7 @@ add_executable(kj_api_tests
   api/test_mjcf.cpp
   api/test_urdf.cpp
   api/test_assembly.cpp
+  api/test_assembly_settings.cpp
   api/test_strandbeest.cpp
   api/test_correctness_regressions.cpp
   api/test_reliability.cpp

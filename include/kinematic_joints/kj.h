@@ -247,6 +247,17 @@ typedef struct kj_assembly_report {
     double residual_mm; /* largest loop error after assembly, before the finishing solve (open groups included) */
 } kj_assembly_report;
 
+/* The search's budget for kj_mechanism_assemble_with_settings (a new struct and calls, no layout
+   change: ABI 4); kj_assembly_settings_init writes the budget kj_mechanism_assemble uses. */
+typedef struct kj_assembly_settings {
+    uint32_t struct_size;
+    uint32_t internal_cookie;
+    int32_t max_starts;     /* starting points tried per group before it is left open; 1 .. 4096, default 256 */
+    int32_t max_iterations; /* Levenberg-Marquardt iterations per start; 1 .. 1000, default 200 */
+    double work_budget;     /* dense multiply-adds the whole search may spend, shared among the groups;
+                               1e3 .. 5e10, default 5e9 (about 0.8 s on a 2020s desktop core) */
+} kj_assembly_settings;
+
 /* ---- Joint state --------------------------------------------------------------------------- */
 typedef struct kj_joint_state {
     uint32_t struct_size;     /* caller: sizeof, or 0; library: the bytes it wrote */
@@ -390,6 +401,12 @@ KJ_API kj_status kj_mechanism_get_solve_report(kj_mechanism_id mechanism, kj_sol
    as they were. Not closing is a result (closed = 0), not an error. out_report may be NULL.
    A one-off call, not for every step: it allocates and may try many starts. */
 KJ_API kj_status kj_mechanism_assemble(kj_mechanism_id mechanism, kj_assembly_report* out_report);
+/* The same within a budget of the caller's (an editor's button that must answer at once; a fuzzer): a
+   search cut short by it leaves the groups it could not close as they were, closed = 0. Settings out
+   of range are refused (KJ_ERROR_INVALID_ARGUMENT) before anything changes. */
+KJ_API kj_status kj_assembly_settings_init(kj_assembly_settings* settings, uint32_t struct_size);
+KJ_API kj_status kj_mechanism_assemble_with_settings(kj_mechanism_id mechanism, const kj_assembly_settings* settings,
+                                                     kj_assembly_report* out_report);
 
 /* ---- Reading and writing state ------------------------------------------------------------- */
 KJ_API kj_status kj_mechanism_body_count(kj_mechanism_id mechanism, int32_t* out_count);

@@ -150,6 +150,12 @@ int main(void) {
     FIELD(kj_assembly_report, iterations);
     FIELD(kj_assembly_report, unsearched_group_count);
     FIELD(kj_assembly_report, residual_mm);
+    SIZE(kj_assembly_settings);
+    FIELD(kj_assembly_settings, struct_size);
+    FIELD(kj_assembly_settings, internal_cookie);
+    FIELD(kj_assembly_settings, max_starts);
+    FIELD(kj_assembly_settings, max_iterations);
+    FIELD(kj_assembly_settings, work_budget);
     SIZE(kj_joint_state);
     FIELD(kj_joint_state, struct_size);
     FIELD(kj_joint_state, type);

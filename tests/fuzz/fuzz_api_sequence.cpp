@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -37,6 +38,10 @@ constexpr int kMaxBuiltParts = 40;  // bodies or joints added per input
 // them or values the library refuses. The library's own largest budgets are tests' to drive.
 constexpr int32_t kBudgetIterations = 12;
 constexpr int32_t kBudgetSubsteps = 8;
+// The assembly search's: a few starts of a few dozen iterations, about a millisecond of work.
+constexpr int32_t kBudgetAssemblyStarts = 4;
+constexpr int32_t kBudgetAssemblyIterations = 40;
+constexpr double kBudgetAssemblyWork = 5e6;
 
 std::vector<std::string> g_example_texts;
 
@@ -339,9 +344,34 @@ private:
                 return;
             }
             case 17: {
+                // Within the harness's search budget (kj_mechanism_assemble is this call with the
+                // defaults, tests/api/test_assembly_settings.cpp), or settings the library refuses.
+                kj_assembly_settings settings;
+                if (kj_assembly_settings_init(&settings, sizeof settings) != KJ_OK) violation("kj_assembly_settings_init failed");
+                settings.max_starts = 1 + in_.small(kBudgetAssemblyStarts);
+                settings.max_iterations = 1 + in_.small(kBudgetAssemblyIterations);
+                settings.work_budget = kBudgetAssemblyWork;
+                const uint8_t refused = in_.byte();
+                if (refused >= 240) {  // one field out of its range: the call must refuse it and change nothing
+                    static constexpr int32_t kBadStarts[] = {0, -1, 4097, INT32_MIN}, kBadIterations[] = {0, 1001, INT32_MAX};
+                    static constexpr double kBadWork[] = {NAN, INFINITY, -1.0, 999.0, 5.01e10, 1e308};
+                    const int which = refused - 240;
+                    if (which < 4)
+                        settings.max_starts = kBadStarts[which];
+                    else if (which < 7)
+                        settings.max_iterations = kBadIterations[which - 4];
+                    else if (which < 13)
+                        settings.work_budget = kBadWork[which - 7];
+                    else
+                        settings.internal_cookie ^= 1u;  // not prepared by its _init
+                }
                 kj_assembly_report report;
-                const kj_status s = checked(m, "kj_mechanism_assemble", Changes::State, [&] { return kj_mechanism_assemble(m, &report); });
+                const kj_status s = checked(m, "kj_mechanism_assemble_with_settings", Changes::State,
+                                            [&] { return kj_mechanism_assemble_with_settings(m, &settings, &report); });
+                if (refused >= 240 && s == KJ_OK) violation("assembly accepted settings out of their ranges");
                 if (s == KJ_OK && !std::isfinite(report.residual_mm)) violation("assembly reported a non-finite residual");
+                if (s == KJ_OK && report.starts > settings.max_starts * std::max(report.group_count, 1))
+                    violation("assembly took more starts than its settings allow");
                 return;
             }
             case 18: {

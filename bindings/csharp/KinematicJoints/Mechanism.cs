@@ -357,6 +357,22 @@ namespace KinematicJoints
             return report;
         }
 
+        // The same within a budget: starting points per group, iterations per start, multiply-adds in
+        // all (DefaultAssemblySettings() holds Assemble's). Out of range: a KjException, nothing changed.
+        public AssemblyReport Assemble(AssemblySettings settings)
+        {
+            var report = new AssemblyReport { StructSize = (uint)Marshal.SizeOf(typeof(AssemblyReport)) };
+            KjException.Check(Native.kj_mechanism_assemble_with_settings(Id, ref settings, ref report));
+            return report;
+        }
+
+        public static AssemblySettings DefaultAssemblySettings()
+        {
+            var settings = new AssemblySettings();
+            KjException.Check(Native.kj_assembly_settings_init(ref settings, (uint)Marshal.SizeOf(typeof(AssemblySettings))));
+            return settings;
+        }
+
         public SolveReport LastReport
         {
             get

@@ -274,6 +274,17 @@ namespace KinematicJoints
         public bool IsClosed { get { return Closed != 0; } }
     }
 
+    // The search's budget of kj_mechanism_assemble_with_settings; prepared by kj_assembly_settings_init.
+    [StructLayout(LayoutKind.Explicit, Size = 24)]
+    public struct AssemblySettings
+    {
+        [FieldOffset(0)] public uint StructSize;
+        [FieldOffset(4)] public uint InternalCookie;
+        [FieldOffset(8)] public int MaxStarts;
+        [FieldOffset(12)] public int MaxIterations;
+        [FieldOffset(16)] public double WorkBudget;
+    }
+
     [StructLayout(LayoutKind.Explicit, Size = 72)]
     public struct JointState
     {
@@ -441,6 +452,8 @@ namespace KinematicJoints
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_solve(ulong m, ref SolveReport report);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_get_solve_report(ulong m, ref SolveReport report);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_assemble(ulong m, ref AssemblyReport report);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_assembly_settings_init(ref AssemblySettings settings, uint size);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_assemble_with_settings(ulong m, ref AssemblySettings settings, ref AssemblyReport report);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_body_count(ulong m, out int count);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_mechanism_joint_count(ulong m, out int count);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)] public static extern int kj_body_get_pose(ulong m, int body, out Pose pose);

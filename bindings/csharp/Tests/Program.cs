@@ -43,7 +43,7 @@ static class Program
     {
         { "kj_vec3", typeof(Vec3) }, { "kj_quat", typeof(Quat) }, { "kj_pose", typeof(Pose) }, { "kj_body_def", typeof(BodyDef) },
         { "kj_joint_def", typeof(JointDef) }, { "kj_coupling_def", typeof(CouplingDef) }, { "kj_solver_settings", typeof(SolverSettings) }, { "kj_solve_report", typeof(SolveReport) },
-        { "kj_assembly_report", typeof(AssemblyReport) },
+        { "kj_assembly_report", typeof(AssemblyReport) }, { "kj_assembly_settings", typeof(AssemblySettings) },
         { "kj_joint_type_info", typeof(JointTypeInfo) }, { "kj_joint_state", typeof(JointState) }, { "kj_coordinate_state", typeof(CoordinateState) }, { "kj_validation_report", typeof(ValidationReport) }, { "kj_message", typeof(NativeMessage) },
         { "kj_twist", typeof(Twist) }, { "kj_velocity_report", typeof(VelocityReport) }, { "kj_singularity_report", typeof(SingularityReport) }, { "kj_joint_readout", typeof(JointReadout) },
         { "kj_draw_segment", typeof(DrawSegment) }, { "kj_draw_point", typeof(DrawPoint) }, { "kj_draw_label", typeof(DrawLabel) },

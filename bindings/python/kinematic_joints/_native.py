@@ -71,6 +71,11 @@ class AssemblyReport(Structure):
                 ("residual_mm", c_double)]
 
 
+class AssemblySettings(Structure):
+    _fields_ = [("struct_size", c_uint32), ("internal_cookie", c_uint32), ("max_starts", c_int32), ("max_iterations", c_int32),
+                ("work_budget", c_double)]
+
+
 class JointState(Structure):
     _fields_ = [("struct_size", c_uint32), ("type", c_int32), ("driven", c_int32), ("drive_clamped", c_int32),
                 ("limit_active", c_int32), ("coordinate_count", c_int32), ("value", c_double), ("drive_request", c_double),
@@ -150,7 +155,7 @@ class DrawLabel(Structure):
 
 
 STRUCTS = {"kj_vec3": Vec3, "kj_quat": Quat, "kj_pose": Pose, "kj_body_def": BodyDef, "kj_joint_def": JointDef, "kj_coupling_def": CouplingDef,
-           "kj_solver_settings": SolverSettings, "kj_solve_report": SolveReport, "kj_assembly_report": AssemblyReport, "kj_joint_state": JointState, "kj_coordinate_state": CoordinateState,
+           "kj_solver_settings": SolverSettings, "kj_solve_report": SolveReport, "kj_assembly_report": AssemblyReport, "kj_assembly_settings": AssemblySettings, "kj_joint_state": JointState, "kj_coordinate_state": CoordinateState,
            "kj_validation_report": ValidationReport, "kj_message": Message, "kj_joint_type_info": JointTypeInfo,
            "kj_twist": Twist, "kj_velocity_report": VelocityReport,
            "kj_singularity_report": SingularityReport, "kj_joint_readout": JointReadout,
@@ -193,6 +198,8 @@ _PROTOTYPES = {
     "kj_mechanism_solve": (c_int32, [_id, POINTER(SolveReport)]),
     "kj_mechanism_get_solve_report": (c_int32, [_id, POINTER(SolveReport)]),
     "kj_mechanism_assemble": (c_int32, [_id, POINTER(AssemblyReport)]),
+    "kj_assembly_settings_init": (c_int32, [POINTER(AssemblySettings), c_uint32]),
+    "kj_mechanism_assemble_with_settings": (c_int32, [_id, POINTER(AssemblySettings), POINTER(AssemblyReport)]),
     "kj_mechanism_body_count": (c_int32, [_id, _i32p]),
     "kj_mechanism_joint_count": (c_int32, [_id, _i32p]),
     "kj_body_get_pose": (c_int32, [_id, c_int32, POINTER(Pose)]),

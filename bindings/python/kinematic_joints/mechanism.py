@@ -392,12 +392,26 @@ class Mechanism:
         check(lib.kj_mechanism_solve(self._id, ctypes.byref(r)))
         return SolveReport.from_native(r)
 
-    def assemble(self) -> AssemblyReport:
+    def assemble(self, max_starts: Optional[int] = None, max_iterations: Optional[int] = None,
+                 work_budget: Optional[float] = None) -> AssemblyReport:
         """Closes the loops from a pose far from closed (an imported tree with open loop joints), on
-        the branch the limits allow; set the drives first. A one-off call, not one per step."""
+        the branch the limits allow; set the drives first. A one-off call, not one per step. The
+        search's budget, where given: starting points per group (1 .. 4096, default 256), iterations
+        per start (1 .. 1000, default 200), multiply-adds in all (1e3 .. 5e10, default 5e9)."""
         r = n.AssemblyReport()
         r.struct_size = ctypes.sizeof(r)
-        check(lib.kj_mechanism_assemble(self._id, ctypes.byref(r)))
+        if max_starts is None and max_iterations is None and work_budget is None:
+            check(lib.kj_mechanism_assemble(self._id, ctypes.byref(r)))
+            return AssemblyReport.from_native(r)
+        settings = n.AssemblySettings()
+        check(lib.kj_assembly_settings_init(ctypes.byref(settings), ctypes.sizeof(settings)))
+        if max_starts is not None:
+            settings.max_starts = int(max_starts)
+        if max_iterations is not None:
+            settings.max_iterations = int(max_iterations)
+        if work_budget is not None:
+            settings.work_budget = float(work_budget)
+        check(lib.kj_mechanism_assemble_with_settings(self._id, ctypes.byref(settings), ctypes.byref(r)))
         return AssemblyReport.from_native(r)
 
     def last_report(self) -> SolveReport:

@@ -57,3 +57,23 @@ def test_urdf_four_bar_assembles_from_its_straight_start():
     assert report.closed and report.open_group_count == 0
     joint_1 = math.radians(four_bar.joint_value(four_bar.find_joint("joint_1")))
     assert abs(abs(math.remainder(joint_1, 2 * math.pi)) - 2.425514528) < 1e-8
+
+
+def test_assembly_within_a_budget():
+    """The defaults spelt out give assemble()'s pose bit for bit; one start of one iteration cannot
+    close the open FourBar.urdf and leaves it as it was; a budget out of range raises and changes nothing."""
+    path = os.path.join(MODELS, "drake", "legacy_loop_joint", "FourBar.urdf")
+    plain, spelt_out, starved = (Mechanism.from_file(path) for _ in range(3))
+    for m in (plain, spelt_out, starved):
+        m.set_drive(m.find_joint("joint_0"), 0.0)
+    assert plain.assemble().closed
+    assert spelt_out.assemble(max_starts=256, max_iterations=200, work_budget=5e9).closed
+    assert (plain.body_poses() == spelt_out.body_poses()).all()
+    before = starved.body_poses()
+    report = starved.assemble(max_starts=1, max_iterations=1)
+    assert not report.closed and report.starts == 1 and report.iterations <= 1
+    assert (starved.body_poses() == before).all()
+    for bad in ({"max_starts": 0}, {"max_iterations": 1001}, {"work_budget": float("nan")}, {"work_budget": 1e11}):
+        with pytest.raises(kj.KjError, match="settings"):
+            starved.assemble(**bad)
+        assert (starved.body_poses() == before).all()
