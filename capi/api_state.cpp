@@ -61,38 +61,6 @@ void copy_cut(const std::string& text, char* out, size_t capacity) {
     out[n] = '\0';
 }
 
-}  // namespace
-
-extern "C" {
-
-KJ_API kj_status kj_body_get_name(kj_mechanism_id mechanism, int32_t body, char* buffer, size_t capacity, size_t* out_needed) {
-    return guarded(__func__, [&] {
-        const Mechanism& m = lookup(mechanism).mechanism;
-        require_body_index(m, body);
-        copy_name(m.model().bodies()[body].name, buffer, capacity, out_needed);
-    });
-}
-
-KJ_API kj_status kj_joint_get_name(kj_mechanism_id mechanism, int32_t joint, char* buffer, size_t capacity, size_t* out_needed) {
-    return guarded(__func__, [&] {
-        const Mechanism& m = lookup(mechanism).mechanism;
-        require_joint_index(m, joint);
-        copy_name(m.model().joints()[joint].spec.name, buffer, capacity, out_needed);
-    });
-}
-
-KJ_API kj_status kj_mechanism_solve(kj_mechanism_id mechanism, kj_solve_report* out_report) {
-    return guarded(__func__, [&] {
-        Entry& e = lookup(mechanism);
-        kj::solve(e.mechanism.model(), e.mechanism.mutable_state(), e.workspaces);
-        if (out_report)
-            write_output(out_report,
-                         to_abi_report(solve_report_singularity(e.mechanism.model(), e.mechanism.mutable_state(), e.workspaces)));
-    });
-}
-
-namespace {
-
 void assemble_into(kj_mechanism_id mechanism, const AssemblySettings& settings, kj_assembly_report* out_report) {
     Entry& e = lookup(mechanism);
     const AssemblyReport report = kj::assemble(e.mechanism.model(), e.mechanism.mutable_state(), e.workspaces, settings);
@@ -129,6 +97,34 @@ AssemblySettings assembly_settings_of(const kj_assembly_settings* settings) {
 }
 
 }  // namespace
+
+extern "C" {
+
+KJ_API kj_status kj_body_get_name(kj_mechanism_id mechanism, int32_t body, char* buffer, size_t capacity, size_t* out_needed) {
+    return guarded(__func__, [&] {
+        const Mechanism& m = lookup(mechanism).mechanism;
+        require_body_index(m, body);
+        copy_name(m.model().bodies()[body].name, buffer, capacity, out_needed);
+    });
+}
+
+KJ_API kj_status kj_joint_get_name(kj_mechanism_id mechanism, int32_t joint, char* buffer, size_t capacity, size_t* out_needed) {
+    return guarded(__func__, [&] {
+        const Mechanism& m = lookup(mechanism).mechanism;
+        require_joint_index(m, joint);
+        copy_name(m.model().joints()[joint].spec.name, buffer, capacity, out_needed);
+    });
+}
+
+KJ_API kj_status kj_mechanism_solve(kj_mechanism_id mechanism, kj_solve_report* out_report) {
+    return guarded(__func__, [&] {
+        Entry& e = lookup(mechanism);
+        kj::solve(e.mechanism.model(), e.mechanism.mutable_state(), e.workspaces);
+        if (out_report)
+            write_output(out_report,
+                         to_abi_report(solve_report_singularity(e.mechanism.model(), e.mechanism.mutable_state(), e.workspaces)));
+    });
+}
 
 KJ_API kj_status kj_mechanism_assemble(kj_mechanism_id mechanism, kj_assembly_report* out_report) {
     return guarded(__func__, [&] { assemble_into(mechanism, AssemblySettings{}, out_report); });
