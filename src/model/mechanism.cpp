@@ -59,6 +59,7 @@ int Mechanism::add_body(const std::string& name, const Pose& pose, bool fixed) {
     state_.add_body(Pose{pose.position, rotation});
     if (!name.empty()) model_.body_names_.emplace(name, static_cast<int>(model_.bodies_.size()) - 1);
     ++model_.topology_version_;
+    ++model_.rows_version_;  // new unknowns: the history of the rows before is none a later solve uses
     return static_cast<int>(model_.bodies_.size()) - 1;
 }
 

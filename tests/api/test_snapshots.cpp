@@ -286,6 +286,28 @@ TEST(StateSnapshot, AHeldLimitTheJointLostIsRefused) {
     EXPECT_EQ(state.limit_active, 1);
 }
 
+// Found by the call-sequence campaign (regressions/api_sequence/validate_after_add_body_dropped_history.bin):
+// after a body was added, a validation that failed (two static bases) dropped the motion history the
+// snapshot still held, so a failed call changed the state. A new body is a new set of unknowns, so the
+// history of the rows before it is no history a later solve uses, and the snapshot holds none.
+TEST(StateSnapshot, AFailedValidationAfterAddingABodyChangesNoByte) {
+    MechanismHandle m;
+    kjref_fourbar fb{};
+    KJ_ASSERT_OK(kjref_build_fourbar(m, 1, &fb));
+    KJ_ASSERT_OK(kj_body_set_fixed(m, fb.crank, 1));
+    solve(m);
+    kj_body_def def;
+    KJ_ASSERT_OK(kj_body_def_init(&def, sizeof def));
+    def.name = "extra";
+    int32_t extra = -1;
+    KJ_ASSERT_OK(kj_mechanism_add_body(m, &def, &extra));
+    const std::vector<unsigned char> before = save_state(m);
+    kj_validation_report report{};
+    report.struct_size = sizeof report;
+    EXPECT_EQ(kj_mechanism_validate(m, &report), KJ_ERROR_VALIDATION);
+    EXPECT_EQ(save_state(m), before);
+}
+
 // A snapshot holds what the state is, not how much storage it has: validation (which builds the
 // solver's workspace and sizes the predictor's history) and a restore change nothing a later solve
 // reads, so they change no byte of the snapshot.
