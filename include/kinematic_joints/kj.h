@@ -46,7 +46,7 @@ extern "C" {
 #define KJ_VERSION_PATCH 0
 #define KJ_VERSION_NUMBER (KJ_VERSION_MAJOR * 10000 + KJ_VERSION_MINOR * 100 + KJ_VERSION_PATCH)
 /* Bumped whenever a struct layout or a call's meaning changes. */
-#define KJ_ABI_VERSION 4
+#define KJ_ABI_VERSION 5
 #define KJ_ABI_OLDEST_SERVED 1 /* callers built for ABI 1 .. KJ_ABI_VERSION run unchanged (docs/c-api.md) */
 
 /* ---- Statuses ------------------------------------------------------------------------------ */
@@ -247,8 +247,8 @@ typedef struct kj_assembly_report {
     double residual_mm; /* largest loop error after assembly, before the finishing solve (open groups included) */
 } kj_assembly_report;
 
-/* The search's budget for kj_mechanism_assemble_with_settings (a new struct and calls, no layout
-   change: ABI 4); kj_assembly_settings_init writes the budget kj_mechanism_assemble uses. */
+/* The search's budget for kj_mechanism_assemble_with_settings (since ABI 5);
+   kj_assembly_settings_init writes the budget kj_mechanism_assemble uses. */
 typedef struct kj_assembly_settings {
     uint32_t struct_size;
     uint32_t internal_cookie;

@@ -42,8 +42,9 @@ STATIC_ASSERT(offsetof(kj_solver_settings, linear_backend) == 60, settings_backe
 /* The layouts of ABI 4. kj_solve_report was 96 bytes in ABI 1 (0.1.0) and grew by appended fields
    (the residuals by unit) in ABI 2 and (the constraint singularity) in ABI 4; kj_joint_def grew (lead,
    distance) and kj_coupling_def came in ABI 3; the singularity report, the joint readout and the draw
-   structs came in ABI 4: any size or offset change here moves KJ_ABI_VERSION. */
-STATIC_ASSERT(KJ_ABI_VERSION == 4, layouts_below_are_abi_4);
+   structs came in ABI 4, kj_assembly_settings in ABI 5: any size or offset change here moves
+   KJ_ABI_VERSION. */
+STATIC_ASSERT(KJ_ABI_VERSION == 5, layouts_below_are_abi_5);
 STATIC_ASSERT(sizeof(kj_solve_report) == 136, report_size); /* 128 in ABI 2 and 3 */
 STATIC_ASSERT(offsetof(kj_solve_report, constraint_singularity) == 128, report_constraint_singularity);
 STATIC_ASSERT(offsetof(kj_solve_report, target_distance_mm) == 88, report_target_distance);
